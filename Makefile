@@ -1,0 +1,152 @@
+# libneatbiped — build, test, bench, install.
+# Targets: all (default) lib programs test asan-test bench demo install uninstall clean
+# Sources are found by wildcard: lib/<part>/*.c|*.cpp -> the library, examples/*.c -> build/bin/<name>,
+# tests/test_*.c -> build/tests/test_<name> (each a Check suite), tests/support/*.c linked into every test.
+
+BUILD   ?= build
+PREFIX  ?= /usr/local
+CC      ?= cc
+CXX     ?= c++
+PKG_CONFIG ?= pkg-config
+JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
+
+SOVERSION := 0
+VERSION   := 0.1.0
+
+BULLET_PC := bullet-float64
+DEP_CFLAGS := $(shell $(PKG_CONFIG) --cflags libcjson)
+BULLET_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(BULLET_PC))
+DEP_LIBS := $(shell $(PKG_CONFIG) --libs $(BULLET_PC) libcjson) -lstdc++ -lm -pthread
+CHECK_CFLAGS := $(shell $(PKG_CONFIG) --cflags check)
+CHECK_LIBS := $(shell $(PKG_CONFIG) --libs check)
+
+OPT ?= -O2
+ifeq ($(SAN),1)
+  OPT := -O1 -g -fno-omit-frame-pointer
+  SANFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined
+endif
+
+WARN    := -Wall -Wextra
+CFLAGS  ?=
+CXXFLAGS ?=
+ALL_CFLAGS   := -std=c99 -pedantic $(WARN) $(OPT) -g -fPIC -fvisibility=hidden -D_POSIX_C_SOURCE=200809L \
+                -Iinclude -Ilib/common -I$(BUILD)/gen $(DEP_CFLAGS) $(SANFLAGS) $(CFLAGS)
+ALL_CXXFLAGS := -std=c++11 $(WARN) $(OPT) -g -fPIC -fvisibility=hidden -Iinclude -Ilib/common -I$(BUILD)/gen \
+                $(BULLET_CFLAGS) $(DEP_CFLAGS) $(SANFLAGS) $(CXXFLAGS)
+PROG_CFLAGS  := -std=c99 -pedantic $(WARN) $(OPT) -g -D_POSIX_C_SOURCE=200809L -Iinclude -Ilib/common $(DEP_CFLAGS) $(SANFLAGS) $(CFLAGS)
+LDFLAGS ?=
+
+LIB_C   := $(sort $(wildcard lib/*/*.c))
+LIB_CXX := $(sort $(wildcard lib/*/*.cpp))
+EMBED_FILES := $(sort $(wildcard data/morphology/*.json))
+LIB_OBJ := $(patsubst %.c,$(BUILD)/obj/%.o,$(LIB_C)) $(patsubst %.cpp,$(BUILD)/obj/%.o,$(LIB_CXX)) \
+           $(BUILD)/obj/gen/embedded.o
+PROGS   := $(patsubst examples/%.c,$(BUILD)/bin/%,$(sort $(wildcard examples/*.c)))
+TEST_SRC := $(sort $(wildcard tests/test_*.c))
+TESTS   := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
+TEST_SUPPORT := $(sort $(wildcard tests/support/*.c))
+# Tests link the static library and wrap the allocator, so a test can count allocations in hot paths.
+WRAP := -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc -Wl,--wrap=free
+
+STATIC := $(BUILD)/lib/libneatbiped.a
+SHARED := $(BUILD)/lib/libneatbiped.so.$(VERSION)
+
+.PHONY: all lib programs test check-test py-test asan-test bench demo install uninstall clean
+.DELETE_ON_ERROR:
+
+all: lib programs
+
+lib: $(STATIC) $(SHARED)
+
+programs: $(PROGS)
+
+$(BUILD)/obj/%.o: %.c | $(BUILD)/gen/embedded.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+
+$(BUILD)/obj/%.o: %.cpp | $(BUILD)/gen/embedded.c
+	@mkdir -p $(dir $@)
+	$(CXX) $(ALL_CXXFLAGS) -MMD -MP -c $< -o $@
+
+# Data files (data/morphology/*.json) are compiled into the library as strings, so a host needs no
+# data directory at run time; the files stay the source of truth.
+$(BUILD)/tools/embed: tools/embed.c
+	@mkdir -p $(dir $@)
+	$(CC) -std=c99 -O1 $< -o $@
+
+$(BUILD)/gen/embedded.c: $(BUILD)/tools/embed $(EMBED_FILES)
+	@mkdir -p $(dir $@)
+	$(BUILD)/tools/embed $@ $(EMBED_FILES)
+
+$(BUILD)/obj/gen/embedded.o: $(BUILD)/gen/embedded.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(STATIC): $(LIB_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@
+	ar rcs $@ $^
+
+$(SHARED): $(LIB_OBJ)
+	@mkdir -p $(dir $@)
+	$(CXX) -shared -Wl,-soname,libneatbiped.so.$(SOVERSION) $(SANFLAGS) -o $@ $^ $(DEP_LIBS) $(LDFLAGS)
+	ln -sf libneatbiped.so.$(VERSION) $(BUILD)/lib/libneatbiped.so.$(SOVERSION)
+	ln -sf libneatbiped.so.$(SOVERSION) $(BUILD)/lib/libneatbiped.so
+
+$(BUILD)/bin/%: examples/%.c $(STATIC)
+	@mkdir -p $(dir $@)
+	$(CC) $(PROG_CFLAGS) $< -o $@ $(STATIC) $(DEP_LIBS) $(LDFLAGS)
+
+$(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT) $(STATIC)
+	@mkdir -p $(dir $@)
+	$(CC) $(PROG_CFLAGS) -Itests $(CHECK_CFLAGS) $< $(TEST_SUPPORT) -o $@ $(WRAP) $(STATIC) $(CHECK_LIBS) $(DEP_LIBS) $(LDFLAGS)
+
+# All tests: every Check suite, then the Python suite when the bindings exist.
+test: check-test py-test
+
+check-test: all $(TESTS)
+	@fail=0; for t in $(TESTS); do \
+	  echo "== $$t"; NB_BIN=$(BUILD)/bin NB_DATA=data CK_DEFAULT_TIMEOUT=600 $$t || fail=1; \
+	done; \
+	if [ $$fail -ne 0 ]; then echo "check-test: some suites FAILED"; exit 1; fi; echo "check-test: all suites passed"
+
+py-test:
+	@if [ -f bindings/python/pyproject.toml ]; then $(MAKE) --no-print-directory -f bindings/python/python.mk py-test BUILD=$(BUILD); \
+	 else echo "py-test: no Python bindings yet"; fi
+
+# The whole C suite under AddressSanitizer and UBSan, in its own build folder.
+asan-test:
+	$(MAKE) --no-print-directory BUILD=build-asan SAN=1 check-test
+
+bench: all bench-progs
+	bash bench/run.sh $(BUILD)
+
+demo: all
+	bash examples/demo.sh $(BUILD)
+
+install: lib
+	install -d $(DESTDIR)$(PREFIX)/include/neatbiped $(DESTDIR)$(PREFIX)/lib/pkgconfig
+	install -m 644 include/neatbiped/*.h $(DESTDIR)$(PREFIX)/include/neatbiped/
+	install -m 644 $(STATIC) $(DESTDIR)$(PREFIX)/lib/
+	install -m 755 $(SHARED) $(DESTDIR)$(PREFIX)/lib/
+	ln -sf libneatbiped.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libneatbiped.so.$(SOVERSION)
+	ln -sf libneatbiped.so.$(SOVERSION) $(DESTDIR)$(PREFIX)/lib/libneatbiped.so
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(VERSION)|g' -e 's|@BULLET_PC@|$(BULLET_PC)|g' \
+	    neatbiped.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/neatbiped.pc
+
+uninstall:
+	rm -rf $(DESTDIR)$(PREFIX)/include/neatbiped
+	rm -f $(DESTDIR)$(PREFIX)/lib/libneatbiped.a $(DESTDIR)$(PREFIX)/lib/libneatbiped.so*
+	rm -f $(DESTDIR)$(PREFIX)/lib/pkgconfig/neatbiped.pc
+
+clean:
+	rm -rf build build-asan
+
+-include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
+
+# Benchmark programs: bench/*.c -> $(BUILD)/bench/<name>, run by bench/run.sh.
+BENCH_PROGS := $(patsubst bench/%.c,$(BUILD)/bench/%,$(sort $(wildcard bench/*.c)))
+$(BUILD)/bench/%: bench/%.c $(STATIC)
+	@mkdir -p $(dir $@)
+	$(CC) $(PROG_CFLAGS) -O3 -Ilib/common $< -o $@ $(STATIC) $(DEP_LIBS) $(LDFLAGS)
+bench-progs: $(BENCH_PROGS)

@@ -1,0 +1,136 @@
+/// @file biped.h
+/// The paper's simulated biped (§II, Tables I and II) on Bullet, behind a plain C ABI: no Bullet
+/// type here, and no C++ exception crosses these functions.
+///
+/// World frame: x forward (the walking direction), y to the robot's left, z up; metres, kg, s, rad.
+/// Per-side joint angles are mirrored so that one value means the same anatomical motion on
+/// both sides (e.g. hip coronal > 0 is abduction on either side).
+#ifndef NEATBIPED_BIPED_H
+#define NEATBIPED_BIPED_H
+
+#include "neatbiped/common.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum nb_sex { NB_SEX_FEMALE = 0, NB_SEX_MALE = 1 } nb_sex;
+
+/// A body: sex plus stature, body mass and bi-iliac breadth. Plain data.
+typedef struct nb_morph {
+    char   name[64];    ///< e.g. "female-p50", or "custom"
+    nb_sex sex;
+    double height_m;    ///< stature
+    double mass_kg;     ///< total body mass
+    double breadth_m;   ///< bi-iliac (bicristal) breadth
+} nb_morph;
+
+/// Named morphology from the tables compiled into the library (data/morphology/):
+/// "female-p50", "male-p95" (all three measures at one percentile), or
+/// "male-h5-w95-b95" (height, weight, breadth percentiles; 5 <= p <= 95).
+NB_API nb_status nb_morph_from_name(const char *name, nb_morph *out, char *msg, size_t msg_size);
+/// Raw measures; refuses non-finite, non-positive or implausible values (outside ~0.5x..2x the tables).
+NB_API nb_status nb_morph_from_measures(nb_sex sex, double height_m, double mass_kg, double breadth_m,
+                                        nb_morph *out, char *msg, size_t msg_size);
+
+/// Segments.
+typedef enum nb_segment {
+    NB_SEG_TRUNK = 0, NB_SEG_WAIST,
+    NB_SEG_THIGH_R, NB_SEG_SHANK_R, NB_SEG_FOOT_R,
+    NB_SEG_THIGH_L, NB_SEG_SHANK_L, NB_SEG_FOOT_L,
+    NB_SEG_COUNT
+} nb_segment;
+
+/// The 15 degrees of freedom (Table I less the two locked hip transverse axes).
+typedef enum nb_dof {
+    NB_DOF_SPINE_TRANSVERSE = 0, NB_DOF_SPINE_CORONAL, NB_DOF_SPINE_SAGITTAL,
+    NB_DOF_HIP_R_CORONAL, NB_DOF_HIP_R_SAGITTAL, NB_DOF_KNEE_R,
+    NB_DOF_ANKLE_R_TRANSVERSE, NB_DOF_ANKLE_R_CORONAL, NB_DOF_ANKLE_R_SAGITTAL,
+    NB_DOF_HIP_L_CORONAL, NB_DOF_HIP_L_SAGITTAL, NB_DOF_KNEE_L,
+    NB_DOF_ANKLE_L_TRANSVERSE, NB_DOF_ANKLE_L_CORONAL, NB_DOF_ANKLE_L_SAGITTAL,
+    NB_DOF_COUNT
+} nb_dof;
+
+/// The 7 controlled joints, in the order of nb_biped_set_targets.
+typedef enum nb_ctrl {
+    NB_CTRL_SPINE_TRANSVERSE = 0,
+    NB_CTRL_HIP_R_CORONAL, NB_CTRL_HIP_R_SAGITTAL, NB_CTRL_KNEE_R,
+    NB_CTRL_HIP_L_CORONAL, NB_CTRL_HIP_L_SAGITTAL, NB_CTRL_KNEE_L,
+    NB_CTRL_COUNT
+} nb_ctrl;
+
+/// Sizes, masses, inertias, ranges and torque limits derived from a morphology.
+typedef struct nb_body_spec {
+    double seg_size[NB_SEG_COUNT][3];     ///< box extents x (depth), y (width), z (length), m
+    double seg_mass[NB_SEG_COUNT];        ///< kg
+    double seg_inertia[NB_SEG_COUNT][3];  ///< principal moments about the segment's CoM, kg m^2
+    double dof_range[NB_DOF_COUNT][2];    ///< [min, max], rad (Table I, per-side mirrored)
+    double dof_torque[NB_DOF_COUNT];      ///< torque limit, N m
+    double total_mass;                    ///< kg
+    double leg_length;                    ///< hip joint to sole, m
+} nb_body_spec;
+NB_API nb_status nb_body_spec_from_morph(const nb_morph *m, nb_body_spec *out, char *msg, size_t msg_size);
+
+/// Simulation settings. nb_biped_config_default fills in the library's tuned values.
+typedef struct nb_biped_config {
+    double dt;                 ///< physics step, s
+    int    solver_iterations;
+    double friction;           ///< foot-ground friction coefficient
+    double pd_gain;            ///< joint servo gain (see lib/biped for its exact meaning)
+    double harness_lateral;    ///< harness stiffnesses at h_s = 1 (see lib/biped)
+    double harness_vertical;
+    double harness_torsional;
+} nb_biped_config;
+NB_API void nb_biped_config_default(nb_biped_config *cfg);
+
+typedef struct nb_biped nb_biped;
+
+/// Builds a fresh world with the biped standing on flat ground, feet together, at time 0.
+/// Caller owns *out. One biped per thread at a time; distinct bipeds may step on distinct threads.
+NB_API nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_biped **out,
+                                 char *msg, size_t msg_size);
+/// NULL-safe.
+NB_API void nb_biped_destroy(nb_biped *b);
+
+/// Controller outputs in [0, 1] for the 7 controlled joints (nb_ctrl order): the central 0.8
+/// maps linearly onto the joint's range, the outer 0.1 at each end clamps. NaN is refused.
+NB_API nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT]);
+/// Harness strength h_s in [0, 1] (0 = off, the default): lateral, vertical and torsional support
+/// plus the forward force h_s * m * (v_d - v_CoM,x), v_d = sqrt(g * leg_length / 4).
+NB_API nb_status nb_biped_set_harness(nb_biped *b, double hs);
+/// Advances one physics step of cfg.dt. Returns NB_ERR_UNSTABLE (with a message) when the
+/// simulation diverged (NaN, runaway speeds, joints pulled apart or far outside their ranges);
+/// the biped must then be destroyed. Never allocates.
+NB_API nb_status nb_biped_step(nb_biped *b, char *msg, size_t msg_size);
+
+/// The paper's sensors.
+typedef struct nb_biped_sensors {
+    double joint[NB_CTRL_COUNT];     ///< controlled joint angles scaled to [-1, 1] over their ranges
+    double contact[2];               ///< [0] right, [1] left foot: -1 in contact, +1 not
+    double foot_offset[2][2];        ///< [side][x, y]: foot CoM minus body CoM on the ground plane, m
+    double waist_height;             ///< waist CoM height, m
+    double com_vel[2];               ///< body CoM velocity on the ground plane (x, y), m/s
+} nb_biped_sensors;
+NB_API nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out);
+
+NB_API double nb_biped_time(const nb_biped *b);          ///< simulated seconds since creation
+NB_API double nb_biped_dt(const nb_biped *b);            ///< the physics step
+NB_API nb_status nb_biped_spec(const nb_biped *b, nb_body_spec *out);
+/// All 15 joint angles (nb_dof order), rad, mirrored per side as described above.
+NB_API nb_status nb_biped_joint_angles(const nb_biped *b, double out[NB_DOF_COUNT]);
+/// World position of a segment's CoM and its orientation quaternion (x, y, z, w).
+NB_API nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], double quat[4]);
+/// Body CoM position and velocity, world frame.
+NB_API nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3]);
+/// Hash of the full dynamic state (positions, orientations, velocities of every segment, bits).
+NB_API uint64_t nb_biped_state_hash(const nb_biped *b);
+
+/// Writes the body as an MJCF (MuJoCo XML) model with the same segments, joints, ranges and
+/// position actuators; the file is written atomically.
+NB_API nb_status nb_morph_export_mjcf(const nb_morph *m, const nb_biped_config *cfg, const char *path,
+                                      char *msg, size_t msg_size);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

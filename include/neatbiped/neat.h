@@ -1,0 +1,131 @@
+/// @file neat.h
+/// NEAT (Stanley & Miikkulainen 2002) as used by Allen & Faloutsos: genomes with historical
+/// markers, the paper's mutations, crossover, speciation with delta = G/N^k + c*W, a population
+/// driven by the host without callbacks (get genome i, report its fitness, advance).
+///
+/// Neuron numbering in every genome: node 0 is the constant bias (1.0), node 1 the host-set
+/// bias (+1 right / -1 left for the biped), nodes 2 .. 2+num_inputs-1 the inputs, then the
+/// num_outputs outputs, then hidden neurons in order of their markers.
+#ifndef NEATBIPED_NEAT_H
+#define NEATBIPED_NEAT_H
+
+#include "neatbiped/common.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// Every number of the algorithm. nb_neat_config_default() fills in the paper's values
+/// (population 512, k = 1, ~10 species, 20 % new-species bonus, ...). Plain data: copy freely.
+typedef struct nb_neat_config {
+    int    pop_size;               ///< individuals per generation (paper: 512)
+    int    num_inputs;             ///< sensor inputs, not counting the two bias neurons
+    int    num_outputs;            ///< output neurons
+    /* helper-owned: the remaining fields are defined in lib/neat and documented there */
+    double init_weight_range;      ///< initial weights ~ U(-r, r)
+    double weight_mutate_prob;     ///< chance that a child's weights are mutated
+    double weight_perturb_sigma;   ///< N(0, sigma^2) perturbation; paper sigma^2 = 0.1
+    double weight_replace_prob;    ///< per-gene chance of replacement by U(-replace_range, replace_range)
+    double weight_replace_range;   ///< paper 0.1
+    double weight_new_gene_factor; ///< how much more likely the newest genes are perturbed/replaced
+    double weight_max;             ///< weights are clamped to [-weight_max, weight_max]
+    double add_node_prob;          ///< per child: split a connection
+    double add_conn_prob;          ///< per child: add a connection (or a self-loop)
+    double self_loop_fraction;     ///< share of added connections that are self-loops
+    double remove_conn_prob;       ///< per child: remove a connection (and prune orphan hidden nodes)
+    double crossover_prob;         ///< chance a child has two parents
+    double interspecies_prob;      ///< chance the second parent comes from another species
+    double compat_c;               ///< c in delta = G/N^k + c*W
+    double compat_k;               ///< k in delta (paper: 1)
+    double compat_threshold;       ///< initial threshold; steered each generation
+    double compat_threshold_min;   ///< lower bound of the steered threshold
+    int    target_species;         ///< paper: 10
+    double new_species_bonus;      ///< paper: 0.2 (20 %)
+    int    new_species_bonus_gens; ///< "first few generations"
+    int    elitism;                ///< champions copied unchanged per species (species above a size)
+    double survival_fraction;      ///< share of each species allowed to reproduce
+    int    stagnation_gens;        ///< a species not improving this long stops reproducing (best kept)
+} nb_neat_config;
+
+/// Fills cfg with the paper's defaults (num_inputs/num_outputs: 0; the host sets them).
+NB_API void nb_neat_config_default(nb_neat_config *cfg);
+/// Checks every field; on error names the field and value in msg.
+NB_API nb_status nb_neat_config_validate(const nb_neat_config *cfg, char *msg, size_t msg_size);
+
+/* ---------------------------------------------------------------- genome */
+
+typedef struct nb_genome nb_genome;
+
+/// Kind of a neuron gene.
+typedef enum nb_node_kind { NB_NODE_BIAS = 0, NB_NODE_INPUT, NB_NODE_OUTPUT, NB_NODE_HIDDEN } nb_node_kind;
+
+/// Read-only view of one neuron gene.
+typedef struct nb_node_info {
+    uint32_t     marker;    ///< historical marker (unique id of the gene's origin)
+    nb_node_kind kind;
+    int          born;      ///< generation in which the gene appeared
+} nb_node_info;
+
+/// Read-only view of one connection gene. from/to are node indices (0 .. num_nodes-1).
+typedef struct nb_conn_info {
+    uint32_t marker;
+    int      from, to;
+    double   weight;
+    int      born;
+} nb_conn_info;
+
+/// A minimal genome: the biases and inputs each connected to every output with weights ~U(-r, r)
+/// drawn from seed. Caller owns *out.
+NB_API nb_status nb_genome_create_minimal(const nb_neat_config *cfg, uint64_t seed, nb_genome **out,
+                                          char *msg, size_t msg_size);
+/// Deep copy; caller owns *out.
+NB_API nb_status nb_genome_clone(const nb_genome *g, nb_genome **out);
+/// NULL-safe.
+NB_API void nb_genome_destroy(nb_genome *g);
+NB_API int nb_genome_num_inputs(const nb_genome *g);   ///< sensor inputs (biases excluded)
+NB_API int nb_genome_num_outputs(const nb_genome *g);
+NB_API int nb_genome_num_nodes(const nb_genome *g);    ///< all neurons, biases included
+NB_API int nb_genome_num_conns(const nb_genome *g);
+/// Node i (0 <= i < num_nodes). Returns NB_ERR_INVALID_ARG out of range.
+NB_API nb_status nb_genome_node(const nb_genome *g, int i, nb_node_info *out);
+/// Connection i (0 <= i < num_conns), in marker order.
+NB_API nb_status nb_genome_conn(const nb_genome *g, int i, nb_conn_info *out);
+/// Compatibility distance delta = G/N^k + c*W under cfg's c and k.
+NB_API double nb_genome_distance(const nb_genome *a, const nb_genome *b, const nb_neat_config *cfg);
+
+/* ---------------------------------------------------------------- population */
+
+typedef struct nb_pop nb_pop;
+
+/// Generation 0: pop_size mutated copies of the minimal genome. Same cfg + seed -> same run,
+/// bit for bit, whatever order the fitnesses arrive in. Caller owns *out.
+NB_API nb_status nb_pop_create(const nb_neat_config *cfg, uint64_t seed, nb_pop **out, char *msg, size_t msg_size);
+/// NULL-safe.
+NB_API void nb_pop_destroy(nb_pop *p);
+NB_API int nb_pop_size(const nb_pop *p);
+NB_API int nb_pop_generation(const nb_pop *p);
+/// Borrowed pointer to individual i of the current generation; valid until nb_pop_advance/destroy.
+NB_API const nb_genome *nb_pop_genome(const nb_pop *p, int i);
+/// Reports the fitness (finite, >= 0) of individual i. May be called from any thread for distinct i.
+NB_API nb_status nb_pop_set_fitness(nb_pop *p, int i, double fitness);
+/// Speciates, reproduces and makes the next generation. Every fitness must have been reported.
+NB_API nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size);
+/// Best genome ever seen (borrowed; NULL before the first advance) and its fitness.
+NB_API const nb_genome *nb_pop_best(const nb_pop *p, double *fitness);
+/// Statistics of the generation last evaluated (valid after an advance).
+typedef struct nb_pop_stats {
+    int    generation;       ///< the generation these numbers describe
+    double best_fitness, mean_fitness;
+    int    num_species;
+    double compat_threshold;
+    double mean_nodes, mean_conns;
+} nb_pop_stats;
+NB_API nb_status nb_pop_stats_get(const nb_pop *p, nb_pop_stats *out);
+/// Species id of individual i in the current generation (after speciation), or -1.
+NB_API int nb_pop_species_of(const nb_pop *p, int i);
+NB_API const nb_neat_config *nb_pop_config(const nb_pop *p);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,52 @@
+/// @file net.h
+/// Recurrent network runtime (paper eq. 1): y_i(t+1) = sigma(sum_j w_ji y_j(t)), sigma the plain
+/// logistic 1/(1+e^-x), every neuron updated synchronously once per cycle from the previous
+/// cycle's activations. A compiled nb_net is immutable (share it between threads); its
+/// activations live in an nb_net_state that the host may place in its own memory.
+#ifndef NEATBIPED_NET_H
+#define NEATBIPED_NET_H
+
+#include "neatbiped/common.h"
+#include "neatbiped/neat.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct nb_net nb_net;
+typedef struct nb_net_state nb_net_state;
+
+/// Compiles a genome into flat arrays. Caller owns *out.
+NB_API nb_status nb_net_compile(const nb_genome *g, nb_net **out, char *msg, size_t msg_size);
+/// NULL-safe.
+NB_API void nb_net_destroy(nb_net *net);
+NB_API int nb_net_num_inputs(const nb_net *net);   ///< sensor inputs (biases excluded)
+NB_API int nb_net_num_outputs(const nb_net *net);
+NB_API int nb_net_num_neurons(const nb_net *net);
+NB_API int nb_net_num_conns(const nb_net *net);
+
+/// Bytes an nb_net_state for this net needs (alignment: that of double).
+NB_API size_t nb_net_state_size(const nb_net *net);
+/// Places a state in caller memory (mem aligned for double, at least nb_net_state_size bytes),
+/// reset to zero activations and side bias +1. Does not allocate. The state borrows net.
+NB_API nb_status nb_net_state_init(const nb_net *net, void *mem, size_t mem_size, nb_net_state **out);
+/// Allocating convenience: caller owns *out and frees it with nb_net_state_destroy.
+NB_API nb_status nb_net_state_create(const nb_net *net, nb_net_state **out);
+/// NULL-safe; only for states from nb_net_state_create.
+NB_API void nb_net_state_destroy(nb_net_state *st);
+/// All activations to 0 (biases keep their values).
+NB_API void nb_net_state_reset(nb_net_state *st);
+/// Value of the host-set bias neuron (node 1): +1 right, -1 left.
+NB_API void nb_net_state_set_side_bias(nb_net_state *st, double v);
+/// One synchronous cycle: inputs (num_inputs values) are clamped, then every non-input neuron
+/// is updated from the previous activations. Never allocates.
+NB_API void nb_net_step(nb_net_state *st, const double *inputs);
+/// Borrowed pointer to the num_outputs output activations after the last step.
+NB_API const double *nb_net_outputs(const nb_net_state *st);
+/// Borrowed pointer to all num_neurons activations (genome node order).
+NB_API const double *nb_net_activations(const nb_net_state *st);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,28 @@
+/* Private helpers shared by all parts of the library. Not installed. */
+#ifndef NB_INTERNAL_H
+#define NB_INTERNAL_H
+
+#include "neatbiped/common.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(__GNUC__)
+#  define NB_PRINTF(a, b) __attribute__((format(printf, a, b)))
+#  define NB_HIDDEN __attribute__((visibility("hidden")))
+#else
+#  define NB_PRINTF(a, b)
+#  define NB_HIDDEN
+#endif
+
+/* Writes a formatted message into msg (if non-NULL) and returns s. */
+NB_HIDDEN nb_status nb_fail(char *msg, size_t msg_size, nb_status s, const char *fmt, ...) NB_PRINTF(4, 5);
+
+/* Data files compiled into the library (see tools/embed.c); NULL if no such file. */
+NB_HIDDEN const char *nb_embedded_find(const char *name, size_t *len);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
