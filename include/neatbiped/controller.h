@@ -1,0 +1,76 @@
+/// @file controller.h
+/// The paper's bilateral controller (§III-B): two structurally identical networks built from one
+/// genome, one per body side. Each reads the shared sensors and its own side's sensors, with
+/// lateral quantities mirrored for the left side so that both networks see the same world; the
+/// host-set bias neuron is +1 for the right network and -1 for the left. Each network drives its
+/// side's hip coronal, hip sagittal and knee; the spine transverse target is the mean of the two
+/// networks' spine outputs (the left one mirrored, u -> 1 - u, since its world is mirrored).
+///
+/// Embedding: the compiled nb_controller is immutable and may be shared by threads. Its run-time
+/// state is plain memory the host supplies (nb_controller_state_size bytes); nb_controller_step
+/// allocates nothing, does no I/O and touches no global state. Call it once per control period
+/// (the paper: 0.07 s) with the latest sensors; it returns the 7 joint targets in [0, 1].
+///
+/// Network inputs, per side (NB_CONTROLLER_NUM_INPUTS = 11; the two bias neurons come on top):
+///   0 spine transverse angle (scaled [-1, 1]; negated for the left side)
+///   1 waist height / standing waist height
+///   2 CoM forward velocity / v_d     3 CoM lateral velocity / v_d (negated for the left side)
+///   4 own hip coronal angle          5 own hip sagittal angle        6 own knee angle  (scaled)
+///   7 own foot's forward offset from the CoM / leg length
+///   8 own foot's lateral offset from the CoM / leg length (negated for the left side)
+///   9 own foot contact (-1 / +1)    10 opposite foot contact (-1 / +1)
+/// Network outputs (NB_CONTROLLER_NUM_OUTPUTS = 4): hip coronal, hip sagittal, knee, spine transverse.
+#ifndef NEATBIPED_CONTROLLER_H
+#define NEATBIPED_CONTROLLER_H
+
+#include "neatbiped/common.h"
+#include "neatbiped/neat.h"
+#include "neatbiped/net.h"
+#include "neatbiped/biped.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define NB_CONTROLLER_NUM_INPUTS 11
+#define NB_CONTROLLER_NUM_OUTPUTS 4
+
+/// Body constants that scale the sensors (from nb_controller_scales_for, or the host's own robot).
+typedef struct nb_controller_scales {
+    double waist_height;  ///< standing waist CoM height, m (> 0)
+    double speed;         ///< v_d = sqrt(g * leg_length / 4), m/s (> 0)
+    double length;        ///< leg length, m (> 0)
+} nb_controller_scales;
+
+/// Scales for a morphology: standing waist height, v_d and leg length of the simulated body.
+NB_API nb_status nb_controller_scales_for(const nb_morph *m, nb_controller_scales *out, char *msg, size_t msg_size);
+
+typedef struct nb_controller nb_controller;
+typedef struct nb_controller_state nb_controller_state;
+
+/// Compiles a genome (11 inputs, 4 outputs) into a controller. The only call that allocates. Caller owns *out.
+NB_API nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size);
+/// NULL-safe.
+NB_API void nb_controller_destroy(nb_controller *c);
+/// Borrowed: the network both sides share (valid while c lives).
+NB_API const nb_net *nb_controller_net(const nb_controller *c);
+/// Bytes the host must supply for one run-time state (aligned for double).
+NB_API size_t nb_controller_state_size(const nb_controller *c);
+/// Places a state in host memory; no allocation. The state borrows c (keep c alive).
+NB_API nb_status nb_controller_state_init(const nb_controller *c, const nb_controller_scales *scales,
+                                          void *mem, size_t mem_size, nb_controller_state **out,
+                                          char *msg, size_t msg_size);
+/// Both networks back to zero activations.
+NB_API void nb_controller_state_reset(nb_controller_state *st);
+/// One control tick: sensors in, 7 joint targets in [0, 1] out (nb_ctrl order). Refuses non-finite
+/// sensors with NB_ERR_INVALID_ARG (state unchanged). No allocation, no I/O, reentrant.
+NB_API nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors,
+                                    double targets01[NB_CTRL_COUNT]);
+/// The 11 network inputs the given side (0 right, 1 left) would see for these sensors.
+NB_API void nb_controller_inputs(const nb_controller_scales *scales, const nb_biped_sensors *s, int side,
+                                 double inputs[NB_CONTROLLER_NUM_INPUTS]);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,12 @@
+/// @file neatbiped.h
+/// Umbrella header of libneatbiped.
+#ifndef NEATBIPED_H
+#define NEATBIPED_H
+#include "neatbiped/common.h"
+#include "neatbiped/neat.h"
+#include "neatbiped/net.h"
+#include "neatbiped/io.h"
+#include "neatbiped/biped.h"
+#include "neatbiped/controller.h"
+#include "neatbiped/trial.h"
+#endif

@@ -1,0 +1,79 @@
+/// @file trial.h
+/// One walking trial (paper §IV-B, §IV-C): a fresh biped, the bilateral controller updated every
+/// control period, the support harness, the fitness f = k_d * max(proj_j d, eps) with d the vector
+/// from the start to the hindmost foot and j the walking direction (+x), and the early stops.
+#ifndef NEATBIPED_TRIAL_H
+#define NEATBIPED_TRIAL_H
+
+#include "neatbiped/common.h"
+#include "neatbiped/neat.h"
+#include "neatbiped/biped.h"
+#include "neatbiped/controller.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// Trial settings; nb_trial_config_default gives the documented defaults.
+typedef struct nb_trial_config {
+    double duration_s;        ///< maximum simulated time (default 15 s: ~22 m at v_d for a median body)
+    double control_period_s;  ///< controller update period (paper: 0.07 s)
+    double k_d;               ///< fitness scale (default 1: fitness in metres)
+    double epsilon;           ///< minimal fitness (default 0.001)
+    double fall_fraction;     ///< stop when waist CoM height < this x its start (paper: 0.5)
+    int    harness_gens;      ///< harness fades over this many generations (paper: 150)
+    nb_biped_config biped;    ///< physics settings
+} nb_trial_config;
+
+NB_API void nb_trial_config_default(nb_trial_config *cfg);
+NB_API nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t msg_size);
+/// Reads the "trial" member of a config document (fields not given keep cfg's values).
+NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
+/// The "trial" member as a JSON object string (caller frees with nb_free).
+NB_API nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char *msg, size_t msg_size);
+
+/// h_s = 1 - sin(pi/2 * g / gens) for g < gens, else 0 (gens <= 0: always 0).
+NB_API double nb_harness_strength(int generation, int gens);
+
+/// Why a trial ended.
+typedef enum nb_termination {
+    NB_TERM_RUNNING = 0,   ///< not ended yet
+    NB_TERM_TIME,          ///< ran for duration_s
+    NB_TERM_FELL,          ///< waist below fall_fraction of its start height (fitness of the previous step)
+    NB_TERM_UNSTABLE       ///< physics diverged (fitness = epsilon)
+} nb_termination;
+/// "running", "time", "fell", "unstable".
+NB_API const char *nb_termination_str(nb_termination t);
+
+typedef struct nb_trial_result {
+    double fitness;           ///< k_d * max(distance, epsilon) (epsilon * k_d when unstable)
+    double distance_m;        ///< projected distance of the hindmost foot from the start at the end
+    double duration_s;        ///< simulated time when the trial ended
+    nb_termination termination;
+    int    ticks;             ///< controller updates performed
+} nb_trial_result;
+
+typedef struct nb_trial nb_trial;
+
+/// A trial ready to run: builds the biped and the controller state. Caller owns *out.
+NB_API nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_config *cfg,
+                                 double harness, nb_trial **out, char *msg, size_t msg_size);
+/// NULL-safe.
+NB_API void nb_trial_destroy(nb_trial *t);
+/// Runs one control period (controller tick, then the physics steps to the next tick).
+/// Sets *done once the trial has ended; further calls do nothing.
+NB_API nb_status nb_trial_tick(nb_trial *t, int *done);
+/// The result so far (final once done).
+NB_API void nb_trial_result_get(const nb_trial *t, nb_trial_result *out);
+/// Borrowed biped of the trial (valid until nb_trial_destroy); read-only use.
+NB_API const nb_biped *nb_trial_biped(const nb_trial *t);
+/// The last targets sent to the biped (7 values in [0, 1]).
+NB_API void nb_trial_targets(const nb_trial *t, double targets01[NB_CTRL_COUNT]);
+/// Convenience: create, tick to the end, destroy.
+NB_API nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_config *cfg, double harness,
+                              nb_trial_result *out, char *msg, size_t msg_size);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,164 @@
+/* The bilateral controller (paper §III-B) and its embeddable run-time state. */
+#include "neatbiped/controller.h"
+#include "nb_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct nb_controller {
+    nb_net *net;
+    size_t net_state_bytes;   /* rounded up to 16 */
+};
+
+struct nb_controller_state {
+    const nb_controller *ctrl;
+    nb_controller_scales scales;
+    nb_net_state *side[2];    /* 0 right, 1 left; both live in the host's memory after this header */
+};
+
+#define NB_ALIGN16(n) (((n) + 15u) & ~(size_t)15u)
+
+nb_status nb_controller_scales_for(const nb_morph *m, nb_controller_scales *out, char *msg, size_t msg_size)
+{
+    nb_body_spec spec;
+    nb_status s;
+    if (!m || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_scales_for: NULL argument");
+    s = nb_body_spec_from_morph(m, &spec, msg, msg_size);
+    if (s != NB_OK) return s;
+    /* Standing pose: foot, shank, thigh stacked, the waist's CoM half its length above the hips. */
+    out->length = spec.leg_length;
+    out->waist_height = spec.leg_length + 0.5 * spec.seg_size[NB_SEG_WAIST][2];
+    out->speed = sqrt(9.81 * spec.leg_length * 0.25);
+    return NB_OK;
+}
+
+nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size)
+{
+    nb_controller *c;
+    nb_status s;
+    if (!g || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_create: NULL argument");
+    *out = NULL;
+    if (nb_genome_num_inputs(g) != NB_CONTROLLER_NUM_INPUTS || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
+                       "controller genome must have %d inputs and %d outputs, this one has %d and %d",
+                       NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS,
+                       nb_genome_num_inputs(g), nb_genome_num_outputs(g));
+    c = (nb_controller *)calloc(1, sizeof *c);
+    if (!c) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_controller_create: out of memory");
+    s = nb_net_compile(g, &c->net, msg, msg_size);
+    if (s != NB_OK) { free(c); return s; }
+    c->net_state_bytes = NB_ALIGN16(nb_net_state_size(c->net));
+    *out = c;
+    return NB_OK;
+}
+
+void nb_controller_destroy(nb_controller *c)
+{
+    if (!c) return;
+    nb_net_destroy(c->net);
+    free(c);
+}
+
+const nb_net *nb_controller_net(const nb_controller *c) { return c ? c->net : NULL; }
+
+size_t nb_controller_state_size(const nb_controller *c)
+{
+    if (!c) return 0;
+    return NB_ALIGN16(sizeof(nb_controller_state)) + 2 * c->net_state_bytes;
+}
+
+static int scales_ok(const nb_controller_scales *s)
+{
+    return s && isfinite(s->waist_height) && isfinite(s->speed) && isfinite(s->length) &&
+           s->waist_height > 0 && s->speed > 0 && s->length > 0;
+}
+
+nb_status nb_controller_state_init(const nb_controller *c, const nb_controller_scales *scales, void *mem,
+                                   size_t mem_size, nb_controller_state **out, char *msg, size_t msg_size)
+{
+    nb_controller_state *st;
+    unsigned char *base = (unsigned char *)mem;
+    size_t head = NB_ALIGN16(sizeof(nb_controller_state));
+    int i;
+    nb_status s;
+    if (!c || !mem || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_state_init: NULL argument");
+    if (((uintptr_t)mem) % sizeof(double) != 0)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_state_init: memory not aligned for double");
+    if (mem_size < nb_controller_state_size(c))
+        return nb_fail(msg, msg_size, NB_ERR_BUFFER, "nb_controller_state_init: %zu bytes given, %zu needed",
+                       mem_size, nb_controller_state_size(c));
+    if (!scales_ok(scales))
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_state_init: scales must be finite and > 0");
+    st = (nb_controller_state *)mem;
+    st->ctrl = c;
+    st->scales = *scales;
+    for (i = 0; i < 2; i++) {
+        s = nb_net_state_init(c->net, base + head + (size_t)i * c->net_state_bytes, c->net_state_bytes, &st->side[i]);
+        if (s != NB_OK) return nb_fail(msg, msg_size, s, "nb_controller_state_init: network state: %s", nb_status_str(s));
+    }
+    nb_net_state_set_side_bias(st->side[0], 1.0);
+    nb_net_state_set_side_bias(st->side[1], -1.0);
+    *out = st;
+    return NB_OK;
+}
+
+void nb_controller_state_reset(nb_controller_state *st)
+{
+    if (!st) return;
+    nb_net_state_reset(st->side[0]);
+    nb_net_state_reset(st->side[1]);
+}
+
+void nb_controller_inputs(const nb_controller_scales *sc, const nb_biped_sensors *s, int side,
+                          double in[NB_CONTROLLER_NUM_INPUTS])
+{
+    /* The left network sees the world mirrored in the sagittal plane: lateral (y) quantities and
+     * the spine's transverse rotation change sign. Per-side joint angles are already mirrored by
+     * the biped, so one value means the same anatomical motion on both sides. */
+    double m = side ? -1.0 : 1.0;
+    int own = side, other = 1 - side;
+    int hc = side ? NB_CTRL_HIP_L_CORONAL : NB_CTRL_HIP_R_CORONAL;
+    in[0] = m * s->joint[NB_CTRL_SPINE_TRANSVERSE];
+    in[1] = s->waist_height / sc->waist_height;
+    in[2] = s->com_vel[0] / sc->speed;
+    in[3] = m * s->com_vel[1] / sc->speed;
+    in[4] = s->joint[hc];
+    in[5] = s->joint[hc + 1];
+    in[6] = s->joint[hc + 2];
+    in[7] = s->foot_offset[own][0] / sc->length;
+    in[8] = m * s->foot_offset[own][1] / sc->length;
+    in[9] = s->contact[own];
+    in[10] = s->contact[other];
+}
+
+static int sensors_finite(const nb_biped_sensors *s)
+{
+    const double *v = (const double *)s;
+    size_t i, n = sizeof *s / sizeof(double);
+    for (i = 0; i < n; i++)
+        if (!isfinite(v[i])) return 0;
+    return 1;
+}
+
+nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors, double t[NB_CTRL_COUNT])
+{
+    double in[NB_CONTROLLER_NUM_INPUTS];
+    const double *oR, *oL;
+    if (!st || !sensors || !t) return NB_ERR_INVALID_ARG;
+    if (!sensors_finite(sensors)) return NB_ERR_INVALID_ARG;
+    nb_controller_inputs(&st->scales, sensors, 0, in);
+    nb_net_step(st->side[0], in);
+    nb_controller_inputs(&st->scales, sensors, 1, in);
+    nb_net_step(st->side[1], in);
+    oR = nb_net_outputs(st->side[0]);
+    oL = nb_net_outputs(st->side[1]);
+    t[NB_CTRL_HIP_R_CORONAL] = oR[0];
+    t[NB_CTRL_HIP_R_SAGITTAL] = oR[1];
+    t[NB_CTRL_KNEE_R] = oR[2];
+    t[NB_CTRL_HIP_L_CORONAL] = oL[0];
+    t[NB_CTRL_HIP_L_SAGITTAL] = oL[1];
+    t[NB_CTRL_KNEE_L] = oL[2];
+    t[NB_CTRL_SPINE_TRANSVERSE] = 0.5 * (oR[3] + (1.0 - oL[3]));
+    return NB_OK;
+}

@@ -1,0 +1,299 @@
+/* A walking trial (paper §IV-B, §IV-C) and its configuration. */
+#include "neatbiped/trial.h"
+#include "neatbiped/io.h"
+#include "nb_internal.h"
+
+#include <cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+void nb_trial_config_default(nb_trial_config *cfg)
+{
+    if (!cfg) return;
+    memset(cfg, 0, sizeof *cfg);
+    cfg->duration_s = 15.0;
+    cfg->control_period_s = 0.07;
+    cfg->k_d = 1.0;
+    cfg->epsilon = 0.001;
+    cfg->fall_fraction = 0.5;
+    cfg->harness_gens = 150;
+    nb_biped_config_default(&cfg->biped);
+}
+
+static int steps_per_tick(const nb_trial_config *cfg)
+{
+    return (int)floor(cfg->control_period_s / cfg->biped.dt + 0.5);
+}
+
+nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t msg_size)
+{
+    int n;
+    if (!cfg) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: NULL");
+#define NB_CHECK(cond, field, val) \
+    if (!(cond)) return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial config: field '%s' out of range: %g", field, (double)(val))
+    NB_CHECK(isfinite(cfg->duration_s) && cfg->duration_s > 0 && cfg->duration_s <= 3600, "duration_s", cfg->duration_s);
+    NB_CHECK(isfinite(cfg->control_period_s) && cfg->control_period_s > 0 && cfg->control_period_s <= 1,
+             "control_period_s", cfg->control_period_s);
+    NB_CHECK(isfinite(cfg->k_d) && cfg->k_d > 0, "k_d", cfg->k_d);
+    NB_CHECK(isfinite(cfg->epsilon) && cfg->epsilon > 0 && cfg->epsilon < 1, "epsilon", cfg->epsilon);
+    NB_CHECK(isfinite(cfg->fall_fraction) && cfg->fall_fraction > 0 && cfg->fall_fraction < 1, "fall_fraction",
+             cfg->fall_fraction);
+    NB_CHECK(cfg->harness_gens >= 0 && cfg->harness_gens <= 1000000, "harness_gens", cfg->harness_gens);
+    NB_CHECK(isfinite(cfg->biped.dt) && cfg->biped.dt > 0 && cfg->biped.dt <= 0.02, "biped.dt", cfg->biped.dt);
+    n = steps_per_tick(cfg);
+    NB_CHECK(n >= 1, "control_period_s", cfg->control_period_s);
+#undef NB_CHECK
+    return NB_OK;
+}
+
+/* --------------------------------------------------------------- JSON */
+
+typedef struct { const char *name; double *d; int *i; } nb_field;
+
+static nb_status read_fields(const cJSON *obj, const char *where, nb_field *f, size_t nf, char *msg, size_t msg_size)
+{
+    const cJSON *it;
+    size_t k;
+    if (!cJSON_IsObject(obj))
+        return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "%s: expected an object", where);
+    cJSON_ArrayForEach(it, obj) {
+        int found = 0;
+        for (k = 0; k < nf; k++) {
+            if (strcmp(it->string, f[k].name) != 0) continue;
+            found = 1;
+            if (!cJSON_IsNumber(it) || !isfinite(it->valuedouble))
+                return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "%s: field '%s' must be a finite number", where, it->string);
+            if (f[k].d) *f[k].d = it->valuedouble;
+            else {
+                if (it->valuedouble != floor(it->valuedouble) || fabs(it->valuedouble) > 2e9)
+                    return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "%s: field '%s' must be an integer, got %g", where,
+                                   it->string, it->valuedouble);
+                *f[k].i = (int)it->valuedouble;
+            }
+        }
+        if (!found && strcmp(it->string, "biped") != 0)
+            return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "%s: unknown field '%s'", where, it->string);
+    }
+    return NB_OK;
+}
+
+nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size)
+{
+    cJSON *doc;
+    const cJSON *tr, *bp;
+    nb_trial_config tmp;
+    nb_status s = NB_OK;
+    if (!json || !cfg) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_from_json: NULL argument");
+    doc = cJSON_Parse(json);
+    if (!doc) return nb_fail(msg, msg_size, NB_ERR_PARSE, "trial config: malformed JSON");
+    tmp = *cfg;
+    tr = cJSON_GetObjectItemCaseSensitive(doc, "trial");
+    if (tr) {
+        nb_field f[] = {
+            {"duration_s", &tmp.duration_s, NULL}, {"control_period_s", &tmp.control_period_s, NULL},
+            {"k_d", &tmp.k_d, NULL}, {"epsilon", &tmp.epsilon, NULL}, {"fall_fraction", &tmp.fall_fraction, NULL},
+            {"harness_gens", NULL, &tmp.harness_gens},
+        };
+        s = read_fields(tr, "trial", f, sizeof f / sizeof f[0], msg, msg_size);
+        bp = cJSON_GetObjectItemCaseSensitive(tr, "biped");
+        if (s == NB_OK && bp) {
+            nb_field g[] = {
+                {"dt", &tmp.biped.dt, NULL}, {"solver_iterations", NULL, &tmp.biped.solver_iterations},
+                {"friction", &tmp.biped.friction, NULL}, {"pd_gain", &tmp.biped.pd_gain, NULL},
+                {"harness_lateral", &tmp.biped.harness_lateral, NULL},
+                {"harness_vertical", &tmp.biped.harness_vertical, NULL},
+                {"harness_torsional", &tmp.biped.harness_torsional, NULL},
+            };
+            s = read_fields(bp, "trial.biped", g, sizeof g / sizeof g[0], msg, msg_size);
+        }
+    }
+    cJSON_Delete(doc);
+    if (s == NB_OK) s = nb_trial_config_validate(&tmp, msg, msg_size);
+    if (s == NB_OK) *cfg = tmp;
+    return s;
+}
+
+nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char *msg, size_t msg_size)
+{
+    char buf[1024];
+    size_t n;
+    if (!cfg || !json) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_to_json: NULL argument");
+    n = (size_t)snprintf(buf, sizeof buf,
+        "{\"duration_s\":%.17g,\"control_period_s\":%.17g,\"k_d\":%.17g,\"epsilon\":%.17g,\"fall_fraction\":%.17g,"
+        "\"harness_gens\":%d,\"biped\":{\"dt\":%.17g,\"solver_iterations\":%d,\"friction\":%.17g,\"pd_gain\":%.17g,"
+        "\"harness_lateral\":%.17g,\"harness_vertical\":%.17g,\"harness_torsional\":%.17g}}",
+        cfg->duration_s, cfg->control_period_s, cfg->k_d, cfg->epsilon, cfg->fall_fraction, cfg->harness_gens,
+        cfg->biped.dt, cfg->biped.solver_iterations, cfg->biped.friction, cfg->biped.pd_gain,
+        cfg->biped.harness_lateral, cfg->biped.harness_vertical, cfg->biped.harness_torsional);
+    *json = (char *)malloc(n + 1);
+    if (!*json) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_config_to_json: out of memory");
+    memcpy(*json, buf, n + 1);
+    return NB_OK;
+}
+
+double nb_harness_strength(int generation, int gens)
+{
+    if (gens <= 0 || generation >= gens) return 0.0;
+    if (generation < 0) generation = 0;
+    return 1.0 - sin(0.5 * M_PI * (double)generation / (double)gens);
+}
+
+const char *nb_termination_str(nb_termination t)
+{
+    switch (t) {
+    case NB_TERM_RUNNING: return "running";
+    case NB_TERM_TIME: return "time";
+    case NB_TERM_FELL: return "fell";
+    case NB_TERM_UNSTABLE: return "unstable";
+    }
+    return "unknown";
+}
+
+/* --------------------------------------------------------------- trial */
+
+struct nb_trial {
+    nb_trial_config cfg;
+    nb_biped *biped;
+    nb_controller *ctrl;
+    nb_controller_state *cst;
+    void *cmem;
+    int steps_per_tick;
+    double start_x;        /* hindmost foot at the start */
+    double waist0;         /* waist CoM height at the start */
+    double targets[NB_CTRL_COUNT];
+    nb_trial_result res;
+};
+
+static double hindmost_foot_x(const nb_biped *b)
+{
+    double pr[3], pl[3], q[4];
+    nb_biped_segment_pose(b, NB_SEG_FOOT_R, pr, q);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_L, pl, q);
+    return pr[0] < pl[0] ? pr[0] : pl[0];
+}
+
+void nb_trial_destroy(nb_trial *t)
+{
+    if (!t) return;
+    nb_biped_destroy(t->biped);
+    nb_controller_destroy(t->ctrl);
+    free(t->cmem);
+    free(t);
+}
+
+nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_config *cfg, double harness,
+                          nb_trial **out, char *msg, size_t msg_size)
+{
+    nb_trial *t;
+    nb_controller_scales sc;
+    double pos[3], q[4];
+    size_t sz;
+    nb_status s;
+    int i;
+    if (!g || !m || !cfg || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_create: NULL argument");
+    *out = NULL;
+    if (!isfinite(harness) || harness < 0 || harness > 1)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_create: harness %g outside [0, 1]", harness);
+    s = nb_trial_config_validate(cfg, msg, msg_size);
+    if (s != NB_OK) return s;
+    t = (nb_trial *)calloc(1, sizeof *t);
+    if (!t) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_create: out of memory");
+    t->cfg = *cfg;
+    t->steps_per_tick = steps_per_tick(cfg);
+    if ((s = nb_controller_create(g, &t->ctrl, msg, msg_size)) != NB_OK) goto fail;
+    if ((s = nb_controller_scales_for(m, &sc, msg, msg_size)) != NB_OK) goto fail;
+    sz = nb_controller_state_size(t->ctrl);
+    t->cmem = malloc(sz);
+    if (!t->cmem) { s = nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_create: out of memory"); goto fail; }
+    if ((s = nb_controller_state_init(t->ctrl, &sc, t->cmem, sz, &t->cst, msg, msg_size)) != NB_OK) goto fail;
+    if ((s = nb_biped_create(m, &cfg->biped, &t->biped, msg, msg_size)) != NB_OK) goto fail;
+    if ((s = nb_biped_set_harness(t->biped, harness)) != NB_OK) { nb_fail(msg, msg_size, s, "nb_trial_create: harness refused"); goto fail; }
+    t->start_x = hindmost_foot_x(t->biped);
+    nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q);
+    t->waist0 = pos[2];
+    for (i = 0; i < NB_CTRL_COUNT; i++) t->targets[i] = 0.5;
+    t->res.fitness = cfg->k_d * cfg->epsilon;
+    t->res.termination = NB_TERM_RUNNING;
+    *out = t;
+    return NB_OK;
+fail:
+    nb_trial_destroy(t);
+    return s;
+}
+
+nb_status nb_trial_tick(nb_trial *t, int *done)
+{
+    nb_biped_sensors sen;
+    nb_status s;
+    int k;
+    if (!t) return NB_ERR_INVALID_ARG;
+    if (t->res.termination != NB_TERM_RUNNING) { if (done) *done = 1; return NB_OK; }
+    nb_biped_sensors_get(t->biped, &sen);
+    s = nb_controller_step(t->cst, &sen, t->targets);
+    if (s == NB_OK) s = nb_biped_set_targets(t->biped, t->targets);
+    if (s != NB_OK) {
+        /* Non-finite sensors: the simulation has diverged. */
+        t->res.termination = NB_TERM_UNSTABLE;
+        t->res.fitness = t->cfg.k_d * t->cfg.epsilon;
+        if (done) *done = 1;
+        return NB_OK;
+    }
+    t->res.ticks++;
+    for (k = 0; k < t->steps_per_tick; k++) {
+        double pos[3], q[4], d;
+        if (nb_biped_step(t->biped, NULL, 0) != NB_OK) {
+            t->res.termination = NB_TERM_UNSTABLE;
+            t->res.fitness = t->cfg.k_d * t->cfg.epsilon;
+            t->res.duration_s = nb_biped_time(t->biped);
+            break;
+        }
+        nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q);
+        if (pos[2] < t->cfg.fall_fraction * t->waist0) {
+            /* Fell: keep the fitness of the previous step (already in res). */
+            t->res.termination = NB_TERM_FELL;
+            t->res.duration_s = nb_biped_time(t->biped);
+            break;
+        }
+        d = hindmost_foot_x(t->biped) - t->start_x;
+        t->res.distance_m = d;
+        t->res.fitness = t->cfg.k_d * (d > t->cfg.epsilon ? d : t->cfg.epsilon);
+        t->res.duration_s = nb_biped_time(t->biped);
+        if (t->res.duration_s >= t->cfg.duration_s - 1e-9) {
+            t->res.termination = NB_TERM_TIME;
+            break;
+        }
+    }
+    if (done) *done = t->res.termination != NB_TERM_RUNNING;
+    return NB_OK;
+}
+
+void nb_trial_result_get(const nb_trial *t, nb_trial_result *out)
+{
+    if (t && out) *out = t->res;
+}
+
+const nb_biped *nb_trial_biped(const nb_trial *t) { return t ? t->biped : NULL; }
+
+void nb_trial_targets(const nb_trial *t, double targets01[NB_CTRL_COUNT])
+{
+    if (t && targets01) memcpy(targets01, t->targets, sizeof t->targets);
+}
+
+nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_config *cfg, double harness,
+                       nb_trial_result *out, char *msg, size_t msg_size)
+{
+    nb_trial *t;
+    int done = 0;
+    nb_status s = nb_trial_create(g, m, cfg, harness, &t, msg, msg_size);
+    if (s != NB_OK) return s;
+    while (!done && (s = nb_trial_tick(t, &done)) == NB_OK) {}
+    if (out) nb_trial_result_get(t, out);
+    nb_trial_destroy(t);
+    return s;
+}
