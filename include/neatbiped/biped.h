@@ -32,6 +32,10 @@ NB_API nb_status nb_morph_from_name(const char *name, nb_morph *out, char *msg, 
 /// Raw measures; refuses non-finite, non-positive or implausible values (outside ~0.5x..2x the tables).
 NB_API nb_status nb_morph_from_measures(nb_sex sex, double height_m, double mass_kg, double breadth_m,
                                         nb_morph *out, char *msg, size_t msg_size);
+/// Sex plus height, weight and breadth percentiles, each in [5, 95] (normal-quantile interpolation
+/// of the P5 / P50 / P95 tables, see data/morphology/anthropometry.json); out->name is set.
+NB_API nb_status nb_morph_from_percentiles(nb_sex sex, double p_height, double p_weight, double p_breadth,
+                                           nb_morph *out, char *msg, size_t msg_size);
 
 /// Segments.
 typedef enum nb_segment {
@@ -66,9 +70,13 @@ typedef struct nb_body_spec {
     double seg_inertia[NB_SEG_COUNT][3];  ///< principal moments about the segment's CoM, kg m^2
     double dof_range[NB_DOF_COUNT][2];    ///< [min, max], rad (Table I, per-side mirrored)
     double dof_torque[NB_DOF_COUNT];      ///< torque limit, N m
-    double total_mass;                    ///< kg
+    double total_mass;                    ///< kg (sum of seg_mass: Table II shares sum to 0.998)
     double leg_length;                    ///< hip joint to sole, m
+    double hip_offset;                    ///< |y| of each hip joint centre from the mid-plane, m
+    double ankle_offset;                  ///< x of the ankle axis behind the foot box's centre, m
+    double stature;                       ///< sum of the segment lengths (Table II shares sum to 0.999), m
 } nb_body_spec;
+/// Derives the body from a morphology and the tables in data/morphology/anthropometry.json.
 NB_API nb_status nb_body_spec_from_morph(const nb_morph *m, nb_body_spec *out, char *msg, size_t msg_size);
 
 /// Simulation settings. nb_biped_config_default fills in the library's tuned values.
@@ -80,7 +88,12 @@ typedef struct nb_biped_config {
     double harness_lateral;    ///< harness stiffnesses at h_s = 1 (see lib/biped)
     double harness_vertical;
     double harness_torsional;
+    double torque_scale;       ///< multiplies every joint torque limit (1 = the body's; 0 = limp, motors off)
+    double linear_damping;     ///< Bullet rigid-body damping (fraction of velocity lost per second)
+    double angular_damping;
+    double max_servo_speed;    ///< servo target-velocity clamp, rad/s
 } nb_biped_config;
+/// Fills cfg with the library's defaults (dt = 0.07/17 s so a 0.07 s control period is 17 steps).
 NB_API void nb_biped_config_default(nb_biped_config *cfg);
 
 typedef struct nb_biped nb_biped;
@@ -95,6 +108,9 @@ NB_API void nb_biped_destroy(nb_biped *b);
 /// Controller outputs in [0, 1] for the 7 controlled joints (nb_ctrl order): the central 0.8
 /// maps linearly onto the joint's range, the outer 0.1 at each end clamps. NaN is refused.
 NB_API nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT]);
+/// Sets one joint's servo target directly, rad in nb_dof's mirrored convention; clamped to its range.
+/// Overrides the standing pose (or the controller's target, until the next nb_biped_set_targets).
+NB_API nb_status nb_biped_set_dof_target(nb_biped *b, nb_dof d, double rad);
 /// Harness strength h_s in [0, 1] (0 = off, the default): lateral, vertical and torsional support
 /// plus the forward force h_s * m * (v_d - v_CoM,x), v_d = sqrt(g * leg_length / 4).
 NB_API nb_status nb_biped_set_harness(nb_biped *b, double hs);
@@ -122,6 +138,13 @@ NB_API nb_status nb_biped_joint_angles(const nb_biped *b, double out[NB_DOF_COUN
 NB_API nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], double quat[4]);
 /// Body CoM position and velocity, world frame.
 NB_API nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3]);
+/// Foot contact as seen by the last step: out[0] right, out[1] left, 1 if touching the ground.
+NB_API nb_status nb_biped_contacts(const nb_biped *b, int out[2]);
+/// Largest joint pivot gap (m) seen in the last step, a measure of joint separation.
+NB_API double nb_biped_joint_gap(const nb_biped *b);
+/// Static name of a DoF ("hip_r_coronal") or segment ("thigh_l"); "?" if out of range.
+NB_API const char *nb_dof_name(nb_dof d);
+NB_API const char *nb_segment_name(nb_segment s);  ///< see nb_dof_name
 /// Hash of the full dynamic state (positions, orientations, velocities of every segment, bits).
 NB_API uint64_t nb_biped_state_hash(const nb_biped *b);
 

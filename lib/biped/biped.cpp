@@ -1,0 +1,636 @@
+/* The biped on Bullet (rigid bodies + btGeneric6DofSpring2Constraint / btHingeConstraint), behind the
+ * C ABI of include/neatbiped/biped.h. No C++ exception leaves this file.
+ *
+ * Body: 8 boxes stacked at the standing pose (feet flat on the ground at z = 0, legs straight). Joint
+ * frames are aligned with the world axes at that pose: x forward, y left, z up.
+ *   spine (waist -> trunk), hips (waist -> thigh), ankles (shank -> foot): 6Dof2, rotate order XYZ, the
+ *   three angular axes x (coronal), y (sagittal, the middle, singular-at-90-degree axis; no range here
+ *   comes near it), z (transverse); linear axes locked; hip z locked (lo = hi = 0).
+ *   knees (thigh -> shank): a hinge about y, [0, 3 pi / 4].
+ *
+ * Servo (the paper's "PD control", exactly): every driven axis has a Bullet velocity motor whose target
+ * velocity is  w* = clamp(pd_gain * (target - angle), -max_servo_speed, +max_servo_speed)  and whose
+ * maximum torque is the joint's torque limit x torque_scale. The solver finds the torque (within the
+ * limit) that brings the joint's relative velocity to w* at the end of the step: an implicit, torque-
+ * limited servo, equivalent to a PD controller with kp = kd * pd_gain and a very large kd, saturating at
+ * the torque limit. It is unconditionally stable at any step size, unlike explicit PD torques.
+ * Bullet's 6Dof2 reports the Euler angle of B relative to A with the opposite sign to the right-hand
+ * rule (measured); the per-DoF sign table below maps between Bullet's angles and the header's
+ * anatomical, per-side mirrored convention.
+ */
+#include "neatbiped/biped.h"
+#include "nb_internal.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+
+namespace {
+
+const double kG = 9.81;
+/* Instability thresholds (nb_biped_step reports NB_ERR_UNSTABLE beyond them). */
+const double kMaxLinSpeed = 50.0;    /* m/s, any segment */
+const double kMaxAngSpeed = 200.0;   /* rad/s, any segment */
+const double kMaxGap = 0.05;         /* m, joint pivot separation */
+const double kMaxOverRange = 0.35;   /* rad beyond a joint's range */
+const double kContactDist = 0.001;   /* m, a manifold point at most this far counts as contact */
+
+enum { J_SPINE = 0, J_HIP_R, J_KNEE_R, J_ANKLE_R, J_HIP_L, J_KNEE_L, J_ANKLE_L, J_COUNT };
+
+struct DofMap {
+    int joint;  /* J_* */
+    int axis;   /* 0 x, 1 y, 2 z for 6Dof2; -1 for the hinge */
+    int sign;   /* nb angle = sign * rotation of B relative to A about +axis (right-hand rule) */
+};
+
+const DofMap kDof[NB_DOF_COUNT] = {
+    {J_SPINE, 2, +1}, {J_SPINE, 0, +1}, {J_SPINE, 1, +1},        /* spine: turn left, lean right, flex */
+    {J_HIP_R, 0, -1}, {J_HIP_R, 1, -1}, {J_KNEE_R, -1, +1},      /* right hip abduct, flex; knee flex */
+    {J_ANKLE_R, 2, -1}, {J_ANKLE_R, 0, -1}, {J_ANKLE_R, 1, -1},  /* right ankle toe-out, evert, dorsiflex */
+    {J_HIP_L, 0, +1}, {J_HIP_L, 1, -1}, {J_KNEE_L, -1, +1},
+    {J_ANKLE_L, 2, +1}, {J_ANKLE_L, 0, +1}, {J_ANKLE_L, 1, -1},
+};
+
+const int kCtrlDof[NB_CTRL_COUNT] = {
+    NB_DOF_SPINE_TRANSVERSE, NB_DOF_HIP_R_CORONAL, NB_DOF_HIP_R_SAGITTAL, NB_DOF_KNEE_R,
+    NB_DOF_HIP_L_CORONAL, NB_DOF_HIP_L_SAGITTAL, NB_DOF_KNEE_L};
+
+const char *const kJointName[J_COUNT] = {"spine", "hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l"};
+
+/* Collision groups: the torso touches only the ground; a leg touches the ground and the other leg. */
+enum { G_GROUND = 1, G_TORSO = 2, G_RIGHT = 4, G_LEFT = 8 };
+
+/* Bullet angle of a DoF = k * nb angle. */
+inline double bt_sign(int d)
+{
+    return kDof[d].axis < 0 ? (double)kDof[d].sign : -(double)kDof[d].sign;
+}
+
+bool finite3(const btVector3 &v)
+{
+    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+}  // namespace
+
+struct nb_biped {
+    nb_body_spec spec;
+    nb_biped_config cfg;
+    btDefaultCollisionConfiguration *ccfg;
+    btCollisionDispatcher *disp;
+    btBroadphaseInterface *bp;
+    btSequentialImpulseConstraintSolver *solver;
+    btDiscreteDynamicsWorld *world;
+    btCollisionShape *ground_shape;
+    btRigidBody *ground;
+    btBoxShape *shape[NB_SEG_COUNT];
+    btRigidBody *body[NB_SEG_COUNT];
+    btTypedConstraint *joint[J_COUNT];
+    btVector3 pivot_a[J_COUNT], pivot_b[J_COUNT];  /* joint pivot in A's and B's local frames */
+    int joint_a[J_COUNT], joint_b[J_COUNT];
+    double target[NB_DOF_COUNT];  /* nb convention, rad */
+    double angle[NB_DOF_COUNT];   /* nb convention, rad, after the last step */
+    double hs;
+    double waist_z0;
+    double time;
+    double gap;
+    long steps;
+    int contact[2];
+};
+
+/* ---- helpers ----------------------------------------------------------------------------- */
+
+static void read_angles(nb_biped *b)
+{
+    int j;
+    for (j = 0; j < J_COUNT; j++) {
+        if (j == J_KNEE_R || j == J_KNEE_L) continue;
+        static_cast<btGeneric6DofSpring2Constraint *>(b->joint[j])->calculateTransforms();
+    }
+    for (int d = 0; d < NB_DOF_COUNT; d++) {
+        const DofMap &m = kDof[d];
+        double a;
+        if (m.axis < 0)
+            a = static_cast<btHingeConstraint *>(b->joint[m.joint])->getHingeAngle();
+        else
+            a = static_cast<btGeneric6DofSpring2Constraint *>(b->joint[m.joint])->getAngle(m.axis);
+        b->angle[d] = a / bt_sign(d);
+    }
+}
+
+static double joint_gap(nb_biped *b, int j)
+{
+    btVector3 pa = b->body[b->joint_a[j]]->getCenterOfMassTransform() * b->pivot_a[j];
+    btVector3 pb = b->body[b->joint_b[j]]->getCenterOfMassTransform() * b->pivot_b[j];
+    return (pa - pb).length();
+}
+
+static void read_contacts(nb_biped *b)
+{
+    int n = b->disp->getNumManifolds();
+    b->contact[0] = b->contact[1] = 0;
+    for (int i = 0; i < n; i++) {
+        btPersistentManifold *pm = b->disp->getManifoldByIndexInternal(i);
+        const btCollisionObject *o0 = pm->getBody0(), *o1 = pm->getBody1();
+        int side = -1;
+        if (o0 != b->ground && o1 != b->ground) continue;
+        const btCollisionObject *other = o0 == b->ground ? o1 : o0;
+        if (other == b->body[NB_SEG_FOOT_R]) side = 0;
+        else if (other == b->body[NB_SEG_FOOT_L]) side = 1;
+        if (side < 0) continue;
+        for (int k = 0; k < pm->getNumContacts(); k++)
+            if (pm->getContactPoint(k).getDistance() <= kContactDist) { b->contact[side] = 1; break; }
+    }
+}
+
+static void com_of(const nb_biped *b, btVector3 &pos, btVector3 &vel)
+{
+    pos.setZero();
+    vel.setZero();
+    for (int s = 0; s < NB_SEG_COUNT; s++) {
+        pos += b->body[s]->getCenterOfMassPosition() * b->spec.seg_mass[s];
+        vel += b->body[s]->getLinearVelocity() * b->spec.seg_mass[s];
+    }
+    pos /= b->spec.total_mass;
+    vel /= b->spec.total_mass;
+}
+
+/* Sets every motor's target velocity from the current angles: the servo law above. */
+static void drive(nb_biped *b)
+{
+    const double gain = b->cfg.pd_gain, vmax = b->cfg.max_servo_speed;
+    if (!(b->cfg.torque_scale > 0)) return;
+    for (int d = 0; d < NB_DOF_COUNT; d++) {
+        const DofMap &m = kDof[d];
+        double w = gain * (b->target[d] - b->angle[d]);
+        if (w > vmax) w = vmax;
+        if (w < -vmax) w = -vmax;
+        w *= bt_sign(d);
+        if (m.axis < 0) {
+            btHingeConstraint *h = static_cast<btHingeConstraint *>(b->joint[m.joint]);
+            h->enableAngularMotor(true, w, b->spec.dof_torque[d] * b->cfg.torque_scale * b->cfg.dt);
+        } else {
+            static_cast<btGeneric6DofSpring2Constraint *>(b->joint[m.joint])->setTargetVelocity(3 + m.axis, w);
+        }
+    }
+}
+
+/* Rotation vector (axis * angle) of a quaternion, angle in [0, pi]. */
+static btVector3 rotvec(const btQuaternion &q0)
+{
+    btQuaternion q = q0.getW() < 0 ? -q0 : q0;
+    double s = std::sqrt(q.getX() * q.getX() + q.getY() * q.getY() + q.getZ() * q.getZ());
+    if (s < 1e-12) return btVector3(2 * q.getX(), 2 * q.getY(), 2 * q.getZ());
+    double ang = 2 * std::atan2(s, q.getW());
+    return btVector3(q.getX(), q.getY(), q.getZ()) * (ang / s);
+}
+
+/* The harness: see nb_biped_config_default for the forms and constants. */
+static void apply_harness(nb_biped *b)
+{
+    const double hs = b->hs, M = b->spec.total_mass;
+    if (!(hs > 0)) return;
+    btVector3 cp, cv;
+    com_of(b, cp, cv);
+    btRigidBody *waist = b->body[NB_SEG_WAIST];
+    btVector3 wp = waist->getCenterOfMassPosition(), wv = waist->getLinearVelocity();
+    /* lateral and vertical spring-dampers on the waist, per unit body mass */
+    double wl = std::sqrt(b->cfg.harness_lateral), wz = std::sqrt(b->cfg.harness_vertical);
+    double fy = -M * (b->cfg.harness_lateral * wp.y() + 2 * wl * wv.y());
+    double fz = M * (b->cfg.harness_vertical * (b->waist_z0 - wp.z()) - 2 * wz * wv.z());
+    if (fz < 0) fz = 0;
+    waist->applyCentralForce(btVector3(0, hs * fy, hs * fz));
+    /* forward force h_s m (v_d - v_CoM,x), spread over the segments by mass (no torque) */
+    double vd = std::sqrt(kG * b->spec.leg_length * 0.25);
+    double fx = hs * M * (vd - cv.x());
+    for (int s = 0; s < NB_SEG_COUNT; s++)
+        b->body[s]->applyCentralForce(btVector3(fx * b->spec.seg_mass[s] / M, 0, 0));
+    /* torsional: trunk and waist toward upright and facing forward */
+    double kt = b->cfg.harness_torsional * M * kG * b->spec.leg_length;
+    const int segs[2] = {NB_SEG_TRUNK, NB_SEG_WAIST};
+    double mtw = b->spec.seg_mass[NB_SEG_TRUNK] + b->spec.seg_mass[NB_SEG_WAIST];
+    for (int i = 0; i < 2; i++) {
+        int s = segs[i];
+        btRigidBody *rb = b->body[s];
+        double k = kt * b->spec.seg_mass[s] / mtw;
+        const double *I = b->spec.seg_inertia[s];
+        double imax = I[0] > I[1] ? (I[0] > I[2] ? I[0] : I[2]) : (I[1] > I[2] ? I[1] : I[2]);
+        double c = 2 * std::sqrt(k * imax);
+        btVector3 tq = -k * rotvec(rb->getOrientation()) - c * rb->getAngularVelocity();
+        rb->applyTorque(hs * tq);
+    }
+}
+
+static void world_free(nb_biped *b)
+{
+    if (b->world) {
+        for (int j = J_COUNT - 1; j >= 0; j--)
+            if (b->joint[j]) b->world->removeConstraint(b->joint[j]);
+        for (int s = NB_SEG_COUNT - 1; s >= 0; s--)
+            if (b->body[s]) b->world->removeRigidBody(b->body[s]);
+        if (b->ground) b->world->removeRigidBody(b->ground);
+    }
+    for (int j = 0; j < J_COUNT; j++) delete b->joint[j];
+    for (int s = 0; s < NB_SEG_COUNT; s++) { delete b->body[s]; delete b->shape[s]; }
+    delete b->ground;
+    delete b->ground_shape;
+    delete b->world;
+    delete b->solver;
+    delete b->bp;
+    delete b->disp;
+    delete b->ccfg;
+}
+
+static nb_status check_config(const nb_biped_config *c, char *msg, size_t msg_size)
+{
+#define NB_CK(cond, field) \
+    if (!(cond)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "config." #field " = %g is out of range", (double)c->field)
+    NB_CK(std::isfinite(c->dt) && c->dt > 1e-5 && c->dt <= 0.02, dt);
+    NB_CK(c->solver_iterations >= 1 && c->solver_iterations <= 1000, solver_iterations);
+    NB_CK(std::isfinite(c->friction) && c->friction >= 0 && c->friction <= 10, friction);
+    NB_CK(std::isfinite(c->pd_gain) && c->pd_gain > 0 && c->pd_gain <= 1000, pd_gain);
+    NB_CK(std::isfinite(c->harness_lateral) && c->harness_lateral >= 0, harness_lateral);
+    NB_CK(std::isfinite(c->harness_vertical) && c->harness_vertical >= 0, harness_vertical);
+    NB_CK(std::isfinite(c->harness_torsional) && c->harness_torsional >= 0, harness_torsional);
+    NB_CK(std::isfinite(c->torque_scale) && c->torque_scale >= 0 && c->torque_scale <= 100, torque_scale);
+    NB_CK(std::isfinite(c->linear_damping) && c->linear_damping >= 0 && c->linear_damping <= 1, linear_damping);
+    NB_CK(std::isfinite(c->angular_damping) && c->angular_damping >= 0 && c->angular_damping <= 1, angular_damping);
+    NB_CK(std::isfinite(c->max_servo_speed) && c->max_servo_speed > 0 && c->max_servo_speed <= 1000, max_servo_speed);
+#undef NB_CK
+    return NB_OK;
+}
+
+static nb_status build(nb_biped *b, char *msg, size_t msg_size)
+{
+    const nb_body_spec &sp = b->spec;
+    const nb_biped_config &cfg = b->cfg;
+
+    btDefaultCollisionConstructionInfo ci;
+    ci.m_defaultMaxPersistentManifoldPoolSize = 64;  /* a handful of pairs: keep world creation cheap */
+    ci.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+    b->ccfg = new btDefaultCollisionConfiguration(ci);
+    b->disp = new btCollisionDispatcher(b->ccfg);
+    b->bp = new btDbvtBroadphase();
+    b->solver = new btSequentialImpulseConstraintSolver();
+    b->world = new btDiscreteDynamicsWorld(b->disp, b->bp, b->solver, b->ccfg);
+    b->world->setGravity(btVector3(0, 0, -kG));
+    btContactSolverInfo &si = b->world->getSolverInfo();
+    si.m_numIterations = cfg.solver_iterations;
+    si.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+
+    /* ground: a static plane z = 0 */
+    b->ground_shape = new btStaticPlaneShape(btVector3(0, 0, 1), 0);
+    {
+        btRigidBody::btRigidBodyConstructionInfo gi(0, NULL, b->ground_shape);
+        gi.m_friction = cfg.friction;
+        gi.m_restitution = 0;
+        b->ground = new btRigidBody(gi);
+        b->world->addRigidBody(b->ground, G_GROUND, G_GROUND | G_TORSO | G_RIGHT | G_LEFT);
+    }
+
+    /* segment centres at the standing pose */
+    const double z0 = 0.001;
+    const double hf = sp.seg_size[NB_SEG_FOOT_R][2], hs = sp.seg_size[NB_SEG_SHANK_R][2];
+    const double ht = sp.seg_size[NB_SEG_THIGH_R][2], hw = sp.seg_size[NB_SEG_WAIST][2];
+    const double htr = sp.seg_size[NB_SEG_TRUNK][2], hy = sp.hip_offset;
+    btVector3 centre[NB_SEG_COUNT];
+    centre[NB_SEG_TRUNK] = btVector3(0, 0, z0 + hf + hs + ht + hw + htr / 2);
+    centre[NB_SEG_WAIST] = btVector3(0, 0, z0 + hf + hs + ht + hw / 2);
+    for (int side = 0; side < 2; side++) {
+        double y = side == 0 ? -hy : hy;
+        int base = side == 0 ? NB_SEG_THIGH_R : NB_SEG_THIGH_L;
+        centre[base + 0] = btVector3(0, y, z0 + hf + hs + ht / 2);
+        centre[base + 1] = btVector3(0, y, z0 + hf + hs / 2);
+        centre[base + 2] = btVector3(sp.ankle_offset, y, z0 + hf / 2);
+    }
+    for (int s = 0; s < NB_SEG_COUNT; s++) {
+        btVector3 half(sp.seg_size[s][0] / 2, sp.seg_size[s][1] / 2, sp.seg_size[s][2] / 2);
+        b->shape[s] = new btBoxShape(half);
+        btVector3 inertia(sp.seg_inertia[s][0], sp.seg_inertia[s][1], sp.seg_inertia[s][2]);
+        btRigidBody::btRigidBodyConstructionInfo ri(sp.seg_mass[s], NULL, b->shape[s], inertia);
+        ri.m_startWorldTransform.setIdentity();
+        ri.m_startWorldTransform.setOrigin(centre[s]);
+        ri.m_friction = cfg.friction;
+        ri.m_restitution = 0;
+        ri.m_linearDamping = cfg.linear_damping;
+        ri.m_angularDamping = cfg.angular_damping;
+        b->body[s] = new btRigidBody(ri);
+        b->body[s]->setActivationState(DISABLE_DEACTIVATION);
+        int group, mask;
+        if (s <= NB_SEG_WAIST) { group = G_TORSO; mask = G_GROUND; }
+        else if (s <= NB_SEG_FOOT_R) { group = G_RIGHT; mask = G_GROUND | G_LEFT; }
+        else { group = G_LEFT; mask = G_GROUND | G_RIGHT; }
+        b->world->addRigidBody(b->body[s], group, mask);
+    }
+
+    /* joints */
+    struct { int a, bb; btVector3 pivot; } jd[J_COUNT] = {
+        {NB_SEG_WAIST, NB_SEG_TRUNK, btVector3(0, 0, z0 + hf + hs + ht + hw)},
+        {NB_SEG_WAIST, NB_SEG_THIGH_R, btVector3(0, -hy, z0 + hf + hs + ht)},
+        {NB_SEG_THIGH_R, NB_SEG_SHANK_R, btVector3(0, -hy, z0 + hf + hs)},
+        {NB_SEG_SHANK_R, NB_SEG_FOOT_R, btVector3(0, -hy, z0 + hf)},
+        {NB_SEG_WAIST, NB_SEG_THIGH_L, btVector3(0, hy, z0 + hf + hs + ht)},
+        {NB_SEG_THIGH_L, NB_SEG_SHANK_L, btVector3(0, hy, z0 + hf + hs)},
+        {NB_SEG_SHANK_L, NB_SEG_FOOT_L, btVector3(0, hy, z0 + hf)},
+    };
+    for (int j = 0; j < J_COUNT; j++) {
+        btRigidBody &A = *b->body[jd[j].a], &B = *b->body[jd[j].bb];
+        b->joint_a[j] = jd[j].a;
+        b->joint_b[j] = jd[j].bb;
+        b->pivot_a[j] = jd[j].pivot - centre[jd[j].a];
+        b->pivot_b[j] = jd[j].pivot - centre[jd[j].bb];
+        btTransform fa, fb;
+        fa.setIdentity();
+        fb.setIdentity();
+        fa.setOrigin(b->pivot_a[j]);
+        fb.setOrigin(b->pivot_b[j]);
+        if (j == J_KNEE_R || j == J_KNEE_L) {
+            /* the hinge axis is the frame's z; turn it onto the world's y (then + = flexion, measured) */
+            btQuaternion q(btVector3(1, 0, 0), SIMD_HALF_PI);
+            fa.setRotation(q);
+            fb.setRotation(q);
+            btHingeConstraint *h = new btHingeConstraint(A, B, fa, fb, false);
+            b->joint[j] = h;
+        } else {
+            btGeneric6DofSpring2Constraint *c = new btGeneric6DofSpring2Constraint(A, B, fa, fb, RO_XYZ);
+            for (int k = 0; k < 3; k++) c->setLimit(k, 0, 0);
+            b->joint[j] = c;
+        }
+        b->world->addConstraint(b->joint[j], true);
+    }
+    /* ranges and motors */
+    for (int d = 0; d < NB_DOF_COUNT; d++) {
+        const DofMap &m = kDof[d];
+        double k = bt_sign(d), lo = k * sp.dof_range[d][0], hi = k * sp.dof_range[d][1];
+        if (lo > hi) { double t = lo; lo = hi; hi = t; }
+        double tmax = sp.dof_torque[d] * cfg.torque_scale;
+        if (m.axis < 0) {
+            btHingeConstraint *h = static_cast<btHingeConstraint *>(b->joint[m.joint]);
+            h->setLimit(lo, hi);
+            h->enableAngularMotor(tmax > 0, 0, tmax * cfg.dt);
+        } else {
+            btGeneric6DofSpring2Constraint *c = static_cast<btGeneric6DofSpring2Constraint *>(b->joint[m.joint]);
+            c->setLimit(3 + m.axis, lo, hi);
+            if (tmax > 0) {
+                c->enableMotor(3 + m.axis, true);
+                c->setMaxMotorForce(3 + m.axis, tmax);
+                c->setTargetVelocity(3 + m.axis, 0);
+            }
+        }
+    }
+    /* the hips' transverse axes: locked */
+    static_cast<btGeneric6DofSpring2Constraint *>(b->joint[J_HIP_R])->setLimit(5, 0, 0);
+    static_cast<btGeneric6DofSpring2Constraint *>(b->joint[J_HIP_L])->setLimit(5, 0, 0);
+
+    for (int d = 0; d < NB_DOF_COUNT; d++) b->target[d] = 0;  /* the standing pose */
+    read_angles(b);
+    b->waist_z0 = centre[NB_SEG_WAIST].z();
+    (void)msg;
+    (void)msg_size;
+    return NB_OK;
+}
+
+/* ---- API ------------------------------------------------------------------------------------ */
+
+extern "C" {
+
+void nb_biped_config_default(nb_biped_config *cfg)
+{
+    if (!cfg) return;
+    cfg->dt = 0.07 / 17.0;
+    cfg->solver_iterations = 10;
+    cfg->friction = 1.0;
+    cfg->pd_gain = 20.0;           /* 1/s: servo target velocity per rad of error */
+    /* harness at h_s = 1 (see apply_harness):
+     *  lateral:  F_y = -M (kl y_w + 2 sqrt(kl) vy_w) on the waist, kl in 1/s^2
+     *  vertical: F_z = max(0, M (kv (z_w0 - z_w) - 2 sqrt(kv) vz_w)) on the waist (only pushes up)
+     *  torsional: tau = -k q - c w on trunk and waist (q = rotation vector from upright, facing +x),
+     *             k = kt M g l shared by mass, c = 2 sqrt(k I_max): kt is dimensionless
+     *  forward:  F_x = M (v_d - v_CoM,x), spread over the segments by mass. All scaled by h_s. */
+    cfg->harness_lateral = 25.0;
+    cfg->harness_vertical = 400.0;
+    cfg->harness_torsional = 1.0;
+    cfg->torque_scale = 1.0;
+    cfg->linear_damping = 0.0;
+    cfg->angular_damping = 0.05;
+    cfg->max_servo_speed = 10.0;
+}
+
+nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_biped **out, char *msg, size_t msg_size)
+{
+    nb_biped_config def;
+    nb_status st;
+    if (!out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "out is NULL");
+    *out = NULL;
+    if (!m) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "morphology is NULL");
+    if (!cfg) { nb_biped_config_default(&def); cfg = &def; }
+    if ((st = check_config(cfg, msg, msg_size)) != NB_OK) return st;
+    nb_biped *b = static_cast<nb_biped *>(calloc(1, sizeof *b));
+    if (!b) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_biped_create: out of memory");
+    if ((st = nb_body_spec_from_morph(m, &b->spec, msg, msg_size)) != NB_OK) { free(b); return st; }
+    b->cfg = *cfg;
+    try {
+        st = build(b, msg, msg_size);
+    } catch (const std::bad_alloc &) {
+        st = nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_biped_create: out of memory in Bullet");
+    } catch (...) {
+        st = nb_fail(msg, msg_size, NB_ERR_INTERNAL, "nb_biped_create: unexpected exception in Bullet");
+    }
+    if (st != NB_OK) {
+        try { world_free(b); } catch (...) {}
+        free(b);
+        return st;
+    }
+    *out = b;
+    return NB_OK;
+}
+
+void nb_biped_destroy(nb_biped *b)
+{
+    if (!b) return;
+    try { world_free(b); } catch (...) {}
+    free(b);
+}
+
+nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT])
+{
+    if (!b || !out01) return NB_ERR_INVALID_ARG;
+    for (int i = 0; i < NB_CTRL_COUNT; i++)
+        if (!std::isfinite(out01[i])) return NB_ERR_INVALID_ARG;
+    for (int i = 0; i < NB_CTRL_COUNT; i++) {
+        int d = kCtrlDof[i];
+        double t = (out01[i] - 0.1) / 0.8;
+        if (t < 0) t = 0;
+        if (t > 1) t = 1;
+        b->target[d] = b->spec.dof_range[d][0] + t * (b->spec.dof_range[d][1] - b->spec.dof_range[d][0]);
+    }
+    return NB_OK;
+}
+
+nb_status nb_biped_set_dof_target(nb_biped *b, nb_dof d, double rad)
+{
+    if (!b || (int)d < 0 || d >= NB_DOF_COUNT || !std::isfinite(rad)) return NB_ERR_INVALID_ARG;
+    if (rad < b->spec.dof_range[d][0]) rad = b->spec.dof_range[d][0];
+    if (rad > b->spec.dof_range[d][1]) rad = b->spec.dof_range[d][1];
+    b->target[d] = rad;
+    return NB_OK;
+}
+
+nb_status nb_biped_set_harness(nb_biped *b, double hs)
+{
+    if (!b || !std::isfinite(hs) || hs < 0 || hs > 1) return NB_ERR_INVALID_ARG;
+    b->hs = hs;
+    return NB_OK;
+}
+
+nb_status nb_biped_step(nb_biped *b, char *msg, size_t msg_size)
+{
+    if (!b) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "biped is NULL");
+    try {
+        drive(b);
+        apply_harness(b);
+        b->world->stepSimulation(b->cfg.dt, 0);
+        b->time += b->cfg.dt;
+        b->steps++;
+        for (int s = 0; s < NB_SEG_COUNT; s++) {
+            const btRigidBody *rb = b->body[s];
+            const btVector3 &p = rb->getCenterOfMassPosition();
+            const btVector3 &v = rb->getLinearVelocity();
+            const btVector3 &w = rb->getAngularVelocity();
+            if (!finite3(p) || !finite3(v) || !finite3(w))
+                return nb_fail(msg, msg_size, NB_ERR_UNSTABLE, "t=%.4f s: segment %s has a non-finite state",
+                               b->time, nb_segment_name((nb_segment)s));
+            if (v.length2() > kMaxLinSpeed * kMaxLinSpeed)
+                return nb_fail(msg, msg_size, NB_ERR_UNSTABLE, "t=%.4f s: segment %s moves at %.1f m/s (> %.0f)",
+                               b->time, nb_segment_name((nb_segment)s), v.length(), kMaxLinSpeed);
+            if (w.length2() > kMaxAngSpeed * kMaxAngSpeed)
+                return nb_fail(msg, msg_size, NB_ERR_UNSTABLE, "t=%.4f s: segment %s spins at %.1f rad/s (> %.0f)",
+                               b->time, nb_segment_name((nb_segment)s), w.length(), kMaxAngSpeed);
+        }
+        b->gap = 0;
+        for (int j = 0; j < J_COUNT; j++) {
+            double g = joint_gap(b, j);
+            if (!(g <= kMaxGap))
+                return nb_fail(msg, msg_size, NB_ERR_UNSTABLE, "t=%.4f s: joint %s pulled apart by %.3f m (> %.2f)",
+                               b->time, kJointName[j], g, kMaxGap);
+            if (g > b->gap) b->gap = g;
+        }
+        read_angles(b);
+        for (int d = 0; d < NB_DOF_COUNT; d++) {
+            double a = b->angle[d];
+            if (!(a >= b->spec.dof_range[d][0] - kMaxOverRange && a <= b->spec.dof_range[d][1] + kMaxOverRange))
+                return nb_fail(msg, msg_size, NB_ERR_UNSTABLE,
+                               "t=%.4f s: joint %s at %.3f rad, far outside its range [%.3f, %.3f]", b->time,
+                               nb_dof_name((nb_dof)d), a, b->spec.dof_range[d][0], b->spec.dof_range[d][1]);
+        }
+        read_contacts(b);
+    } catch (const std::bad_alloc &) {
+        return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_biped_step: out of memory in Bullet");
+    } catch (...) {
+        return nb_fail(msg, msg_size, NB_ERR_INTERNAL, "nb_biped_step: unexpected exception in Bullet");
+    }
+    return NB_OK;
+}
+
+nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out)
+{
+    if (!b || !out) return NB_ERR_INVALID_ARG;
+    for (int i = 0; i < NB_CTRL_COUNT; i++) {
+        int d = kCtrlDof[i];
+        double lo = b->spec.dof_range[d][0], hi = b->spec.dof_range[d][1];
+        double v = 2 * (b->angle[d] - lo) / (hi - lo) - 1;
+        out->joint[i] = v < -1 ? -1 : v > 1 ? 1 : v;
+    }
+    btVector3 cp, cv;
+    com_of(b, cp, cv);
+    const int feet[2] = {NB_SEG_FOOT_R, NB_SEG_FOOT_L};
+    for (int s = 0; s < 2; s++) {
+        out->contact[s] = b->contact[s] ? -1.0 : 1.0;
+        btVector3 fp = b->body[feet[s]]->getCenterOfMassPosition();
+        out->foot_offset[s][0] = fp.x() - cp.x();
+        out->foot_offset[s][1] = fp.y() - cp.y();
+    }
+    out->waist_height = b->body[NB_SEG_WAIST]->getCenterOfMassPosition().z();
+    out->com_vel[0] = cv.x();
+    out->com_vel[1] = cv.y();
+    return NB_OK;
+}
+
+double nb_biped_time(const nb_biped *b) { return b ? b->time : 0.0; }
+
+double nb_biped_dt(const nb_biped *b) { return b ? b->cfg.dt : 0.0; }
+
+nb_status nb_biped_spec(const nb_biped *b, nb_body_spec *out)
+{
+    if (!b || !out) return NB_ERR_INVALID_ARG;
+    *out = b->spec;
+    return NB_OK;
+}
+
+nb_status nb_biped_joint_angles(const nb_biped *b, double out[NB_DOF_COUNT])
+{
+    if (!b || !out) return NB_ERR_INVALID_ARG;
+    memcpy(out, b->angle, sizeof b->angle);
+    return NB_OK;
+}
+
+nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], double quat[4])
+{
+    if (!b || (int)s < 0 || s >= NB_SEG_COUNT) return NB_ERR_INVALID_ARG;
+    const btTransform &t = b->body[s]->getCenterOfMassTransform();
+    if (pos) { pos[0] = t.getOrigin().x(); pos[1] = t.getOrigin().y(); pos[2] = t.getOrigin().z(); }
+    if (quat) {
+        btQuaternion q = t.getRotation();
+        quat[0] = q.x(); quat[1] = q.y(); quat[2] = q.z(); quat[3] = q.w();
+    }
+    return NB_OK;
+}
+
+nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3])
+{
+    if (!b) return NB_ERR_INVALID_ARG;
+    btVector3 cp, cv;
+    com_of(b, cp, cv);
+    if (pos) { pos[0] = cp.x(); pos[1] = cp.y(); pos[2] = cp.z(); }
+    if (vel) { vel[0] = cv.x(); vel[1] = cv.y(); vel[2] = cv.z(); }
+    return NB_OK;
+}
+
+nb_status nb_biped_contacts(const nb_biped *b, int out[2])
+{
+    if (!b || !out) return NB_ERR_INVALID_ARG;
+    out[0] = b->contact[0];
+    out[1] = b->contact[1];
+    return NB_OK;
+}
+
+double nb_biped_joint_gap(const nb_biped *b) { return b ? b->gap : 0.0; }
+
+uint64_t nb_biped_state_hash(const nb_biped *b)
+{
+    uint64_t h = 1469598103934665603ULL;
+    if (!b) return 0;
+    for (int s = 0; s < NB_SEG_COUNT; s++) {
+        const btRigidBody *rb = b->body[s];
+        const btTransform &t = rb->getCenterOfMassTransform();
+        double v[21];
+        int n = 0;
+        for (int i = 0; i < 3; i++) v[n++] = t.getOrigin()[i];
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++) v[n++] = t.getBasis()[r][c];
+        for (int i = 0; i < 3; i++) v[n++] = rb->getLinearVelocity()[i];
+        for (int i = 0; i < 3; i++) v[n++] = rb->getAngularVelocity()[i];
+        v[n++] = b->angle[s];
+        v[n++] = b->time;
+        v[n++] = (double)b->contact[0] + 2.0 * b->contact[1];
+        const unsigned char *p = reinterpret_cast<const unsigned char *>(v);
+        for (size_t i = 0; i < sizeof v; i++) { h ^= p[i]; h *= 1099511628211ULL; }
+    }
+    return h;
+}
+
+}  // extern "C"
