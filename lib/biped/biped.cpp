@@ -480,6 +480,13 @@ nb_status nb_biped_set_dof_target(nb_biped *b, nb_dof d, double rad)
     return NB_OK;
 }
 
+nb_status nb_biped_dof_targets(const nb_biped *b, double out[NB_DOF_COUNT])
+{
+    if (!b || !out) return NB_ERR_INVALID_ARG;
+    memcpy(out, b->target, sizeof b->target);
+    return NB_OK;
+}
+
 nb_status nb_biped_set_harness(nb_biped *b, double hs)
 {
     if (!b || !std::isfinite(hs) || hs < 0 || hs > 1) return NB_ERR_INVALID_ARG;
@@ -632,5 +639,20 @@ uint64_t nb_biped_state_hash(const nb_biped *b)
     }
     return h;
 }
+
+/* Test hook (lib/biped/biped_test.h): counts Bullet's btAlignedAlloc calls (its arrays, pools and
+ * objects) from now on. Global: only for single-purpose test programs. */
+static long g_bt_allocs;
+static void *count_alloc(size_t n)
+{
+    __atomic_add_fetch(&g_bt_allocs, 1, __ATOMIC_SEQ_CST);
+    return std::malloc(n);
+}
+static void count_free(void *p) { std::free(p); }
+
+NB_HIDDEN void nb_biped_test_count_bullet_allocs(void);
+NB_HIDDEN long nb_biped_test_bullet_allocs(void);
+void nb_biped_test_count_bullet_allocs(void) { btAlignedAllocSetCustom(count_alloc, count_free); }
+long nb_biped_test_bullet_allocs(void) { return __atomic_load_n(&g_bt_allocs, __ATOMIC_SEQ_CST); }
 
 }  // extern "C"
