@@ -45,6 +45,10 @@ typedef struct nb_neat_config {
     int    elitism;                ///< champions copied unchanged per species (species above a size)
     double survival_fraction;      ///< share of each species allowed to reproduce
     int    stagnation_gens;        ///< a species not improving this long stops reproducing (best kept)
+    double weight_perturb_prob;    ///< per-gene chance of an N(0, sigma^2) perturbation (when not replaced)
+    double weight_new_gene_fraction; ///< the newest this share of genes (by marker) count as "new" (Stanley: 0.2)
+    int    elitism_min_size;       ///< elitism applies to species with at least this many members
+    int    species_passes;         ///< max speciation passes per generation when the count is off target
 } nb_neat_config;
 
 /// Fills cfg with the paper's defaults (num_inputs/num_outputs: 0; the host sets them).

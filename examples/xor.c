@@ -1,0 +1,154 @@
+/* NEAT on XOR (Stanley & Miikkulainen's benchmark) with libneatbiped.
+ *
+ *   build/bin/xor --seed S [--json] [--pop 150] [--max-gens 300] [--config FILE]
+ *
+ * Network: 2 inputs, 1 output; the side-bias neuron stays +1. Each of the four patterns is
+ * evaluated from a reset state by holding the inputs for XOR_CYCLES = 6 synchronous cycles and
+ * reading the output after the last one (enough for any path of up to 6 connections; the net
+ * is recurrent, so nothing guarantees a fixed point, and a fixed count keeps it deterministic).
+ * Fitness (4 - sum |error|)^2 as Stanley; solved when every output rounds to its target.
+ * The config is data/configs/xor.json's values (built in; --config FILE loads a file on top).
+ * Prints progress, or with --json ONE line:
+ *   {"seed":S,"solved":true,"generations":G,"evaluations":E,"nodes":N,"conns":C}
+ * "generations" counts generations evaluated up to and including the solving one. */
+#include <neatbiped/io.h>
+#include <neatbiped/neat.h>
+#include <neatbiped/net.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define XOR_CYCLES 6
+
+static const double X[4][2] = {{0, 0}, {0, 1}, {1, 0}, {1, 1}};
+static const double Y[4] = {0, 1, 1, 0};
+
+static void xor_config(nb_neat_config *c)
+{
+    /* keep in step with data/configs/xor.json */
+    nb_neat_config_default(c);
+    c->pop_size = 150;
+    c->num_inputs = 2;
+    c->num_outputs = 1;
+    c->init_weight_range = 5.0;
+    c->weight_perturb_sigma = 5.0;
+    c->weight_replace_range = 5.0;
+    c->weight_max = 60.0;
+    c->add_node_prob = 0.1;
+    c->add_conn_prob = 0.3;
+    c->remove_conn_prob = 0.0;
+    c->self_loop_fraction = 0.0;
+    c->target_species = 10;
+}
+
+/* returns fitness; *solved set when all four outputs round correctly */
+static double evaluate(const nb_genome *g, void *mem, size_t mem_size, int *solved)
+{
+    nb_net *net;
+    nb_net_state *st;
+    double err = 0.0;
+    int p, k, ok = 1;
+    if (nb_net_compile(g, &net, NULL, 0) != NB_OK)
+        return 0.0;
+    if (nb_net_state_size(net) > mem_size || nb_net_state_init(net, mem, mem_size, &st) != NB_OK) {
+        nb_net_destroy(net);
+        return 0.0;
+    }
+    for (p = 0; p < 4; p++) {
+        double out;
+        nb_net_state_reset(st);
+        for (k = 0; k < XOR_CYCLES; k++)
+            nb_net_step(st, X[p]);
+        out = nb_net_outputs(st)[0];
+        err += fabs(out - Y[p]);
+        if ((out > 0.5) != (Y[p] > 0.5))
+            ok = 0;
+    }
+    nb_net_destroy(net);
+    *solved = ok;
+    return (4.0 - err) * (4.0 - err);
+}
+
+int main(int argc, char **argv)
+{
+    unsigned long long seed = 1;
+    int json = 0, pop = 150, max_gens = 300, i, gen;
+    const char *config = NULL;
+    nb_neat_config cfg;
+    nb_pop *P;
+    char msg[512];
+    static double mem[1 << 16];
+    long evals = 0;
+
+    for (i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--seed") && i + 1 < argc)
+            seed = strtoull(argv[++i], NULL, 10);
+        else if (!strcmp(argv[i], "--json"))
+            json = 1;
+        else if (!strcmp(argv[i], "--pop") && i + 1 < argc)
+            pop = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--max-gens") && i + 1 < argc)
+            max_gens = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--config") && i + 1 < argc)
+            config = argv[++i];
+        else {
+            fprintf(stderr, "usage: %s --seed S [--json] [--pop 150] [--max-gens 300] [--config FILE]\n", argv[0]);
+            return 2;
+        }
+    }
+    xor_config(&cfg);
+    cfg.pop_size = pop;
+    if (config && nb_neat_config_load(config, &cfg, msg, sizeof msg) != NB_OK) {
+        fprintf(stderr, "xor: %s\n", msg);
+        return 2;
+    }
+    if (nb_pop_create(&cfg, (uint64_t)seed, &P, msg, sizeof msg) != NB_OK) {
+        fprintf(stderr, "xor: %s\n", msg);
+        return 2;
+    }
+    for (gen = 0; gen < max_gens; gen++) {
+        int solved_idx = -1;
+        double best = -1.0;
+        for (i = 0; i < nb_pop_size(P); i++) {
+            int solved = 0;
+            double f = evaluate(nb_pop_genome(P, i), mem, sizeof mem, &solved);
+            evals++;
+            nb_pop_set_fitness(P, i, f);
+            if (f > best)
+                best = f;
+            if (solved && solved_idx < 0)
+                solved_idx = i;
+        }
+        if (solved_idx >= 0) {
+            const nb_genome *g = nb_pop_genome(P, solved_idx);
+            if (json)
+                printf("{\"seed\":%llu,\"solved\":true,\"generations\":%d,\"evaluations\":%ld,\"nodes\":%d,\"conns\":%d}\n",
+                       seed, gen + 1, evals, nb_genome_num_nodes(g), nb_genome_num_conns(g));
+            else
+                printf("seed %llu: solved in generation %d (%ld evaluations), %d nodes, %d connections\n", seed, gen + 1,
+                       evals, nb_genome_num_nodes(g), nb_genome_num_conns(g));
+            nb_pop_destroy(P);
+            return 0;
+        }
+        if (nb_pop_advance(P, msg, sizeof msg) != NB_OK) {
+            fprintf(stderr, "xor: %s\n", msg);
+            nb_pop_destroy(P);
+            return 1;
+        }
+        if (!json) {
+            nb_pop_stats s;
+            nb_pop_stats_get(P, &s);
+            printf("gen %3d best %.4f mean %.4f species %2d threshold %.4f nodes %.2f conns %.2f\n", s.generation,
+                   s.best_fitness, s.mean_fitness, s.num_species, s.compat_threshold, s.mean_nodes, s.mean_conns);
+        }
+    }
+    if (json)
+        printf("{\"seed\":%llu,\"solved\":false,\"generations\":%d,\"evaluations\":%ld,\"nodes\":0,\"conns\":0}\n", seed,
+               max_gens, evals);
+    else
+        printf("seed %llu: not solved in %d generations\n", seed, max_gens);
+    nb_pop_destroy(P);
+    return 1;
+}
