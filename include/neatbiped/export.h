@@ -1,0 +1,73 @@
+/// @file export.h
+/// Export of an evolved bilateral controller (controller.h) as standalone C99: one source file and
+/// its header that need nothing but libm — the weights as const CSR arrays, a step function, a reset
+/// function, a static state for a microcontroller and a caller-owned state struct for a host that
+/// runs several robots. The generated code computes exactly what nb_controller_step computes: the
+/// same input mapping (nb_controller_inputs), the same sigmoid 1/(1+exp(-x)), the same synchronous
+/// update and the same summation order, so in double precision its targets are bit-identical to
+/// the library's (given the same libm exp and no FMA contraction: compile with -ffp-contract=off
+/// where the toolchain fuses multiply-adds by default). In float precision (float32 weights,
+/// activations and expf) the targets differ from the library's by a few 1e-7 (see the tests).
+///
+/// Generated API (prefix P, upper-case PU; "nbc_" by default), all in the generated header:
+///   PU_NUM_SENSORS (16), PU_NUM_TARGETS (7), PU_NUM_NEURONS, PU_NUM_CONNS, typedef P_real;
+///   P_sensors (the fields of nb_biped_sensors, same order), P_scales (as nb_controller_scales),
+///   P_state (plain data; all-zero bytes = reset state);
+///   void P_state_reset(P_state *st);
+///   int  P_state_step(P_state *st, const P_sensors *s, const P_scales *sc, P_real targets[7]);
+///   int  P_state_step_array(P_state *st, const P_real s[16], const P_scales *sc, P_real targets[7]);
+///   void P_reset(void); int P_step(...); int P_step_array(...)   (the same on one static state);
+///   const P_scales P_default_scales (only when scales were given to the exporter).
+/// The step functions return 0, or -1 for a NULL argument or a non-finite sensor value, -2 for
+/// scales that are not finite and > 0 (state and targets unchanged on error).
+/// The sensor array order: joint[0..6] (nb_ctrl order), contact right, left, foot_offset right x, y,
+/// left x, y, waist_height, com_vel x, y. Targets in nb_ctrl order, in [0, 1].
+#ifndef NEATBIPED_EXPORT_H
+#define NEATBIPED_EXPORT_H
+
+#include "neatbiped/common.h"
+#include "neatbiped/neat.h"
+#include "neatbiped/controller.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// Arithmetic of the generated code.
+typedef enum nb_export_precision {
+    NB_EXPORT_DOUBLE = 0,  ///< double weights and activations: bit-identical to nb_controller_step
+    NB_EXPORT_FLOAT = 1    ///< float32 weights, activations and expf (for FPUs without double)
+} nb_export_precision;
+
+/// Options of the exporter; nb_export_options_default fills in the defaults. Plain data.
+typedef struct nb_export_options {
+    const char *prefix;                  ///< C identifier prefix of every generated name (default "nbc_"; at most 32 chars)
+    nb_export_precision precision;       ///< default NB_EXPORT_DOUBLE
+    const char *header_name;             ///< name in the source's #include "..." (NULL: the header path's basename)
+    const nb_controller_scales *scales;  ///< if non-NULL, baked in as P_default_scales (borrowed for the call)
+} nb_export_options;
+
+/// Defaults: prefix "nbc_", double precision, header named after h_path, no default scales.
+NB_API void nb_export_options_default(nb_export_options *opt);
+
+/// Generates the source and header text for a controller genome (11 inputs, 4 outputs). On success
+/// the caller owns *c_text and *h_text (NUL-terminated; free each with nb_export_text_free). opt may
+/// be NULL (defaults; the header is then included as "<prefix>controller.h"). On error nothing is
+/// returned (*c_text = *h_text = NULL) and msg names the problem (input count, bad prefix,
+/// non-finite weight with its connection marker, ...).
+NB_API nb_status nb_controller_export_c_text(const nb_genome *g, const nb_export_options *opt, char **c_text,
+                                             char **h_text, char *msg, size_t msg_size);
+/// Frees text returned by nb_controller_export_c_text. NULL-safe.
+NB_API void nb_export_text_free(char *text);
+
+/// Writes the generated source to c_path and its header to h_path (NULL: c_path with its ".c"
+/// replaced by ".h", or ".h" appended). opt may be NULL (defaults). Both files are written to
+/// temporary files first and renamed into place only when both were written completely, so a
+/// failed export (NB_ERR_IO, the path and the reason in msg) leaves any existing files unchanged.
+NB_API nb_status nb_controller_export_c(const nb_genome *g, const char *c_path, const char *h_path,
+                                        const nb_export_options *opt, char *msg, size_t msg_size);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,584 @@
+/* Standalone C99 export of a bilateral controller (see include/neatbiped/export.h).
+ *
+ * The generated code mirrors lib/trial/controller.c and lib/net/net.c operation for operation:
+ *  - the per-side inputs are the expressions of nb_controller_inputs, written the same way so that
+ *    they round the same way ((m * v) / speed, not m * (v / speed));
+ *  - the network is the CSR form nb_net_compile builds: for every non-input neuron (index >= 13),
+ *    its incoming connections in the genome's connection (marker) order, summed from 0.0 left to
+ *    right as sum += w * y[src], then y = 1 / (1 + exp(-sum)), every neuron from the previous
+ *    cycle's activations (synchronous);
+ *  - the spine target is 0.5 * (oR + (1 - oL)).
+ * Weights are printed with 17 significant digits (%.16e), which reads back as the same double; in
+ * float mode the weight is first rounded to float and printed with 9 digits, which reads back as
+ * that float. */
+#include "neatbiped/export.h"
+#include "nb_internal.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define FIRST (2 + NB_CONTROLLER_NUM_INPUTS) /* first non-input neuron */
+#define MAX_PREFIX 32
+
+/* ------------------------------------------------------------------ growable text buffer */
+
+typedef struct sbuf {
+    char *p;
+    size_t n, cap;
+    int oom;
+} sbuf;
+
+static void sb_vprintf(sbuf *b, const char *fmt, va_list ap)
+{
+    va_list aq;
+    int k;
+    if (b->oom) return;
+    va_copy(aq, ap);
+    k = vsnprintf(b->p ? b->p + b->n : NULL, b->p ? b->cap - b->n : 0, fmt, aq);
+    va_end(aq);
+    if (k < 0) { b->oom = 1; return; }
+    if (!b->p || b->n + (size_t)k + 1 > b->cap) {
+        size_t cap = b->cap ? b->cap : 4096;
+        char *np;
+        while (cap < b->n + (size_t)k + 1) cap *= 2;
+        np = (char *)realloc(b->p, cap);
+        if (!np) { b->oom = 1; return; }
+        b->p = np;
+        b->cap = cap;
+        vsnprintf(b->p + b->n, b->cap - b->n, fmt, ap);
+    }
+    b->n += (size_t)k;
+}
+
+static void sb_printf(sbuf *b, const char *fmt, ...) NB_PRINTF(2, 3);
+static void sb_printf(sbuf *b, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    sb_vprintf(b, fmt, ap);
+    va_end(ap);
+}
+
+/* ------------------------------------------------------------------ the network in CSR form */
+
+typedef struct csr {
+    int n, nc, nt;   /* neurons, connections, non-input neurons */
+    int *row;        /* nt + 1 */
+    int *src;        /* nc */
+    double *w;       /* nc */
+    uint64_t hash;   /* FNV-1a of the structure and the weights' bits */
+} csr;
+
+static void csr_free(csr *c)
+{
+    free(c->row);
+    free(c->src);
+    free(c->w);
+    memset(c, 0, sizeof *c);
+}
+
+static uint64_t fnv(uint64_t h, const void *data, size_t len)
+{
+    const unsigned char *p = (const unsigned char *)data;
+    size_t i;
+    for (i = 0; i < len; i++) { h ^= p[i]; h *= 1099511628211ull; }
+    return h;
+}
+
+static nb_status csr_build(const nb_genome *g, csr *c, char *msg, size_t msg_size)
+{
+    int i, *fill;
+    nb_conn_info ci;
+    memset(c, 0, sizeof *c);
+    c->n = nb_genome_num_nodes(g);
+    c->nc = nb_genome_num_conns(g);
+    c->nt = c->n - FIRST;
+    if (c->nt < NB_CONTROLLER_NUM_OUTPUTS || c->nc < 0)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: genome has %d neurons, at least %d needed",
+                       c->n, FIRST + NB_CONTROLLER_NUM_OUTPUTS);
+    c->row = (int *)calloc((size_t)c->nt + 1, sizeof *c->row);
+    c->src = (int *)malloc(((size_t)c->nc + 1) * sizeof *c->src);
+    c->w = (double *)malloc(((size_t)c->nc + 1) * sizeof *c->w);
+    fill = (int *)calloc((size_t)c->nt + 1, sizeof *fill);
+    if (!c->row || !c->src || !c->w || !fill) {
+        free(fill);
+        csr_free(c);
+        return nb_fail(msg, msg_size, NB_ERR_NOMEM, "export: out of memory");
+    }
+    for (i = 0; i < c->nc; i++) {
+        if (nb_genome_conn(g, i, &ci) != NB_OK || ci.to < FIRST || ci.to >= c->n || ci.from < 0 || ci.from >= c->n) {
+            free(fill);
+            csr_free(c);
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: connection %d (marker %lu) has a bad endpoint",
+                           i, (unsigned long)ci.marker);
+        }
+        if (!isfinite(ci.weight)) {
+            free(fill);
+            csr_free(c);
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: connection marker %lu has a non-finite weight %g",
+                           (unsigned long)ci.marker, ci.weight);
+        }
+        c->row[ci.to - FIRST + 1]++;
+    }
+    for (i = 0; i < c->nt; i++) c->row[i + 1] += c->row[i];
+    /* Same fill as nb_net_compile: within a target neuron, genome connection order. */
+    c->hash = 1469598103934665603ull;
+    c->hash = fnv(c->hash, &c->n, sizeof c->n);
+    for (i = 0; i < c->nc; i++) {
+        int at;
+        nb_genome_conn(g, i, &ci);
+        at = c->row[ci.to - FIRST] + fill[ci.to - FIRST]++;
+        c->src[at] = ci.from;
+        c->w[at] = ci.weight;
+        c->hash = fnv(c->hash, &ci.from, sizeof ci.from);
+        c->hash = fnv(c->hash, &ci.to, sizeof ci.to);
+        c->hash = fnv(c->hash, &ci.weight, sizeof ci.weight);
+    }
+    free(fill);
+    return NB_OK;
+}
+
+/* ------------------------------------------------------------------ options */
+
+void nb_export_options_default(nb_export_options *opt)
+{
+    if (!opt) return;
+    opt->prefix = "nbc_";
+    opt->precision = NB_EXPORT_DOUBLE;
+    opt->header_name = NULL;
+    opt->scales = NULL;
+}
+
+static nb_status check_prefix(const char *p, char *msg, size_t msg_size)
+{
+    size_t i, n = strlen(p);
+    if (n == 0 || n > MAX_PREFIX)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: prefix '%s' must have 1 to %d characters", p, MAX_PREFIX);
+    for (i = 0; i < n; i++) {
+        unsigned char ch = (unsigned char)p[i];
+        if (!(ch == '_' || (ch < 128 && isalnum(ch))) || (i == 0 && isdigit(ch)))
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
+                           "export: prefix '%s' is not a C identifier prefix ([A-Za-z_][A-Za-z0-9_]*)", p);
+    }
+    return NB_OK;
+}
+
+static int scales_ok(const nb_controller_scales *s)
+{
+    return isfinite(s->waist_height) && isfinite(s->speed) && isfinite(s->length) && s->waist_height > 0 &&
+           s->speed > 0 && s->length > 0;
+}
+
+/* ------------------------------------------------------------------ generation */
+
+typedef struct gen {
+    const char *P;      /* prefix */
+    char U[MAX_PREFIX + 1]; /* upper-case prefix */
+    int flt;
+    const char *R;      /* "P_real" spelled out below via P */
+    const char *lit;    /* literal suffix: "" or "f" */
+    const char *expf_;  /* "exp" or "expf" */
+    const char *itype;  /* index type */
+} gen;
+
+static void put_real(sbuf *b, const gen *G, double v)
+{
+    if (G->flt) sb_printf(b, "%.8ef", (double)(float)v);
+    else sb_printf(b, "%.16e", v);
+}
+
+static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_options *o)
+{
+    const char *P = G->P, *U = G->U;
+    sb_printf(b,
+        "/* Generated by libneatbiped %s (nb_controller_export_c); do not edit.\n"
+        " * A bilateral walking controller evolved with NEAT (Allen & Faloutsos): two copies of one\n"
+        " * recurrent network, %d neurons and %d connections each, %s arithmetic. Needs only libm.\n"
+        " * Genome fingerprint %016llx (FNV-1a of its structure and weights).\n"
+        " *\n"
+        " * Call %sstep (one static state) or %sstate_step (a state you own) once per control period\n"
+        " * (0.07 s) with the latest sensors; it writes the 7 joint targets in [0, 1]. No allocation,\n"
+        " * no I/O. A state whose bytes are all zero is a reset state. */\n",
+        nb_version(), c->n, c->nc, G->flt ? "float32" : "double", (unsigned long long)c->hash, P, P);
+    sb_printf(b, "#ifndef %sCONTROLLER_H\n#define %sCONTROLLER_H\n\n", U, U);
+    sb_printf(b, "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n");
+    sb_printf(b,
+        "#define %sNUM_SENSORS 16  /* values in %ssensors / the sensor array */\n"
+        "#define %sNUM_TARGETS 7   /* joint targets written per step */\n"
+        "#define %sNUM_NEURONS %d  /* per network, both biases and the 11 inputs included */\n"
+        "#define %sNUM_CONNS %d\n"
+        "#define %sGENOME_HASH 0x%016llxULL\n\n",
+        U, P, U, U, c->n, U, c->nc, U, (unsigned long long)c->hash);
+    sb_printf(b, "/* Arithmetic type of the controller. */\ntypedef %s %sreal;\n\n", G->flt ? "float" : "double", P);
+    sb_printf(b,
+        "/* Sensors, same fields and order as libneatbiped's nb_biped_sensors. The sensor array of\n"
+        " * %sstep_array holds them in this order: joint[0..6], contact[0..1], foot_offset[0][0..1],\n"
+        " * foot_offset[1][0..1], waist_height, com_vel[0..1]. */\n"
+        "typedef struct %ssensors {\n"
+        "    %sreal joint[7];          /* controlled joint angles scaled to [-1, 1]: spine transverse,\n"
+        "                                  hip_r coronal, hip_r sagittal, knee_r, hip_l coronal, hip_l sagittal, knee_l */\n"
+        "    %sreal contact[2];        /* [0] right, [1] left foot: -1 in contact, +1 not */\n"
+        "    %sreal foot_offset[2][2]; /* [side][x, y]: foot CoM minus body CoM on the ground plane, m */\n"
+        "    %sreal waist_height;      /* waist CoM height, m */\n"
+        "    %sreal com_vel[2];        /* body CoM velocity on the ground plane (x forward, y left), m/s */\n"
+        "} %ssensors;\n\n",
+        P, P, P, P, P, P, P, P);
+    sb_printf(b,
+        "/* Body constants that scale the sensors (nb_controller_scales). Each must be finite and > 0. */\n"
+        "typedef struct %sscales {\n"
+        "    %sreal waist_height; /* standing waist CoM height, m */\n"
+        "    %sreal speed;        /* v_d = sqrt(g * leg_length / 4), m/s */\n"
+        "    %sreal length;       /* leg length, m */\n"
+        "} %sscales;\n\n",
+        P, P, P, P, P);
+    sb_printf(b,
+        "/* Run-time state: the activations of the right [0] and left [1] network. Plain data;\n"
+        " * all-zero bytes (e.g. a static object) are a reset state. */\n"
+        "typedef struct %sstate {\n"
+        "    %sreal y[2][%sNUM_NEURONS];\n"
+        "} %sstate;\n\n",
+        P, P, U, P);
+    sb_printf(b,
+        "/* Zero activations (the state after start-up). */\n"
+        "void %sstate_reset(%sstate *st);\n"
+        "/* One control tick: sensors in, targets[7] out (spine transverse, hip_r coronal, hip_r sagittal,\n"
+        " * knee_r, hip_l coronal, hip_l sagittal, knee_l; each in [0, 1]). Returns 0; -1 for a NULL\n"
+        " * argument or a non-finite sensor, -2 for bad scales (nothing changed then). */\n"
+        "int %sstate_step(%sstate *st, const %ssensors *s, const %sscales *sc, %sreal targets[%sNUM_TARGETS]);\n"
+        "/* As %sstate_step, the sensors as an array in the order documented at %ssensors. */\n"
+        "int %sstate_step_array(%sstate *st, const %sreal s[%sNUM_SENSORS], const %sscales *sc,\n"
+        "    %sreal targets[%sNUM_TARGETS]);\n"
+        "/* The same three on one static state (for a single robot, e.g. firmware). Not reentrant. */\n"
+        "void %sreset(void);\n"
+        "int %sstep(const %ssensors *s, const %sscales *sc, %sreal targets[%sNUM_TARGETS]);\n"
+        "int %sstep_array(const %sreal s[%sNUM_SENSORS], const %sscales *sc, %sreal targets[%sNUM_TARGETS]);\n",
+        P, P,
+        P, P, P, P, P, U,
+        P, P,
+        P, P, P, U, P,
+        P, U,
+        P,
+        P, P, P, P, U,
+        P, P, U, P, P, U);
+    if (o->scales)
+        sb_printf(b,
+            "\n#define %sHAS_DEFAULT_SCALES 1\n"
+            "/* The scales of the body the controller was exported for. */\n"
+            "extern const %sscales %sdefault_scales;\n", U, P, P);
+    sb_printf(b, "\n#ifdef __cplusplus\n}\n#endif\n#endif\n");
+}
+
+static void gen_array_int(sbuf *b, const gen *G, const char *name, const int *v, int n, int decl_n)
+{
+    int i;
+    sb_printf(b, "static const %s %s%s[%d] = {", G->itype, G->P, name, decl_n);
+    for (i = 0; i < n; i++) sb_printf(b, "%s%d", i % 16 ? ", " : "\n    ", v[i]);
+    if (n == 0) sb_printf(b, "0");
+    sb_printf(b, "\n};\n");
+}
+
+static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_options *o, const char *hname)
+{
+    const char *P = G->P, *U = G->U, *L = G->lit;
+    int i;
+    sb_printf(b,
+        "/* Generated by libneatbiped %s (nb_controller_export_c); do not edit. See %s.\n"
+        " * %d neurons, %d connections, %s arithmetic; genome fingerprint %016llx.\n"
+        " * Mirrors nb_controller_step: per side, the 11 inputs of nb_controller_inputs (lateral\n"
+        " * quantities negated for the left), the biases 1 and +1 (right) / -1 (left), then every\n"
+        " * non-input neuron i >= %d at once from the previous activations:\n"
+        " * y_i = 1 / (1 + exp(-sum_k w[k] * y[src[k]])), k over row[i-%d] .. row[i-%d+1]. */\n",
+        nb_version(), hname, c->n, c->nc, G->flt ? "float32" : "double", (unsigned long long)c->hash, FIRST, FIRST, FIRST);
+    sb_printf(b, "#include \"%s\"\n\n#include <math.h>\n#include <stdint.h>\n\n", hname);
+    sb_printf(b, "#define %sFIRST %d /* first non-input neuron */\n#define %sNT %d    /* non-input neurons */\n\n",
+              U, FIRST, U, c->nt);
+    gen_array_int(b, G, "row", c->row, c->nt + 1, c->nt + 1);
+    gen_array_int(b, G, "src", c->src, c->nc, c->nc > 0 ? c->nc : 1);
+    sb_printf(b, "static const %sreal %sw[%d] = {", P, P, c->nc > 0 ? c->nc : 1);
+    for (i = 0; i < c->nc; i++) {
+        sb_printf(b, "%s", i % 4 ? ", " : "\n    ");
+        put_real(b, G, c->w[i]);
+    }
+    if (c->nc == 0) sb_printf(b, "0");
+    sb_printf(b, "\n};\n\n");
+    if (o->scales) {
+        sb_printf(b, "const %sscales %sdefault_scales = {", P, P);
+        put_real(b, G, o->scales->waist_height);
+        sb_printf(b, ", ");
+        put_real(b, G, o->scales->speed);
+        sb_printf(b, ", ");
+        put_real(b, G, o->scales->length);
+        sb_printf(b, "};\n\n");
+    }
+    sb_printf(b, "static %sstate %sstatic_state;\n\n", P, P);
+    /* reset */
+    sb_printf(b,
+        "void %sstate_reset(%sstate *st)\n{\n"
+        "    int i;\n"
+        "    if (!st) return;\n"
+        "    for (i = 0; i < %sNUM_NEURONS; i++) st->y[0][i] = st->y[1][i] = 0;\n"
+        "}\n\n", P, P, U);
+    /* checks */
+    sb_printf(b,
+        "static int %ssensors_ok(const %ssensors *s)\n{\n"
+        "    int i, ok = 1;\n"
+        "    for (i = 0; i < 7; i++) ok &= isfinite(s->joint[i]) != 0;\n"
+        "    for (i = 0; i < 2; i++)\n"
+        "        ok &= isfinite(s->contact[i]) && isfinite(s->foot_offset[i][0]) && isfinite(s->foot_offset[i][1]) &&\n"
+        "              isfinite(s->com_vel[i]);\n"
+        "    return ok && isfinite(s->waist_height);\n"
+        "}\n\n"
+        "static int %sscales_ok(const %sscales *sc)\n{\n"
+        "    return isfinite(sc->waist_height) && isfinite(sc->speed) && isfinite(sc->length) &&\n"
+        "           sc->waist_height > 0 && sc->speed > 0 && sc->length > 0;\n"
+        "}\n\n", P, P, P, P);
+    /* inputs, exactly nb_controller_inputs */
+    sb_printf(b,
+        "/* The 11 inputs of one side (0 right, 1 left); the left side sees the world mirrored. */\n"
+        "static void %sinputs(const %ssensors *s, const %sscales *sc, int side, %sreal in[11])\n{\n"
+        "    %sreal m = side ? -1.0%s : 1.0%s;\n"
+        "    int own = side, other = 1 - side, hc = side ? 4 : 1;\n"
+        "    in[0] = m * s->joint[0];\n"
+        "    in[1] = s->waist_height / sc->waist_height;\n"
+        "    in[2] = s->com_vel[0] / sc->speed;\n"
+        "    in[3] = m * s->com_vel[1] / sc->speed;\n"
+        "    in[4] = s->joint[hc];\n"
+        "    in[5] = s->joint[hc + 1];\n"
+        "    in[6] = s->joint[hc + 2];\n"
+        "    in[7] = s->foot_offset[own][0] / sc->length;\n"
+        "    in[8] = m * s->foot_offset[own][1] / sc->length;\n"
+        "    in[9] = s->contact[own];\n"
+        "    in[10] = s->contact[other];\n"
+        "}\n\n", P, P, P, P, P, L, L);
+    /* network step */
+    sb_printf(b,
+        "/* One synchronous cycle of one network (y: its %sNUM_NEURONS activations). */\n"
+        "static void %snet_step(%sreal *y, %sreal side_bias, const %sreal in[11])\n{\n"
+        "    %sreal z[%sNT];\n"
+        "    int i, k;\n"
+        "    y[0] = 1.0%s;\n"
+        "    y[1] = side_bias;\n"
+        "    for (i = 0; i < 11; i++) y[2 + i] = in[i];\n"
+        "    for (i = 0; i < %sNT; i++) {\n"
+        "        %sreal sum = 0.0%s;\n"
+        "        for (k = %srow[i]; k < %srow[i + 1]; k++) sum += %sw[k] * y[%ssrc[k]];\n"
+        "        z[i] = 1.0%s / (1.0%s + %s(-sum));\n"
+        "    }\n"
+        "    for (i = 0; i < %sNT; i++) y[%sFIRST + i] = z[i];\n"
+        "}\n\n",
+        U, P, P, P, P, P, U, L, U, P, L, P, P, P, P, L, L, G->expf_, U, U);
+    /* state step */
+    sb_printf(b,
+        "int %sstate_step(%sstate *st, const %ssensors *s, const %sscales *sc, %sreal targets[%sNUM_TARGETS])\n{\n"
+        "    %sreal in[11];\n"
+        "    const %sreal *oR, *oL;\n"
+        "    if (!st || !s || !sc || !targets || !%ssensors_ok(s)) return -1;\n"
+        "    if (!%sscales_ok(sc)) return -2;\n"
+        "    %sinputs(s, sc, 0, in);\n"
+        "    %snet_step(st->y[0], 1.0%s, in);\n"
+        "    %sinputs(s, sc, 1, in);\n"
+        "    %snet_step(st->y[1], -1.0%s, in);\n"
+        "    oR = st->y[0] + %sFIRST;\n"
+        "    oL = st->y[1] + %sFIRST;\n"
+        "    targets[1] = oR[0];\n"
+        "    targets[2] = oR[1];\n"
+        "    targets[3] = oR[2];\n"
+        "    targets[4] = oL[0];\n"
+        "    targets[5] = oL[1];\n"
+        "    targets[6] = oL[2];\n"
+        "    targets[0] = 0.5%s * (oR[3] + (1.0%s - oL[3]));\n"
+        "    return 0;\n"
+        "}\n\n",
+        P, P, P, P, P, U, P, P, P, P, P, P, L, P, P, L, U, U, L, L);
+    sb_printf(b,
+        "int %sstate_step_array(%sstate *st, const %sreal a[%sNUM_SENSORS], const %sscales *sc,\n"
+        "    %sreal targets[%sNUM_TARGETS])\n{\n"
+        "    %ssensors s;\n"
+        "    int i;\n"
+        "    if (!a) return -1;\n"
+        "    for (i = 0; i < 7; i++) s.joint[i] = a[i];\n"
+        "    s.contact[0] = a[7];\n"
+        "    s.contact[1] = a[8];\n"
+        "    s.foot_offset[0][0] = a[9];\n"
+        "    s.foot_offset[0][1] = a[10];\n"
+        "    s.foot_offset[1][0] = a[11];\n"
+        "    s.foot_offset[1][1] = a[12];\n"
+        "    s.waist_height = a[13];\n"
+        "    s.com_vel[0] = a[14];\n"
+        "    s.com_vel[1] = a[15];\n"
+        "    return %sstate_step(st, &s, sc, targets);\n"
+        "}\n\n",
+        P, P, P, U, P, P, U, P, P);
+    sb_printf(b,
+        "void %sreset(void) { %sstate_reset(&%sstatic_state); }\n\n"
+        "int %sstep(const %ssensors *s, const %sscales *sc, %sreal targets[%sNUM_TARGETS])\n{\n"
+        "    return %sstate_step(&%sstatic_state, s, sc, targets);\n}\n\n"
+        "int %sstep_array(const %sreal s[%sNUM_SENSORS], const %sscales *sc, %sreal targets[%sNUM_TARGETS])\n{\n"
+        "    return %sstate_step_array(&%sstatic_state, s, sc, targets);\n}\n",
+        P, P, P,
+        P, P, P, P, U, P, P,
+        P, P, U, P, P, U, P, P);
+}
+
+static const char *base_name(const char *path)
+{
+    const char *s = strrchr(path, '/');
+    return s ? s + 1 : path;
+}
+
+static nb_status export_text(const nb_genome *g, const nb_export_options *opt, const char *hname, char **c_text,
+                             char **h_text, char *msg, size_t msg_size)
+{
+    nb_export_options o;
+    gen G;
+    csr c;
+    sbuf bc = {NULL, 0, 0, 0}, bh = {NULL, 0, 0, 0};
+    char hdef[MAX_PREFIX + 16];
+    size_t i;
+    nb_status s;
+    if (opt) o = *opt;
+    else nb_export_options_default(&o);
+    if (!o.prefix) o.prefix = "nbc_";
+    if (nb_genome_num_inputs(g) != NB_CONTROLLER_NUM_INPUTS || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
+                       "export: controller genome must have %d inputs and %d outputs, this one has %d and %d",
+                       NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS, nb_genome_num_inputs(g),
+                       nb_genome_num_outputs(g));
+    if ((s = check_prefix(o.prefix, msg, msg_size)) != NB_OK) return s;
+    if (o.precision != NB_EXPORT_DOUBLE && o.precision != NB_EXPORT_FLOAT)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: precision %d is neither double (0) nor float (1)",
+                       (int)o.precision);
+    if (o.scales && !scales_ok(o.scales))
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
+                       "export: scales (waist_height %g, speed %g, length %g) must be finite and > 0",
+                       o.scales->waist_height, o.scales->speed, o.scales->length);
+    if (!hname) {
+        snprintf(hdef, sizeof hdef, "%scontroller.h", o.prefix);
+        hname = hdef;
+    }
+    for (i = 0; hname[i]; i++)
+        if (hname[i] == '"' || hname[i] == '\\' || hname[i] == '\n')
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: header name '%s' cannot go in an #include", hname);
+    if ((s = csr_build(g, &c, msg, msg_size)) != NB_OK) return s;
+    memset(&G, 0, sizeof G);
+    G.P = o.prefix;
+    for (i = 0; o.prefix[i]; i++) G.U[i] = (char)toupper((unsigned char)o.prefix[i]);
+    G.U[i] = 0;
+    G.flt = o.precision == NB_EXPORT_FLOAT;
+    G.lit = G.flt ? "f" : "";
+    G.expf_ = G.flt ? "expf" : "exp";
+    G.itype = (c.n <= 65535 && c.nc <= 65535) ? "uint16_t" : "int32_t";
+    gen_header(&bh, &G, &c, &o);
+    gen_source(&bc, &G, &c, &o, hname);
+    csr_free(&c);
+    if (bc.oom || bh.oom || !bc.p || !bh.p) {
+        free(bc.p);
+        free(bh.p);
+        return nb_fail(msg, msg_size, NB_ERR_NOMEM, "export: out of memory");
+    }
+    *c_text = bc.p;
+    *h_text = bh.p;
+    return NB_OK;
+}
+
+nb_status nb_controller_export_c_text(const nb_genome *g, const nb_export_options *opt, char **c_text, char **h_text,
+                                      char *msg, size_t msg_size)
+{
+    if (c_text) *c_text = NULL;
+    if (h_text) *h_text = NULL;
+    if (!g || !c_text || !h_text)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_export_c_text: NULL argument");
+    return export_text(g, opt, opt ? opt->header_name : NULL, c_text, h_text, msg, msg_size);
+}
+
+void nb_export_text_free(char *text) { free(text); }
+
+/* ------------------------------------------------------------------ files */
+
+/* Writes text to a fresh temporary file next to path; *tmp receives its (allocated) name. */
+static nb_status write_tmp(const char *path, const char *text, char **tmp, char *msg, size_t msg_size)
+{
+    size_t n = strlen(path) + 32, len = strlen(text);
+    FILE *f;
+    int err;
+    *tmp = (char *)malloc(n);
+    if (!*tmp) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "export: out of memory");
+    snprintf(*tmp, n, "%s.tmp%ld", path, (long)getpid());
+    f = fopen(*tmp, "w");
+    if (!f) {
+        err = errno;
+        free(*tmp);
+        *tmp = NULL;
+        return nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot write '%s': %s", path, strerror(err));
+    }
+    if (fwrite(text, 1, len, f) != len || fflush(f) != 0 || fsync(fileno(f)) != 0) {
+        err = errno;
+        fclose(f);
+        remove(*tmp);
+        free(*tmp);
+        *tmp = NULL;
+        return nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot write '%s': %s", path, strerror(err));
+    }
+    if (fclose(f) != 0) {
+        err = errno;
+        remove(*tmp);
+        free(*tmp);
+        *tmp = NULL;
+        return nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot write '%s': %s", path, strerror(err));
+    }
+    return NB_OK;
+}
+
+nb_status nb_controller_export_c(const nb_genome *g, const char *c_path, const char *h_path,
+                                 const nb_export_options *opt, char *msg, size_t msg_size)
+{
+    char *hp = NULL, *ctext = NULL, *htext = NULL, *ctmp = NULL, *htmp = NULL;
+    const char *hname;
+    nb_status s;
+    int err;
+    if (!g || !c_path || !*c_path)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_export_c: NULL genome or empty source path");
+    if (!h_path || !*h_path) {
+        size_t n = strlen(c_path);
+        hp = (char *)malloc(n + 3);
+        if (!hp) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "export: out of memory");
+        memcpy(hp, c_path, n + 1);
+        if (n > 2 && strcmp(c_path + n - 2, ".c") == 0) hp[n - 1] = 'h';
+        else memcpy(hp + n, ".h", 3);
+        h_path = hp;
+    }
+    if (strcmp(h_path, c_path) == 0) {
+        free(hp);
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: source and header are the same file '%s'", c_path);
+    }
+    hname = opt && opt->header_name ? opt->header_name : base_name(h_path);
+    s = export_text(g, opt, hname, &ctext, &htext, msg, msg_size);
+    if (s == NB_OK) s = write_tmp(h_path, htext, &htmp, msg, msg_size);
+    if (s == NB_OK) s = write_tmp(c_path, ctext, &ctmp, msg, msg_size);
+    if (s == NB_OK && rename(htmp, h_path) != 0) {
+        err = errno;
+        s = nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot write '%s': %s", h_path, strerror(err));
+    }
+    if (s == NB_OK) {
+        free(htmp);
+        htmp = NULL;
+        if (rename(ctmp, c_path) != 0) {
+            err = errno;
+            s = nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot write '%s': %s", c_path, strerror(err));
+        }
+    }
+    if (htmp) remove(htmp);
+    if (ctmp && s != NB_OK) remove(ctmp);
+    free(htmp);
+    free(ctmp);
+    free(ctext);
+    free(htext);
+    free(hp);
+    return s;
+}
