@@ -92,6 +92,7 @@ typedef struct nb_biped_config {
     double linear_damping;     ///< Bullet rigid-body damping (fraction of velocity lost per second)
     double angular_damping;
     double max_servo_speed;    ///< servo target-velocity clamp, rad/s
+    double limit_erp;          ///< joint-limit error reduction per step, (0, 1] (Bullet's stop ERP)
 } nb_biped_config;
 /// Fills cfg with the library's defaults (dt = 0.07/17 s so a 0.07 s control period is 17 steps).
 NB_API void nb_biped_config_default(nb_biped_config *cfg);

@@ -22,6 +22,7 @@
 #include "nb_internal.h"
 
 #include <btBulletDynamicsCommon.h>
+#include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 
 #include <cmath>
 #include <cstdio>
@@ -259,9 +260,35 @@ static nb_status check_config(const nb_biped_config *c, char *msg, size_t msg_si
     NB_CK(std::isfinite(c->torque_scale) && c->torque_scale >= 0 && c->torque_scale <= 100, torque_scale);
     NB_CK(std::isfinite(c->linear_damping) && c->linear_damping >= 0 && c->linear_damping <= 1, linear_damping);
     NB_CK(std::isfinite(c->angular_damping) && c->angular_damping >= 0 && c->angular_damping <= 1, angular_damping);
+    NB_CK(std::isfinite(c->limit_erp) && c->limit_erp > 0 && c->limit_erp <= 1, limit_erp);
     NB_CK(std::isfinite(c->max_servo_speed) && c->max_servo_speed > 0 && c->max_servo_speed <= 1000, max_servo_speed);
 #undef NB_CK
     return NB_OK;
+}
+
+struct NoIsland : public btSimulationIslandManager::IslandCallback {
+    void processIsland(btCollisionObject **, int, btPersistentManifold **, int, int) {}
+};
+
+/* Grows Bullet's pair cache, hash tables, manifold and island arrays to their final sizes before the
+ * first step, so that nb_biped_step never allocates later when legs first touch each other: every
+ * segment is put in one place for one collision pass (every allowed pair then exists), the contacts
+ * found are discarded and the real pose is restored. Deterministic like the rest. */
+static void warm_caches(nb_biped *b)
+{
+    btTransform real[NB_SEG_COUNT], here;
+    here.setIdentity();
+    here.setOrigin(btVector3(0, 0, 0.05));
+    for (int s = 0; s < NB_SEG_COUNT; s++) {
+        real[s] = b->body[s]->getWorldTransform();
+        b->body[s]->setWorldTransform(here);
+    }
+    b->world->performDiscreteCollisionDetection();
+    NoIsland cb;
+    b->world->getSimulationIslandManager()->buildAndProcessIslands(b->disp, b->world, &cb);
+    for (int s = 0; s < NB_SEG_COUNT; s++) b->body[s]->setWorldTransform(real[s]);
+    b->world->performDiscreteCollisionDetection();
+    for (int i = 0; i < b->disp->getNumManifolds(); i++) b->disp->getManifoldByIndexInternal(i)->clearManifold();
 }
 
 static nb_status build(nb_biped *b, char *msg, size_t msg_size)
@@ -370,11 +397,12 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
         double tmax = sp.dof_torque[d] * cfg.torque_scale;
         if (m.axis < 0) {
             btHingeConstraint *h = static_cast<btHingeConstraint *>(b->joint[m.joint]);
-            h->setLimit(lo, hi);
+            h->setLimit(lo, hi, 0.9, cfg.limit_erp);
             h->enableAngularMotor(tmax > 0, 0, tmax * cfg.dt);
         } else {
             btGeneric6DofSpring2Constraint *c = static_cast<btGeneric6DofSpring2Constraint *>(b->joint[m.joint]);
             c->setLimit(3 + m.axis, lo, hi);
+            c->setParam(BT_CONSTRAINT_STOP_ERP, cfg.limit_erp, 3 + m.axis);
             if (tmax > 0) {
                 c->enableMotor(3 + m.axis, true);
                 c->setMaxMotorForce(3 + m.axis, tmax);
@@ -386,6 +414,7 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
     static_cast<btGeneric6DofSpring2Constraint *>(b->joint[J_HIP_R])->setLimit(5, 0, 0);
     static_cast<btGeneric6DofSpring2Constraint *>(b->joint[J_HIP_L])->setLimit(5, 0, 0);
 
+    warm_caches(b);
     for (int d = 0; d < NB_DOF_COUNT; d++) b->target[d] = 0;  /* the standing pose */
     read_angles(b);
     b->waist_z0 = centre[NB_SEG_WAIST].z();
@@ -418,6 +447,7 @@ void nb_biped_config_default(nb_biped_config *cfg)
     cfg->linear_damping = 0.0;
     cfg->angular_damping = 0.05;
     cfg->max_servo_speed = 10.0;
+    cfg->limit_erp = 0.8;
 }
 
 nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_biped **out, char *msg, size_t msg_size)

@@ -1,0 +1,509 @@
+/* The Bullet biped through its C ABI: standing, falling, joint limits, sensors, harness, contacts,
+ * determinism (runs and threads), no allocation while stepping, bad input. */
+#include "neatbiped/biped.h"
+#include "support/alloc_count.h"
+#include "../lib/biped/biped_test.h"
+#include "nb_rng.h"
+
+#include <check.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <string.h>
+
+static nb_biped *make(const char *name, const nb_biped_config *cfg)
+{
+    nb_morph m;
+    nb_biped *b = NULL;
+    char msg[256];
+    ck_assert_msg(nb_morph_from_name(name, &m, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_biped_create(&m, cfg, &b, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_ptr_nonnull(b);
+    return b;
+}
+
+static long steps_for(const nb_biped *b, double secs)
+{
+    return (long)(secs / nb_biped_dt(b) + 0.5);
+}
+
+static void step_ok(nb_biped *b)
+{
+    char msg[256];
+    nb_status st = nb_biped_step(b, msg, sizeof msg);
+    ck_assert_msg(st == NB_OK, "t=%.3f: %s", nb_biped_time(b), msg);
+}
+
+START_TEST(config_default)
+{
+    nb_biped_config c;
+    nb_biped *b;
+    nb_body_spec sp;
+    nb_morph m;
+    char msg[256];
+    nb_biped_config_default(&c);
+    ck_assert_double_eq_tol(c.dt * 17, 0.07, 1e-15);
+    ck_assert_double_eq(c.torque_scale, 1.0);
+    b = make("male-p50", &c);
+    ck_assert_double_eq(nb_biped_dt(b), c.dt);
+    ck_assert_double_eq(nb_biped_time(b), 0.0);
+    ck_assert_int_eq(nb_biped_spec(b, &sp), NB_OK);
+    ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
+    {
+        nb_body_spec sp2;
+        ck_assert_int_eq(nb_body_spec_from_morph(&m, &sp2, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(memcmp(&sp, &sp2, sizeof sp), 0);
+    }
+    nb_biped_destroy(b);
+    nb_biped_destroy(NULL);
+}
+END_TEST
+
+/* The standing pose built: segment lengths stack up, total mass = the spec's. */
+START_TEST(standing_geometry)
+{
+    nb_biped *b = make("female-p50", NULL);
+    nb_body_spec sp;
+    double p[3], q[4], com[3], vel[3], a[NB_DOF_COUNT], sum = 0, sumz = 0;
+    int s, d;
+    nb_biped_spec(b, &sp);
+    for (s = 0; s < NB_SEG_COUNT; s++) {
+        ck_assert_int_eq(nb_biped_segment_pose(b, (nb_segment)s, p, q), NB_OK);
+        ck_assert_double_eq_tol(q[3], 1.0, 1e-12);
+        sum += sp.seg_mass[s];
+        sumz += sp.seg_mass[s] * p[2];
+    }
+    nb_biped_segment_pose(b, NB_SEG_TRUNK, p, q);
+    ck_assert_double_eq_tol(p[2] + sp.seg_size[NB_SEG_TRUNK][2] / 2, 0.001 + sp.stature, 1e-9);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_L, p, q);
+    ck_assert_double_eq_tol(p[2], 0.001 + sp.seg_size[NB_SEG_FOOT_L][2] / 2, 1e-12);
+    ck_assert_double_eq_tol(p[1], sp.hip_offset, 1e-12);
+    nb_biped_segment_pose(b, NB_SEG_THIGH_R, p, q);
+    ck_assert_double_eq_tol(p[1], -sp.hip_offset, 1e-12);
+    ck_assert_double_eq_tol(sum, sp.total_mass, 1e-12);
+    ck_assert_int_eq(nb_biped_com(b, com, vel), NB_OK);
+    ck_assert_double_eq_tol(com[2], sumz / sum, 1e-12);
+    ck_assert_double_eq_tol(vel[0], 0, 1e-15);
+    ck_assert_int_eq(nb_biped_joint_angles(b, a), NB_OK);
+    for (d = 0; d < NB_DOF_COUNT; d++) ck_assert_double_eq_tol(a[d], 0, 1e-12);
+    nb_biped_destroy(b);
+}
+END_TEST
+
+static void stand_for(const char *name, double secs)
+{
+    nb_biped *b = make(name, NULL);
+    nb_biped_sensors s;
+    double z0, zmin = 1e9, zmax = -1e9, gapmax = 0;
+    long i, n = steps_for(b, secs);
+    nb_biped_sensors_get(b, &s);
+    z0 = s.waist_height;
+    for (i = 0; i < n; i++) {
+        step_ok(b);
+        nb_biped_sensors_get(b, &s);
+        if (s.waist_height < zmin) zmin = s.waist_height;
+        if (s.waist_height > zmax) zmax = s.waist_height;
+        if (nb_biped_joint_gap(b) > gapmax) gapmax = nb_biped_joint_gap(b);
+    }
+    ck_assert_double_ge(nb_biped_time(b), secs - 1e-9);
+    ck_assert_msg(zmin > 0.95 * z0 && zmax < 1.05 * z0, "%s: waist %.4f..%.4f, start %.4f", name, zmin, zmax, z0);
+    ck_assert_msg(gapmax < 0.01, "%s: joint gap %.4f m", name, gapmax);
+    ck_assert_double_eq(s.contact[0], -1.0);
+    ck_assert_double_eq(s.contact[1], -1.0);
+    nb_biped_destroy(b);
+}
+
+START_TEST(stands_10s)
+{
+    static const char *names[] = {"male-p50", "female-p50", "female-p5", "male-p95", "male-h5-w95-b95", "female-h95-w5-b5"};
+    stand_for(names[_i], 10.0);
+}
+END_TEST
+
+START_TEST(falls_without_torque)
+{
+    nb_biped_config c;
+    nb_biped *b;
+    nb_biped_sensors s;
+    double z0;
+    long i, n, fell = -1;
+    nb_biped_config_default(&c);
+    c.torque_scale = 0;
+    b = make("male-p50", &c);
+    nb_biped_sensors_get(b, &s);
+    z0 = s.waist_height;
+    n = steps_for(b, 5.0);
+    for (i = 0; i < n && fell < 0; i++) {
+        step_ok(b);
+        nb_biped_sensors_get(b, &s);
+        if (s.waist_height < 0.5 * z0) fell = i;
+    }
+    ck_assert_msg(fell > 0, "a limp biped did not fall in 5 s (waist %.3f of %.3f)", s.waist_height, z0);
+    ck_assert_msg(fell * nb_biped_dt(b) > 0.2, "fell implausibly fast: %ld steps", fell);
+    nb_biped_destroy(b);
+}
+END_TEST
+
+/* Every joint driven to its extremes (harness on so the body stays up): angles stay within range. */
+START_TEST(joint_limits_hold)
+{
+    nb_biped *b = make("male-p50", NULL);
+    nb_body_spec sp;
+    double a[NB_DOF_COUNT], over = 0;
+    int phase, d, worst = -1;
+    long i;
+    const double tol = 0.05;
+    nb_biped_spec(b, &sp);
+    ck_assert_int_eq(nb_biped_set_harness(b, 1.0), NB_OK);
+    for (phase = 0; phase < 4; phase++) {
+        double u[NB_CTRL_COUNT];
+        for (d = 0; d < NB_CTRL_COUNT; d++) u[d] = (phase & 1) ? 1.0 : 0.0;
+        ck_assert_int_eq(nb_biped_set_targets(b, u), NB_OK);
+        for (d = 0; d < NB_DOF_COUNT; d++) {
+            if (d == NB_DOF_HIP_R_CORONAL || d == NB_DOF_HIP_R_SAGITTAL || d == NB_DOF_KNEE_R || d == NB_DOF_SPINE_TRANSVERSE ||
+                d == NB_DOF_HIP_L_CORONAL || d == NB_DOF_HIP_L_SAGITTAL || d == NB_DOF_KNEE_L)
+                continue;
+            /* beyond the range: the target is clamped to it */
+            ck_assert_int_eq(nb_biped_set_dof_target(b, (nb_dof)d, (phase & 2) ? 10.0 : -10.0), NB_OK);
+        }
+        for (i = 0; i < steps_for(b, 1.5); i++) {
+            step_ok(b);
+            nb_biped_joint_angles(b, a);
+            for (d = 0; d < NB_DOF_COUNT; d++) {
+                double o = a[d] < sp.dof_range[d][0] ? sp.dof_range[d][0] - a[d]
+                         : a[d] > sp.dof_range[d][1] ? a[d] - sp.dof_range[d][1] : 0;
+                if (o > over) { over = o; worst = d; }
+            }
+        }
+        /* the controlled joints reached (near) their extreme */
+        if (phase & 1) ck_assert_double_gt(a[NB_DOF_KNEE_R], sp.dof_range[NB_DOF_KNEE_R][1] - 0.15);
+        else ck_assert_double_lt(a[NB_DOF_KNEE_L], 0.05);
+    }
+    ck_assert_msg(over < tol, "joint %s went %.4f rad outside its range", nb_dof_name((nb_dof)worst), over);
+    nb_biped_destroy(b);
+}
+END_TEST
+
+START_TEST(targets_map)
+{
+    nb_biped *b = make("female-p50", NULL);
+    nb_body_spec sp;
+    double t[NB_DOF_COUNT];
+    double u[NB_CTRL_COUNT] = {0.1, 0.9, 0.5, 0.0, 1.0, 0.3, 0.7};
+    double bad[NB_CTRL_COUNT] = {0.5, 0.5, NAN, 0.5, 0.5, 0.5, 0.5};
+    nb_biped_spec(b, &sp);
+    ck_assert_int_eq(nb_biped_dof_targets(b, t), NB_OK);
+    ck_assert_double_eq(t[NB_DOF_KNEE_R], 0.0);
+    ck_assert_int_eq(nb_biped_set_targets(b, u), NB_OK);
+    ck_assert_int_eq(nb_biped_dof_targets(b, t), NB_OK);
+    ck_assert_double_eq_tol(t[NB_DOF_SPINE_TRANSVERSE], sp.dof_range[NB_DOF_SPINE_TRANSVERSE][0], 1e-12);
+    ck_assert_double_eq_tol(t[NB_DOF_HIP_R_CORONAL], sp.dof_range[NB_DOF_HIP_R_CORONAL][1], 1e-12);
+    ck_assert_double_eq_tol(t[NB_DOF_HIP_R_SAGITTAL], 0.0, 1e-12);
+    ck_assert_double_eq_tol(t[NB_DOF_KNEE_R], 0.0, 1e-12);
+    ck_assert_double_eq_tol(t[NB_DOF_HIP_L_CORONAL], 3.14159265358979323846 / 24, 1e-12);
+    ck_assert_double_eq_tol(t[NB_DOF_HIP_L_SAGITTAL], -3.14159265358979323846 / 16 * 0.5, 1e-12);
+    ck_assert_double_eq_tol(t[NB_DOF_KNEE_L], 0.75 * 3 * 3.14159265358979323846 / 4, 1e-12);
+    /* NaN refused, nothing changed */
+    ck_assert_int_eq(nb_biped_set_targets(b, bad), NB_ERR_INVALID_ARG);
+    {
+        double t2[NB_DOF_COUNT];
+        nb_biped_dof_targets(b, t2);
+        ck_assert_int_eq(memcmp(t, t2, sizeof t), 0);
+    }
+    ck_assert_int_eq(nb_biped_set_targets(b, NULL), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_targets(NULL, u), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_KNEE_R, NAN), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, (nb_dof)15, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_harness(b, -0.01), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_harness(b, 1.01), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_harness(b, NAN), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_harness(b, 0.5), NB_OK);
+    nb_biped_destroy(b);
+}
+END_TEST
+
+/* Random controller outputs every 0.07 s for 8 s, no harness: every sensor stays in range. */
+START_TEST(sensors_in_range)
+{
+    nb_biped *b = make("male-p50", NULL);
+    nb_rng r;
+    nb_biped_sensors s;
+    long i, n = steps_for(b, 8.0);
+    int k, contacts_seen[2] = {0, 0}, airborne_seen = 0;
+    nb_rng_seed(&r, 42 + (uint64_t)_i, 0);
+    for (i = 0; i < n; i++) {
+        if (i % 17 == 0) {
+            double u[NB_CTRL_COUNT];
+            for (k = 0; k < NB_CTRL_COUNT; k++) u[k] = nb_rng_uniform(&r);
+            ck_assert_int_eq(nb_biped_set_targets(b, u), NB_OK);
+        }
+        step_ok(b);
+        ck_assert_int_eq(nb_biped_sensors_get(b, &s), NB_OK);
+        for (k = 0; k < NB_CTRL_COUNT; k++) ck_assert(s.joint[k] >= -1.0 && s.joint[k] <= 1.0);
+        for (k = 0; k < 2; k++) {
+            ck_assert(s.contact[k] == -1.0 || s.contact[k] == 1.0);
+            if (s.contact[k] < 0) contacts_seen[k]++; else airborne_seen++;
+            ck_assert(isfinite(s.foot_offset[k][0]) && fabs(s.foot_offset[k][0]) < 2.0);
+            ck_assert(isfinite(s.foot_offset[k][1]) && fabs(s.foot_offset[k][1]) < 2.0);
+        }
+        ck_assert(isfinite(s.waist_height) && s.waist_height > 0 && s.waist_height < 1.5);
+        ck_assert(isfinite(s.com_vel[0]) && fabs(s.com_vel[0]) < 10.0);
+        ck_assert(isfinite(s.com_vel[1]) && fabs(s.com_vel[1]) < 10.0);
+    }
+    ck_assert_int_gt(contacts_seen[0] + contacts_seen[1], 0);
+    ck_assert_int_gt(airborne_seen, 0);
+    nb_biped_destroy(b);
+}
+END_TEST
+
+/* Lifting the right foot (knee flexed, harness on) is seen by the contact sensor; the left stays down. */
+START_TEST(contact_sensor)
+{
+    nb_biped *b = make("male-p50", NULL);
+    nb_biped_sensors s;
+    int c[2];
+    long i;
+    nb_biped_set_harness(b, 1.0);
+    for (i = 0; i < 50; i++) step_ok(b);
+    nb_biped_sensors_get(b, &s);
+    ck_assert_double_eq(s.contact[0], -1.0);
+    ck_assert_double_eq(s.contact[1], -1.0);
+    nb_biped_set_dof_target(b, NB_DOF_KNEE_R, 1.2);
+    for (i = 0; i < steps_for(b, 0.6); i++) step_ok(b);
+    nb_biped_sensors_get(b, &s);
+    nb_biped_contacts(b, c);
+    ck_assert_double_eq(s.contact[0], 1.0);
+    ck_assert_double_eq(s.contact[1], -1.0);
+    ck_assert_int_eq(c[0], 0);
+    ck_assert_int_eq(c[1], 1);
+    /* the lifted right foot is to the right of (and behind) the CoM */
+    ck_assert_double_lt(s.foot_offset[0][1], -0.03);
+    ck_assert_double_gt(s.foot_offset[1][1], 0.03);
+    ck_assert_double_lt(s.foot_offset[0][0], s.foot_offset[1][0] - 0.05);
+    nb_biped_destroy(b);
+}
+END_TEST
+
+/* Harness: pulls the CoM forward toward v_d and holds a limp body up; off at h_s = 0. */
+START_TEST(harness_supports)
+{
+    nb_biped_config c;
+    nb_biped *b;
+    nb_biped_sensors s;
+    double z0;
+    long i;
+    nb_biped_config_default(&c);
+    c.torque_scale = 0;
+    b = make("male-p50", &c);
+    nb_biped_sensors_get(b, &s);
+    z0 = s.waist_height;
+    ck_assert_int_eq(nb_biped_set_harness(b, 1.0), NB_OK);
+    for (i = 0; i < steps_for(b, 3.0); i++) step_ok(b);
+    nb_biped_sensors_get(b, &s);
+    ck_assert_msg(s.waist_height > 0.8 * z0, "harnessed limp body sank to %.3f of %.3f", s.waist_height, z0);
+    ck_assert_double_gt(s.com_vel[0], 0.05);
+    nb_biped_destroy(b);
+}
+END_TEST
+
+static uint64_t random_run(const char *name, uint64_t seed, double secs, double hs)
+{
+    nb_biped *b = make(name, NULL);
+    nb_rng r;
+    long i, n = steps_for(b, secs);
+    uint64_t h;
+    nb_rng_seed(&r, seed, 1);
+    nb_biped_set_harness(b, hs);
+    for (i = 0; i < n; i++) {
+        if (i % 17 == 0) {
+            double u[NB_CTRL_COUNT];
+            int k;
+            for (k = 0; k < NB_CTRL_COUNT; k++) u[k] = nb_rng_uniform(&r);
+            nb_biped_set_targets(b, u);
+        }
+        if (nb_biped_step(b, NULL, 0) != NB_OK) break;
+    }
+    h = nb_biped_state_hash(b);
+    nb_biped_destroy(b);
+    return h;
+}
+
+START_TEST(deterministic_runs)
+{
+    uint64_t a = random_run("male-p50", 7, 3.0, 0.5);
+    uint64_t b = random_run("male-p50", 7, 3.0, 0.5);
+    uint64_t c = random_run("male-p50", 8, 3.0, 0.5);
+    uint64_t d = random_run("female-p50", 7, 3.0, 0.5);
+    ck_assert_uint_eq(a, b);
+    ck_assert_uint_ne(a, c);
+    ck_assert_uint_ne(a, d);
+}
+END_TEST
+
+struct job { uint64_t seed; uint64_t hash; };
+
+static void *thread_run(void *p)
+{
+    struct job *j = p;
+    j->hash = random_run("female-p50", j->seed, 3.0, 0.3);
+    return NULL;
+}
+
+START_TEST(deterministic_threads)
+{
+    struct job j[2] = {{11, 0}, {11, 0}};
+    pthread_t t[2];
+    uint64_t serial = random_run("female-p50", 11, 3.0, 0.3);
+    ck_assert_int_eq(pthread_create(&t[0], NULL, thread_run, &j[0]), 0);
+    ck_assert_int_eq(pthread_create(&t[1], NULL, thread_run, &j[1]), 0);
+    pthread_join(t[0], NULL);
+    pthread_join(t[1], NULL);
+    ck_assert_uint_eq(j[0].hash, serial);
+    ck_assert_uint_eq(j[1].hash, serial);
+}
+END_TEST
+
+/* nb_biped_step allocates nothing once Bullet's arrays have settled (steps 100..1100), counting both
+ * the library's own malloc calls (--wrap) and Bullet's btAlignedAlloc calls (custom hook). */
+START_TEST(step_no_alloc)
+{
+    nb_biped *b;
+    long i, a0, b0;
+    nb_rng r;
+    nb_status bad = NB_OK;
+    nb_biped_test_count_bullet_allocs();
+    b = make("male-p50", NULL);
+    nb_rng_seed(&r, 3, 0);
+    nb_biped_set_harness(b, 0.8);
+    for (i = 0; i < 100; i++) step_ok(b);
+    a0 = nb_test_alloc_count();
+    b0 = nb_biped_test_bullet_allocs();
+    /* no ck_assert inside the loop: Check's own bookkeeping allocates */
+    for (i = 0; i < 1000 && bad == NB_OK; i++) {
+        nb_biped_sensors s;
+        if (i % 17 == 0) {
+            double u[NB_CTRL_COUNT];
+            int k;
+            for (k = 0; k < NB_CTRL_COUNT; k++) u[k] = 0.3 + 0.4 * nb_rng_uniform(&r);
+            nb_biped_set_targets(b, u);
+        }
+        bad = nb_biped_step(b, NULL, 0);
+        nb_biped_sensors_get(b, &s);
+        (void)nb_biped_state_hash(b);
+    }
+    a0 = nb_test_alloc_count() - a0;
+    b0 = nb_biped_test_bullet_allocs() - b0;
+    ck_assert_int_eq(bad, NB_OK);
+    ck_assert_msg(a0 == 0 && b0 == 0, "%ld allocations (%ld by Bullet) in 1000 steps", a0, b0);
+    ck_assert_int_gt(nb_biped_test_bullet_allocs(), 0); /* the hook does count */
+    nb_biped_destroy(b);
+}
+END_TEST
+
+START_TEST(bad_input)
+{
+    nb_morph m;
+    nb_biped_config c;
+    nb_biped *b = (nb_biped *)&m;
+    char msg[256];
+    ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
+    nb_biped_config_default(&c);
+    c.dt = NAN;
+    ck_assert_int_eq(nb_biped_create(&m, &c, &b, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_null(b);
+    ck_assert_ptr_nonnull(strstr(msg, "dt"));
+    nb_biped_config_default(&c);
+    c.solver_iterations = 0;
+    ck_assert_int_eq(nb_biped_create(&m, &c, &b, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "solver_iterations"));
+    nb_biped_config_default(&c);
+    c.torque_scale = -1;
+    ck_assert_int_eq(nb_biped_create(&m, &c, &b, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "torque_scale"));
+    m.height_m = -1.75;
+    ck_assert_int_eq(nb_biped_create(&m, NULL, &b, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "height_m"));
+    m.height_m = NAN;
+    ck_assert_int_eq(nb_biped_create(&m, NULL, &b, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_create(NULL, NULL, &b, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_step(NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_sensors_get(NULL, NULL), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_segment_pose(NULL, NB_SEG_TRUNK, NULL, NULL), NB_ERR_INVALID_ARG);
+    ck_assert_uint_eq(nb_biped_state_hash(NULL), 0);
+}
+END_TEST
+
+/* Out of memory in nb_biped_create (the library's own allocation) is reported and leaks nothing. */
+START_TEST(create_oom)
+{
+    nb_morph m;
+    nb_biped *b = (nb_biped *)&m;
+    char msg[256];
+    nb_status st;
+    ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
+    nb_test_alloc_fail_after(1);
+    st = nb_biped_create(&m, NULL, &b, msg, sizeof msg);
+    nb_test_alloc_fail_after(0);
+    ck_assert_int_eq(st, NB_ERR_NOMEM);
+    ck_assert_ptr_null(b);
+    ck_assert_ptr_nonnull(strstr(msg, "memory"));
+}
+END_TEST
+
+/* A servo far too stiff for the step size is not hidden: the divergence is reported with a message. */
+START_TEST(instability_reported)
+{
+    nb_biped_config c;
+    nb_biped *b;
+    char msg[256] = "";
+    long i;
+    nb_status st = NB_OK;
+    nb_biped_config_default(&c);
+    c.torque_scale = 100; /* 100x the body's torque limits */
+    c.pd_gain = 1000;
+    c.max_servo_speed = 1000;
+    c.dt = 0.02;
+    c.solver_iterations = 1;
+    b = make("female-p5", &c);
+    for (i = 0; i < 2000 && st == NB_OK; i++) {
+        double u[NB_CTRL_COUNT];
+        int k;
+        for (k = 0; k < NB_CTRL_COUNT; k++) u[k] = (i / 3) % 2 ? 1.0 : 0.0;
+        nb_biped_set_targets(b, u);
+        st = nb_biped_step(b, msg, sizeof msg);
+    }
+    ck_assert_int_eq(st, NB_ERR_UNSTABLE);
+    ck_assert_msg(strstr(msg, "t=") != NULL && strstr(msg, "joint") != NULL, "message: %s", msg);
+    nb_biped_destroy(b);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("biped");
+    TCase *tc = tcase_create("biped");
+    SRunner *sr;
+    int failed;
+    tcase_set_timeout(tc, 600);
+    tcase_add_test(tc, config_default);
+    tcase_add_test(tc, standing_geometry);
+    tcase_add_loop_test(tc, stands_10s, 0, 6);
+    tcase_add_test(tc, falls_without_torque);
+    tcase_add_test(tc, joint_limits_hold);
+    tcase_add_test(tc, targets_map);
+    tcase_add_loop_test(tc, sensors_in_range, 0, 3);
+    tcase_add_test(tc, contact_sensor);
+    tcase_add_test(tc, harness_supports);
+    tcase_add_test(tc, deterministic_runs);
+    tcase_add_test(tc, deterministic_threads);
+    tcase_add_test(tc, step_no_alloc);
+    tcase_add_test(tc, bad_input);
+    tcase_add_test(tc, create_oom);
+    tcase_add_test(tc, instability_reported);
+    suite_add_tcase(s, tc);
+    sr = srunner_create(s);
+    srunner_run_all(sr, CK_NORMAL);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed ? 1 : 0;
+}
