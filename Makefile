@@ -51,10 +51,17 @@ WRAP := -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc -Wl,--wrap=free
 STATIC := $(BUILD)/lib/libneatbiped.a
 SHARED := $(BUILD)/lib/libneatbiped.so.$(VERSION)
 
-.PHONY: all lib programs test check-test py-test asan-test bench demo install uninstall clean
+# Debian packages the build and the tests need (run as root, or with sudo available).
+DEB_PACKAGES := build-essential pkg-config libbullet-dev libcjson-dev check libsubunit-dev swig python3-dev python3-venv
+
+.PHONY: deps all lib programs test check-test py-test asan-test bench demo install uninstall clean
 .DELETE_ON_ERROR:
 
 all: lib programs
+
+deps:
+	@SUDO=; [ "$$(id -u)" -eq 0 ] || SUDO=sudo; \
+	 $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $(DEB_PACKAGES)
 
 lib: $(STATIC) $(SHARED)
 

@@ -109,6 +109,10 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
                 {"harness_lateral", &tmp.biped.harness_lateral, NULL},
                 {"harness_vertical", &tmp.biped.harness_vertical, NULL},
                 {"harness_torsional", &tmp.biped.harness_torsional, NULL},
+                {"torque_scale", &tmp.biped.torque_scale, NULL},
+                {"linear_damping", &tmp.biped.linear_damping, NULL},
+                {"angular_damping", &tmp.biped.angular_damping, NULL},
+                {"max_servo_speed", &tmp.biped.max_servo_speed, NULL},
             };
             s = read_fields(bp, "trial.biped", g, sizeof g / sizeof g[0], msg, msg_size);
         }
@@ -127,10 +131,12 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
     n = (size_t)snprintf(buf, sizeof buf,
         "{\"duration_s\":%.17g,\"control_period_s\":%.17g,\"k_d\":%.17g,\"epsilon\":%.17g,\"fall_fraction\":%.17g,"
         "\"harness_gens\":%d,\"biped\":{\"dt\":%.17g,\"solver_iterations\":%d,\"friction\":%.17g,\"pd_gain\":%.17g,"
-        "\"harness_lateral\":%.17g,\"harness_vertical\":%.17g,\"harness_torsional\":%.17g}}",
+        "\"harness_lateral\":%.17g,\"harness_vertical\":%.17g,\"harness_torsional\":%.17g,"
+        "\"torque_scale\":%.17g,\"linear_damping\":%.17g,\"angular_damping\":%.17g,\"max_servo_speed\":%.17g}}",
         cfg->duration_s, cfg->control_period_s, cfg->k_d, cfg->epsilon, cfg->fall_fraction, cfg->harness_gens,
         cfg->biped.dt, cfg->biped.solver_iterations, cfg->biped.friction, cfg->biped.pd_gain,
-        cfg->biped.harness_lateral, cfg->biped.harness_vertical, cfg->biped.harness_torsional);
+        cfg->biped.harness_lateral, cfg->biped.harness_vertical, cfg->biped.harness_torsional,
+        cfg->biped.torque_scale, cfg->biped.linear_damping, cfg->biped.angular_damping, cfg->biped.max_servo_speed);
     *json = (char *)malloc(n + 1);
     if (!*json) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_config_to_json: out of memory");
     memcpy(*json, buf, n + 1);

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# make demo: a short evolution of the default morphology (ends within a few minutes on 2 cores),
+# then a replay of its champion and of the shipped walkers under data/champions/.
+set -euo pipefail
+BUILD=${1:-build}
+OUT=$BUILD/demo-run
+rm -rf "$OUT"
+echo "== evolve: female-p50, population 96, 12 generations, 8 s trials, harness fading over 10 generations"
+"$BUILD/bin/evolve" --morph female-p50 --pop 96 --gens 12 --trial-seconds 8 --harness-gens 10 --seed 1 --out "$OUT"
+echo "== replay of the demo's champion (harness off)"
+"$BUILD/bin/replay" "$OUT/champion.json" --morph female-p50 --seconds 8
+shopt -s nullglob
+for c in data/champions/*.json; do
+  m=$(sed -n 's/.*"morph": *"\([^"]*\)".*/\1/p' "$c" | head -n 1)
+  echo "== replay of the shipped walker $c (morph ${m:-female-p50}, harness off)"
+  "$BUILD/bin/replay" "$c" --morph "${m:-female-p50}"
+done
