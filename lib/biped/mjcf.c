@@ -43,7 +43,7 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
             nb_version(), m->name, m->sex == NB_SEX_MALE ? "male" : "female", m->height_m, m->mass_kg, m->breadth_m);
     fprintf(f, "<mujoco model=\"neatbiped-%s\">\n", m->name);
     fprintf(f, "  <compiler angle=\"radian\" autolimits=\"true\"/>\n");
-    fprintf(f, "  <option timestep=\"%.12g\" gravity=\"0 0 -9.81\" iterations=\"%d\"/>\n", cfg->dt, cfg->solver_iterations);
+    fprintf(f, "  <option timestep=\"%.12g\" gravity=\"0 0 -9.81\" iterations=\"%d\" integrator=\"implicitfast\"/>\n", cfg->dt, cfg->solver_iterations);
     fprintf(f, "  <default>\n    <geom friction=\"%.6g 0.005 0.0001\" condim=\"3\"/>\n  </default>\n", cfg->friction);
     fprintf(f, "  <worldbody>\n");
     /* collision: torso only with the floor; a leg with the floor and the other leg */
@@ -72,7 +72,8 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
         fprintf(f, "          </body>\n        </body>\n      </body>\n");
     }
     fprintf(f, "    </body>\n  </worldbody>\n");
-    /* position servos: full torque at 0.05 rad of error, damping kp / pd_gain (the Bullet servo's time constant) */
+    /* position servos: full torque at 0.05 rad of error, damping kp / pd_gain (the Bullet servo's time
+     * constant); the implicitfast integrator treats that damping implicitly (explicit Euler falls over) */
     fprintf(f, "  <actuator>\n");
     for (d = 0; d < NB_DOF_COUNT; d++) {
         double T = sp->dof_torque[d] * cfg->torque_scale, kp = T / 0.05;
