@@ -11,7 +11,8 @@
  * Pooled (two or more networks): counts are summed over the networks, and random network r of
  * the pool is the sum of random network r of every network; p, z are computed on the sums.
  * --draw DIR writes every significant motif as DIR/<net>_s<size>_c<id>.svg and .dot, labelled
- * with its p-value like the paper's Fig. 7 (<net> = net<i> or pooled). Self-loops are dropped. */
+ * with its p-value like the paper's Fig. 7 (<net> = net<i> or pooled). Self-loops are dropped.
+ * motifs --classes prints the table of class ids (tests/vectors/motif_classes.tsv). */
 #include "neatbiped/io.h"
 #include "neatbiped/motif.h"
 
@@ -28,7 +29,27 @@
 static void usage(FILE *f)
 {
     fprintf(f, "usage: motifs GENOME... [--size 3|4] [--random N] [--seed S] [--switches K] [--threads T]\n"
-               "              [--induced|--noninduced] [--null mutual|degree] [--json] [--draw DIR] [--edges]\n");
+               "              [--induced|--noninduced] [--null mutual|degree] [--json] [--draw DIR] [--edges]\n"
+               "       motifs --classes    (the table of class ids, codes and igraph isoclasses)\n");
+}
+
+/* The class table (also committed as tests/vectors/motif_classes.tsv). */
+static int list_classes(void)
+{
+    int size, id, i, j;
+    printf("# size\tclass\tcode\tigraph_isoclass\tedges\tmutual\tedge list (canonical labelling)\n");
+    for (size = 3; size <= 4; size++)
+        for (id = 0; id < nb_motif_num_classes(size); id++) {
+            nb_motif_class c;
+            const char *sep = "";
+            nb_motif_class_info(size, id, &c);
+            printf("%d\t%d\t%u\t%d\t%d\t%d\t", size, id, (unsigned)c.code, c.igraph_isoclass, c.num_edges, c.num_mutual);
+            for (i = 0; i < size; i++)
+                for (j = 0; j < size; j++)
+                    if (c.code >> (i * size + j) & 1u) { printf("%s%d>%d", sep, i, j); sep = " "; }
+            printf("\n");
+        }
+    return 0;
 }
 
 static int parse_int(const char *opt, const char *s, long lo, long hi, long *out)
@@ -188,6 +209,7 @@ int main(int argc, char **argv)
         const char *a = argv[i];
         int has = i + 1 < argc;
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); free(files); return 0; }
+        else if (!strcmp(a, "--classes")) { rc = list_classes(); free(files); return rc; }
         else if (!strcmp(a, "--json")) json = 1;
         else if (!strcmp(a, "--edges")) edges = 1;
         else if (!strcmp(a, "--induced")) cfg.induced = 1;

@@ -169,6 +169,28 @@ START_TEST(test_cli_genome_and_errors)
 }
 END_TEST
 
+/* the committed class table is what the library says */
+START_TEST(test_cli_classes_table)
+{
+    char cmd[512], *out, *want;
+    FILE *f = fopen("tests/vectors/motif_classes.tsv", "rb");
+    long n;
+    ck_assert_msg(f != NULL, "run from the repository root");
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    want = (char *)calloc((size_t)n + 1, 1);
+    ck_assert_int_eq((long)fread(want, 1, (size_t)n, f), n);
+    fclose(f);
+    snprintf(cmd, sizeof cmd, "%s/motifs --classes", bin());
+    ck_assert_int_eq(run(cmd, &out), 0);
+    ck_assert_str_eq(out, want);
+    ck_assert_ptr_nonnull(strstr(out, "\n3\t4\t38\t7\t3\t0\t0>1 0>2 1>2\n")); /* FFL */
+    free(out);
+    free(want);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("motif_cli");
@@ -179,6 +201,7 @@ int main(void)
     tcase_set_timeout(tc, 600);
     tcase_add_test(tc, test_cli_json_draw_pool);
     tcase_add_test(tc, test_cli_genome_and_errors);
+    tcase_add_test(tc, test_cli_classes_table);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);
