@@ -34,7 +34,7 @@ typedef struct {
     pthread_mutex_t lock;
     nb_trial_result *res;
     nb_status err;
-    char errmsg[MSG + 64];
+    char errmsg[MSG + 128];
 } eval_job;
 
 static volatile sig_atomic_t g_stop;
@@ -82,7 +82,7 @@ static nb_status evaluate(const nb_pop *pop, const nb_morph *m, const nb_trial_c
     eval_worker(&j);
     for (t = 1; t < nt; t++) pthread_join(th[t], NULL);
     pthread_mutex_destroy(&j.lock);
-    if (j.err != NB_OK) snprintf(msg, msg_size, "%s", j.errmsg);
+    if (j.err != NB_OK) snprintf(msg, msg_size, "%.400s", j.errmsg);
     return j.err;
 }
 

@@ -3,6 +3,7 @@
 #include <check.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -105,10 +106,15 @@ START_TEST(test_controller_matches_two_networks)
     nb_net_state_set_side_bias(nL, -1.0);
     for (k = 0; k < 5; k++) {
         const double *oR, *oL;
+        nb_status rc;
+        long after;
         s.com_vel[0] += 0.1;
+        /* no Check assertion between the two counts: Check itself allocates when it records one */
         before = nb_test_alloc_count();
-        ck_assert_int_eq(nb_controller_step(st, &s, t), NB_OK);
-        ck_assert_int_eq(nb_test_alloc_count(), before);   /* a tick never allocates */
+        rc = nb_controller_step(st, &s, t);
+        after = nb_test_alloc_count();
+        ck_assert_int_eq(rc, NB_OK);
+        ck_assert_int_eq(after, before);   /* a tick never allocates */
         nb_controller_inputs(&sc, &s, 0, inR);
         nb_controller_inputs(&sc, &s, 1, inL);
         nb_net_step(nR, inR);
