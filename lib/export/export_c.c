@@ -12,6 +12,7 @@
  * float mode the weight is first rounded to float and printed with 9 digits, which reads back as
  * that float. */
 #include "neatbiped/export.h"
+#include "neatbiped/net.h"
 #include "nb_internal.h"
 
 #include <ctype.h>
@@ -24,6 +25,107 @@
 #include <unistd.h>
 
 #define FIRST (2 + NB_CONTROLLER_NUM_INPUTS) /* first non-input neuron */
+
+/* ------------------------------------------------------------------ the library's sigmoid
+ * The double export must use exactly the exponential lib/net uses. Two are known: libm's exp and
+ * the inline polynomial of lib/net/net.c (fast_exp), copied here verbatim as a macro so that the
+ * probe below and the emitted text are the same code. nb_controller_export_c probes the library
+ * (a small compiled net, public API) and emits the one that matches it bit for bit; if neither
+ * does, it refuses rather than emit a controller that would differ. */
+#define POLY_EXP_BODY                                                                    \
+    {                                                                                    \
+        const double shift = 6755399441055744.0;                                        \
+        const double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10; \
+        double t, kd, r, p, scale;                                                       \
+        int64_t k, bits;                                                                 \
+        x = x > 708.0 ? 708.0 : x < -708.0 ? -708.0 : x;                                 \
+        t = x * 1.4426950408889634 + shift;                                              \
+        kd = t - shift;                                                                  \
+        memcpy(&bits, &t, sizeof bits);                                                  \
+        k = bits - (int64_t)0x4338000000000000LL;                                        \
+        r = (x - kd * ln2_hi) - kd * ln2_lo;                                             \
+        p = 1.0 / 6227020800.0;                                                          \
+        p = p * r + 1.0 / 479001600.0;                                                   \
+        p = p * r + 1.0 / 39916800.0;                                                    \
+        p = p * r + 1.0 / 3628800.0;                                                     \
+        p = p * r + 1.0 / 362880.0;                                                      \
+        p = p * r + 1.0 / 40320.0;                                                       \
+        p = p * r + 1.0 / 5040.0;                                                        \
+        p = p * r + 1.0 / 720.0;                                                         \
+        p = p * r + 1.0 / 120.0;                                                         \
+        p = p * r + 1.0 / 24.0;                                                          \
+        p = p * r + 1.0 / 6.0;                                                           \
+        p = p * r + 0.5;                                                                 \
+        p = p * r + 1.0;                                                                 \
+        p = p * r + 1.0;                                                                 \
+        bits = (k + 1023) << 52;                                                         \
+        memcpy(&scale, &bits, sizeof scale);                                             \
+        return p * scale;                                                                \
+    }
+#define STR_(...) #__VA_ARGS__
+#define STR(...) STR_(__VA_ARGS__)
+
+static double poly_exp(double x) POLY_EXP_BODY
+static const char poly_exp_text[] = STR(POLY_EXP_BODY);
+
+typedef enum sig_kind { SIG_LIBM = 0, SIG_POLY = 1 } sig_kind;
+
+/* Which exponential does nb_net_step use? Steps a 1-input, 1-output net over sums in [-60, 60]
+ * (plus the clamp region) and compares its outputs with both candidates, bit for bit. */
+static nb_status probe_sigmoid(sig_kind *out, char *msg, size_t msg_size)
+{
+    nb_neat_config cfg;
+    nb_genome *g = NULL;
+    nb_net *net = NULL;
+    nb_net_state *st = NULL;
+    nb_conn_info ci;
+    double wx = 0, sum0, x, z, y;
+    int i, k, libm_ok = 1, poly_ok = 1;
+    uint64_t seed;
+    nb_status s = NB_OK;
+    nb_neat_config_default(&cfg);
+    cfg.num_inputs = 1;
+    cfg.num_outputs = 1;
+    cfg.init_weight_range = 1.0;
+    for (seed = 1; seed < 50 && fabs(wx) < 0.1; seed++) {
+        nb_genome_destroy(g);
+        g = NULL;
+        if ((s = nb_genome_create_minimal(&cfg, seed, &g, msg, msg_size)) != NB_OK) return s;
+        for (k = 0; k < nb_genome_num_conns(g); k++)
+            if (nb_genome_conn(g, k, &ci) == NB_OK && ci.from == 2) wx = ci.weight;
+    }
+    if ((s = nb_net_compile(g, &net, msg, msg_size)) != NB_OK) goto done;
+    if ((s = nb_net_state_create(net, &st)) != NB_OK) {
+        s = nb_fail(msg, msg_size, s, "export: %s", nb_status_str(s));
+        goto done;
+    }
+    for (i = 0; i <= 400 && (libm_ok || poly_ok); i++) {
+        x = (i < 380 ? -60.0 + 120.0 * i / 379.0 : (i % 2 ? 800.0 : -800.0) * (1 + i - 380)) / wx;
+        nb_net_step(st, &x);
+        y = nb_net_outputs(st)[0];
+        /* the sum as nb_net_step forms it: connection order, y = (1, +1, x) */
+        sum0 = 0.0;
+        for (k = 0; k < nb_genome_num_conns(g); k++) {
+            nb_genome_conn(g, k, &ci);
+            sum0 += ci.weight * (ci.from == 2 ? x : 1.0);
+        }
+        z = 1.0 / (1.0 + exp(-sum0));
+        libm_ok &= memcmp(&z, &y, sizeof z) == 0;
+        z = 1.0 / (1.0 + poly_exp(-sum0));
+        poly_ok &= memcmp(&z, &y, sizeof z) == 0;
+    }
+    if (poly_ok) *out = SIG_POLY;
+    else if (libm_ok) *out = SIG_LIBM;
+    else
+        s = nb_fail(msg, msg_size, NB_ERR_INTERNAL,
+                    "export: the library's sigmoid (lib/net) is neither 1/(1+exp(-x)) nor the known polynomial; "
+                    "update lib/export so that exported controllers stay bit-identical");
+done:
+    nb_net_state_destroy(st);
+    nb_net_destroy(net);
+    nb_genome_destroy(g);
+    return s;
+}
 #define MAX_PREFIX 32
 
 /* ------------------------------------------------------------------ growable text buffer */
@@ -185,7 +287,34 @@ typedef struct gen {
     const char *lit;    /* literal suffix: "" or "f" */
     const char *expf_;  /* "exp" or "expf" */
     const char *itype;  /* index type */
+    sig_kind sig;       /* double mode: which exponential */
+    char expname[MAX_PREFIX + 8];
 } gen;
+
+/* The polynomial exponential, one statement a line. */
+static void put_poly_exp(sbuf *b, const gen *G)
+{
+    const char *p = poly_exp_text;
+    sb_printf(b,
+        "/* e^x exactly as libneatbiped's network runtime computes it (lib/net: x = k ln2 + r, Taylor\n"
+        " * series of degree 13, times 2^k from the exponent bits; x clamped to [-708, 708]). */\n"
+        "static double %s(double x)\n{", G->expname);
+    while (*p == ' ' || *p == '{') p++;
+    sb_printf(b, "\n    ");
+    for (; *p; p++) {
+        if (*p == '}' && p[1] == 0) break;
+        if (*p == ';' && p[1] == ' ') {
+            const char *q = p + 1;
+            while (*q == ' ') q++;
+            if (*q == '}') { sb_printf(b, ";"); break; }
+            sb_printf(b, ";\n    ");
+            p++;
+            continue;
+        }
+        sb_printf(b, "%c", *p);
+    }
+    sb_printf(b, "\n}\n\n");
+}
 
 static void put_real(sbuf *b, const gen *G, double v)
 {
@@ -204,7 +333,8 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         " *\n"
         " * Call %sstep (one static state) or %sstate_step (a state you own) once per control period\n"
         " * (0.07 s) with the latest sensors; it writes the 7 joint targets in [0, 1]. No allocation,\n"
-        " * no I/O. A state whose bytes are all zero is a reset state. */\n",
+        " * no I/O. A state whose bytes are all zero is a reset state. Double precision reproduces\n"
+        " * libneatbiped's nb_controller_step bit for bit (on IEEE-754 doubles). */\n",
         nb_version(), c->n, c->nc, G->flt ? "float32" : "double", (unsigned long long)c->hash, P, P);
     sb_printf(b, "#ifndef %sCONTROLLER_H\n#define %sCONTROLLER_H\n\n", U, U);
     sb_printf(b, "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n");
@@ -278,7 +408,7 @@ static void gen_array_int(sbuf *b, const gen *G, const char *name, const int *v,
 {
     int i;
     sb_printf(b, "static const %s %s%s[%d] = {", G->itype, G->P, name, decl_n);
-    for (i = 0; i < n; i++) sb_printf(b, "%s%d", i % 16 ? ", " : "\n    ", v[i]);
+    for (i = 0; i < n; i++) sb_printf(b, "%s%d", i == 0 ? "\n    " : i % 16 ? ", " : ",\n    ", v[i]);
     if (n == 0) sb_printf(b, "0");
     sb_printf(b, "\n};\n");
 }
@@ -295,14 +425,20 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         " * non-input neuron i >= %d at once from the previous activations:\n"
         " * y_i = 1 / (1 + exp(-sum_k w[k] * y[src[k]])), k over row[i-%d] .. row[i-%d+1]. */\n",
         nb_version(), hname, c->n, c->nc, G->flt ? "float32" : "double", (unsigned long long)c->hash, FIRST, FIRST, FIRST);
-    sb_printf(b, "#include \"%s\"\n\n#include <math.h>\n#include <stdint.h>\n\n", hname);
+    sb_printf(b, "#include \"%s\"\n\n#include <math.h>\n#include <stdint.h>\n%s\n", hname,
+              !G->flt && G->sig == SIG_POLY ? "#include <string.h>\n" : "");
+    sb_printf(b,
+        "/* Multiply-adds must not be fused into FMAs (the library computes them unfused); GCC in its\n"
+        " * GNU modes and some cross compilers fuse by default. */\n"
+        "#if defined(__clang__)\n#pragma STDC FP_CONTRACT OFF\n#elif defined(__GNUC__)\n"
+        "#pragma GCC optimize (\"fp-contract=off\")\n#endif\n\n");
     sb_printf(b, "#define %sFIRST %d /* first non-input neuron */\n#define %sNT %d    /* non-input neurons */\n\n",
               U, FIRST, U, c->nt);
     gen_array_int(b, G, "row", c->row, c->nt + 1, c->nt + 1);
     gen_array_int(b, G, "src", c->src, c->nc, c->nc > 0 ? c->nc : 1);
     sb_printf(b, "static const %sreal %sw[%d] = {", P, P, c->nc > 0 ? c->nc : 1);
     for (i = 0; i < c->nc; i++) {
-        sb_printf(b, "%s", i % 4 ? ", " : "\n    ");
+        sb_printf(b, "%s", i == 0 ? "\n    " : i % 4 ? ", " : ",\n    ");
         put_real(b, G, c->w[i]);
     }
     if (c->nc == 0) sb_printf(b, "0");
@@ -317,6 +453,7 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         sb_printf(b, "};\n\n");
     }
     sb_printf(b, "static %sstate %sstatic_state;\n\n", P, P);
+    if (!G->flt && G->sig == SIG_POLY) put_poly_exp(b, G);
     /* reset */
     sb_printf(b,
         "void %sstate_reset(%sstate *st)\n{\n"
@@ -441,6 +578,7 @@ static nb_status export_text(const nb_genome *g, const nb_export_options *opt, c
     sbuf bc = {NULL, 0, 0, 0}, bh = {NULL, 0, 0, 0};
     char hdef[MAX_PREFIX + 16];
     size_t i;
+    sig_kind sig = SIG_LIBM;
     nb_status s;
     if (opt) o = *opt;
     else nb_export_options_default(&o);
@@ -465,6 +603,7 @@ static nb_status export_text(const nb_genome *g, const nb_export_options *opt, c
     for (i = 0; hname[i]; i++)
         if (hname[i] == '"' || hname[i] == '\\' || hname[i] == '\n')
             return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: header name '%s' cannot go in an #include", hname);
+    if ((s = probe_sigmoid(&sig, msg, msg_size)) != NB_OK) return s;
     if ((s = csr_build(g, &c, msg, msg_size)) != NB_OK) return s;
     memset(&G, 0, sizeof G);
     G.P = o.prefix;
@@ -472,7 +611,13 @@ static nb_status export_text(const nb_genome *g, const nb_export_options *opt, c
     G.U[i] = 0;
     G.flt = o.precision == NB_EXPORT_FLOAT;
     G.lit = G.flt ? "f" : "";
-    G.expf_ = G.flt ? "expf" : "exp";
+    G.sig = sig;
+    if (G.flt) G.expf_ = "expf";
+    else if (sig == SIG_LIBM) G.expf_ = "exp";
+    else {
+        snprintf(G.expname, sizeof G.expname, "%sexp", o.prefix);
+        G.expf_ = G.expname;
+    }
     G.itype = (c.n <= 65535 && c.nc <= 65535) ? "uint16_t" : "int32_t";
     gen_header(&bh, &G, &c, &o);
     gen_source(&bc, &G, &c, &o, hname);

@@ -1,0 +1,71 @@
+/* nbexport: writes an evolved controller genome as standalone C99 (a source file and its header
+ * that need only libm) for a microcontroller toolchain or any host program.
+ *
+ * usage: nbexport GENOME -o controller.c [--header controller.h] [--prefix nbc_] [--float] [--morph NAME]
+ *   GENOME      a genome or champion JSON file (11 inputs, 4 outputs)
+ *   -o FILE     the source file to write
+ *   --header F  the header (default: FILE with .c replaced by .h)
+ *   --prefix P  prefix of every generated name (default nbc_)
+ *   --float     float32 arithmetic (default double: bit-identical to nb_controller_step)
+ *   --morph N   also bake in the sensor scales of morphology N as <prefix>default_scales */
+#include "neatbiped/neatbiped.h"
+#include "neatbiped/export.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static int usage(FILE *f)
+{
+    fprintf(f, "usage: nbexport GENOME -o controller.c [--header controller.h] [--prefix nbc_] [--float] [--morph NAME]\n");
+    return f == stdout ? 0 : 2;
+}
+
+int main(int argc, char **argv)
+{
+    const char *genome = NULL, *out = NULL, *header = NULL, *morph_name = NULL;
+    nb_export_options opt;
+    nb_controller_scales scales;
+    nb_genome *g = NULL;
+    nb_morph morph;
+    char msg[512] = "";
+    int i;
+
+    nb_export_options_default(&opt);
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+#define NEEDV if (!v) { fprintf(stderr, "nbexport: %s needs a value\n", a); return 2; } i++
+        if (!strcmp(a, "-o") || !strcmp(a, "--output")) { NEEDV; out = v; }
+        else if (!strcmp(a, "--header")) { NEEDV; header = v; }
+        else if (!strcmp(a, "--prefix")) { NEEDV; opt.prefix = v; }
+        else if (!strcmp(a, "--morph")) { NEEDV; morph_name = v; }
+        else if (!strcmp(a, "--float")) opt.precision = NB_EXPORT_FLOAT;
+        else if (!strcmp(a, "--double")) opt.precision = NB_EXPORT_DOUBLE;
+        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(stdout);
+        else if (a[0] == '-' && a[1]) { fprintf(stderr, "nbexport: unknown option '%s'\n", a); return usage(stderr); }
+        else if (!genome) genome = a;
+        else { fprintf(stderr, "nbexport: one genome at a time ('%s')\n", a); return 2; }
+#undef NEEDV
+    }
+    if (!genome || !out) return usage(stderr);
+    if (morph_name) {
+        if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK ||
+            nb_controller_scales_for(&morph, &scales, msg, sizeof msg) != NB_OK) {
+            fprintf(stderr, "nbexport: %s\n", msg);
+            return 2;
+        }
+        opt.scales = &scales;
+    }
+    if (nb_genome_load(genome, &g, msg, sizeof msg) != NB_OK) {
+        fprintf(stderr, "nbexport: %s\n", msg);
+        return 1;
+    }
+    if (nb_controller_export_c(g, out, header, &opt, msg, sizeof msg) != NB_OK) {
+        fprintf(stderr, "nbexport: %s: %s\n", genome, msg);
+        nb_genome_destroy(g);
+        return 1;
+    }
+    printf("nbexport: %s -> %s (%d neurons, %d connections, %s)\n", genome, out, nb_genome_num_nodes(g),
+           nb_genome_num_conns(g), opt.precision == NB_EXPORT_FLOAT ? "float32" : "double");
+    nb_genome_destroy(g);
+    return 0;
+}

@@ -1,0 +1,712 @@
+/* Standalone C export (export.h) and the embeddable controller step: the generated source is
+ * compiled with `cc -std=c99 -Wall -Wextra -Werror` and nothing but libm, driven by a small driver
+ * this test writes, on recorded sensor sequences (a closed-loop biped run and synthetic sequences,
+ * generated deterministically here), and its targets are compared with nb_controller_step's:
+ * bit for bit in double precision, within a measured bound in float32. Run from the repository
+ * root (the Makefile does). */
+#include "neatbiped/neatbiped.h"
+#include "neatbiped/export.h"
+#include "nb_rng.h"
+#include "support/alloc_count.h"
+
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#define NS 16 /* sensor values per tick */
+
+static char g_dir[64];
+
+static void setup_dir(void)
+{
+    strcpy(g_dir, "/tmp/nb_export_XXXXXX");
+    if (!mkdtemp(g_dir)) { perror(g_dir); exit(1); }
+}
+
+static void teardown_dir(void)
+{
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
+    if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
+}
+
+static const char *in_dir(const char *name)
+{
+    static char buf[4][256];
+    static int k;
+    k = (k + 1) % 4;
+    snprintf(buf[k], sizeof buf[k], "%s/%s", g_dir, name);
+    return buf[k];
+}
+
+/* ---------------------------------------------------------------- genomes */
+
+/* A population grown for a few generations with fitness = structure size, so its genomes have
+ * hidden neurons, recurrent connections and self-loops. Deterministic (fixed seed). */
+static nb_pop *grown_pop(uint64_t seed, int gens)
+{
+    nb_neat_config cfg;
+    nb_pop *p = NULL;
+    char msg[256];
+    int g, i;
+    nb_neat_config_default(&cfg);
+    cfg.pop_size = 32;
+    cfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
+    cfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+    cfg.add_node_prob = 0.6;
+    cfg.add_conn_prob = 0.9;
+    cfg.target_species = 3;
+    ck_assert_msg(nb_pop_create(&cfg, seed, &p, msg, sizeof msg) == NB_OK, "%s", msg);
+    for (g = 0; g < gens; g++) {
+        for (i = 0; i < nb_pop_size(p); i++) {
+            const nb_genome *ge = nb_pop_genome(p, i);
+            ck_assert_int_eq(nb_pop_set_fitness(p, i, nb_genome_num_nodes(ge) + 0.1 * nb_genome_num_conns(ge)), NB_OK);
+        }
+        ck_assert_msg(nb_pop_advance(p, msg, sizeof msg) == NB_OK, "%s", msg);
+    }
+    return p;
+}
+
+/* The largest genome of a grown population (caller destroys). */
+static nb_genome *complex_genome(uint64_t seed, int gens)
+{
+    nb_pop *p = grown_pop(seed, gens);
+    nb_genome *out = NULL;
+    int i, best = 0;
+    for (i = 1; i < nb_pop_size(p); i++)
+        if (nb_genome_num_conns(nb_pop_genome(p, i)) > nb_genome_num_conns(nb_pop_genome(p, best))) best = i;
+    ck_assert_int_eq(nb_genome_clone(nb_pop_genome(p, best), &out), NB_OK);
+    nb_pop_destroy(p);
+    return out;
+}
+
+static nb_genome *minimal_genome(int ni, int no, uint64_t seed)
+{
+    nb_neat_config cfg;
+    nb_genome *g = NULL;
+    char msg[256];
+    nb_neat_config_default(&cfg);
+    cfg.num_inputs = ni;
+    cfg.num_outputs = no;
+    ck_assert_msg(nb_genome_create_minimal(&cfg, seed, &g, msg, sizeof msg) == NB_OK, "%s", msg);
+    return g;
+}
+
+/* Does the genome have a hidden neuron and a recurrent connection (a self-loop or one into a
+ * neuron at or before its source in node order)? */
+static int is_recurrent_with_hidden(const nb_genome *g)
+{
+    int i, rec = 0, hid = nb_genome_num_nodes(g) > 2 + NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_OUTPUTS;
+    nb_conn_info c;
+    for (i = 0; i < nb_genome_num_conns(g); i++) {
+        nb_genome_conn(g, i, &c);
+        if (c.to <= c.from) rec = 1;
+    }
+    return hid && rec;
+}
+
+/* ---------------------------------------------------------------- sensor sequences */
+
+static const nb_controller_scales k_scales = {0.98, 1.55, 0.95};
+
+/* Synthetic: smooth joint motions with noise, contacts switching, occasional extreme values that
+ * saturate the sigmoids. n ticks of NS doubles. */
+static double *synthetic_sequence(int n, uint64_t seed)
+{
+    double *v = (double *)malloc((size_t)n * NS * sizeof *v);
+    nb_rng r;
+    int t, j;
+    nb_rng_seed(&r, seed, 7);
+    for (t = 0; t < n; t++) {
+        double *s = v + (size_t)t * NS, ph = 0.07 * t * 2 * 3.14159265358979;
+        for (j = 0; j < 7; j++) s[j] = 0.8 * sin(ph * (1 + 0.1 * j) + j) + 0.2 * (nb_rng_uniform(&r) - 0.5);
+        s[7] = sin(ph) > 0 ? -1.0 : 1.0;
+        s[8] = sin(ph) < 0.2 ? -1.0 : 1.0;
+        s[9] = 0.3 * sin(ph);
+        s[10] = -0.1 + 0.02 * nb_rng_uniform(&r);
+        s[11] = -0.3 * sin(ph);
+        s[12] = 0.1 + 0.02 * nb_rng_uniform(&r);
+        s[13] = 0.95 + 0.05 * cos(2 * ph);
+        s[14] = 1.2 + 0.4 * sin(ph + 0.3);
+        s[15] = 0.2 * sin(ph + 1.0);
+        if (t % 97 == 50) for (j = 0; j < NS; j++) s[j] *= 40.0;   /* saturating */
+        if (t % 131 == 7) s[14] = 1e6;
+    }
+    return v;
+}
+
+/* Closed loop: the library controller drives the Bullet biped; returns the sensors it saw at each
+ * tick (n ticks of NS doubles; *n_out may be smaller if the physics diverged). */
+static double *biped_sequence(const nb_genome *g, int n, int *n_out, nb_controller_scales *sc_out)
+{
+    nb_morph m;
+    nb_biped_config bc;
+    nb_biped *b = NULL;
+    nb_controller *c = NULL;
+    nb_controller_state *st = NULL;
+    void *mem;
+    double *v = (double *)malloc((size_t)n * NS * sizeof *v), tg[NB_CTRL_COUNT];
+    char msg[256];
+    int t, k, spt;
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_scales_for(&m, sc_out, msg, sizeof msg), NB_OK);
+    nb_biped_config_default(&bc);
+    ck_assert_msg(nb_biped_create(&m, &bc, &b, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_controller_create(g, &c, msg, sizeof msg), NB_OK);
+    mem = malloc(nb_controller_state_size(c));
+    ck_assert_int_eq(nb_controller_state_init(c, sc_out, mem, nb_controller_state_size(c), &st, msg, sizeof msg), NB_OK);
+    spt = (int)floor(0.07 / nb_biped_dt(b) + 0.5);
+    for (t = 0; t < n; t++) {
+        nb_biped_sensors s;
+        ck_assert_int_eq(nb_biped_sensors_get(b, &s), NB_OK);
+        memcpy(v + (size_t)t * NS, &s, sizeof s);
+        if (nb_controller_step(st, &s, tg) != NB_OK || nb_biped_set_targets(b, tg) != NB_OK) break;
+        for (k = 0; k < spt; k++)
+            if (nb_biped_step(b, NULL, 0) != NB_OK) break;
+        if (k < spt) { t++; break; }
+    }
+    *n_out = t;
+    free(mem);
+    nb_controller_destroy(c);
+    nb_biped_destroy(b);
+    return v;
+}
+
+/* ---------------------------------------------------------------- reference and exported runs */
+
+/* Per tick 8 doubles: the step's status (0 ok, else nonzero) and the 7 targets (the targets buffer
+ * persists, so a refused tick repeats the previous targets). reset_at: tick before which the
+ * state is reset (-1: never). */
+static double *library_run(const nb_genome *g, const nb_controller_scales *sc, const double *seq, int n, int reset_at)
+{
+    nb_controller *c = NULL;
+    nb_controller_state *st = NULL;
+    double *out = (double *)malloc((size_t)n * 8 * sizeof *out), tg[NB_CTRL_COUNT] = {0};
+    void *mem;
+    char msg[256];
+    int t;
+    ck_assert_msg(nb_controller_create(g, &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    mem = malloc(nb_controller_state_size(c));
+    ck_assert_msg(nb_controller_state_init(c, sc, mem, nb_controller_state_size(c), &st, msg, sizeof msg) == NB_OK,
+                  "%s", msg);
+    for (t = 0; t < n; t++) {
+        nb_biped_sensors s;
+        if (t == reset_at) nb_controller_state_reset(st);
+        memcpy(&s, seq + (size_t)t * NS, sizeof s);
+        out[8 * t] = nb_controller_step(st, &s, tg) == NB_OK ? 0.0 : 1.0;
+        memcpy(out + 8 * t + 1, tg, sizeof tg);
+    }
+    free(mem);
+    nb_controller_destroy(c);
+    return out;
+}
+
+/* The driver: reads "scales[3] n reset_at" then n*16 sensor doubles; runs the exported code on a
+ * caller-owned state (array API), on the static state (struct API) and on a second state
+ * interleaved with a throw-away third one (reentrancy); all three must agree exactly (else exit 3);
+ * writes n*8 doubles as library_run does. P(x) pastes the prefix. */
+static const char *k_driver =
+    "#include HDR\n"
+    "#include <stdio.h>\n"
+    "#include <stdlib.h>\n"
+    "#include <string.h>\n"
+    "#define CAT2(a, b) a##b\n"
+    "#define CAT(a, b) CAT2(a, b)\n"
+    "#define P(x) CAT(PFX, x)\n"
+    "int main(int argc, char **argv)\n"
+    "{\n"
+    "    FILE *fi, *fo;\n"
+    "    double hdr[5], v[16];\n"
+    "    P(real) a[16], t1[7] = {0}, t2[7] = {0}, t3[7] = {0}, junk[7];\n"
+    "    P(scales) sc;\n"
+    "    P(sensors) s;\n"
+    "    static P(state) st1, st2, st3;\n"
+    "    long n, t, reset_at;\n"
+    "    int i, r1, r2, r3;\n"
+    "    if (argc != 3 || !(fi = fopen(argv[1], \"rb\")) || !(fo = fopen(argv[2], \"wb\"))) return 2;\n"
+    "    if (fread(hdr, sizeof(double), 5, fi) != 5) return 2;\n"
+    "    sc.waist_height = (P(real))hdr[0]; sc.speed = (P(real))hdr[1]; sc.length = (P(real))hdr[2];\n"
+    "    n = (long)hdr[3]; reset_at = (long)hdr[4];\n"
+    "    P(state_reset)(&st1); P(reset)();\n"
+    "    for (t = 0; t < n; t++) {\n"
+    "        double o[8];\n"
+    "        if (fread(v, sizeof(double), 16, fi) != 16) return 2;\n"
+    "        for (i = 0; i < 16; i++) a[i] = (P(real))v[i];\n"
+    "        memcpy(&s, a, sizeof s);\n"
+    "        if (t == reset_at) { P(state_reset)(&st1); P(reset)(); memset(&st2, 0, sizeof st2); }\n"
+    "        r1 = P(state_step_array)(&st1, a, &sc, t1);\n"
+    "        r2 = P(step)(&s, &sc, t2);\n"
+    "        P(state_step)(&st3, &s, &sc, junk);\n"
+    "        r3 = P(state_step)(&st2, &s, &sc, t3);\n"
+    "        if (r1 != r2 || r1 != r3 || memcmp(t1, t2, sizeof t1) || memcmp(t1, t3, sizeof t1)) return 3;\n"
+    "        o[0] = r1 ? 1.0 : 0.0;\n"
+    "        for (i = 0; i < 7; i++) o[1 + i] = (double)t1[i];\n"
+    "        if (fwrite(o, sizeof(double), 8, fo) != 8) return 2;\n"
+    "    }\n"
+    "    return fclose(fo) != 0;\n"
+    "}\n";
+
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    ck_assert_ptr_nonnull(f);
+    ck_assert_int_eq((int)fwrite(text, 1, strlen(text), f), (int)strlen(text));
+    ck_assert_int_eq(fclose(f), 0);
+}
+
+static int run(const char *cmd)
+{
+    int rc = system(cmd);
+    if (rc != 0) fprintf(stderr, "command failed (%d): %s\n", rc, cmd);
+    return rc;
+}
+
+/* Exports g with prefix/precision, compiles driver + controller strictly; returns the binary path. */
+static const char *build_exported(const nb_genome *g, const char *prefix, nb_export_precision prec, const char *tag)
+{
+    static char bin[256];
+    char cmd[2048], msg[256], cpath[256], hpath[256], hname[64];
+    nb_export_options o;
+    nb_export_options_default(&o);
+    o.prefix = prefix;
+    o.precision = prec;
+    snprintf(hname, sizeof hname, "%s_ctl.h", tag);
+    snprintf(cpath, sizeof cpath, "%s/%s_ctl.c", g_dir, tag);
+    snprintf(hpath, sizeof hpath, "%s/%s", g_dir, hname);
+    ck_assert_msg(nb_controller_export_c(g, cpath, hpath, &o, msg, sizeof msg) == NB_OK, "%s", msg);
+    write_text(in_dir("driver.c"), k_driver);
+    snprintf(bin, sizeof bin, "%s/%s_drv", g_dir, tag);
+    snprintf(cmd, sizeof cmd,
+             "cc -std=c99 -Wall -Wextra -Werror -pedantic -O2 '-DHDR=\"%s\"' -DPFX=%s "
+             "-I'%s' '%s/driver.c' '%s' -o '%s' -lm",
+             hname, prefix, g_dir, g_dir, cpath, bin);
+    ck_assert_int_eq(run(cmd), 0);
+    return bin;
+}
+
+static double *exported_run(const char *bin, const nb_controller_scales *sc, const double *seq, int n, int reset_at)
+{
+    double hdr[5] = {sc->waist_height, sc->speed, sc->length, (double)n, (double)reset_at};
+    double *out = (double *)malloc((size_t)n * 8 * sizeof *out);
+    char cmd[1024];
+    FILE *f = fopen(in_dir("seq.bin"), "wb");
+    ck_assert_ptr_nonnull(f);
+    ck_assert_int_eq((int)fwrite(hdr, sizeof(double), 5, f), 5);
+    ck_assert_int_eq((int)fwrite(seq, sizeof(double), (size_t)n * NS, f), n * NS);
+    ck_assert_int_eq(fclose(f), 0);
+    snprintf(cmd, sizeof cmd, "'%s' '%s' '%s'", bin, in_dir("seq.bin"), in_dir("out.bin"));
+    ck_assert_int_eq(run(cmd), 0);
+    f = fopen(in_dir("out.bin"), "rb");
+    ck_assert_ptr_nonnull(f);
+    ck_assert_int_eq((int)fread(out, sizeof(double), (size_t)n * 8, f), n * 8);
+    fclose(f);
+    return out;
+}
+
+static void first_diff(const double *a, const double *b, int n)
+{
+    int t, j;
+    for (t = 0; t < n; t++)
+        for (j = 0; j < 8; j++)
+            if (a[8 * t + j] != b[8 * t + j]) {
+                fprintf(stderr, "first difference: tick %d value %d: %.17g vs %.17g\n", t, j, a[8 * t + j], b[8 * t + j]);
+                return;
+            }
+}
+
+/* Max |a - b| over n ticks; statuses must agree exactly. */
+static double max_diff(const double *a, const double *b, int n)
+{
+    double m = 0;
+    int t, j;
+    for (t = 0; t < n; t++) {
+        ck_assert_msg(a[8 * t] == b[8 * t], "tick %d: status %g vs %g", t, a[8 * t], b[8 * t]);
+        for (j = 1; j < 8; j++) {
+            double d = fabs(a[8 * t + j] - b[8 * t + j]);
+            if (d > m) m = d;
+        }
+    }
+    return m;
+}
+
+/* ---------------------------------------------------------------- tests */
+
+START_TEST(test_grown_genomes_are_complex)
+{
+    nb_genome *g = complex_genome(11, 25);
+    ck_assert_msg(is_recurrent_with_hidden(g), "test genome should have hidden neurons and recurrent links");
+    ck_assert_int_gt(nb_genome_num_conns(g), 50);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+START_TEST(test_double_bit_identical_synthetic)
+{
+    static const uint64_t seeds[3] = {11, 12, 13};
+    int k, n = 3000;
+    double *seq = synthetic_sequence(n, 5);
+    /* a NaN tick: both refuse it and keep their state */
+    seq[(size_t)1234 * NS + 3] = NAN;
+    seq[(size_t)1500 * NS + 13] = INFINITY;
+    for (k = 0; k < 4; k++) {
+        nb_genome *g = k < 3 ? complex_genome(seeds[k], 25) : minimal_genome(11, 4, 3);
+        const char *bin = build_exported(g, "nbc_", NB_EXPORT_DOUBLE, "d");
+        double *ref = library_run(g, &k_scales, seq, n, 2000);
+        double *got = exported_run(bin, &k_scales, seq, n, 2000);
+        ck_assert_double_eq(ref[8 * 1234], 1.0);
+        ck_assert_double_eq(ref[8 * 1500], 1.0);
+        if (memcmp(ref, got, (size_t)n * 8 * sizeof(double))) first_diff(ref, got, n);
+        ck_assert_msg(memcmp(ref, got, (size_t)n * 8 * sizeof(double)) == 0,
+                      "genome %d: exported double controller differs (max %.3g)", k, max_diff(ref, got, n));
+        free(ref);
+        free(got);
+        nb_genome_destroy(g);
+    }
+    free(seq);
+}
+END_TEST
+
+START_TEST(test_double_bit_identical_biped)
+{
+    nb_genome *g = complex_genome(21, 25);
+    nb_controller_scales sc;
+    int n = 0;
+    double *seq = biped_sequence(g, 300, &n, &sc);
+    const char *bin = build_exported(g, "walker_", NB_EXPORT_DOUBLE, "b");
+    double *ref, *got;
+    ck_assert_int_gt(n, 20);
+    ref = library_run(g, &sc, seq, n, -1);
+    got = exported_run(bin, &sc, seq, n, -1);
+    ck_assert_msg(memcmp(ref, got, (size_t)n * 8 * sizeof(double)) == 0, "biped run: max diff %.3g",
+                  max_diff(ref, got, n));
+    free(ref);
+    free(got);
+    free(seq);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+/* float32: weights, activations and expf in float, sensors rounded to float. float's epsilon is
+ * 1.2e-7; a weight rounded to float is off by up to 6e-8 of itself, so a neuron's sum is off by
+ * ~6e-8 x sum |w y| (here up to ~10), which the sigmoid's slope (<= 1/4) scales down, and the
+ * recurrence carries along. Measured on these genomes and 3000-tick sequences (see the stderr line):
+ * max |float - double| up to ~1.5e-6, typically ~1e-7 — so 1e-6 holds for most genomes but NOT for
+ * every one; the test asserts the honest bound 1e-5 and that the typical (mean) error is < 1e-6. */
+START_TEST(test_float_close_to_double)
+{
+    int k, n = 3000, over = 0;
+    double worst = 0, mean_sum = 0;
+    double *seq = synthetic_sequence(n, 9);
+    for (k = 0; k < 6; k++) {
+        nb_genome *g = k < 5 ? complex_genome(31 + (uint64_t)k, 25) : minimal_genome(11, 4, 8);
+        const char *bin = build_exported(g, "f_", NB_EXPORT_FLOAT, "f");
+        double *ref = library_run(g, &k_scales, seq, n, 1000);
+        double *got = exported_run(bin, &k_scales, seq, n, 1000);
+        double d = max_diff(ref, got, n), mean = 0;
+        int t, j;
+        for (t = 0; t < n; t++)
+            for (j = 1; j < 8; j++) mean += fabs(ref[8 * t + j] - got[8 * t + j]);
+        mean /= 7.0 * n;
+        fprintf(stderr, "float export, genome %d (%d neurons, %d conns): max %.3g, mean %.3g\n", k,
+                nb_genome_num_nodes(g), nb_genome_num_conns(g), d, mean);
+        if (d > worst) worst = d;
+        if (d >= 1e-6) over++;
+        mean_sum += mean;
+        ck_assert_msg(d < 1e-5, "genome %d: float export differs by %.3g", k, d);
+        ck_assert_msg(mean < 1e-6, "genome %d: float export's mean error %.3g", k, mean);
+        ck_assert_msg(d > 0, "float export should not be bit-identical to double (it would not be float)");
+        free(ref);
+        free(got);
+        nb_genome_destroy(g);
+    }
+    fprintf(stderr, "float export: worst %.3g over 6 genomes x %d ticks, %d of 6 above 1e-6, mean %.3g\n", worst, n,
+            over, mean_sum / 6);
+    free(seq);
+}
+END_TEST
+
+START_TEST(test_generated_text_shape)
+{
+    nb_genome *g = complex_genome(11, 25);
+    nb_export_options o;
+    nb_controller_scales sc = {0.9, 1.5, 0.85};
+    char *c = NULL, *h = NULL, msg[256], want[64];
+    nb_export_options_default(&o);
+    o.prefix = "robo_";
+    o.scales = &sc;
+    ck_assert_msg(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg) == NB_OK, "%s", msg);
+    /* no library, only libm and stdint */
+    ck_assert_ptr_null(strstr(c, "neatbiped/"));
+    ck_assert_ptr_null(strstr(h, "#include"));
+    ck_assert_ptr_nonnull(strstr(c, "#include \"robo_controller.h\""));
+    ck_assert_ptr_nonnull(strstr(c, "#include <math.h>"));
+    ck_assert_ptr_nonnull(strstr(h, "#ifndef ROBO_CONTROLLER_H"));
+    snprintf(want, sizeof want, "#define ROBO_NUM_NEURONS %d ", nb_genome_num_nodes(g));
+    ck_assert_ptr_nonnull(strstr(h, want));
+    snprintf(want, sizeof want, "#define ROBO_NUM_CONNS %d\n", nb_genome_num_conns(g));
+    ck_assert_ptr_nonnull(strstr(h, want));
+    ck_assert_ptr_nonnull(strstr(h, "extern const robo_scales robo_default_scales;"));
+    ck_assert_ptr_nonnull(strstr(c, "const robo_scales robo_default_scales = {9.0000000000000002e-01, "
+                                    "1.5000000000000000e+00, 8.4999999999999998e-01};"));
+    ck_assert_ptr_nonnull(strstr(c, "static const robo_real robo_w["));
+    /* the library's exponential: libm's exp or lib/net's polynomial, emitted as robo_exp */
+    ck_assert(strstr(c, "1.0 / (1.0 + exp(-sum))") || (strstr(c, "1.0 / (1.0 + robo_exp(-sum))") &&
+                                                        strstr(c, "static double robo_exp(double x)")));
+    nb_export_text_free(c);
+    nb_export_text_free(h);
+    o.precision = NB_EXPORT_FLOAT;
+    o.scales = NULL;
+    ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_OK);
+    ck_assert_ptr_nonnull(strstr(h, "typedef float robo_real;"));
+    ck_assert_ptr_nonnull(strstr(c, "1.0f / (1.0f + expf(-sum))"));
+    ck_assert_ptr_null(strstr(h, "default_scales"));
+    nb_export_text_free(c);
+    nb_export_text_free(h);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+/* Two controllers with different prefixes link into one program; the default header name follows
+ * the header path; the header compiles as C++ too (extern "C"). */
+START_TEST(test_two_prefixes_link_together)
+{
+    nb_genome *g1 = complex_genome(11, 10), *g2 = minimal_genome(11, 4, 2);
+    char msg[256], cmd[2048];
+    const char *main_c =
+        "#include \"a.h\"\n#include \"b.h\"\n"
+        "int main(void)\n{\n"
+        "    a_sensors s = {{0}, {-1, -1}, {{0}}, 1, {0}};\n"
+        "    a_scales sc = {1, 1, 1};\n"
+        "    b_sensors s2;\n"
+        "    b_scales sc2 = {1, 1, 1};\n"
+        "    a_real t[7];\n"
+        "    b_real u[7];\n"
+        "    s2.waist_height = 1;\n"
+        "    (void)s2;\n"
+        "    if (a_step(&s, &sc, t) != 0) return 1;\n"
+        "    if (b_step_array((const b_real *)&s, &sc2, u) != 0) return 1;\n"
+        "    sc.speed = 0;\n"
+        "    if (a_step(&s, &sc, t) != -2) return 1;\n"
+        "    if (a_step(0, &sc, t) != -1) return 1;\n"
+        "    return !(t[0] >= 0 && t[0] <= 1 && u[6] > 0 && u[6] < 1);\n"
+        "}\n";
+    nb_export_options o;
+    nb_export_options_default(&o);
+    o.prefix = "a_";
+    ck_assert_msg(nb_controller_export_c(g1, in_dir("a.c"), NULL, &o, msg, sizeof msg) == NB_OK, "%s", msg);
+    o.prefix = "b_";
+    o.precision = NB_EXPORT_FLOAT;
+    ck_assert_msg(nb_controller_export_c(g2, in_dir("b.c"), in_dir("b.h"), &o, msg, sizeof msg) == NB_OK, "%s", msg);
+    write_text(in_dir("main.c"), main_c);
+    snprintf(cmd, sizeof cmd,
+             "cd '%s' && cc -std=c99 -Wall -Wextra -Werror -pedantic main.c a.c b.c -o two -lm && ./two && "
+             "{ ! command -v c++ >/dev/null || c++ -Wall -Wextra -Werror -x c++ -fsyntax-only a.h; }",
+             g_dir);
+    ck_assert_int_eq(run(cmd), 0);
+    nb_genome_destroy(g1);
+    nb_genome_destroy(g2);
+}
+END_TEST
+
+START_TEST(test_step_does_not_allocate)
+{
+    nb_genome *g = complex_genome(11, 25);
+    nb_controller *c = NULL;
+    nb_controller_state *st = NULL;
+    static double mem[4096];
+    double *seq = synthetic_sequence(500, 3), tg[NB_CTRL_COUNT];
+    char msg[256];
+    long before;
+    int t, bad = 0;
+    ck_assert_int_eq(nb_controller_create(g, &c, msg, sizeof msg), NB_OK);
+    ck_assert_uint_le(nb_controller_state_size(c), sizeof mem);
+    ck_assert_int_eq(nb_controller_state_init(c, &k_scales, mem, sizeof mem, &st, msg, sizeof msg), NB_OK);
+    before = nb_test_alloc_count();
+    nb_test_alloc_fail_after(1); /* any allocation from here on would fail */
+    for (t = 0; t < 500; t++) {
+        nb_biped_sensors s;
+        memcpy(&s, seq + (size_t)t * NS, sizeof s);
+        bad += nb_controller_step(st, &s, tg) != NB_OK; /* no ck_assert here: Check itself allocates */
+        if (t == 250) nb_controller_state_reset(st);
+    }
+    nb_test_alloc_fail_after(0);
+    ck_assert_int_eq(nb_test_alloc_count(), before);
+    ck_assert_int_eq(bad, 0);
+    nb_controller_destroy(c);
+    nb_genome_destroy(g);
+    free(seq);
+}
+END_TEST
+
+START_TEST(test_bad_input)
+{
+    nb_genome *g10 = minimal_genome(10, 4, 1), *g = minimal_genome(11, 4, 1), *g5 = minimal_genome(11, 5, 1);
+    nb_export_options o;
+    nb_controller_scales bad = {1.0, NAN, 1.0};
+    char msg[256] = "", *c = NULL, *h = NULL, buf[64];
+    FILE *f;
+    nb_export_options_default(&o);
+    ck_assert_int_eq(nb_controller_export_c(g10, in_dir("x.c"), NULL, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "11 inputs") && strstr(msg, "has 10 and 4"), "%s", msg);
+    ck_assert_int_eq(access(in_dir("x.c"), F_OK), -1);
+    ck_assert_int_eq(access(in_dir("x.h"), F_OK), -1);
+    ck_assert_int_eq(nb_controller_export_c_text(g5, NULL, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "4 outputs") && strstr(msg, "has 11 and 5"), "%s", msg);
+    ck_assert_ptr_null(c);
+    ck_assert_ptr_null(h);
+    /* unwritable paths: clear error naming the path; nothing half-written */
+    ck_assert_int_eq(nb_controller_export_c(g, "/nonexistent-dir/ctl.c", NULL, NULL, msg, sizeof msg), NB_ERR_IO);
+    ck_assert_msg(strstr(msg, "/nonexistent-dir/ctl.h") != NULL, "%s", msg);
+    ck_assert_msg(strstr(msg, "No such file") != NULL, "%s", msg);
+    /* the source exists already, the header cannot be written: the source is left unchanged */
+    write_text(in_dir("keep.c"), "old\n");
+    ck_assert_int_eq(nb_controller_export_c(g, in_dir("keep.c"), "/nonexistent-dir/keep.h", NULL, msg, sizeof msg),
+                     NB_ERR_IO);
+    f = fopen(in_dir("keep.c"), "r");
+    ck_assert_ptr_nonnull(f);
+    ck_assert_ptr_nonnull(fgets(buf, sizeof buf, f));
+    fclose(f);
+    ck_assert_str_eq(buf, "old\n");
+    /* a directory in the way of the header after the source was written to its temporary file */
+    ck_assert_int_eq(mkdir(in_dir("dir.h"), 0755), 0);
+    ck_assert_int_eq(nb_controller_export_c(g, in_dir("keep.c"), in_dir("dir.h"), NULL, msg, sizeof msg), NB_ERR_IO);
+    ck_assert_msg(strstr(msg, "dir.h") != NULL, "%s", msg);
+    f = fopen(in_dir("keep.c"), "r");
+    ck_assert_ptr_nonnull(fgets(buf, sizeof buf, f));
+    fclose(f);
+    ck_assert_str_eq(buf, "old\n");
+    /* bad options */
+    o.prefix = "9lives_";
+    ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "9lives_") && strstr(msg, "identifier"), "%s", msg);
+    o.prefix = "a-b";
+    ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    o.prefix = "";
+    ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    o.prefix = "ok_";
+    o.scales = &bad;
+    ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "speed nan") != NULL, "%s", msg);
+    o.scales = NULL;
+    o.precision = (nb_export_precision)7;
+    ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    o.precision = NB_EXPORT_DOUBLE;
+    o.header_name = "evil\".h";
+    ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_export_c(g, in_dir("s.c"), in_dir("s.c"), NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_export_c(NULL, in_dir("s.c"), NULL, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_export_c(g, NULL, NULL, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_export_c_text(g, NULL, NULL, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_null(c);
+    ck_assert_ptr_null(h);
+    ck_assert_int_eq(access(in_dir("s.c"), F_OK), -1);
+    nb_genome_destroy(g10);
+    nb_genome_destroy(g5);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+/* Every allocation of the exporter may fail: NB_ERR_NOMEM, no output, no leak (ASan checks). */
+START_TEST(test_export_out_of_memory)
+{
+    nb_genome *g = complex_genome(11, 10);
+    char msg[256], *c, *h;
+    long k;
+    nb_status s = NB_ERR_NOMEM;
+    for (k = 1; k < 200 && s != NB_OK; k++) {
+        c = h = NULL;
+        nb_test_alloc_fail_after(k);
+        s = nb_controller_export_c(g, in_dir("oom.c"), NULL, NULL, msg, sizeof msg);
+        nb_test_alloc_fail_after(0);
+        if (s != NB_OK) {
+            ck_assert_msg(s == NB_ERR_NOMEM || s == NB_ERR_IO, "k=%ld: %s", k, msg);
+            ck_assert_int_eq(access(in_dir("oom.c"), F_OK), -1);
+        }
+        nb_test_alloc_fail_after(k);
+        s = nb_controller_export_c_text(g, NULL, &c, &h, msg, sizeof msg);
+        nb_test_alloc_fail_after(0);
+        if (s != NB_OK) {
+            ck_assert_int_eq(s, NB_ERR_NOMEM);
+            ck_assert_ptr_null(c);
+            ck_assert_ptr_null(h);
+        }
+        nb_export_text_free(c);
+        nb_export_text_free(h);
+    }
+    ck_assert_int_eq(s, NB_OK);
+    ck_assert_int_gt(k, 3);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+/* The nbexport program: genome file in, compilable files out; bad genome file -> clear error. */
+START_TEST(test_nbexport_program)
+{
+    const char *env = getenv("NB_BIN");
+    nb_genome *g = complex_genome(11, 10), *g10 = minimal_genome(10, 4, 1);
+    char msg[256], cmd[2048], bin[600], cwd[512];
+    ck_assert_ptr_nonnull(getcwd(cwd, sizeof cwd));
+    if (!env) env = "build/bin";
+    if (env[0] == '/') snprintf(bin, sizeof bin, "%s/nbexport", env);
+    else snprintf(bin, sizeof bin, "%s/%s/nbexport", cwd, env);
+    ck_assert_msg(access(bin, X_OK) == 0, "%s not built", bin);
+    ck_assert_msg(nb_genome_save(g, in_dir("g.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_genome_save(g10, in_dir("g10.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+    snprintf(cmd, sizeof cmd,
+             "cd '%s' && '%s' g.json -o ctl.c --header ctl.h --prefix nbc_ --float --morph female-p50 >/dev/null"
+             " && printf '#include \"ctl.h\"\\nint main(void){nbc_real t[7]; nbc_sensors s = {{0}, {-1, -1}, {{0}}, 1, {0}};"
+             " return nbc_step(&s, &nbc_default_scales, t);}\\n' > m.c"
+             " && cc -std=c99 -Wall -Wextra -Werror m.c ctl.c -o m -lm && ./m",
+             g_dir, bin);
+    ck_assert_int_eq(run(cmd), 0);
+    ck_assert_int_eq(access(in_dir("ctl.h"), F_OK), 0);
+    /* wrong input count: exit status 1 and a message naming the file and the counts */
+    snprintf(cmd, sizeof cmd, "'%s' '%s' -o '%s' 2>'%s'", bin, in_dir("g10.json"), in_dir("bad.c"), in_dir("err.txt"));
+    ck_assert_int_ne(system(cmd), 0);
+    {
+        char line[512] = "";
+        FILE *f = fopen(in_dir("err.txt"), "r");
+        ck_assert_ptr_nonnull(f);
+        ck_assert_ptr_nonnull(fgets(line, sizeof line, f));
+        fclose(f);
+        ck_assert_msg(strstr(line, "g10.json") && strstr(line, "11 inputs"), "%s", line);
+    }
+    ck_assert_int_eq(access(in_dir("bad.c"), F_OK), -1);
+    nb_genome_destroy(g);
+    nb_genome_destroy(g10);
+}
+END_TEST
+
+static Suite *suite(void)
+{
+    Suite *s = suite_create("export");
+    TCase *tc = tcase_create("export");
+    tcase_add_unchecked_fixture(tc, setup_dir, teardown_dir); /* once, in the parent: removed even after a failure */
+    tcase_set_timeout(tc, 600);
+    tcase_add_test(tc, test_grown_genomes_are_complex);
+    tcase_add_test(tc, test_double_bit_identical_synthetic);
+    tcase_add_test(tc, test_double_bit_identical_biped);
+    tcase_add_test(tc, test_float_close_to_double);
+    tcase_add_test(tc, test_generated_text_shape);
+    tcase_add_test(tc, test_two_prefixes_link_together);
+    tcase_add_test(tc, test_step_does_not_allocate);
+    tcase_add_test(tc, test_bad_input);
+    tcase_add_test(tc, test_export_out_of_memory);
+    tcase_add_test(tc, test_nbexport_program);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    SRunner *sr = srunner_create(suite());
+    int failed;
+    srunner_run_all(sr, CK_NORMAL);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed ? 1 : 0;
+}
