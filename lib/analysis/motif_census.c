@@ -7,9 +7,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define BIT(m, W, a, b) (((m)[(size_t)(a) * (size_t)(W) + (size_t)((b) >> 6)] >> ((b) & 63)) & 1u)
-#define SETB(m, W, a, b) ((m)[(size_t)(a) * (size_t)(W) + (size_t)((b) >> 6)] |= (uint64_t)1 << ((b) & 63))
-#define CLRB(m, W, a, b) ((m)[(size_t)(a) * (size_t)(W) + (size_t)((b) >> 6)] &= ~((uint64_t)1 << ((b) & 63)))
+/* Word of row a holding column b; with W == 1 (a compile-time constant in switch_w1) it is row a. */
+#define IDX(W, a, b) ((W) == 1 ? (size_t)(a) : (size_t)(a) * (size_t)(W) + (size_t)((unsigned)(b) >> 6))
+#define BIT(m, W, a, b) (((m)[IDX(W, a, b)] >> ((unsigned)(b) & 63u)) & 1u)
+#define SETB(m, W, a, b) ((m)[IDX(W, a, b)] |= (uint64_t)1 << ((unsigned)(b) & 63u))
+#define TOG(m, W, a, b) ((m)[IDX(W, a, b)] ^= (uint64_t)1 << ((unsigned)(b) & 63u))
 
 static int ctz64(uint64_t x)
 {
@@ -54,7 +56,6 @@ nb_status nb_motif_work_init(nb_motif_work *w, const nb_digraph *g, nb_motif_nul
     if (nw) memcpy(w->out, g->out, nw * sizeof(uint64_t));
     for (i = 0; i < g->num_edges; i++) {
         int a = g->src[i], b = g->dst[i];
-        SETB(w->in, w->words, b, a);
         if (model == NB_MOTIF_NULL_MUTUAL && BIT(g->out, g->words, b, a)) {
             if (a < b) {
                 w->m_a[w->n_mutual] = a;
@@ -73,10 +74,7 @@ nb_status nb_motif_work_init(nb_motif_work *w, const nb_digraph *g, nb_motif_nul
 void nb_motif_work_copy(nb_motif_work *dst, const nb_motif_work *src)
 {
     size_t nw = (size_t)src->n * (size_t)src->words;
-    if (nw) {
-        memcpy(dst->out, src->out, nw * sizeof(uint64_t));
-        memcpy(dst->in, src->in, nw * sizeof(uint64_t));
-    }
+    if (nw) memcpy(dst->out, src->out, nw * sizeof(uint64_t));
     dst->n_single = src->n_single;
     dst->n_mutual = src->n_mutual;
     if (src->n_single) {
@@ -95,62 +93,100 @@ long nb_motif_attempts(const nb_digraph *g, double switches_per_edge)
     return t > 4e18 ? (long)4e18 : (long)t;
 }
 
-/* One attempt picks a directed edge uniformly (a mutual pair weighs 2); a single edge is switched
- * with another single edge, a mutual pair with another mutual pair (second pair in a random
- * orientation). See nb_motif_null for the rejection rules. */
-long nb_motif_work_switch(nb_motif_work *w, nb_motif_null model, long attempts, nb_rng *rng)
+/* Multiply-shift to [0, n) from 32 random bits (Lemire without the rejection step: bias < n / 2^32). */
+static uint32_t below32(uint32_t bits, uint32_t n)
 {
-    const int W = w->words;
-    uint64_t *out = w->out, *in = w->in;
-    const int keep_mutual = model == NB_MOTIF_NULL_MUTUAL;
-    const uint32_t ns = (uint32_t)w->n_single, nm = (uint32_t)w->n_mutual;
+    return (uint32_t)(((uint64_t)bits * n) >> 32);
+}
+
+/* One attempt takes one 64-bit random number: its high half picks a directed edge uniformly (a
+ * mutual pair weighs 2, its two edges giving the two orientations), its low half the partner: a
+ * single edge is switched with another single edge, a mutual pair with another mutual pair. See
+ * nb_motif_null for the rejection rules. Only `out` and the edge lists are updated (the census
+ * derives `in` from the edge lists). Written once for any row width W; the W == 1 call is a
+ * separate instantiation so the row arithmetic folds away. */
+#if defined(__GNUC__)
+#  define NB_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#  define NB_ALWAYS_INLINE inline
+#endif
+
+static NB_ALWAYS_INLINE long switch_impl(nb_motif_work *w, int keep_mutual, long attempts, nb_rng *rng, const int W)
+{
+    uint64_t *out = w->out;
+    const uint32_t ns = (uint32_t)w->n_single, nm = keep_mutual ? (uint32_t)w->n_mutual : 0u;
     const uint32_t units = ns + 2u * nm;
+    int *s_src = w->s_src, *s_dst = w->s_dst, *m_a = w->m_a, *m_b = w->m_b;
     long t, accepted = 0;
+    if (units == 0) return 0;
     for (t = 0; t < attempts; t++) {
-        if (keep_mutual && nm > 0 && nb_rng_below(rng, units) >= ns) {
-            uint32_t i, j;
+        const uint64_t r = nb_rng_next(rng);
+        const uint32_t u = below32((uint32_t)(r >> 32), units);
+        if (u >= ns) {
+            const uint32_t i = (u - ns) >> 1, j = below32((uint32_t)r, nm);
             int a, b, c, d;
-            if (nm < 2) continue;
-            i = nb_rng_below(rng, nm);
-            j = nb_rng_below(rng, nm);
             if (i == j) continue;
-            a = w->m_a[i]; b = w->m_b[i];
-            c = w->m_a[j]; d = w->m_b[j];
-            if (nb_rng_below(rng, 2)) { int tmp = c; c = d; d = tmp; }
+            a = m_a[i]; b = m_b[i];
+            if ((u - ns) & 1u) { c = m_b[j]; d = m_a[j]; } /* second pair in the other orientation */
+            else { c = m_a[j]; d = m_b[j]; }
             /* {a,b}, {c,d} -> {a,d}, {c,b} */
             if (a == d || c == b) continue;
             if (BIT(out, W, a, d) || BIT(out, W, d, a) || BIT(out, W, c, b) || BIT(out, W, b, c)) continue;
-            CLRB(out, W, a, b); CLRB(out, W, b, a); CLRB(in, W, b, a); CLRB(in, W, a, b);
-            CLRB(out, W, c, d); CLRB(out, W, d, c); CLRB(in, W, d, c); CLRB(in, W, c, d);
-            SETB(out, W, a, d); SETB(out, W, d, a); SETB(in, W, d, a); SETB(in, W, a, d);
-            SETB(out, W, c, b); SETB(out, W, b, c); SETB(in, W, b, c); SETB(in, W, c, b);
-            w->m_b[i] = d;
-            w->m_a[j] = c;
-            w->m_b[j] = b;
+            TOG(out, W, a, b); TOG(out, W, a, d); TOG(out, W, c, d); TOG(out, W, c, b);
+            TOG(out, W, b, a); TOG(out, W, d, a); TOG(out, W, d, c); TOG(out, W, b, c);
+            m_b[i] = d;
+            m_a[j] = c;
+            m_b[j] = b;
             accepted++;
         } else {
-            uint32_t i, j;
+            const uint32_t i = u, j = below32((uint32_t)r, ns);
             int a, b, c, d;
-            if (ns < 2) continue;
-            i = nb_rng_below(rng, ns);
-            j = nb_rng_below(rng, ns);
             if (i == j) continue;
-            a = w->s_src[i]; b = w->s_dst[i];
-            c = w->s_src[j]; d = w->s_dst[j];
+            a = s_src[i]; b = s_dst[i];
+            c = s_src[j]; d = s_dst[j];
             /* a->b, c->d -> a->d, c->b */
             if (a == d || c == b) continue;
             if (BIT(out, W, a, d) || BIT(out, W, c, b)) continue;
             if (keep_mutual && (BIT(out, W, d, a) || BIT(out, W, b, c))) continue;
-            CLRB(out, W, a, b); CLRB(in, W, b, a);
-            CLRB(out, W, c, d); CLRB(in, W, d, c);
-            SETB(out, W, a, d); SETB(in, W, d, a);
-            SETB(out, W, c, b); SETB(in, W, b, c);
-            w->s_dst[i] = d;
-            w->s_dst[j] = b;
+            TOG(out, W, a, b); TOG(out, W, a, d); TOG(out, W, c, d); TOG(out, W, c, b);
+            s_dst[i] = d;
+            s_dst[j] = b;
             accepted++;
         }
     }
     return accepted;
+}
+
+static long switch_w1(nb_motif_work *w, int keep_mutual, long attempts, nb_rng *rng)
+{
+    return switch_impl(w, keep_mutual, attempts, rng, 1);
+}
+
+static long switch_wn(nb_motif_work *w, int keep_mutual, long attempts, nb_rng *rng)
+{
+    return switch_impl(w, keep_mutual, attempts, rng, w->words);
+}
+
+long nb_motif_work_switch(nb_motif_work *w, nb_motif_null model, long attempts, nb_rng *rng)
+{
+    const int keep_mutual = model == NB_MOTIF_NULL_MUTUAL;
+    return w->words == 1 ? switch_w1(w, keep_mutual, attempts, rng) : switch_wn(w, keep_mutual, attempts, rng);
+}
+
+/* in (bit a of row b = edge a->b) and und = out | in, from the edge lists. */
+static void derive_in_und(nb_motif_work *w)
+{
+    const int W = w->words;
+    const size_t nw = (size_t)w->n * (size_t)W;
+    size_t k;
+    int i;
+    memset(w->in, 0, nw * sizeof(uint64_t));
+    for (i = 0; i < w->n_single; i++) SETB(w->in, W, w->s_dst[i], w->s_src[i]);
+    for (i = 0; i < w->n_mutual; i++) {
+        SETB(w->in, W, w->m_a[i], w->m_b[i]);
+        SETB(w->in, W, w->m_b[i], w->m_a[i]);
+    }
+    for (k = 0; k < nw; k++) w->und[k] = w->out[k] | w->in[k];
 }
 
 /* ESU (Wernicke 2006) for graphs of at most 64 nodes: one word per set. */
@@ -268,11 +304,11 @@ static void esu_wn(nb_motif_work *w, int want4)
 void nb_motif_work_census(nb_motif_work *w, int size, int induced, uint64_t *counts)
 {
     const nb_motif_tables *t = nb_motif_tables_get();
-    size_t k, nw = (size_t)w->n * (size_t)w->words;
+    size_t k;
     uint64_t c3[NB_MOTIF_NUM_CLASSES3], c4[NB_MOTIF_NUM_CLASSES4];
     const int want4 = size != 3;
     int a, b;
-    for (k = 0; k < nw; k++) w->und[k] = w->out[k] | w->in[k];
+    derive_in_und(w);
     memset(w->hist3, 0, sizeof w->hist3);
     if (want4) memset(w->hist4, 0, sizeof w->hist4);
     if (w->words == 1) esu_w1(w, want4);

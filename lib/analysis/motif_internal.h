@@ -48,7 +48,7 @@ typedef struct nb_motif_work {
 
 NB_HIDDEN nb_status nb_motif_work_init(nb_motif_work *w, const nb_digraph *g, nb_motif_null model);
 NB_HIDDEN void nb_motif_work_free(nb_motif_work *w);
-/* Copies the graph state (bitsets and edge lists) of src into dst (same graph size). No allocation. */
+/* Copies the graph state (out bitset and edge lists; in/und are derived by the census) of src into dst (same graph size). No allocation. */
 NB_HIDDEN void nb_motif_work_copy(nb_motif_work *dst, const nb_motif_work *src);
 /* Edge switching in place; returns accepted switches. No allocation. */
 NB_HIDDEN long nb_motif_work_switch(nb_motif_work *w, nb_motif_null model, long attempts, nb_rng *rng);
