@@ -263,8 +263,7 @@ nb_status nb_motif_analyze(const nb_digraph *g, const nb_motif_config *cfg, nb_m
     j.attempts = nb_motif_attempts(g, cfg->switches_per_edge);
     j.res = res;
     j.next = 0;
-    if (pthread_mutex_init(&j.lock, NULL) != 0) T = 1; /* cannot share work: run single-threaded */
-    else {
+    if (pthread_mutex_init(&j.lock, NULL) == 0) {
         /* the calling thread is worker 0; a thread that cannot be started leaves its share to the others */
         for (t = 1; t < T; t++)
             workers[t].started = pthread_create(&workers[t].thread, NULL, worker_main, &workers[t]) == 0;
@@ -273,8 +272,8 @@ nb_status nb_motif_analyze(const nb_digraph *g, const nb_motif_config *cfg, nb_m
             if (workers[t].started) pthread_join(workers[t].thread, NULL);
         pthread_mutex_destroy(&j.lock);
     }
-    if (T == 1 && j.next == 0) {
-        /* mutex_init failed: same loop without a lock */
+    if (j.next == 0) {
+        /* pthread_mutex_init failed: the same loop on the calling thread, without a lock */
         int r;
         for (r = 0; r < cfg->num_random; r++) {
             nb_rng rng;
