@@ -1,0 +1,197 @@
+/* embed_loop: an evolved controller in a host's fixed-rate control loop, written the way firmware
+ * is: a tick function, static buffers, nothing allocated once the loop runs. The "robot" is the
+ * Bullet biped, driven through its C ABI alone (nb_biped_create / step / sensors_get /
+ * set_targets); the controller is called every 0.07 s of simulated time; one line per simulated
+ * second reports the time, the distance walked by the hindmost foot and the waist height.
+ *
+ * usage: embed_loop [GENOME] [--morph NAME] [--seconds S]
+ *   GENOME     a genome or champion JSON file (default: the first data/champions/NAME.json, in name
+ *              order; $NB_DATA replaces "data")
+ *   --morph    the body (default: the champion file's "morph", else female-p50)
+ *   --seconds  simulated time (default 10)
+ * Exit status 0 when the run ended normally (time up or fell), 1 on an error. */
+#include "neatbiped/neatbiped.h"
+
+#include <cjson/cJSON.h>
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define CONTROL_PERIOD_S 0.07
+#define STATE_CAPACITY (64 * 1024) /* bytes reserved for the controller state */
+
+/* ---------------------------------------------------------------- static memory of the "firmware" */
+
+/* The controller's run-time state lives here: a static byte array, aligned for double (the union),
+ * its capacity checked against nb_controller_state_size at start-up. */
+static union {
+    double align_d;
+    void *align_p;
+    unsigned char bytes[STATE_CAPACITY];
+} g_state_mem;
+
+static nb_controller_state *g_ctrl;      /* placed in g_state_mem */
+static nb_biped_sensors g_sensors;       /* last sensor read */
+static double g_targets[NB_CTRL_COUNT];  /* last targets sent */
+
+/* One control tick: sensors in, controller step, targets out. No allocation, no I/O. */
+static nb_status control_tick(nb_biped *robot)
+{
+    nb_status s = nb_biped_sensors_get(robot, &g_sensors);
+    if (s == NB_OK) s = nb_controller_step(g_ctrl, &g_sensors, g_targets);
+    if (s == NB_OK) s = nb_biped_set_targets(robot, g_targets);
+    return s;
+}
+
+static double hindmost_foot_x(const nb_biped *b)
+{
+    double r[3], l[3], q[4];
+    nb_biped_segment_pose(b, NB_SEG_FOOT_R, r, q);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_L, l, q);
+    return r[0] < l[0] ? r[0] : l[0];
+}
+
+/* ---------------------------------------------------------------- start-up (may allocate, may fail) */
+
+/* The first data/champions/NAME.json in name order, or NULL. */
+static const char *default_genome(char *buf, size_t size)
+{
+    const char *data = getenv("NB_DATA");
+    char dir[512], best[256] = "";
+    DIR *d;
+    struct dirent *e;
+    snprintf(dir, sizeof dir, "%s/champions", data && *data ? data : "data");
+    if (!(d = opendir(dir))) return NULL;
+    while ((e = readdir(d))) {
+        size_t n = strlen(e->d_name);
+        if (n > 5 && n < sizeof best && strcmp(e->d_name + n - 5, ".json") == 0 && (!best[0] || strcmp(e->d_name, best) < 0))
+            strcpy(best, e->d_name);
+    }
+    closedir(d);
+    if (!best[0]) return NULL;
+    snprintf(buf, size, "%s/%s", dir, best);
+    return buf;
+}
+
+/* The "morph" member of a champion file, if any. */
+static int champion_morph(const char *path, char *out, size_t size)
+{
+    char *text = NULL;
+    cJSON *doc, *it;
+    int ok = 0;
+    if (nb_file_read(path, &text, NULL, NULL, 0) != NB_OK) return 0;
+    doc = cJSON_Parse(text);
+    nb_free(text);
+    it = cJSON_GetObjectItemCaseSensitive(doc, "morph");
+    if (cJSON_IsString(it) && strlen(it->valuestring) < size) {
+        strcpy(out, it->valuestring);
+        ok = 1;
+    }
+    cJSON_Delete(doc);
+    return ok;
+}
+
+int main(int argc, char **argv)
+{
+    const char *path = NULL;
+    char pathbuf[800], morph_name[64] = "", msg[512] = "";
+    double seconds = 10.0, waist0, start_x, next_report = 1.0, distance = 0.0;
+    nb_genome *genome = NULL;
+    nb_controller *ctrl = NULL;
+    nb_controller_scales scales;
+    nb_morph morph;
+    nb_biped_config bcfg;
+    nb_biped *robot = NULL;
+    size_t need;
+    long step = 0, steps_per_tick, total_steps;
+    int i, rc = 1;
+    nb_status s;
+
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "--morph") && v) { snprintf(morph_name, sizeof morph_name, "%s", v); i++; }
+        else if (!strcmp(a, "--seconds") && v) { seconds = atof(v); i++; }
+        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            printf("usage: embed_loop [GENOME] [--morph NAME] [--seconds S]\n");
+            return 0;
+        }
+        else if (a[0] == '-' || path) { fprintf(stderr, "embed_loop: bad argument '%s' (see --help)\n", a); return 1; }
+        else path = a;
+    }
+    if (!(seconds > 0 && seconds <= 3600)) { fprintf(stderr, "embed_loop: --seconds must be in (0, 3600]\n"); return 1; }
+    if (!path && !(path = default_genome(pathbuf, sizeof pathbuf))) {
+        fprintf(stderr, "embed_loop: no GENOME given and no %s/champions/*.json found (run evolve, or pass a genome file)\n",
+                getenv("NB_DATA") && *getenv("NB_DATA") ? getenv("NB_DATA") : "data");
+        return 1;
+    }
+    if (!morph_name[0] && !champion_morph(path, morph_name, sizeof morph_name)) strcpy(morph_name, "female-p50");
+
+    /* Loading: the only part that parses or allocates. */
+    if ((s = nb_genome_load(path, &genome, msg, sizeof msg)) != NB_OK ||
+        (s = nb_controller_create(genome, &ctrl, msg, sizeof msg)) != NB_OK ||
+        (s = nb_morph_from_name(morph_name, &morph, msg, sizeof msg)) != NB_OK ||
+        (s = nb_controller_scales_for(&morph, &scales, msg, sizeof msg)) != NB_OK) {
+        if (strstr(msg, path)) fprintf(stderr, "embed_loop: %s\n", msg);  /* the message names the file already */
+        else fprintf(stderr, "embed_loop: %s: %s\n", path, msg);
+        goto out;
+    }
+    need = nb_controller_state_size(ctrl);
+    if (need > sizeof g_state_mem.bytes) {
+        fprintf(stderr, "embed_loop: the controller state needs %lu bytes, the static buffer has %lu (raise STATE_CAPACITY)\n",
+                (unsigned long)need, (unsigned long)sizeof g_state_mem.bytes);
+        goto out;
+    }
+    if ((s = nb_controller_state_init(ctrl, &scales, g_state_mem.bytes, sizeof g_state_mem.bytes, &g_ctrl, msg,
+                                      sizeof msg)) != NB_OK) {
+        fprintf(stderr, "embed_loop: %s\n", msg);
+        goto out;
+    }
+    nb_biped_config_default(&bcfg);
+    if ((s = nb_biped_create(&morph, &bcfg, &robot, msg, sizeof msg)) != NB_OK) {
+        fprintf(stderr, "embed_loop: %s\n", msg);
+        goto out;
+    }
+    steps_per_tick = (long)(CONTROL_PERIOD_S / nb_biped_dt(robot) + 0.5);
+    total_steps = (long)(seconds / nb_biped_dt(robot) + 0.5);
+    start_x = hindmost_foot_x(robot);
+    {
+        double pos[3], q[4];
+        nb_biped_segment_pose(robot, NB_SEG_WAIST, pos, q);
+        waist0 = pos[2];
+    }
+    printf("embed_loop: %s on %s: %d neurons, %d connections, state %lu of %lu static bytes, tick every %ld steps of %.5f s\n",
+           path, morph_name, nb_genome_num_nodes(genome), nb_genome_num_conns(genome), (unsigned long)need,
+           (unsigned long)sizeof g_state_mem.bytes, steps_per_tick, nb_biped_dt(robot));
+
+    /* The fixed-rate loop: what a timer interrupt would drive. The fall test and the distance are
+     * those of nb_trial (waist CoM below half its start height; hindmost foot's forward travel). */
+    for (step = 0; step < total_steps; step++) {
+        double pos[3], q[4];
+        if (step % steps_per_tick == 0 && (s = control_tick(robot)) != NB_OK) {
+            fprintf(stderr, "embed_loop: control tick at t=%.2f s: %s\n", nb_biped_time(robot), nb_status_str(s));
+            goto out;
+        }
+        if ((s = nb_biped_step(robot, msg, sizeof msg)) != NB_OK) {
+            fprintf(stderr, "embed_loop: physics at t=%.2f s: %s\n", nb_biped_time(robot), msg);
+            goto out;
+        }
+        nb_biped_segment_pose(robot, NB_SEG_WAIST, pos, q);
+        if (pos[2] < 0.5 * waist0) {
+            printf("fell at t=%.2f s\n", nb_biped_time(robot));
+            break;
+        }
+        distance = hindmost_foot_x(robot) - start_x;
+        if (nb_biped_time(robot) >= next_report - 1e-9) {
+            printf("t=%5.2f s  distance=%+8.4f m  waist=%.4f m\n", nb_biped_time(robot), distance, pos[2]);
+            next_report += 1.0;
+        }
+    }
+    printf("end: t=%.4f s distance=%.6f m\n", nb_biped_time(robot), distance);
+    rc = 0;
+out:
+    nb_biped_destroy(robot);
+    nb_controller_destroy(ctrl);
+    nb_genome_destroy(genome);
+    return rc;
+}
