@@ -14,7 +14,7 @@
  *   crossover_prob 0.75, interspecies_prob 0.01
  *   compat_c 0.5, compat_threshold 0.3 (initial; steered), compat_threshold_min 0.01
  *   new_species_bonus_gens 5, elitism 1 (species of >= 5 members), survival_fraction 0.2,
- *   stagnation_gens 20, species_passes 4. */
+ *   stagnation_gens 20, species_passes 12. */
 #include "neat_internal.h"
 #include "nb_config_fields.h"
 
@@ -54,7 +54,7 @@ void nb_neat_config_default(nb_neat_config *cfg)
     cfg->weight_perturb_prob = 0.9;
     cfg->weight_new_gene_fraction = 0.2;
     cfg->elitism_min_size = 5;
-    cfg->species_passes = 4;
+    cfg->species_passes = 12;
 }
 
 #define F_INT(name, lo, hi) { #name, offsetof(nb_neat_config, name), 1, lo, hi }

@@ -21,7 +21,8 @@
  *     threshold, or founds a new one. Species left empty die, so the count can fall as well as
  *     rise;
  *  6. threshold control: if the count is outside target +- max(1, target/5), the threshold is
- *     scaled by (count/target)^0.5 and step 5 is redone from the same representatives (at most
+ *     scaled by (count/target)^0.5 until a too-high and a too-low threshold are known, then
+ *     bisected between them, and step 5 is redone from the same representatives (at most
  *     species_passes passes in all). Because each pass re-speciates from scratch, the count
  *     responds to the threshold at once: no lag, no overshoot from frozen species. */
 #include "neat_internal.h"
@@ -183,6 +184,12 @@ static int speciate_controlled(const nb_neat_config *cfg, nb_genome *const *geno
 {
     int pass, target = cfg->target_species, tol = target / 5 > 1 ? target / 5 : 1;
     double thr = *thr_io, r;
+    /* Bracket and bisect: lo is a threshold known to give too many species, hi one known to give
+     * too few. Until both are known the threshold is scaled by the count ratio; then it is
+     * bisected (geometrically), so a sharply clustered distance distribution (many genomes at
+     * nearly the same distance, e.g. the first generations) cannot make it jump back and forth
+     * between "one species" and "every genome its own species". */
+    double lo = 0.0, hi = 0.0;
     nb_species *best_s = NULL;
     int best_n = 0, best_next = *next_id_io;
     for (pass = 0; pass < cfg->species_passes; pass++) {
@@ -198,10 +205,18 @@ static int speciate_controlled(const nb_neat_config *cfg, nb_genome *const *geno
         best_next = next;
         if (abs(ns - target) <= tol || pass + 1 == cfg->species_passes)
             break;
-        r = (double)ns / (double)target;
-        if (r < 0.25) r = 0.25;
-        if (r > 4.0) r = 4.0;
-        thr *= sqrt(r);
+        if (ns > target)
+            lo = thr;
+        else
+            hi = thr;
+        if (lo > 0.0 && hi > 0.0) {
+            thr = sqrt(lo * hi);
+        } else {
+            r = (double)ns / (double)target;
+            if (r < 0.25) r = 0.25;
+            if (r > 4.0) r = 4.0;
+            thr *= sqrt(r);
+        }
         if (thr < cfg->compat_threshold_min)
             thr = cfg->compat_threshold_min;
     }
