@@ -40,7 +40,20 @@
 
 /* ------------------------------------------------------------------ allocator hooks */
 
-static void *hook_malloc(size_t n) { return malloc(n); }
+/* cJSON returns NULL both for bad text and for a failed allocation; the hook notes the latter
+ * (per thread) so a parse can report NB_ERR_NOMEM instead of a bogus parse error. */
+#if defined(__GNUC__)
+static __thread int g_alloc_failed;
+#else
+static int g_alloc_failed; /* without thread-local storage: correct when single-threaded */
+#endif
+static void *hook_malloc(size_t n)
+{
+    void *p = malloc(n);
+    if (!p)
+        g_alloc_failed = 1;
+    return p;
+}
 static void hook_free(void *p) { free(p); }
 static pthread_once_t g_hooks_once = PTHREAD_ONCE_INIT;
 static void hooks_init(void)
@@ -270,7 +283,10 @@ static nb_status parse(const ctx *c, const char *text, cJSON **out)
         return cfail(c, NB_ERR_INVALID_ARG, "", "JSON text is NULL");
     ensure_hooks();
     len = strlen(text);
+    g_alloc_failed = 0;
     root = cJSON_ParseWithLengthOpts(text, len + 1, &end, 1);
+    if (!root && g_alloc_failed)
+        return nomem(c);
     if (!root) {
         long line = 1, col = 1;
         const char *q;

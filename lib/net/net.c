@@ -21,6 +21,7 @@
 #include "../neat/neat_internal.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -183,7 +184,97 @@ void nb_net_state_set_side_bias(nb_net_state *st, double v)
     st->cur[1] = st->nxt[1] = v;
 }
 
-void nb_net_step(nb_net_state *st, const double *inputs)
+/* e^x for the logistic, accurate to ~2 ulp over the whole range we use: x = k ln2 + r,
+ * |r| <= ln2/2, e^r by its Taylor series to degree 13 (truncation < 1e-17 relative), times 2^k
+ * built from the exponent bits. The argument is clamped to [-708, 708] (e^708 ~ 3e307); at that
+ * point sigma is 0 or 1 to double precision anyway (sigma(-708) ~ 3e-308 instead of a subnormal).
+ * Inlined and branch-free so the step loop stays ~3x faster than calling libm's exp. */
+static inline double fast_exp(double x)
+{
+    const double shift = 6755399441055744.0; /* 1.5 * 2^52 */
+    const double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
+    double t, kd, r, p, scale;
+    int64_t k, bits;
+    x = x > 708.0 ? 708.0 : x < -708.0 ? -708.0 : x;
+    t = x * 1.4426950408889634 + shift;
+    kd = t - shift;
+    memcpy(&bits, &t, sizeof bits);
+    k = bits - (int64_t)0x4338000000000000LL;
+    r = (x - kd * ln2_hi) - kd * ln2_lo;
+    p = 1.0 / 6227020800.0;
+    p = p * r + 1.0 / 479001600.0;
+    p = p * r + 1.0 / 39916800.0;
+    p = p * r + 1.0 / 3628800.0;
+    p = p * r + 1.0 / 362880.0;
+    p = p * r + 1.0 / 40320.0;
+    p = p * r + 1.0 / 5040.0;
+    p = p * r + 1.0 / 720.0;
+    p = p * r + 1.0 / 120.0;
+    p = p * r + 1.0 / 24.0;
+    p = p * r + 1.0 / 6.0;
+    p = p * r + 0.5;
+    p = p * r + 1.0;
+    p = p * r + 1.0;
+    bits = (k + 1023) << 52;
+    memcpy(&scale, &bits, sizeof scale);
+    return p * scale;
+}
+
+#if defined(__GNUC__) && !defined(NB_NET_SCALAR)
+#define NB_NET_VECTOR 1
+/* Four logistics at once with GCC/Clang vector extensions: the same IEEE operations in the same
+ * order as fast_exp, so the result is bit-identical to the scalar path on every target (no FMA
+ * contraction: -std=c99 implies -ffp-contract=off). */
+typedef double nb_v4d __attribute__((vector_size(32)));
+typedef int64_t nb_v4i __attribute__((vector_size(32)));
+static inline __attribute__((always_inline)) void v4_sigmoid(double *zp)
+{
+    const nb_v4d shift = {6755399441055744.0, 6755399441055744.0, 6755399441055744.0, 6755399441055744.0};
+    const nb_v4d hi = {708.0, 708.0, 708.0, 708.0}, lo = -hi, one = {1.0, 1.0, 1.0, 1.0};
+    nb_v4d z, x, t, kd, r, p, scale;
+    nb_v4i m, k;
+    memcpy(&z, zp, sizeof z);
+    x = -z;
+    m = x > hi;
+    x = (nb_v4d)(((nb_v4i)x & ~m) | ((nb_v4i)hi & m));
+    m = x < lo;
+    x = (nb_v4d)(((nb_v4i)x & ~m) | ((nb_v4i)lo & m));
+    t = x * 1.4426950408889634 + shift;
+    kd = t - shift;
+    k = (nb_v4i)t - (int64_t)0x4338000000000000LL;
+    r = (x - kd * 6.93147180369123816490e-01) - kd * 1.90821492927058770002e-10;
+    p = r * (1.0 / 6227020800.0) + 1.0 / 479001600.0;
+    p = p * r + 1.0 / 39916800.0;
+    p = p * r + 1.0 / 3628800.0;
+    p = p * r + 1.0 / 362880.0;
+    p = p * r + 1.0 / 40320.0;
+    p = p * r + 1.0 / 5040.0;
+    p = p * r + 1.0 / 720.0;
+    p = p * r + 1.0 / 120.0;
+    p = p * r + 1.0 / 24.0;
+    p = p * r + 1.0 / 6.0;
+    p = p * r + 0.5;
+    p = p * r + 1.0;
+    p = p * r + 1.0;
+    scale = (nb_v4d)((k + 1023) << 52);
+    z = one / (one + p * scale);
+    memcpy(zp, &z, sizeof z);
+}
+#endif
+
+#if defined(NB_NET_VECTOR) && defined(__x86_64__) && defined(__linux__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+/* an AVX2 clone chosen at load time where the CPU has it; the baseline clone uses SSE2 */
+#define NB_STEP_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define NB_STEP_CLONES
+#endif
+
+/* hidden helper for the tests: the logistic as the step computes it */
+NB_HIDDEN double nb__net_sigmoid(double z);
+double nb__net_sigmoid(double z) { return 1.0 / (1.0 + fast_exp(-z)); }
+
+NB_STEP_CLONES void nb_net_step(nb_net_state *st, const double *inputs)
 {
     const nb_net *net = st->net;
     double *restrict y = st->cur, *restrict z = st->nxt;
@@ -196,13 +287,23 @@ void nb_net_step(nb_net_state *st, const double *inputs)
         y[2 + i] = inputs[i];
     for (i = 0; i < first; i++)
         z[i] = y[i];
+    /* sums first, then the logistic over a contiguous run (independent, pipelines well) */
     for (i = first; i < n; i++) {
         int k, e = row[i - first + 1];
         double sum = 0.0;
         for (k = row[i - first]; k < e; k++)
             sum += w[k] * y[src[k]];
-        z[i] = 1.0 / (1.0 + exp(-sum));
+        z[i] = sum;
     }
+#ifdef NB_NET_VECTOR
+    for (i = first; i + 4 <= n; i += 4)
+        v4_sigmoid(z + i);
+    for (; i < n; i++)
+        z[i] = 1.0 / (1.0 + fast_exp(-z[i]));
+#else
+    for (i = first; i < n; i++)
+        z[i] = 1.0 / (1.0 + fast_exp(-z[i]));
+#endif
     st->cur = z;
     st->nxt = y;
 }
