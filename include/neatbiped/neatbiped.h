@@ -9,4 +9,5 @@
 #include "neatbiped/biped.h"
 #include "neatbiped/controller.h"
 #include "neatbiped/trial.h"
+#include "neatbiped/motif.h"
 #endif
