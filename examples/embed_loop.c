@@ -104,7 +104,7 @@ int main(int argc, char **argv)
     nb_biped_config bcfg;
     nb_biped *robot = NULL;
     size_t need;
-    long step = 0, steps_per_tick, total_steps;
+    long step = 0, steps_per_tick;
     int i, rc = 1;
     nb_status s;
 
@@ -153,7 +153,6 @@ int main(int argc, char **argv)
         goto out;
     }
     steps_per_tick = (long)(CONTROL_PERIOD_S / nb_biped_dt(robot) + 0.5);
-    total_steps = (long)(seconds / nb_biped_dt(robot) + 0.5);
     start_x = hindmost_foot_x(robot);
     {
         double pos[3], q[4];
@@ -166,7 +165,7 @@ int main(int argc, char **argv)
 
     /* The fixed-rate loop: what a timer interrupt would drive. The fall test and the distance are
      * those of nb_trial (waist CoM below half its start height; hindmost foot's forward travel). */
-    for (step = 0; step < total_steps; step++) {
+    for (step = 0; nb_biped_time(robot) < seconds - 1e-9; step++) {
         double pos[3], q[4];
         if (step % steps_per_tick == 0 && (s = control_tick(robot)) != NB_OK) {
             fprintf(stderr, "embed_loop: control tick at t=%.2f s: %s\n", nb_biped_time(robot), nb_status_str(s));

@@ -1,0 +1,405 @@
+/* Embedding an evolved controller in a host's control loop (controller.h used the way firmware
+ * uses it) and the examples/embed_loop program: state in host memory, no allocation in the loop,
+ * reentrancy, refusal of bad input, and the program's walk equal to nb_trial's for the same genome.
+ * Run from the repository root (the Makefile does; NB_BIN names the programs' folder). */
+#include "neatbiped/neatbiped.h"
+#include "support/alloc_count.h"
+
+#include <check.h>
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static char g_dir[64];
+
+static void setup_dir(void)
+{
+    strcpy(g_dir, "/tmp/nb_embed_XXXXXX");
+    if (!mkdtemp(g_dir)) { perror(g_dir); exit(1); }
+}
+
+static void teardown_dir(void)
+{
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
+    if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
+}
+
+static const char *in_dir(const char *name)
+{
+    static char buf[4][256];
+    static int k;
+    k = (k + 1) % 4;
+    snprintf(buf[k], sizeof buf[k], "%s/%s", g_dir, name);
+    return buf[k];
+}
+
+/* The largest genome of a population grown for `gens` generations with fitness = structure size
+ * (hidden neurons, recurrent links); gens = 0: a minimal genome. Caller destroys. */
+static nb_genome *test_genome(uint64_t seed, int gens)
+{
+    nb_neat_config cfg;
+    nb_pop *p = NULL;
+    nb_genome *out = NULL;
+    char msg[256];
+    int g, i, best = 0;
+    nb_neat_config_default(&cfg);
+    cfg.pop_size = 32;
+    cfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
+    cfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+    cfg.add_node_prob = 0.6;
+    cfg.add_conn_prob = 0.9;
+    cfg.target_species = 3;
+    if (gens == 0) {
+        ck_assert_msg(nb_genome_create_minimal(&cfg, seed, &out, msg, sizeof msg) == NB_OK, "%s", msg);
+        return out;
+    }
+    ck_assert_msg(nb_pop_create(&cfg, seed, &p, msg, sizeof msg) == NB_OK, "%s", msg);
+    for (g = 0; g < gens; g++) {
+        for (i = 0; i < nb_pop_size(p); i++) {
+            const nb_genome *ge = nb_pop_genome(p, i);
+            ck_assert_int_eq(nb_pop_set_fitness(p, i, nb_genome_num_nodes(ge) + 0.1 * nb_genome_num_conns(ge)), NB_OK);
+        }
+        ck_assert_msg(nb_pop_advance(p, msg, sizeof msg) == NB_OK, "%s", msg);
+    }
+    for (i = 1; i < nb_pop_size(p); i++)
+        if (nb_genome_num_conns(nb_pop_genome(p, i)) > nb_genome_num_conns(nb_pop_genome(p, best))) best = i;
+    ck_assert_int_eq(nb_genome_clone(nb_pop_genome(p, best), &out), NB_OK);
+    nb_pop_destroy(p);
+    return out;
+}
+
+/* A "stander": every input weight 0, each output held by its constant-bias weight at the target
+ * of the standing pose (joint angle 0) of morphology m, so the biped stands still. */
+static nb_genome *stander_genome(const nb_morph *m)
+{
+    static const nb_dof dofs[3] = {NB_DOF_HIP_R_CORONAL, NB_DOF_HIP_R_SAGITTAL, NB_DOF_KNEE_R};
+    nb_genome *g = test_genome(1, 0), *out = NULL;
+    nb_body_spec spec;
+    char *json = NULL, *text;
+    cJSON *doc, *c;
+    char msg[256];
+    ck_assert_int_eq(nb_body_spec_from_morph(m, &spec, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_genome_to_json(g, &json, msg, sizeof msg), NB_OK);
+    doc = cJSON_Parse(json);
+    nb_free(json);
+    cJSON_ArrayForEach(c, cJSON_GetObjectItemCaseSensitive(doc, "conns"))
+    {
+        int from = cJSON_GetObjectItemCaseSensitive(c, "from")->valueint;
+        int to = cJSON_GetObjectItemCaseSensitive(c, "to")->valueint - (2 + NB_CONTROLLER_NUM_INPUTS);
+        double w = 0;
+        if (from == 0 && to < 3) {
+            const double *r = spec.dof_range[dofs[to]];
+            double t = 0.1 + 0.8 * (0.0 - r[0]) / (r[1] - r[0]);
+            t = t < 0.1 ? 0.1 : t > 0.9 ? 0.9 : t;
+            w = log(t / (1 - t));
+        }
+        cJSON_SetNumberValue(cJSON_GetObjectItemCaseSensitive(c, "weight"), w);
+    }
+    text = cJSON_PrintUnformatted(doc);
+    cJSON_Delete(doc);
+    ck_assert_msg(nb_genome_from_json(text, &out, msg, sizeof msg) == NB_OK, "%s", msg);
+    cJSON_free(text);
+    nb_genome_destroy(g);
+    return out;
+}
+
+static nb_biped_sensors some_sensors(int t)
+{
+    nb_biped_sensors s;
+    int j;
+    double ph = 0.44 * t;
+    for (j = 0; j < NB_CTRL_COUNT; j++) s.joint[j] = 0.7 * sin(ph + j);
+    s.contact[0] = sin(ph) > 0 ? -1 : 1;
+    s.contact[1] = -s.contact[0];
+    s.foot_offset[0][0] = 0.2 * sin(ph);
+    s.foot_offset[0][1] = -0.1;
+    s.foot_offset[1][0] = -0.2 * sin(ph);
+    s.foot_offset[1][1] = 0.1;
+    s.waist_height = 0.95 + 0.03 * cos(ph);
+    s.com_vel[0] = 1.1 + 0.2 * sin(ph);
+    s.com_vel[1] = 0.1 * cos(ph);
+    return s;
+}
+
+/* ---------------------------------------------------------------- the embeddable API */
+
+/* The whole firmware tick — sensors, controller step, targets, the physics steps to the next tick —
+ * allocates nothing; the controller's state sits in a static buffer. */
+START_TEST(test_control_loop_does_not_allocate)
+{
+    static union { double d; unsigned char b[32768]; } mem;
+    nb_genome *g = test_genome(11, 20);
+    nb_controller *c = NULL;
+    nb_controller_state *st = NULL;
+    nb_controller_scales sc;
+    nb_morph m;
+    nb_biped_config bc;
+    nb_biped *b = NULL;
+    nb_biped_sensors s;
+    double tg[NB_CTRL_COUNT];
+    char msg[256];
+    long before;
+    int t, k, bad = 0, ticks = 0;
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_scales_for(&m, &sc, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_create(g, &c, msg, sizeof msg), NB_OK);
+    ck_assert_uint_le(nb_controller_state_size(c), sizeof mem.b);
+    ck_assert_int_eq(nb_controller_state_init(c, &sc, mem.b, sizeof mem.b, &st, msg, sizeof msg), NB_OK);
+    nb_biped_config_default(&bc);
+    ck_assert_msg(nb_biped_create(&m, &bc, &b, msg, sizeof msg) == NB_OK, "%s", msg);
+    before = nb_test_alloc_count();
+    for (t = 0; t < 40; t++) {
+        bad += nb_biped_sensors_get(b, &s) != NB_OK;
+        bad += nb_controller_step(st, &s, tg) != NB_OK;
+        bad += nb_biped_set_targets(b, tg) != NB_OK;
+        for (k = 0; k < 17; k++)
+            if (nb_biped_step(b, NULL, 0) != NB_OK) break;
+        if (k < 17) break;
+        ticks++;
+    }
+    ck_assert_int_eq(nb_test_alloc_count() - before, 0);
+    ck_assert_int_eq(bad, 0);
+    ck_assert_int_gt(ticks, 5);
+    nb_biped_destroy(b);
+    nb_controller_destroy(c);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+/* Two states on one (shared, immutable) controller, stepped interleaved, give exactly what each
+ * gives alone; a reset state behaves like a fresh one; the targets are in [0, 1]. */
+START_TEST(test_states_are_independent_and_reentrant)
+{
+    nb_genome *g = test_genome(12, 20);
+    nb_controller *c = NULL;
+    nb_controller_state *a = NULL, *b = NULL, *solo = NULL;
+    nb_controller_scales sc = {0.98, 1.55, 0.95}, sc2 = {1.1, 1.7, 1.0};
+    double *ma, *mb, *ms, ta[NB_CTRL_COUNT], tb[NB_CTRL_COUNT], ts[NB_CTRL_COUNT];
+    double first[NB_CTRL_COUNT];
+    size_t sz;
+    int t, j;
+    ck_assert_int_eq(nb_controller_create(g, &c, NULL, 0), NB_OK);
+    sz = nb_controller_state_size(c);
+    ma = (double *)malloc(sz);
+    mb = (double *)malloc(sz);
+    ms = (double *)malloc(sz);
+    ck_assert_int_eq(nb_controller_state_init(c, &sc, ma, sz, &a, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_controller_state_init(c, &sc2, mb, sz, &b, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_controller_state_init(c, &sc, ms, sz, &solo, NULL, 0), NB_OK);
+    for (t = 0; t < 300; t++) {
+        nb_biped_sensors s = some_sensors(t), s2 = some_sensors(t + 17);
+        ck_assert_int_eq(nb_controller_step(a, &s, ta), NB_OK);
+        ck_assert_int_eq(nb_controller_step(b, &s2, tb), NB_OK);
+        ck_assert_int_eq(nb_controller_step(solo, &s, ts), NB_OK);
+        ck_assert_mem_eq(ta, ts, sizeof ta);
+        for (j = 0; j < NB_CTRL_COUNT; j++) ck_assert(ta[j] >= 0 && ta[j] <= 1 && tb[j] >= 0 && tb[j] <= 1);
+        if (t == 0) memcpy(first, ta, sizeof first);
+    }
+    nb_controller_state_reset(a);
+    {
+        nb_biped_sensors s = some_sensors(0);
+        ck_assert_int_eq(nb_controller_step(a, &s, ta), NB_OK);
+        ck_assert_mem_eq(ta, first, sizeof ta);
+    }
+    free(ma);
+    free(mb);
+    free(ms);
+    nb_controller_destroy(c);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+/* Bad input: clear errors, nothing lost (a refused tick leaves the state as it was). */
+START_TEST(test_embed_bad_input)
+{
+    nb_genome *g = test_genome(13, 5), *g10;
+    nb_neat_config cfg;
+    nb_controller *c = NULL;
+    nb_controller_state *st = NULL, *ref = NULL;
+    nb_controller_scales sc = {0.98, 1.55, 0.95}, bad_sc = {0.98, 0.0, 0.95};
+    static double mem[4096], mem2[4096];
+    double t1[NB_CTRL_COUNT], t2[NB_CTRL_COUNT], keep[NB_CTRL_COUNT];
+    char msg[256] = "";
+    nb_biped_sensors s = some_sensors(3);
+    int i;
+    nb_neat_config_default(&cfg);
+    cfg.num_inputs = 10;
+    cfg.num_outputs = 4;
+    ck_assert_int_eq(nb_genome_create_minimal(&cfg, 1, &g10, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_controller_create(g10, &c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_null(c);
+    ck_assert_msg(strstr(msg, "11 inputs") != NULL, "%s", msg);
+    ck_assert_int_eq(nb_controller_create(g, &c, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_state_init(c, &sc, mem, nb_controller_state_size(c) - 1, &st, msg, sizeof msg),
+                     NB_ERR_BUFFER);
+    ck_assert_msg(strstr(msg, "needed") != NULL, "%s", msg);
+    ck_assert_int_eq(nb_controller_state_init(c, &sc, (char *)mem + 4, sizeof mem - 4, &st, msg, sizeof msg),
+                     NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "aligned") != NULL, "%s", msg);
+    ck_assert_int_eq(nb_controller_state_init(c, &bad_sc, mem, sizeof mem, &st, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "scales") != NULL, "%s", msg);
+    ck_assert_int_eq(nb_controller_state_init(c, &sc, mem, sizeof mem, &st, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_state_init(c, &sc, mem2, sizeof mem2, &ref, msg, sizeof msg), NB_OK);
+    for (i = 0; i < 10; i++) {
+        s = some_sensors(i);
+        nb_controller_step(st, &s, t1);
+        nb_controller_step(ref, &s, t2);
+    }
+    /* a NaN or an infinity anywhere: refused, targets and state untouched */
+    memcpy(keep, t1, sizeof keep);
+    for (i = 0; i < (int)(sizeof s / sizeof(double)); i++) {
+        nb_biped_sensors bad = some_sensors(10);
+        ((double *)&bad)[i] = i % 2 ? NAN : -INFINITY;
+        ck_assert_int_eq(nb_controller_step(st, &bad, t1), NB_ERR_INVALID_ARG);
+        ck_assert_mem_eq(t1, keep, sizeof keep);
+    }
+    ck_assert_int_eq(nb_controller_step(st, NULL, t1), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_step(NULL, &s, t1), NB_ERR_INVALID_ARG);
+    s = some_sensors(10);
+    ck_assert_int_eq(nb_controller_step(st, &s, t1), NB_OK);
+    ck_assert_int_eq(nb_controller_step(ref, &s, t2), NB_OK);
+    ck_assert_mem_eq(t1, t2, sizeof t1);
+    nb_controller_destroy(c);
+    nb_controller_destroy(NULL);
+    nb_genome_destroy(g10);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+/* ---------------------------------------------------------------- the embed_loop program */
+
+static void prog_path(char *out, size_t size)
+{
+    const char *env = getenv("NB_BIN");
+    char cwd[512];
+    ck_assert_ptr_nonnull(getcwd(cwd, sizeof cwd));
+    if (!env) env = "build/bin";
+    if (env[0] == '/') snprintf(out, size, "%s/embed_loop", env);
+    else snprintf(out, size, "%s/%s/embed_loop", cwd, env);
+    ck_assert_msg(access(out, X_OK) == 0, "%s not built", out);
+}
+
+/* Runs a command; returns its exit status and its stdout+stderr in out. */
+static int run_capture(const char *cmd, char *out, size_t size)
+{
+    char full[2048];
+    FILE *f;
+    size_t n;
+    int rc;
+    snprintf(full, sizeof full, "%s >'%s' 2>&1", cmd, in_dir("out.txt"));
+    rc = system(full);
+    f = fopen(in_dir("out.txt"), "r");
+    ck_assert_ptr_nonnull(f);
+    n = fread(out, 1, size - 1, f);
+    out[n] = 0;
+    fclose(f);
+    return rc;
+}
+
+/* The program's walk is nb_trial's walk: same schedule (controller, then 17 physics steps), same
+ * fall test, same distance; so its end line equals nb_trial_run's result to the printed digits. */
+START_TEST(test_embed_loop_matches_trial)
+{
+    static const uint64_t seeds[4] = {21, 22, 23, 0};
+    static const int gens[4] = {0, 10, 20, -1};
+    char prog[800], cmd[2048], out[16384], want[128], msg[256];
+    int k, lines, stood = 0;
+    prog_path(prog, sizeof prog);
+    for (k = 0; k < 4; k++) {
+        nb_morph m;
+        nb_genome *g;
+        nb_trial_config tc;
+        nb_trial_result r;
+        const char *p;
+        ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
+        g = gens[k] < 0 ? stander_genome(&m) : test_genome(seeds[k], gens[k]);
+        ck_assert_msg(nb_genome_save(g, in_dir("g.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+        snprintf(cmd, sizeof cmd, "'%s' '%s' --morph male-p50 --seconds 4", prog, in_dir("g.json"));
+        ck_assert_msg(run_capture(cmd, out, sizeof out) == 0, "%s", out);
+        nb_trial_config_default(&tc);
+        tc.duration_s = 4;
+        ck_assert_msg(nb_trial_run(g, &m, &tc, 0.0, &r, msg, sizeof msg) == NB_OK, "%s", msg);
+        snprintf(want, sizeof want, "end: t=%.4f s distance=%.6f m\n", r.duration_s, r.distance_m);
+        ck_assert_msg(strstr(out, want) != NULL, "genome %d: want '%s' in:\n%s", k, want, out);
+        /* one line per whole simulated second reached */
+        for (lines = 0, p = out; (p = strstr(p, "\nt=")); p++) lines++;
+        ck_assert_int_eq(lines, (int)floor(r.duration_s + 1e-9));
+        ck_assert_ptr_nonnull(strstr(out, r.termination == NB_TERM_FELL ? "fell at" : "end:"));
+        if (gens[k] < 0) fprintf(stderr, "stander:\n%s", out);
+        stood += r.termination == NB_TERM_TIME;
+        nb_genome_destroy(g);
+    }
+    ck_assert_msg(stood >= 1, "no test genome lasted the 4 s; the per-second lines were not exercised");
+}
+END_TEST
+
+START_TEST(test_embed_loop_errors)
+{
+    char prog[800], cmd[2048], out[4096], msg[256];
+    nb_genome *g10, *g = test_genome(1, 0);
+    nb_neat_config cfg;
+    prog_path(prog, sizeof prog);
+    nb_neat_config_default(&cfg);
+    cfg.num_inputs = 10;
+    cfg.num_outputs = 4;
+    ck_assert_int_eq(nb_genome_create_minimal(&cfg, 1, &g10, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_genome_save(g10, in_dir("g10.json"), msg, sizeof msg), NB_OK);
+    /* no genome and no champions: a clear error */
+    ck_assert_int_eq(mkdir(in_dir("data"), 0755), 0);
+    snprintf(cmd, sizeof cmd, "NB_DATA='%s' '%s'", in_dir("data"), prog);
+    ck_assert_int_ne(run_capture(cmd, out, sizeof out), 0);
+    ck_assert_msg(strstr(out, "no GENOME given") && strstr(out, "champions"), "%s", out);
+    /* the first champion file in name order is the default */
+    ck_assert_int_eq(mkdir(in_dir("data/champions"), 0755), 0);
+    ck_assert_int_eq(nb_genome_save(g, in_dir("data/champions/b.json"), msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_genome_save(g, in_dir("data/champions/a.json"), msg, sizeof msg), NB_OK);
+    snprintf(cmd, sizeof cmd, "NB_DATA='%s' '%s' --seconds 0.5", in_dir("data"), prog);
+    ck_assert_msg(run_capture(cmd, out, sizeof out) == 0, "%s", out);
+    ck_assert_msg(strstr(out, "champions/a.json on female-p50") != NULL, "%s", out);
+    /* wrong input count, missing file, bad morphology, bad option */
+    snprintf(cmd, sizeof cmd, "'%s' '%s'", prog, in_dir("g10.json"));
+    ck_assert_int_ne(run_capture(cmd, out, sizeof out), 0);
+    ck_assert_msg(strstr(out, "g10.json") && strstr(out, "11 inputs"), "%s", out);
+    snprintf(cmd, sizeof cmd, "'%s' '%s'", prog, in_dir("missing.json"));
+    ck_assert_int_ne(run_capture(cmd, out, sizeof out), 0);
+    ck_assert_msg(strstr(out, "missing.json") != NULL, "%s", out);
+    snprintf(cmd, sizeof cmd, "'%s' '%s' --morph giant", prog, in_dir("data/champions/a.json"));
+    ck_assert_int_ne(run_capture(cmd, out, sizeof out), 0);
+    ck_assert_msg(strstr(out, "giant") != NULL, "%s", out);
+    snprintf(cmd, sizeof cmd, "'%s' --seconds -1", prog);
+    ck_assert_int_ne(run_capture(cmd, out, sizeof out), 0);
+    ck_assert_msg(strstr(out, "--seconds") != NULL, "%s", out);
+    nb_genome_destroy(g10);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+static Suite *suite(void)
+{
+    Suite *s = suite_create("embed");
+    TCase *tc = tcase_create("embed");
+    tcase_add_unchecked_fixture(tc, setup_dir, teardown_dir);
+    tcase_set_timeout(tc, 600);
+    tcase_add_test(tc, test_control_loop_does_not_allocate);
+    tcase_add_test(tc, test_states_are_independent_and_reentrant);
+    tcase_add_test(tc, test_embed_bad_input);
+    tcase_add_test(tc, test_embed_loop_matches_trial);
+    tcase_add_test(tc, test_embed_loop_errors);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    SRunner *sr = srunner_create(suite());
+    int failed;
+    srunner_run_all(sr, CK_NORMAL);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed ? 1 : 0;
+}
