@@ -1,0 +1,156 @@
+/* The evolve and replay programs, run as a user runs them (build/bin, from the repo root):
+ * parallel runs identical to one-thread runs, resume identical to an uninterrupted run, a replay
+ * that reproduces the champion's recorded distance, the CSV, and bad input. */
+#include <check.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "neatbiped/neatbiped.h"
+
+static const char *bin(void)
+{
+    const char *b = getenv("NB_BIN");
+    return b ? b : "build/bin";
+}
+
+static int sh(const char *fmt, const char *a, const char *b)
+{
+    char cmd[2048];
+    snprintf(cmd, sizeof cmd, fmt, bin(), a ? a : "", b ? b : "");
+    return system(cmd);
+}
+
+static char *slurp(const char *path)
+{
+    char *t = NULL;
+    ck_assert_msg(nb_file_read(path, &t, NULL, NULL, 0) == NB_OK, "cannot read %s", path);
+    return t;
+}
+
+/* stats.csv without its two timing columns (evals/s, s/gen) */
+static char *stats_no_timing(const char *dir)
+{
+    char path[512], *t, *out, *line, *save = NULL;
+    size_t n = 0;
+    snprintf(path, sizeof path, "%s/stats.csv", dir);
+    t = slurp(path);
+    out = calloc(strlen(t) + 1, 1);
+    for (line = strtok_r(t, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        int commas = 0;
+        char *p;
+        for (p = line; *p; p++)
+            if (*p == ',' && ++commas == 10) { *p = 0; break; }
+        n += (size_t)sprintf(out + n, "%s\n", line);
+    }
+    nb_free(t);
+    return out;
+}
+
+static char *genome_json(const char *path)
+{
+    nb_genome *g = NULL;
+    char *js = NULL, msg[256];
+    ck_assert_msg(nb_genome_load(path, &g, msg, sizeof msg) == NB_OK, "%s: %s", path, msg);
+    ck_assert_int_eq(nb_genome_to_json(g, &js, msg, sizeof msg), NB_OK);
+    nb_genome_destroy(g);
+    return js;
+}
+
+#define EVOLVE "%s/evolve --pop 24 --trial-seconds 2 --harness-gens 2 --seed 5 --quiet "
+
+START_TEST(test_threads_and_resume_identical)
+{
+    char *a, *b, *c, *ga, *gb, *gc;
+    ck_assert_int_eq(system("rm -rf build/test-evolve && mkdir -p build/test-evolve"), 0);
+    ck_assert_int_eq(sh(EVOLVE "--gens 4 --threads 1 --out build/test-evolve/t1%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh(EVOLVE "--gens 4 --threads 2 --out build/test-evolve/t2%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh(EVOLVE "--gens 2 --threads 2 --out build/test-evolve/r%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh(EVOLVE "--gens 4 --threads 2 --resume --out build/test-evolve/r%s%s", NULL, NULL), 0);
+    a = stats_no_timing("build/test-evolve/t1");
+    b = stats_no_timing("build/test-evolve/t2");
+    c = stats_no_timing("build/test-evolve/r");
+    ck_assert_str_eq(a, b);
+    ck_assert_str_eq(a, c);
+    ck_assert_ptr_nonnull(strstr(a, "\n3,"));   /* four generations were written */
+    ga = genome_json("build/test-evolve/t1/champion.json");
+    gb = genome_json("build/test-evolve/t2/champion.json");
+    gc = genome_json("build/test-evolve/r/champion.json");
+    ck_assert_str_eq(ga, gb);
+    ck_assert_str_eq(ga, gc);
+    free(a); free(b); free(c);
+    nb_free(ga); nb_free(gb); nb_free(gc);
+}
+END_TEST
+
+static double json_num(const char *text, const char *key)
+{
+    const char *p = strstr(text, key);
+    ck_assert_msg(p != NULL, "no %s in %s", key, text);
+    p = strchr(p, ':');
+    return atof(p + 1);
+}
+
+START_TEST(test_replay_reproduces_champion)
+{
+    char *champ, *out;
+    double rec, rep;
+    ck_assert_int_eq(system("mkdir -p build/test-evolve"), 0);
+    ck_assert_int_eq(sh(EVOLVE "--gens 3 --out build/test-evolve/rp%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/replay build/test-evolve/rp/champion.json --morph female-p50 --seconds 2 --json "
+                        "--csv build/test-evolve/rp/replay.csv > build/test-evolve/rp/replay.json%s%s", NULL, NULL), 0);
+    champ = slurp("build/test-evolve/rp/champion.json");
+    out = slurp("build/test-evolve/rp/replay.json");
+    ck_assert_ptr_nonnull(strstr(champ, "\"command\""));
+    ck_assert_ptr_nonnull(strstr(champ, "\"seed\":\t\"5\""));
+    rec = json_num(strstr(champ, "\"result\""), "\"distance_m\"");
+    rep = json_num(out, "\"distance_m\"");
+    ck_assert_msg(rec - rep < 1e-3 && rep - rec < 1e-3, "champion says %.4f m, replay walked %.4f m", rec, rep);
+    ck_assert_ptr_nonnull(strstr(out, "\"duration_s\""));
+    ck_assert_ptr_nonnull(strstr(out, "\"termination\""));
+    nb_free(champ);
+    nb_free(out);
+    out = slurp("build/test-evolve/rp/replay.csv");
+    ck_assert_ptr_nonnull(strstr(out, "time_s,angle_spine_transverse"));
+    ck_assert_ptr_nonnull(strstr(out, "\n0.0700,"));   /* a row per control tick */
+    nb_free(out);
+}
+END_TEST
+
+START_TEST(test_bad_input)
+{
+    ck_assert_int_eq(system("mkdir -p build/test-evolve && printf '{\"schema\":' > build/test-evolve/bad.json"), 0);
+    ck_assert_int_ne(sh("%s/evolve --morph nobody --gens 1 --out build/test-evolve/x%s%s 2>/dev/null", NULL, NULL), 0);
+    ck_assert_int_ne(sh("%s/evolve --gens 1 --config build/test-evolve/bad.json --out build/test-evolve/x%s%s 2>/dev/null",
+                        NULL, NULL), 0);
+    ck_assert_int_ne(sh("%s/replay build/test-evolve/bad.json%s%s 2>/dev/null", NULL, NULL), 0);
+    ck_assert_int_ne(sh("%s/replay build/test-evolve/missing.json%s%s 2>/dev/null", NULL, NULL), 0);
+    ck_assert_int_ne(sh("%s/evolve --pop%s%s 2>/dev/null", NULL, NULL), 0);
+    /* the message names the problem */
+    ck_assert_int_eq(sh("%s/evolve --morph nobody --gens 1 --out build/test-evolve/x 2> build/test-evolve/err.txt%s%s; true",
+                        NULL, NULL), 0);
+    {
+        char *e = slurp("build/test-evolve/err.txt");
+        ck_assert_msg(strstr(e, "nobody") != NULL, "message: %s", e);
+        nb_free(e);
+    }
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("evolve");
+    TCase *t = tcase_create("programs");
+    SRunner *r;
+    int failed;
+    tcase_add_test(t, test_threads_and_resume_identical);
+    tcase_add_test(t, test_replay_reproduces_champion);
+    tcase_add_test(t, test_bad_input);
+    tcase_set_timeout(t, 600);
+    suite_add_tcase(s, t);
+    r = srunner_create(s);
+    srunner_run_all(r, CK_NORMAL);
+    failed = srunner_ntests_failed(r);
+    srunner_free(r);
+    return failed ? 1 : 0;
+}
