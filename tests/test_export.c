@@ -471,7 +471,8 @@ START_TEST(test_generated_text_shape)
 END_TEST
 
 /* Two controllers with different prefixes link into one program; the default header name follows
- * the header path; the header compiles as C++ too (extern "C"). */
+ * the header path; the generated code is clean under a microcontroller project's stricter warnings
+ * (-Wconversion -Wdouble-promotion ...); the header compiles as C++ too (extern "C"). */
 START_TEST(test_two_prefixes_link_together)
 {
     nb_genome *g1 = complex_genome(11, 10), *g2 = minimal_genome(11, 4, 2);
@@ -481,14 +482,12 @@ START_TEST(test_two_prefixes_link_together)
         "int main(void)\n{\n"
         "    a_sensors s = {{0}, {-1, -1}, {{0}}, 1, {0}};\n"
         "    a_scales sc = {1, 1, 1};\n"
-        "    b_sensors s2;\n"
+        "    b_real s2[B_NUM_SENSORS] = {0, 0, 0, 0, 0, 0, 0, -1, -1, 0, 0, 0, 0, 1, 0, 0};\n"
         "    b_scales sc2 = {1, 1, 1};\n"
         "    a_real t[7];\n"
         "    b_real u[7];\n"
-        "    s2.waist_height = 1;\n"
-        "    (void)s2;\n"
         "    if (a_step(&s, &sc, t) != 0) return 1;\n"
-        "    if (b_step_array((const b_real *)&s, &sc2, u) != 0) return 1;\n"
+        "    if (b_step_array(s2, &sc2, u) != 0) return 1;\n"
         "    sc.speed = 0;\n"
         "    if (a_step(&s, &sc, t) != -2) return 1;\n"
         "    if (a_step(0, &sc, t) != -1) return 1;\n"
@@ -503,7 +502,9 @@ START_TEST(test_two_prefixes_link_together)
     ck_assert_msg(nb_controller_export_c(g2, in_dir("b.c"), in_dir("b.h"), &o, msg, sizeof msg) == NB_OK, "%s", msg);
     write_text(in_dir("main.c"), main_c);
     snprintf(cmd, sizeof cmd,
-             "cd '%s' && cc -std=c99 -Wall -Wextra -Werror -pedantic main.c a.c b.c -o two -lm && ./two && "
+             "cd '%s' && cc -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion "
+             "-Wmissing-prototypes -Wstrict-prototypes -Wcast-qual -c a.c b.c && "
+             "cc -std=c99 -Wall -Wextra -Werror -pedantic main.c a.o b.o -o two -lm && ./two && "
              "{ ! command -v c++ >/dev/null || c++ -Wall -Wextra -Werror -x c++ -fsyntax-only a.h; }",
              g_dir);
     ck_assert_int_eq(run(cmd), 0);
