@@ -5,9 +5,11 @@
 /// runs several robots. The generated code computes exactly what nb_controller_step computes: the
 /// same input mapping (nb_controller_inputs), the same sigmoid 1/(1+exp(-x)), the same synchronous
 /// update and the same summation order, so in double precision its targets are bit-identical to
-/// the library's (given the same libm exp and no FMA contraction: compile with -ffp-contract=off
-/// where the toolchain fuses multiply-adds by default). In float precision (float32 weights,
-/// activations and expf) the targets differ from the library's by a few 1e-7 (see the tests).
+/// the library's on IEEE-754 doubles: the exporter probes which exponential lib/net uses (libm's exp
+/// or its own inline polynomial) and emits that one, and the generated source turns off FMA
+/// contraction (GCC/Clang pragmas). In float precision (float32 weights, activations and expf) the
+/// targets follow the library's within ~2e-6 at worst (measured: max 1.8e-6, mean 2e-8 over 3000-tick
+/// recurrent runs; 1e-6 is NOT guaranteed for every genome — see tests/test_export.c).
 ///
 /// Generated API (prefix P, upper-case PU; "nbc_" by default), all in the generated header:
 ///   PU_NUM_SENSORS (16), PU_NUM_TARGETS (7), PU_NUM_NEURONS, PU_NUM_CONNS, typedef P_real;
@@ -50,7 +52,8 @@ typedef struct nb_export_options {
 /// Defaults: prefix "nbc_", double precision, header named after h_path, no default scales.
 NB_API void nb_export_options_default(nb_export_options *opt);
 
-/// Generates the source and header text for a controller genome (11 inputs, 4 outputs). On success
+/// Generates the source and header text for a controller genome (11 inputs, 4 outputs). Allocates;
+/// not for a hot path. NB_ERR_INTERNAL if lib/net's sigmoid is not one it can reproduce. On success
 /// the caller owns *c_text and *h_text (NUL-terminated; free each with nb_export_text_free). opt may
 /// be NULL (defaults; the header is then included as "<prefix>controller.h"). On error nothing is
 /// returned (*c_text = *h_text = NULL) and msg names the problem (input count, bad prefix,
