@@ -1,0 +1,59 @@
+/* make install PREFIX=... gives headers, both libraries and neatbiped.pc, and a program outside the
+ * tree builds with `cc app.c $(pkg-config --cflags --libs neatbiped)` and runs. */
+#include <check.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+START_TEST(test_install_and_pkg_config)
+{
+    const char *bin = getenv("NB_BIN");
+    char build[256], cwd[1024], cmd[4096];
+    const char *san;
+    FILE *f;
+    snprintf(build, sizeof build, "%s", bin ? bin : "build/bin");
+    if (strrchr(build, '/')) *strrchr(build, '/') = 0;
+    san = strstr(build, "asan") ? "-fsanitize=address,undefined" : "";
+    ck_assert_ptr_nonnull(getcwd(cwd, sizeof cwd));
+    snprintf(cmd, sizeof cmd, "rm -rf %s/test-install && make --no-print-directory -s install BUILD=%s%s PREFIX=%s/%s/test-install >/dev/null",
+             build, build, *san ? " SAN=1" : "", cwd, build);
+    ck_assert_int_eq(system(cmd), 0);
+    snprintf(cmd, sizeof cmd, "%s/test-install-app.c", build);
+    f = fopen(cmd, "w");
+    ck_assert_ptr_nonnull(f);
+    fputs("#include <neatbiped/neatbiped.h>\n#include <stdio.h>\n#include <string.h>\n"
+          "int main(void) { nb_morph m; char msg[128];\n"
+          "  if (nb_morph_from_name(\"male-p95\", &m, msg, sizeof msg) != NB_OK) { puts(msg); return 1; }\n"
+          "  if (nb_morph_from_name(\"nobody\", &m, msg, sizeof msg) == NB_OK) return 2;\n"
+          "  printf(\"%s %.3f\\n\", nb_version(), m.height_m); return 0; }\n", f);
+    ck_assert_int_eq(fclose(f), 0);
+    snprintf(cmd, sizeof cmd,
+             "export PKG_CONFIG_PATH=%s/%s/test-install/lib/pkgconfig; "
+             "cc -std=c99 -Wall -Werror %s %s/test-install-app.c $(pkg-config --cflags --libs neatbiped) -o %s/test-install-app && "
+             "LD_LIBRARY_PATH=%s/%s/test-install/lib %s/test-install-app > %s/test-install-app.out",
+             cwd, build, san, build, build, cwd, build, build, build);
+    ck_assert_int_eq(system(cmd), 0);
+    snprintf(cmd, sizeof cmd, "grep -qx '0.1.0 1.868' %s/test-install-app.out", build);
+    ck_assert_int_eq(system(cmd), 0);
+    /* the shared library carries its soname */
+    snprintf(cmd, sizeof cmd, "readelf -d %s/test-install/lib/libneatbiped.so | grep -q 'SONAME.*libneatbiped.so.0'", build);
+    ck_assert_int_eq(system(cmd), 0);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("install");
+    TCase *t = tcase_create("install");
+    SRunner *r;
+    int failed;
+    tcase_add_test(t, test_install_and_pkg_config);
+    tcase_set_timeout(t, 600);
+    suite_add_tcase(s, t);
+    r = srunner_create(s);
+    srunner_run_all(r, CK_NORMAL);
+    failed = srunner_ntests_failed(r);
+    srunner_free(r);
+    return failed ? 1 : 0;
+}
