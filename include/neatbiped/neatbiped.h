@@ -10,4 +10,5 @@
 #include "neatbiped/controller.h"
 #include "neatbiped/trial.h"
 #include "neatbiped/motif.h"
+#include "neatbiped/export.h"
 #endif
