@@ -38,10 +38,13 @@ NB_API void nb_net_state_destroy(nb_net_state *st);
 NB_API void nb_net_state_reset(nb_net_state *st);
 /// Value of the host-set bias neuron (node 1): +1 right, -1 left.
 NB_API void nb_net_state_set_side_bias(nb_net_state *st, double v);
-/// One synchronous cycle: inputs (num_inputs values) are clamped, then every non-input neuron
-/// is updated from the previous activations. Never allocates.
+/// One synchronous cycle, never allocating: the biases and inputs (num_inputs values; may be NULL
+/// when 0) overwrite their slots of the current activations y(t), then every output and hidden
+/// neuron becomes sigma(sum w*y(t)). An input thus reaches a neuron it feeds directly in this
+/// step's outputs, and one d connections away after d steps. See lib/net/net.c.
 NB_API void nb_net_step(nb_net_state *st, const double *inputs);
-/// Borrowed pointer to the num_outputs output activations after the last step.
+/// Borrowed pointer to the num_outputs output activations after the last step; valid until
+/// the next nb_net_step/reset (the two activation buffers are swapped each step).
 NB_API const double *nb_net_outputs(const nb_net_state *st);
 /// Borrowed pointer to all num_neurons activations (genome node order).
 NB_API const double *nb_net_activations(const nb_net_state *st);
