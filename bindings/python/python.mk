@@ -1,0 +1,40 @@
+# bindings/python/python.mk — the Python package: a venv under $(BUILD)/py-venv with the package
+# built against this tree's library, and its pytest suite. Run from the repository root:
+#   make -f bindings/python/python.mk python    # install into the CURRENT python environment
+#   make -f bindings/python/python.mk py-test   # venv + package + pytest (what `make test` runs)
+BUILD   ?= build
+PYTHON  ?= python3
+VENV    := $(BUILD)/py-venv
+VPY     := $(VENV)/bin/python
+STAMP   := $(VENV)/.neatbiped-installed
+PY_SRC  := $(wildcard bindings/swig/*.i bindings/python/*.i bindings/python/setup.py bindings/python/pyproject.toml \
+             bindings/python/neatbiped/*.py)
+ABS_BUILD := $(abspath $(BUILD))
+
+.PHONY: py-test py-venv python py-lib
+
+# The library and the programs the tests compare against (build/bin/replay, build/bin/xor).
+py-lib:
+	@$(MAKE) --no-print-directory -f Makefile BUILD=$(BUILD) lib programs
+
+$(VPY):
+	$(PYTHON) -m venv $(VENV)
+	$(VPY) -m pip install -q --upgrade pip
+	$(VPY) -m pip install -q setuptools wheel numpy pytest matplotlib
+
+py-venv: $(VPY)
+
+$(STAMP): $(VPY) $(PY_SRC) $(BUILD)/lib/libneatbiped.a
+	rm -rf bindings/python/build
+	NB_BUILD=$(ABS_BUILD) $(VPY) -m pip install -q --no-build-isolation --force-reinstall --no-deps ./bindings/python
+	rm -rf bindings/python/build
+	touch $@
+
+py-test: py-lib
+	@$(MAKE) --no-print-directory -f bindings/python/python.mk BUILD=$(BUILD) PYTHON=$(PYTHON) $(STAMP)
+	NB_BUILD=$(ABS_BUILD) NB_ROOT=$(abspath .) $(VPY) -m pytest -q -p no:cacheprovider bindings/python/tests
+
+# One command to install the package into the current environment (pip of $(PYTHON)).
+python: py-lib
+	NB_BUILD=$(ABS_BUILD) $(PYTHON) -m pip install ./bindings/python
+	rm -rf bindings/python/build

@@ -1,0 +1,1108 @@
+/* neatbiped.i — the language-neutral SWIG interface of libneatbiped.
+ *
+ * No %module here: each language has its own module file (bindings/<lang>/) that sets %module,
+ * includes its typemaps, defines the status -> exception hook and then %includes this file.
+ *
+ * Contract for the language module file:
+ *   - %exception must call nbs_clear() before $action and, when nbs_failed() afterwards, raise the
+ *     language's exception for nbs_status() with the text nbs_message() (this file records every
+ *     failing C status there; a C status never passes silently);
+ *   - typemaps for the array patterns used below:
+ *       (const double *IN_ARRAY1, int DIM1)   a vector in (any length; the callee checks it)
+ *       double ARGOUT_ARRAY1[ANY]             a fixed-size vector out
+ *       (double *ARGOUT_ARRAY1, int DIM1)     a vector out whose length the caller passes
+ *   - objects that borrow from a parent (marked "borrows" below) must keep the parent alive.
+ *
+ * Handles become classes: Genome, Network, NetworkState, Population, Biped, Controller,
+ * ControllerState, Trial; plain C structs become value classes: NeatConfig, PopStats, NodeInfo,
+ * ConnInfo, Morphology, BipedConfig, TrialConfig, TrialResult, ControllerScales.
+ *
+ * Concurrency: objects that a long call may be using while the language runtime lets other threads
+ * run (Population, Biped, Trial, and a Population's genome views) carry a small atomic guard; a call
+ * that would race with a long call on the same object fails with NB_ERR_STATE instead of crashing.
+ * Many readers (genome views of one Population evaluated on many threads, set_fitness) may run at
+ * once; advance/load need the Population alone. */
+
+%{
+#include "neatbiped/neatbiped.h"
+#include "neatbiped/export.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ------------------------------------------------------------------ last error, per thread */
+#if defined(_MSC_VER)
+#  define NBS_TLS __declspec(thread)
+#elif defined(__STDC_VERSION__) && __STDC_VERSION__ >= 201112L && !defined(__STDC_NO_THREADS__)
+#  define NBS_TLS _Thread_local
+#else
+#  define NBS_TLS __thread
+#endif
+
+typedef struct nbs_error { nb_status status; char msg[1024]; } nbs_error;
+static NBS_TLS nbs_error nbs_err;
+
+static void nbs_clear(void) { nbs_err.status = NB_OK; nbs_err.msg[0] = '\0'; }
+static int nbs_failed(void) { return nbs_err.status != NB_OK; }
+static nb_status nbs_status(void) { return nbs_err.status; }
+static const char *nbs_message(void) { return nbs_err.msg[0] ? nbs_err.msg : nb_status_str(nbs_err.status); }
+#define NBS_MSG nbs_err.msg, sizeof nbs_err.msg
+
+/* Records s (when not NB_OK); the message is whatever the C call wrote into NBS_MSG, or the status name. */
+static int nbs_check(nb_status s)
+{
+    if (s == NB_OK) return 0;
+    nbs_err.status = s;
+    if (!nbs_err.msg[0]) snprintf(nbs_err.msg, sizeof nbs_err.msg, "%s", nb_status_str(s));
+    return 1;
+}
+
+/* Records an error raised by the bindings themselves. */
+static int nbs_fail(nb_status s, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(nbs_err.msg, sizeof nbs_err.msg, fmt, ap);
+    va_end(ap);
+    nbs_err.status = s;
+    return 1;
+}
+
+static char *nbs_strdup(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = (char *)malloc(n);
+    if (d) memcpy(d, s, n);
+    else nbs_fail(NB_ERR_NOMEM, "out of memory copying a string of %lu bytes", (unsigned long)n);
+    return d;
+}
+
+/* Library strings (nb_free) copied into plain malloc memory, which SWIG's %newobject frees. */
+static char *nbs_take_string(char *lib_text)
+{
+    char *d = lib_text ? nbs_strdup(lib_text) : NULL;
+    nb_free(lib_text);
+    return d;
+}
+
+/* ------------------------------------------------------------------ guards (atomic, fail-fast) */
+#if defined(__GNUC__) || defined(__clang__)
+#  define NBS_LOAD(p) __atomic_load_n((p), __ATOMIC_ACQUIRE)
+#  define NBS_CAS(p, expect, want) __atomic_compare_exchange_n((p), &(expect), (want), 0, __ATOMIC_ACQ_REL, __ATOMIC_ACQUIRE)
+#  define NBS_ADD(p, v) __atomic_add_fetch((p), (v), __ATOMIC_ACQ_REL)
+#  define NBS_STORE(p, v) __atomic_store_n((p), (v), __ATOMIC_RELEASE)
+#else
+#  error "libneatbiped bindings: no atomic builtins for this compiler"
+#endif
+
+/* guard > 0: that many readers; -1: one writer; 0: free. */
+static int nbs_read_enter(int *guard, const char *what)
+{
+    int v = NBS_LOAD(guard);
+    for (;;) {
+        if (v < 0) return nbs_fail(NB_ERR_STATE, "%s is being changed by another thread (advance/step/run in progress)", what);
+        if (NBS_CAS(guard, v, v + 1)) return 0;
+    }
+}
+static void nbs_read_leave(int *guard) { NBS_ADD(guard, -1); }
+static int nbs_write_enter(int *guard, const char *what)
+{
+    int zero = 0;
+    if (NBS_CAS(guard, zero, -1)) return 0;
+    return nbs_fail(NB_ERR_STATE, "%s is in use by another thread", what);
+}
+static void nbs_write_leave(int *guard) { NBS_STORE(guard, 0); }
+
+/* ------------------------------------------------------------------ wrapper structs */
+struct nb_swig_pop { nb_pop *p; int guard; };
+
+/* A Genome either owns its nb_genome or is a view of individual `index` of a Population in
+ * generation `generation`; a view turns stale (NB_ERR_STATE) once the Population advances. */
+struct nb_swig_genome {
+    nb_genome *own;
+    struct nb_swig_pop *pop;
+    int index, generation;
+};
+
+/* A Biped owns its nb_biped, or is a read-only view of a Trial's. */
+struct nb_swig_trial;
+struct nb_swig_biped { nb_biped *b; struct nb_swig_trial *trial; int guard; };
+struct nb_swig_trial { nb_trial *t; int guard; };
+struct nb_swig_cstate { nb_controller_state *st; void *mem; const nb_controller *ctrl; };
+struct nb_swig_nstate { nb_net_state *st; const nb_net *net; };
+
+typedef struct nb_swig_pop nb_swig_pop;
+typedef struct nb_swig_genome nb_swig_genome;
+typedef struct nb_swig_biped nb_swig_biped;
+typedef struct nb_swig_trial nb_swig_trial;
+typedef struct nb_swig_cstate nb_swig_cstate;
+typedef struct nb_swig_nstate nb_swig_nstate;
+
+/* A Trial's biped view shares the Trial's guard. */
+#define NBS_BGUARD(w) ((w)->trial ? &(w)->trial->guard : &(w)->guard)
+
+static nb_swig_genome *nbs_genome_wrap(nb_genome *g)
+{
+    nb_swig_genome *w;
+    if (!g) return NULL;
+    w = (nb_swig_genome *)calloc(1, sizeof *w);
+    if (!w) { nb_genome_destroy(g); nbs_fail(NB_ERR_NOMEM, "out of memory wrapping a genome"); return NULL; }
+    w->own = g;
+    return w;
+}
+
+/* Resolves a Genome for reading; a view also takes a read guard on its Population, released by
+ * nbs_genome_release. NULL (error recorded) if g is None, stale or the Population is busy. */
+static const nb_genome *nbs_genome_acquire(const nb_swig_genome *g, const char *arg)
+{
+    const nb_genome *r;
+    if (!g) { nbs_fail(NB_ERR_INVALID_ARG, "%s: a Genome is required, got None", arg); return NULL; }
+    if (g->own) return g->own;
+    if (nbs_read_enter(&g->pop->guard, "the Population of this genome view")) return NULL;
+    if (nb_pop_generation(g->pop->p) != g->generation) {
+        nbs_fail(NB_ERR_STATE, "%s: stale genome view: individual %d of generation %d, but the Population is now at "
+                 "generation %d (clone() a genome to keep it across advance())",
+                 arg, g->index, g->generation, nb_pop_generation(g->pop->p));
+        nbs_read_leave(&g->pop->guard);
+        return NULL;
+    }
+    r = nb_pop_genome(g->pop->p, g->index);
+    if (!r) {
+        nbs_fail(NB_ERR_INTERNAL, "%s: the Population has no individual %d", arg, g->index);
+        nbs_read_leave(&g->pop->guard);
+    }
+    return r;
+}
+static void nbs_genome_release(const nb_swig_genome *g)
+{
+    if (g && !g->own) nbs_read_leave(&g->pop->guard);
+}
+
+/* 16 sensor values: joint[0..6], contact right, left, foot_offset right x, y, left x, y,
+ * waist_height, com_vel x, y (the order of export.h's P_step_array). */
+#define NB_SENSOR_COUNT 16
+static void nbs_sensors_to_array(const nb_biped_sensors *s, double v[NB_SENSOR_COUNT])
+{
+    int i;
+    for (i = 0; i < NB_CTRL_COUNT; i++) v[i] = s->joint[i];
+    v[7] = s->contact[0]; v[8] = s->contact[1];
+    v[9] = s->foot_offset[0][0]; v[10] = s->foot_offset[0][1];
+    v[11] = s->foot_offset[1][0]; v[12] = s->foot_offset[1][1];
+    v[13] = s->waist_height; v[14] = s->com_vel[0]; v[15] = s->com_vel[1];
+}
+static int nbs_sensors_from_array(const double *v, int n, nb_biped_sensors *s)
+{
+    int i;
+    if (n != NB_SENSOR_COUNT) return nbs_fail(NB_ERR_INVALID_ARG, "sensors: %d values given, %d needed", n, NB_SENSOR_COUNT);
+    for (i = 0; i < NB_CTRL_COUNT; i++) s->joint[i] = v[i];
+    s->contact[0] = v[7]; s->contact[1] = v[8];
+    s->foot_offset[0][0] = v[9]; s->foot_offset[0][1] = v[10];
+    s->foot_offset[1][0] = v[11]; s->foot_offset[1][1] = v[12];
+    s->waist_height = v[13]; s->com_vel[0] = v[14]; s->com_vel[1] = v[15];
+    return 0;
+}
+
+static int nbs_need_len(const char *what, int n, int want)
+{
+    if (n == want) return 0;
+    return nbs_fail(NB_ERR_INVALID_ARG, "%s: %d values given, %d needed", what, n, want);
+}
+
+static const char *nbs_sensor_names[NB_SENSOR_COUNT] = {
+    "joint_spine_transverse", "joint_hip_r_coronal", "joint_hip_r_sagittal", "joint_knee_r",
+    "joint_hip_l_coronal", "joint_hip_l_sagittal", "joint_knee_l", "contact_r", "contact_l",
+    "foot_r_x", "foot_r_y", "foot_l_x", "foot_l_y", "waist_height", "com_vel_x", "com_vel_y"};
+%}
+
+/* ------------------------------------------------------------------ the C headers: data only */
+#define NB_API
+/* Free functions of the headers are not wrapped as such (their pointer arguments need the
+ * classes below); structs, enums and #define constants are. */
+%rename("$ignore", regextarget=1, %$isfunction) "^nb_";
+%ignore nb_biped_sensors;
+%ignore nb_body_spec;
+%ignore nb_export_options;
+
+%rename(NeatConfig) nb_neat_config;
+%rename(NodeInfo) nb_node_info;
+%rename(ConnInfo) nb_conn_info;
+%rename(PopStats) nb_pop_stats;
+%rename(Morphology) nb_morph;
+%rename(BipedConfig) nb_biped_config;
+%rename(ControllerScales) nb_controller_scales;
+%rename(TrialConfig) nb_trial_config;
+%rename(TrialResult) nb_trial_result;
+%rename(Genome) nb_swig_genome;
+%rename(Population) nb_swig_pop;
+%rename(Network) nb_net;
+%rename(NetworkState) nb_swig_nstate;
+%rename(Biped) nb_swig_biped;
+%rename(Controller) nb_controller;
+%rename(ControllerState) nb_swig_cstate;
+%rename(Trial) nb_swig_trial;
+
+/* Values made by the library's checked constructors are read-only through the bindings. */
+%immutable nb_morph::name;
+%immutable nb_morph::sex;
+%immutable nb_morph::height_m;
+%immutable nb_morph::mass_kg;
+%immutable nb_morph::breadth_m;
+%immutable nb_trial_result::fitness;
+%immutable nb_trial_result::distance_m;
+%immutable nb_trial_result::duration_s;
+%immutable nb_trial_result::termination;
+%immutable nb_trial_result::ticks;
+
+/* %extend members whose C helper name (struct_method) would clash with a library function carry an
+ * x_ prefix in this file; the prefix is dropped in every target language. */
+%rename("%(strip:[x_])s", regextarget=1, %$ismember) "^x_";
+
+%include <stdint.i>
+%include <typemaps.i>
+%include "neatbiped/common.h"
+%include "neatbiped/neat.h"
+%include "neatbiped/net.h"
+%include "neatbiped/biped.h"
+%include "neatbiped/controller.h"
+%include "neatbiped/trial.h"
+%include "neatbiped/io.h"
+%include "neatbiped/export.h"
+
+#define NB_SENSOR_COUNT 16
+
+/* ------------------------------------------------------------------ module functions */
+%inline %{
+/// Static English name of a status code.
+const char *status_str(int status) { return nb_status_str((nb_status)status); }
+/// Library version string.
+const char *version(void) { return nb_version(); }
+/// h_s = 1 - sin(pi/2 * g / gens) for g < gens, else 0.
+double harness_strength(int generation, int gens) { return nb_harness_strength(generation, gens); }
+/// "running", "time", "fell", "unstable".
+const char *termination_str(int t) { return nb_termination_str((nb_termination)t); }
+/// Static name of a DoF ("hip_r_coronal"); "?" if out of range.
+const char *dof_name(int d) { return nb_dof_name((nb_dof)d); }
+/// Static name of a segment ("thigh_l"); "?" if out of range.
+const char *segment_name(int s) { return nb_segment_name((nb_segment)s); }
+/// Name of sensor value i in the 16-value sensor vector; "?" if out of range.
+const char *sensor_name(int i) { return i >= 0 && i < NB_SENSOR_COUNT ? nbs_sensor_names[i] : "?"; }
+/// Raises a library error on purpose (tests of the status -> exception mapping).
+void raise_status(int status, const char *message)
+{
+    if (status == NB_OK) return;
+    nbs_fail((nb_status)status, "%s", message ? message : "");
+    nbs_check((nb_status)status);
+}
+%}
+
+/* ------------------------------------------------------------------ value classes */
+%extend nb_neat_config {
+    /// The paper's defaults with num_inputs inputs and num_outputs outputs.
+    nb_neat_config(int num_inputs = 0, int num_outputs = 0) {
+        nb_neat_config *c = (nb_neat_config *)calloc(1, sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        nb_neat_config_default(c);
+        c->num_inputs = num_inputs;
+        c->num_outputs = num_outputs;
+        return c;
+    }
+    ~nb_neat_config() { free($self); }
+    /// Checks every field; raises with the field and value named.
+    void x_validate() { nbs_check(nb_neat_config_validate($self, NBS_MSG)); }
+    /// Updates the fields given in JSON text (a bare object or a document with a "neat" member).
+    void update_json(const char *json) {
+        nb_neat_config tmp = *$self;
+        if (!nbs_check(nb_neat_config_from_json(json, &tmp, NBS_MSG))) *$self = tmp;
+    }
+    /// Updates the fields given in a config file.
+    void update_file(const char *path) {
+        nb_neat_config tmp = *$self;
+        if (!nbs_check(nb_neat_config_load(path, &tmp, NBS_MSG))) *$self = tmp;
+    }
+    /// The config as a JSON document.
+    %newobject x_to_json;
+    char *x_to_json() {
+        char *j = NULL;
+        if (nbs_check(nb_neat_config_to_json($self, &j, NBS_MSG))) return NULL;
+        return nbs_take_string(j);
+    }
+    /// An independent copy.
+    %newobject copy;
+    nb_neat_config *copy() {
+        nb_neat_config *c = (nb_neat_config *)malloc(sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        *c = *$self;
+        return c;
+    }
+}
+
+
+%extend nb_morph {
+    /// Named morphology ("female-p50", "male-p95", "male-h5-w95-b95").
+    %newobject x_from_name;
+    static nb_morph *x_from_name(const char *name) {
+        nb_morph *m = (nb_morph *)calloc(1, sizeof *m);
+        if (!m) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_check(nb_morph_from_name(name, m, NBS_MSG))) { free(m); return NULL; }
+        return m;
+    }
+    /// Raw measures: sex (NB_SEX_FEMALE / NB_SEX_MALE), stature m, mass kg, bi-iliac breadth m.
+    %newobject x_from_measures;
+    static nb_morph *x_from_measures(int sex, double height_m, double mass_kg, double breadth_m) {
+        nb_morph *m = (nb_morph *)calloc(1, sizeof *m);
+        if (!m) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_check(nb_morph_from_measures((nb_sex)sex, height_m, mass_kg, breadth_m, m, NBS_MSG))) { free(m); return NULL; }
+        return m;
+    }
+    /// Sex plus height, weight and breadth percentiles in [5, 95].
+    %newobject x_from_percentiles;
+    static nb_morph *x_from_percentiles(int sex, double p_height, double p_weight, double p_breadth) {
+        nb_morph *m = (nb_morph *)calloc(1, sizeof *m);
+        if (!m) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_check(nb_morph_from_percentiles((nb_sex)sex, p_height, p_weight, p_breadth, m, NBS_MSG))) { free(m); return NULL; }
+        return m;
+    }
+    ~nb_morph() { free($self); }
+    /// Writes the body as an MJCF (MuJoCo XML) file; cfg None = default physics.
+    void x_export_mjcf(const char *path, const nb_biped_config *cfg = NULL) {
+        nb_biped_config d;
+        if (!cfg) { nb_biped_config_default(&d); cfg = &d; }
+        nbs_check(nb_morph_export_mjcf($self, cfg, path, NBS_MSG));
+    }
+}
+
+%extend nb_biped_config {
+    /// The library's tuned defaults.
+    nb_biped_config() {
+        nb_biped_config *c = (nb_biped_config *)calloc(1, sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        nb_biped_config_default(c);
+        return c;
+    }
+    ~nb_biped_config() { free($self); }
+}
+
+%extend nb_trial_config {
+    /// The documented defaults (15 s, 0.07 s control period, ...).
+    nb_trial_config() {
+        nb_trial_config *c = (nb_trial_config *)calloc(1, sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        nb_trial_config_default(c);
+        return c;
+    }
+    ~nb_trial_config() { free($self); }
+    /// Checks every field; raises with the field and value named.
+    void x_validate() { nbs_check(nb_trial_config_validate($self, NBS_MSG)); }
+    /// Updates from the "trial" member of a config document.
+    void update_json(const char *json) {
+        nb_trial_config tmp = *$self;
+        if (!nbs_check(nb_trial_config_from_json(json, &tmp, NBS_MSG))) *$self = tmp;
+    }
+    /// The "trial" member as a JSON object.
+    %newobject x_to_json;
+    char *x_to_json() {
+        char *j = NULL;
+        if (nbs_check(nb_trial_config_to_json($self, &j, NBS_MSG))) return NULL;
+        return nbs_take_string(j);
+    }
+}
+
+%extend nb_controller_scales {
+    /// Scales of the simulated body of a morphology.
+    %newobject for_morph;
+    static nb_controller_scales *for_morph(const nb_morph *m) {
+        nb_controller_scales *s = (nb_controller_scales *)calloc(1, sizeof *s);
+        if (!s) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_check(nb_controller_scales_for(m, s, NBS_MSG))) { free(s); return NULL; }
+        return s;
+    }
+    ~nb_controller_scales() { free($self); }
+}
+
+%extend nb_trial_result {
+    /// "running", "time", "fell" or "unstable".
+    const char *termination_name() { return nb_termination_str($self->termination); }
+}
+
+/* ------------------------------------------------------------------ Genome */
+struct nb_swig_genome {};
+%extend nb_swig_genome {
+    /// A minimal genome of cfg (biases and inputs connected to every output) drawn from seed.
+    %newobject minimal;
+    static nb_swig_genome *minimal(const nb_neat_config *cfg, uint64_t seed) {
+        nb_genome *g = NULL;
+        if (nbs_check(nb_genome_create_minimal(cfg, seed, &g, NBS_MSG))) return NULL;
+        return nbs_genome_wrap(g);
+    }
+    /// Genome from its JSON text.
+    %newobject from_json;
+    static nb_swig_genome *from_json(const char *json) {
+        nb_genome *g = NULL;
+        if (nbs_check(nb_genome_from_json(json, &g, NBS_MSG))) return NULL;
+        return nbs_genome_wrap(g);
+    }
+    /// Genome from a file (a genome or a champion file).
+    %newobject load;
+    static nb_swig_genome *load(const char *path) {
+        nb_genome *g = NULL;
+        if (nbs_check(nb_genome_load(path, &g, NBS_MSG))) return NULL;
+        return nbs_genome_wrap(g);
+    }
+    ~nb_swig_genome() {
+        nb_genome_destroy($self->own);
+        free($self);
+    }
+    /// An owned deep copy (also of a view; the copy survives the Population's advance).
+    %newobject clone;
+    nb_swig_genome *clone() {
+        nb_genome *c = NULL;
+        const nb_genome *g = nbs_genome_acquire($self, "Genome.clone");
+        nb_status s;
+        if (!g) return NULL;
+        s = nb_genome_clone(g, &c);
+        nbs_genome_release($self);
+        if (nbs_check(s)) return NULL;
+        return nbs_genome_wrap(c);
+    }
+    /// The genome as JSON text.
+    %newobject to_json;
+    char *to_json() {
+        char *j = NULL;
+        const nb_genome *g = nbs_genome_acquire($self, "Genome.to_json");
+        nb_status s;
+        if (!g) return NULL;
+        s = nb_genome_to_json(g, &j, NBS_MSG);
+        nbs_genome_release($self);
+        if (nbs_check(s)) return NULL;
+        return nbs_take_string(j);
+    }
+    /// Writes the genome to a JSON file (atomically).
+    void save(const char *path) {
+        const nb_genome *g = nbs_genome_acquire($self, "Genome.save");
+        if (!g) return;
+        nbs_check(nb_genome_save(g, path, NBS_MSG));
+        nbs_genome_release($self);
+    }
+    /// Index of the individual a view refers to (-1 for an owned genome).
+    int view_index() { return $self->own ? -1 : $self->index; }
+    /// Generation a view refers to (-1 for an owned genome).
+    int view_generation() { return $self->own ? -1 : $self->generation; }
+    /// 1 if this is a view of a Population's individual, 0 if the genome is owned.
+    int is_view() { return $self->own == NULL; }
+    /// 1 if usable (owned, or a view of the Population's current generation).
+    int is_valid() {
+        const nb_genome *g;
+        if ($self->own) return 1;
+        if (NBS_LOAD(&$self->pop->guard) < 0) return 0;
+        g = nbs_genome_acquire($self, "Genome.is_valid");
+        if (!g) { nbs_clear(); return 0; }
+        nbs_genome_release($self);
+        return 1;
+    }
+    /// Sensor inputs (biases excluded).
+    int num_inputs() {
+        const nb_genome *g = nbs_genome_acquire($self, "Genome.num_inputs"); int r;
+        if (!g) return 0;
+        r = nb_genome_num_inputs(g); nbs_genome_release($self); return r;
+    }
+    /// Output neurons.
+    int num_outputs() {
+        const nb_genome *g = nbs_genome_acquire($self, "Genome.num_outputs"); int r;
+        if (!g) return 0;
+        r = nb_genome_num_outputs(g); nbs_genome_release($self); return r;
+    }
+    /// All neurons, biases included.
+    int num_nodes() {
+        const nb_genome *g = nbs_genome_acquire($self, "Genome.num_nodes"); int r;
+        if (!g) return 0;
+        r = nb_genome_num_nodes(g); nbs_genome_release($self); return r;
+    }
+    /// Connection genes.
+    int num_conns() {
+        const nb_genome *g = nbs_genome_acquire($self, "Genome.num_conns"); int r;
+        if (!g) return 0;
+        r = nb_genome_num_conns(g); nbs_genome_release($self); return r;
+    }
+    /// Neuron gene i.
+    %newobject node;
+    nb_node_info *node(int i) {
+        nb_node_info *n;
+        const nb_genome *g = nbs_genome_acquire($self, "Genome.node");
+        nb_status s;
+        if (!g) return NULL;
+        n = (nb_node_info *)calloc(1, sizeof *n);
+        if (!n) { nbs_genome_release($self); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        s = nb_genome_node(g, i, n);
+        if (s != NB_OK) nbs_fail(s, "Genome.node: index %d outside [0, %d)", i, nb_genome_num_nodes(g));
+        nbs_genome_release($self);
+        if (s != NB_OK) { free(n); return NULL; }
+        return n;
+    }
+    /// Connection gene i (marker order).
+    %newobject conn;
+    nb_conn_info *conn(int i) {
+        nb_conn_info *c;
+        const nb_genome *g = nbs_genome_acquire($self, "Genome.conn");
+        nb_status s;
+        if (!g) return NULL;
+        c = (nb_conn_info *)calloc(1, sizeof *c);
+        if (!c) { nbs_genome_release($self); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        s = nb_genome_conn(g, i, c);
+        if (s != NB_OK) nbs_fail(s, "Genome.conn: index %d outside [0, %d)", i, nb_genome_num_conns(g));
+        nbs_genome_release($self);
+        if (s != NB_OK) { free(c); return NULL; }
+        return c;
+    }
+    /// Compatibility distance to other under cfg's c and k.
+    double distance(const nb_swig_genome *other, const nb_neat_config *cfg) {
+        const nb_genome *a, *b;
+        double d;
+        if (!cfg) { nbs_fail(NB_ERR_INVALID_ARG, "Genome.distance: a NeatConfig is required"); return 0; }
+        if (!(a = nbs_genome_acquire($self, "Genome.distance"))) return 0;
+        if (!(b = nbs_genome_acquire(other, "Genome.distance"))) { nbs_genome_release($self); return 0; }
+        d = nb_genome_distance(a, b, cfg);
+        nbs_genome_release(other);
+        nbs_genome_release($self);
+        return d;
+    }
+    /// Standalone C99 source of the bilateral controller of this genome (export.h); header=1 gives the header.
+    %newobject export_c_text;
+    char *export_c_text(int header = 0, const char *prefix = NULL, int precision = 0, const char *header_name = NULL) {
+        char *c = NULL, *h = NULL, *r;
+        nb_export_options o;
+        nb_status s;
+        const nb_genome *g = nbs_genome_acquire($self, "Genome.export_c_text");
+        if (!g) return NULL;
+        nb_export_options_default(&o);
+        if (prefix) o.prefix = prefix;
+        o.precision = (nb_export_precision)precision;
+        if (header_name) o.header_name = header_name;
+        s = nb_controller_export_c_text(g, &o, &c, &h, NBS_MSG);
+        nbs_genome_release($self);
+        if (nbs_check(s)) return NULL;
+        r = nbs_strdup(header ? h : c);
+        nb_export_text_free(c);
+        nb_export_text_free(h);
+        return r;
+    }
+    /// Writes the controller's C source to c_path and its header to h_path (None: c_path's .h).
+    void export_c(const char *c_path, const char *h_path = NULL, const char *prefix = NULL, int precision = 0) {
+        nb_export_options o;
+        const nb_genome *g = nbs_genome_acquire($self, "Genome.export_c");
+        if (!g) return;
+        nb_export_options_default(&o);
+        if (prefix) o.prefix = prefix;
+        o.precision = (nb_export_precision)precision;
+        nbs_check(nb_controller_export_c(g, c_path, h_path, &o, NBS_MSG));
+        nbs_genome_release($self);
+    }
+}
+
+/* ------------------------------------------------------------------ Population */
+struct nb_swig_pop {};
+%extend nb_swig_pop {
+    /// Generation 0 of a run; same cfg and seed give the same run bit for bit.
+    nb_swig_pop(const nb_neat_config *cfg, uint64_t seed) {
+        nb_swig_pop *w;
+        nb_pop *p = NULL;
+        if (nbs_check(nb_pop_create(cfg, seed, &p, NBS_MSG))) return NULL;
+        w = (nb_swig_pop *)calloc(1, sizeof *w);
+        if (!w) { nb_pop_destroy(p); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        w->p = p;
+        return w;
+    }
+    /// Population from a checkpoint file.
+    %newobject load;
+    static nb_swig_pop *load(const char *path) {
+        nb_swig_pop *w;
+        nb_pop *p = NULL;
+        if (nbs_check(nb_pop_load(path, &p, NBS_MSG))) return NULL;
+        w = (nb_swig_pop *)calloc(1, sizeof *w);
+        if (!w) { nb_pop_destroy(p); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        w->p = p;
+        return w;
+    }
+    /// Population from checkpoint JSON text.
+    %newobject from_json;
+    static nb_swig_pop *from_json(const char *json) {
+        nb_swig_pop *w;
+        nb_pop *p = NULL;
+        if (nbs_check(nb_pop_from_json(json, &p, NBS_MSG))) return NULL;
+        w = (nb_swig_pop *)calloc(1, sizeof *w);
+        if (!w) { nb_pop_destroy(p); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        w->p = p;
+        return w;
+    }
+    ~nb_swig_pop() {
+        nb_pop_destroy($self->p);
+        free($self);
+    }
+    /// Individuals per generation.
+    int size() { return nb_pop_size($self->p); }
+    /// Current generation number.
+    int generation() {
+        int r;
+        if (nbs_read_enter(&$self->guard, "Population")) return 0;
+        r = nb_pop_generation($self->p);
+        nbs_read_leave(&$self->guard);
+        return r;
+    }
+    /// View of individual i of the current generation (borrows the Population; stale after advance).
+    %newobject genome;
+    nb_swig_genome *genome(int i) {
+        nb_swig_genome *w;
+        int gen;
+        if (nbs_read_enter(&$self->guard, "Population")) return NULL;
+        if (i < 0 || i >= nb_pop_size($self->p)) {
+            nbs_fail(NB_ERR_INVALID_ARG, "Population.genome: index %d outside [0, %d)", i, nb_pop_size($self->p));
+            nbs_read_leave(&$self->guard);
+            return NULL;
+        }
+        gen = nb_pop_generation($self->p);
+        nbs_read_leave(&$self->guard);
+        w = (nb_swig_genome *)calloc(1, sizeof *w);
+        if (!w) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        w->pop = $self;
+        w->index = i;
+        w->generation = gen;
+        return w;
+    }
+    /// Reports the fitness (finite, >= 0) of individual i; callable from many threads for distinct i.
+    void set_fitness(int i, double fitness) {
+        nb_status s;
+        if (nbs_read_enter(&$self->guard, "Population")) return;
+        s = nb_pop_set_fitness($self->p, i, fitness);
+        if (s != NB_OK)
+            nbs_fail(s, "Population.set_fitness: individual %d (of %d), fitness %g: must be a valid index and a "
+                     "finite fitness >= 0", i, nb_pop_size($self->p), fitness);
+        nbs_read_leave(&$self->guard);
+    }
+    /// Speciates, reproduces and makes the next generation (every fitness reported first).
+    void advance() {
+        if (nbs_write_enter(&$self->guard, "Population")) return;
+        nbs_check(nb_pop_advance($self->p, NBS_MSG));
+        nbs_write_leave(&$self->guard);
+    }
+    /// Statistics of the generation last evaluated (after an advance).
+    %newobject stats;
+    nb_pop_stats *stats() {
+        nb_pop_stats *st;
+        nb_status s;
+        if (nbs_read_enter(&$self->guard, "Population")) return NULL;
+        st = (nb_pop_stats *)calloc(1, sizeof *st);
+        if (!st) { nbs_read_leave(&$self->guard); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        s = nb_pop_stats_get($self->p, st);
+        if (s != NB_OK) nbs_fail(s, "Population.stats: no statistics before the first advance()");
+        nbs_read_leave(&$self->guard);
+        if (s != NB_OK) { free(st); return NULL; }
+        return st;
+    }
+    /// Owned copy of the best genome ever seen (None before the first advance); fitness in *fitness.
+    %newobject best_clone;
+    nb_swig_genome *best_clone(double *OUTPUT) {
+        const nb_genome *b;
+        nb_genome *c = NULL;
+        *OUTPUT = 0.0;
+        if (nbs_read_enter(&$self->guard, "Population")) return NULL;
+        b = nb_pop_best($self->p, OUTPUT);
+        if (b && nbs_check(nb_genome_clone(b, &c))) b = NULL;
+        nbs_read_leave(&$self->guard);
+        return b ? nbs_genome_wrap(c) : NULL;
+    }
+    /// Species id of individual i in the current generation, or -1.
+    int species_of(int i) {
+        int r;
+        if (nbs_read_enter(&$self->guard, "Population")) return -1;
+        r = nb_pop_species_of($self->p, i);
+        nbs_read_leave(&$self->guard);
+        return r;
+    }
+    /// Copy of the run's NEAT config.
+    %newobject config;
+    nb_neat_config *config() {
+        nb_neat_config *c = (nb_neat_config *)malloc(sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        *c = *nb_pop_config($self->p);
+        return c;
+    }
+    /// Checkpoint to a file (resuming continues bit-identically).
+    void save(const char *path) {
+        if (nbs_read_enter(&$self->guard, "Population")) return;
+        nbs_check(nb_pop_save($self->p, path, NBS_MSG));
+        nbs_read_leave(&$self->guard);
+    }
+    /// Checkpoint as JSON text.
+    %newobject to_json;
+    char *to_json() {
+        char *j = NULL;
+        nb_status s;
+        if (nbs_read_enter(&$self->guard, "Population")) return NULL;
+        s = nb_pop_to_json($self->p, &j, NBS_MSG);
+        nbs_read_leave(&$self->guard);
+        if (nbs_check(s)) return NULL;
+        return nbs_take_string(j);
+    }
+}
+
+/* ------------------------------------------------------------------ Network */
+struct nb_net {};
+struct nb_swig_nstate {};
+%extend nb_net {
+    /// Compiles a genome into an immutable network (shareable between threads).
+    nb_net(const nb_swig_genome *genome) {
+        nb_net *n = NULL;
+        const nb_genome *g = nbs_genome_acquire(genome, "Network");
+        nb_status s;
+        if (!g) return NULL;
+        s = nb_net_compile(g, &n, NBS_MSG);
+        nbs_genome_release(genome);
+        if (nbs_check(s)) return NULL;
+        return n;
+    }
+    ~nb_net() { nb_net_destroy($self); }
+    int x_num_inputs() { return nb_net_num_inputs($self); }
+    int x_num_outputs() { return nb_net_num_outputs($self); }
+    int x_num_neurons() { return nb_net_num_neurons($self); }
+    int x_num_conns() { return nb_net_num_conns($self); }
+}
+%extend nb_swig_nstate {
+    /// Activations of a network (borrows net): zero activations, side bias +1.
+    nb_swig_nstate(const nb_net *net) {
+        nb_swig_nstate *w;
+        nb_net_state *st = NULL;
+        if (!net) { nbs_fail(NB_ERR_INVALID_ARG, "NetworkState: a Network is required"); return NULL; }
+        if (nbs_check(nb_net_state_create(net, &st))) return NULL;
+        w = (nb_swig_nstate *)calloc(1, sizeof *w);
+        if (!w) { nb_net_state_destroy(st); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        w->st = st;
+        w->net = net;
+        return w;
+    }
+    ~nb_swig_nstate() { nb_net_state_destroy($self->st); free($self); }
+    /// All activations to 0 (biases keep their values).
+    void reset() { nb_net_state_reset($self->st); }
+    /// Value of the host-set bias neuron (node 1).
+    void set_side_bias(double v) { nb_net_state_set_side_bias($self->st, v); }
+    /// Number of inputs / outputs / neurons of the network.
+    int num_inputs() { return nb_net_num_inputs($self->net); }
+    int num_outputs() { return nb_net_num_outputs($self->net); }
+    int num_neurons() { return nb_net_num_neurons($self->net); }
+    /// One synchronous cycle with num_inputs inputs; the num_outputs outputs into out (pass num_outputs).
+    void step_into(const double *IN_ARRAY1, int DIM1, double *ARGOUT_ARRAY1, int DIM2) {
+        const double *o;
+        int i;
+        if (nbs_need_len("NetworkState.step inputs", DIM1, nb_net_num_inputs($self->net))) return;
+        if (nbs_need_len("NetworkState.step outputs", DIM2, nb_net_num_outputs($self->net))) return;
+        nb_net_step($self->st, IN_ARRAY1);
+        o = nb_net_outputs($self->st);
+        for (i = 0; i < DIM2; i++) ARGOUT_ARRAY1[i] = o[i];
+    }
+    /// Runs `cycles` cycles holding the same inputs; outputs after the last one (pass num_outputs).
+    void run_into(const double *IN_ARRAY1, int DIM1, int cycles, double *ARGOUT_ARRAY1, int DIM2) {
+        const double *o;
+        int i;
+        if (nbs_need_len("NetworkState.run inputs", DIM1, nb_net_num_inputs($self->net))) return;
+        if (nbs_need_len("NetworkState.run outputs", DIM2, nb_net_num_outputs($self->net))) return;
+        if (cycles < 0) { nbs_fail(NB_ERR_INVALID_ARG, "NetworkState.run: cycles = %d must be >= 0", cycles); return; }
+        for (i = 0; i < cycles; i++) nb_net_step($self->st, IN_ARRAY1);
+        o = nb_net_outputs($self->st);
+        for (i = 0; i < DIM2; i++) ARGOUT_ARRAY1[i] = o[i];
+    }
+    /// Outputs after the last step (pass num_outputs).
+    void outputs_into(double *ARGOUT_ARRAY1, int DIM1) {
+        const double *o = nb_net_outputs($self->st);
+        int i;
+        if (nbs_need_len("NetworkState.outputs", DIM1, nb_net_num_outputs($self->net))) return;
+        for (i = 0; i < DIM1; i++) ARGOUT_ARRAY1[i] = o[i];
+    }
+    /// All activations (pass num_neurons), genome node order.
+    void activations_into(double *ARGOUT_ARRAY1, int DIM1) {
+        const double *a = nb_net_activations($self->st);
+        int i;
+        if (nbs_need_len("NetworkState.activations", DIM1, nb_net_num_neurons($self->net))) return;
+        for (i = 0; i < DIM1; i++) ARGOUT_ARRAY1[i] = a[i];
+    }
+}
+
+/* ------------------------------------------------------------------ Biped */
+%apply double ARGOUT_ARRAY1[ANY] { double pos[3], double quat[4], double vel[3] };
+%apply int *OUTPUT { int *right, int *left };
+struct nb_swig_biped {};
+%extend nb_swig_biped {
+    /// A fresh world with the biped standing, feet together, at time 0; cfg None = defaults.
+    nb_swig_biped(const nb_morph *morph, const nb_biped_config *cfg = NULL) {
+        nb_swig_biped *w;
+        nb_biped_config d;
+        nb_biped *b = NULL;
+        if (!morph) { nbs_fail(NB_ERR_INVALID_ARG, "Biped: a Morphology is required"); return NULL; }
+        if (!cfg) { nb_biped_config_default(&d); cfg = &d; }
+        if (nbs_check(nb_biped_create(morph, cfg, &b, NBS_MSG))) return NULL;
+        w = (nb_swig_biped *)calloc(1, sizeof *w);
+        if (!w) { nb_biped_destroy(b); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        w->b = b;
+        return w;
+    }
+    ~nb_swig_biped() {
+        if (!$self->trial) nb_biped_destroy($self->b);
+        free($self);
+    }
+    /// 1 for the read-only view of a Trial's biped.
+    int is_view() { return $self->trial != NULL; }
+    /// Advances n physics steps; stops at and raises NB_ERR_UNSTABLE if the simulation diverges. Returns steps done.
+    int step(int n = 1) {
+        int k;
+        if ($self->trial) { nbs_fail(NB_ERR_STATE, "Biped.step: this Biped belongs to a Trial and is read-only"); return 0; }
+        if (n < 0) { nbs_fail(NB_ERR_INVALID_ARG, "Biped.step: n = %d must be >= 0", n); return 0; }
+        if (nbs_write_enter(NBS_BGUARD($self), "Biped")) return 0;
+        for (k = 0; k < n; k++)
+            if (nbs_check(nb_biped_step($self->b, NBS_MSG))) break;
+        nbs_write_leave(NBS_BGUARD($self));
+        return k;
+    }
+    /// The 7 controller targets in [0, 1] (nb_ctrl order).
+    void set_targets(const double *IN_ARRAY1, int DIM1) {
+        if ($self->trial) { nbs_fail(NB_ERR_STATE, "Biped.set_targets: this Biped belongs to a Trial and is read-only"); return; }
+        if (nbs_need_len("Biped.set_targets", DIM1, NB_CTRL_COUNT)) return;
+        if (nbs_write_enter(NBS_BGUARD($self), "Biped")) return;
+        if (nb_biped_set_targets($self->b, IN_ARRAY1) != NB_OK) {
+            int i;
+            for (i = 0; i < NB_CTRL_COUNT && IN_ARRAY1[i] == IN_ARRAY1[i]; i++) {}
+            nbs_fail(NB_ERR_INVALID_ARG, "Biped.set_targets: target %d (%s) is %g: NaN is refused", i,
+                     i < NB_CTRL_COUNT ? nbs_sensor_names[i] + 6 : "?", i < NB_CTRL_COUNT ? IN_ARRAY1[i] : 0.0);
+        }
+        nbs_write_leave(NBS_BGUARD($self));
+    }
+    /// One joint's servo target, rad (clamped to its range).
+    void set_dof_target(int dof, double rad) {
+        nb_status s;
+        if ($self->trial) { nbs_fail(NB_ERR_STATE, "Biped.set_dof_target: this Biped belongs to a Trial and is read-only"); return; }
+        if (nbs_write_enter(NBS_BGUARD($self), "Biped")) return;
+        s = nb_biped_set_dof_target($self->b, (nb_dof)dof, rad);
+        if (s != NB_OK) nbs_fail(s, "Biped.set_dof_target: dof %d, %g rad: dof must be in [0, %d) and the angle finite", dof, rad, NB_DOF_COUNT);
+        nbs_write_leave(NBS_BGUARD($self));
+    }
+    /// Harness strength h_s in [0, 1].
+    void set_harness(double hs) {
+        nb_status s;
+        if ($self->trial) { nbs_fail(NB_ERR_STATE, "Biped.set_harness: this Biped belongs to a Trial and is read-only"); return; }
+        if (nbs_write_enter(NBS_BGUARD($self), "Biped")) return;
+        s = nb_biped_set_harness($self->b, hs);
+        if (s != NB_OK) nbs_fail(s, "Biped.set_harness: h_s = %g outside [0, 1]", hs);
+        nbs_write_leave(NBS_BGUARD($self));
+    }
+    /// The 16 sensor values (see sensor_name).
+    void sensors(double ARGOUT_ARRAY1[NB_SENSOR_COUNT]) {
+        nb_biped_sensors s;
+        if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
+        if (!nbs_check(nb_biped_sensors_get($self->b, &s))) nbs_sensors_to_array(&s, ARGOUT_ARRAY1);
+        nbs_read_leave(NBS_BGUARD($self));
+    }
+    /// The 15 servo targets in force (nb_dof order), rad.
+    void dof_targets(double ARGOUT_ARRAY1[NB_DOF_COUNT]) {
+        if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
+        nbs_check(nb_biped_dof_targets($self->b, ARGOUT_ARRAY1));
+        nbs_read_leave(NBS_BGUARD($self));
+    }
+    /// The 15 joint angles (nb_dof order), rad, mirrored per side.
+    void joint_angles(double ARGOUT_ARRAY1[NB_DOF_COUNT]) {
+        if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
+        nbs_check(nb_biped_joint_angles($self->b, ARGOUT_ARRAY1));
+        nbs_read_leave(NBS_BGUARD($self));
+    }
+    /// World CoM position (3) and orientation quaternion x, y, z, w (4) of a segment.
+    void segment_pose(int segment, double pos[3], double quat[4]) {
+        nb_status s;
+        if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
+        s = nb_biped_segment_pose($self->b, (nb_segment)segment, pos, quat);
+        if (s != NB_OK) nbs_fail(s, "Biped.segment_pose: segment %d outside [0, %d)", segment, NB_SEG_COUNT);
+        nbs_read_leave(NBS_BGUARD($self));
+    }
+    /// Body CoM position (3) and velocity (3), world frame.
+    void com(double pos[3], double vel[3]) {
+        if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
+        nbs_check(nb_biped_com($self->b, pos, vel));
+        nbs_read_leave(NBS_BGUARD($self));
+    }
+    /// Foot contacts of the last step: (right, left), 1 if touching.
+    void contacts(int *right, int *left) {
+        int c[2] = {0, 0};
+        if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
+        nbs_check(nb_biped_contacts($self->b, c));
+        nbs_read_leave(NBS_BGUARD($self));
+        *right = c[0];
+        *left = c[1];
+    }
+    /// Simulated seconds since creation.
+    double time() { return nb_biped_time($self->b); }
+    /// The physics step, s.
+    double dt() { return nb_biped_dt($self->b); }
+    /// Largest joint pivot gap of the last step, m.
+    double joint_gap() { return nb_biped_joint_gap($self->b); }
+    /// Hash of the full dynamic state.
+    uint64_t state_hash() {
+        uint64_t h;
+        if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return 0;
+        h = nb_biped_state_hash($self->b);
+        nbs_read_leave(NBS_BGUARD($self));
+        return h;
+    }
+}
+
+/* ------------------------------------------------------------------ Controller */
+struct nb_controller {};
+struct nb_swig_cstate {};
+%extend nb_controller {
+    /// The bilateral controller of a genome with 11 inputs and 4 outputs.
+    nb_controller(const nb_swig_genome *genome) {
+        nb_controller *c = NULL;
+        const nb_genome *g = nbs_genome_acquire(genome, "Controller");
+        nb_status s;
+        if (!g) return NULL;
+        s = nb_controller_create(g, &c, NBS_MSG);
+        nbs_genome_release(genome);
+        if (nbs_check(s)) return NULL;
+        return c;
+    }
+    ~nb_controller() { nb_controller_destroy($self); }
+    /// The network both sides share (borrows the Controller).
+    const nb_net *x_net() { return nb_controller_net($self); }
+}
+%extend nb_swig_cstate {
+    /// Run-time state of a controller (borrows controller) with the body's sensor scales.
+    nb_swig_cstate(const nb_controller *controller, const nb_controller_scales *scales) {
+        nb_swig_cstate *w;
+        size_t sz;
+        if (!controller || !scales) { nbs_fail(NB_ERR_INVALID_ARG, "ControllerState: a Controller and ControllerScales are required"); return NULL; }
+        w = (nb_swig_cstate *)calloc(1, sizeof *w);
+        sz = nb_controller_state_size(controller);
+        if (w) w->mem = malloc(sz);
+        if (!w || !w->mem) { if (w) free(w); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_check(nb_controller_state_init(controller, scales, w->mem, sz, &w->st, NBS_MSG))) {
+            free(w->mem); free(w); return NULL;
+        }
+        w->ctrl = controller;
+        return w;
+    }
+    ~nb_swig_cstate() { free($self->mem); free($self); }
+    /// Both networks back to zero activations.
+    void reset() { nb_controller_state_reset($self->st); }
+    /// One control tick: 16 sensor values in, the 7 targets in [0, 1] out.
+    void step(const double *IN_ARRAY1, int DIM1, double ARGOUT_ARRAY1[NB_CTRL_COUNT]) {
+        nb_biped_sensors s;
+        if (nbs_sensors_from_array(IN_ARRAY1, DIM1, &s)) return;
+        if (nb_controller_step($self->st, &s, ARGOUT_ARRAY1) != NB_OK)
+            nbs_fail(NB_ERR_INVALID_ARG, "ControllerState.step: non-finite sensor value (state unchanged)");
+    }
+}
+%inline %{
+/// The 11 network inputs side (0 right, 1 left) sees for 16 sensor values under scales.
+void controller_inputs(const nb_controller_scales *scales, const double *IN_ARRAY1, int DIM1, int side,
+                              double ARGOUT_ARRAY1[NB_CONTROLLER_NUM_INPUTS])
+{
+    nb_biped_sensors s;
+    if (!scales) { nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs: ControllerScales required"); return; }
+    if (side != 0 && side != 1) { nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs: side %d must be 0 (right) or 1 (left)", side); return; }
+    if (nbs_sensors_from_array(IN_ARRAY1, DIM1, &s)) return;
+    nb_controller_inputs(scales, &s, side, ARGOUT_ARRAY1);
+}
+%}
+
+/* ------------------------------------------------------------------ Trial */
+%newobject run_trial;
+struct nb_swig_trial {};
+%extend nb_swig_trial {
+    /// A trial ready to run: a fresh biped and the genome's controller; cfg None = defaults.
+    nb_swig_trial(const nb_swig_genome *genome, const nb_morph *morph, const nb_trial_config *cfg = NULL,
+                  double harness = 0.0) {
+        nb_swig_trial *w;
+        nb_trial *t = NULL;
+        nb_trial_config d;
+        nb_status s;
+        const nb_genome *g;
+        if (!morph) { nbs_fail(NB_ERR_INVALID_ARG, "Trial: a Morphology is required"); return NULL; }
+        if (!cfg) { nb_trial_config_default(&d); cfg = &d; }
+        if (!(g = nbs_genome_acquire(genome, "Trial"))) return NULL;
+        s = nb_trial_create(g, morph, cfg, harness, &t, NBS_MSG);
+        nbs_genome_release(genome);
+        if (nbs_check(s)) return NULL;
+        w = (nb_swig_trial *)calloc(1, sizeof *w);
+        if (!w) { nb_trial_destroy(t); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        w->t = t;
+        return w;
+    }
+    ~nb_swig_trial() { nb_trial_destroy($self->t); free($self); }
+    /// One control period; returns 1 once the trial has ended.
+    int tick() {
+        int done = 0;
+        if (nbs_write_enter(&$self->guard, "Trial")) return 0;
+        nbs_check(nb_trial_tick($self->t, &done));
+        nbs_write_leave(&$self->guard);
+        return done;
+    }
+    /// Ticks to the end (at most max_ticks when >= 0); returns the result so far.
+    %newobject run_to_end;
+    nb_trial_result *run_to_end(int max_ticks = -1) {
+        int done = 0, k = 0;
+        nb_trial_result *r = (nb_trial_result *)calloc(1, sizeof *r);
+        if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_write_enter(&$self->guard, "Trial")) { free(r); return NULL; }
+        while (!done && (max_ticks < 0 || k < max_ticks)) {
+            if (nbs_check(nb_trial_tick($self->t, &done))) break;
+            k++;
+        }
+        nb_trial_result_get($self->t, r);
+        nbs_write_leave(&$self->guard);
+        if (nbs_failed()) { free(r); return NULL; }
+        return r;
+    }
+    /// The result so far (final once done).
+    %newobject result;
+    nb_trial_result *result() {
+        nb_trial_result *r = (nb_trial_result *)calloc(1, sizeof *r);
+        if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_read_enter(&$self->guard, "Trial")) { free(r); return NULL; }
+        nb_trial_result_get($self->t, r);
+        nbs_read_leave(&$self->guard);
+        return r;
+    }
+    /// The last 7 targets sent to the biped.
+    void targets(double ARGOUT_ARRAY1[NB_CTRL_COUNT]) {
+        if (nbs_read_enter(&$self->guard, "Trial")) return;
+        nb_trial_targets($self->t, ARGOUT_ARRAY1);
+        nbs_read_leave(&$self->guard);
+    }
+    /// Read-only view of the trial's biped (borrows the Trial).
+    %newobject biped;
+    nb_swig_biped *biped() {
+        nb_swig_biped *w = (nb_swig_biped *)calloc(1, sizeof *w);
+        if (!w) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        w->b = (nb_biped *)nb_trial_biped($self->t);
+        w->trial = $self;
+        return w;
+    }
+}
+%{
+/// Runs a whole trial (create, tick to the end, destroy) and returns its result.
+nb_trial_result *run_trial(const nb_swig_genome *genome, const nb_morph *morph, const nb_trial_config *cfg,
+                                  double harness)
+{
+    nb_trial_result *r;
+    nb_trial_config d;
+    const nb_genome *g;
+    nb_status s;
+    if (!morph) { nbs_fail(NB_ERR_INVALID_ARG, "run_trial: a Morphology is required"); return NULL; }
+    if (!cfg) { nb_trial_config_default(&d); cfg = &d; }
+    r = (nb_trial_result *)calloc(1, sizeof *r);
+    if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+    if (!(g = nbs_genome_acquire(genome, "run_trial"))) { free(r); return NULL; }
+    s = nb_trial_run(g, morph, cfg, harness, r, NBS_MSG);
+    nbs_genome_release(genome);
+    if (nbs_check(s)) { free(r); return NULL; }
+    return r;
+}
+%}
+/// Runs a whole trial (create, tick to the end, destroy) and returns its result; cfg None = defaults.
+nb_trial_result *run_trial(const nb_swig_genome *genome, const nb_morph *morph, const nb_trial_config *cfg = NULL,
+                           double harness = 0.0);
