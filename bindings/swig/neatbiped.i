@@ -115,6 +115,14 @@ static int nbs_write_enter(int *guard, const char *what)
 }
 static void nbs_write_leave(int *guard) { NBS_STORE(guard, 0); }
 
+/* ------------------------------------------------------------------ live handle count */
+/* Number of live handle objects (Genome, Population, Network, NetworkState, Biped, Controller,
+ * ControllerState, Trial, views included): constructors add one, destructors remove one, so a
+ * test can prove that every object is freed exactly once. */
+static long nbs_live;
+#define NBS_LIVE_INC() ((void)NBS_ADD(&nbs_live, 1))
+#define NBS_LIVE_DEC() ((void)NBS_ADD(&nbs_live, -1))
+
 /* ------------------------------------------------------------------ wrapper structs */
 struct nb_swig_pop { nb_pop *p; int guard; };
 
@@ -150,6 +158,7 @@ static nb_swig_genome *nbs_genome_wrap(nb_genome *g)
     w = (nb_swig_genome *)calloc(1, sizeof *w);
     if (!w) { nb_genome_destroy(g); nbs_fail(NB_ERR_NOMEM, "out of memory wrapping a genome"); return NULL; }
     w->own = g;
+    NBS_LIVE_INC();
     return w;
 }
 
@@ -288,6 +297,8 @@ const char *dof_name(int d) { return nb_dof_name((nb_dof)d); }
 const char *segment_name(int s) { return nb_segment_name((nb_segment)s); }
 /// Name of sensor value i in the 16-value sensor vector; "?" if out of range.
 const char *sensor_name(int i) { return i >= 0 && i < NB_SENSOR_COUNT ? nbs_sensor_names[i] : "?"; }
+/// Number of live handle objects (all classes with a destructor that frees C memory); for tests.
+long live_objects(void) { return NBS_LOAD(&nbs_live); }
 /// Raises a library error on purpose (tests of the status -> exception mapping).
 void raise_status(int status, const char *message)
 {
@@ -451,6 +462,7 @@ struct nb_swig_genome {};
         return nbs_genome_wrap(g);
     }
     ~nb_swig_genome() {
+        NBS_LIVE_DEC();
         nb_genome_destroy($self->own);
         free($self);
     }
@@ -611,6 +623,7 @@ struct nb_swig_pop {};
         w = (nb_swig_pop *)calloc(1, sizeof *w);
         if (!w) { nb_pop_destroy(p); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         w->p = p;
+        NBS_LIVE_INC();
         return w;
     }
     /// Population from a checkpoint file.
@@ -622,6 +635,7 @@ struct nb_swig_pop {};
         w = (nb_swig_pop *)calloc(1, sizeof *w);
         if (!w) { nb_pop_destroy(p); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         w->p = p;
+        NBS_LIVE_INC();
         return w;
     }
     /// Population from checkpoint JSON text.
@@ -633,9 +647,11 @@ struct nb_swig_pop {};
         w = (nb_swig_pop *)calloc(1, sizeof *w);
         if (!w) { nb_pop_destroy(p); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         w->p = p;
+        NBS_LIVE_INC();
         return w;
     }
     ~nb_swig_pop() {
+        NBS_LIVE_DEC();
         nb_pop_destroy($self->p);
         free($self);
     }
@@ -667,6 +683,7 @@ struct nb_swig_pop {};
         w->pop = $self;
         w->index = i;
         w->generation = gen;
+        NBS_LIVE_INC();
         return w;
     }
     /// Reports the fitness (finite, >= 0) of individual i; callable from many threads for distinct i.
@@ -699,17 +716,25 @@ struct nb_swig_pop {};
         if (s != NB_OK) { free(st); return NULL; }
         return st;
     }
-    /// Owned copy of the best genome ever seen (None before the first advance); fitness in *fitness.
+    /// Owned copy of the best genome ever seen (None before the first advance).
     %newobject best_clone;
-    nb_swig_genome *best_clone(double *OUTPUT) {
+    nb_swig_genome *best_clone() {
         const nb_genome *b;
         nb_genome *c = NULL;
-        *OUTPUT = 0.0;
+        double f = 0.0;
         if (nbs_read_enter(&$self->guard, "Population")) return NULL;
-        b = nb_pop_best($self->p, OUTPUT);
+        b = nb_pop_best($self->p, &f);
         if (b && nbs_check(nb_genome_clone(b, &c))) b = NULL;
         nbs_read_leave(&$self->guard);
         return b ? nbs_genome_wrap(c) : NULL;
+    }
+    /// Fitness of the best genome ever seen (0 before the first advance).
+    double best_fitness() {
+        double f = 0.0;
+        if (nbs_read_enter(&$self->guard, "Population")) return 0.0;
+        nb_pop_best($self->p, &f);
+        nbs_read_leave(&$self->guard);
+        return f;
     }
     /// Species id of individual i in the current generation, or -1.
     int species_of(int i) {
@@ -759,9 +784,10 @@ struct nb_swig_nstate {};
         s = nb_net_compile(g, &n, NBS_MSG);
         nbs_genome_release(genome);
         if (nbs_check(s)) return NULL;
+        NBS_LIVE_INC();
         return n;
     }
-    ~nb_net() { nb_net_destroy($self); }
+    ~nb_net() { NBS_LIVE_DEC(); nb_net_destroy($self); }
     int x_num_inputs() { return nb_net_num_inputs($self); }
     int x_num_outputs() { return nb_net_num_outputs($self); }
     int x_num_neurons() { return nb_net_num_neurons($self); }
@@ -778,9 +804,10 @@ struct nb_swig_nstate {};
         if (!w) { nb_net_state_destroy(st); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         w->st = st;
         w->net = net;
+        NBS_LIVE_INC();
         return w;
     }
-    ~nb_swig_nstate() { nb_net_state_destroy($self->st); free($self); }
+    ~nb_swig_nstate() { NBS_LIVE_DEC(); nb_net_state_destroy($self->st); free($self); }
     /// All activations to 0 (biases keep their values).
     void reset() { nb_net_state_reset($self->st); }
     /// Value of the host-set bias neuron (node 1).
@@ -842,9 +869,11 @@ struct nb_swig_biped {};
         w = (nb_swig_biped *)calloc(1, sizeof *w);
         if (!w) { nb_biped_destroy(b); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         w->b = b;
+        NBS_LIVE_INC();
         return w;
     }
     ~nb_swig_biped() {
+        NBS_LIVE_DEC();
         if (!$self->trial) nb_biped_destroy($self->b);
         free($self);
     }
@@ -963,9 +992,10 @@ struct nb_swig_cstate {};
         s = nb_controller_create(g, &c, NBS_MSG);
         nbs_genome_release(genome);
         if (nbs_check(s)) return NULL;
+        NBS_LIVE_INC();
         return c;
     }
-    ~nb_controller() { nb_controller_destroy($self); }
+    ~nb_controller() { NBS_LIVE_DEC(); nb_controller_destroy($self); }
     /// The network both sides share (borrows the Controller).
     const nb_net *x_net() { return nb_controller_net($self); }
 }
@@ -983,9 +1013,10 @@ struct nb_swig_cstate {};
             free(w->mem); free(w); return NULL;
         }
         w->ctrl = controller;
+        NBS_LIVE_INC();
         return w;
     }
-    ~nb_swig_cstate() { free($self->mem); free($self); }
+    ~nb_swig_cstate() { NBS_LIVE_DEC(); free($self->mem); free($self); }
     /// Both networks back to zero activations.
     void reset() { nb_controller_state_reset($self->st); }
     /// One control tick: 16 sensor values in, the 7 targets in [0, 1] out.
@@ -1030,9 +1061,10 @@ struct nb_swig_trial {};
         w = (nb_swig_trial *)calloc(1, sizeof *w);
         if (!w) { nb_trial_destroy(t); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         w->t = t;
+        NBS_LIVE_INC();
         return w;
     }
-    ~nb_swig_trial() { nb_trial_destroy($self->t); free($self); }
+    ~nb_swig_trial() { NBS_LIVE_DEC(); nb_trial_destroy($self->t); free($self); }
     /// One control period; returns 1 once the trial has ended.
     int tick() {
         int done = 0;
@@ -1080,6 +1112,7 @@ struct nb_swig_trial {};
         if (!w) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         w->b = (nb_biped *)nb_trial_biped($self->t);
         w->trial = $self;
+        NBS_LIVE_INC();
         return w;
     }
 }

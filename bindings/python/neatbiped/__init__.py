@@ -28,7 +28,8 @@ from ._errors import (NeatBipedError, InvalidArgError, NoMemError, IOFailedError
 from . import core as _core
 from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedConfig, ControllerScales, TrialConfig,
                    TrialResult, Genome, Population, Network, NetworkState, Biped, Controller, ControllerState, Trial,
-                   status_str, version, harness_strength, termination_str, dof_name, segment_name, sensor_name,
+                   status_str, version, harness_strength, termination_str, dof_name, segment_name, sensor_name, live_objects,
+                   raise_status,
                    run_trial, controller_inputs)
 
 # Every NB_* constant of the C headers (status codes, enums, sizes).
@@ -162,9 +163,8 @@ def _pop_getitem(self, i):
 
 def _pop_best(self):
     """(Genome, fitness) of the best genome ever seen, an owned copy; None before the first advance."""
-    r = self.best_clone()
-    g, f = (r[0], r[1]) if isinstance(r, (list, tuple)) else (r, 0.0)
-    return None if g is None else (g, f)
+    g = self.best_clone()
+    return None if g is None else (g, self.best_fitness())
 
 
 def _pop_evaluate(self, fitness, workers=1):
@@ -261,6 +261,6 @@ __all__ = [
     "NeatConfig", "NodeInfo", "ConnInfo", "PopStats", "Morphology", "BipedConfig", "ControllerScales", "TrialConfig",
     "TrialResult", "Genome", "Population", "Network", "NetworkState", "Biped", "Controller", "ControllerState",
     "Trial", "status_str", "version", "harness_strength", "termination_str", "dof_name", "segment_name",
-    "sensor_name", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
+    "sensor_name", "live_objects", "raise_status", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",
 ]
