@@ -1,0 +1,123 @@
+"""The biped from Python: a trial gives the same result as build/bin/replay on the same genome, a
+Trial equals the same loop written with Biped + ControllerState, and the vectors are numpy."""
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import neatbiped as nb
+
+
+@pytest.fixture(scope="module")
+def walker(biped_config):
+    """A genome that moves: the best of a short evolution on the real fitness (harness on)."""
+    cfg = biped_config.copy()
+    cfg.pop_size = 16
+    tc = nb.TrialConfig()
+    tc.duration_s = 2.0
+    m = nb.Morphology.from_name("female-p50")
+    pop = nb.Population(cfg, 11)
+    for _ in range(2):
+        pop.evaluate(lambda g: nb.run_trial(g, m, tc, 0.5).fitness, workers=2)
+        pop.advance()
+    return pop.best()[0]
+
+
+def replay(bin_, path, morph, harness=0.0, seconds=None):
+    cmd = [bin_, path, "--morph", morph, "--json", "--harness", repr(harness)]
+    if seconds:
+        cmd += ["--seconds", repr(seconds)]
+    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+
+
+@pytest.mark.parametrize("morph,harness,seconds", [("female-p50", 0.0, None), ("male-p95", 0.0, None),
+                                                   ("female-p50", 0.7, 3.0), ("female-p50", 0.7, None)])
+def test_trial_matches_replay(tmp_path, replay_bin, walker, morph, harness, seconds):
+    path = str(tmp_path / "walker.json")
+    walker.save(path)
+    c = replay(replay_bin, path, morph, harness, seconds)
+    tc = nb.TrialConfig()
+    if seconds:
+        tc.duration_s = seconds
+    r = nb.run_trial(nb.Genome.load(path), nb.Morphology.from_name(morph), tc, harness)
+    assert round(r.distance_m, 4) == pytest.approx(c["distance_m"], abs=1e-12)
+    assert round(r.duration_s, 3) == pytest.approx(c["duration_s"], abs=1e-12)
+    assert round(r.fitness, 6) == pytest.approx(c["fitness"], abs=1e-12)
+    assert (r.ticks, r.termination_str) == (c["ticks"], c["termination"])
+    # tick by tick gives the same as run_trial
+    t = nb.Trial(walker, nb.Morphology.from_name(morph), tc, harness)
+    ticks = 0
+    while not t.tick():
+        ticks += 1
+    q = t.result()
+    assert (q.distance_m, q.fitness, q.ticks, q.termination) == (r.distance_m, r.fitness, r.ticks, r.termination)
+
+
+def test_trial_equals_python_loop(walker):
+    m = nb.Morphology.from_name("female-p50")
+    tc = nb.TrialConfig()
+    t = nb.Trial(walker, m, tc)
+    view = t.biped()
+    b = nb.Biped(m, tc.biped)
+    cs = nb.Controller(walker).new_state(m.scales())
+    steps = int(round(tc.control_period_s / b.dt()))
+    assert steps == 17
+    for _ in range(10):
+        s = b.sensors()
+        assert isinstance(s, np.ndarray) and s.shape == (16,) and s.dtype == np.float64
+        assert s.tolist() == view.sensors().tolist()
+        targets = cs.step(s)
+        done = t.tick()
+        assert targets.tolist() == t.targets().tolist()
+        b.set_targets(targets)
+        assert b.step(steps) == steps
+        assert b.state_hash() == view.state_hash()
+        assert b.joint_angles().tolist() == view.joint_angles().tolist()
+        if done:
+            break
+
+
+def test_biped_vectors_and_determinism():
+    m = nb.Morphology.from_name("male-p50")
+    a, b = nb.Biped(m), nb.Biped(m)
+    assert a.state_hash() == b.state_hash()
+    tg = np.array([0.5, 0.45, 0.6, 0.3, 0.55, 0.4, 0.35])
+    for bp in (a, b):
+        bp.set_targets(tg)
+        bp.step(100)
+    assert a.state_hash() == b.state_hash() and a.time() == pytest.approx(100 * a.dt())
+    pos, quat = a.segment_pose(nb.NB_SEG_WAIST)
+    assert pos.shape == (3,) and quat.shape == (4,) and abs(np.linalg.norm(quat) - 1.0) < 1e-9
+    com, vel = a.com()
+    assert com.shape == (3,) and vel.shape == (3,) and 0.3 < com[2] < 1.5
+    assert a.joint_angles().shape == (15,) and a.dof_targets().shape == (15,)
+    assert set(a.contacts()) <= {0, 1}
+    d = a.sensors_dict()
+    assert d["waist_height"] == a.sensors()[13] and nb.SENSOR_NAMES[13] == "waist_height"
+    # a list works as well as an array; the knee target lands in the servo targets
+    c = nb.Biped(m)
+    c.set_targets([0.5] * 7)
+    assert np.all(np.isfinite(c.dof_targets()))
+    c.set_dof_target(nb.NB_DOF_KNEE_R, 0.4)
+    assert c.dof_targets()[nb.NB_DOF_KNEE_R] == pytest.approx(0.4)
+
+
+def test_controller_inputs_and_scales():
+    m = nb.Morphology.from_name("female-p50")
+    sc = m.scales()
+    assert sc.waist_height > 0 and sc.speed > 0 and sc.length > 0
+    s = nb.Biped(m).sensors()
+    right = nb.controller_inputs(sc, s, 0)
+    left = nb.controller_inputs(sc, s, 1)
+    assert right.shape == (11,)
+    assert right[1] == pytest.approx(s[13] / sc.waist_height)
+    assert left[8] == pytest.approx(-s[12] / sc.length) and right[8] == pytest.approx(s[10] / sc.length)
+
+
+def test_mjcf_export(tmp_path):
+    m = nb.Morphology.from_percentiles(nb.MALE, 5, 95, 95)
+    assert m.name == "male-h5-w95-b95"
+    p = tmp_path / "body.xml"
+    m.export_mjcf(str(p))
+    assert "<mujoco" in p.read_text()
