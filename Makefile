@@ -54,7 +54,7 @@ SHARED := $(BUILD)/lib/libneatbiped.so.$(VERSION)
 # Debian packages the build and the tests need (run as root, or with sudo available).
 DEB_PACKAGES := build-essential pkg-config libbullet-dev libcjson-dev check libsubunit-dev swig python3-dev python3-venv
 
-.PHONY: deps all lib programs test check-test py-test asan-test bench demo install uninstall clean
+.PHONY: deps all lib programs test check-test py-test python asan-test bench demo install uninstall clean
 .DELETE_ON_ERROR:
 
 all: lib programs
@@ -120,6 +120,10 @@ check-test: all $(TESTS)
 py-test:
 	@if [ -f bindings/python/pyproject.toml ]; then $(MAKE) --no-print-directory -f bindings/python/python.mk py-test BUILD=$(BUILD); \
 	 else echo "py-test: no Python bindings yet"; fi
+
+# Python bindings: build and pip-install the package into the current Python environment.
+python:
+	@$(MAKE) --no-print-directory -f bindings/python/python.mk python BUILD=$(BUILD)
 
 # The whole C suite under AddressSanitizer and UBSan, in its own build folder.
 asan-test:

@@ -20,7 +20,7 @@ py-lib:
 $(VPY):
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q --upgrade pip
-	$(VPY) -m pip install -q setuptools wheel numpy pytest matplotlib
+	$(VPY) -m pip install -q --upgrade setuptools wheel numpy pytest matplotlib
 
 py-venv: $(VPY)
 
