@@ -25,9 +25,9 @@ $(VPY):
 py-venv: $(VPY)
 
 $(STAMP): $(VPY) $(PY_SRC) $(BUILD)/lib/libneatbiped.a
-	rm -rf bindings/python/build
+	rm -rf bindings/python/build bindings/python/neatbiped.egg-info
 	NB_BUILD=$(ABS_BUILD) $(VPY) -m pip install -q --no-build-isolation --force-reinstall --no-deps ./bindings/python
-	rm -rf bindings/python/build
+	rm -rf bindings/python/build bindings/python/neatbiped.egg-info
 	touch $@
 
 py-test: py-lib
@@ -37,4 +37,4 @@ py-test: py-lib
 # One command to install the package into the current environment (pip of $(PYTHON)).
 python: py-lib
 	NB_BUILD=$(ABS_BUILD) $(PYTHON) -m pip install ./bindings/python
-	rm -rf bindings/python/build
+	rm -rf bindings/python/build bindings/python/neatbiped.egg-info
