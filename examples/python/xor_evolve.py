@@ -6,6 +6,7 @@
 Each pattern is evaluated from a reset state, holding the inputs for 6 synchronous cycles (the
 net is recurrent); fitness (4 - sum |error|)^2. Same seed -> same run as build/bin/xor."""
 import argparse
+import os
 
 import neatbiped as nb
 
@@ -31,12 +32,9 @@ def main():
     ap.add_argument("--out", default=None, help="save the winning genome here (JSON)")
     a = ap.parse_args()
 
-    cfg = nb.NeatConfig(num_inputs=2, num_outputs=1)
-    cfg.pop_size = 150
-    cfg.init_weight_range = cfg.weight_perturb_sigma = cfg.weight_replace_range = 5.0
-    cfg.weight_max = 60.0
-    cfg.add_node_prob, cfg.add_conn_prob = 0.1, 0.3
-    cfg.remove_conn_prob = cfg.self_loop_fraction = 0.0
+    # the same settings as build/bin/xor: data/configs/xor.json
+    cfg = nb.NeatConfig.load(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data",
+                                          "configs", "xor.json"))
     pop = nb.Population(cfg, a.seed)
     for gen in range(a.max_gens):
         winner = None
