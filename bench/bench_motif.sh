@@ -3,9 +3,10 @@
 # 250-edge random digraph, ours against igraph (motifs_randesu + rewire) on the same graph in the same run.
 #   motif_full_60n250e         ours with igraph's null: in/out degree kept, mutual edges not,
 #                              10 switch attempts per edge (igraph rewire's default), all cores
-#   motif_full_60n250e_mutual100  ours with the mfinder-like null (mutual edges kept, 100 per edge);
-#                              its ratio is against the same igraph run, which does less work
-# NB_MOTIF_IGRAPH100=1 also times igraph at 100 rewiring trials per edge (~10x longer).
+#   motif_full_60n250e_degree100  the same at 100 switch attempts per edge (mfinder's amount of
+#                              switching), against igraph rewire at 100 trials per edge
+#   motif_full_60n250e_mutual100  ours with the mfinder-like null (mutual edges kept too, 100 per
+#                              edge); igraph has no such null, so no peer line
 set -euo pipefail
 B=${NB_BUILD:-build}
 PY=${NB_PY:-python3}
@@ -18,11 +19,8 @@ mutual=$("$B/bench/motif_bench" "$tmp/g.txt" --null mutual --switches 100 --rand
 ig=$("$PY" bench/motif_igraph.py "$tmp/g.txt" 1000 10 | secs)
 echo "bench motif_full_60n250e $ours s"
 echo "vs igraph $(awk -v a="$ig" -v b="$ours" 'BEGIN {printf "%.1f", a / b}')x"
+ig100=$("$PY" bench/motif_igraph.py "$tmp/g.txt" 1000 100 | secs)
+ours100=$("$B/bench/motif_bench" "$tmp/g.txt" --null degree --switches 100 --random 1000 --reps 3 | secs)
+echo "bench motif_full_60n250e_degree100 $ours100 s"
+echo "vs igraph $(awk -v a="$ig100" -v b="$ours100" 'BEGIN {printf "%.1f", a / b}')x"
 echo "bench motif_full_60n250e_mutual100 $mutual s"
-echo "vs igraph $(awk -v a="$ig" -v b="$mutual" 'BEGIN {printf "%.1f", a / b}')x"
-if [ "${NB_MOTIF_IGRAPH100:-0}" = 1 ]; then
-  ig100=$("$PY" bench/motif_igraph.py "$tmp/g.txt" 1000 100 | secs)
-  ours100=$("$B/bench/motif_bench" "$tmp/g.txt" --null degree --switches 100 --random 1000 --reps 3 | secs)
-  echo "bench motif_full_60n250e_degree100 $ours100 s"
-  echo "vs igraph $(awk -v a="$ig100" -v b="$ours100" 'BEGIN {printf "%.1f", a / b}')x"
-fi
