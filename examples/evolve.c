@@ -123,6 +123,7 @@ typedef struct {
     double champ_distance, champ_duration, champ_fitness_harness;
     char champ_term[16];
     nb_genome *champ;         /* best unassisted walker so far (owned) */
+    const nb_trial_config *tcfg;  /* the trials' settings, recorded in champion files */
 } run_state;
 
 /* Champion file: the genome with what produced it. */
@@ -153,6 +154,14 @@ static nb_status write_champion(const char *path, const nb_genome *g, const run_
     cJSON_AddStringToObject(res, "termination", term);
     cJSON_AddNumberToObject(res, "harness", hs);
     cJSON_AddNumberToObject(res, "fitness_in_generation", fit_h);
+    if (rs->tcfg) {
+        char *tj = NULL;
+        if (nb_trial_config_to_json(rs->tcfg, &tj, msg, msg_size) == NB_OK) {
+            /* replay reads this member, so a replay repeats the trial exactly */
+            cJSON_AddItemToObject(doc, "trial", cJSON_Parse(tj));
+            nb_free(tj);
+        }
+    }
     gen_obj = cJSON_Parse(gj);
     nb_free(gj);
     if (!gen_obj) { cJSON_Delete(doc); return NB_ERR_INTERNAL; }
@@ -354,6 +363,7 @@ int main(int argc, char **argv)
     if (pop_size > 0) ncfg.pop_size = pop_size;
     if (trial_seconds > 0) tcfg.duration_s = trial_seconds;
     if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
+    rs.tcfg = &tcfg;
     if (ncfg.num_inputs != NB_CONTROLLER_NUM_INPUTS || ncfg.num_outputs != NB_CONTROLLER_NUM_OUTPUTS) {
         fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d and num_outputs %d\n", config,
                 NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS);

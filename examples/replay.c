@@ -2,7 +2,10 @@
  * long and why it stopped. --csv writes the joint angles, targets and body positions at every
  * control tick (the data behind the paper's Figs. 3-4).
  *
- * usage: replay GENOME --morph NAME [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE] */
+ * usage: replay GENOME [--morph NAME] [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE]
+ * A champion file written by evolve carries its morphology and trial settings; they are the
+ * defaults here, so a replay repeats the trial that was measured. --morph and --config override them. */
+#include <cJSON.h>
 #include "neatbiped/neatbiped.h"
 
 #include <stdio.h>
@@ -53,7 +56,7 @@ int main(int argc, char **argv)
     const char *path = NULL, *morph_name = NULL, *config = NULL, *csv = NULL;
     double harness = 0.0, seconds = 0.0;
     int json = 0, i, done = 0;
-    char msg[512] = "", *text = NULL;
+    char msg[512] = "", *text = NULL, champ_morph[64];
     nb_genome *g = NULL;
     nb_morph morph;
     nb_trial_config tcfg;
@@ -72,7 +75,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--csv")) { NEEDV; csv = v; }
         else if (!strcmp(a, "--json")) json = 1;
         else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            printf("usage: replay GENOME --morph NAME [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE]\n");
+            printf("usage: replay GENOME [--morph NAME] [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE]\n");
             return 0;
         }
         else if (a[0] == '-' && a[1] == '-') { fprintf(stderr, "replay: unknown option '%s'\n", a); return 2; }
@@ -80,12 +83,31 @@ int main(int argc, char **argv)
         else { fprintf(stderr, "replay: one genome at a time ('%s')\n", a); return 2; }
 #undef NEEDV
     }
-    if (!path) { fprintf(stderr, "usage: replay GENOME --morph NAME [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE]\n"); return 2; }
-    if (!morph_name) morph_name = "female-p50";
+    if (!path) { fprintf(stderr, "usage: replay GENOME [--morph NAME] [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE]\n"); return 2; }
     if ((s = nb_genome_load(path, &g, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); return 1; }
-    if ((s = nb_morph_from_name(morph_name, &morph, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); return 2; }
     nb_trial_config_default(&tcfg);
+    /* a champion file's own morphology and trial settings */
+    if (nb_file_read(path, &text, NULL, NULL, 0) == NB_OK) {
+        cJSON *doc = cJSON_Parse(text);
+        const cJSON *prov = doc ? cJSON_GetObjectItemCaseSensitive(doc, "provenance") : NULL;
+        const cJSON *pm = prov ? cJSON_GetObjectItemCaseSensitive(prov, "morph") : NULL;
+        if (!morph_name && cJSON_IsString(pm)) {
+            snprintf(champ_morph, sizeof champ_morph, "%s", pm->valuestring);
+            morph_name = champ_morph;
+        }
+        if (!config && doc && cJSON_GetObjectItemCaseSensitive(doc, "trial") &&
+            nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
+            fprintf(stderr, "replay: %s: trial settings: %s\n", path, msg);
+            return 1;
+        }
+        cJSON_Delete(doc);
+        nb_free(text);
+        text = NULL;
+    }
+    if (!morph_name) morph_name = "female-p50";
+    if ((s = nb_morph_from_name(morph_name, &morph, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); return 2; }
     if (config) {
+        nb_trial_config_default(&tcfg);
         if (nb_file_read(config, &text, NULL, msg, sizeof msg) != NB_OK ||
             nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "replay: %s: %s\n", config, msg);

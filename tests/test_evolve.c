@@ -1,4 +1,5 @@
 /* The evolve and replay programs, run as a user runs them (build/bin, from the repo root):
+ * (replay is given no --morph or --seconds: a champion file carries its own, so the replay repeats the trial)
  * parallel runs identical to one-thread runs, resume identical to an uninterrupted run, a replay
  * that reproduces the champion's recorded distance, the CSV, and bad input. */
 #include <check.h>
@@ -97,7 +98,7 @@ START_TEST(test_replay_reproduces_champion)
     double rec, rep;
     ck_assert_int_eq(system("mkdir -p build/test-evolve"), 0);
     ck_assert_int_eq(sh(EVOLVE "--gens 3 --out build/test-evolve/rp%s%s", NULL, NULL), 0);
-    ck_assert_int_eq(sh("%s/replay build/test-evolve/rp/champion.json --morph female-p50 --seconds 2 --json "
+    ck_assert_int_eq(sh("%s/replay build/test-evolve/rp/champion.json --json "
                         "--csv build/test-evolve/rp/replay.csv > build/test-evolve/rp/replay.json%s%s", NULL, NULL), 0);
     champ = slurp("build/test-evolve/rp/champion.json");
     out = slurp("build/test-evolve/rp/replay.json");
