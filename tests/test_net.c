@@ -12,7 +12,10 @@
 #include "neatbiped/net.h"
 #include "support/alloc_count.h"
 
-double nb__net_sigmoid(double z); /* hidden helper, linkable from the static library */
+/* hidden helpers, linkable from the static library */
+double nb__net_sigmoid(double z);
+void nb__net_step_scalar(nb_net_state *st, const double *inputs);
+int nb__net_step_path(nb_net_state *st, const double *inputs, int path);
 
 static double sig(double x) { return 1.0 / (1.0 + exp(-x)); }
 
@@ -169,6 +172,261 @@ START_TEST(test_vector_and_scalar_paths_agree)
 }
 END_TEST
 
+/* A random genome as JSON: ni inputs, no outputs, nh hidden, nc connections (distinct pairs,
+ * self-loops allowed), weights of scale wscale, markers in a shuffled order so the connection
+ * order differs from the (from, to) order. Deterministic in seed. */
+static nb_genome *random_genome(uint64_t seed, int ni, int no, int nh, int nc, double wscale)
+{
+    size_t cap = 256 + (size_t)(ni + no + nh) * 64 + (size_t)nc * 128, at = 0;
+    char *j = malloc(cap);
+    int n = 2 + ni + no + nh, i, made = 0, tries = 0;
+    unsigned char *used = calloc((size_t)n * (size_t)n, 1);
+    uint64_t x = seed * 0x9E3779B97F4A7C15ull + 1;
+    nb_genome *g;
+    ck_assert_ptr_nonnull(j);
+    ck_assert_ptr_nonnull(used);
+    at += (size_t)sprintf(j + at, "{\"schema\":\"neatbiped.genome\",\"version\":1,\"num_inputs\":%d,\"num_outputs\":%d,\"nodes\":[", ni, no);
+    for (i = 0; i < n; i++)
+        at += (size_t)sprintf(j + at, "%s{\"marker\":%d,\"kind\":\"%s\",\"born\":0}", i ? "," : "", i < 2 + ni + no ? i : i * 3,
+                              i < 2 ? "bias" : i < 2 + ni ? "input" : i < 2 + ni + no ? "output" : "hidden");
+    at += (size_t)sprintf(j + at, "],\"conns\":[");
+    while (made < nc && tries++ < nc * 50) {
+        int from, to, mf, mt;
+        x ^= x << 13; x ^= x >> 7; x ^= x << 17;
+        from = (int)(x % (uint64_t)n);
+        to = 2 + ni + (int)((x >> 20) % (uint64_t)(n - 2 - ni));
+        if (used[from * n + to])
+            continue;
+        used[from * n + to] = 1;
+        mf = from < 2 + ni + no ? from : from * 3;
+        mt = to < 2 + ni + no ? to : to * 3;
+        at += (size_t)sprintf(j + at, "%s{\"marker\":%d,\"from\":%d,\"to\":%d,\"weight\":%.17g,\"born\":0}", made ? "," : "",
+                              (int)((x >> 40) % 1000000) * 64 + made, mf, mt,
+                              wscale * (((double)((x >> 8) % 20001) - 10000.0) / 10000.0));
+        made++;
+    }
+    sprintf(j + at, "]}");
+    g = from_json(j);
+    free(j);
+    free(used);
+    return g;
+}
+
+/* Reference step straight from the definition: per neuron, its connections in genome order. */
+static void reference_step(const nb_genome *g, double *y, double side, const double *in)
+{
+    int n = nb_genome_num_nodes(g), ni = nb_genome_num_inputs(g), i, k;
+    double *s = calloc((size_t)n, sizeof *s);
+    ck_assert_ptr_nonnull(s);
+    y[0] = 1.0;
+    y[1] = side;
+    for (i = 0; i < ni; i++)
+        y[2 + i] = in[i];
+    for (k = 0; k < nb_genome_num_conns(g); k++) {
+        nb_conn_info c;
+        nb_genome_conn(g, k, &c);
+        s[c.to] += c.weight * y[c.from];
+    }
+    for (i = 2 + ni; i < n; i++)
+        s[i] = nb__net_sigmoid(s[i]);
+    memcpy(y + 2 + ni, s + 2 + ni, (size_t)(n - 2 - ni) * sizeof *y);
+    free(s);
+}
+
+START_TEST(test_every_path_bit_identical)
+{
+    /* sizes around the block width (4) and the sorting chunk (128), weights small to huge (the
+     * clamp region), every SIMD path this CPU has against the scalar path and the definition */
+    static const int shape[][5] = {
+        {1, 1, 0, 2, 1}, {2, 1, 1, 6, 2}, {3, 2, 3, 20, 3}, {6, 4, 18, 100, 4}, {11, 6, 25, 160, 5},
+        {5, 3, 7, 0, 6}, {4, 2, 140, 900, 7}, {2, 2, 300, 1500, 8}, {0, 5, 2, 12, 9},
+    };
+    static const double scales[] = {0.5, 3.0, 40.0, 2000.0};
+    int si, wi, path, t, paths_seen = 0;
+    for (si = 0; si < (int)(sizeof shape / sizeof shape[0]); si++)
+        for (wi = 0; wi < 4; wi++) {
+            nb_genome *g = random_genome((uint64_t)(shape[si][4] * 10 + wi), shape[si][0], shape[si][1], shape[si][2],
+                                         shape[si][3], scales[wi]);
+            nb_net *net = NULL;
+            nb_net_state *ref = NULL, *st[4] = {NULL, NULL, NULL, NULL};
+            int n = nb_genome_num_nodes(g), ni = nb_genome_num_inputs(g);
+            double *y = calloc((size_t)n, sizeof *y), in[16];
+            ck_assert_int_eq(nb_net_compile(g, &net, NULL, 0), NB_OK);
+            ck_assert_int_eq(nb_net_state_create(net, &ref), NB_OK);
+            for (path = 0; path < 4; path++)
+                ck_assert_int_eq(nb_net_state_create(net, &st[path]), NB_OK);
+            nb_net_state_set_side_bias(ref, -1.0);
+            for (path = 0; path < 4; path++)
+                nb_net_state_set_side_bias(st[path], -1.0);
+            y[0] = 1.0;
+            y[1] = -1.0;
+            for (t = 0; t < 12; t++) {
+                int i;
+                for (i = 0; i < ni; i++)
+                    in[i] = sin(1.0 + t * 0.7 + i) * (t % 5 == 4 ? 1e3 : 1.5);
+                reference_step(g, y, -1.0, in);
+                nb_net_step(ref, in);
+                ck_assert_msg(memcmp(nb_net_activations(ref), y, (size_t)n * sizeof *y) == 0,
+                              "shape %d scale %g step %d: nb_net_step differs from the definition", si, scales[wi], t);
+                for (path = 0; path < 4; path++) {
+                    if (!nb__net_step_path(st[path], in, path))
+                        continue;
+                    if (si == 0 && wi == 0 && t == 0)
+                        paths_seen++;
+                    ck_assert_msg(memcmp(nb_net_activations(st[path]), y, (size_t)n * sizeof *y) == 0,
+                                  "shape %d scale %g step %d: path %d differs", si, scales[wi], t, path);
+                }
+            }
+            for (path = 0; path < 4; path++)
+                nb_net_state_destroy(st[path]);
+            nb_net_state_destroy(ref);
+            nb_net_destroy(net);
+            nb_genome_destroy(g);
+            free(y);
+        }
+    fprintf(stderr, "net: %d step paths checked bit for bit\n", paths_seen);
+    ck_assert_int_ge(paths_seen, 1);
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+    ck_assert_int_ge(paths_seen, 3); /* scalar, SSE2 baseline and AVX2 at least on any x86-64 CI box */
+#endif
+}
+END_TEST
+
+START_TEST(test_sigmoid_clamp_values)
+{
+    /* the SIMD path replaces lanes beyond the clamp by the scalar values at the clamp points */
+    const char *j =
+        "{\"schema\":\"neatbiped.genome\",\"version\":1,\"num_inputs\":1,\"num_outputs\":4,\"nodes\":["
+        "{\"marker\":0,\"kind\":\"bias\",\"born\":0},{\"marker\":1,\"kind\":\"bias\",\"born\":0},"
+        "{\"marker\":2,\"kind\":\"input\",\"born\":0},{\"marker\":3,\"kind\":\"output\",\"born\":0},"
+        "{\"marker\":4,\"kind\":\"output\",\"born\":0},{\"marker\":5,\"kind\":\"output\",\"born\":0},"
+        "{\"marker\":6,\"kind\":\"output\",\"born\":0}],\"conns\":["
+        "{\"marker\":0,\"from\":2,\"to\":3,\"weight\":1,\"born\":0},{\"marker\":1,\"from\":2,\"to\":4,\"weight\":-1,\"born\":0},"
+        "{\"marker\":2,\"from\":2,\"to\":5,\"weight\":0.5,\"born\":0},{\"marker\":3,\"from\":2,\"to\":6,\"weight\":-0.5,\"born\":0}]}";
+    static const double xs[] = {0.0, 707.9, 708.0, 708.1, 709.0, 745.0, 800.0, 1e10, 1e300};
+    nb_genome *g = from_json(j);
+    nb_net *net = NULL;
+    nb_net_state *st = NULL;
+    int i, k;
+    ck_assert_int_eq(nb_net_compile(g, &net, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &st), NB_OK);
+    for (i = 0; i < (int)(sizeof xs / sizeof xs[0]); i++) {
+        double x = xs[i], want[4] = {nb__net_sigmoid(x), nb__net_sigmoid(-x), nb__net_sigmoid(0.5 * x),
+                                     nb__net_sigmoid(-0.5 * x)};
+        nb_net_step(st, &x);
+        for (k = 0; k < 4; k++)
+            ck_assert_msg(memcmp(&nb_net_outputs(st)[k], &want[k], sizeof want[k]) == 0, "x = %g, output %d: %.17g vs %.17g", x,
+                          k, nb_net_outputs(st)[k], want[k]);
+    }
+    ck_assert(nb__net_sigmoid(1e300) == 1.0);
+    ck_assert(nb__net_sigmoid(-1e300) == nb__net_sigmoid(-708.0));
+    ck_assert(nb__net_sigmoid(-708.0) > 3.3e-308 && nb__net_sigmoid(-708.0) < 3.31e-308);
+    nb_net_state_destroy(st);
+    nb_net_destroy(net);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+START_TEST(test_compile_into_caller_memory)
+{
+    nb_genome *g = random_genome(77, 6, 4, 30, 160, 2.0);
+    nb_net *a = NULL, *b = (nb_net *)g;
+    nb_net_state *sa = NULL, *sb = NULL;
+    static double buf[8192];
+    char *mem = (char *)buf, msg[256];
+    size_t need = 0, need2 = 0;
+    double in[6] = {0.1, 0.2, -0.3, 0.4, 0.5, -0.6};
+    int off, t;
+    ck_assert_int_eq(nb_net_compiled_size(g, &need), NB_OK);
+    ck_assert_uint_gt(need, 0);
+    ck_assert_uint_le(need + 8, sizeof buf);
+    ck_assert_int_eq(nb_net_compiled_size(g, &need2), NB_OK);
+    ck_assert_uint_eq(need, need2);
+    ck_assert_int_eq(nb_net_compile(g, &a, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(a, &sa), NB_OK);
+    for (off = 0; off < 8; off++) {
+        long before, after;
+        nb_status s;
+        /* too small by one byte: NB_ERR_BUFFER, out NULL, the size in the message */
+        b = (nb_net *)g;
+        msg[0] = 0;
+        ck_assert_int_eq(nb_net_compile_into(g, mem + off, need - 1, &b, msg, sizeof msg), NB_ERR_BUFFER);
+        ck_assert_ptr_null(b);
+        {
+            char want[64];
+            snprintf(want, sizeof want, "%lu needed", (unsigned long)need);
+            ck_assert_msg(strstr(msg, want) != NULL, "%s", msg);
+        }
+        /* exactly the size: works at every alignment, allocates nothing */
+        memset(buf, 0xA5, sizeof buf);
+        before = nb_test_alloc_count();
+        s = nb_net_compile_into(g, mem + off, need, &b, NULL, 0);
+        after = nb_test_alloc_count();
+        ck_assert_int_eq(s, NB_OK);
+        ck_assert_int_eq(after - before, 0);
+        ck_assert_ptr_nonnull(b);
+        ck_assert((char *)b >= mem + off && (char *)b < mem + off + need);
+        ck_assert_int_eq(nb_net_num_neurons(b), nb_net_num_neurons(a));
+        ck_assert_int_eq(nb_net_num_conns(b), nb_net_num_conns(a));
+        ck_assert_int_eq(nb_net_num_inputs(b), 6);
+        ck_assert_int_eq(nb_net_num_outputs(b), 4);
+        ck_assert_uint_eq(nb_net_state_size(b), nb_net_state_size(a));
+        ck_assert_int_eq(nb_net_state_create(b, &sb), NB_OK);
+        nb_net_state_reset(sa);
+        for (t = 0; t < 50; t++) {
+            in[0] = sin(t * 0.3);
+            nb_net_step(sa, in);
+            nb_net_step(sb, in);
+            ck_assert(memcmp(nb_net_activations(sa), nb_net_activations(sb),
+                             (size_t)nb_net_num_neurons(a) * sizeof(double)) == 0);
+        }
+        nb_net_state_destroy(sb);
+        nb_net_destroy(b); /* caller memory: a no-op, the net stays usable */
+        ck_assert_int_eq(nb_net_num_conns(b), nb_net_num_conns(a));
+    }
+    /* bad arguments */
+    ck_assert_int_eq(nb_net_compiled_size(NULL, &need2), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_net_compiled_size(g, NULL), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_net_compile_into(NULL, mem, need, &b, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_null(b);
+    ck_assert_int_eq(nb_net_compile_into(g, NULL, need, &b, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_net_compile_into(g, mem, need, NULL, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_net_compile_into(g, mem, 0, &b, NULL, 0), NB_ERR_BUFFER);
+    nb_net_state_destroy(sa);
+    nb_net_destroy(a);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+START_TEST(test_compile_into_tiny_nets)
+{
+    /* no hidden neurons and no connections; one output: sizes are exact and the nets work */
+    nb_neat_config c;
+    nb_genome *g = NULL;
+    nb_net *net = NULL;
+    nb_net_state *st = NULL;
+    double mem[512];
+    size_t need = 0;
+    nb_neat_config_default(&c);
+    c.num_inputs = 0;
+    c.num_outputs = 1;
+    ck_assert_int_eq(nb_genome_create_minimal(&c, 3, &g, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_compiled_size(g, &need), NB_OK);
+    ck_assert_uint_le(need, sizeof mem);
+    ck_assert_int_eq(nb_net_compile_into(g, mem, sizeof mem, &net, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &st), NB_OK);
+    nb_net_step(st, NULL);
+    {
+        nb_conn_info a, b;
+        nb_genome_conn(g, 0, &a);
+        nb_genome_conn(g, 1, &b);
+        ck_assert(nb_net_outputs(st)[0] == nb__net_sigmoid(a.weight * 1.0 + b.weight * 1.0));
+    }
+    nb_net_state_destroy(st);
+    nb_genome_destroy(g);
+}
+END_TEST
+
 START_TEST(test_state_in_host_memory_no_alloc)
 {
     nb_genome *g = from_json(NET1);
@@ -255,6 +513,10 @@ int main(void)
     tcase_add_test(tc, test_unconnected_neuron_is_half);
     tcase_add_test(tc, test_sigmoid_accuracy);
     tcase_add_test(tc, test_vector_and_scalar_paths_agree);
+    tcase_add_test(tc, test_every_path_bit_identical);
+    tcase_add_test(tc, test_sigmoid_clamp_values);
+    tcase_add_test(tc, test_compile_into_caller_memory);
+    tcase_add_test(tc, test_compile_into_tiny_nets);
     tcase_add_test(tc, test_state_in_host_memory_no_alloc);
     tcase_add_test(tc, test_compile_errors_and_oom);
     suite_add_tcase(s, tc);

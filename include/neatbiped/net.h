@@ -16,9 +16,21 @@ extern "C" {
 typedef struct nb_net nb_net;
 typedef struct nb_net_state nb_net_state;
 
-/// Compiles a genome into flat arrays. Caller owns *out.
+/// Compiles a genome into one contiguous block it allocates. Caller owns *out (nb_net_destroy).
 NB_API nb_status nb_net_compile(const nb_genome *g, nb_net **out, char *msg, size_t msg_size);
-/// NULL-safe.
+/// Bytes nb_net_compile_into needs for g, whatever the alignment of the memory (*bytes = 0 on
+/// error). Does not allocate. NB_ERR_INVALID_ARG for NULL arguments or a connection with a bad
+/// endpoint.
+NB_API nb_status nb_net_compiled_size(const nb_genome *g, size_t *bytes);
+/// Compiles g into caller memory (any alignment; at least nb_net_compiled_size bytes), never
+/// allocating: for a host without a heap. *out points into mem (aligned up inside it) and stays
+/// valid while mem does; it steps exactly like nb_net_compile's net (same bits). Do not free it:
+/// nb_net_destroy on it is a harmless no-op; release mem instead. NB_ERR_BUFFER if size is too
+/// small (msg gives the size needed), NB_ERR_INVALID_ARG for NULL arguments or a bad genome;
+/// *out is NULL on error.
+NB_API nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net **out, char *msg,
+                                     size_t msg_size);
+/// NULL-safe. Frees a net from nb_net_compile; no-op for one from nb_net_compile_into.
 NB_API void nb_net_destroy(nb_net *net);
 NB_API int nb_net_num_inputs(const nb_net *net);   ///< sensor inputs (biases excluded)
 NB_API int nb_net_num_outputs(const nb_net *net);
