@@ -14,6 +14,7 @@
 #include "neatbiped/export.h"
 #include "neatbiped/net.h"
 #include "nb_internal.h"
+#include "../net/nb_net_exp.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -28,40 +29,12 @@
 
 /* ------------------------------------------------------------------ the library's sigmoid
  * The double export must use exactly the exponential lib/net uses. Two are known: libm's exp and
- * the inline polynomial of lib/net/net.c (fast_exp), copied here verbatim as a macro so that the
- * probe below and the emitted text are the same code. nb_controller_export_c probes the library
+ * the inline polynomial of lib/net (fast_exp, from lib/net/nb_net_exp.h), taken here as the same
+ * macro so that the runtime, the probe below and the emitted text are the same code. nb_controller_export_c probes the library
  * (a small compiled net, public API) and emits the one that matches it bit for bit; if neither
  * does, it refuses rather than emit a controller that would differ. */
-#define POLY_EXP_BODY                                                                    \
-    {                                                                                    \
-        const double shift = 6755399441055744.0;                                        \
-        const double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10; \
-        double t, kd, r, p, scale;                                                       \
-        int64_t k, bits;                                                                 \
-        x = x > 708.0 ? 708.0 : x < -708.0 ? -708.0 : x;                                 \
-        t = x * 1.4426950408889634 + shift;                                              \
-        kd = t - shift;                                                                  \
-        memcpy(&bits, &t, sizeof bits);                                                  \
-        k = bits - (int64_t)0x4338000000000000LL;                                        \
-        r = (x - kd * ln2_hi) - kd * ln2_lo;                                             \
-        p = 1.0 / 6227020800.0;                                                          \
-        p = p * r + 1.0 / 479001600.0;                                                   \
-        p = p * r + 1.0 / 39916800.0;                                                    \
-        p = p * r + 1.0 / 3628800.0;                                                     \
-        p = p * r + 1.0 / 362880.0;                                                      \
-        p = p * r + 1.0 / 40320.0;                                                       \
-        p = p * r + 1.0 / 5040.0;                                                        \
-        p = p * r + 1.0 / 720.0;                                                         \
-        p = p * r + 1.0 / 120.0;                                                         \
-        p = p * r + 1.0 / 24.0;                                                          \
-        p = p * r + 1.0 / 6.0;                                                           \
-        p = p * r + 0.5;                                                                 \
-        p = p * r + 1.0;                                                                 \
-        p = p * r + 1.0;                                                                 \
-        bits = (k + 1023) << 52;                                                         \
-        memcpy(&scale, &bits, sizeof scale);                                             \
-        return p * scale;                                                                \
-    }
+/* lib/net's exponential, as a function body (lib/net/nb_net_exp.h, shared with the runtime) */
+#define POLY_EXP_BODY NB_POLY_EXP_BODY
 #define STR_(...) #__VA_ARGS__
 #define STR(...) STR_(__VA_ARGS__)
 
@@ -296,8 +269,9 @@ static void put_poly_exp(sbuf *b, const gen *G)
 {
     const char *p = poly_exp_text;
     sb_printf(b,
-        "/* e^x exactly as libneatbiped's network runtime computes it (lib/net: x = k ln2 + r, Taylor\n"
-        " * series of degree 13, times 2^k from the exponent bits; x clamped to [-708, 708]). */\n"
+        "/* e^x exactly as libneatbiped's network runtime computes it (lib/net: x = k ln2 + r, a\n"
+        " * degree-10 minimax polynomial by Estrin's scheme, times 2^k from the exponent bits; x clamped\n"
+        " * to [-708, 708]). */\n"
         "static double %s(double x)\n{", G->expname);
     while (*p == ' ' || *p == '{') p++;
     sb_printf(b, "\n    ");
