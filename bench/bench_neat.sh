@@ -4,7 +4,9 @@
 #   vs neat-python <ratio>x             genomes ~40 neurons / ~150 connections, ~10 species; median
 #   bench net_step_30n100c <ns> ns      one nb_net_step, 30 neurons / 100 connections; median
 #   vs neat-python <ratio>x             neat-python 2.0.0 RecurrentNetwork.activate on the same net
-# Details (per-run times, genome sizes, species counts) go to stderr.
+# Times are the CPU time of the running thread on both sides (time.thread_time in Python), so
+# other jobs on a shared host do not inflate either figure. Details (per-run times, genome sizes,
+# species counts) go to stderr.
 set -euo pipefail
 B=${NB_BUILD:-build}
 PY=${NB_PY:-}

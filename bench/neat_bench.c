@@ -17,7 +17,7 @@
 static double now(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts); /* CPU time: other jobs on a shared host do not count */
     return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 

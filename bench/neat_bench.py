@@ -107,11 +107,11 @@ def sizes(pop):
 def advance(pop, cfg):
     for g in pop.population.values():
         g.fitness = fitness(g)
-    t0 = time.perf_counter()
+    t0 = time.thread_time()
     pop.population = pop.reproduction.reproduce(cfg, pop.species, cfg.pop_size, pop.generation)
     pop.generation += 1
     pop.species.speciate(cfg, pop.population, pop.generation)
-    return time.perf_counter() - t0
+    return time.thread_time() - t0
 
 
 def bench_advance():
@@ -169,11 +169,11 @@ def bench_step(path):
     times = []
     for _ in range(5):
         steps = 20000
-        t0 = time.perf_counter()
+        t0 = time.thread_time()
         for i in range(steps):
             x[2] = float(i & 1)
             net.activate(x)
-        times.append((time.perf_counter() - t0) / steps)
+        times.append((time.thread_time() - t0) / steps)
     print("neat-python step: min %.1f ns" % (min(times) * 1e9), file=sys.stderr)
     print("%.1f" % (statistics.median(times) * 1e9))
 
