@@ -17,6 +17,10 @@
 %nodefaultctor nb_pop_stats;
 %nodefaultctor nb_trial_result;
 %nodefaultctor nb_controller_scales;
+%nodefaultctor nb_body_spec;
+%nodefaultctor nb_motif_class;
+%nodefaultctor nb_motif_stat;
+%nodefaultctor nb_motif_result;
 
 /* ------------------------------------------------------------------ status -> exception */
 %{
@@ -53,6 +57,10 @@ NBS_NOGIL(nb_swig_trial::tick)
 NBS_NOGIL(nb_swig_trial::run_to_end)
 NBS_NOGIL(nb_swig_nstate::run_into)
 NBS_NOGIL(run_trial)
+NBS_NOGIL(motif_analyze)
+NBS_NOGIL(motif_pool)
+NBS_NOGIL(nb_swig_digraph::census_into)
+NBS_NOGIL(nb_swig_digraph::randomize)
 
 /* ------------------------------------------------------------------ keep-alive of borrowing objects */
 %pythonappend nb_swig_pop::genome %{

@@ -11,11 +11,19 @@
  *       (const double *IN_ARRAY1, int DIM1)   a vector in (any length; the callee checks it)
  *       double ARGOUT_ARRAY1[ANY]             a fixed-size vector out
  *       (double *ARGOUT_ARRAY1, int DIM1)     a vector out whose length the caller passes
+ *       (const int *IN_IARRAY1, int DIM1)     an int vector in (any length; the callee checks it)
+ *       (int *ARGOUT_IARRAY1, int DIM1)       an int vector out whose length the caller passes
+ *       (uint64_t *ARGOUT_U64ARRAY1, int DIM1) a uint64 vector out whose length the caller passes
+ *       (const nb_motif_result *const *IN_RESULTS, int NUM_RESULTS)
+ *                                             a sequence of MotifResult objects (None -> NULL),
+ *                                             each kept alive for the call
  *   - objects that borrow from a parent (marked "borrows" below) must keep the parent alive.
  *
  * Handles become classes: Genome, Network, NetworkState, Population, Biped, Controller,
  * ControllerState, Trial; plain C structs become value classes: NeatConfig, PopStats, NodeInfo,
- * ConnInfo, Morphology, BipedConfig, TrialConfig, TrialResult, ControllerScales.
+ * ConnInfo, Morphology, BipedConfig, TrialConfig, TrialResult, ControllerScales, BodySpec.
+ * Motif analysis (motif.h): Digraph (handle, guarded), MotifResult (immutable handle), and the
+ * value classes MotifConfig, MotifClass, MotifStatC.
  *
  * Concurrency: objects that a long call may be using while the language runtime lets other threads
  * run (Population, Biped, Trial, and a Population's genome views) carry a small atomic guard; a call
@@ -140,6 +148,9 @@ struct nb_swig_biped { nb_biped *b; struct nb_swig_trial *trial; int guard; };
 struct nb_swig_trial { nb_trial *t; int guard; };
 struct nb_swig_cstate { nb_controller_state *st; void *mem; const nb_controller *ctrl; };
 struct nb_swig_nstate { nb_net_state *st; const nb_net *net; };
+/* A Digraph: census, randomisation and analysis read it with the GIL released (read guard);
+ * add_edge needs it alone (write guard). */
+struct nb_swig_digraph { nb_digraph *g; int guard; };
 
 typedef struct nb_swig_pop nb_swig_pop;
 typedef struct nb_swig_genome nb_swig_genome;
@@ -147,6 +158,7 @@ typedef struct nb_swig_biped nb_swig_biped;
 typedef struct nb_swig_trial nb_swig_trial;
 typedef struct nb_swig_cstate nb_swig_cstate;
 typedef struct nb_swig_nstate nb_swig_nstate;
+typedef struct nb_swig_digraph nb_swig_digraph;
 
 /* A Trial's biped view shares the Trial's guard. */
 #define NBS_BGUARD(w) ((w)->trial ? &(w)->trial->guard : &(w)->guard)
@@ -223,6 +235,44 @@ static const char *nbs_sensor_names[NB_SENSOR_COUNT] = {
     "joint_spine_transverse", "joint_hip_r_coronal", "joint_hip_r_sagittal", "joint_knee_r",
     "joint_hip_l_coronal", "joint_hip_l_sagittal", "joint_knee_l", "contact_r", "contact_l",
     "foot_r_x", "foot_r_y", "foot_l_x", "foot_l_y", "waist_height", "com_vel_x", "com_vel_y"};
+
+/* ------------------------------------------------------------------ motif helpers */
+static nb_swig_digraph *nbs_digraph_wrap(nb_digraph *g)
+{
+    nb_swig_digraph *w;
+    if (!g) return NULL;
+    w = (nb_swig_digraph *)calloc(1, sizeof *w);
+    if (!w) { nb_digraph_destroy(g); nbs_fail(NB_ERR_NOMEM, "out of memory wrapping a graph"); return NULL; }
+    w->g = g;
+    NBS_LIVE_INC();
+    return w;
+}
+
+/* Text of a class drawing (dot != 0: DOT, else SVG) in plain malloc memory; NULL with the error recorded. */
+static char *nbs_class_text(int dot, int size, int id, const char *caption)
+{
+    size_t need = 0;
+    char *buf;
+    nb_status s = dot ? nb_motif_class_dot(size, id, caption, NULL, 0, &need)
+                      : nb_motif_class_svg(size, id, caption, NULL, 0, &need);
+    if (s != NB_OK && s != NB_ERR_BUFFER) {
+        nbs_fail(s, "motif_class_%s: no %d-node class %d (sizes 3 and 4; ids 0..%d and 0..%d)", dot ? "dot" : "svg",
+                 size, id, NB_MOTIF_NUM_CLASSES3 - 1, NB_MOTIF_NUM_CLASSES4 - 1);
+        return NULL;
+    }
+    buf = (char *)malloc(need + 1);
+    if (!buf) { nbs_fail(NB_ERR_NOMEM, "out of memory for a %lu-byte drawing", (unsigned long)need); return NULL; }
+    s = dot ? nb_motif_class_dot(size, id, caption, buf, need + 1, NULL)
+            : nb_motif_class_svg(size, id, caption, buf, need + 1, NULL);
+    if (nbs_check(s)) { free(buf); return NULL; }
+    return buf;
+}
+
+static int nbs_need_size(const char *what, int size, int allow_both)
+{
+    if (size == 3 || size == 4 || (allow_both && size == 0)) return 0;
+    return nbs_fail(NB_ERR_INVALID_ARG, "%s: size = %d (expected 3, 4%s)", what, size, allow_both ? " or 0 for both" : "");
+}
 %}
 
 /* ------------------------------------------------------------------ the C headers: data only */
@@ -231,8 +281,13 @@ static const char *nbs_sensor_names[NB_SENSOR_COUNT] = {
  * classes below); structs, enums and #define constants are. */
 %rename("$ignore", regextarget=1, %$isfunction) "^nb_";
 %ignore nb_biped_sensors;
-%ignore nb_body_spec;
 %ignore nb_export_options;
+/* The array members of nb_body_spec come back as flat vectors (BodySpec methods below). */
+%ignore nb_body_spec::seg_size;
+%ignore nb_body_spec::seg_mass;
+%ignore nb_body_spec::seg_inertia;
+%ignore nb_body_spec::dof_range;
+%ignore nb_body_spec::dof_torque;
 
 %rename(NeatConfig) nb_neat_config;
 %rename(NodeInfo) nb_node_info;
@@ -251,6 +306,12 @@ static const char *nbs_sensor_names[NB_SENSOR_COUNT] = {
 %rename(Controller) nb_controller;
 %rename(ControllerState) nb_swig_cstate;
 %rename(Trial) nb_swig_trial;
+%rename(BodySpec) nb_body_spec;
+%rename(Digraph) nb_swig_digraph;
+%rename(MotifConfig) nb_motif_config;
+%rename(MotifClass) nb_motif_class;
+%rename(MotifStatC) nb_motif_stat;
+%rename(MotifResult) nb_motif_result;
 
 /* Values made by the library's checked constructors are read-only through the bindings. */
 %immutable nb_morph::name;
@@ -263,6 +324,24 @@ static const char *nbs_sensor_names[NB_SENSOR_COUNT] = {
 %immutable nb_trial_result::duration_s;
 %immutable nb_trial_result::termination;
 %immutable nb_trial_result::ticks;
+%immutable nb_body_spec::total_mass;
+%immutable nb_body_spec::leg_length;
+%immutable nb_body_spec::hip_offset;
+%immutable nb_body_spec::ankle_offset;
+%immutable nb_body_spec::stature;
+%immutable nb_motif_class::size;
+%immutable nb_motif_class::id;
+%immutable nb_motif_class::code;
+%immutable nb_motif_class::igraph_isoclass;
+%immutable nb_motif_class::num_edges;
+%immutable nb_motif_class::num_mutual;
+%immutable nb_motif_stat::size;
+%immutable nb_motif_stat::id;
+%immutable nb_motif_stat::real;
+%immutable nb_motif_stat::mean;
+%immutable nb_motif_stat::sd;
+%immutable nb_motif_stat::z;
+%immutable nb_motif_stat::p;
 
 /* %extend members whose C helper name (struct_method) would clash with a library function carry an
  * x_ prefix in this file; the prefix is dropped in every target language. */
@@ -278,6 +357,7 @@ static const char *nbs_sensor_names[NB_SENSOR_COUNT] = {
 %include "neatbiped/trial.h"
 %include "neatbiped/io.h"
 %include "neatbiped/export.h"
+%include "neatbiped/motif.h"
 
 #define NB_SENSOR_COUNT 16
 
@@ -382,6 +462,29 @@ void raise_status(int status, const char *message)
         if (!cfg) { nb_biped_config_default(&d); cfg = &d; }
         nbs_check(nb_morph_export_mjcf($self, cfg, path, NBS_MSG));
     }
+    /// Segment sizes, masses, inertias, joint ranges and torque limits derived from this body.
+    %newobject body_spec;
+    nb_body_spec *body_spec() {
+        nb_body_spec *b = (nb_body_spec *)calloc(1, sizeof *b);
+        if (!b) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_check(nb_body_spec_from_morph($self, b, NBS_MSG))) { free(b); return NULL; }
+        return b;
+    }
+}
+
+/* The arrays of a body spec, flattened row-major (languages reshape them). */
+%extend nb_body_spec {
+    ~nb_body_spec() { free($self); }
+    /// Box extents x, y, z of every segment [NB_SEG_COUNT][3], m.
+    void seg_size_flat(double ARGOUT_ARRAY1[NB_SEG_COUNT * 3]) { memcpy(ARGOUT_ARRAY1, $self->seg_size, sizeof $self->seg_size); }
+    /// Segment masses [NB_SEG_COUNT], kg.
+    void seg_mass_flat(double ARGOUT_ARRAY1[NB_SEG_COUNT]) { memcpy(ARGOUT_ARRAY1, $self->seg_mass, sizeof $self->seg_mass); }
+    /// Principal moments about each segment's CoM [NB_SEG_COUNT][3], kg m^2.
+    void seg_inertia_flat(double ARGOUT_ARRAY1[NB_SEG_COUNT * 3]) { memcpy(ARGOUT_ARRAY1, $self->seg_inertia, sizeof $self->seg_inertia); }
+    /// Joint ranges [NB_DOF_COUNT][2] (min, max), rad.
+    void dof_range_flat(double ARGOUT_ARRAY1[NB_DOF_COUNT * 2]) { memcpy(ARGOUT_ARRAY1, $self->dof_range, sizeof $self->dof_range); }
+    /// Joint torque limits [NB_DOF_COUNT], N m.
+    void dof_torque_flat(double ARGOUT_ARRAY1[NB_DOF_COUNT]) { memcpy(ARGOUT_ARRAY1, $self->dof_torque, sizeof $self->dof_torque); }
 }
 
 %extend nb_biped_config {
@@ -581,7 +684,9 @@ struct nb_swig_genome {};
     }
     /// Standalone C99 source of the bilateral controller of this genome (export.h); header=1 gives the header.
     %newobject export_c_text;
-    char *export_c_text(int header = 0, const char *prefix = NULL, int precision = 0, const char *header_name = NULL) {
+    /// scales (ControllerScales or None) are baked in as P_default_scales.
+    char *export_c_text(int header = 0, const char *prefix = NULL, int precision = 0, const char *header_name = NULL,
+                        const nb_controller_scales *scales = NULL) {
         char *c = NULL, *h = NULL, *r;
         nb_export_options o;
         nb_status s;
@@ -591,6 +696,7 @@ struct nb_swig_genome {};
         if (prefix) o.prefix = prefix;
         o.precision = (nb_export_precision)precision;
         if (header_name) o.header_name = header_name;
+        o.scales = scales;
         s = nb_controller_export_c_text(g, &o, &c, &h, NBS_MSG);
         nbs_genome_release($self);
         if (nbs_check(s)) return NULL;
@@ -600,13 +706,17 @@ struct nb_swig_genome {};
         return r;
     }
     /// Writes the controller's C source to c_path and its header to h_path (None: c_path's .h).
-    void export_c(const char *c_path, const char *h_path = NULL, const char *prefix = NULL, int precision = 0) {
+    /// header_name: the name in the source's #include (None: h_path's basename); scales as export_c_text.
+    void export_c(const char *c_path, const char *h_path = NULL, const char *prefix = NULL, int precision = 0,
+                  const char *header_name = NULL, const nb_controller_scales *scales = NULL) {
         nb_export_options o;
         const nb_genome *g = nbs_genome_acquire($self, "Genome.export_c");
         if (!g) return;
         nb_export_options_default(&o);
         if (prefix) o.prefix = prefix;
         o.precision = (nb_export_precision)precision;
+        if (header_name) o.header_name = header_name;
+        o.scales = scales;
         nbs_check(nb_controller_export_c(g, c_path, h_path, &o, NBS_MSG));
         nbs_genome_release($self);
     }
@@ -969,6 +1079,17 @@ struct nb_swig_biped {};
     double dt() { return nb_biped_dt($self->b); }
     /// Largest joint pivot gap of the last step, m.
     double joint_gap() { return nb_biped_joint_gap($self->b); }
+    /// The body this biped simulates (sizes, masses, ranges, torque limits).
+    %newobject body_spec;
+    nb_body_spec *body_spec() {
+        nb_body_spec *b = (nb_body_spec *)calloc(1, sizeof *b);
+        if (!b) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_read_enter(NBS_BGUARD($self), "Biped")) { free(b); return NULL; }
+        nbs_check(nb_biped_spec($self->b, b));
+        nbs_read_leave(NBS_BGUARD($self));
+        if (nbs_failed()) { free(b); return NULL; }
+        return b;
+    }
     /// Hash of the full dynamic state.
     uint64_t state_hash() {
         uint64_t h;
@@ -1139,3 +1260,274 @@ nb_trial_result *run_trial(const nb_swig_genome *genome, const nb_morph *morph, 
 /// Runs a whole trial (create, tick to the end, destroy) and returns its result; cfg None = defaults.
 nb_trial_result *run_trial(const nb_swig_genome *genome, const nb_morph *morph, const nb_trial_config *cfg = NULL,
                            double harness = 0.0);
+
+/* ------------------------------------------------------------------ motif analysis (motif.h) */
+
+%inline %{
+/// Connected classes of a size: 13 for 3, 199 for 4, 0 otherwise.
+int motif_num_classes(int size) { return nb_motif_num_classes(size); }
+/// Counters of a census of a size: 13 (3), 199 (4), 212 (0 = both: size 3 then size 4), 0 otherwise.
+int motif_num_motifs(int size) { return nb_motif_num_motifs(size); }
+/// Class id of a labelled adjacency code (bit i*size+j = edge i->j); -1 if disconnected or out of range.
+int motif_class_of_code(int size, uint32_t code) { return nb_motif_class_of_code(size, code); }
+/// Class id of igraph's isoclass number; -1 for a disconnected igraph class or out of range.
+int motif_class_of_igraph(int size, int isoclass) { return nb_motif_class_of_igraph(size, isoclass); }
+/// Non-induced matches of class b inside one induced occurrence of class a (0 if out of range).
+unsigned long motif_containment(int size, int a, int b) { return (unsigned long)nb_motif_containment(size, a, b); }
+%}
+
+%newobject motif_class;
+%newobject motif_class_dot;
+%newobject motif_class_svg;
+%inline %{
+/// Description of class id of a size (MotifClass).
+nb_motif_class *motif_class(int size, int id)
+{
+    nb_motif_class *c;
+    if (nbs_need_size("motif_class", size, 0)) return NULL;
+    c = (nb_motif_class *)calloc(1, sizeof *c);
+    if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+    if (nb_motif_class_info(size, id, c) != NB_OK) {
+        free(c);
+        nbs_fail(NB_ERR_INVALID_ARG, "motif_class: class id %d outside [0, %d) for size %d", id, nb_motif_num_classes(size), size);
+        return NULL;
+    }
+    return c;
+}
+%}
+%{
+char *motif_class_dot(int size, int id, const char *caption) { return nbs_class_text(1, size, id, caption); }
+char *motif_class_svg(int size, int id, const char *caption) { return nbs_class_text(0, size, id, caption); }
+%}
+/// Graphviz DOT text of a class in the paper's Fig. 7 style, with an optional caption.
+char *motif_class_dot(int size, int id, const char *caption = NULL);
+/// Stand-alone SVG picture of a class, with an optional caption.
+char *motif_class_svg(int size, int id, const char *caption = NULL);
+
+%extend nb_motif_class {
+    ~nb_motif_class() { free($self); }
+    /// Graphviz DOT text of this class (optional caption, e.g. "p = 0.003").
+    %newobject x_dot;
+    char *x_dot(const char *caption = NULL) { return nbs_class_text(1, $self->size, $self->id, caption); }
+    /// SVG picture of this class (optional caption).
+    %newobject x_svg;
+    char *x_svg(const char *caption = NULL) { return nbs_class_text(0, $self->size, $self->id, caption); }
+}
+
+%extend nb_motif_stat {
+    ~nb_motif_stat() { free($self); }
+}
+
+%extend nb_motif_config {
+    /// The defaults: both sizes, non-induced (MAVisto F1), 1000 random networks, seed 1, 100
+    /// switches per edge, mutual-edge null model, all cores.
+    nb_motif_config() {
+        nb_motif_config *c = (nb_motif_config *)calloc(1, sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        nb_motif_config_default(c);
+        return c;
+    }
+    ~nb_motif_config() { free($self); }
+    /// Checks every field; raises with the field and value named.
+    void x_validate() { nbs_check(nb_motif_config_validate($self, NBS_MSG)); }
+    /// An independent copy.
+    %newobject copy;
+    nb_motif_config *copy() {
+        nb_motif_config *c = (nb_motif_config *)malloc(sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        *c = *$self;
+        return c;
+    }
+}
+
+%apply long *OUTPUT { long *accepted };
+struct nb_swig_digraph {};
+%extend nb_swig_digraph {
+    /// Graph on num_nodes nodes with the edges edges[2i] -> edges[2i+1] (self-loops and repeats dropped).
+    nb_swig_digraph(int num_nodes, const int *IN_IARRAY1, int DIM1) {
+        nb_digraph *g = NULL;
+        if (DIM1 % 2) { nbs_fail(NB_ERR_INVALID_ARG, "Digraph: %d edge endpoints given, an even number needed", DIM1); return NULL; }
+        if (nbs_check(nb_digraph_from_edges(num_nodes, DIM1 / 2, DIM1 ? IN_IARRAY1 : NULL, &g, NBS_MSG))) return NULL;
+        return nbs_digraph_wrap(g);
+    }
+    /// Graph of a genome: one node per neuron (genome node order), one edge per connection gene.
+    %newobject from_genome;
+    static nb_swig_digraph *from_genome(const nb_swig_genome *genome) {
+        nb_digraph *d = NULL;
+        nb_status s;
+        const nb_genome *g = nbs_genome_acquire(genome, "Digraph.from_genome");
+        if (!g) return NULL;
+        s = nb_digraph_from_genome(g, &d, NBS_MSG);
+        nbs_genome_release(genome);
+        if (nbs_check(s)) return NULL;
+        return nbs_digraph_wrap(d);
+    }
+    ~nb_swig_digraph() { NBS_LIVE_DEC(); nb_digraph_destroy($self->g); free($self); }
+    /// A deep copy.
+    %newobject clone;
+    nb_swig_digraph *clone() {
+        nb_digraph *c = NULL;
+        nb_status s;
+        if (nbs_read_enter(&$self->guard, "Digraph")) return NULL;
+        s = nb_digraph_clone($self->g, &c, NBS_MSG);
+        nbs_read_leave(&$self->guard);
+        if (nbs_check(s)) return NULL;
+        return nbs_digraph_wrap(c);
+    }
+    /// Adds from -> to (a self-loop or a repeated edge is ignored; a node out of range raises).
+    void add_edge(int from, int to) {
+        if (nbs_write_enter(&$self->guard, "Digraph")) return;
+        nbs_check(nb_digraph_add_edge($self->g, from, to, NBS_MSG));
+        nbs_write_leave(&$self->guard);
+    }
+    /// Adds the edges e[2i] -> e[2i+1], all or none: on any error the graph is unchanged.
+    void add_edges(const int *IN_IARRAY1, int DIM1) {
+        nb_digraph *c = NULL;
+        int i, n;
+        if (DIM1 % 2) { nbs_fail(NB_ERR_INVALID_ARG, "Digraph.add_edges: %d edge endpoints given, an even number needed", DIM1); return; }
+        if (nbs_write_enter(&$self->guard, "Digraph")) return;
+        n = nb_digraph_num_nodes($self->g);
+        for (i = 0; i < DIM1; i += 2)
+            if (IN_IARRAY1[i] < 0 || IN_IARRAY1[i] >= n || IN_IARRAY1[i + 1] < 0 || IN_IARRAY1[i + 1] >= n) {
+                nbs_fail(NB_ERR_INVALID_ARG, "Digraph.add_edges: edge %d (%d -> %d) has a node out of range 0..%d; no edge added",
+                         i / 2, IN_IARRAY1[i], IN_IARRAY1[i + 1], n - 1);
+                nbs_write_leave(&$self->guard);
+                return;
+            }
+        if (!nbs_check(nb_digraph_clone($self->g, &c, NBS_MSG))) {
+            for (i = 0; i < DIM1; i += 2)
+                if (nbs_check(nb_digraph_add_edge(c, IN_IARRAY1[i], IN_IARRAY1[i + 1], NBS_MSG))) break;
+            if (nbs_failed()) nb_digraph_destroy(c);
+            else { nb_digraph_destroy($self->g); $self->g = c; }
+        }
+        nbs_write_leave(&$self->guard);
+    }
+    /// Number of nodes.
+    int x_num_nodes() { return nb_digraph_num_nodes($self->g); }
+    /// Number of directed edges (a mutual pair counts 2).
+    int x_num_edges() { return nb_digraph_num_edges($self->g); }
+    /// Number of mutual pairs {u, v} (u -> v and v -> u).
+    int x_num_mutual() { return nb_digraph_num_mutual($self->g); }
+    /// 1 if from -> to is an edge.
+    int x_has_edge(int from, int to) { return nb_digraph_has_edge($self->g, from, to); }
+    /// Out-degree of v (0 if out of range).
+    int x_out_degree(int v) { return nb_digraph_out_degree($self->g, v); }
+    /// In-degree of v (0 if out of range).
+    int x_in_degree(int v) { return nb_digraph_in_degree($self->g, v); }
+    /// The edges in insertion order, flattened (from0, to0, from1, ...; pass 2 * num_edges).
+    void edges_into(int *ARGOUT_IARRAY1, int DIM1) {
+        int i, n = nb_digraph_num_edges($self->g);
+        if (nbs_need_len("Digraph.edges", DIM1, 2 * n)) return;
+        for (i = 0; i < n; i++) nb_digraph_edge($self->g, i, &ARGOUT_IARRAY1[2 * i], &ARGOUT_IARRAY1[2 * i + 1]);
+    }
+    /// Census (pass motif_num_motifs(size)): induced != 0 counts induced subgraphs, else non-induced (MAVisto F1).
+    void census_into(int size, int induced, uint64_t *ARGOUT_U64ARRAY1, int DIM1) {
+        if (nbs_need_size("Digraph.census", size, 1)) return;
+        if (nbs_need_len("Digraph.census", DIM1, nb_motif_num_motifs(size))) return;
+        if (nbs_read_enter(&$self->guard, "Digraph")) return;
+        nbs_check(nb_motif_census($self->g, size, induced, ARGOUT_U64ARRAY1, (size_t)DIM1, NBS_MSG));
+        nbs_read_leave(&$self->guard);
+    }
+    /// Random network number index under cfg (None = defaults), the same as random network index of
+    /// motif_analyze(self, cfg); also gives the number of accepted switches.
+    %newobject randomize;
+    nb_swig_digraph *randomize(const nb_motif_config *cfg, int index, long *accepted) {
+        nb_digraph *r = NULL;
+        nb_motif_config d;
+        nb_status s;
+        *accepted = 0;
+        if (!cfg) { nb_motif_config_default(&d); cfg = &d; }
+        if (nbs_read_enter(&$self->guard, "Digraph")) return NULL;
+        s = nb_digraph_randomize($self->g, cfg, index, &r, accepted, NBS_MSG);
+        nbs_read_leave(&$self->guard);
+        if (nbs_check(s)) return NULL;
+        return nbs_digraph_wrap(r);
+    }
+}
+
+struct nb_motif_result {};
+%extend nb_motif_result {
+    ~nb_motif_result() { NBS_LIVE_DEC(); nb_motif_result_destroy($self); }
+    /// Number of motifs (motif_num_motifs(config.size)).
+    int x_num_motifs() { return nb_motif_result_num_motifs($self); }
+    /// Number of random networks.
+    int x_num_random() { return nb_motif_result_num_random($self); }
+    /// Statistics of motif i.
+    %newobject x_get;
+    nb_motif_stat *x_get(int i) {
+        nb_motif_stat *st = (nb_motif_stat *)calloc(1, sizeof *st);
+        if (!st) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nb_motif_result_get($self, i, st) != NB_OK) {
+            free(st);
+            nbs_fail(NB_ERR_INVALID_ARG, "MotifResult.get: index %d outside [0, %d)", i, nb_motif_result_num_motifs($self));
+            return NULL;
+        }
+        return st;
+    }
+    /// real, mean, sd, z, p of every motif, flattened [num_motifs][5] (pass 5 * num_motifs).
+    void stats_into(double *ARGOUT_ARRAY1, int DIM1) {
+        int i, n = nb_motif_result_num_motifs($self);
+        if (nbs_need_len("MotifResult.stats", DIM1, 5 * n)) return;
+        for (i = 0; i < n; i++) {
+            nb_motif_stat st;
+            nb_motif_result_get($self, i, &st);
+            ARGOUT_ARRAY1[5 * i] = st.real; ARGOUT_ARRAY1[5 * i + 1] = st.mean; ARGOUT_ARRAY1[5 * i + 2] = st.sd;
+            ARGOUT_ARRAY1[5 * i + 3] = st.z; ARGOUT_ARRAY1[5 * i + 4] = st.p;
+        }
+    }
+    /// Real counts [num_motifs] (pass num_motifs).
+    void real_counts_into(uint64_t *ARGOUT_U64ARRAY1, int DIM1) {
+        int n = nb_motif_result_num_motifs($self);
+        if (nbs_need_len("MotifResult.real_counts", DIM1, n)) return;
+        memcpy(ARGOUT_U64ARRAY1, nb_motif_result_real_counts($self), (size_t)n * sizeof(uint64_t));
+    }
+    /// Counts of the random networks, flattened [num_random][num_motifs] (pass num_random * num_motifs).
+    void random_counts_into(uint64_t *ARGOUT_U64ARRAY1, int DIM1) {
+        long n = (long)nb_motif_result_num_motifs($self) * nb_motif_result_num_random($self);
+        if (n > 1000000000L) { nbs_fail(NB_ERR_INVALID_ARG, "MotifResult.random_counts: %ld counts is too many for one vector", n); return; }
+        if (nbs_need_len("MotifResult.random_counts", DIM1, (int)n)) return;
+        memcpy(ARGOUT_U64ARRAY1, nb_motif_result_random_counts($self), (size_t)n * sizeof(uint64_t));
+    }
+    /// Copy of the settings the result was made with (for a pool, those of the first result).
+    %newobject x_config;
+    nb_motif_config *x_config() {
+        nb_motif_config *c = (nb_motif_config *)malloc(sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        *c = *nb_motif_result_config($self);
+        return c;
+    }
+}
+
+%newobject motif_analyze;
+%newobject motif_pool;
+%{
+nb_motif_result *motif_analyze(const nb_swig_digraph *graph, const nb_motif_config *cfg)
+{
+    nb_motif_result *r = NULL;
+    nb_motif_config c;
+    nb_status s;
+    if (!graph) { nbs_fail(NB_ERR_INVALID_ARG, "motif_analyze: a Digraph is required, got None"); return NULL; }
+    if (cfg) c = *cfg;
+    else nb_motif_config_default(&c);
+    if (nbs_read_enter((int *)&graph->guard, "Digraph")) return NULL;
+    s = nb_motif_analyze(graph->g, &c, &r, NBS_MSG);
+    nbs_read_leave((int *)&graph->guard);
+    if (nbs_check(s)) return NULL;
+    NBS_LIVE_INC();
+    return r;
+}
+%}
+/// Census of graph and of cfg.num_random random networks (cfg None = defaults), in parallel;
+/// deterministic for a cfg whatever its num_threads.
+nb_motif_result *motif_analyze(const nb_swig_digraph *graph, const nb_motif_config *cfg = NULL);
+%inline %{
+/// Pools results made with the same size, induced and num_random: counts summed, random network r
+/// of the pool = the sum of random network r of every result.
+nb_motif_result *motif_pool(const nb_motif_result *const *IN_RESULTS, int NUM_RESULTS)
+{
+    nb_motif_result *r = NULL;
+    if (nbs_check(nb_motif_pool(IN_RESULTS, NUM_RESULTS, &r, NBS_MSG))) return NULL;
+    NBS_LIVE_INC();
+    return r;
+}
+%}

@@ -46,10 +46,10 @@ def main():
 
     # replay: a fresh full-length trial without the harness, tick by tick
     trial = nb.Trial(champion, morph, nb.TrialConfig(), 0.0)
-    biped = trial.biped()
+    biped = trial.biped
     while not trial.tick():
         pass
-    r = trial.result()
+    r = trial.result
     pos, _ = biped.segment_pose(nb.NB_SEG_WAIST)
     print("replay on %s: walked %.2f m in %.2f s, ended: %s (waist at x = %.2f m)" % (
         a.morph, r.distance_m, r.duration_s, r.termination_str, pos[0]))

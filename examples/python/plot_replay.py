@@ -22,13 +22,13 @@ def record(genome, morph, harness, seconds):
     if seconds:
         tc.duration_s = seconds
     trial = nb.Trial(genome, morph, tc, harness)
-    biped = trial.biped()
+    biped = trial.biped
     rows = []
 
     def sample():
-        pos, _ = biped.com()
+        pos, _ = biped.com
         feet = [biped.segment_pose(s)[0] for s in (nb.NB_SEG_FOOT_R, nb.NB_SEG_FOOT_L)]
-        rows.append((biped.time(), biped.joint_angles(), trial.targets(), pos, feet, biped.contacts()))
+        rows.append((biped.time, biped.joint_angles, trial.targets, pos, feet, biped.contacts))
 
     sample()
     while not trial.tick():
@@ -38,7 +38,7 @@ def record(genome, morph, harness, seconds):
     return dict(t=t, angles=np.array([r[1] for r in rows]), targets=np.array([r[2] for r in rows]),
                 com=np.array([r[3] for r in rows]), foot_r=np.array([r[4][0] for r in rows]),
                 foot_l=np.array([r[4][1] for r in rows]), contacts=np.array([r[5] for r in rows]),
-                result=trial.result())
+                result=trial.result)
 
 
 def main():

@@ -44,8 +44,8 @@ def main():
             if ok and winner is None:
                 winner = g.clone()  # a view would go stale at the next advance
         if winner is not None:
-            print("solved in generation %d: %d nodes, %d connections" % (gen + 1, winner.num_nodes(),
-                                                                         winner.num_conns()))
+            print("solved in generation %d: %d nodes, %d connections" % (gen + 1, winner.num_nodes,
+                                                                         winner.num_conns))
             st = nb.Network(winner).new_state()
             for x, y in zip(X, Y):
                 st.reset()

@@ -1,10 +1,17 @@
 """neatbiped — Python bindings of libneatbiped (NEAT recurrent controllers for 3D bipedal walking,
 after Allen & Faloutsos, "Complex Networks of Simple Neurons for Bipedal Locomotion").
 
-Classes: Genome, NeatConfig, Population, Network, NetworkState, Morphology, BipedConfig, Biped,
-Controller, ControllerScales, ControllerState, TrialConfig, Trial, TrialResult; functions
-run_trial, controller_inputs, harness_strength. Every C error status raises a subclass of
-NeatBipedError (see neatbiped._errors) whose text is the library's message.
+Classes: Genome, NeatConfig, Population, Network, NetworkState, Morphology, BodySpec, BipedConfig,
+Biped, Controller, ControllerScales, ControllerState, TrialConfig, Trial, TrialResult; network motif
+analysis: Digraph, MotifConfig, MotifClass, MotifResult, MotifStat; functions run_trial,
+controller_inputs, harness_strength, motif_analyze, motif_pool, motif_class, motif_classes. Every C
+error status raises a subclass of NeatBipedError (see neatbiped._errors) whose text is the
+library's message.
+
+Idiom: argument-free getters are properties (``pop.generation``, ``len(pop)``, ``genome.num_nodes``,
+``net.num_inputs``, ``biped.time``, ``biped.sensors``, ``trial.result``, ``graph.num_edges``, ...);
+calls that take arguments, copy, compute or may fail are methods (``pop.stats()``,
+``pop.config()``, ``biped.state_hash()``, ``morph.body_spec()``, ``graph.census(3)``).
 
 Ownership: every object owns its C object and frees it exactly once when collected. Objects that
 borrow from a parent keep the parent alive: a Population's genome views (``pop[i]``), a
@@ -14,11 +21,13 @@ Population's current generation; after ``advance()`` it raises StateError (``clo
 it). Sensor, target, activation and pose vectors are numpy float64 arrays.
 
 Threads: long calls (Population creation/advance/save/load, Biped creation/step, Trial creation/
-tick/run, run_trial, NetworkState.run) release the GIL, so Python threads evaluate in parallel.
+tick/run, run_trial, NetworkState.run, Digraph.census/randomize, motif_analyze, motif_pool) release
+the GIL, so Python threads evaluate in parallel.
 An object used by a long call in one thread refuses conflicting calls from other threads with
 StateError instead of racing (genome views of one Population may be evaluated on many threads at
 once, and set_fitness may be called concurrently for distinct individuals)."""
 
+import collections as _collections
 import json as _json
 
 import numpy as _np
@@ -28,9 +37,11 @@ from ._errors import (NeatBipedError, InvalidArgError, NoMemError, IOFailedError
 from . import core as _core
 from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedConfig, ControllerScales, TrialConfig,
                    TrialResult, Genome, Population, Network, NetworkState, Biped, Controller, ControllerState, Trial,
+                   BodySpec, Digraph, MotifConfig, MotifClass, MotifResult,
                    status_str, version, harness_strength, termination_str, dof_name, segment_name, sensor_name, live_objects,
-                   raise_status,
-                   run_trial, controller_inputs)
+                   raise_status, run_trial, controller_inputs,
+                   motif_num_classes, motif_num_motifs, motif_class_of_code, motif_class_of_igraph, motif_containment,
+                   motif_class, motif_class_dot, motif_class_svg)
 
 # Every NB_* constant of the C headers (status codes, enums, sizes).
 for _k in dir(_core):
@@ -50,6 +61,15 @@ DOF_NAMES = tuple(dof_name(i) for i in range(NUM_DOFS))
 SEGMENT_NAMES = tuple(segment_name(i) for i in range(NUM_SEGMENTS))
 SENSOR_NAMES = tuple(sensor_name(i) for i in range(NUM_SENSORS))
 TARGET_NAMES = tuple(n[len("joint_"):] for n in SENSOR_NAMES[:NUM_TARGETS])
+
+
+def _prop(cls, name, conv=None, doc=None):
+    """Turns the argument-free method cls.name into a read-only property (conv applied to its value)."""
+    f = getattr(cls, name)
+    if isinstance(f, property):
+        raise RuntimeError("%s.%s is already a property" % (cls.__name__, name))
+    get = f if conv is None else (lambda self: conv(f(self)))
+    setattr(cls, name, property(get, doc=doc or f.__doc__))
 
 
 def _fields(obj):
@@ -112,22 +132,36 @@ TrialConfig.from_json = classmethod(_trial_from_json)
 # ------------------------------------------------------------------ Genome
 
 
+for _name, _doc in (("num_inputs", "sensor inputs (biases excluded)"), ("num_outputs", "output neurons"),
+                   ("num_nodes", "all neurons, biases included"), ("num_conns", "connection genes"),
+                   ("view_index", "index of the individual a view refers to (-1 for an owned genome)"),
+                   ("view_generation", "generation a view refers to (-1 for an owned genome)")):
+    _prop(Genome, _name, doc=_doc)
+_prop(Genome, "is_view", bool, "True for a view of a Population's individual, False for an owned genome")
+_prop(Genome, "is_valid", bool, "True if usable (owned, or a view of the Population's current generation)")
+
+
 def _genome_repr(self):
-    if not self.is_valid():
-        return "<Genome: stale view of individual %d of generation %d>" % (self._index_info())
-    kind = "view" if self.is_view() else "owned"
+    if not self.is_valid:
+        return "<Genome: stale view of individual %d of generation %d>" % (self.view_index, self.view_generation)
+    kind = "view" if self.is_view else "owned"
     return "<Genome %s: %d inputs, %d outputs, %d nodes, %d conns>" % (
-        kind, self.num_inputs(), self.num_outputs(), self.num_nodes(), self.num_conns())
+        kind, self.num_inputs, self.num_outputs, self.num_nodes, self.num_conns)
 
 
 def _genome_nodes(self):
-    """All neuron genes (NodeInfo list)."""
-    return [self.node(i) for i in range(self.num_nodes())]
+    """All neuron genes (list of NodeInfo), genome node order."""
+    return [self.node(i) for i in range(self.num_nodes)]
 
 
 def _genome_conns(self):
-    """All connection genes (ConnInfo list), marker order."""
-    return [self.conn(i) for i in range(self.num_conns())]
+    """All connection genes (list of ConnInfo), marker order."""
+    return [self.conn(i) for i in range(self.num_conns)]
+
+
+def _genome_motifs(self, config=None, **fields):
+    """motif_analyze(self, config, **fields): motif census of this genome's network and its significance."""
+    return motif_analyze(self, config, **fields)
 
 
 def _genome_eq(self, other):
@@ -137,9 +171,11 @@ def _genome_eq(self, other):
 
 
 Genome.__repr__ = _genome_repr
-Genome._index_info = lambda self: (self.view_index(), self.view_generation())
-Genome.nodes = _genome_nodes
-Genome.conns = _genome_conns
+Genome.nodes = property(_genome_nodes, doc=_genome_nodes.__doc__)
+Genome.conns = property(_genome_conns, doc=_genome_conns.__doc__)
+Genome.digraph = lambda self: Digraph.from_genome(self)
+Genome.digraph.__doc__ = "The genome's network as a Digraph (one node per neuron, one edge per connection gene)."
+Genome.motifs = _genome_motifs
 Genome.__eq__ = _genome_eq
 Genome.__hash__ = None
 Genome.to_dict = lambda self: _json.loads(self.to_json())
@@ -150,8 +186,13 @@ Genome.__deepcopy__ = lambda self, memo: self.clone()
 # ------------------------------------------------------------------ Population
 
 
+_prop(Population, "size", doc="individuals per generation (also len(pop))")
+_prop(Population, "generation", doc="current generation number")
+_prop(Population, "best_fitness", doc="fitness of the best genome ever seen (0 before the first advance)")
+
+
 def _pop_getitem(self, i):
-    n = self.size()
+    n = self.size
     if not isinstance(i, int):
         raise TypeError("Population indices are integers, not %s" % type(i).__name__)
     if i < 0:
@@ -164,14 +205,14 @@ def _pop_getitem(self, i):
 def _pop_best(self):
     """(Genome, fitness) of the best genome ever seen, an owned copy; None before the first advance."""
     g = self.best_clone()
-    return None if g is None else (g, self.best_fitness())
+    return None if g is None else (g, self.best_fitness)
 
 
 def _pop_evaluate(self, fitness, workers=1):
     """Calls fitness(genome) -> float for every individual and reports the results; with workers > 1
     a thread pool runs the calls (useful when fitness spends its time in GIL-free calls such as
     run_trial). Returns the list of fitnesses."""
-    n = self.size()
+    n = self.size
     if workers <= 1:
         out = []
         for i in range(n):
@@ -190,35 +231,42 @@ def _pop_evaluate(self, fitness, workers=1):
         return list(ex.map(one, range(n)))
 
 
-Population.__len__ = lambda self: self.size()
+Population.__len__ = lambda self: self.size
 Population.__getitem__ = _pop_getitem
-Population.__iter__ = lambda self: (self.genome(i) for i in range(self.size()))
+Population.__iter__ = lambda self: (self.genome(i) for i in range(self.size))
 Population.best = _pop_best
 Population.evaluate = _pop_evaluate
-Population.__repr__ = lambda self: "<Population: %d individuals, generation %d>" % (self.size(), self.generation())
+Population.__repr__ = lambda self: "<Population: %d individuals, generation %d>" % (self.size, self.generation)
 
 # ------------------------------------------------------------------ Network and its state
 
 
+for _cls in (Network, NetworkState):
+    _prop(_cls, "num_inputs", doc="sensor inputs of the network (biases excluded)")
+    _prop(_cls, "num_outputs", doc="output neurons of the network")
+    _prop(_cls, "num_neurons", doc="all neurons of the network, biases included")
+_prop(Network, "num_conns", doc="connections of the network")
+
+
 def _state_step(self, inputs):
     """One synchronous cycle with these inputs (num_inputs values); returns the outputs."""
-    return self.step_into(inputs, self.num_outputs())
+    return self.step_into(inputs, self.num_outputs)
 
 
 def _state_run(self, inputs, cycles):
     """`cycles` cycles holding the same inputs (GIL released); returns the outputs after the last."""
-    return self.run_into(inputs, cycles, self.num_outputs())
+    return self.run_into(inputs, cycles, self.num_outputs)
 
 
 NetworkState.step = _state_step
 NetworkState.run = _state_run
-NetworkState.outputs = property(lambda self: self.outputs_into(self.num_outputs()), doc="outputs of the last step")
-NetworkState.activations = property(lambda self: self.activations_into(self.num_neurons()),
+NetworkState.outputs = property(lambda self: self.outputs_into(self.num_outputs), doc="outputs of the last step")
+NetworkState.activations = property(lambda self: self.activations_into(self.num_neurons),
                                     doc="all activations, genome node order")
 NetworkState.network = property(lambda self: self._parent, doc="the Network this state belongs to")
 Network.new_state = lambda self: NetworkState(self)
 Network.__repr__ = lambda self: "<Network: %d inputs, %d outputs, %d neurons, %d conns>" % (
-    self.num_inputs(), self.num_outputs(), self.num_neurons(), self.num_conns())
+    self.num_inputs, self.num_outputs, self.num_neurons, self.num_conns)
 
 # ------------------------------------------------------------------ Morphology, Biped, Controller, Trial
 
@@ -243,24 +291,354 @@ def _biped_com2(self):
     return pos, vel
 
 
-Biped.contacts = lambda self: tuple(_biped_contacts(self))
-Biped.contacts.__doc__ = "(right, left) foot contact of the last step, 1 if touching"
+Biped.contacts = property(lambda self: tuple(_biped_contacts(self)),
+                          doc="(right, left) foot contact of the last step, 1 if touching")
 Biped.segment_pose = _biped_segment_pose
-Biped.com = _biped_com2
-Biped.sensors_dict = lambda self: dict(zip(SENSOR_NAMES, self.sensors().tolist()))
-Biped.__repr__ = lambda self: "<Biped%s at t = %.4f s>" % (" (trial view)" if self.is_view() else "", self.time())
+Biped.com = property(_biped_com2, doc=_biped_com2.__doc__)
+_prop(Biped, "sensors", doc="the 16 sensor values (SENSOR_NAMES order), a new float64 array")
+_prop(Biped, "joint_angles", doc="the 15 joint angles (DOF_NAMES order), rad, mirrored per side")
+_prop(Biped, "dof_targets", doc="the 15 servo targets in force (DOF_NAMES order), rad")
+_prop(Biped, "time", doc="simulated seconds since creation")
+_prop(Biped, "dt", doc="the physics step, s")
+_prop(Biped, "joint_gap", doc="largest joint pivot gap of the last step, m")
+_prop(Biped, "is_view", bool, "True for the read-only view of a Trial's biped")
+Biped.sensors_dict = property(lambda self: dict(zip(SENSOR_NAMES, self.sensors.tolist())),
+                              doc="the sensor values by name")
+Biped.__repr__ = lambda self: "<Biped%s at t = %.4f s>" % (" (trial view)" if self.is_view else "", self.time)
 
+_prop(Controller, "net", doc="the network both sides share (keeps the Controller alive)")
 Controller.new_state = lambda self, scales: ControllerState(self, scales)
 Trial.run = lambda self, max_ticks=-1: self.run_to_end(max_ticks)
 Trial.run.__doc__ = "Ticks to the end (GIL released) and returns the TrialResult."
-TrialResult.termination_str = property(lambda self: self.termination_name())
+_prop(Trial, "result", doc="the TrialResult so far (final once tick() returned True), a copy")
+_prop(Trial, "targets", doc="the last 7 targets sent to the biped (TARGET_NAMES order)")
+_prop(Trial, "biped", doc="read-only view of the trial's biped (keeps the Trial alive)")
+TrialResult.termination_str = property(lambda self: self.termination_name(),
+                                       doc='"running", "time", "fell" or "unstable"')
+
+# ------------------------------------------------------------------ BodySpec
+
+
+def _flat_prop(flat, shape, doc):
+    def get(self):
+        a = getattr(self, flat)().reshape(shape)
+        a.flags.writeable = False
+        return a
+    return property(get, doc=doc)
+
+
+BodySpec.seg_size = _flat_prop("seg_size_flat", (NUM_SEGMENTS, 3),
+                               "box extents x (depth), y (width), z (length) of every segment [8, 3], m")
+BodySpec.seg_mass = _flat_prop("seg_mass_flat", (NUM_SEGMENTS,), "segment masses [8], kg")
+BodySpec.seg_inertia = _flat_prop("seg_inertia_flat", (NUM_SEGMENTS, 3),
+                                  "principal moments about each segment's CoM [8, 3], kg m^2")
+BodySpec.dof_range = _flat_prop("dof_range_flat", (NUM_DOFS, 2), "joint ranges [15, 2] (min, max), rad")
+BodySpec.dof_torque = _flat_prop("dof_torque_flat", (NUM_DOFS,), "joint torque limits [15], N m")
+_BODY_FIELDS = ("seg_size", "seg_mass", "seg_inertia", "dof_range", "dof_torque", "total_mass", "leg_length",
+                "hip_offset", "ankle_offset", "stature")
+BodySpec.as_dict = lambda self: {k: getattr(self, k) for k in _BODY_FIELDS}
+BodySpec.as_dict.__doc__ = "every field by name (arrays as numpy arrays)"
+BodySpec.__repr__ = lambda self: "<BodySpec: %.3f kg, stature %.3f m, leg %.3f m>" % (
+    self.total_mass, self.stature, self.leg_length)
+
+# ------------------------------------------------------------------ motif analysis
+
+
+def _edge_array(edges, what, num_nodes):
+    """edges (pairs, an (E, 2) array, or a flat even-length sequence) -> flat C-int array."""
+    e = _np.asarray(edges)
+    if e.size == 0:
+        return _np.zeros(0, dtype=_np.intc)
+    if e.ndim == 2 and e.shape[1] == 2:
+        e = e.reshape(-1)
+    if e.ndim != 1 or e.shape[0] % 2:
+        raise InvalidArgError("%s: edges must be (from, to) pairs, got an array of shape %s" % (what, _np.shape(edges)))
+    if e.dtype == _np.bool_ or not _np.issubdtype(e.dtype, _np.integer):
+        raise InvalidArgError("%s: node indices must be integers, got %s" % (what, e.dtype))
+    info = _np.iinfo(_np.intc)
+    bad = _np.nonzero((e < info.min) | (e > info.max))[0]
+    if bad.size:
+        k = int(bad[0]) // 2
+        raise InvalidArgError("%s: edge %d (%d -> %d) has a node out of range 0..%d" % (
+            what, k, int(e[2 * k]), int(e[2 * k + 1]), num_nodes - 1))
+    return _np.ascontiguousarray(e, dtype=_np.intc)
+
+
+_digraph_init = Digraph.__init__
+
+
+def _digraph_new(self, num_nodes, edges=()):
+    """Graph on num_nodes nodes 0 .. num_nodes-1 with edges given as (from, to) pairs (a list of pairs
+    or an (E, 2) integer array). Self-loops and repeated edges are dropped."""
+    _digraph_init(self, num_nodes, _edge_array(edges, "Digraph", num_nodes))
+
+
+_digraph_add_edges = Digraph.add_edges
+
+
+def _digraph_add_edges2(self, edges):
+    """Adds (from, to) pairs, all or none: on any error the graph is unchanged."""
+    _digraph_add_edges(self, _edge_array(edges, "Digraph.add_edges", self.num_nodes))
+
+
+def _digraph_edges(self):
+    """The edges in insertion order, an (E, 2) C-int array of (from, to)."""
+    return self.edges_into(2 * self.num_edges).reshape(-1, 2)
+
+
+def _digraph_census(self, size=0, induced=False):
+    """Counts of every connected motif class: size 3 (13 counters, index = class id), 4 (199) or
+    0 (212: the 3-node classes then the 4-node classes; see motif_classes). induced=True counts
+    induced subgraphs (mfinder, FANMOD, igraph), False every subgraph (MAVisto F1, the paper's).
+    Returns a uint64 array; the GIL is released."""
+    n = motif_num_motifs(size)
+    if n == 0:
+        raise InvalidArgError("Digraph.census: size = %r (expected 3, 4 or 0 for both)" % (size,))
+    return self.census_into(size, 1 if induced else 0, n)
+
+
+_digraph_randomize = Digraph.randomize
+
+
+def _digraph_randomize2(self, config=None, index=0):
+    """(random network number index of motif_analyze(self, config), accepted switches): the
+    degree-preserving randomisation of config's null model (None: MotifConfig()). GIL released."""
+    return tuple(_digraph_randomize(self, config, index))
+
+
+def _digraph_eq(self, other):
+    if not isinstance(other, Digraph):
+        return NotImplemented
+    return self.num_nodes == other.num_nodes and \
+        set(map(tuple, self.edges.tolist())) == set(map(tuple, other.edges.tolist()))
+
+
+Digraph.__init__ = _digraph_new
+Digraph.add_edges = _digraph_add_edges2
+Digraph.census = _digraph_census
+Digraph.randomize = _digraph_randomize2
+_digraph_has_edge = Digraph.has_edge
+Digraph.has_edge = lambda self, u, v: bool(_digraph_has_edge(self, u, v))
+Digraph.has_edge.__doc__ = "True if u -> v is an edge (False for nodes out of range)."
+Digraph.__contains__ = lambda self, edge: Digraph.has_edge(self, *edge)
+_prop(Digraph, "num_nodes", doc="number of nodes")
+_prop(Digraph, "num_edges", doc="number of directed edges (a mutual pair counts 2)")
+_prop(Digraph, "num_mutual", doc="number of mutual pairs {u, v} (u -> v and v -> u)")
+Digraph.edges = property(_digraph_edges, doc=_digraph_edges.__doc__)
+Digraph.__eq__ = _digraph_eq
+Digraph.__hash__ = None
+Digraph.__copy__ = lambda self: self.clone()
+Digraph.__deepcopy__ = lambda self, memo: self.clone()
+Digraph.__reduce__ = lambda self: (Digraph, (self.num_nodes, self.edges.tolist()))
+Digraph.__repr__ = lambda self: "<Digraph: %d nodes, %d edges, %d mutual pairs>" % (
+    self.num_nodes, self.num_edges, self.num_mutual)
+
+_NULL_MODELS = {"mutual": _core.NB_MOTIF_NULL_MUTUAL, "degree": _core.NB_MOTIF_NULL_DEGREE}
+_motif_config_init = MotifConfig.__init__
+_MOTIF_FIELDS = ("size", "induced", "num_random", "seed", "switches_per_edge", "null_model", "num_threads")
+
+
+def _motif_config_new(self, **fields):
+    """The defaults (both sizes, non-induced = MAVisto F1, 1000 random networks, seed 1, 100 switches
+    per edge, null_model "mutual" (mfinder's), all cores), then the given fields, e.g.
+    MotifConfig(size=3, num_random=200, null_model="degree", induced=True)."""
+    _motif_config_init(self)
+    self.update(**fields)
+
+
+def _motif_config_update(self, **fields):
+    """Sets the given fields (unknown names raise TypeError; nothing is set then)."""
+    unknown = [k for k in fields if k not in _MOTIF_FIELDS]
+    if unknown:
+        raise TypeError("MotifConfig has no field %s (fields: %s)" % (", ".join(map(repr, unknown)),
+                                                                      ", ".join(_MOTIF_FIELDS)))
+    for k, v in fields.items():
+        setattr(self, k, v)
+    return self
+
+
+_null_prop = MotifConfig.null_model
+
+
+def _null_set(self, v):
+    if isinstance(v, str):
+        if v not in _NULL_MODELS:
+            raise InvalidArgError("MotifConfig.null_model: %r (expected 'mutual' or 'degree')" % v)
+        v = _NULL_MODELS[v]
+    _null_prop.fset(self, v)
+
+
+MotifConfig.__init__ = _motif_config_new
+MotifConfig.update = _motif_config_update
+MotifConfig.null_model = property(_null_prop.fget, _null_set,
+                                  doc="NB_MOTIF_NULL_MUTUAL (or 'mutual': in/out degrees and mutual edges kept, "
+                                      "mfinder) or NB_MOTIF_NULL_DEGREE ('degree': in/out degrees only, igraph)")
+_ind_prop = MotifConfig.induced
+MotifConfig.induced = property(lambda self: bool(_ind_prop.fget(self)), lambda self, v: _ind_prop.fset(self, int(v)),
+                               doc="True: induced counts (mfinder/igraph); False: non-induced (MAVisto F1, the paper's)")
+MotifConfig.as_dict = lambda self: {k: getattr(self, k) for k in _MOTIF_FIELDS}
+MotifConfig.__repr__ = lambda self: "MotifConfig(%s)" % ", ".join("%s=%r" % kv for kv in self.as_dict().items())
+MotifConfig.__eq__ = lambda self, o: isinstance(o, MotifConfig) and self.as_dict() == o.as_dict()
+MotifConfig.__hash__ = None
+MotifConfig.__reduce__ = lambda self: (_motif_config_from_dict, (self.as_dict(),))
+
+
+def _motif_config_from_dict(d):
+    return MotifConfig(**d)
+
+
+MotifClass.class_id = property(lambda self: self.id, doc="class id (same as id)")
+MotifClass.__repr__ = lambda self: ("MotifClass(size=%d, class_id=%d, code=%d, igraph_isoclass=%d, num_edges=%d, "
+                                    "num_mutual=%d)" % (self.size, self.id, self.code, self.igraph_isoclass,
+                                                        self.num_edges, self.num_mutual))
+
+
+def motif_classes(size=0):
+    """The connected classes in census order: 13 of size 3, 199 of size 4, or (size 0) both."""
+    sizes = (3, 4) if size == 0 else (size,)
+    if motif_num_motifs(size) == 0:
+        raise InvalidArgError("motif_classes: size = %r (expected 3, 4 or 0 for both)" % (size,))
+    return [motif_class(k, i) for k in sizes for i in range(motif_num_classes(k))]
+
+
+class MotifStat(_collections.namedtuple("MotifStat", "size class_id code igraph_isoclass real mean sd z p")):
+    """Statistics of one motif class in a MotifResult: size (3 or 4), class_id (see motif.h), code
+    (canonical adjacency code = mfinder id), igraph_isoclass, real (count in the network), mean and
+    sd over the random networks, z = (real - mean) / sd, p = fraction of random networks with a
+    count >= real (the paper's p)."""
+    __slots__ = ()
+
+    def motif_class(self):
+        """The MotifClass of this motif."""
+        return motif_class(self.size, self.class_id)
+
+    def svg(self, caption=None):
+        """SVG picture of the class (caption e.g. "p = %.3g" % stat.p)."""
+        return motif_class_svg(self.size, self.class_id, caption)
+
+    def dot(self, caption=None):
+        """Graphviz DOT text of the class."""
+        return motif_class_dot(self.size, self.class_id, caption)
+
+
+def _mr_layout(self):
+    lay = self.__dict__.get("_layout")
+    if lay is None:
+        n = self.num_motifs
+        st = [self.get(i) for i in range(n)]
+        sizes = _np.array([s.size for s in st], dtype=_np.intc)
+        ids = _np.array([s.id for s in st], dtype=_np.intc)
+        classes = [motif_class(int(k), int(i)) for k, i in zip(sizes, ids)]
+        lay = (sizes, ids, _np.array([c.code for c in classes], dtype=_np.uint32),
+               _np.array([c.igraph_isoclass for c in classes], dtype=_np.intc))
+        for a in lay:
+            a.flags.writeable = False
+        self.__dict__["_layout"] = lay
+    return lay
+
+
+def _mr_stats(self):
+    a = self.__dict__.get("_stats")
+    if a is None:
+        a = self.stats_into(5 * self.num_motifs).reshape(-1, 5)
+        a.flags.writeable = False
+        self.__dict__["_stats"] = a
+    return a
+
+
+def _mr_item(self, i):
+    n = self.num_motifs
+    if not isinstance(i, (int, _np.integer)):
+        raise TypeError("MotifResult indices are integers, not %s" % type(i).__name__)
+    i = int(i)
+    if i < 0:
+        i += n
+    if not 0 <= i < n:
+        raise IndexError("MotifResult index %d outside [0, %d)" % (i, n))
+    sizes, ids, codes, iso = _mr_layout(self)
+    real, mean, sd, z, p = _mr_stats(self)[i].tolist()
+    return MotifStat(int(sizes[i]), int(ids[i]), int(codes[i]), int(iso[i]), real, mean, sd, z, p)
+
+
+def _mr_significant(self, alpha=0.05):
+    """The motifs with p < alpha (list of MotifStat, census order)."""
+    return [s for s in self if s.p < alpha]
+
+
+def _mr_as_arrays(self):
+    """Every column as a numpy array (size, class_id, code, igraph_isoclass, real, mean, sd, z, p),
+    e.g. for pandas.DataFrame(result.as_arrays())."""
+    sizes, ids, codes, iso = _mr_layout(self)
+    st = _mr_stats(self)
+    d = {"size": sizes, "class_id": ids, "code": codes, "igraph_isoclass": iso}
+    for k, name in enumerate(("real", "mean", "sd", "z", "p")):
+        d[name] = st[:, k]
+    return d
+
+
+def _mr_col(k, doc):
+    return property(lambda self: _mr_stats(self)[:, k], doc=doc)
+
+
+def _mr_random_counts(self):
+    """Counts of every random network, a uint64 array [num_random, num_motifs]."""
+    return self.random_counts_into(self.num_random * self.num_motifs).reshape(self.num_random, self.num_motifs)
+
+
+_prop(MotifResult, "num_motifs", doc="number of motifs (13, 199 or 212)")
+_prop(MotifResult, "num_random", doc="number of random networks")
+_prop(MotifResult, "config", doc="copy of the MotifConfig the result was made with (for a pool: the first's)")
+MotifResult.real_counts = property(lambda self: self.real_counts_into(self.num_motifs),
+                                   doc="counts in the real network, a uint64 array [num_motifs]")
+MotifResult.random_counts = property(_mr_random_counts, doc=_mr_random_counts.__doc__)
+MotifResult.sizes = property(lambda self: _mr_layout(self)[0], doc="motif sizes [num_motifs] (3 or 4)")
+MotifResult.class_ids = property(lambda self: _mr_layout(self)[1], doc="class ids [num_motifs]")
+MotifResult.codes = property(lambda self: _mr_layout(self)[2], doc="canonical codes (mfinder ids) [num_motifs]")
+MotifResult.igraph_isoclasses = property(lambda self: _mr_layout(self)[3], doc="igraph isoclass numbers [num_motifs]")
+MotifResult.real = _mr_col(0, "frequency in the real network [num_motifs]")
+MotifResult.mean = _mr_col(1, "mean frequency over the random networks [num_motifs]")
+MotifResult.sd = _mr_col(2, "sample standard deviation over the random networks [num_motifs]")
+MotifResult.z = _mr_col(3, "(real - mean) / sd [num_motifs] (0 if sd = 0 and real = mean, else +-inf when sd = 0)")
+MotifResult.p = _mr_col(4, "fraction of random networks with a frequency >= real [num_motifs]")
+MotifResult.__len__ = lambda self: self.num_motifs
+MotifResult.__getitem__ = _mr_item
+MotifResult.__iter__ = lambda self: (_mr_item(self, i) for i in range(self.num_motifs))
+MotifResult.significant = _mr_significant
+MotifResult.as_arrays = _mr_as_arrays
+MotifResult.__repr__ = lambda self: "<MotifResult: %d motifs, %d random networks, %d with p < 0.05>" % (
+    self.num_motifs, self.num_random, len(self.significant()))
+
+_motif_analyze = _core.motif_analyze
+_motif_pool = _core.motif_pool
+
+
+def motif_analyze(graph, config=None, **fields):
+    """Motif census of graph (a Digraph or a Genome) and of config.num_random degree-preserving random
+    networks, with each motif's z-score and p-value; returns a MotifResult. config None =
+    MotifConfig(); keyword fields override it (motif_analyze(g, size=3, num_random=200)). The same
+    graph and config give the same result whatever num_threads. The GIL is released."""
+    if isinstance(graph, Genome):
+        graph = Digraph.from_genome(graph)
+    if fields:
+        config = (config.copy() if config is not None else MotifConfig()).update(**fields)
+    return _motif_analyze(graph, config)
+
+
+def motif_pool(results):
+    """Pools MotifResults made with the same size, induced and num_random (e.g. several champions):
+    the real counts are summed, and random network r of the pool is the sum of random network r of
+    every result; mean, sd, z and p are those of the sums. The GIL is released."""
+    return _motif_pool(tuple(results))
 
 __all__ = [
     "NeatBipedError", "InvalidArgError", "NoMemError", "IOFailedError", "ParseError", "SchemaError", "VersionError",
     "NotFoundError", "StateError", "UnstableError", "BufferError_", "InternalError",
     "NeatConfig", "NodeInfo", "ConnInfo", "PopStats", "Morphology", "BipedConfig", "ControllerScales", "TrialConfig",
     "TrialResult", "Genome", "Population", "Network", "NetworkState", "Biped", "Controller", "ControllerState",
-    "Trial", "status_str", "version", "harness_strength", "termination_str", "dof_name", "segment_name",
+    "Trial", "BodySpec", "Digraph", "MotifConfig", "MotifClass", "MotifResult", "MotifStat", "motif_analyze",
+    "motif_pool", "motif_class", "motif_classes", "motif_class_dot", "motif_class_svg", "motif_num_classes",
+    "motif_num_motifs", "motif_class_of_code", "motif_class_of_igraph", "motif_containment",
+    "status_str", "version", "harness_strength", "termination_str", "dof_name", "segment_name",
     "sensor_name", "live_objects", "raise_status", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",
 ]

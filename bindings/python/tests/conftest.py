@@ -51,7 +51,7 @@ def evolved_genomes(biped_config):
     pop = nb.Population(cfg, 5)
     for _ in range(6):
         for i, g in enumerate(pop):
-            pop.set_fitness(i, float(g.num_nodes() + 0.01 * (i % 7)))
+            pop.set_fitness(i, float(g.num_nodes + 0.01 * (i % 7)))
         pop.advance()
     return [g.clone() for g in pop]
 

@@ -50,7 +50,7 @@ def test_trial_matches_replay(tmp_path, replay_bin, walker, morph, harness, seco
     ticks = 0
     while not t.tick():
         ticks += 1
-    q = t.result()
+    q = t.result
     assert (q.distance_m, q.fitness, q.ticks, q.termination) == (r.distance_m, r.fitness, r.ticks, r.termination)
 
 
@@ -58,22 +58,22 @@ def test_trial_equals_python_loop(walker):
     m = nb.Morphology.from_name("female-p50")
     tc = nb.TrialConfig()
     t = nb.Trial(walker, m, tc)
-    view = t.biped()
+    view = t.biped
     b = nb.Biped(m, tc.biped)
     cs = nb.Controller(walker).new_state(m.scales())
-    steps = int(round(tc.control_period_s / b.dt()))
+    steps = int(round(tc.control_period_s / b.dt))
     assert steps == 17
     for _ in range(10):
-        s = b.sensors()
+        s = b.sensors
         assert isinstance(s, np.ndarray) and s.shape == (16,) and s.dtype == np.float64
-        assert s.tolist() == view.sensors().tolist()
+        assert s.tolist() == view.sensors.tolist()
         targets = cs.step(s)
         done = t.tick()
-        assert targets.tolist() == t.targets().tolist()
+        assert targets.tolist() == t.targets.tolist()
         b.set_targets(targets)
         assert b.step(steps) == steps
         assert b.state_hash() == view.state_hash()
-        assert b.joint_angles().tolist() == view.joint_angles().tolist()
+        assert b.joint_angles.tolist() == view.joint_angles.tolist()
         if done:
             break
 
@@ -86,28 +86,28 @@ def test_biped_vectors_and_determinism():
     for bp in (a, b):
         bp.set_targets(tg)
         bp.step(100)
-    assert a.state_hash() == b.state_hash() and a.time() == pytest.approx(100 * a.dt())
+    assert a.state_hash() == b.state_hash() and a.time == pytest.approx(100 * a.dt)
     pos, quat = a.segment_pose(nb.NB_SEG_WAIST)
     assert pos.shape == (3,) and quat.shape == (4,) and abs(np.linalg.norm(quat) - 1.0) < 1e-9
-    com, vel = a.com()
+    com, vel = a.com
     assert com.shape == (3,) and vel.shape == (3,) and 0.3 < com[2] < 1.5
-    assert a.joint_angles().shape == (15,) and a.dof_targets().shape == (15,)
-    assert set(a.contacts()) <= {0, 1}
-    d = a.sensors_dict()
-    assert d["waist_height"] == a.sensors()[13] and nb.SENSOR_NAMES[13] == "waist_height"
+    assert a.joint_angles.shape == (15,) and a.dof_targets.shape == (15,)
+    assert set(a.contacts) <= {0, 1}
+    d = a.sensors_dict
+    assert d["waist_height"] == a.sensors[13] and nb.SENSOR_NAMES[13] == "waist_height"
     # a list works as well as an array; the knee target lands in the servo targets
     c = nb.Biped(m)
     c.set_targets([0.5] * 7)
-    assert np.all(np.isfinite(c.dof_targets()))
+    assert np.all(np.isfinite(c.dof_targets))
     c.set_dof_target(nb.NB_DOF_KNEE_R, 0.4)
-    assert c.dof_targets()[nb.NB_DOF_KNEE_R] == pytest.approx(0.4)
+    assert c.dof_targets[nb.NB_DOF_KNEE_R] == pytest.approx(0.4)
 
 
 def test_controller_inputs_and_scales():
     m = nb.Morphology.from_name("female-p50")
     sc = m.scales()
     assert sc.waist_height > 0 and sc.speed > 0 and sc.length > 0
-    s = nb.Biped(m).sensors()
+    s = nb.Biped(m).sensors
     right = nb.controller_inputs(sc, s, 0)
     left = nb.controller_inputs(sc, s, 1)
     assert right.shape == (11,)

@@ -93,11 +93,11 @@ def test_population_errors(biped_config):
     with pytest.raises(nb.NeatBipedError) as ei:
         pop.advance()  # fitness of 1..5 missing
     assert ei.value.message
-    assert pop.generation() == 0  # nothing was lost: report the rest and advance
+    assert pop.generation == 0  # nothing was lost: report the rest and advance
     for i in range(1, 6):
         pop.set_fitness(i, 1.0)
     pop.advance()
-    assert pop.generation() == 1
+    assert pop.generation == 1
 
 
 def test_network_and_biped_errors(biped_config):
@@ -119,9 +119,9 @@ def test_network_and_biped_errors(biped_config):
         b.set_harness(1.5)
     with pytest.raises(nb.InvalidArgError, match="segment 99"):
         b.segment_pose(99)
-    assert b.time() == 0.0  # the refused calls changed nothing
+    assert b.time == 0.0  # the refused calls changed nothing
     t = nb.Trial(g, m)
-    view = t.biped()
+    view = t.biped
     with pytest.raises(nb.StateError, match="read-only"):
         view.set_targets(np.full(7, 0.5))
     with pytest.raises(nb.StateError, match="read-only"):

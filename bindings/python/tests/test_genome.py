@@ -11,12 +11,12 @@ import neatbiped as nb
 def test_minimal_genome_shape(biped_config):
     g = nb.Genome.minimal(biped_config, 7)
     # node 0 bias, node 1 side bias, 11 inputs, 4 outputs; every bias/input to every output
-    assert (g.num_inputs(), g.num_outputs(), g.num_nodes(), g.num_conns()) == (11, 4, 17, 13 * 4)
-    kinds = [n.kind for n in g.nodes()]
+    assert (g.num_inputs, g.num_outputs, g.num_nodes, g.num_conns) == (11, 4, 17, 13 * 4)
+    kinds = [n.kind for n in g.nodes]
     assert kinds == [nb.NB_NODE_BIAS] * 2 + [nb.NB_NODE_INPUT] * 11 + [nb.NB_NODE_OUTPUT] * 4
     r = biped_config.init_weight_range
-    assert all(-r <= c.weight <= r for c in g.conns())
-    assert sorted((c._from, c.to) for c in g.conns()) == sorted((i, o) for i in range(13) for o in range(13, 17))
+    assert all(-r <= c.weight <= r for c in g.conns)
+    assert sorted((c._from, c.to) for c in g.conns) == sorted((i, o) for i in range(13) for o in range(13, 17))
 
 
 def test_json_round_trip_minimal(biped_config):
@@ -27,23 +27,23 @@ def test_json_round_trip_minimal(biped_config):
     h = nb.Genome.from_json(text)
     assert h.to_json() == text
     assert h == g
-    assert [(c.marker, c._from, c.to, c.weight) for c in h.conns()] == [(c.marker, c._from, c.to, c.weight) for c in g.conns()]
+    assert [(c.marker, c._from, c.to, c.weight) for c in h.conns] == [(c.marker, c._from, c.to, c.weight) for c in g.conns]
 
 
 def test_json_round_trip_evolved(evolved_genomes):
-    grown = [g for g in evolved_genomes if g.num_nodes() > 17]
+    grown = [g for g in evolved_genomes if g.num_nodes > 17]
     assert grown, "the fixture should grow hidden neurons"
     for g in evolved_genomes:
         text = g.to_json()
         h = nb.Genome.from_json(text)
         assert h.to_json() == text
-        assert [(n.marker, n.kind, n.born) for n in h.nodes()] == [(n.marker, n.kind, n.born) for n in g.nodes()]
-        assert [(c.marker, c._from, c.to, c.weight, c.born) for c in h.conns()] == \
-               [(c.marker, c._from, c.to, c.weight, c.born) for c in g.conns()]
+        assert [(n.marker, n.kind, n.born) for n in h.nodes] == [(n.marker, n.kind, n.born) for n in g.nodes]
+        assert [(c.marker, c._from, c.to, c.weight, c.born) for c in h.conns] == \
+               [(c.marker, c._from, c.to, c.weight, c.born) for c in g.conns]
 
 
 def test_file_round_trip_and_network_equivalence(tmp_path, evolved_genomes):
-    g = max(evolved_genomes, key=lambda x: x.num_nodes())
+    g = max(evolved_genomes, key=lambda x: x.num_nodes)
     path = str(tmp_path / "g.json")
     g.save(path)
     h = nb.Genome.load(path)
@@ -51,7 +51,7 @@ def test_file_round_trip_and_network_equivalence(tmp_path, evolved_genomes):
     # the reloaded genome computes bit-identical activations
     sa, sb = nb.Network(g).new_state(), nb.Network(h).new_state()
     for k in range(20):
-        x = [((k * 7 + i) % 5) / 4.0 - 0.5 for i in range(g.num_inputs())]
+        x = [((k * 7 + i) % 5) / 4.0 - 0.5 for i in range(g.num_inputs)]
         assert sa.step(x).tolist() == sb.step(x).tolist()
     assert sa.activations.tolist() == sb.activations.tolist()
 
@@ -59,16 +59,16 @@ def test_file_round_trip_and_network_equivalence(tmp_path, evolved_genomes):
 def test_pickle_copy_and_clone(evolved_genomes):
     g = evolved_genomes[0]
     for h in (pickle.loads(pickle.dumps(g)), copy.copy(g), copy.deepcopy(g), g.clone()):
-        assert h == g and h is not g and not h.is_view()
+        assert h == g and h is not g and not h.is_view
 
 
 def test_population_views(biped_config):
     cfg = biped_config.copy()
     cfg.pop_size = 12
     pop = nb.Population(cfg, 3)
-    assert len(pop) == 12 and pop.generation() == 0
+    assert len(pop) == 12 and pop.generation == 0
     v = pop[5]
-    assert v.is_view() and v.is_valid() and v.view_index() == 5 and v.view_generation() == 0
+    assert v.is_view and v.is_valid and v.view_index == 5 and v.view_generation == 0
     assert v == pop.genome(5) and pop[-1] == pop[11]
     with pytest.raises(IndexError):
         pop[12]
@@ -77,15 +77,15 @@ def test_population_views(biped_config):
     for i in range(len(pop)):
         pop.set_fitness(i, 1.0 + i)
     pop.advance()
-    assert pop.generation() == 1
-    assert not v.is_valid()
+    assert pop.generation == 1
+    assert not v.is_valid
     with pytest.raises(nb.StateError, match="stale genome view: individual 5 of generation 0"):
         v.to_json()
     with pytest.raises(nb.StateError):
         nb.Network(v)
     assert keep.to_json() == text  # the clone survived the advance
     best = pop.best()
-    assert best is not None and best[1] == 12.0 and not best[0].is_view()
+    assert best is not None and best[1] == 12.0 and not best[0].is_view
 
 
 def test_view_keeps_population_alive(biped_config):

@@ -23,7 +23,7 @@ def churn(cfg, morph, scales, n):
         ctrl = nb.Controller(g)
         cs = ctrl.new_state(scales)
         cs.step(np.zeros(16))
-        _ = ctrl.net().num_neurons()
+        _ = ctrl.net.num_neurons
         try:
             nb.Genome.from_json("{")  # an error path, too
         except nb.ParseError:
@@ -34,7 +34,7 @@ def churn(cfg, morph, scales, n):
             b.step(2)
             t = nb.Trial(nb.Genome.minimal(cfg, k), morph)
             t.tick()
-            _ = t.biped().sensors()
+            _ = t.biped.sensors
             del b, t
 
 
@@ -90,23 +90,23 @@ def test_children_keep_parents_alive(biped_config):
     assert wnet() is None and nb.live_objects() == base
 
     ctrl = nb.Controller(g)
-    inner = ctrl.net()
+    inner = ctrl.net
     cs = ctrl.new_state(nb.Morphology.from_name("male-p50").scales())
     wc = weakref.ref(ctrl)
     del ctrl
     gc.collect()
-    assert wc() is not None and inner.num_inputs() == 11
+    assert wc() is not None and inner.num_inputs == 11
     cs.step(np.zeros(16))
     del inner, cs
     gc.collect()
     assert wc() is None and nb.live_objects() == base
 
     t = nb.Trial(g, nb.Morphology.from_name("female-p50"))
-    view = t.biped()
+    view = t.biped
     wt = weakref.ref(t)
     del t
     gc.collect()
-    assert wt() is not None and view.time() == 0.0
+    assert wt() is not None and view.time == 0.0
     del view
     gc.collect()
     assert wt() is None and nb.live_objects() == base

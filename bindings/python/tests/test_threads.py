@@ -33,7 +33,7 @@ def test_two_threads_run_trials_like_serial(biped_config):
     # Trial objects ticked to the end in two threads
     def run_obj(job):
         t = nb.Trial(job[0], m, tc, job[1])
-        return result_tuple(t.run()), t.biped().state_hash()
+        return result_tuple(t.run()), t.biped.state_hash()
     with ThreadPoolExecutor(max_workers=2) as ex:
         objs = list(ex.map(run_obj, jobs))
     assert [o[0] for o in objs] == serial
@@ -51,7 +51,7 @@ def test_two_threads_step_bipeds_like_serial():
             b.set_targets(tg)
             b.step(60)
             tg = 1.0 - tg
-        return b.state_hash(), b.com()[0].tolist()
+        return b.state_hash(), b.com[0].tolist()
 
     serial = [walk(k) for k in range(4)]
     out = [None] * 4
@@ -90,7 +90,7 @@ def test_busy_objects_refuse_other_threads(biped_config):
     def poke():
         while not stop.is_set():
             try:
-                g = pop.generation()
+                g = pop.generation
                 assert g in (0, 1)
                 seen["ok"] += 1
             except nb.StateError as e:
@@ -104,4 +104,4 @@ def test_busy_objects_refuse_other_threads(biped_config):
     finally:
         stop.set()
         t.join()
-    assert pop.generation() == 1 and seen["ok"] + seen["refused"] > 0
+    assert pop.generation == 1 and seen["ok"] + seen["refused"] > 0

@@ -52,4 +52,4 @@ def test_xor_solves_like_the_c_program(root, xor_bin, seed):
                                   text=True).stdout)
     assert c["solved"] is True
     assert gens == c["generations"]
-    assert (winner.num_nodes(), winner.num_conns()) == (c["nodes"], c["conns"])
+    assert (winner.num_nodes, winner.num_conns) == (c["nodes"], c["conns"])
