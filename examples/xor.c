@@ -40,6 +40,12 @@ static void xor_config(nb_neat_config *c)
     c->add_conn_prob = 0.3;
     c->remove_conn_prob = 0.0;
     c->self_loop_fraction = 0.0;
+    /* XOR's weights are ~50x the biped's (|w| up to 60): with the default c = 0.5 the weight term
+     * c*W (W ~ 20) swamped the topology term G/N <= 1, so a new hidden neuron was not protected
+     * by a species of its own and runs sat for ~70 generations at fitness 9 (3 of 4 patterns
+     * saturated). c = 0.05 brings c*W back to ~1: seeds 1-60 all solve, median 25 generations
+     * (c = 0.04 / 0.06 / 0.1: 38.5 / 39 / 32.5; c = 0.5: 71). */
+    c->compat_c = 0.05;
     c->target_species = 10;
 }
 

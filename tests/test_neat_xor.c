@@ -1,4 +1,4 @@
-/* XOR end to end: build/bin/xor --seed S --json must solve and print one JSON line. Runs the
+/* XOR end to end: build/bin/xor --seed S --json must solve, quickly, and print one JSON line. Runs the
  * program from $NB_BIN (set by make test; default build/bin). */
 #include <check.h>
 #include <stdio.h>
@@ -49,6 +49,27 @@ START_TEST(test_xor_solves)
 }
 END_TEST
 
+/* Efficiency, not just success: seeds 1-10 must solve in at most 60 generations on average.
+ * (Measured with the tuned config: mean 25.8; with the old compat_c = 0.5 it was 96.9, so a
+ * regression of the NEAT core or the config fails here.) */
+START_TEST(test_xor_efficiency)
+{
+    int seed, total = 0;
+    for (seed = 1; seed <= 10; seed++) {
+        char line[512];
+        int gens = -1;
+        const char *p;
+        ck_assert_int_eq(run_seed(seed, line, sizeof line), 0);
+        p = strstr(line, "\"generations\":");
+        ck_assert_ptr_nonnull(p);
+        ck_assert_int_eq(sscanf(p, "\"generations\":%d", &gens), 1);
+        total += gens;
+    }
+    fprintf(stderr, "xor: seeds 1-10 solved in %.1f generations on average\n", total / 10.0);
+    ck_assert_int_le(total, 600);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("neat_xor");
@@ -57,6 +78,7 @@ int main(void)
     int nf;
     tcase_set_timeout(tc, 300);
     tcase_add_loop_test(tc, test_xor_solves, 0, 5);
+    tcase_add_test(tc, test_xor_efficiency);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);
