@@ -1,6 +1,8 @@
 """The biped from Python: a trial gives the same result as build/bin/replay on the same genome, a
-Trial equals the same loop written with Biped + ControllerState, and the vectors are numpy."""
+Trial equals the same loop written with Biped + ControllerState, and the vectors are numpy; the
+body spec follows the morphology tables."""
 import json
+import os
 import subprocess
 
 import numpy as np
@@ -121,3 +123,37 @@ def test_mjcf_export(tmp_path):
     p = tmp_path / "body.xml"
     m.export_mjcf(str(p))
     assert "<mujoco" in p.read_text()
+
+
+SEGMENT_SHARES = ("trunk", "waist", "thigh", "shank", "foot", "thigh", "shank", "foot")  # nb_segment order
+
+
+@pytest.mark.parametrize("name", ["female-p50", "male-p95", "male-h5-w95-b95"])
+def test_body_spec(root, name):
+    m = nb.Morphology.from_name(name)
+    spec = m.body_spec()
+    assert isinstance(spec, nb.BodySpec)
+    assert spec.seg_size.shape == (8, 3) and spec.seg_inertia.shape == (8, 3) and spec.seg_mass.shape == (8,)
+    assert spec.dof_range.shape == (15, 2) and spec.dof_torque.shape == (15,)
+    # masses: Table II's shares of the body mass (a paired segment's share split over its two sides)
+    table = json.load(open(os.path.join(root, "data", "morphology", "anthropometry.json")))["segments"]
+    want = [m.mass_kg * table[s]["mass_share"] / table[s]["count"] for s in SEGMENT_SHARES]
+    assert spec.seg_mass.tolist() == pytest.approx(want, rel=1e-12)
+    assert spec.seg_mass.sum() == pytest.approx(spec.total_mass, rel=1e-14)
+    shares = sum(t["mass_share"] for k, t in table.items() if isinstance(t, dict))
+    assert round(shares, 6) == 0.998  # the paper's shares sum to 0.998 of the body mass
+    assert spec.total_mass == pytest.approx(shares * m.mass_kg, rel=1e-12)
+    # inertias: uniform solid boxes
+    x, y, z = spec.seg_size.T
+    box = np.stack([y * y + z * z, x * x + z * z, x * x + y * y], axis=1) * spec.seg_mass[:, None] / 12.0
+    assert np.allclose(spec.seg_inertia, box, rtol=1e-12, atol=0)
+    assert np.all(spec.dof_range[:, 0] <= spec.dof_range[:, 1]) and np.all(spec.dof_torque > 0)
+    assert spec.leg_length > 0 and spec.hip_offset > 0 and spec.stature == pytest.approx(0.999 * m.height_m, rel=1e-9)
+    # the simulated biped uses exactly this body; the arrays are read-only copies
+    b = nb.Biped(m).body_spec()
+    for k, v in spec.as_dict().items():
+        assert np.array_equal(v, b.as_dict()[k]), k
+    with pytest.raises(ValueError):
+        spec.seg_mass[0] = 1.0
+    with pytest.raises(AttributeError):
+        spec.total_mass = 1.0

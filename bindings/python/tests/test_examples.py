@@ -1,4 +1,5 @@
 """The scripts in examples/python/ run (short settings) and produce what they promise."""
+import json
 import os
 import subprocess
 import sys
@@ -12,9 +13,13 @@ def run(args, cwd):
     return subprocess.run([sys.executable] + args, cwd=cwd, check=True, capture_output=True, text=True).stdout
 
 
-def test_xor_example(tmp_path):
+def test_xor_example(tmp_path, xor_bin):
     out = run([os.path.join(EX, "xor_evolve.py"), "--seed", "3", "--out", "w.json"], tmp_path)
-    assert "solved in generation 33" in out and (tmp_path / "w.json").exists()
+    # the same run as the C program (the generation depends on lib/net's exponential, so it is not hard-coded)
+    c = json.loads(subprocess.run([xor_bin, "--seed", "3", "--json"], check=True, capture_output=True, text=True).stdout)
+    assert c["solved"] and ("solved in generation %d: %d nodes, %d connections" % (
+        c["generations"], c["nodes"], c["conns"])) in out
+    assert (tmp_path / "w.json").exists()
 
 
 def test_biped_and_plot_examples(tmp_path, replay_bin):

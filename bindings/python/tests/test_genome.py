@@ -105,3 +105,34 @@ def test_distance(biped_config, evolved_genomes):
     assert a.distance(a, biped_config) == 0.0
     assert a.distance(b, biped_config) == pytest.approx(b.distance(a, biped_config))
     assert a.distance(b, biped_config) > 0.0
+
+
+def test_export_c_options(tmp_path, biped_config):
+    g = nb.Genome.minimal(biped_config, 4)
+    plain = g.export_c_text()
+    assert "nbc_default_scales" not in plain and "nbc_state_step" in plain
+    sc = nb.Morphology.from_name("male-p50").scales()
+    src = g.export_c_text(prefix="walk_", scales=sc, header_name="w.h")
+    assert "walk_default_scales" in src and '#include "w.h"' in src
+    assert ("%.17g" % sc.waist_height) in src or repr(sc.waist_height) in src
+    hdr = g.export_c_text(header=1, prefix="walk_", scales=sc)
+    assert "walk_default_scales" in hdr and "WALK_NUM_SENSORS" in hdr
+    c = tmp_path / "ctl.c"
+    g.export_c(str(c), prefix="walk_", header_name="ctl_api.h", scales=sc)
+    assert '#include "ctl_api.h"' in c.read_text() and (tmp_path / "ctl.h").exists()
+    with pytest.raises(nb.InvalidArgError, match="prefix"):
+        g.export_c_text(prefix="9bad")
+
+
+def test_getters_are_properties(biped_config):
+    """Argument-free getters are properties; calls with arguments or work stay methods."""
+    g = nb.Genome.minimal(biped_config, 1)
+    pop = nb.Population(biped_config, 1)
+    net = nb.Network(g)
+    for obj, names in ((g, "num_inputs num_outputs num_nodes num_conns is_view is_valid view_index view_generation "
+                           "nodes conns"),
+                       (pop, "size generation best_fitness"), (net, "num_inputs num_outputs num_neurons num_conns")):
+        for n in names.split():
+            assert isinstance(getattr(type(obj), n), property), (type(obj).__name__, n)
+    assert (g.num_inputs, g.is_view, g.view_index, pop.generation, len(pop), pop.size) == (11, False, -1, 0, 512, 512)
+    assert callable(pop.stats) and callable(pop.config) and callable(g.to_json)
