@@ -39,7 +39,7 @@ class BuildExt(build_ext):
         os.makedirs(pkg_dir, exist_ok=True)
         wrap = os.path.join(self.build_temp, "neatbiped_wrap.c")
         subprocess.check_call([
-            "swig", "-python", "-Wall",
+            "swig", "-python", "-doxygen", "-Wall",
             "-I" + os.path.join(ROOT, "bindings", "swig"), "-I" + HERE, "-I" + os.path.join(ROOT, "include"),
             "-outdir", pkg_dir, "-o", wrap, os.path.join(HERE, "neatbiped_python.i"),
         ])

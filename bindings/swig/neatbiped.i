@@ -412,15 +412,15 @@ void raise_status(int status, const char *message)
         nb_neat_config tmp = *$self;
         if (!nbs_check(nb_neat_config_load(path, &tmp, NBS_MSG))) *$self = tmp;
     }
-    /// The config as a JSON document.
     %newobject x_to_json;
+    /// The config as a JSON document.
     char *x_to_json() {
         char *j = NULL;
         if (nbs_check(nb_neat_config_to_json($self, &j, NBS_MSG))) return NULL;
         return nbs_take_string(j);
     }
-    /// An independent copy.
     %newobject copy;
+    /// An independent copy.
     nb_neat_config *copy() {
         nb_neat_config *c = (nb_neat_config *)malloc(sizeof *c);
         if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
@@ -431,24 +431,24 @@ void raise_status(int status, const char *message)
 
 
 %extend nb_morph {
-    /// Named morphology ("female-p50", "male-p95", "male-h5-w95-b95").
     %newobject x_from_name;
+    /// Named morphology ("female-p50", "male-p95", "male-h5-w95-b95").
     static nb_morph *x_from_name(const char *name) {
         nb_morph *m = (nb_morph *)calloc(1, sizeof *m);
         if (!m) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         if (nbs_check(nb_morph_from_name(name, m, NBS_MSG))) { free(m); return NULL; }
         return m;
     }
-    /// Raw measures: sex (NB_SEX_FEMALE / NB_SEX_MALE), stature m, mass kg, bi-iliac breadth m.
     %newobject x_from_measures;
+    /// Raw measures: sex (NB_SEX_FEMALE / NB_SEX_MALE), stature m, mass kg, bi-iliac breadth m.
     static nb_morph *x_from_measures(int sex, double height_m, double mass_kg, double breadth_m) {
         nb_morph *m = (nb_morph *)calloc(1, sizeof *m);
         if (!m) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         if (nbs_check(nb_morph_from_measures((nb_sex)sex, height_m, mass_kg, breadth_m, m, NBS_MSG))) { free(m); return NULL; }
         return m;
     }
-    /// Sex plus height, weight and breadth percentiles in [5, 95].
     %newobject x_from_percentiles;
+    /// Sex plus height, weight and breadth percentiles in [5, 95].
     static nb_morph *x_from_percentiles(int sex, double p_height, double p_weight, double p_breadth) {
         nb_morph *m = (nb_morph *)calloc(1, sizeof *m);
         if (!m) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
@@ -462,8 +462,8 @@ void raise_status(int status, const char *message)
         if (!cfg) { nb_biped_config_default(&d); cfg = &d; }
         nbs_check(nb_morph_export_mjcf($self, cfg, path, NBS_MSG));
     }
-    /// Segment sizes, masses, inertias, joint ranges and torque limits derived from this body.
     %newobject body_spec;
+    /// Segment sizes, masses, inertias, joint ranges and torque limits derived from this body.
     nb_body_spec *body_spec() {
         nb_body_spec *b = (nb_body_spec *)calloc(1, sizeof *b);
         if (!b) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
@@ -514,8 +514,8 @@ void raise_status(int status, const char *message)
         nb_trial_config tmp = *$self;
         if (!nbs_check(nb_trial_config_from_json(json, &tmp, NBS_MSG))) *$self = tmp;
     }
-    /// The "trial" member as a JSON object.
     %newobject x_to_json;
+    /// The "trial" member as a JSON object.
     char *x_to_json() {
         char *j = NULL;
         if (nbs_check(nb_trial_config_to_json($self, &j, NBS_MSG))) return NULL;
@@ -524,8 +524,8 @@ void raise_status(int status, const char *message)
 }
 
 %extend nb_controller_scales {
-    /// Scales of the simulated body of a morphology.
     %newobject for_morph;
+    /// Scales of the simulated body of a morphology.
     static nb_controller_scales *for_morph(const nb_morph *m) {
         nb_controller_scales *s = (nb_controller_scales *)calloc(1, sizeof *s);
         if (!s) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
@@ -543,22 +543,22 @@ void raise_status(int status, const char *message)
 /* ------------------------------------------------------------------ Genome */
 struct nb_swig_genome {};
 %extend nb_swig_genome {
-    /// A minimal genome of cfg (biases and inputs connected to every output) drawn from seed.
     %newobject minimal;
+    /// A minimal genome of cfg (biases and inputs connected to every output) drawn from seed.
     static nb_swig_genome *minimal(const nb_neat_config *cfg, uint64_t seed) {
         nb_genome *g = NULL;
         if (nbs_check(nb_genome_create_minimal(cfg, seed, &g, NBS_MSG))) return NULL;
         return nbs_genome_wrap(g);
     }
-    /// Genome from its JSON text.
     %newobject from_json;
+    /// Genome from its JSON text.
     static nb_swig_genome *from_json(const char *json) {
         nb_genome *g = NULL;
         if (nbs_check(nb_genome_from_json(json, &g, NBS_MSG))) return NULL;
         return nbs_genome_wrap(g);
     }
-    /// Genome from a file (a genome or a champion file).
     %newobject load;
+    /// Genome from a file (a genome or a champion file).
     static nb_swig_genome *load(const char *path) {
         nb_genome *g = NULL;
         if (nbs_check(nb_genome_load(path, &g, NBS_MSG))) return NULL;
@@ -569,8 +569,8 @@ struct nb_swig_genome {};
         nb_genome_destroy($self->own);
         free($self);
     }
-    /// An owned deep copy (also of a view; the copy survives the Population's advance).
     %newobject clone;
+    /// An owned deep copy (also of a view; the copy survives the Population's advance).
     nb_swig_genome *clone() {
         nb_genome *c = NULL;
         const nb_genome *g = nbs_genome_acquire($self, "Genome.clone");
@@ -581,8 +581,8 @@ struct nb_swig_genome {};
         if (nbs_check(s)) return NULL;
         return nbs_genome_wrap(c);
     }
-    /// The genome as JSON text.
     %newobject to_json;
+    /// The genome as JSON text.
     char *to_json() {
         char *j = NULL;
         const nb_genome *g = nbs_genome_acquire($self, "Genome.to_json");
@@ -640,8 +640,8 @@ struct nb_swig_genome {};
         if (!g) return 0;
         r = nb_genome_num_conns(g); nbs_genome_release($self); return r;
     }
-    /// Neuron gene i.
     %newobject node;
+    /// Neuron gene i.
     nb_node_info *node(int i) {
         nb_node_info *n;
         const nb_genome *g = nbs_genome_acquire($self, "Genome.node");
@@ -655,8 +655,8 @@ struct nb_swig_genome {};
         if (s != NB_OK) { free(n); return NULL; }
         return n;
     }
-    /// Connection gene i (marker order).
     %newobject conn;
+    /// Connection gene i (marker order).
     nb_conn_info *conn(int i) {
         nb_conn_info *c;
         const nb_genome *g = nbs_genome_acquire($self, "Genome.conn");
@@ -682,8 +682,8 @@ struct nb_swig_genome {};
         nbs_genome_release($self);
         return d;
     }
-    /// Standalone C99 source of the bilateral controller of this genome (export.h); header=1 gives the header.
     %newobject export_c_text;
+    /// Standalone C99 source of the bilateral controller of this genome (export.h); header=1 gives the header.
     /// scales (ControllerScales or None) are baked in as P_default_scales.
     char *export_c_text(int header = 0, const char *prefix = NULL, int precision = 0, const char *header_name = NULL,
                         const nb_controller_scales *scales = NULL) {
@@ -736,8 +736,8 @@ struct nb_swig_pop {};
         NBS_LIVE_INC();
         return w;
     }
-    /// Population from a checkpoint file.
     %newobject load;
+    /// Population from a checkpoint file.
     static nb_swig_pop *load(const char *path) {
         nb_swig_pop *w;
         nb_pop *p = NULL;
@@ -748,8 +748,8 @@ struct nb_swig_pop {};
         NBS_LIVE_INC();
         return w;
     }
-    /// Population from checkpoint JSON text.
     %newobject from_json;
+    /// Population from checkpoint JSON text.
     static nb_swig_pop *from_json(const char *json) {
         nb_swig_pop *w;
         nb_pop *p = NULL;
@@ -775,8 +775,8 @@ struct nb_swig_pop {};
         nbs_read_leave(&$self->guard);
         return r;
     }
-    /// View of individual i of the current generation (borrows the Population; stale after advance).
     %newobject genome;
+    /// View of individual i of the current generation (borrows the Population; stale after advance).
     nb_swig_genome *genome(int i) {
         nb_swig_genome *w;
         int gen;
@@ -812,8 +812,8 @@ struct nb_swig_pop {};
         nbs_check(nb_pop_advance($self->p, NBS_MSG));
         nbs_write_leave(&$self->guard);
     }
-    /// Statistics of the generation last evaluated (after an advance).
     %newobject stats;
+    /// Statistics of the generation last evaluated (after an advance).
     nb_pop_stats *stats() {
         nb_pop_stats *st;
         nb_status s;
@@ -826,8 +826,8 @@ struct nb_swig_pop {};
         if (s != NB_OK) { free(st); return NULL; }
         return st;
     }
-    /// Owned copy of the best genome ever seen (None before the first advance).
     %newobject best_clone;
+    /// Owned copy of the best genome ever seen (None before the first advance).
     nb_swig_genome *best_clone() {
         const nb_genome *b;
         nb_genome *c = NULL;
@@ -854,8 +854,8 @@ struct nb_swig_pop {};
         nbs_read_leave(&$self->guard);
         return r;
     }
-    /// Copy of the run's NEAT config.
     %newobject config;
+    /// Copy of the run's NEAT config.
     nb_neat_config *config() {
         nb_neat_config *c = (nb_neat_config *)malloc(sizeof *c);
         if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
@@ -868,8 +868,8 @@ struct nb_swig_pop {};
         nbs_check(nb_pop_save($self->p, path, NBS_MSG));
         nbs_read_leave(&$self->guard);
     }
-    /// Checkpoint as JSON text.
     %newobject to_json;
+    /// Checkpoint as JSON text.
     char *to_json() {
         char *j = NULL;
         nb_status s;
@@ -1079,8 +1079,8 @@ struct nb_swig_biped {};
     double dt() { return nb_biped_dt($self->b); }
     /// Largest joint pivot gap of the last step, m.
     double joint_gap() { return nb_biped_joint_gap($self->b); }
-    /// The body this biped simulates (sizes, masses, ranges, torque limits).
     %newobject body_spec;
+    /// The body this biped simulates (sizes, masses, ranges, torque limits).
     nb_body_spec *body_spec() {
         nb_body_spec *b = (nb_body_spec *)calloc(1, sizeof *b);
         if (!b) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
@@ -1194,8 +1194,8 @@ struct nb_swig_trial {};
         nbs_write_leave(&$self->guard);
         return done;
     }
-    /// Ticks to the end (at most max_ticks when >= 0); returns the result so far.
     %newobject run_to_end;
+    /// Ticks to the end (at most max_ticks when >= 0); returns the result so far.
     nb_trial_result *run_to_end(int max_ticks = -1) {
         int done = 0, k = 0;
         nb_trial_result *r = (nb_trial_result *)calloc(1, sizeof *r);
@@ -1210,8 +1210,8 @@ struct nb_swig_trial {};
         if (nbs_failed()) { free(r); return NULL; }
         return r;
     }
-    /// The result so far (final once done).
     %newobject result;
+    /// The result so far (final once done).
     nb_trial_result *result() {
         nb_trial_result *r = (nb_trial_result *)calloc(1, sizeof *r);
         if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
@@ -1226,8 +1226,8 @@ struct nb_swig_trial {};
         nb_trial_targets($self->t, ARGOUT_ARRAY1);
         nbs_read_leave(&$self->guard);
     }
-    /// Read-only view of the trial's biped (borrows the Trial).
     %newobject biped;
+    /// Read-only view of the trial's biped (borrows the Trial).
     nb_swig_biped *biped() {
         nb_swig_biped *w = (nb_swig_biped *)calloc(1, sizeof *w);
         if (!w) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
@@ -1306,11 +1306,11 @@ char *motif_class_svg(int size, int id, const char *caption = NULL);
 
 %extend nb_motif_class {
     ~nb_motif_class() { free($self); }
-    /// Graphviz DOT text of this class (optional caption, e.g. "p = 0.003").
     %newobject x_dot;
+    /// Graphviz DOT text of this class (optional caption, e.g. "p = 0.003").
     char *x_dot(const char *caption = NULL) { return nbs_class_text(1, $self->size, $self->id, caption); }
-    /// SVG picture of this class (optional caption).
     %newobject x_svg;
+    /// SVG picture of this class (optional caption).
     char *x_svg(const char *caption = NULL) { return nbs_class_text(0, $self->size, $self->id, caption); }
 }
 
@@ -1330,8 +1330,8 @@ char *motif_class_svg(int size, int id, const char *caption = NULL);
     ~nb_motif_config() { free($self); }
     /// Checks every field; raises with the field and value named.
     void x_validate() { nbs_check(nb_motif_config_validate($self, NBS_MSG)); }
-    /// An independent copy.
     %newobject copy;
+    /// An independent copy.
     nb_motif_config *copy() {
         nb_motif_config *c = (nb_motif_config *)malloc(sizeof *c);
         if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
@@ -1350,8 +1350,8 @@ struct nb_swig_digraph {};
         if (nbs_check(nb_digraph_from_edges(num_nodes, DIM1 / 2, DIM1 ? IN_IARRAY1 : NULL, &g, NBS_MSG))) return NULL;
         return nbs_digraph_wrap(g);
     }
-    /// Graph of a genome: one node per neuron (genome node order), one edge per connection gene.
     %newobject from_genome;
+    /// Graph of a genome: one node per neuron (genome node order), one edge per connection gene.
     static nb_swig_digraph *from_genome(const nb_swig_genome *genome) {
         nb_digraph *d = NULL;
         nb_status s;
@@ -1363,8 +1363,8 @@ struct nb_swig_digraph {};
         return nbs_digraph_wrap(d);
     }
     ~nb_swig_digraph() { NBS_LIVE_DEC(); nb_digraph_destroy($self->g); free($self); }
-    /// A deep copy.
     %newobject clone;
+    /// A deep copy.
     nb_swig_digraph *clone() {
         nb_digraph *c = NULL;
         nb_status s;
@@ -1428,9 +1428,9 @@ struct nb_swig_digraph {};
         nbs_check(nb_motif_census($self->g, size, induced, ARGOUT_U64ARRAY1, (size_t)DIM1, NBS_MSG));
         nbs_read_leave(&$self->guard);
     }
+    %newobject randomize;
     /// Random network number index under cfg (None = defaults), the same as random network index of
     /// motif_analyze(self, cfg); also gives the number of accepted switches.
-    %newobject randomize;
     nb_swig_digraph *randomize(const nb_motif_config *cfg, int index, long *accepted) {
         nb_digraph *r = NULL;
         nb_motif_config d;
@@ -1452,8 +1452,8 @@ struct nb_motif_result {};
     int x_num_motifs() { return nb_motif_result_num_motifs($self); }
     /// Number of random networks.
     int x_num_random() { return nb_motif_result_num_random($self); }
-    /// Statistics of motif i.
     %newobject x_get;
+    /// Statistics of motif i.
     nb_motif_stat *x_get(int i) {
         nb_motif_stat *st = (nb_motif_stat *)calloc(1, sizeof *st);
         if (!st) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
@@ -1488,8 +1488,8 @@ struct nb_motif_result {};
         if (nbs_need_len("MotifResult.random_counts", DIM1, (int)n)) return;
         memcpy(ARGOUT_U64ARRAY1, nb_motif_result_random_counts($self), (size_t)n * sizeof(uint64_t));
     }
-    /// Copy of the settings the result was made with (for a pool, those of the first result).
     %newobject x_config;
+    /// Copy of the settings the result was made with (for a pool, those of the first result).
     nb_motif_config *x_config() {
         nb_motif_config *c = (nb_motif_config *)malloc(sizeof *c);
         if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
