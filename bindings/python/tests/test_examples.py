@@ -1,9 +1,10 @@
-"""The scripts in examples/python/ run (short settings) and produce what they promise."""
+"""The scripts in examples/python/ run (short settings) and produce what they promise (the same as the C programs)."""
 import json
 import os
 import subprocess
 import sys
 
+import neatbiped as nb
 from conftest import ROOT
 
 EX = os.path.join(ROOT, "examples", "python")
@@ -33,3 +34,30 @@ def test_biped_and_plot_examples(tmp_path, replay_bin):
     out = run([os.path.join(EX, "plot_replay.py"), "c.json", "--seconds", "2", "--out", "r.png"], tmp_path)
     png = (tmp_path / "r.png").read_bytes()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10000
+
+
+def test_motif_example(tmp_path, biped_config):
+    """The motif script prints the same significant motifs as build/bin/motifs and draws them."""
+    from conftest import program
+    cfg = biped_config.copy()
+    cfg.pop_size = 30
+    cfg.add_node_prob = 0.6
+    cfg.add_conn_prob = 0.6
+    pop = nb.Population(cfg, 8)
+    for _ in range(5):
+        pop.evaluate(lambda g: float(g.num_conns))
+        pop.advance()
+    paths = []
+    for i in range(2):
+        paths.append(str(tmp_path / ("g%d.json" % i)))
+        pop[i].save(paths[-1])
+    opts = ["--random", "100", "--switches", "10", "--seed", "4"]
+    out = run([os.path.join(EX, "motif_analysis.py")] + paths + opts + ["--draw", "svg"], tmp_path)
+    c = subprocess.run([program("motifs")] + paths + opts + ["--draw", str(tmp_path / "csvg")], check=True,
+                       capture_output=True, text=True).stdout
+    rows = lambda text: [line for line in text.splitlines() if line[:6].strip().isdigit()]
+    assert rows(out) and rows(out) == rows(c) and "pooled over 2 networks" in out
+    svgs = sorted(os.listdir(tmp_path / "svg"))
+    assert svgs == sorted(f for f in os.listdir(tmp_path / "csvg") if f.endswith(".svg"))
+    for f in svgs:
+        assert (tmp_path / "svg" / f).read_text() == (tmp_path / "csvg" / f).read_text()
