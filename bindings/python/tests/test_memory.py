@@ -118,3 +118,33 @@ def test_children_keep_parents_alive(biped_config):
     gc.collect()
     bc.dt = dt * 2  # still points into a live TrialConfig
     assert bc._parent.biped.dt == dt * 2
+
+
+def motif_churn(n):
+    m = nb.Morphology.from_name("female-p50")
+    for k in range(n):
+        d = nb.Digraph(6, [(0, 1), (1, 2), (2, 0), (2, 3), (3, 4), (4, 5), (5, 3), (k % 6, (k + 2) % 6)])
+        d.add_edges([(1, 4), (4, 1)])
+        _ = d.census(0), d.edges, d.clone(), d.randomize(None, k)[0]
+        r = nb.motif_analyze(d, size=3, num_random=2, num_threads=1)
+        p = nb.motif_pool([r, r])
+        _ = p.random_counts, p.as_arrays(), p[3].svg("p = 1"), nb.motif_class_dot(4, k % 199), p.config
+        _ = m.body_spec().seg_mass
+        for bad in (lambda: nb.Digraph(3, [(0, 9)]), lambda: nb.motif_pool([r, None]),
+                    lambda: d.add_edges([(0, 1), (0, 99)])):
+            try:
+                bad()
+            except nb.InvalidArgError:
+                pass
+
+
+def test_motif_objects_do_not_leak():
+    base = nb.live_objects()
+    motif_churn(300)
+    gc.collect()
+    before = rss_bytes()
+    motif_churn(3000)
+    gc.collect()
+    grown = rss_bytes() - before
+    assert nb.live_objects() == base
+    assert grown < 2 * 1024 * 1024, "RSS grew by %d bytes over 3,000 loops" % grown
