@@ -433,6 +433,9 @@ int main(int argc, char **argv)
                                rs.champ_term, 0.0, res[best].fitness, msg, sizeof msg) != NB_OK)
                 fprintf(stderr, "evolve: warning: %s: %s\n", champ_path, msg);
         }
+        /* A fading harness changes the fitness function every generation: scores are not comparable
+         * with earlier generations', so they must not count as stagnation. */
+        if (gen > 0 && hs != nb_harness_strength(gen - 1, tcfg.harness_gens)) nb_pop_reset_stagnation(pop);
         if (nb_pop_advance(pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: advance: %s\n", msg); return 1; }
         nb_pop_stats_get(pop, &st);
         {

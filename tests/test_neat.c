@@ -1,6 +1,7 @@
 /* NEAT core: config, genomes, distance, mutations, crossover, population, determinism,
  * speciation control, out-of-memory. */
 #include <check.h>
+#include <stdio.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -510,6 +511,51 @@ START_TEST(test_new_species_bonus_and_stagnation_fields)
 }
 END_TEST
 
+/* A fitness function that changes every generation (a fading harness) must not count as
+ * stagnation: with nb_pop_reset_stagnation each generation, species founded early survive;
+ * without it, every species but the one holding the best dies stagnation_gens after its founding. */
+static int old_species_alive(int reset)
+{
+    nb_neat_config c = cfg_io(4, 2, 200);
+    nb_pop *p = NULL;
+    int g, i, n, alive = 0, early[64], nearly = 0;
+    c.stagnation_gens = 10;
+    ck_assert_int_eq(nb_pop_create(&c, 77, &p, NULL, 0), NB_OK);
+    n = nb_pop_size(p);
+    for (g = 0; g < 40; g++) {
+        double scale = 1.0 - 0.02 * g;   /* every generation scores lower than the one before */
+        for (i = 0; i < n; i++)
+            ck_assert_int_eq(nb_pop_set_fitness(p, i, scale * synth_fitness(nb_pop_genome(p, i))), NB_OK);
+        if (reset)
+            ck_assert_int_eq(nb_pop_reset_stagnation(p), NB_OK);
+        ck_assert_int_eq(nb_pop_advance(p, NULL, 0), NB_OK);
+        if (g == 3) {
+            for (i = 0; i < n && nearly < 64; i++) {
+                int id = nb_pop_species_of(p, i), k, seen = 0;
+                for (k = 0; k < nearly; k++) seen |= early[k] == id;
+                if (!seen) early[nearly++] = id;
+            }
+        }
+    }
+    for (i = 0; i < nearly; i++) {
+        int k, here = 0;
+        for (k = 0; k < n; k++) here |= nb_pop_species_of(p, k) == early[i];
+        alive += here;
+    }
+    nb_pop_destroy(p);
+    return alive;
+}
+
+START_TEST(test_reset_stagnation_for_changing_fitness)
+{
+    int without = old_species_alive(0), with = old_species_alive(1);
+    printf("early species alive at generation 40: %d with reset, %d without\n", with, without);
+    ck_assert_msg(with >= 3 && with > without, "early species alive at generation 40: %d with reset, %d without",
+                  with, without);
+    ck_assert_int_eq(nb_pop_reset_stagnation(NULL), NB_ERR_INVALID_ARG);
+}
+END_TEST
+
 START_TEST(test_oom_genome_clone_and_pop_create)
 {
     nb_neat_config c = cfg_io(3, 2, 20);
@@ -615,6 +661,7 @@ int main(void)
     tcase_add_test(tc, test_pop_deterministic_any_order);
     tcase_add_test(tc, test_species_converge_to_target);
     tcase_add_test(tc, test_new_species_bonus_and_stagnation_fields);
+    tcase_add_test(tc, test_reset_stagnation_for_changing_fitness);
     tcase_add_test(tc, test_oom_genome_clone_and_pop_create);
     tcase_add_test(tc, test_oom_advance_loses_nothing);
     suite_add_tcase(s, tc);

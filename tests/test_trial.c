@@ -127,7 +127,7 @@ START_TEST(test_controller_matches_two_networks)
         ck_assert_double_eq(t[NB_CTRL_HIP_L_CORONAL], oL[0]);
         ck_assert_double_eq(t[NB_CTRL_HIP_L_SAGITTAL], oL[1]);
         ck_assert_double_eq(t[NB_CTRL_KNEE_L], oL[2]);
-        ck_assert_double_eq(t[NB_CTRL_SPINE_TRANSVERSE], 0.5 * (oR[3] + (1.0 - oL[3])));
+        ck_assert_double_eq(t[NB_CTRL_SPINE_TRANSVERSE], 0.5 * (oR[3] + oL[3]));
     }
     /* the side bias matters: the two sides differ */
     ck_assert(t[NB_CTRL_HIP_R_SAGITTAL] != t[NB_CTRL_HIP_L_SAGITTAL]);

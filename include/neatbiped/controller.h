@@ -4,7 +4,8 @@
 /// lateral quantities mirrored for the left side so that both networks see the same world; the
 /// host-set bias neuron is +1 for the right network and -1 for the left. Each network drives its
 /// side's hip coronal, hip sagittal and knee; the spine transverse target is the mean of the two
-/// networks' spine outputs (the left one mirrored, u -> 1 - u, since its world is mirrored).
+/// networks' spine outputs, as the paper says (not mirrored: the left network's spine output is
+/// averaged as it is, so the two networks must agree, through their side bias, on the turn).
 ///
 /// Embedding: the compiled nb_controller is immutable and may be shared by threads. Its run-time
 /// state is plain memory the host supplies (nb_controller_state_size bytes); nb_controller_step

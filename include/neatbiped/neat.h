@@ -128,6 +128,12 @@ NB_API nb_status nb_pop_stats_get(const nb_pop *p, nb_pop_stats *out);
 /// Species id of individual i in the current generation (after speciation), or -1.
 NB_API int nb_pop_species_of(const nb_pop *p, int i);
 NB_API const nb_neat_config *nb_pop_config(const nb_pop *p);
+/// Tells the population that the fitness function has changed (e.g. a fading support harness):
+/// every species forgets its record fitness and restarts its stagnation clock, so fitnesses that
+/// are not comparable with earlier generations' do not count as stagnation. Call it before
+/// nb_pop_advance in each generation whose fitness function differs from the previous one's.
+/// Deterministic; its effect is part of the checkpoint.
+NB_API nb_status nb_pop_reset_stagnation(nb_pop *p);
 
 #ifdef __cplusplus
 }

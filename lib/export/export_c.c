@@ -7,7 +7,7 @@
  *    its incoming connections in the genome's connection (marker) order, summed from 0.0 left to
  *    right as sum += w * y[src], then y = 1 / (1 + exp(-sum)), every neuron from the previous
  *    cycle's activations (synchronous);
- *  - the spine target is 0.5 * (oR + (1 - oL)).
+ *  - the spine target is the mean 0.5 * (oR + oL) (paper §III-B).
  * Weights are printed with 17 significant digits (%.16e), which reads back as the same double; in
  * float mode the weight is first rounded to float and printed with 9 digits, which reads back as
  * that float. */
@@ -503,10 +503,10 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "    targets[4] = oL[0];\n"
         "    targets[5] = oL[1];\n"
         "    targets[6] = oL[2];\n"
-        "    targets[0] = 0.5%s * (oR[3] + (1.0%s - oL[3]));\n"
+        "    targets[0] = 0.5%s * (oR[3] + oL[3]);\n"
         "    return 0;\n"
         "}\n\n",
-        P, P, P, P, P, U, P, P, P, P, P, P, L, P, P, L, U, U, L, L);
+        P, P, P, P, P, U, P, P, P, P, P, P, L, P, P, L, U, U, L);
     sb_printf(b,
         "int %sstate_step_array(%sstate *st, const %sreal a[%sNUM_SENSORS], const %sscales *sc,\n"
         "    %sreal targets[%sNUM_TARGETS])\n{\n"

@@ -288,6 +288,18 @@ int nb_pop_size(const nb_pop *p) { return p ? p->size : 0; }
 int nb_pop_generation(const nb_pop *p) { return p ? p->generation : 0; }
 const nb_neat_config *nb_pop_config(const nb_pop *p) { return p ? &p->cfg : NULL; }
 
+nb_status nb_pop_reset_stagnation(nb_pop *p)
+{
+    int s;
+    if (!p)
+        return NB_ERR_INVALID_ARG;
+    for (s = 0; s < p->num_species; s++) {
+        p->species[s].best_fitness = -1.0;
+        p->species[s].last_improved = p->generation;
+    }
+    return NB_OK;
+}
+
 const nb_genome *nb_pop_genome(const nb_pop *p, int i)
 {
     if (!p || i < 0 || i >= p->size)

@@ -159,6 +159,6 @@ nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *se
     t[NB_CTRL_HIP_L_CORONAL] = oL[0];
     t[NB_CTRL_HIP_L_SAGITTAL] = oL[1];
     t[NB_CTRL_KNEE_L] = oL[2];
-    t[NB_CTRL_SPINE_TRANSVERSE] = 0.5 * (oR[3] + (1.0 - oL[3]));
+    t[NB_CTRL_SPINE_TRANSVERSE] = 0.5 * (oR[3] + oL[3]);   /* the paper: the mean of the two outputs */
     return NB_OK;
 }
