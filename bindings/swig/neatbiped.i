@@ -362,6 +362,7 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 #define NB_SENSOR_COUNT 16
 
 /* ------------------------------------------------------------------ module functions */
+%newobject read_file;
 %inline %{
 /// Static English name of a status code.
 const char *status_str(int status) { return nb_status_str((nb_status)status); }
@@ -379,6 +380,20 @@ const char *segment_name(int s) { return nb_segment_name((nb_segment)s); }
 const char *sensor_name(int i) { return i >= 0 && i < NB_SENSOR_COUNT ? nbs_sensor_names[i] : "?"; }
 /// Number of live handle objects (all classes with a destructor that frees C memory); for tests.
 long live_objects(void) { return NBS_LOAD(&nbs_live); }
+/// Whole file as text (nb_file_read); raises IOFailedError naming the file.
+char *read_file(const char *path)
+{
+    char *t = NULL;
+    size_t len = 0;
+    if (nbs_check(nb_file_read(path, &t, &len, NBS_MSG))) return NULL;
+    return nbs_take_string(t);
+}
+/// Writes text to path atomically (a temporary file renamed into place: the old file survives a failure).
+void write_file_atomic(const char *path, const char *text)
+{
+    if (!text) { nbs_fail(NB_ERR_INVALID_ARG, "write_file_atomic: text is None"); return; }
+    nbs_check(nb_file_write_atomic(path, text, strlen(text), NBS_MSG));
+}
 /// Raises a library error on purpose (tests of the status -> exception mapping).
 void raise_status(int status, const char *message)
 {
@@ -813,6 +828,13 @@ struct nb_swig_pop {};
         nbs_write_leave(&$self->guard);
     }
     %newobject stats;
+    /// Tells the Population its fitness function changed (e.g. a fading harness): every species
+    /// forgets its record fitness and restarts its stagnation clock. Call before advance().
+    void reset_stagnation() {
+        if (nbs_write_enter(&$self->guard, "Population")) return;
+        nbs_check(nb_pop_reset_stagnation($self->p));
+        nbs_write_leave(&$self->guard);
+    }
     /// Statistics of the generation last evaluated (after an advance).
     nb_pop_stats *stats() {
         nb_pop_stats *st;
@@ -902,6 +924,19 @@ struct nb_swig_nstate {};
     int x_num_outputs() { return nb_net_num_outputs($self); }
     int x_num_neurons() { return nb_net_num_neurons($self); }
     int x_num_conns() { return nb_net_num_conns($self); }
+    /// Bytes of one state of this network (nb_net_state_size), for a host that places states in its own memory.
+    size_t x_state_size() { return nb_net_state_size($self); }
+    /// Bytes nb_net_compile_into needs for genome (a network in caller memory, e.g. firmware).
+    static size_t x_compiled_size(const nb_swig_genome *genome) {
+        size_t n = 0;
+        nb_status s;
+        const nb_genome *g = nbs_genome_acquire(genome, "Network.compiled_size");
+        if (!g) return 0;
+        s = nb_net_compiled_size(g, &n);
+        nbs_genome_release(genome);
+        if (s != NB_OK) nbs_fail(s, "Network.compiled_size: the genome has a connection with a bad endpoint");
+        return n;
+    }
 }
 %extend nb_swig_nstate {
     /// Activations of a network (borrows net): zero activations, side bias +1.
@@ -1119,6 +1154,8 @@ struct nb_swig_cstate {};
     ~nb_controller() { NBS_LIVE_DEC(); nb_controller_destroy($self); }
     /// The network both sides share (borrows the Controller).
     const nb_net *x_net() { return nb_controller_net($self); }
+    /// Bytes of one ControllerState (nb_controller_state_size), for a host that supplies the memory.
+    size_t x_state_size() { return nb_controller_state_size($self); }
 }
 %extend nb_swig_cstate {
     /// Run-time state of a controller (borrows controller) with the body's sensor scales.

@@ -35,6 +35,8 @@ def main():
     for gen in range(a.gens):
         hs = nb.harness_strength(gen, harness_gens)
         pop.evaluate(lambda g: nb.run_trial(g, morph, tc, hs).fitness, workers=a.threads)
+        if gen > 0 and hs != nb.harness_strength(gen - 1, harness_gens):
+            pop.reset_stagnation()  # a new fitness function: old records must not count as stagnation
         pop.advance()
         s = pop.stats()
         print("gen %2d  harness %.2f  best %.3f m  mean %.3f m  species %d  nodes %.1f" % (

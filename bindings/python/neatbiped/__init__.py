@@ -39,7 +39,7 @@ from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedCo
                    TrialResult, Genome, Population, Network, NetworkState, Biped, Controller, ControllerState, Trial,
                    BodySpec, Digraph, MotifConfig, MotifClass, MotifResult,
                    status_str, version, harness_strength, termination_str, dof_name, segment_name, sensor_name, live_objects,
-                   raise_status, run_trial, controller_inputs,
+                   raise_status, run_trial, controller_inputs, read_file, write_file_atomic,
                    motif_num_classes, motif_num_motifs, motif_class_of_code, motif_class_of_igraph, motif_containment,
                    motif_class, motif_class_dot, motif_class_svg)
 
@@ -246,6 +246,7 @@ for _cls in (Network, NetworkState):
     _prop(_cls, "num_outputs", doc="output neurons of the network")
     _prop(_cls, "num_neurons", doc="all neurons of the network, biases included")
 _prop(Network, "num_conns", doc="connections of the network")
+_prop(Network, "state_size", doc="bytes of one state of this network (nb_net_state_size; for embedded hosts)")
 
 
 def _state_step(self, inputs):
@@ -307,6 +308,7 @@ Biped.sensors_dict = property(lambda self: dict(zip(SENSOR_NAMES, self.sensors.t
 Biped.__repr__ = lambda self: "<Biped%s at t = %.4f s>" % (" (trial view)" if self.is_view else "", self.time)
 
 _prop(Controller, "net", doc="the network both sides share (keeps the Controller alive)")
+_prop(Controller, "state_size", doc="bytes of one ControllerState (nb_controller_state_size; for embedded hosts)")
 Controller.new_state = lambda self, scales: ControllerState(self, scales)
 Trial.run = lambda self, max_ticks=-1: self.run_to_end(max_ticks)
 Trial.run.__doc__ = "Ticks to the end (GIL released) and returns the TrialResult."
@@ -639,6 +641,6 @@ __all__ = [
     "motif_pool", "motif_class", "motif_classes", "motif_class_dot", "motif_class_svg", "motif_num_classes",
     "motif_num_motifs", "motif_class_of_code", "motif_class_of_igraph", "motif_containment",
     "status_str", "version", "harness_strength", "termination_str", "dof_name", "segment_name",
-    "sensor_name", "live_objects", "raise_status", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
+    "sensor_name", "live_objects", "raise_status", "read_file", "write_file_atomic", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",
 ]

@@ -65,6 +65,7 @@ def test_trial_equals_python_loop(walker):
     cs = nb.Controller(walker).new_state(m.scales())
     steps = int(round(tc.control_period_s / b.dt))
     assert steps == 17
+    compared = 0
     for _ in range(10):
         s = b.sensors
         assert isinstance(s, np.ndarray) and s.shape == (16,) and s.dtype == np.float64
@@ -72,12 +73,14 @@ def test_trial_equals_python_loop(walker):
         targets = cs.step(s)
         done = t.tick()
         assert targets.tolist() == t.targets.tolist()
+        if done:
+            break  # a trial that ends by a fall stops inside the control period; the loop below would not
         b.set_targets(targets)
         assert b.step(steps) == steps
         assert b.state_hash() == view.state_hash()
         assert b.joint_angles.tolist() == view.joint_angles.tolist()
-        if done:
-            break
+        compared += 1
+    assert compared >= 5
 
 
 def test_biped_vectors_and_determinism():

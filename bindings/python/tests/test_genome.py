@@ -136,3 +136,38 @@ def test_getters_are_properties(biped_config):
             assert isinstance(getattr(type(obj), n), property), (type(obj).__name__, n)
     assert (g.num_inputs, g.is_view, g.view_index, pop.generation, len(pop), pop.size) == (11, False, -1, 0, 512, 512)
     assert callable(pop.stats) and callable(pop.config) and callable(g.to_json)
+
+
+def test_files_and_sizes(tmp_path, biped_config, evolved_genomes):
+    p = str(tmp_path / "t.json")
+    nb.write_file_atomic(p, '{"a": "\u00e9"}')
+    assert nb.read_file(p) == '{"a": "\u00e9"}' and open(p, encoding="utf-8").read() == '{"a": "\u00e9"}'
+    with pytest.raises(nb.IOFailedError, match="nowhere/t.json"):
+        nb.read_file(str(tmp_path / "nowhere" / "t.json"))
+    with pytest.raises(nb.IOFailedError, match="nowhere"):
+        nb.write_file_atomic(str(tmp_path / "nowhere" / "t.json"), "x")
+    assert nb.read_file(p) == '{"a": "\u00e9"}'  # the failed write changed nothing
+    # memory a host must supply: grows with the network
+    small, big = nb.Genome.minimal(biped_config, 1), max(evolved_genomes, key=lambda g: g.num_conns)
+    assert 0 < nb.Network.compiled_size(small) < nb.Network.compiled_size(big)
+    assert 0 < nb.Network(small).state_size < nb.Network(big).state_size
+    assert nb.Controller(big).state_size >= 2 * nb.Network(big).state_size  # two networks' activations
+
+
+def test_reset_stagnation(biped_config):
+    def run(reset):
+        cfg = biped_config.copy()
+        cfg.pop_size = 30
+        cfg.stagnation_gens = 2
+        pop = nb.Population(cfg, 6)
+        for gen in range(6):
+            pop.evaluate(lambda g: 1.0 + 0.001 * g.num_conns)
+            if reset and gen > 0:
+                before = pop.to_json()
+                pop.reset_stagnation()
+                assert pop.to_json() != before  # the records are part of the checkpoint
+            pop.advance()
+        return pop.to_json()
+
+    assert run(True) == run(True)
+    assert run(True) != run(False)
