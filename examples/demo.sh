@@ -11,7 +11,7 @@ echo "== replay of the demo's champion (harness off)"
 "$BUILD/bin/replay" "$OUT/champion.json" --morph female-p50 --seconds 8
 shopt -s nullglob
 for c in data/champions/*.json; do
-  m=$(sed -n 's/.*"morph": *"\([^"]*\)".*/\1/p' "$c" | head -n 1)
-  echo "== replay of the shipped walker $c (morph ${m:-female-p50}, harness off)"
-  "$BUILD/bin/replay" "$c" --morph "${m:-female-p50}"
+  # a champion file carries its morphology and trial settings; replay uses them
+  echo "== replay of the shipped walker $c (harness off)"
+  "$BUILD/bin/replay" "$c"
 done

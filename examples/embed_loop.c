@@ -74,7 +74,7 @@ static const char *default_genome(char *buf, size_t size)
     return buf;
 }
 
-/* The "morph" member of a champion file, if any. */
+/* The morphology a champion file was evolved for (evolve writes it as provenance.morph), if any. */
 static int champion_morph(const char *path, char *out, size_t size)
 {
     char *text = NULL;
@@ -83,7 +83,8 @@ static int champion_morph(const char *path, char *out, size_t size)
     if (nb_file_read(path, &text, NULL, NULL, 0) != NB_OK) return 0;
     doc = cJSON_Parse(text);
     nb_free(text);
-    it = cJSON_GetObjectItemCaseSensitive(doc, "morph");
+    it = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(doc, "provenance"), "morph");
+    if (!it) it = cJSON_GetObjectItemCaseSensitive(doc, "morph");
     if (cJSON_IsString(it) && strlen(it->valuestring) < size) {
         strcpy(out, it->valuestring);
         ok = 1;

@@ -5,9 +5,10 @@
  * usage: evolve [--config FILE] [--morph NAME] [--pop N] [--gens G] [--seed S] [--threads T]
  *               [--out DIR] [--resume] [--trial-seconds X] [--harness-gens H]
  *               [--checkpoint-every K] [--quiet]
- * Leaves in DIR: checkpoint.json (population), state.json (evolve's own state), stats.csv (one row
- * per generation), champion.json (best walker with the harness OFF, with its provenance) and
- * best_gen.json (the best of the last generation under that generation's harness). */
+ * Leaves in DIR: checkpoint.json (the population, evolve's own state and the trial settings, one
+ * atomic file; --resume continues from it with its own settings), stats.csv (one row per generation),
+ * champion.json (the best walker judged with the harness OFF, with its provenance) and best_gen.json
+ * (the last generation's best, with its unassisted result). */
 #include "neatbiped/neatbiped.h"
 
 #include <cJSON.h>
@@ -119,20 +120,56 @@ typedef struct {
     uint64_t seed;
     double wall_s;            /* wall time spent in earlier runs of this output folder */
     long evaluations;
-    int champ_gen;
+    int champ_gen;            /* -1: no champion yet; the champion's genome lives in champion.json */
     double champ_distance, champ_duration, champ_fitness_harness;
     char champ_term[16];
-    nb_genome *champ;         /* best unassisted walker so far (owned) */
-    const nb_trial_config *tcfg;  /* the trials' settings, recorded in champion files */
+    const nb_trial_config *tcfg;  /* the trials' settings, recorded in champion files and checkpoints */
 } run_state;
+
+static nb_status fail_msg(char *msg, size_t msg_size, nb_status s, const char *what, const char *path)
+{
+    if (msg && msg_size) snprintf(msg, msg_size, "%s: %s", path, what);
+    return s;
+}
+
+/* cJSON prints doubles with 15 significant digits where it judges them close enough, so a genome
+ * or a population must not pass through cJSON's printer: the library's own JSON (which round-trips
+ * every double exactly) is spliced in verbatim as the last member of the document. */
+static char *splice(cJSON *head, int formatted, const char *key, const char *raw)
+{
+    char *h = formatted ? cJSON_Print(head) : cJSON_PrintUnformatted(head), *out;
+    size_t hn, rn = strlen(raw), kn = strlen(key);
+    if (!h) return NULL;
+    hn = strlen(h);
+    while (hn > 0 && h[hn - 1] != '}') hn--;      /* drop the closing brace */
+    if (hn == 0) { free(h); return NULL; }
+    hn--;
+    out = malloc(hn + kn + rn + 16);
+    if (out) {
+        int empty = hn > 0 && h[hn - 1] == '{';
+        while (hn > 0 && (h[hn - 1] == '\n' || h[hn - 1] == '\t' || h[hn - 1] == ' ')) hn--;
+        sprintf(out, "%.*s%s\n\"%s\": %s}\n", (int)hn, h, empty ? "" : ",", key, raw);
+    }
+    free(h);
+    return out;
+}
+
+static cJSON *trial_json(const nb_trial_config *tc)
+{
+    char *tj = NULL;
+    cJSON *t;
+    if (nb_trial_config_to_json(tc, &tj, NULL, 0) != NB_OK) return NULL;
+    t = cJSON_Parse(tj);
+    nb_free(tj);
+    return t;
+}
 
 /* Champion file: the genome with what produced it. */
 static nb_status write_champion(const char *path, const nb_genome *g, const run_state *rs, int gen, double wall,
-                                double dist, double dur, const char *term, double hs, double fit_h, char *msg,
-                                size_t msg_size)
+                                const nb_trial_result *r, double fit_h, char *msg, size_t msg_size)
 {
     char *gj = NULL, *text;
-    cJSON *doc, *prov, *res, *gen_obj;
+    cJSON *doc, *prov, *res;
     char seed[32];
     nb_status s = nb_genome_to_json(g, &gj, msg, msg_size);
     if (s != NB_OK) return s;
@@ -149,94 +186,109 @@ static nb_status write_champion(const char *path, const nb_genome *g, const run_
     cJSON_AddStringToObject(prov, "morph", rs->morph);
     cJSON_AddStringToObject(prov, "library", nb_version());
     res = cJSON_AddObjectToObject(doc, "result");
-    cJSON_AddNumberToObject(res, "distance_m", dist);
-    cJSON_AddNumberToObject(res, "duration_s", dur);
-    cJSON_AddStringToObject(res, "termination", term);
-    cJSON_AddNumberToObject(res, "harness", hs);
+    cJSON_AddNumberToObject(res, "distance_m", r->distance_m);
+    cJSON_AddNumberToObject(res, "duration_s", r->duration_s);
+    cJSON_AddStringToObject(res, "termination", nb_termination_str(r->termination));
+    cJSON_AddNumberToObject(res, "harness", 0);
     cJSON_AddNumberToObject(res, "fitness_in_generation", fit_h);
-    if (rs->tcfg) {
-        char *tj = NULL;
-        if (nb_trial_config_to_json(rs->tcfg, &tj, msg, msg_size) == NB_OK) {
-            /* replay reads this member, so a replay repeats the trial exactly */
-            cJSON_AddItemToObject(doc, "trial", cJSON_Parse(tj));
-            nb_free(tj);
-        }
-    }
-    gen_obj = cJSON_Parse(gj);
+    if (rs->tcfg) cJSON_AddItemToObject(doc, "trial", trial_json(rs->tcfg));  /* replay repeats this trial */
+    text = splice(doc, 1, "genome", gj);
+    cJSON_Delete(doc);
     nb_free(gj);
-    if (!gen_obj) { cJSON_Delete(doc); return NB_ERR_INTERNAL; }
-    cJSON_AddItemToObject(doc, "genome", gen_obj);
-    text = cJSON_Print(doc);
-    cJSON_Delete(doc);
-    if (!text) return NB_ERR_NOMEM;
+    if (!text) return fail_msg(msg, msg_size, NB_ERR_NOMEM, "out of memory", path);
     s = nb_file_write_atomic(path, text, strlen(text), msg, msg_size);
     free(text);
     return s;
 }
 
-static nb_status save_state(const char *dir, const run_state *rs, char *msg, size_t msg_size)
+/* The checkpoint: evolve's own state, the trial settings and the population, in ONE file written
+ * atomically, so a crash can never leave the two halves out of step. */
+static nb_status save_checkpoint(const char *path, const nb_pop *pop, const run_state *rs, char *msg, size_t msg_size)
 {
-    cJSON *doc = cJSON_CreateObject();
-    char seed[32], *text, *path;
+    cJSON *doc = cJSON_CreateObject(), *ev;
+    char seed[32], *pj = NULL, *text;
     nb_status s;
-    cJSON_AddStringToObject(doc, "schema", "neatbiped.evolve_state");
+    cJSON_AddStringToObject(doc, "schema", "neatbiped.evolve_checkpoint");
     cJSON_AddNumberToObject(doc, "version", 1);
-    cJSON_AddStringToObject(doc, "command", rs->command);
-    cJSON_AddStringToObject(doc, "morph", rs->morph);
+    ev = cJSON_AddObjectToObject(doc, "evolve");
+    cJSON_AddStringToObject(ev, "command", rs->command);
+    cJSON_AddStringToObject(ev, "morph", rs->morph);
     snprintf(seed, sizeof seed, "%llu", (unsigned long long)rs->seed);
-    cJSON_AddStringToObject(doc, "seed", seed);
-    cJSON_AddNumberToObject(doc, "wall_time_s", rs->wall_s);
-    cJSON_AddNumberToObject(doc, "evaluations", (double)rs->evaluations);
-    cJSON_AddNumberToObject(doc, "champion_generation", rs->champ_gen);
-    cJSON_AddNumberToObject(doc, "champion_distance_m", rs->champ_distance);
-    cJSON_AddNumberToObject(doc, "champion_duration_s", rs->champ_duration);
-    cJSON_AddNumberToObject(doc, "champion_fitness_in_generation", rs->champ_fitness_harness);
-    cJSON_AddStringToObject(doc, "champion_termination", rs->champ_term);
-    if (rs->champ) {
-        char *gj = NULL;
-        if (nb_genome_to_json(rs->champ, &gj, msg, msg_size) == NB_OK) {
-            cJSON_AddItemToObject(doc, "champion", cJSON_Parse(gj));
-            nb_free(gj);
-        }
-    }
-    text = cJSON_Print(doc);
+    cJSON_AddStringToObject(ev, "seed", seed);
+    cJSON_AddNumberToObject(ev, "wall_time_s", rs->wall_s);
+    cJSON_AddNumberToObject(ev, "evaluations", (double)rs->evaluations);
+    cJSON_AddNumberToObject(ev, "champion_generation", rs->champ_gen);
+    cJSON_AddNumberToObject(ev, "champion_distance_m", rs->champ_distance);
+    cJSON_AddNumberToObject(ev, "champion_duration_s", rs->champ_duration);
+    cJSON_AddNumberToObject(ev, "champion_fitness_in_generation", rs->champ_fitness_harness);
+    cJSON_AddStringToObject(ev, "champion_termination", rs->champ_term);
+    cJSON_AddItemToObject(doc, "trial", trial_json(rs->tcfg));
+    s = nb_pop_to_json(pop, &pj, msg, msg_size);
+    if (s != NB_OK) { cJSON_Delete(doc); return s; }
+    text = splice(doc, 0, "population", pj);
     cJSON_Delete(doc);
-    path = join(dir, "state.json");
+    nb_free(pj);
+    if (!text) return fail_msg(msg, msg_size, NB_ERR_NOMEM, "out of memory", path);
     s = nb_file_write_atomic(path, text, strlen(text), msg, msg_size);
-    free(path);
     free(text);
     return s;
 }
 
-static nb_status load_state(const char *dir, run_state *rs, char *msg, size_t msg_size)
+static int get_num(const cJSON *o, const char *k, double *v)
 {
-    char *path = join(dir, "state.json"), *text = NULL;
-    cJSON *doc, *it;
+    const cJSON *it = cJSON_GetObjectItemCaseSensitive(o, k);
+    if (!cJSON_IsNumber(it)) return 0;
+    *v = it->valuedouble;
+    return 1;
+}
+
+/* Loads a checkpoint: the population, evolve's state and the trial settings it ran with. */
+static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, nb_trial_config *tc, char *msg,
+                                 size_t msg_size)
+{
+    char *text = NULL, *pj;
+    cJSON *doc;
+    const cJSON *ev, *it;
+    double v;
     nb_status s = nb_file_read(path, &text, NULL, msg, msg_size);
-    free(path);
     if (s != NB_OK) return s;
     doc = cJSON_Parse(text);
-    nb_free(text);
-    if (!doc) return NB_ERR_PARSE;
-    if ((it = cJSON_GetObjectItemCaseSensitive(doc, "wall_time_s")) && cJSON_IsNumber(it)) rs->wall_s = it->valuedouble;
-    if ((it = cJSON_GetObjectItemCaseSensitive(doc, "evaluations")) && cJSON_IsNumber(it)) rs->evaluations = (long)it->valuedouble;
-    if ((it = cJSON_GetObjectItemCaseSensitive(doc, "champion_generation")) && cJSON_IsNumber(it)) rs->champ_gen = it->valueint;
-    if ((it = cJSON_GetObjectItemCaseSensitive(doc, "champion_distance_m")) && cJSON_IsNumber(it)) rs->champ_distance = it->valuedouble;
-    if ((it = cJSON_GetObjectItemCaseSensitive(doc, "champion_duration_s")) && cJSON_IsNumber(it)) rs->champ_duration = it->valuedouble;
-    if ((it = cJSON_GetObjectItemCaseSensitive(doc, "champion_fitness_in_generation")) && cJSON_IsNumber(it)) rs->champ_fitness_harness = it->valuedouble;
-    if ((it = cJSON_GetObjectItemCaseSensitive(doc, "champion_termination")) && cJSON_IsString(it))
-        snprintf(rs->champ_term, sizeof rs->champ_term, "%s", it->valuestring);
-    if ((it = cJSON_GetObjectItemCaseSensitive(doc, "morph")) && cJSON_IsString(it) && strcmp(it->valuestring, rs->morph) != 0) {
-        snprintf(msg, msg_size, "state.json was made for morphology '%s', not '%s'", it->valuestring, rs->morph);
+    ev = doc ? cJSON_GetObjectItemCaseSensitive(doc, "evolve") : NULL;
+    pj = strstr(text, "\n\"population\": ");
+    if (!doc || !cJSON_IsObject(ev) || !pj || !cJSON_GetObjectItemCaseSensitive(doc, "trial")) {
         cJSON_Delete(doc);
-        return NB_ERR_STATE;
+        nb_free(text);
+        return fail_msg(msg, msg_size, NB_ERR_SCHEMA, "not an evolve checkpoint (malformed, or no evolve/trial/population)", path);
     }
-    if ((it = cJSON_GetObjectItemCaseSensitive(doc, "champion"))) {
-        char *gj = cJSON_PrintUnformatted(it);
-        s = nb_genome_from_json(gj, &rs->champ, msg, msg_size);
-        free(gj);
+    s = nb_trial_config_from_json(text, tc, msg, msg_size);
+    if (s == NB_OK) {
+        char *end = strrchr(pj, '}');   /* the document's closing brace */
+        pj += strlen("\n\"population\": ");
+        *end = 0;
+        s = nb_pop_from_json(pj, pop, msg, msg_size);
+    }
+    if (s == NB_OK) {
+        if ((it = cJSON_GetObjectItemCaseSensitive(ev, "morph")) && cJSON_IsString(it))
+            snprintf(rs->morph, sizeof rs->morph, "%s", it->valuestring);
+        if ((it = cJSON_GetObjectItemCaseSensitive(ev, "seed")) && cJSON_IsString(it))
+            rs->seed = strtoull(it->valuestring, NULL, 10);
+        if ((it = cJSON_GetObjectItemCaseSensitive(ev, "command")) && cJSON_IsString(it))
+            snprintf(rs->command, sizeof rs->command, "%s", it->valuestring);
+        if (get_num(ev, "wall_time_s", &v)) rs->wall_s = v;
+        if (get_num(ev, "evaluations", &v)) rs->evaluations = (long)v;
+        if (get_num(ev, "champion_generation", &v)) rs->champ_gen = (int)v;
+        get_num(ev, "champion_distance_m", &rs->champ_distance);
+        get_num(ev, "champion_duration_s", &rs->champ_duration);
+        get_num(ev, "champion_fitness_in_generation", &rs->champ_fitness_harness);
+        if ((it = cJSON_GetObjectItemCaseSensitive(ev, "champion_termination")) && cJSON_IsString(it))
+            snprintf(rs->champ_term, sizeof rs->champ_term, "%s", it->valuestring);
+    } else if (s != NB_OK) {
+        char inner[400];
+        snprintf(inner, sizeof inner, "%s", msg);
+        fail_msg(msg, msg_size, s, inner, path);
     }
     cJSON_Delete(doc);
+    nb_free(text);
     return s;
 }
 
@@ -244,13 +296,19 @@ static nb_status load_state(const char *dir, run_state *rs, char *msg, size_t ms
  * drops the rows of generations after the checkpoint. */
 typedef struct { char **rows; int n, cap; } csv_rows;
 
-static void csv_push(csv_rows *c, const char *line)
+static int csv_push(csv_rows *c, const char *line)
 {
+    char *copy;
     if (c->n == c->cap) {
-        c->cap = c->cap ? 2 * c->cap : 256;
-        c->rows = realloc(c->rows, (size_t)c->cap * sizeof *c->rows);
+        int cap = c->cap ? 2 * c->cap : 256;
+        char **rows = realloc(c->rows, (size_t)cap * sizeof *rows);
+        if (!rows) return -1;
+        c->rows = rows;
+        c->cap = cap;
     }
-    c->rows[c->n++] = strdup(line);
+    if (!(copy = strdup(line))) return -1;
+    c->rows[c->n++] = copy;
+    return 0;
 }
 
 static void csv_load(const char *path, csv_rows *c, int below_gen)
@@ -295,10 +353,11 @@ int main(int argc, char **argv)
 {
     const char *config = "data/configs/paper.json", *morph_name = "female-p50", *out = NULL;
     int pop_size = 0, gens = 500, threads = (int)sysconf(_SC_NPROCESSORS_ONLN), resume = 0, quiet = 0;
-    int ckpt_every = 1, harness_gens = -1, i, gen;
-    double trial_seconds = 0;
+    int ckpt_every = 1, harness_gens = -1, i, gen, gens_run = 0;
+    int set_config = 0, set_morph = 0, set_seed = 0;   /* given on the command line */
+    double trial_seconds = 0, t_run0 = now_s(), gen_time_sum = 0;
     uint64_t seed = 1;
-    char msg[MSG] = "", outbuf[512], line[512];
+    char msg[MSG] = "", outbuf[512], line[512], cmd[2048];
     nb_neat_config ncfg;
     nb_trial_config tcfg;
     nb_morph morph;
@@ -307,25 +366,24 @@ int main(int argc, char **argv)
     run_state rs;
     csv_rows csv = {0};
     char *ckpt_path, *csv_path, *champ_path, *bestgen_path, *text = NULL;
-    double t_run0 = now_s(), gen_time_sum = 0;
-    int gens_run = 0;
     size_t cl = 0;
 
     memset(&rs, 0, sizeof rs);
+    rs.champ_gen = -1;
     for (i = 0; i < argc; i++) {
-        int w = snprintf(rs.command + cl, sizeof rs.command - cl, "%s%s", i ? " " : "", argv[i]);
-        if (w < 0 || (size_t)w >= sizeof rs.command - cl) break;
+        int w = snprintf(cmd + cl, sizeof cmd - cl, "%s%s", i ? " " : "", argv[i]);
+        if (w < 0 || (size_t)w >= sizeof cmd - cl) break;
         cl += (size_t)w;
     }
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
 #define NEEDV if (!v) { fprintf(stderr, "evolve: %s needs a value\n", a); return 2; } i++
-        if (!strcmp(a, "--config")) { NEEDV; config = v; }
-        else if (!strcmp(a, "--morph")) { NEEDV; morph_name = v; }
+        if (!strcmp(a, "--config")) { NEEDV; config = v; set_config = 1; }
+        else if (!strcmp(a, "--morph")) { NEEDV; morph_name = v; set_morph = 1; }
         else if (!strcmp(a, "--pop")) { NEEDV; pop_size = atoi(v); }
         else if (!strcmp(a, "--gens")) { NEEDV; gens = atoi(v); }
-        else if (!strcmp(a, "--seed")) { NEEDV; seed = strtoull(v, NULL, 10); }
+        else if (!strcmp(a, "--seed")) { NEEDV; seed = strtoull(v, NULL, 10); set_seed = 1; }
         else if (!strcmp(a, "--threads")) { NEEDV; threads = atoi(v); }
         else if (!strcmp(a, "--out")) { NEEDV; out = v; }
         else if (!strcmp(a, "--trial-seconds")) { NEEDV; trial_seconds = atof(v); }
@@ -338,54 +396,76 @@ int main(int argc, char **argv)
 #undef NEEDV
     }
     if (gens < 1 || threads < 1 || ckpt_every < 1) { fprintf(stderr, "evolve: --gens, --threads, --checkpoint-every must be >= 1\n"); return 2; }
-    if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); return 2; }
-    snprintf(rs.morph, sizeof rs.morph, "%s", morph_name);
-    rs.seed = seed;
-    if (!out) { snprintf(outbuf, sizeof outbuf, "runs/%s-s%llu", morph_name, (unsigned long long)seed); out = outbuf; }
+    if (!out) {
+        snprintf(outbuf, sizeof outbuf, "runs/%s-s%llu", morph_name, (unsigned long long)seed);
+        out = outbuf;
+    }
     if (mkdirs(out) != 0) { fprintf(stderr, "evolve: cannot create %s: %s\n", out, strerror(errno)); return 1; }
     ckpt_path = join(out, "checkpoint.json");
     csv_path = join(out, "stats.csv");
     champ_path = join(out, "champion.json");
     bestgen_path = join(out, "best_gen.json");
-
-    /* Config: the NEAT part and the trial part of one document. */
-    nb_neat_config_default(&ncfg);
-    ncfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
-    ncfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+    if (!ckpt_path || !csv_path || !champ_path || !bestgen_path) { fprintf(stderr, "evolve: out of memory\n"); return 1; }
     nb_trial_config_default(&tcfg);
-    if (nb_file_read(config, &text, NULL, msg, sizeof msg) != NB_OK ||
-        nb_neat_config_from_json(text, &ncfg, msg, sizeof msg) != NB_OK ||
-        nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
-        fprintf(stderr, "evolve: %s: %s\n", config, msg);
-        return 2;
-    }
-    nb_free(text);
-    if (pop_size > 0) ncfg.pop_size = pop_size;
-    if (trial_seconds > 0) tcfg.duration_s = trial_seconds;
-    if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
     rs.tcfg = &tcfg;
-    if (ncfg.num_inputs != NB_CONTROLLER_NUM_INPUTS || ncfg.num_outputs != NB_CONTROLLER_NUM_OUTPUTS) {
-        fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d and num_outputs %d\n", config,
-                NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS);
-        return 2;
-    }
-    if (nb_neat_config_validate(&ncfg, msg, sizeof msg) != NB_OK || nb_trial_config_validate(&tcfg, msg, sizeof msg) != NB_OK) {
-        fprintf(stderr, "evolve: %s\n", msg);
-        return 2;
-    }
 
-    if (resume && access(ckpt_path, R_OK) == 0) {
-        if (nb_pop_load(ckpt_path, &pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: resume: %s\n", msg); return 1; }
-        if (access(out, F_OK) == 0 && load_state(out, &rs, msg, sizeof msg) != NB_OK) {
-            fprintf(stderr, "evolve: resume: %s/state.json: %s\n", out, msg);
+    if (resume && access(ckpt_path, F_OK) == 0) {
+        /* Everything that decides the run comes from the checkpoint; flags may only repeat it. */
+        if (set_config || pop_size > 0 || trial_seconds > 0 || harness_gens >= 0) {
+            fprintf(stderr, "evolve: --resume continues %s with its own settings: drop --config, --pop, "
+                            "--trial-seconds and --harness-gens\n", ckpt_path);
+            return 2;
+        }
+        if (load_checkpoint(ckpt_path, &pop, &rs, &tcfg, msg, sizeof msg) != NB_OK) {
+            fprintf(stderr, "evolve: resume: %s\n", msg);
             return 1;
         }
+        if ((set_morph && strcmp(morph_name, rs.morph) != 0) || (set_seed && seed != rs.seed)) {
+            fprintf(stderr, "evolve: --resume: %s was made with --morph %s --seed %llu\n", ckpt_path, rs.morph,
+                    (unsigned long long)rs.seed);
+            return 2;
+        }
+        morph_name = rs.morph;
+        seed = rs.seed;
+        {   /* provenance: the run's first command, then each resume */
+            size_t n = strlen(rs.command);
+            snprintf(rs.command + n, sizeof rs.command - n, " ; resumed: %s", cmd);
+        }
         csv_load(csv_path, &csv, nb_pop_generation(pop));
+        if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); return 1; }
         if (!quiet) printf("resumed %s at generation %d (%.0f s of earlier wall time)\n", ckpt_path, nb_pop_generation(pop), rs.wall_s);
     } else {
+        snprintf(rs.command, sizeof rs.command, "%s", cmd);
+        snprintf(rs.morph, sizeof rs.morph, "%s", morph_name);
+        rs.seed = seed;
+        if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); return 2; }
+        /* Config: the NEAT part and the trial part of one document. */
+        nb_neat_config_default(&ncfg);
+        ncfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
+        ncfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+        if (nb_file_read(config, &text, NULL, msg, sizeof msg) != NB_OK ||
+            nb_neat_config_from_json(text, &ncfg, msg, sizeof msg) != NB_OK ||
+            nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
+            fprintf(stderr, "evolve: %s: %s\n", config, msg);
+            return 2;
+        }
+        nb_free(text);
+        if (pop_size > 0) ncfg.pop_size = pop_size;
+        if (trial_seconds > 0) tcfg.duration_s = trial_seconds;
+        if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
+        if (ncfg.num_inputs != NB_CONTROLLER_NUM_INPUTS || ncfg.num_outputs != NB_CONTROLLER_NUM_OUTPUTS) {
+            fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d and num_outputs %d\n", config,
+                    NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS);
+            return 2;
+        }
+        if (nb_neat_config_validate(&ncfg, msg, sizeof msg) != NB_OK || nb_trial_config_validate(&tcfg, msg, sizeof msg) != NB_OK) {
+            fprintf(stderr, "evolve: %s\n", msg);
+            return 2;
+        }
         if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); return 1; }
     }
     res = calloc((size_t)nb_pop_size(pop), sizeof *res);
+    if (!res) { fprintf(stderr, "evolve: out of memory\n"); return 1; }
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
     if (!quiet)
@@ -394,7 +474,7 @@ int main(int argc, char **argv)
                tcfg.duration_s, tcfg.harness_gens, out);
 
     for (gen = nb_pop_generation(pop); gen < gens && !g_stop; gen = nb_pop_generation(pop)) {
-        double t0 = now_s(), t1, hs = nb_harness_strength(gen, tcfg.harness_gens), sum = 0;
+        double t0 = now_s(), t1, t2, hs = nb_harness_strength(gen, tcfg.harness_gens), sum = 0, gsec, eps;
         int n = nb_pop_size(pop), best = 0;
         nb_trial_result ua;
         nb_pop_stats st;
@@ -403,7 +483,10 @@ int main(int argc, char **argv)
             return 1;
         }
         for (i = 0; i < n; i++) {
-            if (nb_pop_set_fitness(pop, i, res[i].fitness) != NB_OK) { fprintf(stderr, "evolve: bad fitness\n"); return 1; }
+            if (nb_pop_set_fitness(pop, i, res[i].fitness) != NB_OK) {
+                fprintf(stderr, "evolve: generation %d: individual %d: fitness %g refused\n", gen, i, res[i].fitness);
+                return 1;
+            }
             sum += res[i].fitness;
             if (res[i].fitness > res[best].fitness) best = i;
         }
@@ -419,48 +502,47 @@ int main(int argc, char **argv)
             ua = res[best];
         }
         t1 = now_s();
-        write_champion(bestgen_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), ua.distance_m,
-                       ua.duration_s, nb_termination_str(ua.termination), 0.0, res[best].fitness, msg, sizeof msg);
-        if (!rs.champ || ua.distance_m > rs.champ_distance) {
-            nb_genome_destroy(rs.champ);
-            nb_genome_clone(nb_pop_genome(pop, best), &rs.champ);
+        if (write_champion(bestgen_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), &ua,
+                           res[best].fitness, msg, sizeof msg) != NB_OK)
+            fprintf(stderr, "evolve: warning: %s: %s\n", bestgen_path, msg);
+        if (rs.champ_gen < 0 || ua.distance_m > rs.champ_distance) {
             rs.champ_gen = gen;
             rs.champ_distance = ua.distance_m;
             rs.champ_duration = ua.duration_s;
             rs.champ_fitness_harness = res[best].fitness;
             snprintf(rs.champ_term, sizeof rs.champ_term, "%s", nb_termination_str(ua.termination));
-            if (write_champion(champ_path, rs.champ, &rs, gen, rs.wall_s + (t1 - t_run0), ua.distance_m, ua.duration_s,
-                               rs.champ_term, 0.0, res[best].fitness, msg, sizeof msg) != NB_OK)
-                fprintf(stderr, "evolve: warning: %s: %s\n", champ_path, msg);
+            if (write_champion(champ_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), &ua,
+                               res[best].fitness, msg, sizeof msg) != NB_OK) {
+                fprintf(stderr, "evolve: %s: %s\n", champ_path, msg);
+                return 1;
+            }
         }
         /* A fading harness changes the fitness function every generation: scores are not comparable
          * with earlier generations', so they must not count as stagnation. */
         if (gen > 0 && hs != nb_harness_strength(gen - 1, tcfg.harness_gens)) nb_pop_reset_stagnation(pop);
         if (nb_pop_advance(pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: advance: %s\n", msg); return 1; }
-        nb_pop_stats_get(pop, &st);
-        {
-            double t2 = now_s(), gsec = t2 - t0, eps = n / (t1 - t0 > 1e-9 ? t1 - t0 : 1e-9);
-            double eta;
-            gen_time_sum += gsec;
-            gens_run++;
-            eta = gen_time_sum / gens_run * (gens - gen - 1);
-            snprintf(line, sizeof line, "%d,%.4f,%.4f,%.4f,%d,%.4f,%.2f,%.2f,%.3f,%.3f,%.1f,%.2f", gen, hs,
-                     res[best].fitness, sum / n, st.num_species, st.compat_threshold, st.mean_nodes, st.mean_conns,
-                     ua.distance_m, rs.champ_distance, eps, gsec);
-            csv_push(&csv, line);
-            csv_write(csv_path, &csv, msg, sizeof msg);
-            if (!quiet)
-                printf("gen %4d  h %.3f  best %7.3f  mean %6.3f  species %2d  unassisted %6.2f m  champion %6.2f m (g%d)  "
-                       "%.0f evals/s  %.1f s/gen  ETA %.0f min\n",
-                       gen, hs, res[best].fitness, sum / n, st.num_species, ua.distance_m, rs.champ_distance,
-                       rs.champ_gen, eps, gsec, eta / 60.0);
-            fflush(stdout);
-        }
+        if (nb_pop_stats_get(pop, &st) != NB_OK) memset(&st, 0, sizeof st);
+        t2 = now_s();
+        gsec = t2 - t0;
+        eps = n / (t1 - t0 > 1e-9 ? t1 - t0 : 1e-9);
+        gen_time_sum += gsec;
+        gens_run++;
+        snprintf(line, sizeof line, "%d,%.4f,%.4f,%.4f,%d,%.4f,%.2f,%.2f,%.3f,%.3f,%.1f,%.2f", gen, hs,
+                 res[best].fitness, sum / n, st.num_species, st.compat_threshold, st.mean_nodes, st.mean_conns,
+                 ua.distance_m, rs.champ_distance, eps, gsec);
+        if (csv_push(&csv, line) != 0 || csv_write(csv_path, &csv, msg, sizeof msg) != NB_OK)
+            fprintf(stderr, "evolve: warning: %s not written: %s\n", csv_path, msg);
+        if (!quiet)
+            printf("gen %4d  h %.3f  best %7.3f  mean %6.3f  species %2d  unassisted %6.2f m  champion %6.2f m (g%d)  "
+                   "%.0f evals/s  %.1f s/gen  ETA %.0f min\n",
+                   gen, hs, res[best].fitness, sum / n, st.num_species, ua.distance_m, rs.champ_distance,
+                   rs.champ_gen, eps, gsec, gen_time_sum / gens_run * (gens - gen - 1) / 60.0);
+        fflush(stdout);
         if ((nb_pop_generation(pop) % ckpt_every) == 0 || nb_pop_generation(pop) >= gens || g_stop) {
             rs.wall_s += now_s() - t_run0;
             t_run0 = now_s();
-            if (nb_pop_save(pop, ckpt_path, msg, sizeof msg) != NB_OK || save_state(out, &rs, msg, sizeof msg) != NB_OK)
-                fprintf(stderr, "evolve: warning: checkpoint: %s\n", msg);
+            if (save_checkpoint(ckpt_path, pop, &rs, msg, sizeof msg) != NB_OK)
+                fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", msg);
         }
     }
     if (!quiet) printf("evolve: stopped at generation %d; champion %.2f m unassisted (generation %d) in %s\n",
@@ -468,7 +550,6 @@ int main(int argc, char **argv)
     for (i = 0; i < csv.n; i++) free(csv.rows[i]);
     free(csv.rows);
     free(res);
-    nb_genome_destroy(rs.champ);
     nb_pop_destroy(pop);
     free(ckpt_path); free(csv_path); free(champ_path); free(bestgen_path);
     return 0;

@@ -8,6 +8,7 @@
 #include <cJSON.h>
 #include "neatbiped/neatbiped.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -132,10 +133,22 @@ int main(int argc, char **argv)
     }
     nb_trial_result_get(t, &r);
     if (cf && fclose(cf) != 0) { perror(csv); return 1; }
-    if (json)
-        printf("{\"genome\":\"%s\",\"morph\":\"%s\",\"harness\":%g,\"distance_m\":%.4f,\"duration_s\":%.3f,"
-               "\"termination\":\"%s\",\"fitness\":%.6f,\"ticks\":%d}\n",
-               path, morph_name, harness, r.distance_m, r.duration_s, nb_termination_str(r.termination), r.fitness, r.ticks);
+    if (json) {
+        cJSON *o = cJSON_CreateObject();
+        char *line;
+        cJSON_AddStringToObject(o, "genome", path);
+        cJSON_AddStringToObject(o, "morph", morph_name);
+        cJSON_AddNumberToObject(o, "harness", harness);
+        cJSON_AddNumberToObject(o, "distance_m", floor(r.distance_m * 1e4 + 0.5) / 1e4);
+        cJSON_AddNumberToObject(o, "duration_s", floor(r.duration_s * 1e3 + 0.5) / 1e3);
+        cJSON_AddStringToObject(o, "termination", nb_termination_str(r.termination));
+        cJSON_AddNumberToObject(o, "fitness", floor(r.fitness * 1e6 + 0.5) / 1e6);
+        cJSON_AddNumberToObject(o, "ticks", r.ticks);
+        line = cJSON_PrintUnformatted(o);
+        if (line) puts(line);
+        free(line);
+        cJSON_Delete(o);
+    }
     else
         printf("%s on %s (harness %g): walked %.2f m in %.2f s, ended: %s\n", path, morph_name, harness, r.distance_m,
                r.duration_s, nb_termination_str(r.termination));

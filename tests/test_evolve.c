@@ -67,7 +67,11 @@ START_TEST(test_threads_and_resume_identical)
     ck_assert_int_eq(sh(EVOLVE "--gens 4 --threads 1 --out build/test-evolve/t1%s%s", NULL, NULL), 0);
     ck_assert_int_eq(sh(EVOLVE "--gens 4 --threads 2 --out build/test-evolve/t2%s%s", NULL, NULL), 0);
     ck_assert_int_eq(sh(EVOLVE "--gens 2 --threads 2 --out build/test-evolve/r%s%s", NULL, NULL), 0);
-    ck_assert_int_eq(sh(EVOLVE "--gens 4 --threads 2 --resume --out build/test-evolve/r%s%s", NULL, NULL), 0);
+    /* the resume repeats none of the settings: they come from the checkpoint */
+    ck_assert_int_ne(sh("%s/evolve --gens 4 --resume --seed 6 --out build/test-evolve/r --quiet%s%s 2>/dev/null", NULL, NULL), 0);
+    ck_assert_int_ne(sh("%s/evolve --gens 4 --resume --trial-seconds 3 --out build/test-evolve/r --quiet%s%s 2>/dev/null",
+                        NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/evolve --gens 4 --threads 2 --resume --out build/test-evolve/r --quiet%s%s", NULL, NULL), 0);
     a = stats_no_timing("build/test-evolve/t1");
     b = stats_no_timing("build/test-evolve/t2");
     c = stats_no_timing("build/test-evolve/r");

@@ -225,6 +225,37 @@ START_TEST(test_trial_harness_supports)
 }
 END_TEST
 
+/* A limp body (no joint torque) falls: the trial says so, ends early, and keeps the fitness of the
+ * step before the fall, which is k_d * max(distance then, eps) >= k_d * eps. */
+START_TEST(test_trial_fall_keeps_previous_fitness)
+{
+    nb_genome *g = controller_genome(9);
+    nb_morph m;
+    nb_trial_config tc = short_trial(5.0);
+    nb_trial *t = NULL;
+    nb_trial_result r, before;
+    int done = 0;
+    char msg[256];
+    tc.biped.torque_scale = 0.0;
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
+    memset(&before, 0, sizeof before);
+    while (!done) {
+        nb_trial_result_get(t, &before);
+        ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+    }
+    nb_trial_result_get(t, &r);
+    ck_assert_int_eq(r.termination, NB_TERM_FELL);
+    ck_assert(r.duration_s < 3.0);
+    ck_assert(r.fitness >= tc.k_d * tc.epsilon);
+    ck_assert_double_eq(r.fitness, tc.k_d * (r.distance_m > tc.epsilon ? r.distance_m : tc.epsilon));
+    /* the fall happened within the last tick, after the fitness of the step before it was kept */
+    ck_assert(r.duration_s > before.duration_s);
+    nb_trial_destroy(t);
+    nb_genome_destroy(g);
+}
+END_TEST
+
 typedef struct { const nb_genome *g; nb_morph m; nb_trial_config tc; nb_trial_result r; } job;
 static void *run_job(void *p)
 {
@@ -272,6 +303,12 @@ START_TEST(test_trial_config_json)
     ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"duration_s\":", &c, msg, sizeof msg), NB_ERR_PARSE);
     /* failures leave the config as it was */
     ck_assert_double_eq(c.duration_s, 20);
+    c.biped.limit_erp = 0.65;
+    c.biped.max_servo_speed = 7.5;
+    c.biped.torque_scale = 0.9;
+    c.biped.harness_vertical = 300;
+    c.k_d = 2.5;
+    c.harness_gens = 120;
     ck_assert_int_eq(nb_trial_config_to_json(&c, &js, msg, sizeof msg), NB_OK);
     {
         nb_trial_config d;
@@ -296,8 +333,13 @@ START_TEST(test_trial_bad_args)
     ck_assert_int_eq(nb_trial_create(g, &m, &tc, 1.5, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_trial_create(g, &m, &tc, NAN, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
     tc.duration_s = -1;
-    ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_ERR_SCHEMA);
+    ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_ptr_null(t);
+    ck_assert_ptr_nonnull(strstr(msg, "duration_s"));
+    tc = short_trial(1.0);
+    tc.control_period_s = 0.0705;   /* not a whole number of physics steps */
+    ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "whole number"));
     nb_genome_destroy(g);
 }
 END_TEST
@@ -313,6 +355,7 @@ static Suite *suite(void)
     tcase_add_test(c, test_controller_bad_input);
     tcase_add_test(t, test_trial_ends_and_is_deterministic);
     tcase_add_test(t, test_trial_harness_supports);
+    tcase_add_test(t, test_trial_fall_keeps_previous_fitness);
     tcase_add_test(t, test_trial_threads_identical);
     tcase_add_test(t, test_trial_config_json);
     tcase_add_test(t, test_trial_bad_args);

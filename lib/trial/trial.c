@@ -36,7 +36,7 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
     int n;
     if (!cfg) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: NULL");
 #define NB_CHECK(cond, field, val) \
-    if (!(cond)) return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial config: field '%s' out of range: %g", field, (double)(val))
+    if (!(cond)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field '%s' out of range: %g", field, (double)(val))
     NB_CHECK(isfinite(cfg->duration_s) && cfg->duration_s > 0 && cfg->duration_s <= 3600, "duration_s", cfg->duration_s);
     NB_CHECK(isfinite(cfg->control_period_s) && cfg->control_period_s > 0 && cfg->control_period_s <= 1,
              "control_period_s", cfg->control_period_s);
@@ -48,6 +48,11 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
     NB_CHECK(isfinite(cfg->biped.dt) && cfg->biped.dt > 0 && cfg->biped.dt <= 0.02, "biped.dt", cfg->biped.dt);
     n = steps_per_tick(cfg);
     NB_CHECK(n >= 1, "control_period_s", cfg->control_period_s);
+    /* the controller runs every n physics steps: the period must be a whole number of steps */
+    if (fabs(n * cfg->biped.dt - cfg->control_period_s) > 1e-9 * cfg->control_period_s)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
+                       "trial config: control_period_s %g is not a whole number of physics steps of %g s",
+                       cfg->control_period_s, cfg->biped.dt);
 #undef NB_CHECK
     return NB_OK;
 }
@@ -113,12 +118,14 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
                 {"linear_damping", &tmp.biped.linear_damping, NULL},
                 {"angular_damping", &tmp.biped.angular_damping, NULL},
                 {"max_servo_speed", &tmp.biped.max_servo_speed, NULL},
+                {"limit_erp", &tmp.biped.limit_erp, NULL},
             };
             s = read_fields(bp, "trial.biped", g, sizeof g / sizeof g[0], msg, msg_size);
         }
     }
     cJSON_Delete(doc);
-    if (s == NB_OK) s = nb_trial_config_validate(&tmp, msg, msg_size);
+    if (s == NB_OK && nb_trial_config_validate(&tmp, msg, msg_size) != NB_OK)
+        s = NB_ERR_SCHEMA;   /* a document's field out of range */
     if (s == NB_OK) *cfg = tmp;
     return s;
 }
@@ -132,11 +139,13 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
         "{\"duration_s\":%.17g,\"control_period_s\":%.17g,\"k_d\":%.17g,\"epsilon\":%.17g,\"fall_fraction\":%.17g,"
         "\"harness_gens\":%d,\"biped\":{\"dt\":%.17g,\"solver_iterations\":%d,\"friction\":%.17g,\"pd_gain\":%.17g,"
         "\"harness_lateral\":%.17g,\"harness_vertical\":%.17g,\"harness_torsional\":%.17g,"
-        "\"torque_scale\":%.17g,\"linear_damping\":%.17g,\"angular_damping\":%.17g,\"max_servo_speed\":%.17g}}",
+        "\"torque_scale\":%.17g,\"linear_damping\":%.17g,\"angular_damping\":%.17g,\"max_servo_speed\":%.17g,"
+        "\"limit_erp\":%.17g}}",
         cfg->duration_s, cfg->control_period_s, cfg->k_d, cfg->epsilon, cfg->fall_fraction, cfg->harness_gens,
         cfg->biped.dt, cfg->biped.solver_iterations, cfg->biped.friction, cfg->biped.pd_gain,
         cfg->biped.harness_lateral, cfg->biped.harness_vertical, cfg->biped.harness_torsional,
-        cfg->biped.torque_scale, cfg->biped.linear_damping, cfg->biped.angular_damping, cfg->biped.max_servo_speed);
+        cfg->biped.torque_scale, cfg->biped.linear_damping, cfg->biped.angular_damping, cfg->biped.max_servo_speed,
+        cfg->biped.limit_erp);
     *json = (char *)malloc(n + 1);
     if (!*json) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_config_to_json: out of memory");
     memcpy(*json, buf, n + 1);
