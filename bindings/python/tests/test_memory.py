@@ -8,6 +8,13 @@ import numpy as np
 import neatbiped as nb
 
 
+def under_asan():
+    """True when the extension runs under AddressSanitizer (make py-asan-test): its quarantine keeps
+    freed memory, so RSS is no measure there (the live-object counts still are)."""
+    with open("/proc/self/maps") as f:
+        return "libasan" in f.read()
+
+
 def rss_bytes():
     with open("/proc/self/statm") as f:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
@@ -50,7 +57,7 @@ def test_no_growth_over_10000_loops(biped_config):
     grown = rss_bytes() - before
     assert nb.live_objects() == base
     # a leak of a single genome (~2 kB) per loop would be ~20 MB
-    assert grown < 2 * 1024 * 1024, "RSS grew by %d bytes over 10,000 loops" % grown
+    assert under_asan() or grown < 2 * 1024 * 1024, "RSS grew by %d bytes over 10,000 loops" % grown
 
 
 def test_freed_exactly_once(biped_config):
@@ -147,4 +154,4 @@ def test_motif_objects_do_not_leak():
     gc.collect()
     grown = rss_bytes() - before
     assert nb.live_objects() == base
-    assert grown < 2 * 1024 * 1024, "RSS grew by %d bytes over 3,000 loops" % grown
+    assert under_asan() or grown < 2 * 1024 * 1024, "RSS grew by %d bytes over 3,000 loops" % grown
