@@ -27,13 +27,15 @@ ifeq ($(SAN),1)
 endif
 
 WARN    := -Wall -Wextra
+# Results must be the same bits on every build: no fused multiply-add contraction, whatever the dialect.
+FPFLAGS := -ffp-contract=off
 CFLAGS  ?=
 CXXFLAGS ?=
-ALL_CFLAGS   := -std=c99 -pedantic $(WARN) $(OPT) -g -fPIC -fvisibility=hidden -D_POSIX_C_SOURCE=200809L \
+ALL_CFLAGS   := -std=c99 -pedantic $(WARN) $(FPFLAGS) $(OPT) -g -fPIC -fvisibility=hidden -D_POSIX_C_SOURCE=200809L \
                 -Iinclude -Ilib/common -I$(BUILD)/gen $(DEP_CFLAGS) $(SANFLAGS) $(CFLAGS)
-ALL_CXXFLAGS := -std=c++11 $(WARN) $(OPT) -g -fPIC -fvisibility=hidden -Iinclude -Ilib/common -I$(BUILD)/gen \
+ALL_CXXFLAGS := -std=c++11 $(WARN) $(FPFLAGS) $(OPT) -g -fPIC -fvisibility=hidden -Iinclude -Ilib/common -I$(BUILD)/gen \
                 $(BULLET_CFLAGS) $(DEP_CFLAGS) $(SANFLAGS) $(CXXFLAGS)
-PROG_CFLAGS  := -std=c99 -pedantic $(WARN) $(OPT) -g -D_POSIX_C_SOURCE=200809L -Iinclude -Ilib/common $(DEP_CFLAGS) $(SANFLAGS) $(CFLAGS)
+PROG_CFLAGS  := -std=c99 -pedantic $(WARN) $(FPFLAGS) $(OPT) -g -D_POSIX_C_SOURCE=200809L -Iinclude -Ilib/common $(DEP_CFLAGS) $(SANFLAGS) $(CFLAGS)
 LDFLAGS ?=
 
 LIB_C   := $(sort $(wildcard lib/*/*.c))

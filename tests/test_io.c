@@ -2,6 +2,7 @@
  * and a message naming the problem), every truncation, atomic files, checkpoints that neither
  * perturb nor diverge, out-of-memory. */
 #include <check.h>
+#include <cJSON.h>
 #include <locale.h>
 #include <math.h>
 #include <stdio.h>
@@ -435,6 +436,32 @@ START_TEST(test_checkpoint_bad_input)
     free(k);
     ck_assert_int_eq(nb_pop_from_json(NULL, &q, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_pop_load(tpath("missing-ck.json"), &q, msg, sizeof msg), NB_ERR_IO);
+    {
+        /* a species that no individual belongs to is refused (nb_pop_advance would read past it) */
+        nb_neat_config c2 = small_cfg(40);
+        nb_pop *p2 = NULL;
+        char *j2, *k2;
+        cJSON *doc, *so, *sp, *it;
+        int first;
+        c2.compat_threshold = 0.01;
+        ck_assert_int_eq(nb_pop_create(&c2, 5, &p2, NULL, 0), NB_OK);
+        gens(p2, 1);
+        j2 = pop_text(p2);
+        doc = cJSON_Parse(j2);
+        sp = cJSON_GetObjectItemCaseSensitive(doc, "species");
+        ck_assert_int_ge(cJSON_GetArraySize(sp), 2);
+        first = cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(sp, 0), "id")->valueint;
+        so = cJSON_GetObjectItemCaseSensitive(doc, "species_of");
+        cJSON_ArrayForEach(it, so) cJSON_SetNumberValue(it, first);
+        k2 = cJSON_PrintUnformatted(doc);
+        ck_assert_int_eq(nb_pop_from_json(k2, &q, msg, sizeof msg), NB_ERR_SCHEMA);
+        ck_assert_ptr_nonnull(strstr(msg, "no member"));
+        ck_assert_ptr_null(q);
+        free(k2);
+        cJSON_Delete(doc);
+        nb_free(j2);
+        nb_pop_destroy(p2);
+    }
     nb_free(j);
     nb_pop_destroy(p);
 }

@@ -44,7 +44,7 @@ typedef struct nb_neat_config {
     int    new_species_bonus_gens; ///< "first few generations"
     int    elitism;                ///< champions copied unchanged per species (species above a size)
     double survival_fraction;      ///< share of each species allowed to reproduce
-    int    stagnation_gens;        ///< a species not improving this long stops reproducing (best kept)
+    int    stagnation_gens;        ///< a species not improving this long gets no offspring, unless it holds the generation's best
     double weight_perturb_prob;    ///< per-gene chance of an N(0, sigma^2) perturbation (when not replaced)
     double weight_new_gene_fraction; ///< the newest this share of genes (by marker) count as "new" (Stanley: 0.2)
     int    elitism_min_size;       ///< elitism applies to species with at least this many members

@@ -661,12 +661,15 @@ uint64_t nb_biped_state_hash(const nb_biped *b)
             for (int c = 0; c < 3; c++) v[n++] = t.getBasis()[r][c];
         for (int i = 0; i < 3; i++) v[n++] = rb->getLinearVelocity()[i];
         for (int i = 0; i < 3; i++) v[n++] = rb->getAngularVelocity()[i];
-        v[n++] = b->angle[s];
         v[n++] = b->time;
         v[n++] = (double)b->contact[0] + 2.0 * b->contact[1];
+        v[n++] = 0.0;
         const unsigned char *p = reinterpret_cast<const unsigned char *>(v);
         for (size_t i = 0; i < sizeof v; i++) { h ^= p[i]; h *= 1099511628211ULL; }
     }
+    /* every joint angle (the measured state the sensors read), not just the first eight */
+    const unsigned char *pa = reinterpret_cast<const unsigned char *>(b->angle);
+    for (size_t i = 0; i < sizeof(double) * NB_DOF_COUNT; i++) { h ^= pa[i]; h *= 1099511628211ULL; }
     return h;
 }
 

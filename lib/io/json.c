@@ -1027,6 +1027,16 @@ static nb_status pop_from_tree(const ctx *c, const cJSON *o, nb_pop **out)
         p->species_of[i] = (int)x->valuedouble;
         i++;
     }
+    /* every listed species must have a member: nb_pop_advance reads each species' best member */
+    for (i = 0; i < p->num_species; i++) {
+        int j, used = 0;
+        for (j = 0; j < n && !used; j++)
+            used = p->species_of[j] == p->species[i].id;
+        if (!used) {
+            s = cfail(c, NB_ERR_SCHEMA, "", "species[%d] (id %d) has no member in species_of", i, p->species[i].id);
+            goto fail;
+        }
+    }
     x = member(o, "best");
     if (x && !cJSON_IsNull(x)) {
         if ((s = genome_from_tree(c, x, "best", &p->best)) || (s = genome_matches(c, p->best, p, "best")) ||
