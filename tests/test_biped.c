@@ -363,8 +363,10 @@ START_TEST(deterministic_threads)
 }
 END_TEST
 
-/* nb_biped_step allocates nothing once Bullet's arrays have settled (steps 100..1100), counting both
- * the library's own malloc calls (--wrap) and Bullet's btAlignedAlloc calls (custom hook). */
+/* nb_biped_step allocates nothing after the first control tick (steps 17..2017), counting both the
+ * library's own malloc calls (--wrap) and Bullet's btAlignedAlloc calls (custom hook); the second
+ * half runs without the harness and with full-range targets, so the body falls and touches the
+ * ground with new segments (new contacts must not grow Bullet's solver arrays either). */
 START_TEST(step_no_alloc)
 {
     nb_biped *b;
@@ -375,16 +377,18 @@ START_TEST(step_no_alloc)
     b = make("male-p50", NULL);
     nb_rng_seed(&r, 3, 0);
     nb_biped_set_harness(b, 0.8);
-    for (i = 0; i < 100; i++) step_ok(b);
+    for (i = 0; i < 17; i++) step_ok(b);
     a0 = nb_test_alloc_count();
     b0 = nb_biped_test_bullet_allocs();
     /* no ck_assert inside the loop: Check's own bookkeeping allocates */
-    for (i = 0; i < 1000 && bad == NB_OK; i++) {
+    for (i = 0; i < 2000 && bad == NB_OK; i++) {
         nb_biped_sensors s;
+        if (i == 1000) nb_biped_set_harness(b, 0.0);
         if (i % 17 == 0) {
             double u[NB_CTRL_COUNT];
             int k;
-            for (k = 0; k < NB_CTRL_COUNT; k++) u[k] = 0.3 + 0.4 * nb_rng_uniform(&r);
+            for (k = 0; k < NB_CTRL_COUNT; k++)
+                u[k] = i < 1000 ? 0.3 + 0.4 * nb_rng_uniform(&r) : nb_rng_uniform(&r);
             nb_biped_set_targets(b, u);
         }
         bad = nb_biped_step(b, NULL, 0);
@@ -394,7 +398,7 @@ START_TEST(step_no_alloc)
     a0 = nb_test_alloc_count() - a0;
     b0 = nb_biped_test_bullet_allocs() - b0;
     ck_assert_int_eq(bad, NB_OK);
-    ck_assert_msg(a0 == 0 && b0 == 0, "%ld allocations (%ld by Bullet) in 1000 steps", a0, b0);
+    ck_assert_msg(a0 == 0 && b0 == 0, "%ld allocations (%ld by Bullet) in 2000 steps", a0, b0);
     ck_assert_int_gt(nb_biped_test_bullet_allocs(), 0); /* the hook does count */
     nb_biped_destroy(b);
 }

@@ -4,6 +4,7 @@
  * Run from the repository root (the Makefile does; NB_BIN names the programs' folder). */
 #include "neatbiped/neatbiped.h"
 #include "support/alloc_count.h"
+#include "../lib/biped/biped_test.h"
 
 #include <check.h>
 #include <cjson/cJSON.h>
@@ -143,7 +144,7 @@ START_TEST(test_control_loop_does_not_allocate)
     nb_biped_sensors s;
     double tg[NB_CTRL_COUNT];
     char msg[256];
-    long before;
+    long before, bt_before;
     int t, k, bad = 0, ticks = 0;
     ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_controller_scales_for(&m, &sc, msg, sizeof msg), NB_OK);
@@ -151,8 +152,12 @@ START_TEST(test_control_loop_does_not_allocate)
     ck_assert_uint_le(nb_controller_state_size(c), sizeof mem.b);
     ck_assert_int_eq(nb_controller_state_init(c, &sc, mem.b, sizeof mem.b, &st, msg, sizeof msg), NB_OK);
     nb_biped_config_default(&bc);
+    nb_biped_test_count_bullet_allocs();   /* Bullet lives in shared libraries: count its allocations too */
     ck_assert_msg(nb_biped_create(&m, &bc, &b, msg, sizeof msg) == NB_OK, "%s", msg);
+    /* Bullet sizes its solver pools during a new world's first steps: the first tick may allocate */
+    for (k = 0; k < 17; k++) ck_assert_int_eq(nb_biped_step(b, NULL, 0), NB_OK);
     before = nb_test_alloc_count();
+    bt_before = nb_biped_test_bullet_allocs();
     for (t = 0; t < 40; t++) {
         bad += nb_biped_sensors_get(b, &s) != NB_OK;
         bad += nb_controller_step(st, &s, tg) != NB_OK;
@@ -162,7 +167,11 @@ START_TEST(test_control_loop_does_not_allocate)
         if (k < 17) break;
         ticks++;
     }
-    ck_assert_int_eq(nb_test_alloc_count() - before, 0);
+    /* read both counters before any Check assertion: Check itself allocates when it records one */
+    before = nb_test_alloc_count() - before;
+    bt_before = nb_biped_test_bullet_allocs() - bt_before;
+    ck_assert_int_eq(before, 0);
+    ck_assert_int_eq(bt_before, 0);
     ck_assert_int_eq(bad, 0);
     ck_assert_int_gt(ticks, 5);
     nb_biped_destroy(b);

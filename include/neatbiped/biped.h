@@ -119,7 +119,9 @@ NB_API nb_status nb_biped_dof_targets(const nb_biped *b, double out[NB_DOF_COUNT
 NB_API nb_status nb_biped_set_harness(nb_biped *b, double hs);
 /// Advances one physics step of cfg.dt. Returns NB_ERR_UNSTABLE (with a message) when the
 /// simulation diverged (NaN, runaway speeds, joints pulled apart or far outside their ranges);
-/// the biped must then be destroyed. Never allocates.
+/// the biped must then be destroyed. Allocates nothing once Bullet has sized its solver pools,
+/// which it does during the first few steps of a new biped (about 40 small allocations in steps
+/// 0-5); from the first control tick on (17 steps) no step allocates (tests/test_biped, test_embed).
 NB_API nb_status nb_biped_step(nb_biped *b, char *msg, size_t msg_size);
 
 /// The paper's sensors.

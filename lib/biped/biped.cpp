@@ -76,6 +76,29 @@ bool finite3(const btVector3 &v)
     return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }
 
+/* Bullet's sequential-impulse solver grows its working arrays the first time a step needs more
+ * rows (more contact points when a body falls, a new pair touching): an allocation inside a step.
+ * Reserving capacity up front changes no result (only the arrays' capacity) and keeps every step
+ * allocation-free. 8 bodies, 7 joints (<= 6 rows each), at most ~16 manifolds of 4 points with 2
+ * friction directions: 512 of each is ample. */
+class NbSolver : public btSequentialImpulseConstraintSolver {
+public:
+    NbSolver()
+    {
+        const int n = 512;
+        m_tmpSolverBodyPool.reserve(n);
+        m_tmpSolverContactConstraintPool.reserve(n);
+        m_tmpSolverNonContactConstraintPool.reserve(n);
+        m_tmpSolverContactFrictionConstraintPool.reserve(n);
+        m_tmpSolverContactRollingFrictionConstraintPool.reserve(n);
+        m_orderTmpConstraintPool.reserve(n);
+        m_orderNonContactConstraintPool.reserve(n);
+        m_orderFrictionConstraintPool.reserve(n);
+        m_tmpConstraintSizesPool.reserve(n);
+        m_kinematicBodyUniqueIdToSolverBodyTable.reserve(n);
+    }
+};
+
 }  // namespace
 
 struct nb_biped {
@@ -302,7 +325,7 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
     b->ccfg = new btDefaultCollisionConfiguration(ci);
     b->disp = new btCollisionDispatcher(b->ccfg);
     b->bp = new btDbvtBroadphase();
-    b->solver = new btSequentialImpulseConstraintSolver();
+    b->solver = new NbSolver();
     b->world = new btDiscreteDynamicsWorld(b->disp, b->bp, b->solver, b->ccfg);
     b->world->setGravity(btVector3(0, 0, -kG));
     btContactSolverInfo &si = b->world->getSolverInfo();
