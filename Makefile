@@ -127,9 +127,11 @@ py-test:
 python:
 	@$(MAKE) --no-print-directory -f bindings/python/python.mk python BUILD=$(BUILD)
 
-# The whole C suite under AddressSanitizer and UBSan, in its own build folder.
+# The whole C suite under AddressSanitizer and UBSan, in its own build folder, then the Python
+# suite with the extension and the library built the same way.
 asan-test:
 	$(MAKE) --no-print-directory BUILD=build-asan SAN=1 check-test
+	@if [ -f bindings/python/pyproject.toml ]; then $(MAKE) --no-print-directory -f bindings/python/python.mk py-asan-test BUILD=build-asan; fi
 
 bench: all bench-progs
 	bash bench/run.sh $(BUILD)
