@@ -132,43 +132,40 @@ static nb_status fail_msg(char *msg, size_t msg_size, nb_status s, const char *w
     return s;
 }
 
-/* cJSON prints doubles with 15 significant digits where it judges them close enough, so a genome
- * or a population must not pass through cJSON's printer: the library's own JSON (which round-trips
- * every double exactly) is spliced in verbatim as the last member of the document. */
-static char *splice(cJSON *head, int formatted, const char *key, const char *raw)
+/* cJSON prints doubles with 15 significant digits where it judges them close enough, so a genome,
+ * a population or the trial settings (dt = 0.07/17 must read back to the same bits) must not pass
+ * through cJSON's printer: the library's own JSON, which round-trips every double exactly, is
+ * spliced in verbatim as the last members of the document. */
+static char *splice(cJSON *head, int formatted, int n, const char *const *keys, const char *const *raws)
 {
     char *h = formatted ? cJSON_Print(head) : cJSON_PrintUnformatted(head), *out;
-    size_t hn, rn = strlen(raw), kn = strlen(key);
+    size_t hn, len;
+    int k, empty;
     if (!h) return NULL;
     hn = strlen(h);
     while (hn > 0 && h[hn - 1] != '}') hn--;      /* drop the closing brace */
     if (hn == 0) { free(h); return NULL; }
     hn--;
-    out = malloc(hn + kn + rn + 16);
+    while (hn > 0 && (h[hn - 1] == '\n' || h[hn - 1] == '\t' || h[hn - 1] == ' ')) hn--;
+    empty = hn > 0 && h[hn - 1] == '{';
+    len = hn + 8;
+    for (k = 0; k < n; k++) len += strlen(keys[k]) + strlen(raws[k]) + 8;
+    out = malloc(len);
     if (out) {
-        int empty = hn > 0 && h[hn - 1] == '{';
-        while (hn > 0 && (h[hn - 1] == '\n' || h[hn - 1] == '\t' || h[hn - 1] == ' ')) hn--;
-        sprintf(out, "%.*s%s\n\"%s\": %s}\n", (int)hn, h, empty ? "" : ",", key, raw);
+        size_t off = (size_t)sprintf(out, "%.*s", (int)hn, h);
+        for (k = 0; k < n; k++)
+            off += (size_t)sprintf(out + off, "%s\n\"%s\": %s", (empty && k == 0) ? "" : ",", keys[k], raws[k]);
+        sprintf(out + off, "}\n");
     }
     free(h);
     return out;
-}
-
-static cJSON *trial_json(const nb_trial_config *tc)
-{
-    char *tj = NULL;
-    cJSON *t;
-    if (nb_trial_config_to_json(tc, &tj, NULL, 0) != NB_OK) return NULL;
-    t = cJSON_Parse(tj);
-    nb_free(tj);
-    return t;
 }
 
 /* Champion file: the genome with what produced it. */
 static nb_status write_champion(const char *path, const nb_genome *g, const run_state *rs, int gen, double wall,
                                 const nb_trial_result *r, double fit_h, char *msg, size_t msg_size)
 {
-    char *gj = NULL, *text;
+    char *gj = NULL, *tj = NULL, *text;
     cJSON *doc, *prov, *res;
     char seed[32];
     nb_status s = nb_genome_to_json(g, &gj, msg, msg_size);
@@ -191,10 +188,20 @@ static nb_status write_champion(const char *path, const nb_genome *g, const run_
     cJSON_AddStringToObject(res, "termination", nb_termination_str(r->termination));
     cJSON_AddNumberToObject(res, "harness", 0);
     cJSON_AddNumberToObject(res, "fitness_in_generation", fit_h);
-    if (rs->tcfg) cJSON_AddItemToObject(doc, "trial", trial_json(rs->tcfg));  /* replay repeats this trial */
-    text = splice(doc, 1, "genome", gj);
+    if ((s = nb_trial_config_to_json(rs->tcfg, &tj, msg, msg_size)) != NB_OK) {
+        cJSON_Delete(doc);
+        nb_free(gj);
+        return s;
+    }
+    {   /* "trial": replay repeats exactly this trial */
+        const char *keys[2] = {"trial", "genome"}, *raws[2];
+        raws[0] = tj;
+        raws[1] = gj;
+        text = splice(doc, 1, 2, keys, raws);
+    }
     cJSON_Delete(doc);
     nb_free(gj);
+    nb_free(tj);
     if (!text) return fail_msg(msg, msg_size, NB_ERR_NOMEM, "out of memory", path);
     s = nb_file_write_atomic(path, text, strlen(text), msg, msg_size);
     free(text);
@@ -206,7 +213,7 @@ static nb_status write_champion(const char *path, const nb_genome *g, const run_
 static nb_status save_checkpoint(const char *path, const nb_pop *pop, const run_state *rs, char *msg, size_t msg_size)
 {
     cJSON *doc = cJSON_CreateObject(), *ev;
-    char seed[32], *pj = NULL, *text;
+    char seed[32], *pj = NULL, *tj = NULL, *text;
     nb_status s;
     cJSON_AddStringToObject(doc, "schema", "neatbiped.evolve_checkpoint");
     cJSON_AddNumberToObject(doc, "version", 1);
@@ -222,11 +229,20 @@ static nb_status save_checkpoint(const char *path, const nb_pop *pop, const run_
     cJSON_AddNumberToObject(ev, "champion_duration_s", rs->champ_duration);
     cJSON_AddNumberToObject(ev, "champion_fitness_in_generation", rs->champ_fitness_harness);
     cJSON_AddStringToObject(ev, "champion_termination", rs->champ_term);
-    cJSON_AddItemToObject(doc, "trial", trial_json(rs->tcfg));
-    s = nb_pop_to_json(pop, &pj, msg, msg_size);
-    if (s != NB_OK) { cJSON_Delete(doc); return s; }
-    text = splice(doc, 0, "population", pj);
+    if ((s = nb_trial_config_to_json(rs->tcfg, &tj, msg, msg_size)) != NB_OK ||
+        (s = nb_pop_to_json(pop, &pj, msg, msg_size)) != NB_OK) {
+        cJSON_Delete(doc);
+        nb_free(tj);
+        return s;
+    }
+    {
+        const char *keys[2] = {"trial", "population"}, *raws[2];
+        raws[0] = tj;
+        raws[1] = pj;
+        text = splice(doc, 0, 2, keys, raws);
+    }
     cJSON_Delete(doc);
+    nb_free(tj);
     nb_free(pj);
     if (!text) return fail_msg(msg, msg_size, NB_ERR_NOMEM, "out of memory", path);
     s = nb_file_write_atomic(path, text, strlen(text), msg, msg_size);

@@ -130,25 +130,51 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
     return s;
 }
 
+/* A double as a raw JSON number that reads back to the same bits: %.17g, with '.' as the decimal
+ * point whatever the host's locale. */
+static int add_num(cJSON *o, const char *name, double v)
+{
+    char buf[40], *q;
+    cJSON *x;
+    snprintf(buf, sizeof buf, "%.17g", v);
+    for (q = buf; *q; q++)
+        if (!((*q >= '0' && *q <= '9') || *q == '-' || *q == '+' || *q == 'e' || *q == 'E'))
+            *q = '.';
+    x = cJSON_CreateRaw(buf);
+    if (!x || !cJSON_AddItemToObject(o, name, x)) {
+        cJSON_Delete(x);
+        return -1;
+    }
+    return 0;
+}
+
 nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char *msg, size_t msg_size)
 {
-    char buf[1024];
-    size_t n;
+    cJSON *o, *b;
+    int bad;
     if (!cfg || !json) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_to_json: NULL argument");
-    n = (size_t)snprintf(buf, sizeof buf,
-        "{\"duration_s\":%.17g,\"control_period_s\":%.17g,\"k_d\":%.17g,\"epsilon\":%.17g,\"fall_fraction\":%.17g,"
-        "\"harness_gens\":%d,\"biped\":{\"dt\":%.17g,\"solver_iterations\":%d,\"friction\":%.17g,\"pd_gain\":%.17g,"
-        "\"harness_lateral\":%.17g,\"harness_vertical\":%.17g,\"harness_torsional\":%.17g,"
-        "\"torque_scale\":%.17g,\"linear_damping\":%.17g,\"angular_damping\":%.17g,\"max_servo_speed\":%.17g,"
-        "\"limit_erp\":%.17g}}",
-        cfg->duration_s, cfg->control_period_s, cfg->k_d, cfg->epsilon, cfg->fall_fraction, cfg->harness_gens,
-        cfg->biped.dt, cfg->biped.solver_iterations, cfg->biped.friction, cfg->biped.pd_gain,
-        cfg->biped.harness_lateral, cfg->biped.harness_vertical, cfg->biped.harness_torsional,
-        cfg->biped.torque_scale, cfg->biped.linear_damping, cfg->biped.angular_damping, cfg->biped.max_servo_speed,
-        cfg->biped.limit_erp);
-    *json = (char *)malloc(n + 1);
+    *json = NULL;
+    o = cJSON_CreateObject();
+    b = cJSON_CreateObject();
+    bad = !o || !b;
+    bad = bad || add_num(o, "duration_s", cfg->duration_s) || add_num(o, "control_period_s", cfg->control_period_s) ||
+          add_num(o, "k_d", cfg->k_d) || add_num(o, "epsilon", cfg->epsilon) ||
+          add_num(o, "fall_fraction", cfg->fall_fraction) || add_num(o, "harness_gens", cfg->harness_gens);
+    bad = bad || add_num(b, "dt", cfg->biped.dt) || add_num(b, "solver_iterations", cfg->biped.solver_iterations) ||
+          add_num(b, "friction", cfg->biped.friction) || add_num(b, "pd_gain", cfg->biped.pd_gain) ||
+          add_num(b, "harness_lateral", cfg->biped.harness_lateral) ||
+          add_num(b, "harness_vertical", cfg->biped.harness_vertical) ||
+          add_num(b, "harness_torsional", cfg->biped.harness_torsional) ||
+          add_num(b, "torque_scale", cfg->biped.torque_scale) ||
+          add_num(b, "linear_damping", cfg->biped.linear_damping) ||
+          add_num(b, "angular_damping", cfg->biped.angular_damping) ||
+          add_num(b, "max_servo_speed", cfg->biped.max_servo_speed) || add_num(b, "limit_erp", cfg->biped.limit_erp);
+    if (!bad && cJSON_AddItemToObject(o, "biped", b)) b = NULL;
+    else bad = 1;
+    if (!bad) *json = cJSON_PrintUnformatted(o);
+    cJSON_Delete(b);
+    cJSON_Delete(o);
     if (!*json) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_config_to_json: out of memory");
-    memcpy(*json, buf, n + 1);
     return NB_OK;
 }
 
