@@ -131,7 +131,7 @@ python:
 # suite with the extension and the library built the same way.
 asan-test:
 	$(MAKE) --no-print-directory BUILD=build-asan SAN=1 check-test
-	@if [ -f bindings/python/pyproject.toml ]; then $(MAKE) --no-print-directory -f bindings/python/python.mk py-asan-test BUILD=build-asan; fi
+	@if [ -f bindings/python/pyproject.toml ]; then $(MAKE) --no-print-directory -f bindings/python/python.mk py-asan-test BUILD=$(BUILD) ASAN_BUILD=build-asan; fi
 
 bench: all bench-progs
 	bash bench/run.sh $(BUILD)
