@@ -140,6 +140,46 @@ START_TEST(test_controller_matches_two_networks)
 }
 END_TEST
 
+/* A controller compiled into caller memory (no heap at all) steps exactly like an allocated one. */
+START_TEST(test_controller_in_caller_memory)
+{
+    static union { double d; unsigned char b[65536]; } cmem, smem1, smem2;
+    nb_genome *g = controller_genome(13);
+    nb_controller *heap = NULL, *into = NULL;
+    nb_controller_state *s1 = NULL, *s2 = NULL;
+    nb_controller_scales sc = {0.95, 1.45, 0.85};
+    nb_biped_sensors s = some_sensors();
+    double t1[NB_CTRL_COUNT], t2[NB_CTRL_COUNT];
+    size_t need = 0;
+    long before, after;
+    nb_status rc;
+    int k;
+    char msg[256] = "";
+    ck_assert_int_eq(nb_controller_compiled_size(g, &need), NB_OK);
+    ck_assert(need > 0 && need < sizeof cmem.b);
+    ck_assert_int_eq(nb_controller_create_into(g, cmem.b + 3, need - 1, &into, msg, sizeof msg), NB_ERR_BUFFER);
+    ck_assert_ptr_null(into);
+    ck_assert_ptr_nonnull(strstr(msg, "needed"));
+    before = nb_test_alloc_count();
+    rc = nb_controller_create_into(g, cmem.b + 3, need, &into, msg, sizeof msg);   /* odd alignment on purpose */
+    after = nb_test_alloc_count();
+    ck_assert_int_eq(rc, NB_OK);
+    ck_assert_int_eq(after, before);   /* no allocation */
+    ck_assert_int_eq(nb_controller_create(g, &heap, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_state_init(heap, &sc, smem1.b, sizeof smem1.b, &s1, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_state_init(into, &sc, smem2.b, sizeof smem2.b, &s2, msg, sizeof msg), NB_OK);
+    for (k = 0; k < 20; k++) {
+        s.com_vel[0] = 0.05 * k;
+        ck_assert_int_eq(nb_controller_step(s1, &s, t1), NB_OK);
+        ck_assert_int_eq(nb_controller_step(s2, &s, t2), NB_OK);
+        ck_assert_int_eq(memcmp(t1, t2, sizeof t1), 0);
+    }
+    nb_controller_destroy(into);   /* a no-op: the memory is the host's */
+    nb_controller_destroy(heap);
+    nb_genome_destroy(g);
+}
+END_TEST
+
 START_TEST(test_controller_bad_input)
 {
     nb_genome *g = controller_genome(3), *wrong = NULL;
@@ -353,6 +393,7 @@ static Suite *suite(void)
     tcase_add_test(c, test_inputs_mirrored);
     tcase_add_test(c, test_controller_matches_two_networks);
     tcase_add_test(c, test_controller_bad_input);
+    tcase_add_test(c, test_controller_in_caller_memory);
     tcase_add_test(t, test_trial_ends_and_is_deterministic);
     tcase_add_test(t, test_trial_harness_supports);
     tcase_add_test(t, test_trial_fall_keeps_previous_fitness);

@@ -51,7 +51,15 @@ typedef struct nb_controller_state nb_controller_state;
 
 /// Compiles a genome (11 inputs, 4 outputs) into a controller. The only call that allocates. Caller owns *out.
 NB_API nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size);
-/// NULL-safe.
+/// Bytes nb_controller_create_into needs for g (any alignment of the memory). Does not allocate.
+NB_API nb_status nb_controller_compiled_size(const nb_genome *g, size_t *bytes);
+/// Compiles g into caller memory (at least nb_controller_compiled_size bytes, any alignment),
+/// never allocating: with nb_controller_state_init, a host needs no heap at all. *out points into
+/// mem and lives as long as mem; nb_controller_destroy on it is a harmless no-op.
+/// NB_ERR_BUFFER (msg gives the size needed) if size is too small.
+NB_API nb_status nb_controller_create_into(const nb_genome *g, void *mem, size_t size, nb_controller **out,
+                                           char *msg, size_t msg_size);
+/// NULL-safe. Frees a controller from nb_controller_create; no-op for one from nb_controller_create_into.
 NB_API void nb_controller_destroy(nb_controller *c);
 /// Borrowed: the network both sides share (valid while c lives).
 NB_API const nb_net *nb_controller_net(const nb_controller *c);

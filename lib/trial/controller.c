@@ -9,6 +9,7 @@
 struct nb_controller {
     nb_net *net;
     size_t net_state_bytes;   /* rounded up to 16 */
+    int owned;                /* 1: from nb_controller_create (free it); 0: in caller memory */
 };
 
 struct nb_controller_state {
@@ -33,29 +34,75 @@ nb_status nb_controller_scales_for(const nb_morph *m, nb_controller_scales *out,
     return NB_OK;
 }
 
+static nb_status check_genome(const nb_genome *g, char *msg, size_t msg_size)
+{
+    if (nb_genome_num_inputs(g) != NB_CONTROLLER_NUM_INPUTS || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
+                       "controller genome must have %d inputs and %d outputs, this one has %d and %d",
+                       NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS,
+                       nb_genome_num_inputs(g), nb_genome_num_outputs(g));
+    return NB_OK;
+}
+
 nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size)
 {
     nb_controller *c;
     nb_status s;
     if (!g || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_create: NULL argument");
     *out = NULL;
-    if (nb_genome_num_inputs(g) != NB_CONTROLLER_NUM_INPUTS || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
-        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
-                       "controller genome must have %d inputs and %d outputs, this one has %d and %d",
-                       NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS,
-                       nb_genome_num_inputs(g), nb_genome_num_outputs(g));
+    if ((s = check_genome(g, msg, msg_size)) != NB_OK) return s;
     c = (nb_controller *)calloc(1, sizeof *c);
     if (!c) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_controller_create: out of memory");
     s = nb_net_compile(g, &c->net, msg, msg_size);
     if (s != NB_OK) { free(c); return s; }
     c->net_state_bytes = NB_ALIGN16(nb_net_state_size(c->net));
+    c->owned = 1;
+    *out = c;
+    return NB_OK;
+}
+
+/* Layout in caller memory: the nb_controller (aligned up to 16 inside mem), then the network. */
+nb_status nb_controller_compiled_size(const nb_genome *g, size_t *bytes)
+{
+    size_t nb = 0;
+    nb_status s;
+    if (bytes) *bytes = 0;
+    if (!g || !bytes) return NB_ERR_INVALID_ARG;
+    if (nb_genome_num_inputs(g) != NB_CONTROLLER_NUM_INPUTS || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
+        return NB_ERR_INVALID_ARG;
+    if ((s = nb_net_compiled_size(g, &nb)) != NB_OK) return s;
+    *bytes = 15 + NB_ALIGN16(sizeof(nb_controller)) + nb;
+    return NB_OK;
+}
+
+nb_status nb_controller_create_into(const nb_genome *g, void *mem, size_t size, nb_controller **out, char *msg,
+                                    size_t msg_size)
+{
+    size_t need = 0, pad;
+    nb_controller *c;
+    nb_status s;
+    if (out) *out = NULL;
+    if (!g || !mem || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_create_into: NULL argument");
+    if ((s = check_genome(g, msg, msg_size)) != NB_OK) return s;
+    if ((s = nb_controller_compiled_size(g, &need)) != NB_OK)
+        return nb_fail(msg, msg_size, s, "nb_controller_create_into: invalid genome");
+    if (size < need)
+        return nb_fail(msg, msg_size, NB_ERR_BUFFER, "nb_controller_create_into: %zu bytes given, %zu needed", size, need);
+    pad = (16 - ((uintptr_t)mem & 15u)) & 15u;
+    c = (nb_controller *)((unsigned char *)mem + pad);
+    memset(c, 0, sizeof *c);
+    s = nb_net_compile_into(g, (unsigned char *)c + NB_ALIGN16(sizeof *c), size - pad - NB_ALIGN16(sizeof *c),
+                            &c->net, msg, msg_size);
+    if (s != NB_OK) return s;
+    c->net_state_bytes = NB_ALIGN16(nb_net_state_size(c->net));
+    c->owned = 0;
     *out = c;
     return NB_OK;
 }
 
 void nb_controller_destroy(nb_controller *c)
 {
-    if (!c) return;
+    if (!c || !c->owned) return;
     nb_net_destroy(c->net);
     free(c);
 }
