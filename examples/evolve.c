@@ -19,6 +19,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -38,8 +40,68 @@ typedef struct {
     char errmsg[MSG + 128];
 } eval_job;
 
-static volatile sig_atomic_t g_stop;
-static void on_signal(int sig) { (void)sig; g_stop = 1; }
+static volatile sig_atomic_t g_stop;   /* the signal that asked to stop, or 0 */
+static void on_signal(int sig) { g_stop = sig; }
+
+/* Strict number parsing for the command line: the whole text must be a number in [lo, hi]. */
+static int parse_long(const char *opt, const char *v, long lo, long hi, long *out)
+{
+    char *end;
+    long x;
+    errno = 0;
+    x = strtol(v, &end, 10);
+    if (errno || end == v || *end || x < lo || x > hi) {
+        fprintf(stderr, "evolve: %s expects a whole number in [%ld, %ld], not '%s'\n", opt, lo, hi, v);
+        return -1;
+    }
+    *out = x;
+    return 0;
+}
+
+static int parse_double(const char *opt, const char *v, double lo, double hi, double *out)
+{
+    char *end;
+    double x;
+    errno = 0;
+    x = strtod(v, &end);
+    if (errno || end == v || *end || !(x >= lo && x <= hi)) {
+        fprintf(stderr, "evolve: %s expects a number in [%g, %g], not '%s'\n", opt, lo, hi, v);
+        return -1;
+    }
+    *out = x;
+    return 0;
+}
+
+/* One evolve per output folder: a POSIX record lock on DIR/.lock, held while the process lives. */
+static int lock_folder(const char *dir)
+{
+    char path[4096];
+    struct flock fl;
+    int fd;
+    snprintf(path, sizeof path, "%s/.lock", dir);
+    fd = open(path, O_RDWR | O_CREAT, 0644);
+    if (fd < 0) return -1;
+    memset(&fl, 0, sizeof fl);
+    fl.l_type = F_WRLCK;
+    fl.l_whence = SEEK_SET;
+    if (fcntl(fd, F_SETLK, &fl) != 0) { close(fd); return -1; }
+    return fd;   /* kept open: the lock lasts until exit */
+}
+
+/* Temporary files a killed writer left behind (the atomic writes' "NAME.tmp.XXXXXX"). */
+static void remove_stale_tmp(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    char path[4096];
+    if (!d) return;
+    while ((e = readdir(d)) != NULL)
+        if (strstr(e->d_name, ".tmp.")) {
+            snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+            remove(path);
+        }
+    closedir(d);
+}
 
 static double now_s(void)
 {
@@ -124,6 +186,7 @@ typedef struct {
     double champ_distance, champ_duration, champ_fitness_harness;
     char champ_term[16];
     const nb_trial_config *tcfg;  /* the trials' settings, recorded in champion files and checkpoints */
+    int gens, ckpt_every;     /* the run's target and checkpoint period (a resume keeps them) */
 } run_state;
 
 static nb_status fail_msg(char *msg, size_t msg_size, nb_status s, const char *what, const char *path)
@@ -229,6 +292,8 @@ static nb_status save_checkpoint(const char *path, const nb_pop *pop, const run_
     cJSON_AddNumberToObject(ev, "champion_duration_s", rs->champ_duration);
     cJSON_AddNumberToObject(ev, "champion_fitness_in_generation", rs->champ_fitness_harness);
     cJSON_AddStringToObject(ev, "champion_termination", rs->champ_term);
+    cJSON_AddNumberToObject(ev, "gens", rs->gens);
+    cJSON_AddNumberToObject(ev, "checkpoint_every", rs->ckpt_every);
     if ((s = nb_trial_config_to_json(rs->tcfg, &tj, msg, msg_size)) != NB_OK ||
         (s = nb_pop_to_json(pop, &pj, msg, msg_size)) != NB_OK) {
         cJSON_Delete(doc);
@@ -258,36 +323,76 @@ static int get_num(const cJSON *o, const char *k, double *v)
     return 1;
 }
 
+/* Does a document's "trial" member give every field that nb_trial_config_to_json writes? A
+ * checkpoint or champion must not fall back on defaults for a missing one. */
+static int trial_complete(const cJSON *tr)
+{
+    nb_trial_config d;
+    char *dj = NULL;
+    cJSON *ref;
+    const cJSON *it;
+    int ok = 1;
+    nb_trial_config_default(&d);
+    if (!cJSON_IsObject(tr) || nb_trial_config_to_json(&d, &dj, NULL, 0) != NB_OK) return 0;
+    ref = cJSON_Parse(dj);
+    nb_free(dj);
+    cJSON_ArrayForEach(it, ref) {
+        const cJSON *mine = cJSON_GetObjectItemCaseSensitive(tr, it->string);
+        if (!mine) ok = 0;
+        else if (cJSON_IsObject(it)) {
+            const cJSON *sub;
+            cJSON_ArrayForEach(sub, it) if (!cJSON_GetObjectItemCaseSensitive(mine, sub->string)) ok = 0;
+        }
+    }
+    cJSON_Delete(ref);
+    return ok;
+}
+
 /* Loads a checkpoint: the population, evolve's state and the trial settings it ran with. */
 static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, nb_trial_config *tc, char *msg,
                                  size_t msg_size)
 {
-    char *text = NULL, *pj;
+    static const char key[] = "\n\"population\": ";
+    char *text = NULL, *pj, *end;
     cJSON *doc;
-    const cJSON *ev, *it;
+    const cJSON *ev, *it, *sch, *ver;
     double v;
     nb_status s = nb_file_read(path, &text, NULL, msg, msg_size);
     if (s != NB_OK) return s;
-    doc = cJSON_Parse(text);
+    doc = cJSON_ParseWithOpts(text, NULL, 1);
+    sch = doc ? cJSON_GetObjectItemCaseSensitive(doc, "schema") : NULL;
+    ver = doc ? cJSON_GetObjectItemCaseSensitive(doc, "version") : NULL;
     ev = doc ? cJSON_GetObjectItemCaseSensitive(doc, "evolve") : NULL;
-    pj = strstr(text, "\n\"population\": ");
-    if (!doc || !cJSON_IsObject(ev) || !pj || !cJSON_GetObjectItemCaseSensitive(doc, "trial")) {
-        cJSON_Delete(doc);
-        nb_free(text);
-        return fail_msg(msg, msg_size, NB_ERR_SCHEMA, "not an evolve checkpoint (malformed, or no evolve/trial/population)", path);
+    pj = strstr(text, key);
+    end = strrchr(text, '}');
+    if (!doc || !cJSON_IsString(sch) || strcmp(sch->valuestring, "neatbiped.evolve_checkpoint") != 0) {
+        s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "not an evolve checkpoint (malformed JSON, or no schema "
+                     "\"neatbiped.evolve_checkpoint\")", path);
+    } else if (!cJSON_IsNumber(ver) || ver->valueint != 1) {
+        s = fail_msg(msg, msg_size, NB_ERR_VERSION, "checkpoint version is not 1", path);
+    } else if (!cJSON_IsObject(ev) || !cJSON_IsString(cJSON_GetObjectItemCaseSensitive(ev, "seed")) ||
+               !cJSON_IsString(cJSON_GetObjectItemCaseSensitive(ev, "morph"))) {
+        s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "\"evolve\" must give at least \"seed\" and \"morph\" (strings)", path);
+    } else if (!trial_complete(cJSON_GetObjectItemCaseSensitive(doc, "trial"))) {
+        s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "\"trial\" must give every trial and biped setting", path);
+    } else if (!cJSON_IsObject(cJSON_GetObjectItemCaseSensitive(doc, "population")) || !pj || !end ||
+               end < pj + sizeof key - 1) {
+        s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "\"population\" must be the last member, as evolve writes it", path);
     }
-    s = nb_trial_config_from_json(text, tc, msg, msg_size);
+    if (s == NB_OK) s = nb_trial_config_from_json(text, tc, msg, msg_size);
     if (s == NB_OK) {
-        char *end = strrchr(pj, '}');   /* the document's closing brace */
-        pj += strlen("\n\"population\": ");
-        *end = 0;
+        pj += sizeof key - 1;
+        *end = 0;   /* the document's closing brace: what is left is the population's own JSON */
         s = nb_pop_from_json(pj, pop, msg, msg_size);
+        if (s != NB_OK) {
+            char inner[400];
+            snprintf(inner, sizeof inner, "%s", msg);
+            fail_msg(msg, msg_size, s, inner, path);
+        }
     }
     if (s == NB_OK) {
-        if ((it = cJSON_GetObjectItemCaseSensitive(ev, "morph")) && cJSON_IsString(it))
-            snprintf(rs->morph, sizeof rs->morph, "%s", it->valuestring);
-        if ((it = cJSON_GetObjectItemCaseSensitive(ev, "seed")) && cJSON_IsString(it))
-            rs->seed = strtoull(it->valuestring, NULL, 10);
+        snprintf(rs->morph, sizeof rs->morph, "%s", cJSON_GetObjectItemCaseSensitive(ev, "morph")->valuestring);
+        rs->seed = strtoull(cJSON_GetObjectItemCaseSensitive(ev, "seed")->valuestring, NULL, 10);
         if ((it = cJSON_GetObjectItemCaseSensitive(ev, "command")) && cJSON_IsString(it))
             snprintf(rs->command, sizeof rs->command, "%s", it->valuestring);
         if (get_num(ev, "wall_time_s", &v)) rs->wall_s = v;
@@ -298,10 +403,9 @@ static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, 
         get_num(ev, "champion_fitness_in_generation", &rs->champ_fitness_harness);
         if ((it = cJSON_GetObjectItemCaseSensitive(ev, "champion_termination")) && cJSON_IsString(it))
             snprintf(rs->champ_term, sizeof rs->champ_term, "%s", it->valuestring);
-    } else if (s != NB_OK) {
-        char inner[400];
-        snprintf(inner, sizeof inner, "%s", msg);
-        fail_msg(msg, msg_size, s, inner, path);
+        /* the run's target and checkpoint period (absent from the first checkpoints: 500 and 1) */
+        rs->gens = get_num(ev, "gens", &v) && v >= 1 ? (int)v : 500;
+        rs->ckpt_every = get_num(ev, "checkpoint_every", &v) && v >= 1 ? (int)v : 1;
     }
     cJSON_Delete(doc);
     nb_free(text);
@@ -360,9 +464,12 @@ static void usage(FILE *f)
 {
     fprintf(f, "usage: evolve [--config FILE] [--morph NAME] [--pop N] [--gens G] [--seed S] [--threads T]\n"
                "              [--out DIR] [--resume] [--trial-seconds X] [--harness-gens H]\n"
-               "              [--checkpoint-every K] [--quiet]\n"
+               "              [--checkpoint-every K] [--overwrite] [--quiet]\n"
                "defaults: --config data/configs/paper.json --morph female-p50 --gens 500 --seed 1\n"
-               "          --threads <all cores> --out runs/<morph>-s<seed> --checkpoint-every 1\n");
+               "          --threads <all cores> --out runs/<morph>-s<seed> --checkpoint-every 1\n"
+               "A folder that holds a checkpoint is continued with --resume (its settings, and its --gens\n"
+               "unless given again) or replaced with --overwrite; evolve refuses to touch it otherwise.\n"
+               "Exit status: 0 done, 1 error, 2 bad usage, 128+N stopped by signal N (checkpoint written).\n");
 }
 
 int main(int argc, char **argv)
@@ -370,7 +477,8 @@ int main(int argc, char **argv)
     const char *config = "data/configs/paper.json", *morph_name = "female-p50", *out = NULL;
     int pop_size = 0, gens = 500, threads = (int)sysconf(_SC_NPROCESSORS_ONLN), resume = 0, quiet = 0;
     int ckpt_every = 1, harness_gens = -1, i, gen, gens_run = 0;
-    int set_config = 0, set_morph = 0, set_seed = 0;   /* given on the command line */
+    int set_config = 0, set_morph = 0, set_seed = 0, set_gens = 0, set_ckpt = 0;   /* given on the command line */
+    int overwrite = 0, ckpt_failed = 0;
     double trial_seconds = 0, t_run0 = now_s(), gen_time_sum = 0;
     uint64_t seed = 1;
     char msg[MSG] = "", outbuf[512], line[512], cmd[2048];
@@ -395,37 +503,57 @@ int main(int argc, char **argv)
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
 #define NEEDV if (!v) { fprintf(stderr, "evolve: %s needs a value\n", a); return 2; } i++
+        long lv;
+        double dv;
         if (!strcmp(a, "--config")) { NEEDV; config = v; set_config = 1; }
         else if (!strcmp(a, "--morph")) { NEEDV; morph_name = v; set_morph = 1; }
-        else if (!strcmp(a, "--pop")) { NEEDV; pop_size = atoi(v); }
-        else if (!strcmp(a, "--gens")) { NEEDV; gens = atoi(v); }
-        else if (!strcmp(a, "--seed")) { NEEDV; seed = strtoull(v, NULL, 10); set_seed = 1; }
-        else if (!strcmp(a, "--threads")) { NEEDV; threads = atoi(v); }
-        else if (!strcmp(a, "--out")) { NEEDV; out = v; }
-        else if (!strcmp(a, "--trial-seconds")) { NEEDV; trial_seconds = atof(v); }
-        else if (!strcmp(a, "--harness-gens")) { NEEDV; harness_gens = atoi(v); }
-        else if (!strcmp(a, "--checkpoint-every")) { NEEDV; ckpt_every = atoi(v); }
+        else if (!strcmp(a, "--pop")) { NEEDV; if (parse_long(a, v, 2, 1000000, &lv)) return 2; pop_size = (int)lv; }
+        else if (!strcmp(a, "--gens")) { NEEDV; if (parse_long(a, v, 1, 100000000, &lv)) return 2; gens = (int)lv; set_gens = 1; }
+        else if (!strcmp(a, "--seed")) {
+            char *end;
+            NEEDV;
+            errno = 0;
+            seed = strtoull(v, &end, 10);
+            if (errno || end == v || *end || v[0] == '-') { fprintf(stderr, "evolve: --seed expects a whole number >= 0, not '%s'\n", v); return 2; }
+            set_seed = 1;
+        }
+        else if (!strcmp(a, "--threads")) { NEEDV; if (parse_long(a, v, 1, 64, &lv)) return 2; threads = (int)lv; }
+        else if (!strcmp(a, "--out")) { NEEDV; if (!*v) { fprintf(stderr, "evolve: --out needs a folder\n"); return 2; } out = v; }
+        else if (!strcmp(a, "--trial-seconds")) { NEEDV; if (parse_double(a, v, 1e-3, 3600, &dv)) return 2; trial_seconds = dv; }
+        else if (!strcmp(a, "--harness-gens")) { NEEDV; if (parse_long(a, v, 0, 1000000, &lv)) return 2; harness_gens = (int)lv; }
+        else if (!strcmp(a, "--checkpoint-every")) { NEEDV; if (parse_long(a, v, 1, 1000000, &lv)) return 2; ckpt_every = (int)lv; set_ckpt = 1; }
+        else if (!strcmp(a, "--overwrite")) overwrite = 1;
         else if (!strcmp(a, "--resume")) resume = 1;
         else if (!strcmp(a, "--quiet")) quiet = 1;
         else if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); return 0; }
         else { fprintf(stderr, "evolve: unknown option '%s'\n", a); usage(stderr); return 2; }
 #undef NEEDV
     }
-    if (gens < 1 || threads < 1 || ckpt_every < 1) { fprintf(stderr, "evolve: --gens, --threads, --checkpoint-every must be >= 1\n"); return 2; }
+    if (resume && overwrite) { fprintf(stderr, "evolve: --resume and --overwrite exclude each other\n"); return 2; }
     if (!out) {
         snprintf(outbuf, sizeof outbuf, "runs/%s-s%llu", morph_name, (unsigned long long)seed);
         out = outbuf;
     }
-    if (mkdirs(out) != 0) { fprintf(stderr, "evolve: cannot create %s: %s\n", out, strerror(errno)); return 1; }
     ckpt_path = join(out, "checkpoint.json");
     csv_path = join(out, "stats.csv");
     champ_path = join(out, "champion.json");
     bestgen_path = join(out, "best_gen.json");
     if (!ckpt_path || !csv_path || !champ_path || !bestgen_path) { fprintf(stderr, "evolve: out of memory\n"); return 1; }
+    if (resume && access(ckpt_path, F_OK) != 0) {
+        fprintf(stderr, "evolve: --resume: no checkpoint at %s\n", ckpt_path);
+        return 1;
+    }
+    if (!resume && !overwrite && access(ckpt_path, F_OK) == 0) {
+        fprintf(stderr, "evolve: %s holds a run (checkpoint.json): continue it with --resume, or replace it with --overwrite\n", out);
+        return 2;
+    }
+    if (mkdirs(out) != 0) { fprintf(stderr, "evolve: cannot create %s: %s\n", out, strerror(errno)); return 1; }
+    if (lock_folder(out) < 0) { fprintf(stderr, "evolve: %s is in use by another evolve (or cannot be locked)\n", out); return 1; }
+    remove_stale_tmp(out);
     nb_trial_config_default(&tcfg);
     rs.tcfg = &tcfg;
 
-    if (resume && access(ckpt_path, F_OK) == 0) {
+    if (resume) {
         /* Everything that decides the run comes from the checkpoint; flags may only repeat it. */
         if (set_config || pop_size > 0 || trial_seconds > 0 || harness_gens >= 0) {
             fprintf(stderr, "evolve: --resume continues %s with its own settings: drop --config, --pop, "
@@ -443,6 +571,8 @@ int main(int argc, char **argv)
         }
         morph_name = rs.morph;
         seed = rs.seed;
+        if (!set_gens) gens = rs.gens;
+        if (!set_ckpt) ckpt_every = rs.ckpt_every;
         {   /* provenance: the run's first command, then each resume */
             size_t n = strlen(rs.command);
             snprintf(rs.command + n, sizeof rs.command - n, " ; resumed: %s", cmd);
@@ -452,6 +582,7 @@ int main(int argc, char **argv)
         if (!quiet) printf("resumed %s at generation %d (%.0f s of earlier wall time)\n", ckpt_path, nb_pop_generation(pop), rs.wall_s);
     } else {
         snprintf(rs.command, sizeof rs.command, "%s", cmd);
+        if (overwrite) { remove(csv_path); remove(champ_path); remove(bestgen_path); }
         snprintf(rs.morph, sizeof rs.morph, "%s", morph_name);
         rs.seed = seed;
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); return 2; }
@@ -480,10 +611,19 @@ int main(int argc, char **argv)
         }
         if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); return 1; }
     }
+    rs.gens = gens;
+    rs.ckpt_every = ckpt_every;
     res = calloc((size_t)nb_pop_size(pop), sizeof *res);
     if (!res) { fprintf(stderr, "evolve: out of memory\n"); return 1; }
-    signal(SIGINT, on_signal);
-    signal(SIGTERM, on_signal);
+    {   /* the first SIGINT/SIGTERM finishes the generation and checkpoints; a second one kills */
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_signal;
+        sa.sa_flags = SA_RESETHAND;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGINT, &sa, NULL);
+        sigaction(SIGTERM, &sa, NULL);
+    }
     if (!quiet)
         printf("evolve: morph %s (%.3f m, %.1f kg), population %d, seed %llu, %d threads, trial %.1f s, harness over %d gens, out %s\n",
                morph_name, morph.height_m, morph.mass_kg, nb_pop_size(pop), (unsigned long long)seed, threads,
@@ -521,7 +661,7 @@ int main(int argc, char **argv)
         if (write_champion(bestgen_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), &ua,
                            res[best].fitness, msg, sizeof msg) != NB_OK)
             fprintf(stderr, "evolve: warning: %s: %s\n", bestgen_path, msg);
-        if (rs.champ_gen < 0 || ua.distance_m > rs.champ_distance) {
+        if (ua.termination != NB_TERM_UNSTABLE && (rs.champ_gen < 0 || ua.distance_m > rs.champ_distance)) {
             rs.champ_gen = gen;
             rs.champ_distance = ua.distance_m;
             rs.champ_duration = ua.duration_s;
@@ -557,8 +697,8 @@ int main(int argc, char **argv)
         if ((nb_pop_generation(pop) % ckpt_every) == 0 || nb_pop_generation(pop) >= gens || g_stop) {
             rs.wall_s += now_s() - t_run0;
             t_run0 = now_s();
-            if (save_checkpoint(ckpt_path, pop, &rs, msg, sizeof msg) != NB_OK)
-                fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", msg);
+            ckpt_failed = save_checkpoint(ckpt_path, pop, &rs, msg, sizeof msg) != NB_OK;
+            if (ckpt_failed) fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", msg);
         }
     }
     if (!quiet) printf("evolve: stopped at generation %d; champion %.2f m unassisted (generation %d) in %s\n",
@@ -568,5 +708,6 @@ int main(int argc, char **argv)
     free(res);
     nb_pop_destroy(pop);
     free(ckpt_path); free(csv_path); free(champ_path); free(bestgen_path);
-    return 0;
+    if (ckpt_failed) { fprintf(stderr, "evolve: the last checkpoint could not be written\n"); return 1; }
+    return g_stop ? 128 + (int)g_stop : 0;
 }

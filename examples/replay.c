@@ -96,11 +96,16 @@ int main(int argc, char **argv)
             snprintf(champ_morph, sizeof champ_morph, "%s", pm->valuestring);
             morph_name = champ_morph;
         }
-        if (!config && doc && cJSON_GetObjectItemCaseSensitive(doc, "trial") &&
-            nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
-            fprintf(stderr, "replay: %s: trial settings: %s\n", path, msg);
-            return 1;
+        if (!config && doc && cJSON_GetObjectItemCaseSensitive(doc, "trial")) {
+            if (nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
+                fprintf(stderr, "replay: %s: trial settings: %s\n", path, msg);
+                return 1;
+            }
+        } else if (!config && prov) {
+            fprintf(stderr, "replay: note: %s records no trial settings; using the defaults\n", path);
         }
+        if (!morph_name && prov && !cJSON_IsString(pm))
+            fprintf(stderr, "replay: note: %s records no morphology; using female-p50\n", path);
         cJSON_Delete(doc);
         nb_free(text);
         text = NULL;

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 
 #include "neatbiped/neatbiped.h"
 
@@ -142,6 +143,64 @@ START_TEST(test_bad_input)
 }
 END_TEST
 
+static int count_rows(const char *dir)
+{
+    char path[512], *t, *p;
+    int n = 0;
+    snprintf(path, sizeof path, "%s/stats.csv", dir);
+    t = slurp(path);
+    for (p = t; *p; p++) n += *p == '\n';
+    nb_free(t);
+    return n - 1;   /* header */
+}
+
+/* A folder holding a run is never clobbered: a plain run refuses it, --resume needs a checkpoint,
+ * --gens is remembered, a damaged checkpoint is refused with a message (no crash), and a run
+ * stopped by SIGTERM checkpoints, exits 128+15 and resumes to the same result. */
+START_TEST(test_folder_safety_and_signals)
+{
+    char *a, *b;
+    int rc;
+    ck_assert_int_eq(system("rm -rf build/test-evolve2 && mkdir -p build/test-evolve2"), 0);
+    ck_assert_int_eq(sh(EVOLVE "--gens 2 --out build/test-evolve2/f%s%s", NULL, NULL), 0);
+    rc = sh(EVOLVE "--gens 2 --out build/test-evolve2/f%s%s 2>/dev/null", NULL, NULL);
+    ck_assert_int_eq(WEXITSTATUS(rc), 2);                                   /* refuses to clobber */
+    ck_assert_int_ne(sh("%s/evolve --resume --out build/test-evolve2/none --quiet%s%s 2>/dev/null", NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/evolve --resume --out build/test-evolve2/f --quiet%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(count_rows("build/test-evolve2/f"), 2);                /* --gens 2 remembered */
+    ck_assert_int_eq(sh("%s/evolve --resume --gens 3 --out build/test-evolve2/f --quiet%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(count_rows("build/test-evolve2/f"), 3);
+    ck_assert_int_eq(sh(EVOLVE "--gens 1 --overwrite --out build/test-evolve2/f%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(count_rows("build/test-evolve2/f"), 1);                /* replaced on request */
+    /* damaged checkpoints: truncated, and the population member removed */
+    ck_assert_int_eq(system("mkdir -p build/test-evolve2/d && head -c 3000 build/test-evolve2/f/checkpoint.json "
+                            "> build/test-evolve2/d/checkpoint.json"), 0);
+    rc = sh("%s/evolve --resume --out build/test-evolve2/d --quiet%s%s 2> build/test-evolve2/d/err.txt", NULL, NULL);
+    ck_assert(WIFEXITED(rc) && WEXITSTATUS(rc) == 1);
+    a = slurp("build/test-evolve2/d/err.txt");
+    ck_assert_msg(strstr(a, "checkpoint") != NULL, "message: %s", a);
+    nb_free(a);
+    ck_assert_int_eq(system("printf '{\"schema\":\"neatbiped.evolve_checkpoint\",\"version\":1,\"evolve\":{},"
+                            "\"trial\":{}}\\n\"population\": 1' > build/test-evolve2/d/checkpoint.json"), 0);
+    rc = sh("%s/evolve --resume --out build/test-evolve2/d --quiet%s%s 2>/dev/null", NULL, NULL);
+    ck_assert(WIFEXITED(rc) && WEXITSTATUS(rc) == 1);
+    /* SIGTERM: finish the generation, checkpoint, exit 143; the resumed run equals an uninterrupted one */
+    ck_assert_int_eq(sh(EVOLVE "--gens 10 --out build/test-evolve2/u%s%s", NULL, NULL), 0);
+    rc = sh("(" EVOLVE "--gens 10 --out build/test-evolve2/s & pid=$!; sleep 1; kill -TERM $pid; wait $pid; "
+            "echo $? > build/test-evolve2/s.rc)%s%s", NULL, NULL);
+    ck_assert_int_eq(rc, 0);
+    a = slurp("build/test-evolve2/s.rc");
+    ck_assert_msg(atoi(a) == 143 || atoi(a) == 0, "exit status %s", a);   /* 0 if it finished first */
+    nb_free(a);
+    ck_assert_int_eq(sh("%s/evolve --resume --out build/test-evolve2/s --quiet%s%s", NULL, NULL), 0);
+    a = stats_no_timing("build/test-evolve2/u");
+    b = stats_no_timing("build/test-evolve2/s");
+    ck_assert_str_eq(a, b);
+    free(a);
+    free(b);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("evolve");
@@ -151,6 +210,7 @@ int main(void)
     tcase_add_test(t, test_threads_and_resume_identical);
     tcase_add_test(t, test_replay_reproduces_champion);
     tcase_add_test(t, test_bad_input);
+    tcase_add_test(t, test_folder_safety_and_signals);
     tcase_set_timeout(t, 600);
     suite_add_tcase(s, t);
     r = srunner_create(s);

@@ -96,6 +96,8 @@ typedef struct nb_biped_config {
 } nb_biped_config;
 /// Fills cfg with the library's defaults (dt = 0.07/17 s so a 0.07 s control period is 17 steps).
 NB_API void nb_biped_config_default(nb_biped_config *cfg);
+/// Checks every field (what nb_biped_create checks); the message names the field and its value.
+NB_API nb_status nb_biped_config_validate(const nb_biped_config *cfg, char *msg, size_t msg_size);
 
 typedef struct nb_biped nb_biped;
 

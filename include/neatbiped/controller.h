@@ -55,7 +55,8 @@ NB_API nb_status nb_controller_create(const nb_genome *g, nb_controller **out, c
 NB_API nb_status nb_controller_compiled_size(const nb_genome *g, size_t *bytes);
 /// Compiles g into caller memory (at least nb_controller_compiled_size bytes, any alignment),
 /// never allocating: with nb_controller_state_init, a host needs no heap at all. *out points into
-/// mem and lives as long as mem; nb_controller_destroy on it is a harmless no-op.
+/// mem and lives as long as mem; nb_controller_destroy on it is a no-op (call it, if at all,
+/// before mem is reused). The controller holds pointers into mem: it cannot be copied or moved.
 /// NB_ERR_BUFFER (msg gives the size needed) if size is too small.
 NB_API nb_status nb_controller_create_into(const nb_genome *g, void *mem, size_t size, nb_controller **out,
                                            char *msg, size_t msg_size);

@@ -47,7 +47,7 @@ NB_API const char *nb_termination_str(nb_termination t);
 
 typedef struct nb_trial_result {
     double fitness;           ///< k_d * max(distance, epsilon) (epsilon * k_d when unstable)
-    double distance_m;        ///< projected distance of the hindmost foot from the start at the end
+    double distance_m;        ///< forward travel of the hindmost foot at the end (after a fall: the step before it; 0 if unstable)
     double duration_s;        ///< simulated time when the trial ended
     nb_termination termination;
     int    ticks;             ///< controller updates performed

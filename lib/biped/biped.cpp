@@ -271,6 +271,7 @@ static void world_free(nb_biped *b)
 
 static nb_status check_config(const nb_biped_config *c, char *msg, size_t msg_size)
 {
+    if (!c) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "biped config: NULL");
 #define NB_CK(cond, field) \
     if (!(cond)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "config." #field " = %g is out of range", (double)c->field)
     NB_CK(std::isfinite(c->dt) && c->dt > 1e-5 && c->dt <= 0.02, dt);
@@ -287,6 +288,11 @@ static nb_status check_config(const nb_biped_config *c, char *msg, size_t msg_si
     NB_CK(std::isfinite(c->max_servo_speed) && c->max_servo_speed > 0 && c->max_servo_speed <= 1000, max_servo_speed);
 #undef NB_CK
     return NB_OK;
+}
+
+nb_status nb_biped_config_validate(const nb_biped_config *cfg, char *msg, size_t msg_size)
+{
+    return check_config(cfg, msg, msg_size);
 }
 
 struct NoIsland : public btSimulationIslandManager::IslandCallback {

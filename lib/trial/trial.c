@@ -45,7 +45,8 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
     NB_CHECK(isfinite(cfg->fall_fraction) && cfg->fall_fraction > 0 && cfg->fall_fraction < 1, "fall_fraction",
              cfg->fall_fraction);
     NB_CHECK(cfg->harness_gens >= 0 && cfg->harness_gens <= 1000000, "harness_gens", cfg->harness_gens);
-    NB_CHECK(isfinite(cfg->biped.dt) && cfg->biped.dt > 0 && cfg->biped.dt <= 0.02, "biped.dt", cfg->biped.dt);
+    if (nb_biped_config_validate(&cfg->biped, msg, msg_size) != NB_OK) return NB_ERR_INVALID_ARG;
+    NB_CHECK(cfg->control_period_s / cfg->biped.dt <= 1e6, "control_period_s", cfg->control_period_s);
     n = steps_per_tick(cfg);
     NB_CHECK(n >= 1, "control_period_s", cfg->control_period_s);
     /* the controller runs every n physics steps: the period must be a whole number of steps */
@@ -136,6 +137,7 @@ static int add_num(cJSON *o, const char *name, double v)
 {
     char buf[40], *q;
     cJSON *x;
+    if (!isfinite(v)) return -1;   /* JSON has no NaN or infinity */
     snprintf(buf, sizeof buf, "%.17g", v);
     for (q = buf; *q; q++)
         if (!((*q >= '0' && *q <= '9') || *q == '-' || *q == '+' || *q == 'e' || *q == 'E'))
@@ -174,7 +176,8 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
     if (!bad) *json = cJSON_PrintUnformatted(o);
     cJSON_Delete(b);
     cJSON_Delete(o);
-    if (!*json) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_config_to_json: out of memory");
+    if (!*json) return nb_fail(msg, msg_size, bad ? NB_ERR_INVALID_ARG : NB_ERR_NOMEM,
+                               "nb_trial_config_to_json: %s", bad ? "a field is not a finite number (or out of memory)" : "out of memory");
     return NB_OK;
 }
 
@@ -282,6 +285,8 @@ nb_status nb_trial_tick(nb_trial *t, int *done)
         /* Non-finite sensors: the simulation has diverged. */
         t->res.termination = NB_TERM_UNSTABLE;
         t->res.fitness = t->cfg.k_d * t->cfg.epsilon;
+        t->res.distance_m = 0.0;
+        t->res.duration_s = nb_biped_time(t->biped);
         if (done) *done = 1;
         return NB_OK;
     }
@@ -291,6 +296,7 @@ nb_status nb_trial_tick(nb_trial *t, int *done)
         if (nb_biped_step(t->biped, NULL, 0) != NB_OK) {
             t->res.termination = NB_TERM_UNSTABLE;
             t->res.fitness = t->cfg.k_d * t->cfg.epsilon;
+            t->res.distance_m = 0.0;   /* a diverged simulation walked nowhere */
             t->res.duration_s = nb_biped_time(t->biped);
             break;
         }
