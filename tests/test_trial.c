@@ -265,33 +265,65 @@ START_TEST(test_trial_harness_supports)
 }
 END_TEST
 
-/* A limp body (no joint torque) falls: the trial says so, ends early, and keeps the fitness of the
- * step before the fall, which is k_d * max(distance then, eps) >= k_d * eps. */
+/* A limp body (no joint torque) falls. The trial's result must equal an independent replay of its
+ * definition through the biped and controller APIs: the fitness is k_d * max(d, eps) of the LAST
+ * physics step before the waist dropped below half its start height (not of the falling step). */
 START_TEST(test_trial_fall_keeps_previous_fitness)
 {
     nb_genome *g = controller_genome(9);
     nb_morph m;
     nb_trial_config tc = short_trial(5.0);
-    nb_trial *t = NULL;
-    nb_trial_result r, before;
-    int done = 0;
+    nb_trial_result r;
+    nb_biped *b = NULL;
+    nb_controller *c = NULL;
+    nb_controller_state *st = NULL;
+    nb_controller_scales sc;
+    static union { double d; unsigned char b[65536]; } mem;
+    double pos[3], q[4], fr[3], fl[3], start_x, waist0, last_fit, last_d = 0, t_fall = -1;
+    int k, fell = 0;
     char msg[256];
     tc.biped.torque_scale = 0.0;
     ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
-    ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
-    memset(&before, 0, sizeof before);
-    while (!done) {
-        nb_trial_result_get(t, &before);
-        ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
-    }
-    nb_trial_result_get(t, &r);
+    ck_assert_int_eq(nb_trial_run(g, &m, &tc, 0.0, &r, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(r.termination, NB_TERM_FELL);
     ck_assert(r.duration_s < 3.0);
-    ck_assert(r.fitness >= tc.k_d * tc.epsilon);
-    ck_assert_double_eq(r.fitness, tc.k_d * (r.distance_m > tc.epsilon ? r.distance_m : tc.epsilon));
-    /* the fall happened within the last tick, after the fitness of the step before it was kept */
-    ck_assert(r.duration_s > before.duration_s);
-    nb_trial_destroy(t);
+    /* the same trial by hand */
+    ck_assert_int_eq(nb_biped_create(&m, &tc.biped, &b, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_create(g, &c, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_scales_for(&m, &sc, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_state_init(c, &sc, mem.b, sizeof mem.b, &st, msg, sizeof msg), NB_OK);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q);
+    start_x = fr[0] < fl[0] ? fr[0] : fl[0];
+    nb_biped_segment_pose(b, NB_SEG_WAIST, pos, q);
+    waist0 = pos[2];
+    last_fit = tc.k_d * tc.epsilon;
+    while (!fell && nb_biped_time(b) < tc.duration_s) {
+        nb_biped_sensors sen;
+        double tg[NB_CTRL_COUNT];
+        nb_biped_sensors_get(b, &sen);
+        ck_assert_int_eq(nb_controller_step(st, &sen, tg), NB_OK);
+        ck_assert_int_eq(nb_biped_set_targets(b, tg), NB_OK);
+        for (k = 0; k < 17 && !fell; k++) {
+            ck_assert_int_eq(nb_biped_step(b, NULL, 0), NB_OK);
+            nb_biped_segment_pose(b, NB_SEG_WAIST, pos, q);
+            if (pos[2] < tc.fall_fraction * waist0) {
+                fell = 1;
+                t_fall = nb_biped_time(b);
+                break;
+            }
+            nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q);
+            nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q);
+            last_d = (fr[0] < fl[0] ? fr[0] : fl[0]) - start_x;
+            last_fit = tc.k_d * (last_d > tc.epsilon ? last_d : tc.epsilon);
+        }
+    }
+    ck_assert(fell);
+    ck_assert_double_eq(r.fitness, last_fit);
+    ck_assert_double_eq(r.distance_m, last_d);
+    ck_assert_double_eq(r.duration_s, t_fall);
+    nb_biped_destroy(b);
+    nb_controller_destroy(c);
     nb_genome_destroy(g);
 }
 END_TEST
