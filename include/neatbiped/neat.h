@@ -115,6 +115,8 @@ NB_API nb_status nb_pop_set_fitness(nb_pop *p, int i, double fitness);
 /// Speciates, reproduces and makes the next generation. Every fitness must have been reported.
 NB_API nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size);
 /// Best genome ever seen (borrowed; NULL before the first advance) and its fitness.
+/// "Ever" compares raw reported fitnesses: when the fitness function changes over a run (a fading
+/// harness), judge candidates yourself (evolve re-runs each generation's best without the harness).
 NB_API const nb_genome *nb_pop_best(const nb_pop *p, double *fitness);
 /// Statistics of the generation last evaluated (valid after an advance).
 typedef struct nb_pop_stats {
