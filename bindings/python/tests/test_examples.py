@@ -61,3 +61,15 @@ def test_motif_example(tmp_path, biped_config):
     assert svgs == sorted(f for f in os.listdir(tmp_path / "csvg") if f.endswith(".svg"))
     for f in svgs:
         assert (tmp_path / "svg" / f).read_text() == (tmp_path / "csvg" / f).read_text()
+
+
+def test_plot_stats_example(tmp_path):
+    """plot_stats.py draws an evolve run's stats.csv."""
+    from conftest import program
+    out_dir = tmp_path / "run"
+    subprocess.run([program("evolve"), "--pop", "8", "--gens", "3", "--trial-seconds", "1", "--harness-gens", "2",
+                    "--quiet", "--out", str(out_dir)], check=True, cwd=ROOT)
+    out = run([os.path.join(EX, "plot_stats.py"), str(out_dir), "--out", "p.png"], tmp_path)
+    assert "3 generations" in out
+    png = (tmp_path / "p.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10000
