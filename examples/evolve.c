@@ -224,11 +224,33 @@ static char *splice(cJSON *head, int formatted, int n, const char *const *keys, 
     return out;
 }
 
+/* Writes doc (consumed) atomically to path, with the trial settings and one more member (raw JSON
+ * of the library's own) spliced in verbatim as its last two members. */
+static nb_status write_doc(const char *path, cJSON *doc, int formatted, const nb_trial_config *tc, const char *key,
+                           const char *raw, char *msg, size_t msg_size)
+{
+    const char *keys[2], *raws[2];
+    char *tj = NULL, *text;
+    nb_status s = nb_trial_config_to_json(tc, &tj, msg, msg_size);
+    if (s != NB_OK) { cJSON_Delete(doc); return s; }
+    keys[0] = "trial";   /* a replay or a resume repeats exactly these trials */
+    raws[0] = tj;
+    keys[1] = key;
+    raws[1] = raw;
+    text = splice(doc, formatted, 2, keys, raws);
+    cJSON_Delete(doc);
+    nb_free(tj);
+    if (!text) return fail_msg(msg, msg_size, NB_ERR_NOMEM, "out of memory", path);
+    s = nb_file_write_atomic(path, text, strlen(text), msg, msg_size);
+    free(text);
+    return s;
+}
+
 /* Champion file: the genome with what produced it. */
 static nb_status write_champion(const char *path, const nb_genome *g, const run_state *rs, int gen, double wall,
                                 const nb_trial_result *r, double fit_h, char *msg, size_t msg_size)
 {
-    char *gj = NULL, *tj = NULL, *text;
+    char *gj = NULL;
     cJSON *doc, *prov, *res;
     char seed[32];
     nb_status s = nb_genome_to_json(g, &gj, msg, msg_size);
@@ -251,23 +273,8 @@ static nb_status write_champion(const char *path, const nb_genome *g, const run_
     cJSON_AddStringToObject(res, "termination", nb_termination_str(r->termination));
     cJSON_AddNumberToObject(res, "harness", 0);
     cJSON_AddNumberToObject(res, "fitness_in_generation", fit_h);
-    if ((s = nb_trial_config_to_json(rs->tcfg, &tj, msg, msg_size)) != NB_OK) {
-        cJSON_Delete(doc);
-        nb_free(gj);
-        return s;
-    }
-    {   /* "trial": replay repeats exactly this trial */
-        const char *keys[2] = {"trial", "genome"}, *raws[2];
-        raws[0] = tj;
-        raws[1] = gj;
-        text = splice(doc, 1, 2, keys, raws);
-    }
-    cJSON_Delete(doc);
+    s = write_doc(path, doc, 1, rs->tcfg, "genome", gj, msg, msg_size);
     nb_free(gj);
-    nb_free(tj);
-    if (!text) return fail_msg(msg, msg_size, NB_ERR_NOMEM, "out of memory", path);
-    s = nb_file_write_atomic(path, text, strlen(text), msg, msg_size);
-    free(text);
     return s;
 }
 
@@ -276,7 +283,7 @@ static nb_status write_champion(const char *path, const nb_genome *g, const run_
 static nb_status save_checkpoint(const char *path, const nb_pop *pop, const run_state *rs, char *msg, size_t msg_size)
 {
     cJSON *doc = cJSON_CreateObject(), *ev;
-    char seed[32], *pj = NULL, *tj = NULL, *text;
+    char seed[32], *pj = NULL;
     nb_status s;
     cJSON_AddStringToObject(doc, "schema", "neatbiped.evolve_checkpoint");
     cJSON_AddNumberToObject(doc, "version", 1);
@@ -294,24 +301,9 @@ static nb_status save_checkpoint(const char *path, const nb_pop *pop, const run_
     cJSON_AddStringToObject(ev, "champion_termination", rs->champ_term);
     cJSON_AddNumberToObject(ev, "gens", rs->gens);
     cJSON_AddNumberToObject(ev, "checkpoint_every", rs->ckpt_every);
-    if ((s = nb_trial_config_to_json(rs->tcfg, &tj, msg, msg_size)) != NB_OK ||
-        (s = nb_pop_to_json(pop, &pj, msg, msg_size)) != NB_OK) {
-        cJSON_Delete(doc);
-        nb_free(tj);
-        return s;
-    }
-    {
-        const char *keys[2] = {"trial", "population"}, *raws[2];
-        raws[0] = tj;
-        raws[1] = pj;
-        text = splice(doc, 0, 2, keys, raws);
-    }
-    cJSON_Delete(doc);
-    nb_free(tj);
+    if ((s = nb_pop_to_json(pop, &pj, msg, msg_size)) != NB_OK) { cJSON_Delete(doc); return s; }
+    s = write_doc(path, doc, 0, rs->tcfg, "population", pj, msg, msg_size);
     nb_free(pj);
-    if (!text) return fail_msg(msg, msg_size, NB_ERR_NOMEM, "out of memory", path);
-    s = nb_file_write_atomic(path, text, strlen(text), msg, msg_size);
-    free(text);
     return s;
 }
 
