@@ -73,3 +73,18 @@ def test_plot_stats_example(tmp_path):
     assert "3 generations" in out
     png = (tmp_path / "p.png").read_bytes()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10000
+
+
+def test_generalize_example(tmp_path, replay_bin):
+    """generalize.py sweeps body heights; on the champion's own body it walks what replay walks."""
+    from conftest import program
+    out_dir = tmp_path / "run"
+    subprocess.run([program("evolve"), "--pop", "8", "--gens", "2", "--trial-seconds", "1", "--quiet",
+                    "--out", str(out_dir)], check=True, cwd=ROOT)
+    champ = str(out_dir / "champion.json")
+    out = run([os.path.join(EX, "generalize.py"), champ, "--step", "45", "--out", "g.png"], tmp_path)
+    assert out.count("height p") == 3                       # p5, p50, p95
+    own = out.split("own body female-p50")[1].split("walked ")[1].split(" m")[0]
+    c = json.loads(subprocess.run([replay_bin, champ, "--json"], check=True, capture_output=True, text=True).stdout)
+    assert abs(float(own) - c["distance_m"]) < 0.006
+    assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
