@@ -284,7 +284,9 @@ START_TEST(contact_sensor)
 }
 END_TEST
 
-/* Harness: pulls the CoM forward toward v_d and holds a limp body up; off at h_s = 0. */
+/* Harness: pulls the CoM forward toward v_d and, with full weight support, holds a limp body up.
+ * With the default partial support (half the body weight) a limp body is NOT carried: the legs
+ * must bear the rest. */
 START_TEST(harness_supports)
 {
     nb_biped_config c;
@@ -293,7 +295,9 @@ START_TEST(harness_supports)
     double z0;
     long i;
     nb_biped_config_default(&c);
+    ck_assert_double_eq(c.harness_weight_support, 0.5);
     c.torque_scale = 0;
+    c.harness_weight_support = 1.5;
     b = make("male-p50", &c);
     nb_biped_sensors_get(b, &s);
     z0 = s.waist_height;
@@ -303,6 +307,15 @@ START_TEST(harness_supports)
     ck_assert_msg(s.waist_height > 0.8 * z0, "harnessed limp body sank to %.3f of %.3f", s.waist_height, z0);
     ck_assert_double_gt(s.com_vel[0], 0.05);
     nb_biped_destroy(b);
+    c.harness_weight_support = 0.5;   /* the default: half the weight at most */
+    b = make("male-p50", &c);
+    ck_assert_int_eq(nb_biped_set_harness(b, 1.0), NB_OK);
+    for (i = 0; i < steps_for(b, 3.0); i++) step_ok(b);
+    nb_biped_sensors_get(b, &s);
+    ck_assert_msg(s.waist_height < 0.7 * z0, "a limp body hung in partial support at %.3f of %.3f", s.waist_height, z0);
+    nb_biped_destroy(b);
+    c.harness_weight_support = -1;
+    ck_assert_int_eq(nb_biped_config_validate(&c, NULL, 0), NB_ERR_INVALID_ARG);
 }
 END_TEST
 

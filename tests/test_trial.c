@@ -247,20 +247,26 @@ START_TEST(test_trial_ends_and_is_deterministic)
 }
 END_TEST
 
-/* Full harness holds a passive body up; without it and without torque it must fall (seen as "fell"). */
+/* With full weight support the harness holds a passive controller up and the forward force tows it;
+ * with the default partial support it cannot hang in the harness with bent knees and be towed
+ * (the strategy our first runs found: 22 m in 15 s without touching the ground). */
 START_TEST(test_trial_harness_supports)
 {
     nb_genome *g = controller_genome(5);
     nb_morph m;
     nb_trial_config tc = short_trial(4.0);
-    nb_trial_result r;
+    nb_trial_result r, partial;
     char msg[256];
     ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_run(g, &m, &tc, 1.0, &partial, msg, sizeof msg), NB_OK);
+    tc.biped.harness_weight_support = 1.5;
     ck_assert_int_eq(nb_trial_run(g, &m, &tc, 1.0, &r, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(r.termination, NB_TERM_TIME);
     /* the forward force h_s m (v_d - v) pulls the body forward */
     ck_assert(r.distance_m > 0.5);
     ck_assert_double_eq(r.fitness, tc.k_d * r.distance_m);
+    ck_assert_msg(partial.distance_m < 0.5 * r.distance_m, "partial support: %.2f m, full support: %.2f m",
+                  partial.distance_m, r.distance_m);
     nb_genome_destroy(g);
 }
 END_TEST

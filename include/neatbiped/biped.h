@@ -88,6 +88,7 @@ typedef struct nb_biped_config {
     double harness_lateral;    ///< harness stiffnesses at h_s = 1 (see lib/biped)
     double harness_vertical;
     double harness_torsional;
+    double harness_weight_support; ///< most of the body weight the vertical support carries at h_s = 1 (fraction)
     double torque_scale;       ///< multiplies every joint torque limit (1 = the body's; 0 = limp, motors off)
     double linear_damping;     ///< Bullet rigid-body damping (fraction of velocity lost per second)
     double angular_damping;

@@ -227,6 +227,11 @@ static void apply_harness(nb_biped *b)
     double fy = -M * (b->cfg.harness_lateral * wp.y() + 2 * wl * wv.y());
     double fz = M * (b->cfg.harness_vertical * (b->waist_z0 - wp.z()) - 2 * wz * wv.z());
     if (fz < 0) fz = 0;
+    /* The vertical support is partial body-weight support: it never carries more than
+     * harness_weight_support of the body's weight (then scaled by h_s), so the legs must. Without
+     * the cap a controller learns to lift both feet and hang in the harness while the forward force
+     * tows it at v_d: full distance, no step (measured: 22.3 m in 15 s with no foot contact). */
+    if (fz > b->cfg.harness_weight_support * M * kG) fz = b->cfg.harness_weight_support * M * kG;
     waist->applyCentralForce(btVector3(0, hs * fy, hs * fz));
     /* forward force h_s m (v_d - v_CoM,x), spread over the segments by mass (no torque) */
     double vd = std::sqrt(kG * b->spec.leg_length * 0.25);
@@ -281,6 +286,8 @@ static nb_status check_config(const nb_biped_config *c, char *msg, size_t msg_si
     NB_CK(std::isfinite(c->harness_lateral) && c->harness_lateral >= 0, harness_lateral);
     NB_CK(std::isfinite(c->harness_vertical) && c->harness_vertical >= 0, harness_vertical);
     NB_CK(std::isfinite(c->harness_torsional) && c->harness_torsional >= 0, harness_torsional);
+    NB_CK(std::isfinite(c->harness_weight_support) && c->harness_weight_support >= 0 && c->harness_weight_support <= 10,
+          harness_weight_support);
     NB_CK(std::isfinite(c->torque_scale) && c->torque_scale >= 0 && c->torque_scale <= 100, torque_scale);
     NB_CK(std::isfinite(c->linear_damping) && c->linear_damping >= 0 && c->linear_damping <= 1, linear_damping);
     NB_CK(std::isfinite(c->angular_damping) && c->angular_damping >= 0 && c->angular_damping <= 1, angular_damping);
@@ -465,13 +472,15 @@ void nb_biped_config_default(nb_biped_config *cfg)
     cfg->pd_gain = 20.0;           /* 1/s: servo target velocity per rad of error */
     /* harness at h_s = 1 (see apply_harness):
      *  lateral:  F_y = -M (kl y_w + 2 sqrt(kl) vy_w) on the waist, kl in 1/s^2
-     *  vertical: F_z = max(0, M (kv (z_w0 - z_w) - 2 sqrt(kv) vz_w)) on the waist (only pushes up)
+     *  vertical: F_z = min(ws M g, max(0, M (kv (z_w0 - z_w) - 2 sqrt(kv) vz_w))) on the waist (only pushes
+ *            up, carries at most ws = harness_weight_support of the body weight)
      *  torsional: tau = -k q - c w on trunk and waist (q = rotation vector from upright, facing +x),
      *             k = kt M g l shared by mass, c = 2 sqrt(k I_max): kt is dimensionless
      *  forward:  F_x = M (v_d - v_CoM,x), spread over the segments by mass. All scaled by h_s. */
     cfg->harness_lateral = 25.0;
     cfg->harness_vertical = 400.0;
     cfg->harness_torsional = 1.0;
+    cfg->harness_weight_support = 0.5;   /* at most half the body weight at h_s = 1 */
     cfg->torque_scale = 1.0;
     cfg->linear_damping = 0.0;
     cfg->angular_damping = 0.05;

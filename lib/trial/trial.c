@@ -115,6 +115,7 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
                 {"harness_lateral", &tmp.biped.harness_lateral, NULL},
                 {"harness_vertical", &tmp.biped.harness_vertical, NULL},
                 {"harness_torsional", &tmp.biped.harness_torsional, NULL},
+                {"harness_weight_support", &tmp.biped.harness_weight_support, NULL},
                 {"torque_scale", &tmp.biped.torque_scale, NULL},
                 {"linear_damping", &tmp.biped.linear_damping, NULL},
                 {"angular_damping", &tmp.biped.angular_damping, NULL},
@@ -167,6 +168,7 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
           add_num(b, "harness_lateral", cfg->biped.harness_lateral) ||
           add_num(b, "harness_vertical", cfg->biped.harness_vertical) ||
           add_num(b, "harness_torsional", cfg->biped.harness_torsional) ||
+          add_num(b, "harness_weight_support", cfg->biped.harness_weight_support) ||
           add_num(b, "torque_scale", cfg->biped.torque_scale) ||
           add_num(b, "linear_damping", cfg->biped.linear_damping) ||
           add_num(b, "angular_damping", cfg->biped.angular_damping) ||
