@@ -1,6 +1,6 @@
 /* Bench: walking trials as evolve runs them. A population of N (default 32) generation-0 genomes is
  * evaluated under the full harness (every trial runs its whole length: the cost of the paper's first
- * generations) on 1 thread and on all cores; prints evaluations/s, simulated s per wall s, and the
+ * generations; full weight support so that no trial ends early) on 1 thread and on all cores; prints evaluations/s, simulated s per wall s, and the
  * seconds one generation of 512 would take at that rate.
  * usage: trial_bench [N] [trial_seconds] [repeats] */
 #include "neatbiped/neatbiped.h"
@@ -71,6 +71,9 @@ int main(int argc, char **argv)
     c.pop_size = n;
     if (nb_pop_create(&c, 1, &j.p, NULL, 0) != NB_OK || nb_morph_from_name("female-p50", &j.m, NULL, 0) != NB_OK) return 1;
     nb_trial_config_default(&j.tc);
+    /* full weight support: no trial ends early, so this is the cost of a generation in which
+     * every trial runs its whole length (the worst case of evolve's generations) */
+    j.tc.biped.harness_weight_support = 1.5;
     j.tc.duration_s = secs;
     j.n = n;
     pthread_mutex_init(&j.lk, NULL);
