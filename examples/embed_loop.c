@@ -2,7 +2,8 @@
  * is: a tick function, static buffers, nothing allocated once the loop runs. The "robot" is the
  * Bullet biped, driven through its C ABI alone (nb_biped_create / step / sensors_get /
  * set_targets); the controller is called every 0.07 s of simulated time; one line per simulated
- * second reports the time, the distance walked by the hindmost foot and the waist height.
+ * second reports the time, the distance walked (the hindmost foot's forward travel, never more than
+ * the centre of mass's: nb_trial's default measure) and the waist height.
  *
  * usage: embed_loop [GENOME] [--morph NAME] [--seconds S]
  *   GENOME     a genome or champion JSON file (default: the first data/champions/NAME.json, in name
@@ -52,6 +53,13 @@ static double hindmost_foot_x(const nb_biped *b)
     return r[0] < l[0] ? r[0] : l[0];
 }
 
+static double com_x(const nb_biped *b)
+{
+    double p[3];
+    nb_biped_com(b, p, NULL);
+    return p[0];
+}
+
 /* ---------------------------------------------------------------- start-up (may allocate, may fail) */
 
 /* The first data/champions/NAME.json in name order, or NULL. */
@@ -97,7 +105,7 @@ int main(int argc, char **argv)
 {
     const char *path = NULL;
     char pathbuf[800], morph_name[64] = "", msg[512] = "";
-    double seconds = 10.0, waist0, start_x, next_report = 1.0, distance = 0.0;
+    double seconds = 10.0, waist0, start_x, start_com, next_report = 1.0, distance = 0.0;
     nb_genome *genome = NULL;
     nb_controller *ctrl = NULL;
     nb_controller_scales scales;
@@ -155,6 +163,7 @@ int main(int argc, char **argv)
     }
     steps_per_tick = (long)(CONTROL_PERIOD_S / nb_biped_dt(robot) + 0.5);
     start_x = hindmost_foot_x(robot);
+    start_com = com_x(robot);
     {
         double pos[3], q[4];
         nb_biped_segment_pose(robot, NB_SEG_WAIST, pos, q);
@@ -165,7 +174,8 @@ int main(int argc, char **argv)
            (unsigned long)sizeof g_state_mem.bytes, steps_per_tick, nb_biped_dt(robot));
 
     /* The fixed-rate loop: what a timer interrupt would drive. The fall test and the distance are
-     * those of nb_trial (waist CoM below half its start height; hindmost foot's forward travel). */
+     * those of nb_trial (waist CoM below half its start height; the hindmost foot's forward travel
+     * capped by the CoM's). */
     for (step = 0; nb_biped_time(robot) < seconds - 1e-9; step++) {
         double pos[3], q[4];
         if (step % steps_per_tick == 0 && (s = control_tick(robot)) != NB_OK) {
@@ -182,6 +192,7 @@ int main(int argc, char **argv)
             break;
         }
         distance = hindmost_foot_x(robot) - start_x;
+        if (com_x(robot) - start_com < distance) distance = com_x(robot) - start_com;
         if (nb_biped_time(robot) >= next_report - 1e-9) {
             printf("t=%5.2f s  distance=%+8.4f m  waist=%.4f m\n", nb_biped_time(robot), distance, pos[2]);
             next_report += 1.0;

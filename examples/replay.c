@@ -36,11 +36,9 @@ static void csv_row(FILE *f, const nb_trial *t)
 {
     const nb_biped *b = nb_trial_biped(t);
     double a[NB_DOF_COUNT], tg[NB_CTRL_COUNT], p[3], q[4], v[3];
-    nb_biped_sensors s;
-    int i;
+    int i, c[2];
     nb_biped_joint_angles(b, a);
     nb_trial_targets(t, tg);
-    nb_biped_sensors_get(b, &s);
     fprintf(f, "%.4f", nb_biped_time(b));
     for (i = 0; i < NB_DOF_COUNT; i++) fprintf(f, ",%.5f", a[i]);
     for (i = 0; i < NB_CTRL_COUNT; i++) fprintf(f, ",%.5f", tg[i]);
@@ -49,7 +47,8 @@ static void csv_row(FILE *f, const nb_trial *t)
         fprintf(f, ",%.5f,%.5f,%.5f", p[0], p[1], p[2]);
     }
     nb_biped_com(b, p, v);
-    fprintf(f, ",%.5f,%.5f,%.5f,%g,%g\n", p[0], p[1], p[2], s.contact[0], s.contact[1]);
+    nb_biped_contacts(b, c);   /* 1 = the foot touches the ground (the sensor reads -1 then) */
+    fprintf(f, ",%.5f,%.5f,%.5f,%d,%d\n", p[0], p[1], p[2], c[0], c[1]);
 }
 
 int main(int argc, char **argv)
@@ -96,7 +95,10 @@ int main(int argc, char **argv)
             snprintf(champ_morph, sizeof champ_morph, "%s", pm->valuestring);
             morph_name = champ_morph;
         }
-        if (!config && doc && cJSON_GetObjectItemCaseSensitive(doc, "trial")) {
+        const cJSON *tr = doc ? cJSON_GetObjectItemCaseSensitive(doc, "trial") : NULL;
+        if (!config && tr) {
+            /* settings recorded before "distance_of" existed measured the hindmost foot */
+            if (!cJSON_GetObjectItemCaseSensitive(tr, "distance_of")) tcfg.distance_of = NB_DISTANCE_HINDMOST_FOOT;
             if (nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
                 fprintf(stderr, "replay: %s: trial settings: %s\n", path, msg);
                 return 1;
@@ -147,6 +149,7 @@ int main(int argc, char **argv)
         cJSON_AddNumberToObject(o, "distance_m", floor(r.distance_m * 1e4 + 0.5) / 1e4);
         cJSON_AddNumberToObject(o, "duration_s", floor(r.duration_s * 1e3 + 0.5) / 1e3);
         cJSON_AddStringToObject(o, "termination", nb_termination_str(r.termination));
+        cJSON_AddStringToObject(o, "distance_of", nb_distance_of_str(tcfg.distance_of));
         cJSON_AddNumberToObject(o, "fitness", floor(r.fitness * 1e6 + 0.5) / 1e6);
         cJSON_AddNumberToObject(o, "ticks", r.ticks);
         line = cJSON_PrintUnformatted(o);

@@ -274,6 +274,9 @@ END_TEST
 /* A limp body (no joint torque) falls. The trial's result must equal an independent replay of its
  * definition through the biped and controller APIs: the fitness is k_d * max(d, eps) of the LAST
  * physics step before the waist dropped below half its start height (not of the falling step). */
+/* Both measures of d, checked step by step against the poses: the default caps the hindmost
+ * foot's travel by the centre of mass's (_i = 0), the paper's is the hindmost foot alone (_i = 1).
+ * (This limp body never trips the cap; test_trial_feet_thrown_forward does.) */
 START_TEST(test_trial_fall_keeps_previous_fitness)
 {
     nb_genome *g = controller_genome(9);
@@ -285,10 +288,11 @@ START_TEST(test_trial_fall_keeps_previous_fitness)
     nb_controller_state *st = NULL;
     nb_controller_scales sc;
     static union { double d; unsigned char b[65536]; } mem;
-    double pos[3], q[4], fr[3], fl[3], start_x, waist0, last_fit, last_d = 0, t_fall = -1;
+    double pos[3], q[4], fr[3], fl[3], start_x, start_com, waist0, last_fit, last_d = 0, t_fall = -1;
     int k, fell = 0;
     char msg[256];
     tc.biped.torque_scale = 0.0;
+    tc.distance_of = _i == 0 ? NB_DISTANCE_FOOT_AND_COM : NB_DISTANCE_HINDMOST_FOOT;
     ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_trial_run(g, &m, &tc, 0.0, &r, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(r.termination, NB_TERM_FELL);
@@ -301,6 +305,8 @@ START_TEST(test_trial_fall_keeps_previous_fitness)
     nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q);
     nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q);
     start_x = fr[0] < fl[0] ? fr[0] : fl[0];
+    nb_biped_com(b, pos, NULL);
+    start_com = pos[0];
     nb_biped_segment_pose(b, NB_SEG_WAIST, pos, q);
     waist0 = pos[2];
     last_fit = tc.k_d * tc.epsilon;
@@ -321,6 +327,8 @@ START_TEST(test_trial_fall_keeps_previous_fitness)
             nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q);
             nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q);
             last_d = (fr[0] < fl[0] ? fr[0] : fl[0]) - start_x;
+            nb_biped_com(b, pos, NULL);
+            if (_i == 0 && pos[0] - start_com < last_d) last_d = pos[0] - start_com;
             last_fit = tc.k_d * (last_d > tc.epsilon ? last_d : tc.epsilon);
         }
     }
@@ -330,6 +338,32 @@ START_TEST(test_trial_fall_keeps_previous_fitness)
     ck_assert_double_eq(r.duration_s, t_fall);
     nb_biped_destroy(b);
     nb_controller_destroy(c);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+/* The exploit that the default measure closes, on the genome that showed it (evolved under the
+ * paper's measure, data/runs/male-p50-s1): it throws both feet forward and falls on its back. */
+START_TEST(test_trial_feet_thrown_forward)
+{
+    nb_genome *g = NULL;
+    nb_morph m;
+    nb_trial_config tc;
+    nb_trial_result foot, body;
+    char msg[256];
+    ck_assert_msg(nb_genome_load("data/runs/male-p50-s1/champion.json", &g, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
+    nb_trial_config_default(&tc);
+    tc.biped.harness_weight_support = 1.0;   /* the settings it was evolved with (full support) */
+    tc.distance_of = NB_DISTANCE_HINDMOST_FOOT;
+    ck_assert_int_eq(nb_trial_run(g, &m, &tc, 0.0, &foot, msg, sizeof msg), NB_OK);
+    tc.distance_of = NB_DISTANCE_FOOT_AND_COM;
+    ck_assert_int_eq(nb_trial_run(g, &m, &tc, 0.0, &body, msg, sizeof msg), NB_OK);
+    printf("feet thrown forward: hindmost foot %.3f m, capped by the CoM %.3f m\n", foot.distance_m, body.distance_m);
+    ck_assert_int_eq(foot.termination, NB_TERM_FELL);
+    ck_assert(foot.distance_m > 1.0);
+    ck_assert(body.distance_m < 0.3);
+    ck_assert_double_eq(foot.duration_s, body.duration_s);   /* the same motion, measured twice */
     nb_genome_destroy(g);
 }
 END_TEST
@@ -379,6 +413,14 @@ START_TEST(test_trial_config_json)
     ck_assert_ptr_nonnull(strstr(msg, "fall_fraction"));
     ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"harness_gens\":1.5}}", &c, msg, sizeof msg), NB_ERR_SCHEMA);
     ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"duration_s\":", &c, msg, sizeof msg), NB_ERR_PARSE);
+    ck_assert_int_eq(c.distance_of, NB_DISTANCE_FOOT_AND_COM);
+    ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"distance_of\":\"waist\"}}", &c, msg, sizeof msg),
+                     NB_ERR_SCHEMA);
+    ck_assert_ptr_nonnull(strstr(msg, "distance_of"));
+    ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"distance_of\":1}}", &c, msg, sizeof msg), NB_ERR_SCHEMA);
+    c.distance_of = (nb_distance_of)7;
+    ck_assert_int_eq(nb_trial_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    c.distance_of = NB_DISTANCE_FOOT_AND_COM;
     /* failures leave the config as it was */
     ck_assert_double_eq(c.duration_s, 20);
     c.biped.limit_erp = 0.65;
@@ -387,6 +429,7 @@ START_TEST(test_trial_config_json)
     c.biped.harness_vertical = 300;
     c.k_d = 2.5;
     c.harness_gens = 120;
+    c.distance_of = NB_DISTANCE_HINDMOST_FOOT;
     ck_assert_int_eq(nb_trial_config_to_json(&c, &js, msg, sizeof msg), NB_OK);
     {
         nb_trial_config d;
@@ -434,7 +477,8 @@ static Suite *suite(void)
     tcase_add_test(c, test_controller_in_caller_memory);
     tcase_add_test(t, test_trial_ends_and_is_deterministic);
     tcase_add_test(t, test_trial_harness_supports);
-    tcase_add_test(t, test_trial_fall_keeps_previous_fitness);
+    tcase_add_loop_test(t, test_trial_fall_keeps_previous_fitness, 0, 2);
+    tcase_add_test(t, test_trial_feet_thrown_forward);
     tcase_add_test(t, test_trial_threads_identical);
     tcase_add_test(t, test_trial_config_json);
     tcase_add_test(t, test_trial_bad_args);

@@ -372,6 +372,8 @@ const char *version(void) { return nb_version(); }
 double harness_strength(int generation, int gens) { return nb_harness_strength(generation, gens); }
 /// "running", "time", "fell", "unstable".
 const char *termination_str(int t) { return nb_termination_str((nb_termination)t); }
+/// "hindmost_foot_and_com" (the default measure of d), "hindmost_foot" (the paper's); None otherwise.
+const char *distance_of_str(int d) { return nb_distance_of_str((nb_distance_of)d); }
 /// Static name of a DoF ("hip_r_coronal"); "?" if out of range.
 const char *dof_name(int d) { return nb_dof_name((nb_dof)d); }
 /// Static name of a segment ("thigh_l"); "?" if out of range.

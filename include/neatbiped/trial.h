@@ -1,7 +1,8 @@
 /// @file trial.h
 /// One walking trial (paper §IV-B, §IV-C): a fresh biped, the bilateral controller updated every
 /// control period, the support harness, the fitness f = k_d * max(proj_j d, eps) with d the vector
-/// from the start to the hindmost foot and j the walking direction (+x), and the early stops.
+/// from the start to the hindmost foot (by default capped by the CoM's travel: nb_distance_of) and j
+/// the walking direction (+x), and the early stops.
 #ifndef NEATBIPED_TRIAL_H
 #define NEATBIPED_TRIAL_H
 
@@ -14,6 +15,18 @@
 extern "C" {
 #endif
 
+/// Which point's travel the fitness measures.
+typedef enum nb_distance_of {
+    /// The hindmost foot, but never further than the centre of mass travelled (the default). For a
+    /// walker the two agree (its CoM stays between or ahead of its feet); it stops the one exploit the
+    /// paper's measure leaves open here: evolved controllers threw both feet forward and fell on their
+    /// back, hindmost foot 1.11 m ahead, CoM 0.13 m (data/runs/male-p50-s1).
+    NB_DISTANCE_FOOT_AND_COM = 0,
+    NB_DISTANCE_HINDMOST_FOOT = 1   ///< the paper's measure exactly: the hindmost foot
+} nb_distance_of;
+/// "hindmost_foot_and_com", "hindmost_foot" (NULL for other values).
+NB_API const char *nb_distance_of_str(nb_distance_of d);
+
 /// Trial settings; nb_trial_config_default gives the documented defaults.
 typedef struct nb_trial_config {
     double duration_s;        ///< maximum simulated time (default 15 s: ~22 m at v_d for a median body)
@@ -22,6 +35,7 @@ typedef struct nb_trial_config {
     double epsilon;           ///< minimal fitness (default 0.001)
     double fall_fraction;     ///< stop when waist CoM height < this x its start (paper: 0.5)
     int    harness_gens;      ///< harness fades over this many generations (paper: 150)
+    nb_distance_of distance_of; ///< the point whose forward travel is d (JSON "distance_of"; default foot and CoM)
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -47,7 +61,7 @@ NB_API const char *nb_termination_str(nb_termination t);
 
 typedef struct nb_trial_result {
     double fitness;           ///< k_d * max(distance, epsilon) (epsilon * k_d when unstable)
-    double distance_m;        ///< forward travel of the hindmost foot at the end (after a fall: the step before it; 0 if unstable)
+    double distance_m;        ///< forward travel d at the end (see nb_distance_of; after a fall: the step before it; 0 if unstable)
     double duration_s;        ///< simulated time when the trial ended
     nb_termination termination;
     int    ticks;             ///< controller updates performed

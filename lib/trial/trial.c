@@ -23,6 +23,7 @@ void nb_trial_config_default(nb_trial_config *cfg)
     cfg->epsilon = 0.001;
     cfg->fall_fraction = 0.5;
     cfg->harness_gens = 150;
+    cfg->distance_of = NB_DISTANCE_FOOT_AND_COM;
     nb_biped_config_default(&cfg->biped);
 }
 
@@ -45,6 +46,7 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
     NB_CHECK(isfinite(cfg->fall_fraction) && cfg->fall_fraction > 0 && cfg->fall_fraction < 1, "fall_fraction",
              cfg->fall_fraction);
     NB_CHECK(cfg->harness_gens >= 0 && cfg->harness_gens <= 1000000, "harness_gens", cfg->harness_gens);
+    NB_CHECK(nb_distance_of_str(cfg->distance_of) != NULL, "distance_of", cfg->distance_of);
     if (nb_biped_config_validate(&cfg->biped, msg, msg_size) != NB_OK) return NB_ERR_INVALID_ARG;
     NB_CHECK(cfg->control_period_s / cfg->biped.dt <= 1e6, "control_period_s", cfg->control_period_s);
     n = steps_per_tick(cfg);
@@ -83,7 +85,7 @@ static nb_status read_fields(const cJSON *obj, const char *where, nb_field *f, s
                 *f[k].i = (int)it->valuedouble;
             }
         }
-        if (!found && strcmp(it->string, "biped") != 0)
+        if (!found && strcmp(it->string, "biped") != 0 && strcmp(it->string, "distance_of") != 0)
             return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "%s: unknown field '%s'", where, it->string);
     }
     return NB_OK;
@@ -106,7 +108,17 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
             {"k_d", &tmp.k_d, NULL}, {"epsilon", &tmp.epsilon, NULL}, {"fall_fraction", &tmp.fall_fraction, NULL},
             {"harness_gens", NULL, &tmp.harness_gens},
         };
+        const cJSON *dof = cJSON_GetObjectItemCaseSensitive(tr, "distance_of");
         s = read_fields(tr, "trial", f, sizeof f / sizeof f[0], msg, msg_size);
+        if (s == NB_OK && dof) {
+            if (cJSON_IsString(dof) && strcmp(dof->valuestring, "hindmost_foot_and_com") == 0)
+                tmp.distance_of = NB_DISTANCE_FOOT_AND_COM;
+            else if (cJSON_IsString(dof) && strcmp(dof->valuestring, "hindmost_foot") == 0)
+                tmp.distance_of = NB_DISTANCE_HINDMOST_FOOT;
+            else
+                s = nb_fail(msg, msg_size, NB_ERR_SCHEMA,
+                            "trial: field 'distance_of' must be \"hindmost_foot_and_com\" or \"hindmost_foot\"");
+        }
         bp = cJSON_GetObjectItemCaseSensitive(tr, "biped");
         if (s == NB_OK && bp) {
             nb_field g[] = {
@@ -163,6 +175,8 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
     bad = bad || add_num(o, "duration_s", cfg->duration_s) || add_num(o, "control_period_s", cfg->control_period_s) ||
           add_num(o, "k_d", cfg->k_d) || add_num(o, "epsilon", cfg->epsilon) ||
           add_num(o, "fall_fraction", cfg->fall_fraction) || add_num(o, "harness_gens", cfg->harness_gens);
+    bad = bad || !nb_distance_of_str(cfg->distance_of) ||
+          !cJSON_AddStringToObject(o, "distance_of", nb_distance_of_str(cfg->distance_of));
     bad = bad || add_num(b, "dt", cfg->biped.dt) || add_num(b, "solver_iterations", cfg->biped.solver_iterations) ||
           add_num(b, "friction", cfg->biped.friction) || add_num(b, "pd_gain", cfg->biped.pd_gain) ||
           add_num(b, "harness_lateral", cfg->biped.harness_lateral) ||
@@ -190,6 +204,15 @@ double nb_harness_strength(int generation, int gens)
     return 1.0 - sin(0.5 * M_PI * (double)generation / (double)gens);
 }
 
+const char *nb_distance_of_str(nb_distance_of d)
+{
+    switch (d) {
+    case NB_DISTANCE_FOOT_AND_COM: return "hindmost_foot_and_com";
+    case NB_DISTANCE_HINDMOST_FOOT: return "hindmost_foot";
+    }
+    return NULL;
+}
+
 const char *nb_termination_str(nb_termination t)
 {
     switch (t) {
@@ -211,6 +234,7 @@ struct nb_trial {
     void *cmem;
     int steps_per_tick;
     double start_x;        /* hindmost foot at the start */
+    double start_com_x;    /* centre of mass at the start */
     double waist0;         /* waist CoM height at the start */
     double targets[NB_CTRL_COUNT];
     nb_trial_result res;
@@ -261,6 +285,8 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
     if ((s = nb_biped_create(m, &cfg->biped, &t->biped, msg, msg_size)) != NB_OK) goto fail;
     if ((s = nb_biped_set_harness(t->biped, harness)) != NB_OK) { nb_fail(msg, msg_size, s, "nb_trial_create: harness refused"); goto fail; }
     t->start_x = hindmost_foot_x(t->biped);
+    nb_biped_com(t->biped, pos, NULL);
+    t->start_com_x = pos[0];
     nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q);
     t->waist0 = pos[2];
     for (i = 0; i < NB_CTRL_COUNT; i++) t->targets[i] = 0.5;
@@ -310,6 +336,12 @@ nb_status nb_trial_tick(nb_trial *t, int *done)
             break;
         }
         d = hindmost_foot_x(t->biped) - t->start_x;
+        if (t->cfg.distance_of == NB_DISTANCE_FOOT_AND_COM) {
+            double c;
+            nb_biped_com(t->biped, pos, NULL);
+            c = pos[0] - t->start_com_x;
+            if (c < d) d = c;
+        }
         t->res.distance_m = d;
         t->res.fitness = t->cfg.k_d * (d > t->cfg.epsilon ? d : t->cfg.epsilon);
         t->res.duration_s = nb_biped_time(t->biped);

@@ -160,3 +160,16 @@ def test_body_spec(root, name):
         spec.seg_mass[0] = 1.0
     with pytest.raises(AttributeError):
         spec.total_mass = 1.0
+
+
+def test_distance_of_default_and_json():
+    tc = nb.TrialConfig()
+    assert tc.distance_of == nb.NB_DISTANCE_FOOT_AND_COM
+    assert nb.distance_of_str(tc.distance_of) == "hindmost_foot_and_com"
+    assert nb.distance_of_str(nb.NB_DISTANCE_HINDMOST_FOOT) == "hindmost_foot"
+    assert nb.distance_of_str(7) is None
+    paper = nb.TrialConfig.from_json('{"trial": {"distance_of": "hindmost_foot"}}')
+    assert paper.distance_of == nb.NB_DISTANCE_HINDMOST_FOOT
+    assert json.loads(paper.to_json())["distance_of"] == "hindmost_foot"
+    with pytest.raises(nb.SchemaError, match="distance_of"):
+        nb.TrialConfig.from_json('{"trial": {"distance_of": "waist"}}')
