@@ -511,6 +511,47 @@ START_TEST(test_new_species_bonus_and_stagnation_fields)
 }
 END_TEST
 
+/* The 20 % new-species bonus, alone: a species younger than new_species_bonus_gens gets 1.2x its
+ * mean fitness as its share, and so 1.2x the children of an old species of equal fitness. */
+START_TEST(test_new_species_bonus_share)
+{
+    nb_neat_config c;
+    double share[3], rem[3];
+    int cnt[3] = {40, 40, 30}, kids[3];
+    nb_neat_config_default(&c);
+    ck_assert_double_eq(c.new_species_bonus, 0.2);
+    ck_assert_int_eq(c.new_species_bonus_gens, 5);
+    ck_assert_double_eq_tol(nb__species_share(&c, 0, 2.0, 0), 2.4, 1e-15);
+    ck_assert_double_eq_tol(nb__species_share(&c, 4, 2.0, 0), 2.4, 1e-15);
+    ck_assert_double_eq(nb__species_share(&c, 5, 2.0, 0), 2.0);   /* "first few" = 5 generations */
+    ck_assert_double_eq(nb__species_share(&c, 0, 2.0, 1), 0.0);   /* starved: no bonus rescues it */
+    /* a new and an old species, equal fitness: children 1.2 : 1 */
+    share[0] = nb__species_share(&c, 1, 3.0, 0);
+    share[1] = nb__species_share(&c, 9, 3.0, 0);
+    nb__offspring_counts(110, 2, share, cnt, kids, rem);
+    ck_assert_int_eq(kids[0], 60);
+    ck_assert_int_eq(kids[1], 50);
+    /* the bonus is a config value: 0 turns it off */
+    c.new_species_bonus = 0.0;
+    share[0] = nb__species_share(&c, 1, 3.0, 0);
+    nb__offspring_counts(110, 2, share, cnt, kids, rem);
+    ck_assert_int_eq(kids[0], 55);
+    ck_assert_int_eq(kids[1], 55);
+    /* largest remainder: every child placed, none to a starved species; all shares 0 -> sizes */
+    share[0] = 1.0; share[1] = 0.0; share[2] = 2.0;
+    nb__offspring_counts(100, 3, share, cnt, kids, rem);
+    ck_assert_int_eq(kids[0] + kids[1] + kids[2], 100);
+    ck_assert_int_eq(kids[1], 0);
+    ck_assert_int_eq(kids[0], 33);
+    ck_assert_int_eq(kids[2], 67);
+    share[0] = share[1] = share[2] = 0.0;
+    nb__offspring_counts(110, 3, share, cnt, kids, rem);
+    ck_assert_int_eq(kids[0], 40);
+    ck_assert_int_eq(kids[1], 40);
+    ck_assert_int_eq(kids[2], 30);
+}
+END_TEST
+
 /* A fitness function that changes every generation (a fading harness) must not count as
  * stagnation: with nb_pop_reset_stagnation each generation, species founded early survive;
  * without it, every species but the one holding the best dies stagnation_gens after its founding. */
@@ -661,6 +702,7 @@ int main(void)
     tcase_add_test(tc, test_pop_deterministic_any_order);
     tcase_add_test(tc, test_species_converge_to_target);
     tcase_add_test(tc, test_new_species_bonus_and_stagnation_fields);
+    tcase_add_test(tc, test_new_species_bonus_share);
     tcase_add_test(tc, test_reset_stagnation_for_changing_fitness);
     tcase_add_test(tc, test_oom_genome_clone_and_pop_create);
     tcase_add_test(tc, test_oom_advance_loses_nothing);

@@ -91,6 +91,9 @@ NB_HIDDEN int nb__genome_has_edge(const nb_genome *g, uint32_t from, uint32_t to
 NB_HIDDEN nb_status nb__genome_check(const nb_genome *g, char *msg, size_t msg_size);
 /* Sorts nodes and conns by marker (used by loaders). */
 NB_HIDDEN void nb__genome_sort(nb_genome *g);
+/* pop.c, steps 2-3 of a generation (exposed for the tests) */
+NB_HIDDEN double nb__species_share(const nb_neat_config *cfg, int age, double mean_fitness, int starved);
+NB_HIDDEN void nb__offspring_counts(int n, int ns, const double *share, const int *cnt, int *kids, double *rem);
 /* Mutations and crossover; return 0 on success, -1 on allocation failure (g unchanged then). */
 NB_HIDDEN int nb__genome_mutate(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng, nb_innov_table *t, int gen);
 NB_HIDDEN int nb__mutate_weights(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng);

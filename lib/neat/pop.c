@@ -376,12 +376,49 @@ static int find_slot(const nb_species *sp, int ns, int id)
 
 /* Everything is built aside and committed at the end; on failure the population (RNG included)
  * is exactly as before, so a retry gives the same run. */
+/* Step 2 for one species: its mean fitness, times (1 + new_species_bonus) while it is younger
+ * than new_species_bonus_gens generations (age 0 = founded this generation); 0 if it is starved
+ * (stagnant without the generation's best). */
+double nb__species_share(const nb_neat_config *cfg, int age, double mean_fitness, int starved)
+{
+    double share = mean_fitness;
+    if (age < cfg->new_species_bonus_gens)
+        share *= 1.0 + cfg->new_species_bonus;
+    return starved ? 0.0 : share;
+}
+
+/* Step 3: n children over ns species in proportion to their shares, by largest remainder (ties to
+ * the lower index); species sizes decide if every share is 0. rem is scratch of ns doubles. */
+void nb__offspring_counts(int n, int ns, const double *share, const int *cnt, int *kids, double *rem)
+{
+    double sumshare = 0.0;
+    int s, total = 0;
+    for (s = 0; s < ns; s++)
+        sumshare += share[s];
+    for (s = 0; s < ns; s++) {
+        double q = sumshare > 0.0 ? (double)n * share[s] / sumshare : (double)cnt[s];
+        kids[s] = (int)floor(q);
+        rem[s] = q - kids[s];
+        total += kids[s];
+    }
+    for (; total < n; total++) {
+        int bi = -1;
+        for (s = 0; s < ns; s++)
+            if ((sumshare <= 0.0 || share[s] > 0.0) && (bi < 0 || rem[s] > rem[bi]))
+                bi = s;
+        if (bi < 0)
+            bi = 0;
+        kids[bi]++;
+        rem[bi] = -1.0;
+    }
+}
+
 nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size)
 {
     const nb_neat_config *cfg;
-    int i, j, s, ns, n, total = 0, gbest = 0, gen, k;
+    int i, j, s, ns, n, gbest = 0, gen, k;
     int *members = NULL, *start = NULL, *cnt = NULL, *fill = NULL, *kids = NULL, *sp_of = NULL;
-    double *share = NULL, *rem = NULL, sumshare = 0.0, sumfit = 0.0;
+    double *share = NULL, *rem = NULL, sumfit = 0.0;
     nb_genome **next = NULL, *newbest = NULL;
     nb_species *sp, *cp = NULL, *fresh = NULL;
     int nfresh = 0, next_id;
@@ -451,29 +488,9 @@ nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size)
             has_gbest |= members[start[s] + j] == gbest;
         }
         stagnant = best <= sp[s].best_fitness && p->generation - sp[s].last_improved >= cfg->stagnation_gens;
-        share[s] = sum / cnt[s];
-        if (p->generation - sp[s].created < cfg->new_species_bonus_gens)
-            share[s] *= 1.0 + cfg->new_species_bonus;
-        if (stagnant && !has_gbest)
-            share[s] = 0.0;
-        sumshare += share[s];
+        share[s] = nb__species_share(cfg, p->generation - sp[s].created, sum / cnt[s], stagnant && !has_gbest);
     }
-    for (s = 0; s < ns; s++) {
-        double q = sumshare > 0.0 ? (double)n * share[s] / sumshare : (double)cnt[s];
-        kids[s] = (int)floor(q);
-        rem[s] = q - kids[s];
-        total += kids[s];
-    }
-    for (; total < n; total++) {
-        int bi = -1;
-        for (s = 0; s < ns; s++)
-            if ((sumshare <= 0.0 || share[s] > 0.0) && (bi < 0 || rem[s] > rem[bi]))
-                bi = s;
-        if (bi < 0)
-            bi = 0;
-        kids[bi]++;
-        rem[bi] = -1.0;
-    }
+    nb__offspring_counts(n, ns, share, cnt, kids, rem);
 
     /* 4. reproduction */
     t.next_node = p->next_node_marker;
