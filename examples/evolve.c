@@ -330,7 +330,8 @@ static int trial_complete(const cJSON *tr)
     nb_free(dj);
     cJSON_ArrayForEach(it, ref) {
         const cJSON *mine = cJSON_GetObjectItemCaseSensitive(tr, it->string);
-        if (!mine && strcmp(it->string, "distance_of") == 0) continue;   /* older files: see legacy_distance */
+        if (!mine && (strcmp(it->string, "distance_of") == 0 || strcmp(it->string, "fall_on_touch") == 0))
+            continue;   /* older files: nb_trial_config_from_recorded_json knows what they ran with */
         if (!mine) ok = 0;
         else if (cJSON_IsObject(it)) {
             const cJSON *sub;
@@ -339,14 +340,6 @@ static int trial_complete(const cJSON *tr)
     }
     cJSON_Delete(ref);
     return ok;
-}
-
-/* Recorded trial settings without "distance_of" predate it: they measured the hindmost foot. */
-static void legacy_distance(const cJSON *doc, nb_trial_config *tc)
-{
-    const cJSON *tr = cJSON_GetObjectItemCaseSensitive(doc, "trial");
-    if (cJSON_IsObject(tr) && !cJSON_GetObjectItemCaseSensitive(tr, "distance_of"))
-        tc->distance_of = NB_DISTANCE_HINDMOST_FOOT;
 }
 
 /* Loads a checkpoint: the population, evolve's state and the trial settings it ran with. */
@@ -380,10 +373,7 @@ static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, 
                end < pj + sizeof key - 1) {
         s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "\"population\" must be the last member, as evolve writes it", path);
     }
-    if (s == NB_OK) {
-        legacy_distance(doc, tc);
-        s = nb_trial_config_from_json(text, tc, msg, msg_size);
-    }
+    if (s == NB_OK) s = nb_trial_config_from_recorded_json(text, tc, msg, msg_size);
     if (s == NB_OK) {
         pj += sizeof key - 1;
         *end = 0;   /* the document's closing brace: what is left is the population's own JSON */

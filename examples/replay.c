@@ -97,9 +97,7 @@ int main(int argc, char **argv)
         }
         const cJSON *tr = doc ? cJSON_GetObjectItemCaseSensitive(doc, "trial") : NULL;
         if (!config && tr) {
-            /* settings recorded before "distance_of" existed measured the hindmost foot */
-            if (!cJSON_GetObjectItemCaseSensitive(tr, "distance_of")) tcfg.distance_of = NB_DISTANCE_HINDMOST_FOOT;
-            if (nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
+            if (nb_trial_config_from_recorded_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
                 fprintf(stderr, "replay: %s: trial settings: %s\n", path, msg);
                 return 1;
             }
@@ -150,6 +148,7 @@ int main(int argc, char **argv)
         cJSON_AddNumberToObject(o, "duration_s", floor(r.duration_s * 1e3 + 0.5) / 1e3);
         cJSON_AddStringToObject(o, "termination", nb_termination_str(r.termination));
         cJSON_AddStringToObject(o, "distance_of", nb_distance_of_str(tcfg.distance_of));
+        cJSON_AddBoolToObject(o, "fall_on_touch", tcfg.fall_on_touch != 0);
         cJSON_AddNumberToObject(o, "fitness", floor(r.fitness * 1e6 + 0.5) / 1e6);
         cJSON_AddNumberToObject(o, "ticks", r.ticks);
         line = cJSON_PrintUnformatted(o);

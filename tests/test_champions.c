@@ -37,10 +37,7 @@ static void check_one(const char *path)
     it = res ? cJSON_GetObjectItemCaseSensitive(res, "distance_m") : NULL;
     ck_assert_msg(cJSON_IsNumber(it), "%s: no result.distance_m", path);
     recorded = it->valuedouble;
-    nb_trial_config_default(&tc);
-    it = cJSON_GetObjectItemCaseSensitive(doc, "trial");
-    if (it && !cJSON_GetObjectItemCaseSensitive(it, "distance_of")) tc.distance_of = NB_DISTANCE_HINDMOST_FOOT;
-    ck_assert_msg(nb_trial_config_from_json(text, &tc, msg, sizeof msg) == NB_OK, "%s: %s", path, msg);
+    ck_assert_msg(nb_trial_config_from_recorded_json(text, &tc, msg, sizeof msg) == NB_OK, "%s: %s", path, msg);
     ck_assert_msg(nb_genome_load(path, &g, msg, sizeof msg) == NB_OK, "%s: %s", path, msg);
     ck_assert_int_eq(nb_trial_run(g, &m, &tc, 0.0, &r, msg, sizeof msg), NB_OK);
     printf("%s: %s walked %.3f m in %.2f s (%s); recorded %.3f m\n", path, m.name, r.distance_m, r.duration_s,
@@ -49,11 +46,13 @@ static void check_one(const char *path)
                   r.distance_m, recorded);
     ck_assert_msg(r.distance_m >= 2.0, "%s: walks only %.2f m", path, r.distance_m);
     ck_assert_int_ne(r.termination, NB_TERM_UNSTABLE);
-    /* "walked upright": whatever it was evolved with, the body went along, not only the feet */
-    if (tc.distance_of != NB_DISTANCE_FOOT_AND_COM) {
+    /* "walked upright": whatever it was evolved with, the body went along, not only the feet, and
+     * nothing but the feet touched the ground */
+    if (tc.distance_of != NB_DISTANCE_FOOT_AND_COM || !tc.fall_on_touch) {
         tc.distance_of = NB_DISTANCE_FOOT_AND_COM;
+        tc.fall_on_touch = 1;
         ck_assert_int_eq(nb_trial_run(g, &m, &tc, 0.0, &r, msg, sizeof msg), NB_OK);
-        ck_assert_msg(r.distance_m >= 2.0, "%s: its centre of mass travels only %.2f m", path, r.distance_m);
+        ck_assert_msg(r.distance_m >= 2.0, "%s: upright, it walks only %.2f m", path, r.distance_m);
     }
     nb_genome_destroy(g);
     cJSON_Delete(doc);

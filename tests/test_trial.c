@@ -368,6 +368,71 @@ START_TEST(test_trial_feet_thrown_forward)
 }
 END_TEST
 
+/* fall_on_touch: a limp body with the waist test out of the way (fall_fraction 0.01) ends when its
+ * trunk hits the ground, as "touched", with the fitness of the step before; without the rule it
+ * lies there until the time is up. The ground mask says which segment it was. */
+START_TEST(test_trial_fall_on_touch)
+{
+    nb_genome *g = controller_genome(9);
+    nb_morph m;
+    nb_trial_config tc = short_trial(3.0);
+    nb_trial_result on, off;
+    nb_trial *t = NULL;
+    const unsigned feet = (1u << NB_SEG_FOOT_R) | (1u << NB_SEG_FOOT_L);
+    unsigned mask = 0;
+    int done = 0;
+    char msg[256];
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    tc.biped.torque_scale = 0.0;
+    tc.fall_fraction = 0.01;
+    ck_assert_int_eq(tc.fall_on_touch, 1);   /* the default */
+    ck_assert_int_eq(nb_trial_run(g, &m, &tc, 0.0, &on, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(on.termination, NB_TERM_TOUCHED);
+    ck_assert_str_eq(nb_termination_str(on.termination), "touched");
+    ck_assert(on.duration_s > 0.3 && on.duration_s < 2.0);
+    /* tick by tick: where it ended, a segment other than the feet is on the ground */
+    ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
+    while (!done) {
+        ck_assert_uint_eq(nb_biped_ground_mask(nb_trial_biped(t)) & ~feet, 0);
+        ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+    }
+    mask = nb_biped_ground_mask(nb_trial_biped(t));
+    ck_assert_uint_ne(mask & ~feet, 0);
+    ck_assert_uint_ne(mask & (1u << NB_SEG_TRUNK), 0);   /* limp, it falls on its trunk */
+    nb_trial_destroy(t);
+    tc.fall_on_touch = 0;
+    ck_assert_int_eq(nb_trial_run(g, &m, &tc, 0.0, &off, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(off.termination, NB_TERM_TIME);
+    ck_assert(off.duration_s > on.duration_s);
+    nb_genome_destroy(g);
+}
+END_TEST
+
+/* Settings recorded by older programs lack the later fields: they ran with the paper's distance
+ * and without fall_on_touch, and that is what a replay or resume must use. */
+START_TEST(test_trial_config_recorded)
+{
+    nb_trial_config c;
+    char msg[256];
+    memset(&c, 0xab, sizeof c);
+    ck_assert_int_eq(nb_trial_config_from_recorded_json("{\"trial\":{\"duration_s\":12}}", &c, msg, sizeof msg), NB_OK);
+    ck_assert_double_eq(c.duration_s, 12);
+    ck_assert_double_eq(c.fall_fraction, 0.5);   /* reset to the defaults first */
+    ck_assert_int_eq(c.distance_of, NB_DISTANCE_HINDMOST_FOOT);
+    ck_assert_int_eq(c.fall_on_touch, 0);
+    ck_assert_int_eq(nb_trial_config_from_recorded_json(
+                         "{\"trial\":{\"distance_of\":\"hindmost_foot_and_com\",\"fall_on_touch\":true}}", &c, msg,
+                         sizeof msg), NB_OK);
+    ck_assert_int_eq(c.distance_of, NB_DISTANCE_FOOT_AND_COM);
+    ck_assert_int_eq(c.fall_on_touch, 1);
+    ck_assert_int_eq(nb_trial_config_from_recorded_json("{\"trial\":{\"fall_on_touch\":1}}", &c, msg, sizeof msg),
+                     NB_ERR_SCHEMA);
+    ck_assert_ptr_nonnull(strstr(msg, "fall_on_touch"));
+    ck_assert_int_eq(c.fall_on_touch, 1);   /* unchanged by the failure */
+    ck_assert_int_eq(nb_trial_config_from_recorded_json("{\"trial\":", &c, msg, sizeof msg), NB_ERR_PARSE);
+}
+END_TEST
+
 typedef struct { const nb_genome *g; nb_morph m; nb_trial_config tc; nb_trial_result r; } job;
 static void *run_job(void *p)
 {
@@ -421,6 +486,14 @@ START_TEST(test_trial_config_json)
     c.distance_of = (nb_distance_of)7;
     ck_assert_int_eq(nb_trial_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
     c.distance_of = NB_DISTANCE_FOOT_AND_COM;
+    ck_assert_int_eq(c.fall_on_touch, 1);
+    ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"fall_on_touch\":\"yes\"}}", &c, msg, sizeof msg),
+                     NB_ERR_SCHEMA);
+    ck_assert_ptr_nonnull(strstr(msg, "fall_on_touch"));
+    c.fall_on_touch = 2;
+    ck_assert_int_eq(nb_trial_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "fall_on_touch"));
+    c.fall_on_touch = 1;
     /* failures leave the config as it was */
     ck_assert_double_eq(c.duration_s, 20);
     c.biped.limit_erp = 0.65;
@@ -430,6 +503,7 @@ START_TEST(test_trial_config_json)
     c.k_d = 2.5;
     c.harness_gens = 120;
     c.distance_of = NB_DISTANCE_HINDMOST_FOOT;
+    c.fall_on_touch = 0;
     ck_assert_int_eq(nb_trial_config_to_json(&c, &js, msg, sizeof msg), NB_OK);
     {
         nb_trial_config d;
@@ -479,6 +553,8 @@ static Suite *suite(void)
     tcase_add_test(t, test_trial_harness_supports);
     tcase_add_loop_test(t, test_trial_fall_keeps_previous_fitness, 0, 2);
     tcase_add_test(t, test_trial_feet_thrown_forward);
+    tcase_add_test(t, test_trial_fall_on_touch);
+    tcase_add_test(t, test_trial_config_recorded);
     tcase_add_test(t, test_trial_threads_identical);
     tcase_add_test(t, test_trial_config_json);
     tcase_add_test(t, test_trial_bad_args);

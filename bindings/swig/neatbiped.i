@@ -370,7 +370,7 @@ const char *status_str(int status) { return nb_status_str((nb_status)status); }
 const char *version(void) { return nb_version(); }
 /// h_s = 1 - sin(pi/2 * g / gens) for g < gens, else 0.
 double harness_strength(int generation, int gens) { return nb_harness_strength(generation, gens); }
-/// "running", "time", "fell", "unstable".
+/// "running", "time", "fell", "unstable", "touched".
 const char *termination_str(int t) { return nb_termination_str((nb_termination)t); }
 /// "hindmost_foot_and_com" (the default measure of d), "hindmost_foot" (the paper's); None otherwise.
 const char *distance_of_str(int d) { return nb_distance_of_str((nb_distance_of)d); }
@@ -553,7 +553,7 @@ void raise_status(int status, const char *message)
 }
 
 %extend nb_trial_result {
-    /// "running", "time", "fell" or "unstable".
+    /// "running", "time", "fell", "unstable" or "touched".
     const char *termination_name() { return nb_termination_str($self->termination); }
 }
 
@@ -1109,6 +1109,14 @@ struct nb_swig_biped {};
         nbs_read_leave(NBS_BGUARD($self));
         *right = c[0];
         *left = c[1];
+    }
+    /// Segments touching the ground after the last step: bit s set for segment s (SEGMENT_NAMES order).
+    unsigned int ground_mask() {
+        unsigned m;
+        if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return 0;
+        m = nb_biped_ground_mask($self->b);
+        nbs_read_leave(NBS_BGUARD($self));
+        return m;
     }
     /// Simulated seconds since creation.
     double time() { return nb_biped_time($self->b); }

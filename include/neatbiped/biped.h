@@ -148,6 +148,9 @@ NB_API nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double p
 NB_API nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3]);
 /// Foot contact as seen by the last step: out[0] right, out[1] left, 1 if touching the ground.
 NB_API nb_status nb_biped_contacts(const nb_biped *b, int out[2]);
+/// Every segment touching the ground after the last step: bit s (1u << nb_segment) set if segment
+/// s does (the feet's bits are nb_biped_contacts). 0 before the first step, or if b is NULL.
+NB_API unsigned nb_biped_ground_mask(const nb_biped *b);
 /// Largest joint pivot gap (m) seen in the last step, a measure of joint separation.
 NB_API double nb_biped_joint_gap(const nb_biped *b);
 /// Static name of a DoF ("hip_r_coronal") or segment ("thigh_l"); "?" if out of range.

@@ -36,6 +36,11 @@ typedef struct nb_trial_config {
     double fall_fraction;     ///< stop when waist CoM height < this x its start (paper: 0.5)
     int    harness_gens;      ///< harness fades over this many generations (paper: 150)
     nb_distance_of distance_of; ///< the point whose forward travel is d (JSON "distance_of"; default foot and CoM)
+    /// 1 (default): a trial also ends as a fall (fitness of the previous step) when any segment
+    /// but the feet touches the ground. The waist test alone lets a body kneel: on its shins the
+    /// median man's waist is at 0.65 m, above half its 1.15 m, and harness-phase champions slid
+    /// forward on their knees. 0: the paper's waist test only. JSON "fall_on_touch" (true/false).
+    int fall_on_touch;
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -43,6 +48,11 @@ NB_API void nb_trial_config_default(nb_trial_config *cfg);
 NB_API nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t msg_size);
 /// Reads the "trial" member of a config document (fields not given keep cfg's values).
 NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
+/// As nb_trial_config_from_json, for settings that a program recorded with nb_trial_config_to_json
+/// (a checkpoint, a champion): a field that such a file lacks predates the field and takes the
+/// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false), so old runs
+/// replay and resume as they ran. cfg is first reset to the defaults.
+NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
 /// The "trial" member as a JSON object string (caller frees with nb_free).
 NB_API nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char *msg, size_t msg_size);
 
@@ -54,9 +64,11 @@ typedef enum nb_termination {
     NB_TERM_RUNNING = 0,   ///< not ended yet
     NB_TERM_TIME,          ///< ran for duration_s
     NB_TERM_FELL,          ///< waist below fall_fraction of its start height (fitness of the previous step)
-    NB_TERM_UNSTABLE       ///< physics diverged (fitness = epsilon)
+    NB_TERM_UNSTABLE,      ///< physics diverged (fitness = epsilon)
+    NB_TERM_TOUCHED        ///< (fall_on_touch) a segment other than the feet touched the ground: a fall
+                           ///< too (fitness of the previous step)
 } nb_termination;
-/// "running", "time", "fell", "unstable".
+/// "running", "time", "fell", "unstable", "touched".
 NB_API const char *nb_termination_str(nb_termination t);
 
 typedef struct nb_trial_result {

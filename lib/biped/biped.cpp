@@ -124,6 +124,7 @@ struct nb_biped {
     double gap;
     long steps;
     int contact[2];
+    unsigned ground_mask;   /* bit s: segment s touches the ground */
 };
 
 /* ---- helpers ----------------------------------------------------------------------------- */
@@ -156,19 +157,22 @@ static double joint_gap(nb_biped *b, int j)
 static void read_contacts(nb_biped *b)
 {
     int n = b->disp->getNumManifolds();
-    b->contact[0] = b->contact[1] = 0;
+    unsigned mask = 0;
     for (int i = 0; i < n; i++) {
         btPersistentManifold *pm = b->disp->getManifoldByIndexInternal(i);
         const btCollisionObject *o0 = pm->getBody0(), *o1 = pm->getBody1();
-        int side = -1;
         if (o0 != b->ground && o1 != b->ground) continue;
         const btCollisionObject *other = o0 == b->ground ? o1 : o0;
-        if (other == b->body[NB_SEG_FOOT_R]) side = 0;
-        else if (other == b->body[NB_SEG_FOOT_L]) side = 1;
-        if (side < 0) continue;
+        int seg = -1;
+        for (int s = 0; s < NB_SEG_COUNT; s++)
+            if (other == b->body[s]) { seg = s; break; }
+        if (seg < 0) continue;
         for (int k = 0; k < pm->getNumContacts(); k++)
-            if (pm->getContactPoint(k).getDistance() <= kContactDist) { b->contact[side] = 1; break; }
+            if (pm->getContactPoint(k).getDistance() <= kContactDist) { mask |= 1u << seg; break; }
     }
+    b->ground_mask = mask;
+    b->contact[0] = (mask >> NB_SEG_FOOT_R) & 1u;
+    b->contact[1] = (mask >> NB_SEG_FOOT_L) & 1u;
 }
 
 static void com_of(const nb_biped *b, btVector3 &pos, btVector3 &vel)
@@ -674,6 +678,8 @@ nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3])
     if (vel) { vel[0] = cv.x(); vel[1] = cv.y(); vel[2] = cv.z(); }
     return NB_OK;
 }
+
+unsigned nb_biped_ground_mask(const nb_biped *b) { return b ? b->ground_mask : 0u; }
 
 nb_status nb_biped_contacts(const nb_biped *b, int out[2])
 {

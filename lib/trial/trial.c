@@ -24,6 +24,7 @@ void nb_trial_config_default(nb_trial_config *cfg)
     cfg->fall_fraction = 0.5;
     cfg->harness_gens = 150;
     cfg->distance_of = NB_DISTANCE_FOOT_AND_COM;
+    cfg->fall_on_touch = 1;
     nb_biped_config_default(&cfg->biped);
 }
 
@@ -47,6 +48,7 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
              cfg->fall_fraction);
     NB_CHECK(cfg->harness_gens >= 0 && cfg->harness_gens <= 1000000, "harness_gens", cfg->harness_gens);
     NB_CHECK(nb_distance_of_str(cfg->distance_of) != NULL, "distance_of", cfg->distance_of);
+    NB_CHECK(cfg->fall_on_touch == 0 || cfg->fall_on_touch == 1, "fall_on_touch", cfg->fall_on_touch);
     if (nb_biped_config_validate(&cfg->biped, msg, msg_size) != NB_OK) return NB_ERR_INVALID_ARG;
     NB_CHECK(cfg->control_period_s / cfg->biped.dt <= 1e6, "control_period_s", cfg->control_period_s);
     n = steps_per_tick(cfg);
@@ -85,7 +87,8 @@ static nb_status read_fields(const cJSON *obj, const char *where, nb_field *f, s
                 *f[k].i = (int)it->valuedouble;
             }
         }
-        if (!found && strcmp(it->string, "biped") != 0 && strcmp(it->string, "distance_of") != 0)
+        if (!found && strcmp(it->string, "biped") != 0 && strcmp(it->string, "distance_of") != 0 &&
+            strcmp(it->string, "fall_on_touch") != 0)
             return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "%s: unknown field '%s'", where, it->string);
     }
     return NB_OK;
@@ -109,6 +112,7 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
             {"harness_gens", NULL, &tmp.harness_gens},
         };
         const cJSON *dof = cJSON_GetObjectItemCaseSensitive(tr, "distance_of");
+        const cJSON *fot = cJSON_GetObjectItemCaseSensitive(tr, "fall_on_touch");
         s = read_fields(tr, "trial", f, sizeof f / sizeof f[0], msg, msg_size);
         if (s == NB_OK && dof) {
             if (cJSON_IsString(dof) && strcmp(dof->valuestring, "hindmost_foot_and_com") == 0)
@@ -118,6 +122,10 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
             else
                 s = nb_fail(msg, msg_size, NB_ERR_SCHEMA,
                             "trial: field 'distance_of' must be \"hindmost_foot_and_com\" or \"hindmost_foot\"");
+        }
+        if (s == NB_OK && fot) {
+            if (cJSON_IsBool(fot)) tmp.fall_on_touch = cJSON_IsTrue(fot) ? 1 : 0;
+            else s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial: field 'fall_on_touch' must be true or false");
         }
         bp = cJSON_GetObjectItemCaseSensitive(tr, "biped");
         if (s == NB_OK && bp) {
@@ -140,6 +148,29 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
     cJSON_Delete(doc);
     if (s == NB_OK && nb_trial_config_validate(&tmp, msg, msg_size) != NB_OK)
         s = NB_ERR_SCHEMA;   /* a document's field out of range */
+    if (s == NB_OK) *cfg = tmp;
+    return s;
+}
+
+nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size)
+{
+    nb_trial_config tmp;
+    cJSON *doc;
+    const cJSON *tr;
+    nb_status s;
+    if (!json || !cfg)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_from_recorded_json: NULL argument");
+    nb_trial_config_default(&tmp);
+    doc = cJSON_Parse(json);
+    if (!doc) return nb_fail(msg, msg_size, NB_ERR_PARSE, "trial config: malformed JSON");
+    tr = cJSON_GetObjectItemCaseSensitive(doc, "trial");
+    if (cJSON_IsObject(tr)) {
+        /* fields added after the first recorded files: what those files ran with */
+        if (!cJSON_GetObjectItemCaseSensitive(tr, "distance_of")) tmp.distance_of = NB_DISTANCE_HINDMOST_FOOT;
+        if (!cJSON_GetObjectItemCaseSensitive(tr, "fall_on_touch")) tmp.fall_on_touch = 0;
+    }
+    cJSON_Delete(doc);
+    s = nb_trial_config_from_json(json, &tmp, msg, msg_size);
     if (s == NB_OK) *cfg = tmp;
     return s;
 }
@@ -176,7 +207,8 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
           add_num(o, "k_d", cfg->k_d) || add_num(o, "epsilon", cfg->epsilon) ||
           add_num(o, "fall_fraction", cfg->fall_fraction) || add_num(o, "harness_gens", cfg->harness_gens);
     bad = bad || !nb_distance_of_str(cfg->distance_of) ||
-          !cJSON_AddStringToObject(o, "distance_of", nb_distance_of_str(cfg->distance_of));
+          !cJSON_AddStringToObject(o, "distance_of", nb_distance_of_str(cfg->distance_of)) ||
+          !cJSON_AddBoolToObject(o, "fall_on_touch", cfg->fall_on_touch != 0);
     bad = bad || add_num(b, "dt", cfg->biped.dt) || add_num(b, "solver_iterations", cfg->biped.solver_iterations) ||
           add_num(b, "friction", cfg->biped.friction) || add_num(b, "pd_gain", cfg->biped.pd_gain) ||
           add_num(b, "harness_lateral", cfg->biped.harness_lateral) ||
@@ -220,6 +252,7 @@ const char *nb_termination_str(nb_termination t)
     case NB_TERM_TIME: return "time";
     case NB_TERM_FELL: return "fell";
     case NB_TERM_UNSTABLE: return "unstable";
+    case NB_TERM_TOUCHED: return "touched";
     }
     return "unknown";
 }
@@ -239,6 +272,8 @@ struct nb_trial {
     double targets[NB_CTRL_COUNT];
     nb_trial_result res;
 };
+
+static const unsigned kFeet = (1u << NB_SEG_FOOT_R) | (1u << NB_SEG_FOOT_L);
 
 static double hindmost_foot_x(const nb_biped *b)
 {
@@ -329,9 +364,10 @@ nb_status nb_trial_tick(nb_trial *t, int *done)
             break;
         }
         nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q);
-        if (pos[2] < t->cfg.fall_fraction * t->waist0) {
+        if (pos[2] < t->cfg.fall_fraction * t->waist0 ||
+            (t->cfg.fall_on_touch && (nb_biped_ground_mask(t->biped) & ~kFeet) != 0)) {
             /* Fell: keep the fitness of the previous step (already in res). */
-            t->res.termination = NB_TERM_FELL;
+            t->res.termination = pos[2] < t->cfg.fall_fraction * t->waist0 ? NB_TERM_FELL : NB_TERM_TOUCHED;
             t->res.duration_s = nb_biped_time(t->biped);
             break;
         }

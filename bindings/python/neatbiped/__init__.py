@@ -296,6 +296,9 @@ Biped.contacts = property(lambda self: tuple(_biped_contacts(self)),
                           doc="(right, left) foot contact of the last step, 1 if touching")
 Biped.segment_pose = _biped_segment_pose
 Biped.com = property(_biped_com2, doc=_biped_com2.__doc__)
+_prop(Biped, "ground_mask", doc="segments touching the ground after the last step: bit s for segment s")
+Biped.touching = property(lambda self: tuple(SEGMENT_NAMES[s] for s in range(NUM_SEGMENTS) if self.ground_mask >> s & 1),
+                          doc="names of the segments touching the ground after the last step")
 _prop(Biped, "sensors", doc="the 16 sensor values (SENSOR_NAMES order), a new float64 array")
 _prop(Biped, "joint_angles", doc="the 15 joint angles (DOF_NAMES order), rad, mirrored per side")
 _prop(Biped, "dof_targets", doc="the 15 servo targets in force (DOF_NAMES order), rad")
@@ -316,7 +319,7 @@ _prop(Trial, "result", doc="the TrialResult so far (final once tick() returned T
 _prop(Trial, "targets", doc="the last 7 targets sent to the biped (TARGET_NAMES order)")
 _prop(Trial, "biped", doc="read-only view of the trial's biped (keeps the Trial alive)")
 TrialResult.termination_str = property(lambda self: self.termination_name(),
-                                       doc='"running", "time", "fell" or "unstable"')
+                                       doc='"running", "time", "fell", "unstable" or "touched"')
 
 # ------------------------------------------------------------------ BodySpec
 

@@ -173,3 +173,19 @@ def test_distance_of_default_and_json():
     assert json.loads(paper.to_json())["distance_of"] == "hindmost_foot"
     with pytest.raises(nb.SchemaError, match="distance_of"):
         nb.TrialConfig.from_json('{"trial": {"distance_of": "waist"}}')
+
+
+def test_ground_mask_and_fall_on_touch():
+    m = nb.Morphology.from_name("female-p50")
+    tc = nb.TrialConfig()
+    assert tc.fall_on_touch == 1
+    b = nb.Biped(m, tc.biped)
+    assert b.ground_mask == 0  # before the first step
+    for _ in range(20):
+        b.step()
+    assert b.touching == ("foot_r", "foot_l")
+    assert b.ground_mask == (1 << nb.NB_SEG_FOOT_R) | (1 << nb.NB_SEG_FOOT_L)
+    assert nb.termination_str(nb.NB_TERM_TOUCHED) == "touched"
+    with pytest.raises(nb.SchemaError, match="fall_on_touch"):
+        nb.TrialConfig.from_json('{"trial": {"fall_on_touch": 1}}')
+    assert nb.TrialConfig.from_json('{"trial": {"fall_on_touch": false}}').fall_on_touch == 0
