@@ -214,6 +214,39 @@ static nb_status cfail(const ctx *c, nb_status s, const char *where, const char 
 
 static nb_status nomem(const ctx *c) { return cfail(c, NB_ERR_NOMEM, "", "out of memory"); }
 
+static ctx make_ctx(const char *src, char *msg, size_t msg_size)
+{
+    ctx c;
+    c.src = src;
+    c.msg = msg;
+    c.msg_size = msg_size;
+    return c;
+}
+
+/* Every *_load: the file's text, parsed by one of the *_from_text functions (adapted to void *). */
+typedef nb_status (*from_text_fn)(const ctx *c, const char *json, void *out);
+static nb_status load_file(const char *path, from_text_fn parse_text, void *out, char *msg, size_t msg_size)
+{
+    char *text;
+    nb_status st;
+    ctx c;
+    if ((st = nb_file_read(path, &text, NULL, msg, msg_size)) != NB_OK)
+        return st;
+    c = make_ctx(path, msg, msg_size);
+    st = parse_text(&c, text, out);
+    nb_free(text);
+    return st;
+}
+
+/* The end of every *_save: text s (owned, from a *_to_json that returned st) written atomically. */
+static nb_status save_text(nb_status st, char *s, const char *path, char *msg, size_t msg_size)
+{
+    if (st == NB_OK)
+        st = nb_file_write_atomic(path, s, strlen(s), msg, msg_size);
+    nb_free(s);
+    return st;
+}
+
 /* A double as a raw JSON number: %.17g with '.' as the decimal point whatever the locale. */
 static cJSON *make_double(double v)
 {
@@ -462,9 +495,7 @@ nb_status nb_genome_to_json(const nb_genome *g, char **json, char *msg, size_t m
 {
     ctx c;
     cJSON *t;
-    c.src = "nb_genome_to_json";
-    c.msg = msg;
-    c.msg_size = msg_size;
+    c = make_ctx("nb_genome_to_json", msg, msg_size);
     if (json)
         *json = NULL;
     if (!g || !json)
@@ -584,43 +615,32 @@ static nb_status genome_from_text(const ctx *c, const char *json, nb_genome **ou
     return s;
 }
 
+static nb_status genome_text_v(const ctx *c, const char *json, void *out)
+{
+    return genome_from_text(c, json, (nb_genome **)out);
+}
+
 nb_status nb_genome_from_json(const char *json, nb_genome **out, char *msg, size_t msg_size)
 {
     ctx c;
-    c.src = "genome JSON";
-    c.msg = msg;
-    c.msg_size = msg_size;
+    c = make_ctx("genome JSON", msg, msg_size);
     return genome_from_text(&c, json, out);
 }
 
 nb_status nb_genome_save(const nb_genome *g, const char *path, char *msg, size_t msg_size)
 {
     char *s = NULL;
-    nb_status st;
     if (!path)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_genome_save: path is NULL");
-    if ((st = nb_genome_to_json(g, &s, msg, msg_size)) != NB_OK)
-        return st;
-    st = nb_file_write_atomic(path, s, strlen(s), msg, msg_size);
-    nb_free(s);
-    return st;
+    nb_status st = nb_genome_to_json(g, &s, msg, msg_size);   /* before s is read */
+    return save_text(st, s, path, msg, msg_size);
 }
 
 nb_status nb_genome_load(const char *path, nb_genome **out, char *msg, size_t msg_size)
 {
-    char *text;
-    nb_status st;
-    ctx c;
     if (out)
         *out = NULL;
-    if ((st = nb_file_read(path, &text, NULL, msg, msg_size)) != NB_OK)
-        return st;
-    c.src = path;
-    c.msg = msg;
-    c.msg_size = msg_size;
-    st = genome_from_text(&c, text, out);
-    nb_free(text);
-    return st;
+    return load_file(path, genome_text_v, out, msg, msg_size);
 }
 
 /* ------------------------------------------------------------------ config */
@@ -719,9 +739,7 @@ static nb_status config_from_text(const ctx *c, const char *json, nb_neat_config
 nb_status nb_neat_config_from_json(const char *json, nb_neat_config *cfg, char *msg, size_t msg_size)
 {
     ctx c;
-    c.src = "config JSON";
-    c.msg = msg;
-    c.msg_size = msg_size;
+    c = make_ctx("config JSON", msg, msg_size);
     return config_from_text(&c, json, cfg);
 }
 
@@ -729,9 +747,7 @@ nb_status nb_neat_config_to_json(const nb_neat_config *cfg, char **json, char *m
 {
     ctx c;
     cJSON *o;
-    c.src = "nb_neat_config_to_json";
-    c.msg = msg;
-    c.msg_size = msg_size;
+    c = make_ctx("nb_neat_config_to_json", msg, msg_size);
     if (json)
         *json = NULL;
     if (!cfg || !json)
@@ -747,19 +763,14 @@ nb_status nb_neat_config_to_json(const nb_neat_config *cfg, char **json, char *m
     return to_text(&c, o, json);
 }
 
+static nb_status config_text_v(const ctx *c, const char *json, void *out)
+{
+    return config_from_text(c, json, (nb_neat_config *)out);
+}
+
 nb_status nb_neat_config_load(const char *path, nb_neat_config *cfg, char *msg, size_t msg_size)
 {
-    char *text;
-    nb_status st;
-    ctx c;
-    if ((st = nb_file_read(path, &text, NULL, msg, msg_size)) != NB_OK)
-        return st;
-    c.src = path;
-    c.msg = msg;
-    c.msg_size = msg_size;
-    st = config_from_text(&c, text, cfg);
-    nb_free(text);
-    return st;
+    return load_file(path, config_text_v, cfg, msg, msg_size);
 }
 
 /* ------------------------------------------------------------------ checkpoint */
@@ -841,9 +852,7 @@ nb_status nb_pop_to_json(const nb_pop *p, char **json, char *msg, size_t msg_siz
 {
     ctx c;
     cJSON *t;
-    c.src = "nb_pop_to_json";
-    c.msg = msg;
-    c.msg_size = msg_size;
+    c = make_ctx("nb_pop_to_json", msg, msg_size);
     if (json)
         *json = NULL;
     if (!p || !json)
@@ -1078,41 +1087,30 @@ static nb_status pop_from_text(const ctx *c, const char *json, nb_pop **out)
     return s;
 }
 
+static nb_status pop_text_v(const ctx *c, const char *json, void *out)
+{
+    return pop_from_text(c, json, (nb_pop **)out);
+}
+
 nb_status nb_pop_from_json(const char *json, nb_pop **out, char *msg, size_t msg_size)
 {
     ctx c;
-    c.src = "checkpoint JSON";
-    c.msg = msg;
-    c.msg_size = msg_size;
+    c = make_ctx("checkpoint JSON", msg, msg_size);
     return pop_from_text(&c, json, out);
 }
 
 nb_status nb_pop_save(const nb_pop *p, const char *path, char *msg, size_t msg_size)
 {
     char *s = NULL;
-    nb_status st;
     if (!path)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_save: path is NULL");
-    if ((st = nb_pop_to_json(p, &s, msg, msg_size)) != NB_OK)
-        return st;
-    st = nb_file_write_atomic(path, s, strlen(s), msg, msg_size);
-    nb_free(s);
-    return st;
+    nb_status st = nb_pop_to_json(p, &s, msg, msg_size);   /* before s is read */
+    return save_text(st, s, path, msg, msg_size);
 }
 
 nb_status nb_pop_load(const char *path, nb_pop **out, char *msg, size_t msg_size)
 {
-    char *text;
-    nb_status st;
-    ctx c;
     if (out)
         *out = NULL;
-    if ((st = nb_file_read(path, &text, NULL, msg, msg_size)) != NB_OK)
-        return st;
-    c.src = path;
-    c.msg = msg;
-    c.msg_size = msg_size;
-    st = pop_from_text(&c, text, out);
-    nb_free(text);
-    return st;
+    return load_file(path, pop_text_v, out, msg, msg_size);
 }
