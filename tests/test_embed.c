@@ -3,6 +3,7 @@
  * reentrancy, refusal of bad input, and the program's walk equal to nb_trial's for the same genome.
  * Run from the repository root (the Makefile does; NB_BIN names the programs' folder). */
 #include "neatbiped/neatbiped.h"
+#include "support/fixtures.h"
 #include "support/alloc_count.h"
 #include "../lib/biped/biped_test.h"
 
@@ -15,71 +16,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static char g_dir[64];
-
-static void setup_dir(void)
-{
-    strcpy(g_dir, "/tmp/nb_embed_XXXXXX");
-    if (!mkdtemp(g_dir)) { perror(g_dir); exit(1); }
-}
-
-static void teardown_dir(void)
-{
-    char cmd[128];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
-    if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
-}
-
-static const char *in_dir(const char *name)
-{
-    static char buf[4][256];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", g_dir, name);
-    return buf[k];
-}
-
-/* The largest genome of a population grown for `gens` generations with fitness = structure size
- * (hidden neurons, recurrent links); gens = 0: a minimal genome. Caller destroys. */
-static nb_genome *test_genome(uint64_t seed, int gens)
-{
-    nb_neat_config cfg;
-    nb_pop *p = NULL;
-    nb_genome *out = NULL;
-    char msg[256];
-    int g, i, best = 0;
-    nb_neat_config_default(&cfg);
-    cfg.pop_size = 32;
-    cfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
-    cfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
-    cfg.add_node_prob = 0.6;
-    cfg.add_conn_prob = 0.9;
-    cfg.target_species = 3;
-    if (gens == 0) {
-        ck_assert_msg(nb_genome_create_minimal(&cfg, seed, &out, msg, sizeof msg) == NB_OK, "%s", msg);
-        return out;
-    }
-    ck_assert_msg(nb_pop_create(&cfg, seed, &p, msg, sizeof msg) == NB_OK, "%s", msg);
-    for (g = 0; g < gens; g++) {
-        for (i = 0; i < nb_pop_size(p); i++) {
-            const nb_genome *ge = nb_pop_genome(p, i);
-            ck_assert_int_eq(nb_pop_set_fitness(p, i, nb_genome_num_nodes(ge) + 0.1 * nb_genome_num_conns(ge)), NB_OK);
-        }
-        ck_assert_msg(nb_pop_advance(p, msg, sizeof msg) == NB_OK, "%s", msg);
-    }
-    for (i = 1; i < nb_pop_size(p); i++)
-        if (nb_genome_num_conns(nb_pop_genome(p, i)) > nb_genome_num_conns(nb_pop_genome(p, best))) best = i;
-    ck_assert_int_eq(nb_genome_clone(nb_pop_genome(p, best), &out), NB_OK);
-    nb_pop_destroy(p);
-    return out;
-}
+static void setup_dir(void) { nb_test_dir_make("embed"); }
+static void teardown_dir(void) { nb_test_dir_remove(); }
 
 /* A "stander": every input weight 0, each output held by its constant-bias weight at the target
  * of the standing pose (joint angle 0) of morphology m, so the biped stands still. */
 static nb_genome *stander_genome(const nb_morph *m)
 {
     static const nb_dof dofs[3] = {NB_DOF_HIP_R_CORONAL, NB_DOF_HIP_R_SAGITTAL, NB_DOF_KNEE_R};
-    nb_genome *g = test_genome(1, 0), *out = NULL;
+    nb_genome *g = nb_test_grown_genome(1, 0), *out = NULL;
     nb_body_spec spec;
     char *json = NULL, *text;
     cJSON *doc, *c;
@@ -134,7 +79,7 @@ static nb_biped_sensors some_sensors(int t)
 START_TEST(test_control_loop_does_not_allocate)
 {
     static union { double d; unsigned char b[32768]; } mem;
-    nb_genome *g = test_genome(11, 20);
+    nb_genome *g = nb_test_grown_genome(11, 20);
     nb_controller *c = NULL;
     nb_controller_state *st = NULL;
     nb_controller_scales sc;
@@ -184,7 +129,7 @@ END_TEST
  * gives alone; a reset state behaves like a fresh one; the targets are in [0, 1]. */
 START_TEST(test_states_are_independent_and_reentrant)
 {
-    nb_genome *g = test_genome(12, 20);
+    nb_genome *g = nb_test_grown_genome(12, 20);
     nb_controller *c = NULL;
     nb_controller_state *a = NULL, *b = NULL, *solo = NULL;
     nb_controller_scales sc = {0.98, 1.55, 0.95}, sc2 = {1.1, 1.7, 1.0};
@@ -226,7 +171,7 @@ END_TEST
 /* Bad input: clear errors, nothing lost (a refused tick leaves the state as it was). */
 START_TEST(test_embed_bad_input)
 {
-    nb_genome *g = test_genome(13, 5), *g10;
+    nb_genome *g = nb_test_grown_genome(13, 5), *g10;
     nb_neat_config cfg;
     nb_controller *c = NULL;
     nb_controller_state *st = NULL, *ref = NULL;
@@ -300,9 +245,9 @@ static int run_capture(const char *cmd, char *out, size_t size)
     FILE *f;
     size_t n;
     int rc;
-    snprintf(full, sizeof full, "%s >'%s' 2>&1", cmd, in_dir("out.txt"));
+    snprintf(full, sizeof full, "%s >'%s' 2>&1", cmd, nb_test_in_dir("out.txt"));
     rc = system(full);
-    f = fopen(in_dir("out.txt"), "r");
+    f = fopen(nb_test_in_dir("out.txt"), "r");
     ck_assert_ptr_nonnull(f);
     n = fread(out, 1, size - 1, f);
     out[n] = 0;
@@ -326,9 +271,9 @@ START_TEST(test_embed_loop_matches_trial)
         nb_trial_result r;
         const char *p;
         ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
-        g = gens[k] < 0 ? stander_genome(&m) : test_genome(seeds[k], gens[k]);
-        ck_assert_msg(nb_genome_save(g, in_dir("g.json"), msg, sizeof msg) == NB_OK, "%s", msg);
-        snprintf(cmd, sizeof cmd, "'%s' '%s' --morph male-p50 --seconds 4", prog, in_dir("g.json"));
+        g = gens[k] < 0 ? stander_genome(&m) : nb_test_grown_genome(seeds[k], gens[k]);
+        ck_assert_msg(nb_genome_save(g, nb_test_in_dir("g.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+        snprintf(cmd, sizeof cmd, "'%s' '%s' --morph male-p50 --seconds 4", prog, nb_test_in_dir("g.json"));
         ck_assert_msg(run_capture(cmd, out, sizeof out) == 0, "%s", out);
         nb_trial_config_default(&tc);
         tc.duration_s = 4;
@@ -350,34 +295,34 @@ END_TEST
 START_TEST(test_embed_loop_errors)
 {
     char prog[800], cmd[2048], out[4096], msg[256];
-    nb_genome *g10, *g = test_genome(1, 0);
+    nb_genome *g10, *g = nb_test_grown_genome(1, 0);
     nb_neat_config cfg;
     prog_path(prog, sizeof prog);
     nb_neat_config_default(&cfg);
     cfg.num_inputs = 10;
     cfg.num_outputs = 4;
     ck_assert_int_eq(nb_genome_create_minimal(&cfg, 1, &g10, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_genome_save(g10, in_dir("g10.json"), msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_genome_save(g10, nb_test_in_dir("g10.json"), msg, sizeof msg), NB_OK);
     /* no genome and no champions: a clear error */
-    ck_assert_int_eq(mkdir(in_dir("data"), 0755), 0);
-    snprintf(cmd, sizeof cmd, "NB_DATA='%s' '%s'", in_dir("data"), prog);
+    ck_assert_int_eq(mkdir(nb_test_in_dir("data"), 0755), 0);
+    snprintf(cmd, sizeof cmd, "NB_DATA='%s' '%s'", nb_test_in_dir("data"), prog);
     ck_assert_int_ne(run_capture(cmd, out, sizeof out), 0);
     ck_assert_msg(strstr(out, "no GENOME given") && strstr(out, "champions"), "%s", out);
     /* the first champion file in name order is the default */
-    ck_assert_int_eq(mkdir(in_dir("data/champions"), 0755), 0);
-    ck_assert_int_eq(nb_genome_save(g, in_dir("data/champions/b.json"), msg, sizeof msg), NB_OK);
-    ck_assert_int_eq(nb_genome_save(g, in_dir("data/champions/a.json"), msg, sizeof msg), NB_OK);
-    snprintf(cmd, sizeof cmd, "NB_DATA='%s' '%s' --seconds 0.5", in_dir("data"), prog);
+    ck_assert_int_eq(mkdir(nb_test_in_dir("data/champions"), 0755), 0);
+    ck_assert_int_eq(nb_genome_save(g, nb_test_in_dir("data/champions/b.json"), msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_genome_save(g, nb_test_in_dir("data/champions/a.json"), msg, sizeof msg), NB_OK);
+    snprintf(cmd, sizeof cmd, "NB_DATA='%s' '%s' --seconds 0.5", nb_test_in_dir("data"), prog);
     ck_assert_msg(run_capture(cmd, out, sizeof out) == 0, "%s", out);
     ck_assert_msg(strstr(out, "champions/a.json on female-p50") != NULL, "%s", out);
     /* wrong input count, missing file, bad morphology, bad option */
-    snprintf(cmd, sizeof cmd, "'%s' '%s'", prog, in_dir("g10.json"));
+    snprintf(cmd, sizeof cmd, "'%s' '%s'", prog, nb_test_in_dir("g10.json"));
     ck_assert_int_ne(run_capture(cmd, out, sizeof out), 0);
     ck_assert_msg(strstr(out, "g10.json") && strstr(out, "11 inputs"), "%s", out);
-    snprintf(cmd, sizeof cmd, "'%s' '%s'", prog, in_dir("missing.json"));
+    snprintf(cmd, sizeof cmd, "'%s' '%s'", prog, nb_test_in_dir("missing.json"));
     ck_assert_int_ne(run_capture(cmd, out, sizeof out), 0);
     ck_assert_msg(strstr(out, "missing.json") != NULL, "%s", out);
-    snprintf(cmd, sizeof cmd, "'%s' '%s' --morph giant", prog, in_dir("data/champions/a.json"));
+    snprintf(cmd, sizeof cmd, "'%s' '%s' --morph giant", prog, nb_test_in_dir("data/champions/a.json"));
     ck_assert_int_ne(run_capture(cmd, out, sizeof out), 0);
     ck_assert_msg(strstr(out, "giant") != NULL, "%s", out);
     snprintf(cmd, sizeof cmd, "'%s' --seconds -1", prog);

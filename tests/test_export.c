@@ -5,6 +5,7 @@
  * bit for bit in double precision, within a measured bound in float32. Run from the repository
  * root (the Makefile does). */
 #include "neatbiped/neatbiped.h"
+#include "support/fixtures.h"
 #include "neatbiped/export.h"
 #include "nb_rng.h"
 #include "support/alloc_count.h"
@@ -19,70 +20,10 @@
 
 #define NS 16 /* sensor values per tick */
 
-static char g_dir[64];
-
-static void setup_dir(void)
-{
-    strcpy(g_dir, "/tmp/nb_export_XXXXXX");
-    if (!mkdtemp(g_dir)) { perror(g_dir); exit(1); }
-}
-
-static void teardown_dir(void)
-{
-    char cmd[128];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
-    if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
-}
-
-static const char *in_dir(const char *name)
-{
-    static char buf[4][256];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", g_dir, name);
-    return buf[k];
-}
+static void setup_dir(void) { nb_test_dir_make("export"); }
+static void teardown_dir(void) { nb_test_dir_remove(); }
 
 /* ---------------------------------------------------------------- genomes */
-
-/* A population grown for a few generations with fitness = structure size, so its genomes have
- * hidden neurons, recurrent connections and self-loops. Deterministic (fixed seed). */
-static nb_pop *grown_pop(uint64_t seed, int gens)
-{
-    nb_neat_config cfg;
-    nb_pop *p = NULL;
-    char msg[256];
-    int g, i;
-    nb_neat_config_default(&cfg);
-    cfg.pop_size = 32;
-    cfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
-    cfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
-    cfg.add_node_prob = 0.6;
-    cfg.add_conn_prob = 0.9;
-    cfg.target_species = 3;
-    ck_assert_msg(nb_pop_create(&cfg, seed, &p, msg, sizeof msg) == NB_OK, "%s", msg);
-    for (g = 0; g < gens; g++) {
-        for (i = 0; i < nb_pop_size(p); i++) {
-            const nb_genome *ge = nb_pop_genome(p, i);
-            ck_assert_int_eq(nb_pop_set_fitness(p, i, nb_genome_num_nodes(ge) + 0.1 * nb_genome_num_conns(ge)), NB_OK);
-        }
-        ck_assert_msg(nb_pop_advance(p, msg, sizeof msg) == NB_OK, "%s", msg);
-    }
-    return p;
-}
-
-/* The largest genome of a grown population (caller destroys). */
-static nb_genome *complex_genome(uint64_t seed, int gens)
-{
-    nb_pop *p = grown_pop(seed, gens);
-    nb_genome *out = NULL;
-    int i, best = 0;
-    for (i = 1; i < nb_pop_size(p); i++)
-        if (nb_genome_num_conns(nb_pop_genome(p, i)) > nb_genome_num_conns(nb_pop_genome(p, best))) best = i;
-    ck_assert_int_eq(nb_genome_clone(nb_pop_genome(p, best), &out), NB_OK);
-    nb_pop_destroy(p);
-    return out;
-}
 
 static nb_genome *minimal_genome(int ni, int no, uint64_t seed)
 {
@@ -275,15 +216,15 @@ static const char *build_exported(const nb_genome *g, const char *prefix, nb_exp
     o.prefix = prefix;
     o.precision = prec;
     snprintf(hname, sizeof hname, "%s_ctl.h", tag);
-    snprintf(cpath, sizeof cpath, "%s/%s_ctl.c", g_dir, tag);
-    snprintf(hpath, sizeof hpath, "%s/%s", g_dir, hname);
+    snprintf(cpath, sizeof cpath, "%s/%s_ctl.c", nb_test_dir(), tag);
+    snprintf(hpath, sizeof hpath, "%s/%s", nb_test_dir(), hname);
     ck_assert_msg(nb_controller_export_c(g, cpath, hpath, &o, msg, sizeof msg) == NB_OK, "%s", msg);
-    write_text(in_dir("driver.c"), k_driver);
-    snprintf(bin, sizeof bin, "%s/%s_drv", g_dir, tag);
+    write_text(nb_test_in_dir("driver.c"), k_driver);
+    snprintf(bin, sizeof bin, "%s/%s_drv", nb_test_dir(), tag);
     snprintf(cmd, sizeof cmd,
              "cc -std=c99 -Wall -Wextra -Werror -pedantic -O2 '-DHDR=\"%s\"' -DPFX=%s "
              "-I'%s' '%s/driver.c' '%s' -o '%s' -lm",
-             hname, prefix, g_dir, g_dir, cpath, bin);
+             hname, prefix, nb_test_dir(), nb_test_dir(), cpath, bin);
     ck_assert_int_eq(run(cmd), 0);
     return bin;
 }
@@ -293,14 +234,14 @@ static double *exported_run(const char *bin, const nb_controller_scales *sc, con
     double hdr[5] = {sc->waist_height, sc->speed, sc->length, (double)n, (double)reset_at};
     double *out = (double *)malloc((size_t)n * 8 * sizeof *out);
     char cmd[1024];
-    FILE *f = fopen(in_dir("seq.bin"), "wb");
+    FILE *f = fopen(nb_test_in_dir("seq.bin"), "wb");
     ck_assert_ptr_nonnull(f);
     ck_assert_int_eq((int)fwrite(hdr, sizeof(double), 5, f), 5);
     ck_assert_int_eq((int)fwrite(seq, sizeof(double), (size_t)n * NS, f), n * NS);
     ck_assert_int_eq(fclose(f), 0);
-    snprintf(cmd, sizeof cmd, "'%s' '%s' '%s'", bin, in_dir("seq.bin"), in_dir("out.bin"));
+    snprintf(cmd, sizeof cmd, "'%s' '%s' '%s'", bin, nb_test_in_dir("seq.bin"), nb_test_in_dir("out.bin"));
     ck_assert_int_eq(run(cmd), 0);
-    f = fopen(in_dir("out.bin"), "rb");
+    f = fopen(nb_test_in_dir("out.bin"), "rb");
     ck_assert_ptr_nonnull(f);
     ck_assert_int_eq((int)fread(out, sizeof(double), (size_t)n * 8, f), n * 8);
     fclose(f);
@@ -337,7 +278,7 @@ static double max_diff(const double *a, const double *b, int n)
 
 START_TEST(test_grown_genomes_are_complex)
 {
-    nb_genome *g = complex_genome(11, 25);
+    nb_genome *g = nb_test_grown_genome(11, 25);
     ck_assert_msg(is_recurrent_with_hidden(g), "test genome should have hidden neurons and recurrent links");
     ck_assert_int_gt(nb_genome_num_conns(g), 50);
     nb_genome_destroy(g);
@@ -353,7 +294,7 @@ START_TEST(test_double_bit_identical_synthetic)
     seq[(size_t)1234 * NS + 3] = NAN;
     seq[(size_t)1500 * NS + 13] = INFINITY;
     for (k = 0; k < 4; k++) {
-        nb_genome *g = k < 3 ? complex_genome(seeds[k], 25) : minimal_genome(11, 4, 3);
+        nb_genome *g = k < 3 ? nb_test_grown_genome(seeds[k], 25) : minimal_genome(11, 4, 3);
         const char *bin = build_exported(g, "nbc_", NB_EXPORT_DOUBLE, "d");
         double *ref = library_run(g, &k_scales, seq, n, 2000);
         double *got = exported_run(bin, &k_scales, seq, n, 2000);
@@ -372,7 +313,7 @@ END_TEST
 
 START_TEST(test_double_bit_identical_biped)
 {
-    nb_genome *g = complex_genome(21, 25);
+    nb_genome *g = nb_test_grown_genome(21, 25);
     nb_controller_scales sc;
     int n = 0;
     double *seq = biped_sequence(g, 300, &n, &sc);
@@ -402,7 +343,7 @@ START_TEST(test_float_close_to_double)
     double worst = 0, mean_sum = 0;
     double *seq = synthetic_sequence(n, 9);
     for (k = 0; k < 6; k++) {
-        nb_genome *g = k < 5 ? complex_genome(31 + (uint64_t)k, 25) : minimal_genome(11, 4, 8);
+        nb_genome *g = k < 5 ? nb_test_grown_genome(31 + (uint64_t)k, 25) : minimal_genome(11, 4, 8);
         const char *bin = build_exported(g, "f_", NB_EXPORT_FLOAT, "f");
         double *ref = library_run(g, &k_scales, seq, n, 1000);
         double *got = exported_run(bin, &k_scales, seq, n, 1000);
@@ -431,7 +372,7 @@ END_TEST
 
 START_TEST(test_generated_text_shape)
 {
-    nb_genome *g = complex_genome(11, 25);
+    nb_genome *g = nb_test_grown_genome(11, 25);
     nb_export_options o;
     nb_controller_scales sc = {0.9, 1.5, 0.85};
     char *c = NULL, *h = NULL, msg[256], want[64];
@@ -475,7 +416,7 @@ END_TEST
  * (-Wconversion -Wdouble-promotion ...); the header compiles as C++ too (extern "C"). */
 START_TEST(test_two_prefixes_link_together)
 {
-    nb_genome *g1 = complex_genome(11, 10), *g2 = minimal_genome(11, 4, 2);
+    nb_genome *g1 = nb_test_grown_genome(11, 10), *g2 = minimal_genome(11, 4, 2);
     char msg[256], cmd[2048];
     const char *main_c =
         "#include \"a.h\"\n#include \"b.h\"\n"
@@ -496,17 +437,17 @@ START_TEST(test_two_prefixes_link_together)
     nb_export_options o;
     nb_export_options_default(&o);
     o.prefix = "a_";
-    ck_assert_msg(nb_controller_export_c(g1, in_dir("a.c"), NULL, &o, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_controller_export_c(g1, nb_test_in_dir("a.c"), NULL, &o, msg, sizeof msg) == NB_OK, "%s", msg);
     o.prefix = "b_";
     o.precision = NB_EXPORT_FLOAT;
-    ck_assert_msg(nb_controller_export_c(g2, in_dir("b.c"), in_dir("b.h"), &o, msg, sizeof msg) == NB_OK, "%s", msg);
-    write_text(in_dir("main.c"), main_c);
+    ck_assert_msg(nb_controller_export_c(g2, nb_test_in_dir("b.c"), nb_test_in_dir("b.h"), &o, msg, sizeof msg) == NB_OK, "%s", msg);
+    write_text(nb_test_in_dir("main.c"), main_c);
     snprintf(cmd, sizeof cmd,
              "cd '%s' && cc -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion "
              "-Wmissing-prototypes -Wstrict-prototypes -Wcast-qual -c a.c b.c && "
              "cc -std=c99 -Wall -Wextra -Werror -pedantic main.c a.o b.o -o two -lm && ./two && "
              "{ ! command -v c++ >/dev/null || c++ -Wall -Wextra -Werror -x c++ -fsyntax-only a.h; }",
-             g_dir);
+             nb_test_dir());
     ck_assert_int_eq(run(cmd), 0);
     nb_genome_destroy(g1);
     nb_genome_destroy(g2);
@@ -515,7 +456,7 @@ END_TEST
 
 START_TEST(test_step_does_not_allocate)
 {
-    nb_genome *g = complex_genome(11, 25);
+    nb_genome *g = nb_test_grown_genome(11, 25);
     nb_controller *c = NULL;
     nb_controller_state *st = NULL;
     static double mem[4096];
@@ -551,10 +492,10 @@ START_TEST(test_bad_input)
     char msg[256] = "", *c = NULL, *h = NULL, buf[64];
     FILE *f;
     nb_export_options_default(&o);
-    ck_assert_int_eq(nb_controller_export_c(g10, in_dir("x.c"), NULL, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_export_c(g10, nb_test_in_dir("x.c"), NULL, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_msg(strstr(msg, "11 inputs") && strstr(msg, "has 10 and 4"), "%s", msg);
-    ck_assert_int_eq(access(in_dir("x.c"), F_OK), -1);
-    ck_assert_int_eq(access(in_dir("x.h"), F_OK), -1);
+    ck_assert_int_eq(access(nb_test_in_dir("x.c"), F_OK), -1);
+    ck_assert_int_eq(access(nb_test_in_dir("x.h"), F_OK), -1);
     ck_assert_int_eq(nb_controller_export_c_text(g5, NULL, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_msg(strstr(msg, "4 outputs") && strstr(msg, "has 11 and 5"), "%s", msg);
     ck_assert_ptr_null(c);
@@ -564,19 +505,19 @@ START_TEST(test_bad_input)
     ck_assert_msg(strstr(msg, "/nonexistent-dir/ctl.h") != NULL, "%s", msg);
     ck_assert_msg(strstr(msg, "No such file") != NULL, "%s", msg);
     /* the source exists already, the header cannot be written: the source is left unchanged */
-    write_text(in_dir("keep.c"), "old\n");
-    ck_assert_int_eq(nb_controller_export_c(g, in_dir("keep.c"), "/nonexistent-dir/keep.h", NULL, msg, sizeof msg),
+    write_text(nb_test_in_dir("keep.c"), "old\n");
+    ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("keep.c"), "/nonexistent-dir/keep.h", NULL, msg, sizeof msg),
                      NB_ERR_IO);
-    f = fopen(in_dir("keep.c"), "r");
+    f = fopen(nb_test_in_dir("keep.c"), "r");
     ck_assert_ptr_nonnull(f);
     ck_assert_ptr_nonnull(fgets(buf, sizeof buf, f));
     fclose(f);
     ck_assert_str_eq(buf, "old\n");
     /* a directory in the way of the header after the source was written to its temporary file */
-    ck_assert_int_eq(mkdir(in_dir("dir.h"), 0755), 0);
-    ck_assert_int_eq(nb_controller_export_c(g, in_dir("keep.c"), in_dir("dir.h"), NULL, msg, sizeof msg), NB_ERR_IO);
+    ck_assert_int_eq(mkdir(nb_test_in_dir("dir.h"), 0755), 0);
+    ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("keep.c"), nb_test_in_dir("dir.h"), NULL, msg, sizeof msg), NB_ERR_IO);
     ck_assert_msg(strstr(msg, "dir.h") != NULL, "%s", msg);
-    f = fopen(in_dir("keep.c"), "r");
+    f = fopen(nb_test_in_dir("keep.c"), "r");
     ck_assert_ptr_nonnull(fgets(buf, sizeof buf, f));
     fclose(f);
     ck_assert_str_eq(buf, "old\n");
@@ -598,13 +539,13 @@ START_TEST(test_bad_input)
     o.precision = NB_EXPORT_DOUBLE;
     o.header_name = "evil\".h";
     ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_controller_export_c(g, in_dir("s.c"), in_dir("s.c"), NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_controller_export_c(NULL, in_dir("s.c"), NULL, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("s.c"), nb_test_in_dir("s.c"), NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_export_c(NULL, nb_test_in_dir("s.c"), NULL, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_controller_export_c(g, NULL, NULL, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_controller_export_c_text(g, NULL, NULL, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_ptr_null(c);
     ck_assert_ptr_null(h);
-    ck_assert_int_eq(access(in_dir("s.c"), F_OK), -1);
+    ck_assert_int_eq(access(nb_test_in_dir("s.c"), F_OK), -1);
     nb_genome_destroy(g10);
     nb_genome_destroy(g5);
     nb_genome_destroy(g);
@@ -614,18 +555,18 @@ END_TEST
 /* Every allocation of the exporter may fail: NB_ERR_NOMEM, no output, no leak (ASan checks). */
 START_TEST(test_export_out_of_memory)
 {
-    nb_genome *g = complex_genome(11, 10);
+    nb_genome *g = nb_test_grown_genome(11, 10);
     char msg[256], *c, *h;
     long k;
     nb_status s = NB_ERR_NOMEM;
     for (k = 1; k < 200 && s != NB_OK; k++) {
         c = h = NULL;
         nb_test_alloc_fail_after(k);
-        s = nb_controller_export_c(g, in_dir("oom.c"), NULL, NULL, msg, sizeof msg);
+        s = nb_controller_export_c(g, nb_test_in_dir("oom.c"), NULL, NULL, msg, sizeof msg);
         nb_test_alloc_fail_after(0);
         if (s != NB_OK) {
             ck_assert_msg(s == NB_ERR_NOMEM || s == NB_ERR_IO, "k=%ld: %s", k, msg);
-            ck_assert_int_eq(access(in_dir("oom.c"), F_OK), -1);
+            ck_assert_int_eq(access(nb_test_in_dir("oom.c"), F_OK), -1);
         }
         nb_test_alloc_fail_after(k);
         s = nb_controller_export_c_text(g, NULL, &c, &h, msg, sizeof msg);
@@ -648,35 +589,35 @@ END_TEST
 START_TEST(test_nbexport_program)
 {
     const char *env = getenv("NB_BIN");
-    nb_genome *g = complex_genome(11, 10), *g10 = minimal_genome(10, 4, 1);
+    nb_genome *g = nb_test_grown_genome(11, 10), *g10 = minimal_genome(10, 4, 1);
     char msg[256], cmd[2048], bin[600], cwd[512];
     ck_assert_ptr_nonnull(getcwd(cwd, sizeof cwd));
     if (!env) env = "build/bin";
     if (env[0] == '/') snprintf(bin, sizeof bin, "%s/nbexport", env);
     else snprintf(bin, sizeof bin, "%s/%s/nbexport", cwd, env);
     ck_assert_msg(access(bin, X_OK) == 0, "%s not built", bin);
-    ck_assert_msg(nb_genome_save(g, in_dir("g.json"), msg, sizeof msg) == NB_OK, "%s", msg);
-    ck_assert_msg(nb_genome_save(g10, in_dir("g10.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_genome_save(g, nb_test_in_dir("g.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_genome_save(g10, nb_test_in_dir("g10.json"), msg, sizeof msg) == NB_OK, "%s", msg);
     snprintf(cmd, sizeof cmd,
              "cd '%s' && '%s' g.json -o ctl.c --header ctl.h --prefix nbc_ --float --morph female-p50 >/dev/null"
              " && printf '#include \"ctl.h\"\\nint main(void){nbc_real t[7]; nbc_sensors s = {{0}, {-1, -1}, {{0}}, 1, {0}};"
              " return nbc_step(&s, &nbc_default_scales, t);}\\n' > m.c"
              " && cc -std=c99 -Wall -Wextra -Werror m.c ctl.c -o m -lm && ./m",
-             g_dir, bin);
+             nb_test_dir(), bin);
     ck_assert_int_eq(run(cmd), 0);
-    ck_assert_int_eq(access(in_dir("ctl.h"), F_OK), 0);
+    ck_assert_int_eq(access(nb_test_in_dir("ctl.h"), F_OK), 0);
     /* wrong input count: exit status 1 and a message naming the file and the counts */
-    snprintf(cmd, sizeof cmd, "'%s' '%s' -o '%s' 2>'%s'", bin, in_dir("g10.json"), in_dir("bad.c"), in_dir("err.txt"));
+    snprintf(cmd, sizeof cmd, "'%s' '%s' -o '%s' 2>'%s'", bin, nb_test_in_dir("g10.json"), nb_test_in_dir("bad.c"), nb_test_in_dir("err.txt"));
     ck_assert_int_ne(system(cmd), 0);
     {
         char line[512] = "";
-        FILE *f = fopen(in_dir("err.txt"), "r");
+        FILE *f = fopen(nb_test_in_dir("err.txt"), "r");
         ck_assert_ptr_nonnull(f);
         ck_assert_ptr_nonnull(fgets(line, sizeof line, f));
         fclose(f);
         ck_assert_msg(strstr(line, "g10.json") && strstr(line, "11 inputs"), "%s", line);
     }
-    ck_assert_int_eq(access(in_dir("bad.c"), F_OK), -1);
+    ck_assert_int_eq(access(nb_test_in_dir("bad.c"), F_OK), -1);
     nb_genome_destroy(g);
     nb_genome_destroy(g10);
 }

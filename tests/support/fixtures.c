@@ -1,0 +1,84 @@
+/* See fixtures.h. */
+#define _POSIX_C_SOURCE 200809L
+#include "fixtures.h"
+
+#include <check.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static char g_dir[64];
+
+void nb_test_dir_make(const char *tag)
+{
+    snprintf(g_dir, sizeof g_dir, "/tmp/nb_%.20s_XXXXXX", tag);
+    if (!mkdtemp(g_dir)) { perror(g_dir); exit(1); }
+}
+
+void nb_test_dir_remove(void)
+{
+    char cmd[128];
+    if (!g_dir[0]) return;
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
+    if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", g_dir);
+}
+
+const char *nb_test_dir(void) { return g_dir; }
+
+const char *nb_test_in_dir(const char *name)
+{
+    static char buf[4][256];
+    static int k;
+    k = (k + 1) % 4;
+    snprintf(buf[k], sizeof buf[k], "%s/%s", g_dir, name);
+    return buf[k];
+}
+
+static void grown_config(nb_neat_config *cfg)
+{
+    nb_neat_config_default(cfg);
+    cfg->pop_size = 32;
+    cfg->num_inputs = NB_CONTROLLER_NUM_INPUTS;
+    cfg->num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+    cfg->add_node_prob = 0.6;
+    cfg->add_conn_prob = 0.9;
+    cfg->target_species = 3;
+}
+
+nb_pop *nb_test_grown_pop(uint64_t seed, int gens)
+{
+    nb_neat_config cfg;
+    nb_pop *p = NULL;
+    char msg[256];
+    int g, i;
+    grown_config(&cfg);
+    ck_assert_msg(nb_pop_create(&cfg, seed, &p, msg, sizeof msg) == NB_OK, "%s", msg);
+    for (g = 0; g < gens; g++) {
+        for (i = 0; i < nb_pop_size(p); i++) {
+            const nb_genome *ge = nb_pop_genome(p, i);
+            ck_assert_int_eq(nb_pop_set_fitness(p, i, nb_genome_num_nodes(ge) + 0.1 * nb_genome_num_conns(ge)), NB_OK);
+        }
+        ck_assert_msg(nb_pop_advance(p, msg, sizeof msg) == NB_OK, "%s", msg);
+    }
+    return p;
+}
+
+nb_genome *nb_test_grown_genome(uint64_t seed, int gens)
+{
+    nb_neat_config cfg;
+    nb_genome *out = NULL;
+    nb_pop *p;
+    char msg[256];
+    int i, best = 0;
+    if (gens == 0) {
+        grown_config(&cfg);
+        ck_assert_msg(nb_genome_create_minimal(&cfg, seed, &out, msg, sizeof msg) == NB_OK, "%s", msg);
+        return out;
+    }
+    p = nb_test_grown_pop(seed, gens);
+    for (i = 1; i < nb_pop_size(p); i++)
+        if (nb_genome_num_conns(nb_pop_genome(p, i)) > nb_genome_num_conns(nb_pop_genome(p, best))) best = i;
+    ck_assert_int_eq(nb_genome_clone(nb_pop_genome(p, best), &out), NB_OK);
+    nb_pop_destroy(p);
+    return out;
+}

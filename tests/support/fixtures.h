@@ -1,0 +1,26 @@
+/* Fixtures shared by the Check suites: a scratch folder per suite and grown test genomes. */
+#ifndef NB_TEST_FIXTURES_H
+#define NB_TEST_FIXTURES_H
+
+#include <stdint.h>
+#include "neatbiped/neatbiped.h"
+
+/* A fresh folder /tmp/nb_<tag>_XXXXXX (tag at most 20 characters); exits the test program if it
+ * cannot be made. Use as an unchecked fixture: nb_test_dir_make("x") in setup, nb_test_dir_remove
+ * in teardown (run in the parent, so the folder goes even after a failure). */
+void nb_test_dir_make(const char *tag);
+void nb_test_dir_remove(void);
+/* The folder made by nb_test_dir_make. */
+const char *nb_test_dir(void);
+/* "<folder>/<name>" in one of 4 rotating static buffers. */
+const char *nb_test_in_dir(const char *name);
+
+/* A population of 32 controller-shaped genomes (NB_CONTROLLER_NUM_INPUTS / _OUTPUTS) grown for
+ * `gens` generations with fitness = structure size, so its genomes have hidden neurons, recurrent
+ * connections and self-loops. Deterministic. Caller destroys. */
+nb_pop *nb_test_grown_pop(uint64_t seed, int gens);
+/* The genome with the most connections of nb_test_grown_pop(seed, gens); gens = 0: a minimal
+ * controller genome. Caller destroys. */
+nb_genome *nb_test_grown_genome(uint64_t seed, int gens);
+
+#endif
