@@ -88,3 +88,12 @@ def test_generalize_example(tmp_path, replay_bin):
     c = json.loads(subprocess.run([replay_bin, champ, "--json"], check=True, capture_output=True, text=True).stdout)
     assert abs(float(own) - c["distance_m"]) < 0.006
     assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_open_loop_gait_walks(tmp_path):
+    """The body can walk: the stored open-loop sine gait covers >= 2 m in 15 s on its feet alone
+    (a physics change that breaks walking fails here, before any evolution run is spent on it)."""
+    out = run([os.path.join(EX, "open_loop_gait.py")], tmp_path)
+    line = [l for l in out.splitlines() if l.startswith("open-loop gait on male-p50: walked ")][0]
+    walked = float(line.split("walked ")[1].split(" m")[0])
+    assert walked >= 2.0 and line.endswith("ended: time")
