@@ -483,8 +483,9 @@ int main(int argc, char **argv)
     nb_trial_result *res = NULL;
     run_state rs;
     csv_rows csv = {0};
-    char *ckpt_path, *csv_path, *champ_path, *bestgen_path, *text = NULL;
+    char *ckpt_path = NULL, *csv_path = NULL, *champ_path = NULL, *bestgen_path = NULL, *text = NULL;
     size_t cl = 0;
+    int rc = 0;
 
     memset(&rs, 0, sizeof rs);
     rs.champ_gen = -1;
@@ -532,17 +533,17 @@ int main(int argc, char **argv)
     csv_path = join(out, "stats.csv");
     champ_path = join(out, "champion.json");
     bestgen_path = join(out, "best_gen.json");
-    if (!ckpt_path || !csv_path || !champ_path || !bestgen_path) { fprintf(stderr, "evolve: out of memory\n"); return 1; }
+    if (!ckpt_path || !csv_path || !champ_path || !bestgen_path) { fprintf(stderr, "evolve: out of memory\n"); { rc = 1; goto out; } }
     if (resume && access(ckpt_path, F_OK) != 0) {
         fprintf(stderr, "evolve: --resume: no checkpoint at %s\n", ckpt_path);
-        return 1;
+        { rc = 1; goto out; }
     }
     if (!resume && !overwrite && access(ckpt_path, F_OK) == 0) {
         fprintf(stderr, "evolve: %s holds a run (checkpoint.json): continue it with --resume, or replace it with --overwrite\n", out);
-        return 2;
+        { rc = 2; goto out; }
     }
-    if (mkdirs(out) != 0) { fprintf(stderr, "evolve: cannot create %s: %s\n", out, strerror(errno)); return 1; }
-    if (lock_folder(out) < 0) { fprintf(stderr, "evolve: %s is in use by another evolve (or cannot be locked)\n", out); return 1; }
+    if (mkdirs(out) != 0) { fprintf(stderr, "evolve: cannot create %s: %s\n", out, strerror(errno)); { rc = 1; goto out; } }
+    if (lock_folder(out) < 0) { fprintf(stderr, "evolve: %s is in use by another evolve (or cannot be locked)\n", out); { rc = 1; goto out; } }
     remove_stale_tmp(out);
     nb_trial_config_default(&tcfg);
     rs.tcfg = &tcfg;
@@ -552,16 +553,16 @@ int main(int argc, char **argv)
         if (set_config || pop_size > 0 || trial_seconds > 0 || harness_gens >= 0) {
             fprintf(stderr, "evolve: --resume continues %s with its own settings: drop --config, --pop, "
                             "--trial-seconds and --harness-gens\n", ckpt_path);
-            return 2;
+            { rc = 2; goto out; }
         }
         if (load_checkpoint(ckpt_path, &pop, &rs, &tcfg, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: resume: %s\n", msg);
-            return 1;
+            { rc = 1; goto out; }
         }
         if ((set_morph && strcmp(morph_name, rs.morph) != 0) || (set_seed && seed != rs.seed)) {
             fprintf(stderr, "evolve: --resume: %s was made with --morph %s --seed %llu\n", ckpt_path, rs.morph,
                     (unsigned long long)rs.seed);
-            return 2;
+            { rc = 2; goto out; }
         }
         morph_name = rs.morph;
         seed = rs.seed;
@@ -572,14 +573,14 @@ int main(int argc, char **argv)
             snprintf(rs.command + n, sizeof rs.command - n, " ; resumed: %s", cmd);
         }
         csv_load(csv_path, &csv, nb_pop_generation(pop));
-        if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); return 1; }
+        if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 1; goto out; } }
         if (!quiet) printf("resumed %s at generation %d (%.0f s of earlier wall time)\n", ckpt_path, nb_pop_generation(pop), rs.wall_s);
     } else {
         snprintf(rs.command, sizeof rs.command, "%s", cmd);
         if (overwrite) { remove(csv_path); remove(champ_path); remove(bestgen_path); }
         snprintf(rs.morph, sizeof rs.morph, "%s", morph_name);
         rs.seed = seed;
-        if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); return 2; }
+        if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 2; goto out; } }
         /* Config: the NEAT part and the trial part of one document. */
         nb_neat_config_default(&ncfg);
         ncfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
@@ -588,27 +589,28 @@ int main(int argc, char **argv)
             nb_neat_config_from_json(text, &ncfg, msg, sizeof msg) != NB_OK ||
             nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: %s: %s\n", config, msg);
-            return 2;
+            { rc = 2; goto out; }
         }
         nb_free(text);
+        text = NULL;
         if (pop_size > 0) ncfg.pop_size = pop_size;
         if (trial_seconds > 0) tcfg.duration_s = trial_seconds;
         if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
         if (ncfg.num_inputs != NB_CONTROLLER_NUM_INPUTS || ncfg.num_outputs != NB_CONTROLLER_NUM_OUTPUTS) {
             fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d and num_outputs %d\n", config,
                     NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS);
-            return 2;
+            { rc = 2; goto out; }
         }
         if (nb_neat_config_validate(&ncfg, msg, sizeof msg) != NB_OK || nb_trial_config_validate(&tcfg, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: %s\n", msg);
-            return 2;
+            { rc = 2; goto out; }
         }
-        if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); return 1; }
+        if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 1; goto out; } }
     }
     rs.gens = gens;
     rs.ckpt_every = ckpt_every;
     res = calloc((size_t)nb_pop_size(pop), sizeof *res);
-    if (!res) { fprintf(stderr, "evolve: out of memory\n"); return 1; }
+    if (!res) { fprintf(stderr, "evolve: out of memory\n"); { rc = 1; goto out; } }
     {   /* the first SIGINT/SIGTERM finishes the generation and checkpoints; a second one kills */
         struct sigaction sa;
         memset(&sa, 0, sizeof sa);
@@ -630,12 +632,12 @@ int main(int argc, char **argv)
         nb_pop_stats st;
         if (evaluate(pop, &morph, &tcfg, hs, threads, res, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: generation %d: %s\n", gen, msg);
-            return 1;
+            { rc = 1; goto out; }
         }
         for (i = 0; i < n; i++) {
             if (nb_pop_set_fitness(pop, i, res[i].fitness) != NB_OK) {
                 fprintf(stderr, "evolve: generation %d: individual %d: fitness %g refused\n", gen, i, res[i].fitness);
-                return 1;
+                { rc = 1; goto out; }
             }
             sum += res[i].fitness;
             if (res[i].fitness > res[best].fitness) best = i;
@@ -645,7 +647,7 @@ int main(int argc, char **argv)
         if (hs > 0) {
             if (nb_trial_run(nb_pop_genome(pop, best), &morph, &tcfg, 0.0, &ua, msg, sizeof msg) != NB_OK) {
                 fprintf(stderr, "evolve: %s\n", msg);
-                return 1;
+                { rc = 1; goto out; }
             }
             rs.evaluations++;
         } else {
@@ -664,13 +666,13 @@ int main(int argc, char **argv)
             if (write_champion(champ_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), &ua,
                                res[best].fitness, msg, sizeof msg) != NB_OK) {
                 fprintf(stderr, "evolve: %s: %s\n", champ_path, msg);
-                return 1;
+                { rc = 1; goto out; }
             }
         }
         /* A fading harness changes the fitness function every generation: scores are not comparable
          * with earlier generations', so they must not count as stagnation. */
         if (gen > 0 && hs != nb_harness_strength(gen - 1, tcfg.harness_gens)) nb_pop_reset_stagnation(pop);
-        if (nb_pop_advance(pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: advance: %s\n", msg); return 1; }
+        if (nb_pop_advance(pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: advance: %s\n", msg); { rc = 1; goto out; } }
         if (nb_pop_stats_get(pop, &st) != NB_OK) memset(&st, 0, sizeof st);
         t2 = now_s();
         gsec = t2 - t0;
@@ -697,11 +699,14 @@ int main(int argc, char **argv)
     }
     if (!quiet) printf("evolve: stopped at generation %d; champion %.2f m unassisted (generation %d) in %s\n",
                        nb_pop_generation(pop), rs.champ_distance, rs.champ_gen, champ_path);
+    if (ckpt_failed) { fprintf(stderr, "evolve: the last checkpoint could not be written\n"); rc = 1; }
+    else rc = g_stop ? 128 + (int)g_stop : 0;
+out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer-clean error paths) */
     for (i = 0; i < csv.n; i++) free(csv.rows[i]);
     free(csv.rows);
     free(res);
     nb_pop_destroy(pop);
     free(ckpt_path); free(csv_path); free(champ_path); free(bestgen_path);
-    if (ckpt_failed) { fprintf(stderr, "evolve: the last checkpoint could not be written\n"); return 1; }
-    return g_stop ? 128 + (int)g_stop : 0;
+    nb_free(text);
+    return rc;
 }

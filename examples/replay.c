@@ -64,6 +64,7 @@ int main(int argc, char **argv)
     nb_trial_result r;
     FILE *cf = NULL;
     nb_status s;
+    int rc = 1;
 
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -99,7 +100,7 @@ int main(int argc, char **argv)
         if (!config && tr) {
             if (nb_trial_config_from_recorded_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
                 fprintf(stderr, "replay: %s: trial settings: %s\n", path, msg);
-                return 1;
+                { rc = 1; goto out; }
             }
         } else if (!config && prov) {
             fprintf(stderr, "replay: note: %s records no trial settings; using the defaults\n", path);
@@ -111,33 +112,38 @@ int main(int argc, char **argv)
         text = NULL;
     }
     if (!morph_name) morph_name = "female-p50";
-    if ((s = nb_morph_from_name(morph_name, &morph, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); return 2; }
+    if ((s = nb_morph_from_name(morph_name, &morph, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); { rc = 2; goto out; } }
     if (config) {
         nb_trial_config_default(&tcfg);
         if (nb_file_read(config, &text, NULL, msg, sizeof msg) != NB_OK ||
             nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "replay: %s: %s\n", config, msg);
-            return 2;
+            { rc = 2; goto out; }
         }
         nb_free(text);
+        text = NULL;
     }
     if (seconds > 0) tcfg.duration_s = seconds;
     if ((s = nb_trial_create(g, &morph, &tcfg, harness, &t, msg, sizeof msg)) != NB_OK) {
         fprintf(stderr, "replay: %s\n", msg);
-        return 1;
+        { rc = 1; goto out; }
     }
     if (csv) {
         cf = fopen(csv, "w");
-        if (!cf) { perror(csv); return 1; }
+        if (!cf) { perror(csv); { rc = 1; goto out; } }
         csv_header(cf);
         csv_row(cf, t);
     }
     while (!done) {
-        if ((s = nb_trial_tick(t, &done)) != NB_OK) { fprintf(stderr, "replay: %s\n", nb_status_str(s)); return 1; }
+        if ((s = nb_trial_tick(t, &done)) != NB_OK) { fprintf(stderr, "replay: %s\n", nb_status_str(s)); { rc = 1; goto out; } }
         if (cf) csv_row(cf, t);
     }
     nb_trial_result_get(t, &r);
-    if (cf && fclose(cf) != 0) { perror(csv); return 1; }
+    if (cf) {
+        int bad = fclose(cf) != 0;
+        cf = NULL;
+        if (bad) { perror(csv); rc = 1; goto out; }
+    }
     if (json) {
         cJSON *o = cJSON_CreateObject();
         char *line;
@@ -159,7 +165,11 @@ int main(int argc, char **argv)
     else
         printf("%s on %s (harness %g): walked %.2f m in %.2f s, ended: %s\n", path, morph_name, harness, r.distance_m,
                r.duration_s, nb_termination_str(r.termination));
+    rc = 0;
+out:   /* every exit once the genome is loaded: nothing left allocated */
+    if (cf) fclose(cf);
+    nb_free(text);
     nb_trial_destroy(t);
     nb_genome_destroy(g);
-    return 0;
+    return rc;
 }
