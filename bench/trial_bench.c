@@ -71,9 +71,11 @@ int main(int argc, char **argv)
     c.pop_size = n;
     if (nb_pop_create(&c, 1, &j.p, NULL, 0) != NB_OK || nb_morph_from_name("female-p50", &j.m, NULL, 0) != NB_OK) return 1;
     nb_trial_config_default(&j.tc);
-    /* full weight support: no trial ends early, so this is the cost of a generation in which
-     * every trial runs its whole length (the worst case of evolve's generations) */
+    /* full weight support and no touch rule: no trial ends early, so this is the cost of a
+     * generation in which every trial runs its whole length (the worst case of evolve's generations);
+     * the touch test itself still runs every step (nb_biped_step reads the ground contacts) */
     j.tc.biped.harness_weight_support = 1.5;
+    j.tc.fall_on_touch = 0;
     j.tc.duration_s = secs;
     j.n = n;
     pthread_mutex_init(&j.lk, NULL);
