@@ -315,33 +315,6 @@ static int get_num(const cJSON *o, const char *k, double *v)
     return 1;
 }
 
-/* Does a document's "trial" member give every field that nb_trial_config_to_json writes? A
- * checkpoint or champion must not fall back on defaults for a missing one. */
-static int trial_complete(const cJSON *tr)
-{
-    nb_trial_config d;
-    char *dj = NULL;
-    cJSON *ref;
-    const cJSON *it;
-    int ok = 1;
-    nb_trial_config_default(&d);
-    if (!cJSON_IsObject(tr) || nb_trial_config_to_json(&d, &dj, NULL, 0) != NB_OK) return 0;
-    ref = cJSON_Parse(dj);
-    nb_free(dj);
-    cJSON_ArrayForEach(it, ref) {
-        const cJSON *mine = cJSON_GetObjectItemCaseSensitive(tr, it->string);
-        if (!mine && (strcmp(it->string, "distance_of") == 0 || strcmp(it->string, "fall_on_touch") == 0))
-            continue;   /* older files: nb_trial_config_from_recorded_json knows what they ran with */
-        if (!mine) ok = 0;
-        else if (cJSON_IsObject(it)) {
-            const cJSON *sub;
-            cJSON_ArrayForEach(sub, it) if (!cJSON_GetObjectItemCaseSensitive(mine, sub->string)) ok = 0;
-        }
-    }
-    cJSON_Delete(ref);
-    return ok;
-}
-
 /* Loads a checkpoint: the population, evolve's state and the trial settings it ran with. */
 static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, nb_trial_config *tc, char *msg,
                                  size_t msg_size)
@@ -367,13 +340,15 @@ static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, 
     } else if (!cJSON_IsObject(ev) || !cJSON_IsString(cJSON_GetObjectItemCaseSensitive(ev, "seed")) ||
                !cJSON_IsString(cJSON_GetObjectItemCaseSensitive(ev, "morph"))) {
         s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "\"evolve\" must give at least \"seed\" and \"morph\" (strings)", path);
-    } else if (!trial_complete(cJSON_GetObjectItemCaseSensitive(doc, "trial"))) {
-        s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "\"trial\" must give every trial and biped setting", path);
     } else if (!cJSON_IsObject(cJSON_GetObjectItemCaseSensitive(doc, "population")) || !pj || !end ||
                end < pj + sizeof key - 1) {
         s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "\"population\" must be the last member, as evolve writes it", path);
     }
-    if (s == NB_OK) s = nb_trial_config_from_recorded_json(text, tc, msg, msg_size);
+    if (s == NB_OK && (s = nb_trial_config_from_recorded_json(text, tc, msg, msg_size)) != NB_OK) {
+        char inner[400];
+        snprintf(inner, sizeof inner, "%s", msg);
+        fail_msg(msg, msg_size, s, inner, path);
+    }
     if (s == NB_OK) {
         pj += sizeof key - 1;
         *end = 0;   /* the document's closing brace: what is left is the population's own JSON */

@@ -1,6 +1,7 @@
 /* Controller and trial: the bilateral wiring, the embeddable state, the harness schedule, the
  * fitness and early stops, determinism across runs and threads, and bad input. */
 #include <check.h>
+#include <cJSON.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -409,26 +410,60 @@ START_TEST(test_trial_fall_on_touch)
 END_TEST
 
 /* Settings recorded by older programs lack the later fields: they ran with the paper's distance
- * and without fall_on_touch, and that is what a replay or resume must use. */
+ * and without fall_on_touch, and that is what a replay or resume must use. Any other missing field
+ * is refused: recorded settings never fall back on today's defaults. */
+static char *recorded_doc(const nb_trial_config *c, const char *drop1, const char *drop2)
+{
+    char *js = NULL, *out;
+    cJSON *o, *d;
+    char msg[256];
+    ck_assert_int_eq(nb_trial_config_to_json(c, &js, msg, sizeof msg), NB_OK);
+    o = cJSON_Parse(js);
+    nb_free(js);
+    if (drop1) cJSON_DeleteItemFromObjectCaseSensitive(o, drop1);
+    if (drop2) cJSON_DeleteItemFromObjectCaseSensitive(o, drop2);
+    d = cJSON_CreateObject();
+    cJSON_AddItemToObject(d, "trial", o);
+    out = cJSON_PrintUnformatted(d);
+    cJSON_Delete(d);
+    return out;
+}
+
 START_TEST(test_trial_config_recorded)
 {
-    nb_trial_config c;
-    char msg[256];
+    nb_trial_config c, w;
+    char msg[256], *doc;
+    nb_trial_config_default(&w);
+    w.duration_s = 12;
+    doc = recorded_doc(&w, "distance_of", "fall_on_touch");   /* as a file of session 1 */
     memset(&c, 0xab, sizeof c);
-    ck_assert_int_eq(nb_trial_config_from_recorded_json("{\"trial\":{\"duration_s\":12}}", &c, msg, sizeof msg), NB_OK);
+    ck_assert_msg(nb_trial_config_from_recorded_json(doc, &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    free(doc);
     ck_assert_double_eq(c.duration_s, 12);
-    ck_assert_double_eq(c.fall_fraction, 0.5);   /* reset to the defaults first */
+    ck_assert_double_eq(c.fall_fraction, 0.5);
     ck_assert_int_eq(c.distance_of, NB_DISTANCE_HINDMOST_FOOT);
     ck_assert_int_eq(c.fall_on_touch, 0);
-    ck_assert_int_eq(nb_trial_config_from_recorded_json(
-                         "{\"trial\":{\"distance_of\":\"hindmost_foot_and_com\",\"fall_on_touch\":true}}", &c, msg,
-                         sizeof msg), NB_OK);
+    ck_assert_double_eq(c.biped.harness_weight_support, 0.5);   /* it was recorded */
+    doc = recorded_doc(&w, NULL, NULL);                         /* as written today */
+    ck_assert_msg(nb_trial_config_from_recorded_json(doc, &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    free(doc);
     ck_assert_int_eq(c.distance_of, NB_DISTANCE_FOOT_AND_COM);
     ck_assert_int_eq(c.fall_on_touch, 1);
-    ck_assert_int_eq(nb_trial_config_from_recorded_json("{\"trial\":{\"fall_on_touch\":1}}", &c, msg, sizeof msg),
-                     NB_ERR_SCHEMA);
-    ck_assert_ptr_nonnull(strstr(msg, "fall_on_touch"));
+    doc = recorded_doc(&w, "fall_fraction", NULL);              /* a field that always existed */
+    ck_assert_int_eq(nb_trial_config_from_recorded_json(doc, &c, msg, sizeof msg), NB_ERR_SCHEMA);
+    free(doc);
+    ck_assert_ptr_nonnull(strstr(msg, "fall_fraction"));
     ck_assert_int_eq(c.fall_on_touch, 1);   /* unchanged by the failure */
+    ck_assert_int_eq(nb_trial_config_from_recorded_json("{\"trial\":{\"duration_s\":12}}", &c, msg, sizeof msg),
+                     NB_ERR_SCHEMA);
+    ck_assert_int_eq(nb_trial_config_from_recorded_json("{\"other\":1}", &c, msg, sizeof msg), NB_ERR_SCHEMA);
+    /* a champion of session 1, before harness_weight_support existed: uncapped vertical support */
+    ck_assert_msg(nb_file_read("data/runs/male-p50-s1/champion.json", &doc, NULL, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_trial_config_from_recorded_json(doc, &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    nb_free(doc);
+    ck_assert_double_eq(c.biped.harness_weight_support, 10.0);
+    ck_assert_int_eq(c.distance_of, NB_DISTANCE_HINDMOST_FOOT);
+    ck_assert_int_eq(c.fall_on_touch, 0);
     ck_assert_int_eq(nb_trial_config_from_recorded_json("{\"trial\":", &c, msg, sizeof msg), NB_ERR_PARSE);
 }
 END_TEST

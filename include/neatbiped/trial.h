@@ -49,8 +49,10 @@ NB_API nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg,
 /// Reads the "trial" member of a config document (fields not given keep cfg's values).
 NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
 /// As nb_trial_config_from_json, for settings that a program recorded with nb_trial_config_to_json
-/// (a checkpoint, a champion): a field that such a file lacks predates the field and takes the
-/// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false), so old runs
+/// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
+/// except the fields added later, which such a file lacks because it predates them; they take the
+/// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
+/// "biped.harness_weight_support" 10, i.e. uncapped), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
 /// The "trial" member as a JSON object string (caller frees with nb_free).

@@ -152,25 +152,56 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
     return s;
 }
 
+/* Fields added after the first recorded files, and what those files ran with. */
+static int later_field(const char *name, nb_trial_config *ran_with)
+{
+    if (strcmp(name, "distance_of") == 0) { ran_with->distance_of = NB_DISTANCE_HINDMOST_FOOT; return 1; }
+    if (strcmp(name, "fall_on_touch") == 0) { ran_with->fall_on_touch = 0; return 1; }
+    /* before it, the vertical support was uncapped; 10 body weights is the most the field takes */
+    if (strcmp(name, "biped.harness_weight_support") == 0) { ran_with->biped.harness_weight_support = 10.0; return 1; }
+    return 0;
+}
+
 nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size)
 {
     nb_trial_config tmp;
-    cJSON *doc;
-    const cJSON *tr;
-    nb_status s;
+    cJSON *doc, *ref = NULL;
+    const cJSON *tr, *it;
+    char *dj = NULL;
+    nb_status s = NB_OK;
     if (!json || !cfg)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_from_recorded_json: NULL argument");
     nb_trial_config_default(&tmp);
     doc = cJSON_Parse(json);
     if (!doc) return nb_fail(msg, msg_size, NB_ERR_PARSE, "trial config: malformed JSON");
     tr = cJSON_GetObjectItemCaseSensitive(doc, "trial");
-    if (cJSON_IsObject(tr)) {
-        /* fields added after the first recorded files: what those files ran with */
-        if (!cJSON_GetObjectItemCaseSensitive(tr, "distance_of")) tmp.distance_of = NB_DISTANCE_HINDMOST_FOOT;
-        if (!cJSON_GetObjectItemCaseSensitive(tr, "fall_on_touch")) tmp.fall_on_touch = 0;
+    /* every field that nb_trial_config_to_json writes must be there: recorded settings never fall
+     * back on today's defaults, except for the fields that did not exist when they were written */
+    if (!cJSON_IsObject(tr)) s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial: recorded settings missing");
+    if (s == NB_OK && (nb_trial_config_to_json(&tmp, &dj, msg, msg_size) != NB_OK || !(ref = cJSON_Parse(dj))))
+        s = nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_config_from_recorded_json: out of memory");
+    if (s == NB_OK) {
+        cJSON_ArrayForEach(it, ref) {
+            const cJSON *mine = cJSON_GetObjectItemCaseSensitive(tr, it->string), *sub;
+            if (!mine && later_field(it->string, &tmp)) continue;
+            if (!mine) {
+                s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial: recorded settings lack field '%s'", it->string);
+                break;
+            }
+            if (cJSON_IsObject(it))
+                cJSON_ArrayForEach(sub, it) {
+                    char full[96];
+                    snprintf(full, sizeof full, "%s.%s", it->string, sub->string);
+                    if (s == NB_OK && !cJSON_GetObjectItemCaseSensitive(mine, sub->string) && !later_field(full, &tmp))
+                        s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial: recorded settings lack field '%s'", full);
+                }
+            if (s != NB_OK) break;
+        }
     }
+    nb_free(dj);
+    cJSON_Delete(ref);
     cJSON_Delete(doc);
-    s = nb_trial_config_from_json(json, &tmp, msg, msg_size);
+    if (s == NB_OK) s = nb_trial_config_from_json(json, &tmp, msg, msg_size);
     if (s == NB_OK) *cfg = tmp;
     return s;
 }
@@ -356,6 +387,7 @@ nb_status nb_trial_tick(nb_trial *t, int *done)
     t->res.ticks++;
     for (k = 0; k < t->steps_per_tick; k++) {
         double pos[3], q[4], d;
+        int low;
         if (nb_biped_step(t->biped, NULL, 0) != NB_OK) {
             t->res.termination = NB_TERM_UNSTABLE;
             t->res.fitness = t->cfg.k_d * t->cfg.epsilon;
@@ -364,10 +396,10 @@ nb_status nb_trial_tick(nb_trial *t, int *done)
             break;
         }
         nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q);
-        if (pos[2] < t->cfg.fall_fraction * t->waist0 ||
-            (t->cfg.fall_on_touch && (nb_biped_ground_mask(t->biped) & ~kFeet) != 0)) {
+        low = pos[2] < t->cfg.fall_fraction * t->waist0;
+        if (low || (t->cfg.fall_on_touch && (nb_biped_ground_mask(t->biped) & ~kFeet) != 0)) {
             /* Fell: keep the fitness of the previous step (already in res). */
-            t->res.termination = pos[2] < t->cfg.fall_fraction * t->waist0 ? NB_TERM_FELL : NB_TERM_TOUCHED;
+            t->res.termination = low ? NB_TERM_FELL : NB_TERM_TOUCHED;
             t->res.duration_s = nb_biped_time(t->biped);
             break;
         }
