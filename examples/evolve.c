@@ -207,7 +207,7 @@ static char *splice(cJSON *head, int formatted, int n, const char *const *keys, 
     if (!h) return NULL;
     hn = strlen(h);
     while (hn > 0 && h[hn - 1] != '}') hn--;      /* drop the closing brace */
-    if (hn == 0) { free(h); return NULL; }
+    if (hn == 0) { cJSON_free(h); return NULL; }
     hn--;
     while (hn > 0 && (h[hn - 1] == '\n' || h[hn - 1] == '\t' || h[hn - 1] == ' ')) hn--;
     empty = hn > 0 && h[hn - 1] == '{';
@@ -220,7 +220,7 @@ static char *splice(cJSON *head, int formatted, int n, const char *const *keys, 
             off += (size_t)sprintf(out + off, "%s\n\"%s\": %s", (empty && k == 0) ? "" : ",", keys[k], raws[k]);
         sprintf(out + off, "}\n");
     }
-    free(h);
+    cJSON_free(h);
     return out;
 }
 

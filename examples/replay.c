@@ -159,7 +159,7 @@ int main(int argc, char **argv)
         cJSON_AddNumberToObject(o, "ticks", r.ticks);
         line = cJSON_PrintUnformatted(o);
         if (line) puts(line);
-        free(line);
+        cJSON_free(line);
         cJSON_Delete(o);
     }
     else

@@ -524,6 +524,42 @@ START_TEST(test_atomic_writes)
 }
 END_TEST
 
+/* A host's cJSON hooks stay in force: the library never replaces them (cJSON's hooks are
+ * process-wide and the system libcjson is shared with the host), and text it hands back is its
+ * own (nb_free), whatever allocator the host gave cJSON. */
+static long g_host_allocs, g_host_frees;
+static void *host_malloc(size_t n) { g_host_allocs++; return malloc(n); }
+static void host_free(void *p) { if (p) g_host_frees++; free(p); }
+void nb__json_install_alloc_hooks(void);
+
+START_TEST(test_host_cjson_hooks_kept)
+{
+    nb_genome *g = evolved_genome(), *h = NULL;
+    cJSON_Hooks hooks = {host_malloc, host_free};
+    char *a = NULL, *b = NULL, msg[256];
+    cJSON *mine;
+    cJSON_InitHooks(&hooks);
+    g_host_allocs = g_host_frees = 0;
+    ck_assert_int_eq(nb_genome_to_json(g, &a, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_genome_from_json(a, &h, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_genome_to_json(h, &b, msg, sizeof msg), NB_OK);
+    ck_assert_str_eq(a, b);
+    /* the library's cJSON work went through the host's hooks, and returned every block */
+    ck_assert_int_gt(g_host_allocs, 10);
+    ck_assert_int_eq(g_host_allocs, g_host_frees);
+    /* and the hooks are still the host's */
+    mine = cJSON_CreateObject();
+    ck_assert_ptr_nonnull(mine);
+    ck_assert_int_eq(g_host_allocs, g_host_frees + 1);
+    cJSON_Delete(mine);
+    nb_free(a);
+    nb_free(b);
+    nb_genome_destroy(h);
+    nb_genome_destroy(g);
+    nb__json_install_alloc_hooks(); /* back to the test process's hooks */
+}
+END_TEST
+
 START_TEST(test_oom_loaders)
 {
     nb_genome *g = evolved_genome(), *h = NULL;
@@ -611,6 +647,7 @@ int main(void)
     tcase_add_test(tc, test_checkpoint_bad_input);
     tcase_add_test(tc, test_atomic_writes);
     tcase_add_test(tc, test_oom_loaders);
+    tcase_add_test(tc, test_host_cjson_hooks_kept);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);

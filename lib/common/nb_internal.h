@@ -22,6 +22,11 @@ NB_HIDDEN nb_status nb_fail(char *msg, size_t msg_size, nb_status s, const char 
 /* Data files compiled into the library (see tools/embed.c); NULL if no such file. */
 NB_HIDDEN const char *nb_embedded_find(const char *name, size_t *len);
 
+/* cJSON_PrintUnformatted(item) copied into memory of our own malloc (nb_free releases it), so
+ * text handed to a caller never depends on the process's cJSON hooks; NULL if out of memory. */
+struct cJSON;
+NB_HIDDEN char *nb__json_print(const struct cJSON *item);
+
 #ifdef __cplusplus
 }
 #endif

@@ -28,7 +28,6 @@
 #include <fcntl.h>
 #include <inttypes.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -40,8 +39,14 @@
 
 /* ------------------------------------------------------------------ allocator hooks */
 
-/* cJSON returns NULL both for bad text and for a failed allocation; the hook notes the latter
- * (per thread) so a parse can report NB_ERR_NOMEM instead of a bogus parse error. */
+/* cJSON returns NULL both for bad text and for a failed allocation. cJSON's allocator hooks are
+ * process-wide (cJSON_InitHooks), and the system libcjson is shared with the host, so the library
+ * never installs them: a host's own hooks stay in force, and memory a host's cJSON allocated is
+ * never handed to a free it did not choose. The price: a parse that fails because cJSON ran out
+ * of memory reports a parse error (our own allocations still report NB_ERR_NOMEM). The tests,
+ * which own their process, install the hooks below (nb__json_install_alloc_hooks) so that they
+ * can make cJSON's allocations fail too, and then a failed allocation is noted per thread and the
+ * parse reports NB_ERR_NOMEM. */
 #if defined(__GNUC__)
 static __thread int g_alloc_failed;
 #else
@@ -55,15 +60,14 @@ static void *hook_malloc(size_t n)
     return p;
 }
 static void hook_free(void *p) { free(p); }
-static pthread_once_t g_hooks_once = PTHREAD_ONCE_INIT;
-static void hooks_init(void)
+NB_HIDDEN void nb__json_install_alloc_hooks(void);
+void nb__json_install_alloc_hooks(void)
 {
     cJSON_Hooks h;
     h.malloc_fn = hook_malloc;
     h.free_fn = hook_free;
     cJSON_InitHooks(&h);
 }
-static void ensure_hooks(void) { pthread_once(&g_hooks_once, hooks_init); }
 
 void nb_free(void *p) { free(p); }
 
@@ -296,13 +300,27 @@ static int push(cJSON *a, cJSON *x)
     return 0;
 }
 
+char *nb__json_print(const cJSON *item)
+{
+    char *s = cJSON_PrintUnformatted(item), *copy;
+    size_t n;
+    if (!s)
+        return NULL;
+    n = strlen(s) + 1;
+    copy = (char *)malloc(n);
+    if (copy)
+        memcpy(copy, s, n);
+    cJSON_free(s);
+    return copy;
+}
+
 static nb_status to_text(const ctx *c, cJSON *root, char **json)
 {
-    char *s = cJSON_PrintUnformatted(root);
+    char *s = nb__json_print(root);
     cJSON_Delete(root);
     if (!s)
         return nomem(c);
-    *json = s; /* allocated through our hooks: nb_free works */
+    *json = s;
     return NB_OK;
 }
 
@@ -314,7 +332,6 @@ static nb_status parse(const ctx *c, const char *text, cJSON **out)
     *out = NULL;
     if (!text)
         return cfail(c, NB_ERR_INVALID_ARG, "", "JSON text is NULL");
-    ensure_hooks();
     len = strlen(text);
     g_alloc_failed = 0;
     root = cJSON_ParseWithLengthOpts(text, len + 1, &end, 1);
@@ -500,7 +517,6 @@ nb_status nb_genome_to_json(const nb_genome *g, char **json, char *msg, size_t m
         *json = NULL;
     if (!g || !json)
         return cfail(&c, NB_ERR_INVALID_ARG, "", "genome or json is NULL");
-    ensure_hooks();
     if (!(t = genome_tree(g)))
         return nomem(&c);
     return to_text(&c, t, json);
@@ -752,7 +768,6 @@ nb_status nb_neat_config_to_json(const nb_neat_config *cfg, char **json, char *m
         *json = NULL;
     if (!cfg || !json)
         return cfail(&c, NB_ERR_INVALID_ARG, "", "cfg or json is NULL");
-    ensure_hooks();
     if (!(o = cJSON_CreateObject()))
         return nomem(&c);
     if (add_str(o, "schema", "neatbiped.config") || add_num(o, "version", NB_CONFIG_SCHEMA_VERSION) ||
@@ -857,7 +872,6 @@ nb_status nb_pop_to_json(const nb_pop *p, char **json, char *msg, size_t msg_siz
         *json = NULL;
     if (!p || !json)
         return cfail(&c, NB_ERR_INVALID_ARG, "", "population or json is NULL");
-    ensure_hooks();
     if (!(t = pop_tree(p)))
         return nomem(&c);
     return to_text(&c, t, json);

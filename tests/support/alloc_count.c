@@ -46,3 +46,8 @@ void *__wrap_realloc(void *p, size_t n)
 }
 
 void __wrap_free(void *p) { __real_free(p); }
+
+/* cJSON's allocations go through these wrappers too: the library leaves cJSON's process-wide
+ * hooks alone (a host may own them), so the test process installs the library's own. */
+void nb__json_install_alloc_hooks(void);
+__attribute__((constructor)) static void install_json_hooks(void) { nb__json_install_alloc_hooks(); }
