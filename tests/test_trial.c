@@ -508,6 +508,12 @@ START_TEST(test_trial_config_json)
     ck_assert_double_eq(c.biped.friction, 0.8);
     ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"duration\":20}}", &c, msg, sizeof msg), NB_ERR_SCHEMA);
     ck_assert_ptr_nonnull(strstr(msg, "duration"));
+    /* the trial's own non-numeric members are not accepted one level down */
+    ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"biped\":{\"fall_on_touch\":true}}}", &c, msg, sizeof msg),
+                     NB_ERR_SCHEMA);
+    ck_assert_ptr_nonnull(strstr(msg, "trial.biped"));
+    ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"biped\":{\"biped\":{}}}}", &c, msg, sizeof msg),
+                     NB_ERR_SCHEMA);
     ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"duration_s\":\"x\"}}", &c, msg, sizeof msg), NB_ERR_SCHEMA);
     ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"fall_fraction\":1.5}}", &c, msg, sizeof msg), NB_ERR_SCHEMA);
     ck_assert_ptr_nonnull(strstr(msg, "fall_fraction"));

@@ -66,7 +66,10 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
 
 typedef struct { const char *name; double *d; int *i; } nb_field;
 
-static nb_status read_fields(const cJSON *obj, const char *where, nb_field *f, size_t nf, char *msg, size_t msg_size)
+/* The numeric fields f of obj; any other member is an error unless its name is in others (a
+ * NULL-terminated list of the members the caller reads itself). */
+static nb_status read_fields(const cJSON *obj, const char *where, nb_field *f, size_t nf, const char *const *others,
+                             char *msg, size_t msg_size)
 {
     const cJSON *it;
     size_t k;
@@ -87,8 +90,9 @@ static nb_status read_fields(const cJSON *obj, const char *where, nb_field *f, s
                 *f[k].i = (int)it->valuedouble;
             }
         }
-        if (!found && strcmp(it->string, "biped") != 0 && strcmp(it->string, "distance_of") != 0 &&
-            strcmp(it->string, "fall_on_touch") != 0)
+        for (k = 0; !found && others && others[k]; k++)
+            found = strcmp(it->string, others[k]) == 0;
+        if (!found)
             return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "%s: unknown field '%s'", where, it->string);
     }
     return NB_OK;
@@ -113,7 +117,8 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
         };
         const cJSON *dof = cJSON_GetObjectItemCaseSensitive(tr, "distance_of");
         const cJSON *fot = cJSON_GetObjectItemCaseSensitive(tr, "fall_on_touch");
-        s = read_fields(tr, "trial", f, sizeof f / sizeof f[0], msg, msg_size);
+        static const char *const others[] = {"biped", "distance_of", "fall_on_touch", NULL};
+        s = read_fields(tr, "trial", f, sizeof f / sizeof f[0], others, msg, msg_size);
         if (s == NB_OK && dof) {
             if (cJSON_IsString(dof) && strcmp(dof->valuestring, "hindmost_foot_and_com") == 0)
                 tmp.distance_of = NB_DISTANCE_FOOT_AND_COM;
@@ -142,7 +147,7 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
                 {"max_servo_speed", &tmp.biped.max_servo_speed, NULL},
                 {"limit_erp", &tmp.biped.limit_erp, NULL},
             };
-            s = read_fields(bp, "trial.biped", g, sizeof g / sizeof g[0], msg, msg_size);
+            s = read_fields(bp, "trial.biped", g, sizeof g / sizeof g[0], NULL, msg, msg_size);
         }
     }
     cJSON_Delete(doc);
@@ -252,7 +257,7 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
           add_num(b, "max_servo_speed", cfg->biped.max_servo_speed) || add_num(b, "limit_erp", cfg->biped.limit_erp);
     if (!bad && cJSON_AddItemToObject(o, "biped", b)) b = NULL;
     else bad = 1;
-    if (!bad) *json = cJSON_PrintUnformatted(o);
+    if (!bad) *json = nb__json_print(o);
     cJSON_Delete(b);
     cJSON_Delete(o);
     if (!*json) return nb_fail(msg, msg_size, bad ? NB_ERR_INVALID_ARG : NB_ERR_NOMEM,
