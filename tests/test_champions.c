@@ -75,6 +75,7 @@ START_TEST(test_shipped_champions)
     }
     closedir(d);
     printf("%d champion(s) checked\n", n);
+    ck_assert_msg(n > 0, "no champion under data/champions/");
 }
 END_TEST
 

@@ -111,7 +111,8 @@ START_TEST(test_replay_reproduces_champion)
     ck_assert_ptr_nonnull(strstr(champ, "\"seed\":\t\"5\""));
     rec = json_num(strstr(champ, "\"result\""), "\"distance_m\"");
     rep = json_num(out, "\"distance_m\"");
-    ck_assert_msg(rec - rep < 1e-3 && rep - rec < 1e-3, "champion says %.4f m, replay walked %.4f m", rec, rep);
+    /* replay --json prints metres to 4 decimals: the same trial agrees to half of that */
+    ck_assert_msg(rec - rep <= 5.01e-5 && rep - rec <= 5.01e-5, "champion says %.4f m, replay walked %.4f m", rec, rep);
     ck_assert_ptr_nonnull(strstr(out, "\"duration_s\""));
     ck_assert_ptr_nonnull(strstr(out, "\"termination\""));
     nb_free(champ);
@@ -185,13 +186,18 @@ START_TEST(test_folder_safety_and_signals)
     rc = sh("%s/evolve --resume --out build/test-evolve2/d --quiet%s%s 2>/dev/null", NULL, NULL);
     ck_assert(WIFEXITED(rc) && WEXITSTATUS(rc) == 1);
     /* SIGTERM: finish the generation, checkpoint, exit 143; the resumed run equals an uninterrupted one */
-    ck_assert_int_eq(sh(EVOLVE "--gens 10 --out build/test-evolve2/u%s%s", NULL, NULL), 0);
-    rc = sh("(" EVOLVE "--gens 10 --out build/test-evolve2/s & pid=$!; sleep 1; kill -TERM $pid; wait $pid; "
-            "echo $? > build/test-evolve2/s.rc)%s%s", NULL, NULL);
+    ck_assert_int_eq(sh(EVOLVE "--gens 30 --out build/test-evolve2/u%s%s", NULL, NULL), 0);
+    /* the signal comes once two generations are done (30 take ~3 s), so it always interrupts */
+    rc = sh("(" EVOLVE "--gens 30 --out build/test-evolve2/s & pid=$!; "
+            "i=0; while [ \"$(cat build/test-evolve2/s/stats.csv 2>/dev/null | wc -l)\" -lt 3 ] && [ $i -lt 1500 ]; "
+            "do sleep 0.02; i=$((i+1)); done; "
+            "kill -TERM $pid; wait $pid; echo $? > build/test-evolve2/s.rc)%s%s", NULL, NULL);
     ck_assert_int_eq(rc, 0);
     a = slurp("build/test-evolve2/s.rc");
-    ck_assert_msg(atoi(a) == 143 || atoi(a) == 0, "exit status %s", a);   /* 0 if it finished first */
+    ck_assert_msg(atoi(a) == 143, "exit status %s", a);
     nb_free(a);
+    rc = count_rows("build/test-evolve2/s");
+    ck_assert_msg(rc >= 2 && rc < 30, "%d generations before the signal took effect", rc);
     ck_assert_int_eq(sh("%s/evolve --resume --out build/test-evolve2/s --quiet%s%s", NULL, NULL), 0);
     a = stats_no_timing("build/test-evolve2/u");
     b = stats_no_timing("build/test-evolve2/s");

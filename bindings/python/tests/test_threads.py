@@ -2,6 +2,7 @@
 results (trials, biped step loops, a Population evaluated from a thread pool), and an object busy
 in one thread refuses other threads' conflicting calls instead of racing."""
 import threading
+import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -84,24 +85,63 @@ def test_busy_objects_refuse_other_threads(biped_config):
     pop = small_pop(biped_config, 9, size=300)
     for i in range(len(pop)):
         pop.set_fitness(i, float(i % 13))
-    seen = {"refused": 0, "ok": 0}
+    seen = {"refused": 0, "ok": 0, "last": 0, "bad": []}
     stop = threading.Event()
 
     def poke():
+        # assertion errors in this thread would not fail the test: record them instead
         while not stop.is_set():
             try:
                 g = pop.generation
-                assert g in (0, 1)
+                if not seen["last"] <= g <= 50:
+                    seen["bad"].append(g)
+                seen["last"] = g
                 seen["ok"] += 1
             except nb.StateError as e:
-                assert "being changed by another thread" in str(e)
+                if "being changed by another thread" not in str(e):
+                    seen["bad"].append(str(e))
                 seen["refused"] += 1
 
     t = threading.Thread(target=poke)
     t.start()
     try:
-        pop.advance()
+        # advance releases the GIL, so the poking thread runs meanwhile and must be refused at
+        # least once over a few advances (a run that never overlaps would prove nothing)
+        for _ in range(50):
+            pop.advance()
+            for i in range(len(pop)):
+                pop.set_fitness(i, float(i % 13))
+            if seen["refused"]:
+                break
     finally:
         stop.set()
         t.join()
-    assert pop.generation == 1 and seen["ok"] + seen["refused"] > 0
+    assert 1 <= pop.generation <= 50
+    assert seen["bad"] == []
+    assert seen["refused"] > 0 and seen["ok"] > 0
+
+
+def test_long_calls_let_other_threads_run():
+    """While a long C call runs in one thread, a Python thread keeps running: it would stand still
+    for the whole call if the call held the GIL."""
+    b = nb.Biped(nb.Morphology.from_name("male-p50"))
+    ticks = []
+    stop = threading.Event()
+
+    def count():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        t0 = time.perf_counter()
+        b.step(10000)                       # ~0.2 s of C++ on this kind of machine
+        t1 = time.perf_counter()
+    finally:
+        stop.set()
+        t.join()
+    assert abs(b.time - 10000 * b.dt) < 1e-6
+    lo, hi = t0 + 0.25 * (t1 - t0), t0 + 0.75 * (t1 - t0)
+    inside = sum(1 for x in ticks if lo <= x <= hi)
+    assert t1 - t0 > 0.05 and inside > 100, (t1 - t0, inside)
