@@ -54,7 +54,7 @@ STATIC := $(BUILD)/lib/libneatbiped.a
 SHARED := $(BUILD)/lib/libneatbiped.so.$(VERSION)
 
 # Debian packages the build and the tests need (run as root, or with sudo available).
-DEB_PACKAGES := build-essential pkg-config libbullet-dev libcjson-dev check libsubunit-dev swig python3-dev python3-venv
+DEB_PACKAGES := build-essential pkg-config libbullet-dev libcjson-dev check libsubunit-dev swig python3-dev python3-venv locales
 
 .PHONY: deps all lib programs test check-test py-test python asan-test bench demo install uninstall clean
 .DELETE_ON_ERROR:
@@ -63,7 +63,8 @@ all: lib programs
 
 deps:
 	@SUDO=; [ "$$(id -u)" -eq 0 ] || SUDO=sudo; \
-	 $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $(DEB_PACKAGES)
+	 $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $(DEB_PACKAGES) && \
+	 { locale -a 2>/dev/null | grep -qi '^de_DE.utf-\?8$$' || $$SUDO localedef -i de_DE -f UTF-8 de_DE.UTF-8; }
 
 lib: $(STATIC) $(SHARED)
 

@@ -405,6 +405,16 @@ START_TEST(test_generated_text_shape)
     ck_assert_ptr_nonnull(strstr(h, "typedef float robo_real;"));
     ck_assert_ptr_nonnull(strstr(c, "1.0f / (1.0f + expf(-sum))"));
     ck_assert_ptr_null(strstr(h, "default_scales"));
+    /* a host with a decimal-comma locale gets the same source (not "9,0000e-01") */
+    if (nb_test_decimal_comma("export in a decimal-comma locale")) {
+        char *c2 = NULL, *h2 = NULL;
+        ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c2, &h2, msg, sizeof msg), NB_OK);
+        nb_test_c_numeric();
+        ck_assert_str_eq(c2, c);
+        ck_assert_str_eq(h2, h);
+        nb_export_text_free(c2);
+        nb_export_text_free(h2);
+    }
     nb_export_text_free(c);
     nb_export_text_free(h);
     nb_genome_destroy(g);

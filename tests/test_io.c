@@ -10,6 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "support/fixtures.h"
 #include "neatbiped/io.h"
 #include "neatbiped/neat.h"
 #include "support/alloc_count.h"
@@ -146,7 +147,7 @@ START_TEST(test_tricky_doubles_round_trip)
         nb_genome_destroy(h);
     }
     /* a locale with a decimal comma (if installed) changes nothing */
-    if (setlocale(LC_NUMERIC, "de_DE.UTF-8") || setlocale(LC_NUMERIC, "fr_FR.UTF-8")) {
+    if (nb_test_decimal_comma("JSON in a decimal-comma locale")) {
         nb_genome *g = evolved_genome(), *h = NULL;
         char *a = genome_text(g), *b;
         ck_assert_ptr_null(strstr(a, "\"weight\":0,"));

@@ -1,4 +1,5 @@
 /* Morphologies and the body they give: names, percentiles, raw measures, Table II, torque limits, MJCF. */
+#include "support/fixtures.h"
 #include "neatbiped/biped.h"
 #include "support/alloc_count.h"
 
@@ -195,6 +196,29 @@ START_TEST(mjcf_written)
     ck_assert_ptr_nonnull(strstr(text, "range=\"0 2.35619449019"));
     ck_assert_ptr_nonnull(strstr(text, "forcerange=\""));
     ck_assert_ptr_nonnull(strstr(text, "</mujoco>"));
+    /* in a host's decimal-comma locale: the same file, and names with a fraction read back */
+    if (nb_test_decimal_comma("MJCF and names in a decimal-comma locale")) {
+        char *text2;
+        nb_morph m2;
+        ck_assert_int_eq(nb_morph_export_mjcf(&m, NULL, path, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_morph_from_percentiles(NB_SEX_MALE, 12.5, 12.5, 12.5, &m2, msg, sizeof msg), NB_OK);
+        ck_assert_str_eq(m2.name, "male-p12.5");
+        ck_assert_int_eq(nb_morph_from_name("male-h12.5-w50-b50", &m2, msg, sizeof msg), NB_OK);
+        nb_test_c_numeric();
+        ck_assert_int_eq(m2.sex, NB_SEX_MALE);
+        f = fopen(path, "rb");
+        ck_assert_ptr_nonnull(f);
+        text2 = calloc(1, (size_t)len + 2);
+        ck_assert_uint_eq(fread(text2, 1, (size_t)len + 1, f), (size_t)len);
+        fclose(f);
+        ck_assert_str_eq(text2, text);
+        free(text2);
+        {
+            nb_morph m3;
+            ck_assert_int_eq(nb_morph_from_percentiles(NB_SEX_MALE, 12.5, 50, 50, &m3, msg, sizeof msg), NB_OK);
+            ck_assert_double_eq(m2.height_m, m3.height_m);
+        }
+    }
     free(text);
     remove(path);
     /* an unwritable place is an IO error naming the file, and leaves nothing behind */

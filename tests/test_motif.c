@@ -1,5 +1,6 @@
 /* Motif analysis: class tables, census on hand-counted graphs and on igraph vectors, null models,
  * significance, determinism, allocation behaviour, drawings. Run from the repository root. */
+#include "support/fixtures.h"
 #include "neatbiped/motif.h"
 #include "support/alloc_count.h"
 
@@ -802,6 +803,13 @@ START_TEST(test_drawings)
     ck_assert_ptr_nonnull(strstr(buf, "</svg>"));
     ck_assert_int_eq(nb_motif_class_svg(3, 8, NULL, buf, sizeof buf, NULL), NB_OK);
     ck_assert_int_eq(occurrences(buf, "<line "), 3);
+    ck_assert_ptr_nonnull(strchr(buf, '.'));
+    if (nb_test_decimal_comma("SVG in a decimal-comma locale")) {
+        char buf2[4096];
+        ck_assert_int_eq(nb_motif_class_svg(3, 8, NULL, buf2, sizeof buf2, NULL), NB_OK);
+        nb_test_c_numeric();
+        ck_assert_str_eq(buf2, buf);
+    }
     ck_assert_int_eq(nb_motif_class_svg(3, 13, NULL, buf, sizeof buf, NULL), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_motif_class_dot(2, 0, NULL, buf, sizeof buf, NULL), NB_ERR_INVALID_ARG);
 }

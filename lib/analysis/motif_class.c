@@ -265,10 +265,13 @@ static void sb_printf(sbuf *s, const char *fmt, ...)
     int n;
     char *dst = NULL;
     size_t room = 0;
+    nb_c_numeric cn; /* SVG coordinates use '.' whatever the host's locale */
     if (s->buf && s->len < s->size) { dst = s->buf + s->len; room = s->size - s->len; }
+    nb_c_numeric_enter(&cn);
     va_start(ap, fmt);
     n = vsnprintf(dst, room, fmt, ap);
     va_end(ap);
+    nb_c_numeric_leave(&cn);
     if (n > 0) s->len += (size_t)n;
 }
 

@@ -84,8 +84,23 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
     fprintf(f, "  </actuator>\n</mujoco>\n");
 }
 
+static nb_status export_mjcf_c_locale(const nb_morph *m, const nb_biped_config *cfg, const char *path, char *msg,
+                                      size_t msg_size);
+
+/* The file's numbers use '.' whatever the host's locale. */
 nb_status nb_morph_export_mjcf(const nb_morph *m, const nb_biped_config *cfg, const char *path, char *msg,
                                size_t msg_size)
+{
+    nb_c_numeric cn;
+    nb_status s;
+    nb_c_numeric_enter(&cn);
+    s = export_mjcf_c_locale(m, cfg, path, msg, msg_size);
+    nb_c_numeric_leave(&cn);
+    return s;
+}
+
+static nb_status export_mjcf_c_locale(const nb_morph *m, const nb_biped_config *cfg, const char *path, char *msg,
+                                      size_t msg_size)
 {
     nb_biped_config def;
     nb_body_spec sp;

@@ -151,10 +151,15 @@ nb_status nb_morph_from_percentiles(nb_sex sex, double p_height, double p_weight
     out->height_m = h / 1000.0;
     out->mass_kg = w;
     out->breadth_m = b / 1000.0;
-    if (p_height == p_weight && p_weight == p_breadth)
-        snprintf(out->name, sizeof out->name, "%s-p%g", sex_key(sex), p_height);
-    else
-        snprintf(out->name, sizeof out->name, "%s-h%g-w%g-b%g", sex_key(sex), p_height, p_weight, p_breadth);
+    {
+        nb_c_numeric cn; /* the name reads back in any locale: "male-p12.5" */
+        nb_c_numeric_enter(&cn);
+        if (p_height == p_weight && p_weight == p_breadth)
+            snprintf(out->name, sizeof out->name, "%s-p%g", sex_key(sex), p_height);
+        else
+            snprintf(out->name, sizeof out->name, "%s-h%g-w%g-b%g", sex_key(sex), p_height, p_weight, p_breadth);
+        nb_c_numeric_leave(&cn);
+    }
     return NB_OK;
 }
 
@@ -162,8 +167,11 @@ nb_status nb_morph_from_percentiles(nb_sex sex, double p_height, double p_weight
 static int parse_pct(const char **s, double *p)
 {
     char *end;
+    nb_c_numeric cn; /* '.' is the decimal point whatever the host's locale */
     if (!isdigit((unsigned char)**s)) return 0;
+    nb_c_numeric_enter(&cn);
     *p = strtod(*s, &end);
+    nb_c_numeric_leave(&cn);
     if (end == *s) return 0;
     *s = end;
     return 1;

@@ -22,6 +22,11 @@ NB_HIDDEN nb_status nb_fail(char *msg, size_t msg_size, nb_status s, const char 
 /* Data files compiled into the library (see tools/embed.c); NULL if no such file. */
 NB_HIDDEN const char *nb_embedded_find(const char *name, size_t *len);
 
+/* The "C" numeric locale for the calling thread between enter and leave (see c_numeric.c). */
+typedef struct nb_c_numeric { void *old, *c; } nb_c_numeric;
+NB_HIDDEN void nb_c_numeric_enter(nb_c_numeric *s);
+NB_HIDDEN void nb_c_numeric_leave(nb_c_numeric *s);
+
 /* cJSON_PrintUnformatted(item) copied into memory of our own malloc (nb_free releases it), so
  * text handed to a caller never depends on the process's cJSON hooks; NULL if out of memory. */
 struct cJSON;

@@ -543,8 +543,23 @@ static const char *base_name(const char *path)
     return s ? s + 1 : path;
 }
 
+static nb_status export_text_c_locale(const nb_genome *g, const nb_export_options *opt, const char *hname,
+                                      char **c_text, char **h_text, char *msg, size_t msg_size);
+
+/* The generated source's numbers use '.' whatever the host's locale. */
 static nb_status export_text(const nb_genome *g, const nb_export_options *opt, const char *hname, char **c_text,
                              char **h_text, char *msg, size_t msg_size)
+{
+    nb_c_numeric cn;
+    nb_status s;
+    nb_c_numeric_enter(&cn);
+    s = export_text_c_locale(g, opt, hname, c_text, h_text, msg, msg_size);
+    nb_c_numeric_leave(&cn);
+    return s;
+}
+
+static nb_status export_text_c_locale(const nb_genome *g, const nb_export_options *opt, const char *hname,
+                                      char **c_text, char **h_text, char *msg, size_t msg_size)
 {
     nb_export_options o;
     gen G;

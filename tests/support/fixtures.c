@@ -1,5 +1,6 @@
 /* See fixtures.h. */
 #define _POSIX_C_SOURCE 200809L
+#include <locale.h>
 #include "fixtures.h"
 
 #include <check.h>
@@ -82,3 +83,13 @@ nb_genome *nb_test_grown_genome(uint64_t seed, int gens)
     nb_pop_destroy(p);
     return out;
 }
+
+int nb_test_decimal_comma(const char *what)
+{
+    if (setlocale(LC_NUMERIC, "de_DE.UTF-8") || setlocale(LC_NUMERIC, "fr_FR.UTF-8"))
+        return 1;
+    printf("SKIPPED: %s: no locale with a decimal comma installed (make deps generates de_DE.UTF-8)\n", what);
+    return 0;
+}
+
+void nb_test_c_numeric(void) { setlocale(LC_NUMERIC, "C"); }
