@@ -335,7 +335,7 @@ END_TEST
  * 1.2e-7; a weight rounded to float is off by up to 6e-8 of itself, so a neuron's sum is off by
  * ~6e-8 x sum |w y| (here up to ~10), which the sigmoid's slope (<= 1/4) scales down, and the
  * recurrence carries along. Measured on these genomes and 3000-tick sequences (see the stderr line):
- * max |float - double| up to ~1.5e-6, typically ~1e-7 — so 1e-6 holds for most genomes but NOT for
+ * max |float - double| up to ~1.8e-6, typically ~1e-7 — so 1e-6 holds for most genomes but NOT for
  * every one; the test asserts the honest bound 1e-5 and that the typical (mean) error is < 1e-6. */
 START_TEST(test_float_close_to_double)
 {

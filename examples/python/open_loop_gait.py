@@ -14,7 +14,7 @@ hindmost foot's travel capped by the CoM's.
 
     open_loop_gait.py                      # the stored gait on male-p50 (found by --search 3000)
     open_loop_gait.py --search 3000 --seed 2 --morph male-p50
-Measured (male-p50, 15 s): 4.1 m, feet only, 0.27 m/s with straight knees and a wide lateral sway.
+Measured (male-p50, 15 s): 4.04 m, feet only, 0.27 m/s with straight knees and a wide lateral sway.
 """
 import argparse
 import json
