@@ -230,6 +230,12 @@ START_TEST(sensors_in_range)
     nb_biped_sensors s;
     long i, n = steps_for(b, 8.0);
     int k, contacts_seen[2] = {0, 0}, airborne_seen = 0;
+    static const nb_dof kDof[NB_CTRL_COUNT] = {NB_DOF_SPINE_TRANSVERSE, NB_DOF_HIP_R_CORONAL, NB_DOF_HIP_R_SAGITTAL,
+                                               NB_DOF_KNEE_R, NB_DOF_HIP_L_CORONAL, NB_DOF_HIP_L_SAGITTAL,
+                                               NB_DOF_KNEE_L};
+    double ang[NB_DOF_COUNT];
+    nb_body_spec spec;
+    ck_assert_int_eq(nb_biped_spec(b, &spec), NB_OK);
     nb_rng_seed(&r, 42 + (uint64_t)_i, 0);
     for (i = 0; i < n; i++) {
         if (i % 17 == 0) {
@@ -239,9 +245,20 @@ START_TEST(sensors_in_range)
         }
         step_ok(b);
         ck_assert_int_eq(nb_biped_sensors_get(b, &s), NB_OK);
-        for (k = 0; k < NB_CTRL_COUNT; k++) ck_assert(s.joint[k] >= -1.0 && s.joint[k] <= 1.0);
+        /* each joint sensor is its measured angle scaled over its range (clamped), and the
+         * angle itself never strays far past the range (the limits hold) */
+        ck_assert_int_eq(nb_biped_joint_angles(b, ang), NB_OK);
+        for (k = 0; k < NB_CTRL_COUNT; k++) {
+            const double *rg = spec.dof_range[kDof[k]];
+            double a = ang[kDof[k]], v = 2 * (a - rg[0]) / (rg[1] - rg[0]) - 1;
+            v = v < -1 ? -1 : v > 1 ? 1 : v;
+            ck_assert_msg(fabs(s.joint[k] - v) < 1e-12, "joint %d: sensor %g, angle %g scales to %g", k, s.joint[k], a, v);
+            ck_assert_msg(a > rg[0] - 0.2 && a < rg[1] + 0.2, "joint %d at %g, range [%g, %g]", k, a, rg[0], rg[1]);
+        }
         for (k = 0; k < 2; k++) {
-            ck_assert(s.contact[k] == -1.0 || s.contact[k] == 1.0);
+            /* contact: -1 exactly when the foot is among the segments on the ground */
+            unsigned foot = 1u << (k ? NB_SEG_FOOT_L : NB_SEG_FOOT_R);
+            ck_assert(s.contact[k] == ((nb_biped_ground_mask(b) & foot) ? -1.0 : 1.0));
             if (s.contact[k] < 0) contacts_seen[k]++; else airborne_seen++;
             ck_assert(isfinite(s.foot_offset[k][0]) && fabs(s.foot_offset[k][0]) < 2.0);
             ck_assert(isfinite(s.foot_offset[k][1]) && fabs(s.foot_offset[k][1]) < 2.0);

@@ -221,8 +221,6 @@ START_TEST(test_census_small_and_layout)
     ck_assert_int_eq(nb_motif_census(NULL, 3, 1, c3, 13, NULL, 0), NB_ERR_INVALID_ARG);
     nb_digraph_destroy(g);
     /* size 0 = size 3 counts then size 4 counts */
-    g = complete(5);
-    nb_digraph_destroy(g);
     {
         const int e[] = {0, 1, 1, 2, 2, 0, 2, 3, 3, 4, 4, 2, 1, 4, 4, 1, 0, 5, 5, 3};
         g = mk(6, 10, e);

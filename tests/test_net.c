@@ -92,23 +92,31 @@ END_TEST
 
 START_TEST(test_unconnected_neuron_is_half)
 {
-    nb_neat_config c;
+    /* output 4 has no incoming connection (0.5 from the first step on); output 3 is fed by the
+     * constant bias and the input; hidden neuron 5 by nothing but feeds output 3 (so output 3
+     * sees 0 at the first step and 0.5 from the second) */
+    const char *j =
+        "{\"schema\":\"neatbiped.genome\",\"version\":1,\"num_inputs\":1,\"num_outputs\":2,\"nodes\":["
+        "{\"marker\":0,\"kind\":\"bias\",\"born\":0},{\"marker\":1,\"kind\":\"bias\",\"born\":0},"
+        "{\"marker\":2,\"kind\":\"input\",\"born\":0},{\"marker\":3,\"kind\":\"output\",\"born\":0},"
+        "{\"marker\":4,\"kind\":\"output\",\"born\":0},{\"marker\":5,\"kind\":\"hidden\",\"born\":0}],"
+        "\"conns\":[{\"marker\":0,\"from\":0,\"to\":3,\"weight\":0.75,\"born\":0},"
+        "{\"marker\":1,\"from\":2,\"to\":3,\"weight\":-2,\"born\":0},"
+        "{\"marker\":2,\"from\":5,\"to\":3,\"weight\":3,\"born\":0}]}";
     nb_genome *g = NULL;
     nb_net *net = NULL;
     nb_net_state *st = NULL;
-    nb_neat_config_default(&c);
-    c.num_inputs = 0;
-    c.num_outputs = 2;
-    ck_assert_int_eq(nb_genome_create_minimal(&c, 1, &g, NULL, 0), NB_OK);
+    const double in[1] = {0.25};
+    char msg[256];
+    ck_assert_msg(nb_genome_from_json(j, &g, msg, sizeof msg) == NB_OK, "%s", msg);
     ck_assert_int_eq(nb_net_compile(g, &net, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_net_state_create(net, &st), NB_OK);
-    nb_net_step(st, NULL);
-    {
-        nb_conn_info a, b;
-        nb_genome_conn(g, 0, &a);
-        nb_genome_conn(g, 1, &b);
-        ck_assert(nb_net_outputs(st)[0] == nb__net_sigmoid(a.weight * 1.0 + b.weight * 1.0));
-    }
+    nb_net_step(st, in);
+    ck_assert(nb_net_outputs(st)[1] == 0.5);
+    ck_assert(nb_net_outputs(st)[0] == nb__net_sigmoid(0.75 * 1.0 + -2.0 * 0.25 + 3.0 * 0.0));
+    nb_net_step(st, in);
+    ck_assert(nb_net_outputs(st)[1] == 0.5);
+    ck_assert(nb_net_outputs(st)[0] == nb__net_sigmoid(0.75 * 1.0 + -2.0 * 0.25 + 3.0 * 0.5));
     nb_net_state_destroy(st);
     nb_net_destroy(net);
     nb_genome_destroy(g);
@@ -400,7 +408,7 @@ END_TEST
 
 START_TEST(test_compile_into_tiny_nets)
 {
-    /* no hidden neurons and no connections; one output: sizes are exact and the nets work */
+    /* no inputs, no hidden neurons, one output fed only by the two biases: sizes exact, nets work */
     nb_neat_config c;
     nb_genome *g = NULL;
     nb_net *net = NULL;
