@@ -201,8 +201,9 @@ START_TEST(test_embed_bad_input)
     ck_assert_int_eq(nb_controller_state_init(c, &sc, mem2, sizeof mem2, &ref, msg, sizeof msg), NB_OK);
     for (i = 0; i < 10; i++) {
         s = some_sensors(i);
-        nb_controller_step(st, &s, t1);
-        nb_controller_step(ref, &s, t2);
+        ck_assert_int_eq(nb_controller_step(st, &s, t1), NB_OK);
+        ck_assert_int_eq(nb_controller_step(ref, &s, t2), NB_OK);
+        ck_assert_mem_eq(t1, t2, sizeof t1); /* two states, one controller: the same targets */
     }
     /* a NaN or an infinity anywhere: refused, targets and state untouched */
     memcpy(keep, t1, sizeof keep);

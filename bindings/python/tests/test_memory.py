@@ -143,6 +143,8 @@ def motif_churn(n):
                 bad()
             except nb.InvalidArgError:
                 pass
+            else:
+                raise AssertionError("bad input accepted")  # the error paths must really run
 
 
 def test_motif_objects_do_not_leak():
