@@ -97,3 +97,42 @@ def test_open_loop_gait_walks(tmp_path):
     line = [l for l in out.splitlines() if l.startswith("open-loop gait on male-p50: walked ")][0]
     walked = float(line.split("walked ")[1].split(" m")[0])
     assert walked >= 2.0 and line.endswith("ended: time")
+
+
+def test_gait_report(tmp_path, replay_bin):
+    """gait_report.py: exact figures on a made-up CSV, and on a replay of a shipped walker figures
+    that agree with the replay itself."""
+    import csv as csvmod
+    cols = ["time_s", "waist_z", "com_y"] + ["foot_%s_%s" % (s, a) for s in "rl" for a in "xz"] + \
+        ["contact_r", "contact_l"] + ["target_" + k for k in ("spine_transverse", "hip_r_coronal", "hip_r_sagittal",
+                                                              "knee_r", "hip_l_coronal", "hip_l_sagittal", "knee_l")] + \
+        ["angle_" + k for k in ("hip_r_sagittal", "knee_r", "hip_l_sagittal", "knee_l")]
+    rows = []
+    for t in range(11):
+        r = dict.fromkeys(cols, 0.0)
+        r.update(time_s=0.07 * t, waist_z=1.0 + 0.01 * (t % 2), com_y=-0.1 * t / 10,
+                 foot_r_x=0.1 * t, foot_r_z=0.05 if t == 4 else 0.0, foot_l_x=0.0,
+                 contact_r=0 if t in (4, 5) else 1, contact_l=1,
+                 target_hip_r_sagittal=float(t % 2), target_knee_r=0.5, angle_knee_r=0.1 * t)
+        rows.append(r)
+    with open(tmp_path / "w.csv", "w", newline="") as fh:
+        w = csvmod.DictWriter(fh, fieldnames=cols)
+        w.writeheader()
+        w.writerows(rows)
+    rep = json.loads(run([os.path.join(EX, "gait_report.py"), "w.csv", "--json"], tmp_path))
+    assert rep["ticks"] == 10
+    assert rep["waist_z_m"] == [1.0, 1.01] and rep["com_y_m"] == [-0.1, 0.0]
+    fr = rep["feet"]["r"]
+    assert abs(fr["max_lift_m"] - 0.05) < 1e-12 and abs(fr["air_fraction"] - 0.2) < 1e-12
+    assert abs(fr["travel_m"] - 1.0) < 1e-9
+    assert abs(fr["travel_on_ground_m"] - 0.7) < 1e-9     # 10 intervals, 3 touch ticks 4 or 5
+    assert rep["target_reversals"]["hip_r_sagittal"] == 8 and rep["target_reversals"]["knee_r"] == 0
+    assert abs(rep["angle_range_rad"]["knee_r"][1] - 1.0) < 1e-12
+    # a shipped walker: the feet's travel matches the replay's distance
+    champ = os.path.join(ROOT, "data", "champions", "female-p50.json")
+    subprocess.run([replay_bin, champ, "--csv", str(tmp_path / "c.csv")], check=True, capture_output=True)
+    rep = json.loads(run([os.path.join(EX, "gait_report.py"), "c.csv", "--json"], tmp_path))
+    d = json.loads(subprocess.run([replay_bin, champ, "--json"], check=True, capture_output=True,
+                                  text=True).stdout)["distance_m"]
+    assert min(rep["feet"]["r"]["travel_m"], rep["feet"]["l"]["travel_m"]) >= d - 0.1
+    assert rep["waist_z_m"][0] > 0.9 * rep["waist_z_m"][1]   # upright all the way
