@@ -1,6 +1,8 @@
 /* Every genome shipped under data/champions/ came from our own evolve: it carries its provenance
  * (command, seed, generation, wall time, morphology), and a replay with the harness off walks the
- * distance it records, at least 2 m upright (issue 4's bar; the paper: 28 of 30 runs). */
+ * distance it records, at least 2 m upright (issue 4's bar; the paper: 28 of 30 runs), stepping:
+ * each foot is off the ground at some of the control ticks (a body that skates one foot along the
+ * ground the whole way, which evolve also finds, is not walking). */
 #include <check.h>
 #include <cJSON.h>
 #include <dirent.h>
@@ -53,6 +55,27 @@ static void check_one(const char *path)
         tc.fall_on_touch = 1;
         ck_assert_int_eq(nb_trial_run(g, &m, &tc, 0.0, &r, msg, sizeof msg), NB_OK);
         ck_assert_msg(r.distance_m >= 2.0, "%s: upright, it walks only %.2f m", path, r.distance_m);
+    }
+    /* stepping: each foot off the ground at >= 5 % of the control ticks of the recorded trial */
+    {
+        nb_trial *t = NULL;
+        int done = 0, ticks = 0, air[2] = {0, 0};
+        ck_assert_msg(nb_trial_config_from_recorded_json(text, &tc, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
+        while (!done) {
+            unsigned mask;
+            ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+            mask = nb_biped_ground_mask(nb_trial_biped(t));
+            air[0] += !(mask & (1u << NB_SEG_FOOT_R));
+            air[1] += !(mask & (1u << NB_SEG_FOOT_L));
+            ticks++;
+        }
+        nb_trial_destroy(t);
+        printf("%s: feet off the ground at %.0f %% (right) and %.0f %% (left) of %d ticks\n", path,
+               100.0 * air[0] / ticks, 100.0 * air[1] / ticks, ticks);
+        ck_assert_msg(air[0] >= 0.05 * ticks && air[1] >= 0.05 * ticks,
+                      "%s: a foot hardly leaves the ground (right %d, left %d of %d ticks): not stepping", path, air[0],
+                      air[1], ticks);
     }
     nb_genome_destroy(g);
     cJSON_Delete(doc);
