@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# make demo: a short evolution of the default morphology (ends within a few minutes on 2 cores),
+# make demo: a short evolution of the default morphology (13 s on 2 cores here, once built),
 # then a replay of its champion and of the shipped walkers under data/champions/.
 set -euo pipefail
 BUILD=${1:-build}
