@@ -16,68 +16,24 @@ import tempfile
 
 import neat
 
-CONFIG = """
-[NEAT]
-fitness_criterion     = max
-fitness_threshold     = 1e9
-pop_size              = 150
-reset_on_extinction   = False
-no_fitness_termination = True
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from neat_bench import CONFIG as BASE_CONFIG  # noqa: E402
 
-[DefaultGenome]
-activation_default      = sigmoid
-activation_mutate_rate  = 0.0
-activation_options      = sigmoid
-aggregation_default     = sum
-aggregation_mutate_rate = 0.0
-aggregation_options     = sum
-bias_init_mean          = 0.0
-bias_init_stdev         = 1.0
-bias_max_value          = 30.0
-bias_min_value          = -30.0
-bias_mutate_power       = 0.5
-bias_mutate_rate        = 0.7
-bias_replace_rate       = 0.1
-compatibility_disjoint_coefficient = 1.0
-compatibility_weight_coefficient   = 0.5
-conn_add_prob           = 0.5
-conn_delete_prob        = 0.5
-enabled_default         = True
-enabled_mutate_rate     = 0.01
-feed_forward            = True
-initial_connection      = full_direct
-node_add_prob           = 0.2
-node_delete_prob        = 0.2
-num_hidden              = 0
-num_inputs              = 2
-num_outputs             = 1
-response_init_mean      = 1.0
-response_init_stdev     = 0.0
-response_max_value      = 30.0
-response_min_value      = -30.0
-response_mutate_power   = 0.0
-response_mutate_rate    = 0.0
-response_replace_rate   = 0.0
-weight_init_mean        = 0.0
-weight_init_stdev       = 1.0
-weight_max_value        = 30
-weight_min_value        = -30
-weight_mutate_power     = 0.5
-weight_mutate_rate      = 0.8
-weight_replace_rate     = 0.1
+# neat_bench.py's neat-python settings, with neat-python's example XOR values where they differ
+XOR_VALUES = {
+    "pop_size": "150", "conn_add_prob": "0.5", "conn_delete_prob": "0.5", "feed_forward": "True",
+    "node_add_prob": "0.2", "node_delete_prob": "0.2", "num_inputs": "2", "num_outputs": "1",
+    "compatibility_threshold": "3.0", "elitism": "2",
+}
 
-[DefaultSpeciesSet]
-compatibility_threshold = 3.0
 
-[DefaultStagnation]
-species_fitness_func = max
-max_stagnation       = 20
-species_elitism      = 2
+def config_text():
+    out = []
+    for line in BASE_CONFIG.splitlines():
+        key = line.split("=")[0].strip()
+        out.append("%s = %s" % (key, XOR_VALUES[key]) if "=" in line and key in XOR_VALUES else line)
+    return "\n".join(out) + "\n"
 
-[DefaultReproduction]
-elitism            = 2
-survival_threshold = 0.2
-"""
 
 CASES = [((0.0, 0.0), 0.0), ((0.0, 1.0), 1.0), ((1.0, 0.0), 1.0), ((1.0, 1.0), 0.0)]
 MAX_GENS = 300
@@ -114,17 +70,23 @@ def run(seed, cfg):
     return False, MAX_GENS
 
 
-def main():
-    first, last = (int(sys.argv[1]), int(sys.argv[2])) if len(sys.argv) >= 3 else (1, 10)
+def make_config():
+    # a fresh Config per run: neat-python keeps its node and innovation counters in it, so a
+    # shared one would make each seed's run depend on the seeds before it
     fd, path = tempfile.mkstemp(suffix=".cfg")
     with os.fdopen(fd, "w") as f:
-        f.write(CONFIG)
+        f.write(config_text())
     cfg = neat.Config(neat.DefaultGenome, neat.DefaultReproduction, neat.DefaultSpeciesSet,
                       neat.DefaultStagnation, path)
     os.unlink(path)
+    return cfg
+
+
+def main():
+    first, last = (int(sys.argv[1]), int(sys.argv[2])) if len(sys.argv) >= 3 else (1, 10)
     gens, solved = [], 0
     for s in range(first, last + 1):
-        ok, g = run(s, cfg)
+        ok, g = run(s, make_config())
         solved += ok
         gens.append(g)
         print(json.dumps({"seed": s, "solved": ok, "generations": g}), flush=True)
