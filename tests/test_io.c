@@ -308,6 +308,15 @@ START_TEST(test_config_json)
     ck_assert_int_eq(d.pop_size, 100);
     ck_assert(d.add_node_prob == 0.5);
     ck_assert_int_eq(d.target_species, 10);
+    /* no "neat" section: the NEAT fields at the top level, beside "about" and "trial" */
+    nb_neat_config_default(&d);
+    ck_assert_int_eq(nb_neat_config_from_json("{\"schema\":\"neatbiped.config\",\"version\":1,\"about\":\"x\","
+                                              "\"pop_size\":64,\"trial\":{\"duration_s\":3}}", &d, msg, sizeof msg),
+                     NB_OK);
+    ck_assert_int_eq(d.pop_size, 64);
+    ck_assert_int_eq(nb_neat_config_from_json("{\"trial\":{},\"pop_sise\":9}", &d, msg, sizeof msg), NB_ERR_SCHEMA);
+    ck_assert_ptr_nonnull(strstr(msg, "unknown field \"pop_sise\""));
+    ck_assert_int_eq(d.pop_size, 64);
     /* a program's file: "neat" read, "trial" (and others) ignored */
     f = fopen(tpath("paper.json"), "w");
     fputs("{\"neat\":{\"pop_size\":256,\"num_inputs\":20,\"num_outputs\":4},\"trial\":{\"duration\":20,\"whatever\":[1]}}",

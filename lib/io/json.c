@@ -695,6 +695,10 @@ static nb_status config_from_fields(const ctx *c, const cJSON *o, const char *wh
             continue;
         if (!strcmp(x->string, "schema") || !strcmp(x->string, "version"))
             continue;
+        /* a document without a "neat" section holds the NEAT fields at its top level, beside the
+         * other sections a config document may have */
+        if (!*where && (!strcmp(x->string, "about") || !strcmp(x->string, "trial")))
+            continue;
         for (i = 0; i < nb__config_num_fields && !found; i++) {
             const nb_config_field *f = &nb__config_fields[i];
             char *base = (char *)&tmp + f->offset;
