@@ -550,6 +550,29 @@ START_TEST(test_bad_input)
     o.header_name = "evil\".h";
     ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("s.c"), nb_test_in_dir("s.c"), NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    /* the same file under two names (./, or a folder's own name again): refused before writing */
+    {
+        char two[1024];
+        const char *d = nb_test_in_dir("");
+        snprintf(two, sizeof two, "%s./s.c", d);
+        ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("s.c"), two, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "same file") != NULL, "%s", msg);
+        /* DIR/../NAME/s.c where NAME is DIR's own last component */
+        {
+            char dir[512], *base;
+            snprintf(dir, sizeof dir, "%s", d);
+            dir[strlen(dir) - 1] = '\0';   /* drop the trailing '/' */
+            base = strrchr(dir, '/');
+            ck_assert_ptr_nonnull(base);
+            snprintf(two, sizeof two, "%s/../%s/s.c", dir, base + 1);
+        }
+        ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("s.c"), two, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "same file") != NULL, "%s", msg);
+        /* two different files in one folder are fine */
+        ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("u.c"), nb_test_in_dir("u_api.h"), NULL, msg, sizeof msg), NB_OK);
+        remove(nb_test_in_dir("u.c"));
+        remove(nb_test_in_dir("u_api.h"));
+    }
     ck_assert_int_eq(nb_controller_export_c(NULL, nb_test_in_dir("s.c"), NULL, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_controller_export_c(g, NULL, NULL, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_controller_export_c_text(g, NULL, NULL, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);

@@ -23,6 +23,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #define FIRST (2 + NB_CONTROLLER_NUM_INPUTS) /* first non-input neuron */
@@ -669,6 +670,44 @@ static nb_status write_tmp(const char *path, const char *text, char **tmp, char 
     return NB_OK;
 }
 
+/* The folder of path (its identity: device and inode) and its last component. Returns 0, -1 if the
+ * folder cannot be examined, -2 if memory ran out. */
+static int folder_of(const char *path, struct stat *st, const char **base)
+{
+    const char *slash = strrchr(path, '/');
+    size_t dl = slash ? (size_t)(slash - path) : 0;
+    char *dir = (char *)malloc(dl + 2);
+    int r;
+    if (!dir) return -2;
+    if (!slash) strcpy(dir, ".");
+    else if (dl == 0) strcpy(dir, "/");
+    else {
+        memcpy(dir, path, dl);
+        dir[dl] = '\0';
+    }
+    r = stat(dir, st);
+    free(dir);
+    *base = slash ? slash + 1 : path;
+    return r == 0 ? 0 : -1;
+}
+
+/* Whether two paths name the same file: the same inode when both exist, else the same name in the
+ * same folder (so "a.c" and "./a.c" are one file, as are names reached through a symlinked folder).
+ * Returns 1, 0, or -2 if memory ran out. */
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    const char *ba, *bb;
+    int ra, rb;
+    if (strcmp(a, b) == 0) return 1;
+    if (stat(a, &sa) == 0 && stat(b, &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    ra = folder_of(a, &sa, &ba);
+    rb = ra == -2 ? -2 : folder_of(b, &sb, &bb);
+    if (ra == -2 || rb == -2) return -2;
+    if (ra != 0 || rb != 0) return 0;   /* a missing folder: the write reports it */
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino && strcmp(ba, bb) == 0;
+}
+
 nb_status nb_controller_export_c(const nb_genome *g, const char *c_path, const char *h_path,
                                  const nb_export_options *opt, char *msg, size_t msg_size)
 {
@@ -687,9 +726,11 @@ nb_status nb_controller_export_c(const nb_genome *g, const char *c_path, const c
         else memcpy(hp + n, ".h", 3);
         h_path = hp;
     }
-    if (strcmp(h_path, c_path) == 0) {
+    if ((err = same_file(h_path, c_path)) != 0) {
+        if (err == -2) nb_fail(msg, msg_size, NB_ERR_NOMEM, "export: out of memory");
+        else nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: source '%s' and header '%s' are the same file", c_path, h_path);
         free(hp);
-        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: source and header are the same file '%s'", c_path);
+        return err == -2 ? NB_ERR_NOMEM : NB_ERR_INVALID_ARG;
     }
     hname = opt && opt->header_name ? opt->header_name : base_name(h_path);
     s = export_text(g, opt, hname, &ctext, &htext, msg, msg_size);
