@@ -29,7 +29,7 @@ typedef enum nb_status {
     NB_ERR_INVALID_ARG,   ///< a NULL handle, a value out of range, NaN where a number is needed
     NB_ERR_NOMEM,         ///< an allocation failed; the object is unchanged
     NB_ERR_IO,            ///< a file could not be opened, read, written or renamed
-    NB_ERR_PARSE,         ///< malformed or truncated JSON
+    NB_ERR_PARSE,         ///< malformed or truncated input (JSON, an edge list)
     NB_ERR_SCHEMA,        ///< well-formed JSON with a missing, mistyped or out-of-range field
     NB_ERR_VERSION,       ///< a schema version this library does not read
     NB_ERR_NOT_FOUND,     ///< an unknown name (morphology, field, ...)
@@ -39,7 +39,7 @@ typedef enum nb_status {
     NB_ERR_INTERNAL       ///< a bug or an unexpected exception in a backend; message says more
 } nb_status;
 
-/// Static, never-NULL English name of a status ("NB_ERR_PARSE: malformed JSON").
+/// Static, never-NULL English name of a status ("NB_ERR_PARSE: malformed input").
 NB_API const char *nb_status_str(nb_status s);
 
 /// Library version string, e.g. "0.1.0". Static storage.

@@ -11,7 +11,7 @@ const char *nb_status_str(nb_status s)
     case NB_ERR_INVALID_ARG: return "NB_ERR_INVALID_ARG: invalid argument";
     case NB_ERR_NOMEM: return "NB_ERR_NOMEM: out of memory";
     case NB_ERR_IO: return "NB_ERR_IO: input/output error";
-    case NB_ERR_PARSE: return "NB_ERR_PARSE: malformed JSON";
+    case NB_ERR_PARSE: return "NB_ERR_PARSE: malformed input";
     case NB_ERR_SCHEMA: return "NB_ERR_SCHEMA: invalid field";
     case NB_ERR_VERSION: return "NB_ERR_VERSION: unsupported schema version";
     case NB_ERR_NOT_FOUND: return "NB_ERR_NOT_FOUND: not found";
