@@ -103,7 +103,7 @@ $(SHARED): $(LIB_OBJ)
 	ln -sf libneatbiped.so.$(VERSION) $(BUILD)/lib/libneatbiped.so.$(SOVERSION)
 	ln -sf libneatbiped.so.$(SOVERSION) $(BUILD)/lib/libneatbiped.so
 
-$(BUILD)/bin/%: examples/%.c $(STATIC)
+$(BUILD)/bin/%: examples/%.c examples/cli.h $(STATIC)
 	@mkdir -p $(dir $@)
 	$(CC) $(PROG_CFLAGS) $< -o $@ $(STATIC) $(DEP_LIBS) $(LDFLAGS)
 

@@ -7,11 +7,12 @@
  *
  * usage: embed_loop [GENOME] [--morph NAME] [--seconds S]
  *   GENOME     a genome or champion JSON file (default: the first data/champions/NAME.json, in name
- *              order; $NB_DATA replaces "data")
+ *              order; $NB_DATA replaces "data"; see examples/cli.h)
  *   --morph    the body (default: the champion file's "morph", else female-p50)
  *   --seconds  simulated time (default 10)
- * Exit status 0 when the run ended normally (time up or fell), 1 on an error. */
+ * Exit status 0 when the run ended normally (time up or fell), 1 on an error, 2 on bad usage. */
 #include "neatbiped/neatbiped.h"
+#include "cli.h"      /* the programs' shared command-line helpers (not part of the library) */
 
 #include <cjson/cJSON.h>
 #include <dirent.h>
@@ -65,11 +66,10 @@ static double com_x(const nb_biped *b)
 /* The first data/champions/NAME.json in name order, or NULL. */
 static const char *default_genome(char *buf, size_t size)
 {
-    const char *data = getenv("NB_DATA");
-    char dir[512], best[256] = "";
+    char data[4096], dir[4200], best[256] = "";
     DIR *d;
     struct dirent *e;
-    snprintf(dir, sizeof dir, "%s/champions", data && *data ? data : "data");
+    snprintf(dir, sizeof dir, "%s/champions", cli_data_dir(data, sizeof data));
     if (!(d = opendir(dir))) return NULL;
     while ((e = readdir(d))) {
         size_t n = strlen(e->d_name);
@@ -82,29 +82,10 @@ static const char *default_genome(char *buf, size_t size)
     return buf;
 }
 
-/* The morphology a champion file was evolved for (evolve writes it as provenance.morph), if any. */
-static int champion_morph(const char *path, char *out, size_t size)
-{
-    char *text = NULL;
-    cJSON *doc, *it;
-    int ok = 0;
-    if (nb_file_read(path, &text, NULL, NULL, 0) != NB_OK) return 0;
-    doc = cJSON_Parse(text);
-    nb_free(text);
-    it = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(doc, "provenance"), "morph");
-    if (!it) it = cJSON_GetObjectItemCaseSensitive(doc, "morph");
-    if (cJSON_IsString(it) && strlen(it->valuestring) < size) {
-        strcpy(out, it->valuestring);
-        ok = 1;
-    }
-    cJSON_Delete(doc);
-    return ok;
-}
-
 int main(int argc, char **argv)
 {
     const char *path = NULL;
-    char pathbuf[800], morph_name[64] = "", msg[512] = "";
+    char pathbuf[4500], morph_name[64] = "", msg[512] = "";
     double seconds = 10.0, waist0, start_x, start_com, next_report = 1.0, distance = 0.0;
     nb_genome *genome = NULL;
     nb_controller *ctrl = NULL;
@@ -117,24 +98,29 @@ int main(int argc, char **argv)
     int i, rc = 1;
     nb_status s;
 
+    cli_prog = "embed_loop";
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (!strcmp(a, "--morph") && v) { snprintf(morph_name, sizeof morph_name, "%s", v); i++; }
-        else if (!strcmp(a, "--seconds") && v) { seconds = atof(v); i++; }
+        if ((!strcmp(a, "--morph") || !strcmp(a, "--seconds")) && !v) { fprintf(stderr, "embed_loop: %s needs a value\n", a); return 2; }
+        if (!strcmp(a, "--morph")) { snprintf(morph_name, sizeof morph_name, "%s", v); i++; }
+        else if (!strcmp(a, "--seconds")) { if (cli_double(a, v, 1e-3, 3600, &seconds)) return 2; i++; }
         else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            printf("usage: embed_loop [GENOME] [--morph NAME] [--seconds S]\n");
+            printf("usage: embed_loop [GENOME] [--morph NAME] [--seconds S]\n"
+                   "Runs GENOME (default: the first DATA/champions/*.json) as a fixed-rate controller of the\n"
+                   "biped for S simulated seconds (default 10), on the body the file records (else female-p50).\n");
             return 0;
         }
-        else if (a[0] == '-' || path) { fprintf(stderr, "embed_loop: bad argument '%s' (see --help)\n", a); return 1; }
+        else if (a[0] == '-') { fprintf(stderr, "embed_loop: unknown option '%s' (see --help)\n", a); return 2; }
+        else if (path) { fprintf(stderr, "embed_loop: one genome at a time ('%s')\n", a); return 2; }
         else path = a;
     }
-    if (!(seconds > 0 && seconds <= 3600)) { fprintf(stderr, "embed_loop: --seconds must be in (0, 3600]\n"); return 1; }
     if (!path && !(path = default_genome(pathbuf, sizeof pathbuf))) {
+        char data[4096];
         fprintf(stderr, "embed_loop: no GENOME given and no %s/champions/*.json found (run evolve, or pass a genome file)\n",
-                getenv("NB_DATA") && *getenv("NB_DATA") ? getenv("NB_DATA") : "data");
+                cli_data_dir(data, sizeof data));
         return 1;
     }
-    if (!morph_name[0] && !champion_morph(path, morph_name, sizeof morph_name)) strcpy(morph_name, "female-p50");
+    if (!morph_name[0] && !cli_champion_morph(path, morph_name, sizeof morph_name)) strcpy(morph_name, "female-p50");
 
     /* Loading: the only part that parses or allocates. */
     if ((s = nb_genome_load(path, &genome, msg, sizeof msg)) != NB_OK ||

@@ -10,6 +10,7 @@
  * champion.json (the best walker judged with the harness OFF, with its provenance) and best_gen.json
  * (the last generation's best, with its unassisted result). */
 #include "neatbiped/neatbiped.h"
+#include "cli.h"
 
 #include <cJSON.h>
 #include <errno.h>
@@ -42,35 +43,6 @@ typedef struct {
 
 static volatile sig_atomic_t g_stop;   /* the signal that asked to stop, or 0 */
 static void on_signal(int sig) { g_stop = sig; }
-
-/* Strict number parsing for the command line: the whole text must be a number in [lo, hi]. */
-static int parse_long(const char *opt, const char *v, long lo, long hi, long *out)
-{
-    char *end;
-    long x;
-    errno = 0;
-    x = strtol(v, &end, 10);
-    if (errno || end == v || *end || x < lo || x > hi) {
-        fprintf(stderr, "evolve: %s expects a whole number in [%ld, %ld], not '%s'\n", opt, lo, hi, v);
-        return -1;
-    }
-    *out = x;
-    return 0;
-}
-
-static int parse_double(const char *opt, const char *v, double lo, double hi, double *out)
-{
-    char *end;
-    double x;
-    errno = 0;
-    x = strtod(v, &end);
-    if (errno || end == v || *end || !(x >= lo && x <= hi)) {
-        fprintf(stderr, "evolve: %s expects a number in [%g, %g], not '%s'\n", opt, lo, hi, v);
-        return -1;
-    }
-    *out = x;
-    return 0;
-}
 
 /* One evolve per output folder: a POSIX record lock on DIR/.lock, held while the process lives. */
 static int lock_folder(const char *dir)
@@ -434,8 +406,10 @@ static void usage(FILE *f)
     fprintf(f, "usage: evolve [--config FILE] [--morph NAME] [--pop N] [--gens G] [--seed S] [--threads T]\n"
                "              [--out DIR] [--resume] [--trial-seconds X] [--harness-gens H]\n"
                "              [--checkpoint-every K] [--overwrite] [--quiet]\n"
-               "defaults: --config data/configs/paper.json --morph female-p50 --gens 500 --seed 1\n"
-               "          --threads <all cores> --out runs/<morph>-s<seed> --checkpoint-every 1\n"
+               "defaults: --config DATA/configs/paper.json --morph female-p50 --gens 500 --seed 1\n"
+               "          --threads 0 (all cores) --out runs/<morph>-s<seed> --checkpoint-every 1\n"
+               "DATA is $NB_DATA, else ./data when it exists, else the data/ folder of the tree this\n"
+               "program was built in.\n"
                "A folder that holds a checkpoint is continued with --resume (its settings, and its --gens\n"
                "unless given again) or replaced with --overwrite; evolve refuses to touch it otherwise.\n"
                "Exit status: 0 done, 1 error, 2 bad usage, 128+N stopped by signal N (checkpoint written).\n");
@@ -443,14 +417,14 @@ static void usage(FILE *f)
 
 int main(int argc, char **argv)
 {
-    const char *config = "data/configs/paper.json", *morph_name = "female-p50", *out = NULL;
+    const char *config = NULL, *morph_name = "female-p50", *out = NULL;
     int pop_size = 0, gens = 500, threads = (int)sysconf(_SC_NPROCESSORS_ONLN), resume = 0, quiet = 0;
     int ckpt_every = 1, harness_gens = -1, i, gen, gens_run = 0;
     int set_config = 0, set_morph = 0, set_seed = 0, set_gens = 0, set_ckpt = 0;   /* given on the command line */
     int overwrite = 0, ckpt_failed = 0;
     double trial_seconds = 0, t_run0 = now_s(), gen_time_sum = 0;
     uint64_t seed = 1;
-    char msg[MSG] = "", outbuf[512], line[512], cmd[2048];
+    char msg[MSG] = "", outbuf[512], line[512], cmd[2048], datadir[4096], defconfig[4200];
     nb_neat_config ncfg;
     nb_trial_config tcfg;
     nb_morph morph;
@@ -464,6 +438,7 @@ int main(int argc, char **argv)
 
     memset(&rs, 0, sizeof rs);
     rs.champ_gen = -1;
+    cli_prog = "evolve";
     for (i = 0; i < argc; i++) {
         int w = snprintf(cmd + cl, sizeof cmd - cl, "%s%s", i ? " " : "", argv[i]);
         if (w < 0 || (size_t)w >= sizeof cmd - cl) break;
@@ -477,21 +452,18 @@ int main(int argc, char **argv)
         double dv;
         if (!strcmp(a, "--config")) { NEEDV; config = v; set_config = 1; }
         else if (!strcmp(a, "--morph")) { NEEDV; morph_name = v; set_morph = 1; }
-        else if (!strcmp(a, "--pop")) { NEEDV; if (parse_long(a, v, 2, 1000000, &lv)) return 2; pop_size = (int)lv; }
-        else if (!strcmp(a, "--gens")) { NEEDV; if (parse_long(a, v, 1, 100000000, &lv)) return 2; gens = (int)lv; set_gens = 1; }
-        else if (!strcmp(a, "--seed")) {
-            char *end;
+        else if (!strcmp(a, "--pop")) { NEEDV; if (cli_long(a, v, 2, 1000000, &lv)) return 2; pop_size = (int)lv; }
+        else if (!strcmp(a, "--gens")) { NEEDV; if (cli_long(a, v, 1, 100000000, &lv)) return 2; gens = (int)lv; set_gens = 1; }
+        else if (!strcmp(a, "--seed")) { NEEDV; if (cli_u64(a, v, &seed)) return 2; set_seed = 1; }
+        else if (!strcmp(a, "--threads")) {
             NEEDV;
-            errno = 0;
-            seed = strtoull(v, &end, 10);
-            if (errno || end == v || *end || v[0] == '-') { fprintf(stderr, "evolve: --seed expects a whole number >= 0, not '%s'\n", v); return 2; }
-            set_seed = 1;
+            if (cli_long(a, v, 0, 64, &lv)) return 2;
+            if (lv > 0) threads = (int)lv;   /* 0: all cores, the default */
         }
-        else if (!strcmp(a, "--threads")) { NEEDV; if (parse_long(a, v, 1, 64, &lv)) return 2; threads = (int)lv; }
         else if (!strcmp(a, "--out")) { NEEDV; if (!*v) { fprintf(stderr, "evolve: --out needs a folder\n"); return 2; } out = v; }
-        else if (!strcmp(a, "--trial-seconds")) { NEEDV; if (parse_double(a, v, 1e-3, 3600, &dv)) return 2; trial_seconds = dv; }
-        else if (!strcmp(a, "--harness-gens")) { NEEDV; if (parse_long(a, v, 0, 1000000, &lv)) return 2; harness_gens = (int)lv; }
-        else if (!strcmp(a, "--checkpoint-every")) { NEEDV; if (parse_long(a, v, 1, 1000000, &lv)) return 2; ckpt_every = (int)lv; set_ckpt = 1; }
+        else if (!strcmp(a, "--trial-seconds")) { NEEDV; if (cli_double(a, v, 1e-3, 3600, &dv)) return 2; trial_seconds = dv; }
+        else if (!strcmp(a, "--harness-gens")) { NEEDV; if (cli_long(a, v, 0, 1000000, &lv)) return 2; harness_gens = (int)lv; }
+        else if (!strcmp(a, "--checkpoint-every")) { NEEDV; if (cli_long(a, v, 1, 1000000, &lv)) return 2; ckpt_every = (int)lv; set_ckpt = 1; }
         else if (!strcmp(a, "--overwrite")) overwrite = 1;
         else if (!strcmp(a, "--resume")) resume = 1;
         else if (!strcmp(a, "--quiet")) quiet = 1;
@@ -500,6 +472,10 @@ int main(int argc, char **argv)
 #undef NEEDV
     }
     if (resume && overwrite) { fprintf(stderr, "evolve: --resume and --overwrite exclude each other\n"); return 2; }
+    if (!config) {
+        snprintf(defconfig, sizeof defconfig, "%s/configs/paper.json", cli_data_dir(datadir, sizeof datadir));
+        config = defconfig;
+    }
     if (!out) {
         snprintf(outbuf, sizeof outbuf, "runs/%s-s%llu", morph_name, (unsigned long long)seed);
         out = outbuf;
@@ -550,6 +526,9 @@ int main(int argc, char **argv)
         csv_load(csv_path, &csv, nb_pop_generation(pop));
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 1; goto out; } }
         if (!quiet) printf("resumed %s at generation %d (%.0f s of earlier wall time)\n", ckpt_path, nb_pop_generation(pop), rs.wall_s);
+        if (gens <= nb_pop_generation(pop))
+            fprintf(stderr, "evolve: note: %s is at generation %d already, and the run stops at --gens %d: nothing to do "
+                            "(give a larger --gens to continue it)\n", out, nb_pop_generation(pop), gens);
     } else {
         snprintf(rs.command, sizeof rs.command, "%s", cmd);
         if (overwrite) { remove(csv_path); remove(champ_path); remove(bestgen_path); }
@@ -560,8 +539,11 @@ int main(int argc, char **argv)
         nb_neat_config_default(&ncfg);
         ncfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
         ncfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
-        if (nb_file_read(config, &text, NULL, msg, sizeof msg) != NB_OK ||
-            nb_neat_config_from_json(text, &ncfg, msg, sizeof msg) != NB_OK ||
+        if (nb_file_read(config, &text, NULL, msg, sizeof msg) != NB_OK) {
+            fprintf(stderr, "evolve: %s%s\n", msg, set_config ? "" : " (the default config: give --config FILE, or set NB_DATA)");
+            { rc = 2; goto out; }
+        }
+        if (nb_neat_config_from_json(text, &ncfg, msg, sizeof msg) != NB_OK ||
             nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: %s: %s\n", config, msg);
             { rc = 2; goto out; }

@@ -7,16 +7,24 @@
  *   --header F  the header (default: FILE with .c replaced by .h)
  *   --prefix P  prefix of every generated name (default nbc_)
  *   --float     float32 arithmetic (default double: bit-identical to nb_controller_step)
- *   --morph N   also bake in the sensor scales of morphology N as <prefix>default_scales */
+ *   --morph N   also bake in the sensor scales of morphology N as <prefix>default_scales (default:
+ *               the morphology a champion file records; a plain genome gets no default scales) */
 #include "neatbiped/neatbiped.h"
 #include "neatbiped/export.h"
+#include "cli.h"
 
 #include <stdio.h>
 #include <string.h>
 
 static int usage(FILE *f)
 {
-    fprintf(f, "usage: nbexport GENOME -o controller.c [--header controller.h] [--prefix nbc_] [--float] [--morph NAME]\n");
+    fprintf(f, "usage: nbexport GENOME -o controller.c [--header controller.h] [--prefix nbc_] [--float] [--morph NAME]\n"
+               "Writes the controller of GENOME (11 inputs, 4 outputs) as standalone C99 needing only libm.\n"
+               "  --header F  the header (default: the source name with .c replaced by .h)\n"
+               "  --prefix P  prefix of every generated name (default nbc_)\n"
+               "  --float     float32 arithmetic (default double: bit-identical to nb_controller_step)\n"
+               "  --morph N   bake in morphology N's sensor scales as <prefix>default_scales (default: the\n"
+               "              morphology a champion file records; a plain genome gets none)\n");
     return f == stdout ? 0 : 2;
 }
 
@@ -27,7 +35,7 @@ int main(int argc, char **argv)
     nb_controller_scales scales;
     nb_genome *g = NULL;
     nb_morph morph;
-    char msg[512] = "";
+    char msg[512] = "", champ_morph[64];
     int i;
 
     nb_export_options_default(&opt);
@@ -47,6 +55,7 @@ int main(int argc, char **argv)
 #undef NEEDV
     }
     if (!genome || !out) return usage(stderr);
+    if (!morph_name && cli_champion_morph(genome, champ_morph, sizeof champ_morph)) morph_name = champ_morph;
     if (morph_name) {
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK ||
             nb_controller_scales_for(&morph, &scales, msg, sizeof msg) != NB_OK) {
@@ -64,8 +73,9 @@ int main(int argc, char **argv)
         nb_genome_destroy(g);
         return 1;
     }
-    printf("nbexport: %s -> %s (%d neurons, %d connections, %s)\n", genome, out, nb_genome_num_nodes(g),
-           nb_genome_num_conns(g), opt.precision == NB_EXPORT_FLOAT ? "float32" : "double");
+    printf("nbexport: %s -> %s (%d neurons, %d connections, %s, %s%s)\n", genome, out, nb_genome_num_nodes(g),
+           nb_genome_num_conns(g), opt.precision == NB_EXPORT_FLOAT ? "float32" : "double",
+           morph_name ? "default scales of " : "no default scales", morph_name ? morph_name : "");
     nb_genome_destroy(g);
     return 0;
 }

@@ -4,9 +4,14 @@
  *
  * usage: replay GENOME [--morph NAME] [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE]
  * A champion file written by evolve carries its morphology and trial settings; they are the
- * defaults here, so a replay repeats the trial that was measured. --morph and --config override them. */
+ * defaults here, so a replay repeats the trial that was measured. --morph and --config override them.
+ * CSV columns: time_s; angle_<dof> (rad, the 15 joint angles); target_<ctrl> (the 7 controlled
+ * joints' targets in the controller's output units, [0, 1]: 0.1 and 0.9 are the ends of the joint's
+ * range, linear in between); <segment>_x/_y/_z and com_x/_y/_z (m, world frame, x forward, z up);
+ * contact_r/_l (1 = the foot touches the ground). One row before the first tick, then one per tick. */
 #include <cJSON.h>
 #include "neatbiped/neatbiped.h"
+#include "cli.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -21,6 +26,16 @@ static const char *seg_names[NB_SEG_COUNT] = {"trunk", "waist", "thigh_r", "shan
                                               "thigh_l", "shank_l", "foot_l"};
 static const char *ctrl_names[NB_CTRL_COUNT] = {"spine_transverse", "hip_r_coronal", "hip_r_sagittal", "knee_r",
                                                 "hip_l_coronal", "hip_l_sagittal", "knee_l"};
+
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: replay GENOME [--morph NAME] [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE]\n"
+               "Runs one trial of GENOME and prints how far it walked. Defaults: the harness off (H = 0; 1 is\n"
+               "the full support of generation 0); the morphology and trial settings a champion file records\n"
+               "(else female-p50 and the library defaults); --config FILE takes the \"trial\" section of a\n"
+               "config instead; --seconds overrides the trial's length. --csv writes one row per control tick.\n"
+               "Exit status: 0 done, 1 error, 2 bad usage.\n");
+}
 
 static void csv_header(FILE *f)
 {
@@ -66,25 +81,23 @@ int main(int argc, char **argv)
     nb_status s;
     int rc = 1;
 
+    cli_prog = "replay";
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
 #define NEEDV if (!v) { fprintf(stderr, "replay: %s needs a value\n", a); return 2; } i++
         if (!strcmp(a, "--morph")) { NEEDV; morph_name = v; }
         else if (!strcmp(a, "--config")) { NEEDV; config = v; }
-        else if (!strcmp(a, "--harness")) { NEEDV; harness = atof(v); }
-        else if (!strcmp(a, "--seconds")) { NEEDV; seconds = atof(v); }
+        else if (!strcmp(a, "--harness")) { NEEDV; if (cli_double(a, v, 0.0, 1.0, &harness)) return 2; }
+        else if (!strcmp(a, "--seconds")) { NEEDV; if (cli_double(a, v, 1e-3, 3600, &seconds)) return 2; }
         else if (!strcmp(a, "--csv")) { NEEDV; csv = v; }
         else if (!strcmp(a, "--json")) json = 1;
-        else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            printf("usage: replay GENOME [--morph NAME] [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE]\n");
-            return 0;
-        }
-        else if (a[0] == '-' && a[1] == '-') { fprintf(stderr, "replay: unknown option '%s'\n", a); return 2; }
+        else if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); return 0; }
+        else if (a[0] == '-' && a[1]) { fprintf(stderr, "replay: unknown option '%s'\n", a); usage(stderr); return 2; }
         else if (!path) path = a;
         else { fprintf(stderr, "replay: one genome at a time ('%s')\n", a); return 2; }
 #undef NEEDV
     }
-    if (!path) { fprintf(stderr, "usage: replay GENOME [--morph NAME] [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE]\n"); return 2; }
+    if (!path) { usage(stderr); return 2; }
     if ((s = nb_genome_load(path, &g, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); return 1; }
     nb_trial_config_default(&tcfg);
     /* a champion file's own morphology and trial settings */
@@ -115,10 +128,19 @@ int main(int argc, char **argv)
     if ((s = nb_morph_from_name(morph_name, &morph, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); { rc = 2; goto out; } }
     if (config) {
         nb_trial_config_default(&tcfg);
-        if (nb_file_read(config, &text, NULL, msg, sizeof msg) != NB_OK ||
-            nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
+        if (nb_file_read(config, &text, NULL, msg, sizeof msg) != NB_OK) {
+            fprintf(stderr, "replay: %s\n", msg);   /* the message names the file */
+            { rc = 2; goto out; }
+        }
+        if (nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "replay: %s: %s\n", config, msg);
             { rc = 2; goto out; }
+        }
+        {
+            cJSON *doc = cJSON_Parse(text);
+            if (!cJSON_GetObjectItemCaseSensitive(doc, "trial"))
+                fprintf(stderr, "replay: note: %s has no \"trial\" section; using the default trial settings\n", config);
+            cJSON_Delete(doc);
         }
         nb_free(text);
         text = NULL;
@@ -130,7 +152,7 @@ int main(int argc, char **argv)
     }
     if (csv) {
         cf = fopen(csv, "w");
-        if (!cf) { perror(csv); { rc = 1; goto out; } }
+        if (!cf) { fprintf(stderr, "replay: cannot write %s: %s\n", csv, strerror(errno)); { rc = 1; goto out; } }
         csv_header(cf);
         csv_row(cf, t);
     }
@@ -142,7 +164,7 @@ int main(int argc, char **argv)
     if (cf) {
         int bad = fclose(cf) != 0;
         cf = NULL;
-        if (bad) { perror(csv); rc = 1; goto out; }
+        if (bad) { fprintf(stderr, "replay: cannot write %s: %s\n", csv, strerror(errno)); rc = 1; goto out; }
     }
     if (json) {
         cJSON *o = cJSON_CreateObject();

@@ -1,16 +1,25 @@
 /* stand: builds a biped, holds the standing pose for a few seconds and prints its state.
- * usage: stand [morphology-name] [seconds] [harness h_s] [torque_scale] */
+ * usage: stand [MORPH] [SECONDS] [HARNESS] [TORQUE_SCALE]   (defaults male-p50 10 0 1) */
 #include "neatbiped/biped.h"
+#include "cli.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
 
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: stand [MORPH] [SECONDS] [HARNESS] [TORQUE_SCALE]\n"
+               "Holds the standing pose of body MORPH (default male-p50) for SECONDS (default 10) of simulated\n"
+               "time, with the harness at HARNESS (0..1, default 0) and the joint torque limits scaled by\n"
+               "TORQUE_SCALE (default 1); prints the body's state once a second and the physics speed.\n"
+               "Exit status: 0 done, 1 error, 2 bad usage.\n");
+}
+
 int main(int argc, char **argv)
 {
-    const char *name = argc > 1 ? argv[1] : "male-p50";
-    double secs = argc > 2 ? atof(argv[2]) : 10.0;
-    double hs = argc > 3 ? atof(argv[3]) : 0.0;
+    const char *name = "male-p50";
+    double secs = 10.0, hs = 0.0, ts = 1.0;
     nb_morph m;
     nb_biped_config cfg;
     nb_biped *b;
@@ -19,9 +28,22 @@ int main(int argc, char **argv)
     struct timespec t0, t1;
     double wall, z0;
     nb_biped_sensors s;
-    if (nb_morph_from_name(name, &m, msg, sizeof msg) != NB_OK) { fprintf(stderr, "stand: %s\n", msg); return 1; }
+    cli_prog = "stand";
+    for (i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) { usage(stdout); return 0; }
+        else if (argv[i][0] == '-' && !(argv[i][1] >= '0' && argv[i][1] <= '9')) {
+            fprintf(stderr, "stand: unknown option '%s'\n", argv[i]);
+            usage(stderr);
+            return 2;
+        }
+    if (argc > 5) { fprintf(stderr, "stand: at most 4 arguments\n"); usage(stderr); return 2; }
+    if (argc > 1) name = argv[1];
+    if (argc > 2 && cli_double("SECONDS", argv[2], 0.0, 3600.0, &secs)) return 2;
+    if (argc > 3 && cli_double("HARNESS", argv[3], 0.0, 1.0, &hs)) return 2;
+    if (argc > 4 && cli_double("TORQUE_SCALE", argv[4], 0.0, 100.0, &ts)) return 2;
+    if (nb_morph_from_name(name, &m, msg, sizeof msg) != NB_OK) { fprintf(stderr, "stand: %s\n", msg); return 2; }
     nb_biped_config_default(&cfg);
-    if (argc > 4) cfg.torque_scale = atof(argv[4]);
+    cfg.torque_scale = ts;
     if (nb_biped_create(&m, &cfg, &b, msg, sizeof msg) != NB_OK) { fprintf(stderr, "stand: %s\n", msg); return 1; }
     if (nb_biped_set_harness(b, hs) != NB_OK) { fprintf(stderr, "stand: bad h_s\n"); return 1; }
     nb_biped_sensors_get(b, &s);

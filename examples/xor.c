@@ -1,6 +1,7 @@
 /* NEAT on XOR (Stanley & Miikkulainen's benchmark) with libneatbiped.
  *
- *   build/bin/xor --seed S [--json] [--pop 150] [--max-gens 300] [--config FILE]
+ *   build/bin/xor [--seed S] [--json] [--pop N] [--max-gens G] [--config FILE]
+ *   (defaults: seed 1, population 150, at most 300 generations; --pop overrides the config's pop_size)
  *
  * Network: 2 inputs, 1 output; the side-bias neuron stays +1. Each of the four patterns is
  * evaluated from a reset state by holding the inputs for XOR_CYCLES = 6 synchronous cycles and
@@ -14,6 +15,8 @@
 #include <neatbiped/io.h>
 #include <neatbiped/neat.h>
 #include <neatbiped/net.h>
+
+#include "cli.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -77,40 +80,50 @@ static double evaluate(const nb_genome *g, void *mem, size_t mem_size, int *solv
     return (4.0 - err) * (4.0 - err);
 }
 
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: xor [--seed S] [--json] [--pop N] [--max-gens G] [--config FILE]\n"
+               "defaults: --seed 1 --pop 150 --max-gens 300; the config is data/configs/xor.json's values\n"
+               "(built in); --config FILE loads a NEAT config on top (2 inputs, 1 output), and --pop\n"
+               "overrides its pop_size. Exit status: 0 solved, 3 not solved, 1 error, 2 bad usage.\n");
+}
+
 int main(int argc, char **argv)
 {
-    unsigned long long seed = 1;
-    int json = 0, pop = 150, max_gens = 300, i, gen;
+    uint64_t seed = 1;
+    int json = 0, pop = 0, max_gens = 300, i, gen;
     const char *config = NULL;
     nb_neat_config cfg;
     nb_pop *P;
     char msg[512];
     static double mem[1 << 16];
-    long evals = 0;
+    long evals = 0, lv;
 
+    cli_prog = "xor";
     for (i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--seed") && i + 1 < argc)
-            seed = strtoull(argv[++i], NULL, 10);
-        else if (!strcmp(argv[i], "--json"))
-            json = 1;
-        else if (!strcmp(argv[i], "--pop") && i + 1 < argc)
-            pop = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--max-gens") && i + 1 < argc)
-            max_gens = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--config") && i + 1 < argc)
-            config = argv[++i];
-        else {
-            fprintf(stderr, "usage: %s --seed S [--json] [--pop 150] [--max-gens 300] [--config FILE]\n", argv[0]);
-            return 2;
-        }
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+#define NEEDV if (!v) { fprintf(stderr, "xor: %s needs a value\n", a); return 2; } i++
+        if (!strcmp(a, "--seed")) { NEEDV; if (cli_u64(a, v, &seed)) return 2; }
+        else if (!strcmp(a, "--json")) json = 1;
+        else if (!strcmp(a, "--pop")) { NEEDV; if (cli_long(a, v, 2, 1000000, &lv)) return 2; pop = (int)lv; }
+        else if (!strcmp(a, "--max-gens")) { NEEDV; if (cli_long(a, v, 1, 100000000, &lv)) return 2; max_gens = (int)lv; }
+        else if (!strcmp(a, "--config")) { NEEDV; config = v; }
+        else if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); return 0; }
+        else { fprintf(stderr, "xor: unknown option '%s'\n", a); usage(stderr); return 2; }
+#undef NEEDV
     }
     xor_config(&cfg);
-    cfg.pop_size = pop;
     if (config && nb_neat_config_load(config, &cfg, msg, sizeof msg) != NB_OK) {
         fprintf(stderr, "xor: %s\n", msg);
         return 2;
     }
-    if (nb_pop_create(&cfg, (uint64_t)seed, &P, msg, sizeof msg) != NB_OK) {
+    if (pop) cfg.pop_size = pop;
+    if (cfg.num_inputs != 2 || cfg.num_outputs != 1) {
+        fprintf(stderr, "xor: %s sets num_inputs %d and num_outputs %d; XOR needs 2 and 1\n", config ? config : "the config",
+                cfg.num_inputs, cfg.num_outputs);
+        return 2;
+    }
+    if (nb_pop_create(&cfg, seed, &P, msg, sizeof msg) != NB_OK) {
         fprintf(stderr, "xor: %s\n", msg);
         return 2;
     }
@@ -131,9 +144,9 @@ int main(int argc, char **argv)
             const nb_genome *g = nb_pop_genome(P, solved_idx);
             if (json)
                 printf("{\"seed\":%llu,\"solved\":true,\"generations\":%d,\"evaluations\":%ld,\"nodes\":%d,\"conns\":%d}\n",
-                       seed, gen + 1, evals, nb_genome_num_nodes(g), nb_genome_num_conns(g));
+                       (unsigned long long)seed, gen + 1, evals, nb_genome_num_nodes(g), nb_genome_num_conns(g));
             else
-                printf("seed %llu: solved in generation %d (%ld evaluations), %d nodes, %d connections\n", seed, gen + 1,
+                printf("seed %llu: solved in generation %d (%ld evaluations), %d nodes, %d connections\n", (unsigned long long)seed, gen + 1,
                        evals, nb_genome_num_nodes(g), nb_genome_num_conns(g));
             nb_pop_destroy(P);
             return 0;
@@ -151,10 +164,10 @@ int main(int argc, char **argv)
         }
     }
     if (json)
-        printf("{\"seed\":%llu,\"solved\":false,\"generations\":%d,\"evaluations\":%ld,\"nodes\":0,\"conns\":0}\n", seed,
+        printf("{\"seed\":%llu,\"solved\":false,\"generations\":%d,\"evaluations\":%ld,\"nodes\":0,\"conns\":0}\n", (unsigned long long)seed,
                max_gens, evals);
     else
-        printf("seed %llu: not solved in %d generations\n", seed, max_gens);
+        printf("seed %llu: not solved in %d generations\n", (unsigned long long)seed, max_gens);
     nb_pop_destroy(P);
-    return 1;
+    return 3;
 }

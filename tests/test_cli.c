@@ -1,0 +1,231 @@
+/* The programs' command lines (examples/, with examples/cli.h): bad values and unknown options give a
+ * message naming the problem and exit status 2, never a silent default; --help goes to stdout with
+ * status 0; defaults that come from files (the config, a champion's morphology) are found.
+ * Needs NB_BIN (set by make test) pointing at the built programs; runs from the repository root. */
+#include <check.h>
+#include <limits.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#define CHAMP "data/champions/male-p50.json"
+
+static char g_dir[256], g_bin[1200], g_root[1024];
+
+/* Runs a shell command (stdout and stderr together into *out, caller frees); returns the exit status. */
+static int run(char **out, const char *fmt, ...)
+{
+    char cmd[8192];
+    va_list ap;
+    FILE *p;
+    size_t cap = 1 << 16, len = 0, n;
+    char *buf = (char *)malloc(cap);
+    int st;
+    va_start(ap, fmt);
+    vsnprintf(cmd, sizeof cmd - 8, fmt, ap);
+    va_end(ap);
+    strcat(cmd, " 2>&1");
+    p = popen(cmd, "r");
+    ck_assert_ptr_nonnull(p);
+    while ((n = fread(buf + len, 1, cap - len - 1, p)) > 0) {
+        len += n;
+        if (cap - len < 1024) buf = (char *)realloc(buf, cap *= 2);
+    }
+    buf[len] = 0;
+    st = pclose(p);
+    *out = buf;
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* exit status and a piece of the output, for one command */
+static void expect(int status, const char *needle, const char *fmt, const char *a)
+{
+    char *out = NULL, cmd[4096];
+    int st;
+    snprintf(cmd, sizeof cmd, fmt, g_bin, a);
+    st = run(&out, "%s", cmd);
+    if (st != status || (needle && !strstr(out, needle)))
+        ck_abort_msg("%s: status %d (want %d), output:\n%s\n(want to find: %s)", cmd, st, status, out,
+                     needle ? needle : "-");
+    free(out);
+}
+
+static void setup(void)
+{
+    const char *b = getenv("NB_BIN");
+    snprintf(g_dir, sizeof g_dir, "/tmp/nb_cli_XXXXXX");
+    ck_assert_ptr_nonnull(mkdtemp(g_dir));
+    ck_assert_ptr_nonnull(getcwd(g_root, sizeof g_root));
+    b = b ? b : "build/bin";
+    if (b[0] == '/') snprintf(g_bin, sizeof g_bin, "%s", b);
+    else snprintf(g_bin, sizeof g_bin, "%s/%s", g_root, b);   /* absolute: some commands cd elsewhere */
+}
+
+static void teardown(void)
+{
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
+    if (system(cmd) != 0) fprintf(stderr, "cannot remove %s\n", g_dir);
+}
+
+START_TEST(test_xor_usage)
+{
+    expect(2, "xor: --seed expects a whole number in [0, 18446744073709551615], not 'abc'", "%s/xor --seed %s", "abc");
+    expect(2, "not '-1'", "%s/xor --seed %s", "-1");
+    expect(2, "xor: --pop expects a whole number in [2, 1000000], not 'x'", "%s/xor --pop %s", "x");
+    expect(2, "--max-gens expects", "%s/xor --max-gens %s", "0");
+    expect(2, "--max-gens expects", "%s/xor --max-gens %s", "-5");
+    expect(2, "xor: unknown option '--frob'", "%s/xor %s", "--frob");
+    expect(2, "xor: --seed needs a value", "%s/xor %s", "--seed");
+    expect(0, "usage: xor [--seed S]", "%s/xor %s", "--help");
+    /* the biped's config (11 inputs, 4 outputs): refused, not run out of bounds */
+    expect(2, "XOR needs 2 and 1", "%s/xor --config %s", "data/configs/paper.json");
+}
+END_TEST
+
+START_TEST(test_xor_pop_and_unsolved)
+{
+    /* --pop overrides the config's pop_size; a run that does not solve exits 3 */
+    expect(3, "\"solved\":false,\"generations\":1,\"evaluations\":20,", "%s/xor --seed 5 --max-gens 1 --json --pop 20 --config %s",
+           "data/configs/xor.json");
+    expect(0, "\"solved\":true", "%s/xor --seed 1 --json --pop %s", "150");
+}
+END_TEST
+
+START_TEST(test_replay_usage)
+{
+    expect(2, "replay: --harness expects a number in [0, 1], not 'abc'", "%s/replay " CHAMP " --harness %s", "abc");
+    expect(2, "replay: --harness expects", "%s/replay " CHAMP " --harness %s", "1.5");
+    expect(2, "replay: --seconds expects a number in [0.001, 3600], not '0'", "%s/replay " CHAMP " --seconds %s", "0");
+    expect(2, "not '-2'", "%s/replay " CHAMP " --seconds %s", "-2");
+    expect(2, "not 'nan'", "%s/replay " CHAMP " --seconds %s", "nan");
+    expect(2, "not '1e9x'", "%s/replay " CHAMP " --seconds %s", "1e9x");
+    expect(2, "replay: unknown option '--frob'", "%s/replay " CHAMP " %s", "--frob");
+    expect(0, "the harness off", "%s/replay %s", "--help");
+    expect(1, "replay: cannot write /nonexistent/dir/x.csv: No such file or directory", "%s/replay " CHAMP " --seconds 0.1 --csv %s",
+           "/nonexistent/dir/x.csv");
+    /* a config without a "trial" section says so */
+    expect(0, "has no \"trial\" section", "%s/replay " CHAMP " --seconds 0.1 --config %s", "data/configs/xor.json");
+    /* the file's own name once, not twice */
+    {
+        char *out = NULL;
+        ck_assert_int_eq(run(&out, "%s/replay " CHAMP " --config /nonexistent.json", g_bin), 2);
+        ck_assert_ptr_nonnull(strstr(out, "/nonexistent.json"));
+        ck_assert_ptr_null(strstr(strstr(out, "/nonexistent.json") + 1, "/nonexistent.json"));
+        free(out);
+    }
+}
+END_TEST
+
+START_TEST(test_stand_embed_usage)
+{
+    expect(0, "usage: stand [MORPH]", "%s/stand %s", "--help");
+    expect(2, "stand: SECONDS expects a number in [0, 3600], not 'extra'", "%s/stand female-p50 %s", "extra");
+    expect(2, "stand: HARNESS expects", "%s/stand female-p50 1 %s", "2");
+    expect(2, "unknown morphology 'nobody'", "%s/stand %s", "nobody");
+    expect(0, "female-p50: 24 steps in", "%s/stand female-p50 %s", "0.1");
+    expect(2, "embed_loop: unknown option '--frob'", "%s/embed_loop %s", "--frob");
+    expect(2, "embed_loop: --seconds expects a number in [0.001, 3600], not 'abc'", "%s/embed_loop --seconds %s", "abc");
+    expect(2, "embed_loop: --seconds needs a value", "%s/embed_loop %s", "--seconds");
+}
+END_TEST
+
+START_TEST(test_nbexport)
+{
+    char c[512], h[512], cmd[4096];
+    struct stat st;
+    snprintf(c, sizeof c, "%s/a.c", g_dir);
+    /* the same file under two names: refused, nothing written */
+    snprintf(cmd, sizeof cmd, "%%s/nbexport " CHAMP " -o %s --header %s/./a.c", c, g_dir);
+    expect(1, "are the same file", cmd, "");
+    ck_assert_int_ne(stat(c, &st), 0);
+    /* a champion's morphology gives the default scales without --morph */
+    snprintf(cmd, sizeof cmd, "%%s/nbexport " CHAMP " -o %s%%s", c);
+    expect(0, "default scales of male-p50", cmd, "");
+    snprintf(h, sizeof h, "%s/a.h", g_dir);
+    {
+        FILE *f = fopen(h, "r");
+        char line[512];
+        int found = 0;
+        ck_assert_ptr_nonnull(f);
+        while (fgets(line, sizeof line, f))
+            if (strstr(line, "nbc_default_scales")) found = 1;
+        fclose(f);
+        ck_assert_int_eq(found, 1);
+    }
+    expect(0, "usage: nbexport", "%s/nbexport %s", "--help");
+}
+END_TEST
+
+START_TEST(test_evolve_defaults)
+{
+    char cmd[4096];
+    /* started outside the tree, without NB_DATA: the tree's data/configs/paper.json is found */
+    snprintf(cmd, sizeof cmd, "cd %s && env -u NB_DATA %%s/evolve --pop 8 --gens 1 --trial-seconds 0.1 --threads 0 --out run%%s",
+             g_dir);
+    expect(0, "population 8", cmd, "");
+    /* a run already at its --gens: says so */
+    snprintf(cmd, sizeof cmd, "cd %s && env -u NB_DATA %%s/evolve --resume --gens 1 --out run%%s", g_dir);
+    expect(0, "is at generation 1 already", cmd, "");
+    /* NB_DATA pointing nowhere: the default config's path and what to do, once */
+    snprintf(cmd, sizeof cmd, "cd %s && NB_DATA=/nonexistent %%s/evolve --gens 1 --out run2%%s", g_dir);
+    expect(2, "/nonexistent/configs/paper.json: cannot open", cmd, "");
+    expect(2, "evolve: --threads expects a whole number in [0, 64], not '-1'", "%s/evolve --threads %s", "-1");
+}
+END_TEST
+
+START_TEST(test_config_sections)
+{
+    /* a config document with a "trial" section and the NEAT fields at its top level (no "neat") */
+    char path[512], cmd[4096];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/flat.json", g_dir);
+    f = fopen(path, "w");
+    ck_assert_ptr_nonnull(f);
+    fputs("{\"schema\":\"neatbiped.config\",\"version\":1,\"about\":\"flat\",\"pop_size\":8,"
+          "\"num_inputs\":11,\"num_outputs\":4,\"trial\":{\"duration_s\":0.1}}", f);
+    fclose(f);
+    {
+        char *out = NULL;
+        snprintf(cmd, sizeof cmd, "%s/evolve --config %s --gens 1 --out %s/flat", g_bin, path, g_dir);
+        ck_assert_int_eq(run(&out, "%s", cmd), 0);
+        ck_assert_msg(strstr(out, "population 8, seed 1,") && strstr(out, "trial 0.1 s"), "%s", out);
+        free(out);
+    }
+    /* beside such sections, an unknown top-level field is still an error */
+    f = fopen(path, "w");
+    ck_assert_ptr_nonnull(f);
+    fputs("{\"schema\":\"neatbiped.config\",\"version\":1,\"pop_size\":8,\"num_inputs\":11,\"num_outputs\":4,"
+          "\"trial\":{},\"pop_sise\":9}", f);
+    fclose(f);
+    snprintf(cmd, sizeof cmd, "%%s/evolve --config %s --gens 1 --out %s/flat2%%s", path, g_dir);
+    expect(2, "unknown field \"pop_sise\"", cmd, "");
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("cli");
+    TCase *tc = tcase_create("programs");
+    SRunner *sr;
+    int nf;
+    tcase_add_checked_fixture(tc, setup, teardown);
+    tcase_set_timeout(tc, 300);
+    tcase_add_test(tc, test_xor_usage);
+    tcase_add_test(tc, test_xor_pop_and_unsolved);
+    tcase_add_test(tc, test_replay_usage);
+    tcase_add_test(tc, test_stand_embed_usage);
+    tcase_add_test(tc, test_nbexport);
+    tcase_add_test(tc, test_evolve_defaults);
+    tcase_add_test(tc, test_config_sections);
+    suite_add_tcase(s, tc);
+    sr = srunner_create(s);
+    srunner_run_all(sr, CK_NORMAL);
+    nf = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return nf ? 1 : 0;
+}
