@@ -35,6 +35,7 @@
 #include "neatbiped/neatbiped.h"
 #include "neatbiped/export.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -229,6 +230,16 @@ static int nbs_need_len(const char *what, int n, int want)
 {
     if (n == want) return 0;
     return nbs_fail(NB_ERR_INVALID_ARG, "%s: %d values given, %d needed", what, n, want);
+}
+
+/* Inputs of a network step must be finite: NaN or infinity would spread through every neuron it
+ * reaches and stay in the recurrent state. */
+static int nbs_need_finite(const char *what, const double *v, int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (!isfinite(v[i])) return nbs_fail(NB_ERR_INVALID_ARG, "%s: input %d is %g (inputs must be finite)", what, i, v[i]);
+    return 0;
 }
 
 static const char *nbs_sensor_names[NB_SENSOR_COUNT] = {
@@ -531,6 +542,12 @@ void raise_status(int status, const char *message)
         nb_trial_config tmp = *$self;
         if (!nbs_check(nb_trial_config_from_json(json, &tmp, NBS_MSG))) *$self = tmp;
     }
+    /// Replaces every field with the trial settings a champion or checkpoint document recorded
+    /// (its "trial" member; fields added after the file was written read as what it ran with).
+    void update_recorded_json(const char *json) {
+        nb_trial_config tmp = *$self;
+        if (!nbs_check(nb_trial_config_from_recorded_json(json, &tmp, NBS_MSG))) *$self = tmp;
+    }
     %newobject x_to_json;
     /// The "trial" member as a JSON object.
     char *x_to_json() {
@@ -558,6 +575,8 @@ void raise_status(int status, const char *message)
 }
 
 /* ------------------------------------------------------------------ Genome */
+/// A NEAT genome: neurons and connections with historical markers. Owned (from_json, load, minimal,
+/// clone) or a view of a Population's individual (pop[i]), which turns stale once the Population advances.
 struct nb_swig_genome {};
 %extend nb_swig_genome {
     %newobject minimal;
@@ -740,6 +759,8 @@ struct nb_swig_genome {};
 }
 
 /* ------------------------------------------------------------------ Population */
+/// A NEAT population driven without callbacks: evaluate genome i, set_fitness(i, f), advance().
+/// Same config and seed give a bit-identical run; save/load checkpoint it.
 struct nb_swig_pop {};
 %extend nb_swig_pop {
     /// Generation 0 of a run; same cfg and seed give the same run bit for bit.
@@ -906,7 +927,10 @@ struct nb_swig_pop {};
 }
 
 /* ------------------------------------------------------------------ Network */
+/// A genome compiled into an immutable recurrent network (sigmoid neurons, one synchronous update
+/// per step); its activations live in a NetworkState.
 struct nb_net {};
+/// The activations of one Network: step(inputs) advances it one synchronous cycle.
 struct nb_swig_nstate {};
 %extend nb_net {
     /// Compiles a genome into an immutable network (shareable between threads).
@@ -969,6 +993,7 @@ struct nb_swig_nstate {};
         int i;
         if (nbs_need_len("NetworkState.step inputs", DIM1, nb_net_num_inputs($self->net))) return;
         if (nbs_need_len("NetworkState.step outputs", DIM2, nb_net_num_outputs($self->net))) return;
+        if (nbs_need_finite("NetworkState.step", IN_ARRAY1, DIM1)) return;
         nb_net_step($self->st, IN_ARRAY1);
         o = nb_net_outputs($self->st);
         for (i = 0; i < DIM2; i++) ARGOUT_ARRAY1[i] = o[i];
@@ -980,6 +1005,7 @@ struct nb_swig_nstate {};
         if (nbs_need_len("NetworkState.run inputs", DIM1, nb_net_num_inputs($self->net))) return;
         if (nbs_need_len("NetworkState.run outputs", DIM2, nb_net_num_outputs($self->net))) return;
         if (cycles < 0) { nbs_fail(NB_ERR_INVALID_ARG, "NetworkState.run: cycles = %d must be >= 0", cycles); return; }
+        if (nbs_need_finite("NetworkState.run", IN_ARRAY1, DIM1)) return;
         for (i = 0; i < cycles; i++) nb_net_step($self->st, IN_ARRAY1);
         o = nb_net_outputs($self->st);
         for (i = 0; i < DIM2; i++) ARGOUT_ARRAY1[i] = o[i];
@@ -1003,6 +1029,8 @@ struct nb_swig_nstate {};
 /* ------------------------------------------------------------------ Biped */
 %apply double ARGOUT_ARRAY1[ANY] { double pos[3], double quat[4], double vel[3] };
 %apply int *OUTPUT { int *right, int *left };
+/// The simulated 8-segment, 15-DoF biped (Bullet): set_targets, step, sensors. Owned, or a
+/// read-only view of a Trial's body.
 struct nb_swig_biped {};
 %extend nb_swig_biped {
     /// A fresh world with the biped standing, feet together, at time 0; cfg None = defaults.
@@ -1146,7 +1174,10 @@ struct nb_swig_biped {};
 }
 
 /* ------------------------------------------------------------------ Controller */
+/// The paper's bilateral controller: two mirrored copies of one genome's network, reading the
+/// body's sensors and writing the seven joint targets.
 struct nb_controller {};
+/// The run-time state of a Controller (both networks' activations and the sensor scales).
 struct nb_swig_cstate {};
 %extend nb_controller {
     /// The bilateral controller of a genome with 11 inputs and 4 outputs.
@@ -1210,6 +1241,8 @@ void controller_inputs(const nb_controller_scales *scales, const double *IN_ARRA
 
 /* ------------------------------------------------------------------ Trial */
 %newobject run_trial;
+/// One walking trial: a fresh biped driven by a genome's controller, ticked every control period
+/// until time is up, the body falls, or the simulation turns unstable.
 struct nb_swig_trial {};
 %extend nb_swig_trial {
     /// A trial ready to run: a fresh biped and the genome's controller; cfg None = defaults.
@@ -1388,6 +1421,7 @@ char *motif_class_svg(int size, int id, const char *caption = NULL);
 }
 
 %apply long *OUTPUT { long *accepted };
+/// A directed graph for motif analysis (from a genome, or built edge by edge).
 struct nb_swig_digraph {};
 %extend nb_swig_digraph {
     /// Graph on num_nodes nodes with the edges edges[2i] -> edges[2i+1] (self-loops and repeats dropped).
@@ -1492,6 +1526,8 @@ struct nb_swig_digraph {};
     }
 }
 
+/// A motif census with its significance: for each motif, the real count, the random networks'
+/// mean and standard deviation, the z-score and the p-value.
 struct nb_motif_result {};
 %extend nb_motif_result {
     ~nb_motif_result() { NBS_LIVE_DEC(); nb_motif_result_destroy($self); }

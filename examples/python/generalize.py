@@ -7,7 +7,6 @@ off, on bodies whose height percentile sweeps 5..95 (weight and breadth held at 
 Prints one line per body (height, distance, duration, how it ended) and, with --out, plots the
 distance against height beside the distance on the body the genome evolved for."""
 import argparse
-import json
 
 import neatbiped as nb
 
@@ -21,16 +20,10 @@ def main():
     ap.add_argument("--hold", type=float, default=50.0, help="weight and breadth percentile")
     ap.add_argument("--out", default=None, help="PNG of distance against height")
     a = ap.parse_args()
-    genome = nb.Genome.load(a.genome)
-    tcfg = nb.TrialConfig()
-    own = None
-    with open(a.genome) as f:
-        doc = json.load(f)
-    if "trial" in doc:                       # the champion's own trial settings
-        tcfg.update_json(json.dumps({"trial": doc["trial"]}))
-    morph = doc.get("provenance", {}).get("morph")
-    if morph:
-        own = nb.Morphology.from_name(morph)
+    champ = nb.load_champion(a.genome)       # the champion's own trial settings and body
+    genome, own = champ.genome, champ.morph
+    tcfg = champ.trial if champ.trial is not None else nb.TrialConfig()
+    morph = own.name if own is not None else None
     sex = a.sex or ("male" if morph and morph.startswith("male") else "female")
     rows = []
     p = 5.0

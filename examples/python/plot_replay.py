@@ -2,9 +2,11 @@
 """Plot a replay with matplotlib (Agg backend, saved as a PNG): joint angles, controller targets,
 foot contacts and the body's path, recorded at every control tick of one trial.
 
-    python3 examples/python/plot_replay.py GENOME.json [--morph female-p50] [--harness 0]
+    python3 examples/python/plot_replay.py GENOME.json [--morph NAME] [--harness 0]
                                            [--seconds 15] [--out replay.png]
 
+A champion file's own morphology and trial settings are the defaults (as for build/bin/replay), so
+the plot shows the trial that was measured; otherwise female-p50 and the library's defaults.
 Without GENOME a minimal genome is used (it falls quickly, but the plot shows every channel)."""
 import argparse
 
@@ -17,8 +19,8 @@ import numpy as np  # noqa: E402
 import neatbiped as nb  # noqa: E402
 
 
-def record(genome, morph, harness, seconds):
-    tc = nb.TrialConfig()
+def record(genome, morph, harness, seconds, tc=None):
+    tc = tc if tc is not None else nb.TrialConfig()
     if seconds:
         tc.duration_s = seconds
     trial = nb.Trial(genome, morph, tc, harness)
@@ -44,17 +46,21 @@ def record(genome, morph, harness, seconds):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("genome", nargs="?")
-    ap.add_argument("--morph", default="female-p50")
+    ap.add_argument("--morph", default=None, help="default: the champion's own, else female-p50")
     ap.add_argument("--harness", type=float, default=0.0)
     ap.add_argument("--seconds", type=float, default=0.0)
     ap.add_argument("--out", default="replay.png")
     a = ap.parse_args()
 
+    morph, tc = None, None
     if a.genome:
-        genome = nb.Genome.load(a.genome)
+        champ = nb.load_champion(a.genome)
+        genome, morph, tc = champ.genome, champ.morph, champ.trial
     else:
         genome = nb.Genome.minimal(nb.NeatConfig(nb.NB_CONTROLLER_NUM_INPUTS, nb.NB_CONTROLLER_NUM_OUTPUTS), 1)
-    d = record(genome, nb.Morphology.from_name(a.morph), a.harness, a.seconds)
+    if a.morph or morph is None:
+        morph = nb.Morphology.from_name(a.morph or "female-p50")
+    d = record(genome, morph, a.harness, a.seconds, tc)
     r = d["result"]
 
     fig, ax = plt.subplots(4, 1, figsize=(9, 11), sharex=False)
@@ -78,7 +84,7 @@ def main():
     ax[3].set_ylabel("y (m)")
     ax[3].axis("equal")
     ax[3].legend(loc="upper right", fontsize=8)
-    fig.suptitle("%s on %s: %.2f m in %.2f s (%s)" % (a.genome or "minimal genome", a.morph, r.distance_m,
+    fig.suptitle("%s on %s: %.2f m in %.2f s (%s)" % (a.genome or "minimal genome", morph.name, r.distance_m,
                                                       r.duration_s, r.termination_str))
     fig.tight_layout()
     fig.savefig(a.out, dpi=100)

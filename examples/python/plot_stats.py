@@ -17,8 +17,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def read(folder):
-    with open(os.path.join(folder, "stats.csv"), newline="") as f:
-        rows = list(csv.DictReader(f))
+    path = os.path.join(folder, "stats.csv")
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        raise SystemExit("plot_stats: cannot read %s: %s (give an evolve output folder)" % (path, e.strerror))
     if not rows:
         raise SystemExit("%s/stats.csv has no generations yet" % folder)
     return {k: [float(r[k]) for r in rows] for k in rows[0]}

@@ -3,7 +3,7 @@ after Allen & Faloutsos, "Complex Networks of Simple Neurons for Bipedal Locomot
 
 Classes: Genome, NeatConfig, Population, Network, NetworkState, Morphology, BodySpec, BipedConfig,
 Biped, Controller, ControllerScales, ControllerState, TrialConfig, Trial, TrialResult; network motif
-analysis: Digraph, MotifConfig, MotifClass, MotifResult, MotifStat; functions run_trial,
+analysis: Digraph, MotifConfig, MotifClass, MotifResult, MotifStat; functions run_trial, load_champion,
 controller_inputs, harness_strength, motif_analyze, motif_pool, motif_class, motif_classes. Every C
 error status raises a subclass of NeatBipedError (see neatbiped._errors) whose text is the
 library's message.
@@ -28,7 +28,10 @@ StateError instead of racing (genome views of one Population may be evaluated on
 once, and set_fitness may be called concurrently for distinct individuals)."""
 
 import collections as _collections
+import difflib as _difflib
+import inspect as _inspect
 import json as _json
+import types as _types
 
 import numpy as _np
 
@@ -128,6 +131,56 @@ def _trial_from_json(cls, text):
 
 
 TrialConfig.from_json = classmethod(_trial_from_json)
+
+
+def _trial_from_recorded(cls, text):
+    """The trial settings a champion or checkpoint document recorded (its "trial" member): every field
+    comes from the document, never from today's defaults (fields added after the file was written
+    read as what it ran with), so a replay repeats the measured trial."""
+    c = cls()
+    c.update_recorded_json(text)
+    return c
+
+
+TrialConfig.from_recorded = classmethod(_trial_from_recorded)
+
+_DISTANCE_OF = {"hindmost_foot_and_com": _core.NB_DISTANCE_FOOT_AND_COM, "hindmost_foot": _core.NB_DISTANCE_HINDMOST_FOOT}
+_dof_prop = TrialConfig.distance_of
+
+
+def _dof_set(self, v):
+    if isinstance(v, str):
+        if v not in _DISTANCE_OF:
+            raise InvalidArgError("TrialConfig.distance_of: %r (expected %s)" % (v, " or ".join(map(repr, _DISTANCE_OF))))
+        v = _DISTANCE_OF[v]
+    _dof_prop.fset(self, v)
+
+
+TrialConfig.distance_of = property(_dof_prop.fget, _dof_set,
+                                   doc="NB_DISTANCE_FOOT_AND_COM (or 'hindmost_foot_and_com': the hindmost foot's "
+                                       "travel, capped by the CoM's) or NB_DISTANCE_HINDMOST_FOOT ('hindmost_foot')")
+TrialConfig.as_dict = lambda self: _json.loads(self.to_json())
+TrialConfig.as_dict.__doc__ = "The settings as the JSON \"trial\" member has them (names, not enum numbers)."
+
+Champion = _collections.namedtuple("Champion", "genome morph trial provenance result")
+Champion.__doc__ = """A champion file: genome (Genome), morph (the Morphology it was evolved for, or None), trial
+(the TrialConfig it was measured with, or None), provenance and result (dicts, as recorded)."""
+
+
+def load_champion(path):
+    """Reads a champion file written by evolve (a plain genome file gives morph and trial None), so
+    that ``run_trial(c.genome, c.morph, c.trial)`` repeats the recorded trial."""
+    text = read_file(path)
+    try:
+        doc = _json.loads(text)
+    except ValueError as e:
+        raise ParseError("%s: malformed JSON (%s)" % (path, e)) from None
+    genome = Genome.from_json(text)
+    prov = doc.get("provenance") if isinstance(doc.get("provenance"), dict) else {}
+    morph = Morphology.from_name(prov["morph"]) if isinstance(prov.get("morph"), str) else None
+    trial = TrialConfig.from_recorded(text) if "trial" in doc else None
+    result = doc.get("result") if isinstance(doc.get("result"), dict) else {}
+    return Champion(genome, morph, trial, prov, result)
 
 # ------------------------------------------------------------------ Genome
 
@@ -635,6 +688,91 @@ def motif_pool(results):
     every result; mean, sd, z and p are those of the sums. The GIL is released."""
     return _motif_pool(tuple(results))
 
+# ------------------------------------------------------------------ value classes: no new attributes
+
+ConnInfo.from_ = property(lambda self: self._from, doc='source neuron marker (the JSON\'s "from")')
+
+
+def _closed(cls):
+    """Setting an attribute that is not a field raises AttributeError (naming the nearest field), so
+    that a misspelt field (``cfg.duraton_s = 5``) cannot pass silently."""
+    def __setattr__(self, name, value):
+        if name == "thisown":
+            self.this.own(value)
+        elif name in ("this", "_parent") or isinstance(getattr(type(self), name, None), property):
+            object.__setattr__(self, name, value)
+        else:
+            fields = [k for k in dir(type(self)) if isinstance(getattr(type(self), k, None), property)
+                      and not k.startswith("_") and k != "thisown"]
+            near = _difflib.get_close_matches(name, fields, 1)
+            raise AttributeError("%s has no field %r%s" % (type(self).__name__, name,
+                                                           " (did you mean %r?)" % near[0] if near else ""))
+    cls.__setattr__ = __setattr__
+
+
+for _cls in (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedConfig, ControllerScales, TrialConfig,
+             TrialResult, MotifConfig):
+    _closed(_cls)
+del _cls
+
+# ------------------------------------------------------------------ signatures of the wrapped functions
+
+try:
+    from ._signatures import SIGNATURES as _SIGNATURES   # written by setup.py from SWIG's autodoc
+except ImportError:
+    _SIGNATURES = {}
+
+
+class _CDefault:
+    """A default value as the C declaration gives it (shown by help(); never called with)."""
+    def __init__(self, text):
+        self.text = text
+
+    def __repr__(self):
+        return self.text
+
+
+def _c_params(sig):
+    inner = sig[sig.index("(") + 1:sig.rindex(")")]
+    parts, depth, cur = [], 0, ""
+    for ch in inner:
+        depth += ch in "(<[" and 1 or (ch in ")>]" and -1 or 0)
+        if ch == "," and depth == 0:
+            parts.append(cur)
+            cur = ""
+        else:
+            cur += ch
+    parts.append(cur)
+    params = []
+    for p in (x.strip() for x in parts):
+        if not p:
+            continue
+        decl, _, default = p.partition("=")
+        name = decl.split()[-1].lstrip("*&")
+        extra = {"default": _CDefault(default.strip())} if default else {}
+        params.append(_inspect.Parameter(name, _inspect.Parameter.POSITIONAL_OR_KEYWORD, **extra))
+    return params
+
+
+def _apply_signatures():
+    """Each SWIG proxy (which takes *args, **kwargs) gets its C parameter names: the signature line
+    first in its docstring, and __signature__ for help() and inspect."""
+    for key, sig in _SIGNATURES.items():
+        owner, _, name = key.rpartition(".")
+        f = vars(getattr(_core, owner)).get(name) if owner and hasattr(_core, owner) else vars(_core).get(name)
+        if not isinstance(f, _types.FunctionType) or f.__module__ != _core.__name__:
+            continue                                   # replaced in this package: it has its own
+        doc = f.__doc__ or ""
+        if not doc.lstrip().startswith(name + "("):
+            f.__doc__ = sig + "\n\n" + doc.strip()
+        try:
+            f.__signature__ = _inspect.Signature(_c_params(sig))
+        except (ValueError, IndexError):
+            pass
+
+
+_apply_signatures()
+
 __all__ = [
     "NeatBipedError", "InvalidArgError", "NoMemError", "IOFailedError", "ParseError", "SchemaError", "VersionError",
     "NotFoundError", "StateError", "UnstableError", "BufferError_", "InternalError",
@@ -644,6 +782,6 @@ __all__ = [
     "motif_pool", "motif_class", "motif_classes", "motif_class_dot", "motif_class_svg", "motif_num_classes",
     "motif_num_motifs", "motif_class_of_code", "motif_class_of_igraph", "motif_containment",
     "status_str", "version", "harness_strength", "termination_str", "distance_of_str", "dof_name", "segment_name",
-    "sensor_name", "live_objects", "raise_status", "read_file", "write_file_atomic", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
+    "sensor_name", "live_objects", "raise_status", "read_file", "Champion", "load_champion", "write_file_atomic", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",
 ]
