@@ -130,7 +130,7 @@ NB_API nb_status nb_biped_step(nb_biped *b, char *msg, size_t msg_size);
 /// The paper's sensors.
 typedef struct nb_biped_sensors {
     double joint[NB_CTRL_COUNT];     ///< controlled joint angles scaled to [-1, 1] over their ranges
-    double contact[2];               ///< [0] right, [1] left foot: -1 in contact, +1 not
+    double contact[2];               ///< [0] right, [1] left foot: -1 in contact, +1 not (see nb_biped_contacts)
     double foot_offset[2][2];        ///< [side][x, y]: foot CoM minus body CoM on the ground plane, m
     double waist_height;             ///< waist CoM height, m
     double com_vel[2];               ///< body CoM velocity on the ground plane (x, y), m/s
@@ -147,6 +147,9 @@ NB_API nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double p
 /// Body CoM position and velocity, world frame.
 NB_API nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3]);
 /// Foot contact as seen by the last step: out[0] right, out[1] left, 1 if touching the ground.
+/// A new biped stands with its soles 1 mm above the ground (nothing starts interpenetrating) and
+/// settles onto it in the first two physics steps: until then, at t = 0 and after step 1, both feet
+/// read "not in contact". A trial's first control tick (t = 0) therefore sees both contacts at +1.
 NB_API nb_status nb_biped_contacts(const nb_biped *b, int out[2]);
 /// Every segment touching the ground after the last step: bit s (1u << nb_segment) set if segment
 /// s does (the feet's bits are nb_biped_contacts). 0 before the first step, or if b is NULL.
