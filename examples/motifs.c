@@ -274,7 +274,8 @@ int main(int argc, char **argv)
             st = nb_motif_analyze(graphs[i], &c, &res[i], msg, sizeof msg);
         }
         if (st != NB_OK) {
-            fprintf(stderr, "motifs: %s: %s (%s)\n", files[i], msg, nb_status_str(st));
+            if (strstr(msg, files[i])) fprintf(stderr, "motifs: %s\n", msg);   /* the message names the file */
+            else fprintf(stderr, "motifs: %s: %s\n", files[i], msg);
             rc = 1; goto done;
         }
     }

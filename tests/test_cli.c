@@ -121,6 +121,27 @@ START_TEST(test_replay_usage)
 }
 END_TEST
 
+/* A file that cannot be opened is named once by every program that reads one. */
+START_TEST(test_missing_file_named_once)
+{
+    static const char *const progs[] = {"motifs %s", "replay %s", "nbexport %s -o /tmp/nb_cli_unused.c", "embed_loop %s",
+                                        "evolve --config %s --gens 1 --out /tmp/nb_cli_unused"};
+    size_t k;
+    for (k = 0; k < sizeof progs / sizeof progs[0]; k++) {
+        char fmt[256], cmd[2048], *out = NULL, *at;
+        int st;
+        snprintf(fmt, sizeof fmt, "%%s/%s", progs[k]);
+        snprintf(cmd, sizeof cmd, fmt, g_bin, "/nonexistent-nb.json");
+        st = run(&out, "%s", cmd);
+        at = strstr(out, "/nonexistent-nb.json: cannot open");
+        ck_assert_msg(st == 1 || st == 2, "%s: status %d", cmd, st);
+        ck_assert_msg(at && !strstr(at + 1, "/nonexistent-nb.json"), "%s:\n%s", cmd, out);
+        ck_assert_msg(strstr(out, "/nonexistent-nb.json") == at, "%s names the file twice:\n%s", cmd, out);
+        free(out);
+    }
+}
+END_TEST
+
 START_TEST(test_stand_embed_usage)
 {
     expect(0, "usage: stand [MORPH]", "%s/stand %s", "--help");
@@ -219,6 +240,7 @@ int main(void)
     tcase_add_test(tc, test_xor_pop_and_unsolved);
     tcase_add_test(tc, test_replay_usage);
     tcase_add_test(tc, test_stand_embed_usage);
+    tcase_add_test(tc, test_missing_file_named_once);
     tcase_add_test(tc, test_nbexport);
     tcase_add_test(tc, test_evolve_defaults);
     tcase_add_test(tc, test_config_sections);
