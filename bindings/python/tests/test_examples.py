@@ -136,3 +136,12 @@ def test_gait_report(tmp_path, replay_bin):
                                   text=True).stdout)["distance_m"]
     assert min(rep["feet"]["r"]["travel_m"], rep["feet"]["l"]["travel_m"]) >= d - 0.1
     assert rep["waist_z_m"][0] > 0.9 * rep["waist_z_m"][1]   # upright all the way
+
+
+def test_farm_example_matches_one_process(tmp_path):
+    """Trials in 2 worker processes, genomes sent as JSON in a shuffled order: the same population
+    as a one-process run, byte for byte."""
+    out = run([os.path.join(EX, "farm_evolve.py"), "--workers", "2", "--pop", "12", "--gens", "3", "--seconds", "0.5",
+               "--check", "--out", "farm"], tmp_path)
+    assert "one-process run: bit-identical checkpoint" in out
+    assert nb.Genome.load(str(tmp_path / "farm" / "champion.json")).num_inputs == 11
