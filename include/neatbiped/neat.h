@@ -15,13 +15,15 @@
 extern "C" {
 #endif
 
+/// Most connections a minimal genome may have (both biases and every input to every output).
+#define NB_MAX_MINIMAL_CONNS 10000000
+
 /// Every number of the algorithm. nb_neat_config_default() fills in the paper's values
 /// (population 512, k = 1, ~10 species, 20 % new-species bonus, ...). Plain data: copy freely.
 typedef struct nb_neat_config {
     int    pop_size;               ///< individuals per generation (paper: 512)
-    int    num_inputs;             ///< sensor inputs, not counting the two bias neurons
-    int    num_outputs;            ///< output neurons
-    /* helper-owned: the remaining fields are defined in lib/neat and documented there */
+    int    num_inputs;             ///< sensor inputs, not counting the two bias neurons (0..100000)
+    int    num_outputs;            ///< output neurons (1..; (2 + num_inputs) x num_outputs <= NB_MAX_MINIMAL_CONNS)
     double init_weight_range;      ///< initial weights ~ U(-r, r)
     double weight_mutate_prob;     ///< chance that a child's weights are mutated
     double weight_perturb_sigma;   ///< N(0, sigma^2) perturbation; paper sigma^2 = 0.1
@@ -58,6 +60,8 @@ NB_API nb_status nb_neat_config_validate(const nb_neat_config *cfg, char *msg, s
 
 /* ---------------------------------------------------------------- genome */
 
+/// A genome: neurons and connections, each gene with its historical marker and birth generation.
+/// Opaque; create/clone return one the caller owns (nb_genome_destroy).
 typedef struct nb_genome nb_genome;
 
 /// Kind of a neuron gene.
@@ -66,39 +70,40 @@ typedef enum nb_node_kind { NB_NODE_BIAS = 0, NB_NODE_INPUT, NB_NODE_OUTPUT, NB_
 /// Read-only view of one neuron gene.
 typedef struct nb_node_info {
     uint32_t     marker;    ///< historical marker (unique id of the gene's origin)
-    nb_node_kind kind;
+    nb_node_kind kind;      ///< bias, input, output or hidden
     int          born;      ///< generation in which the gene appeared
 } nb_node_info;
 
 /// Read-only view of one connection gene. from/to are node indices (0 .. num_nodes-1).
 typedef struct nb_conn_info {
-    uint32_t marker;
-    int      from, to;
-    double   weight;
-    int      born;
+    uint32_t marker;        ///< historical marker: the same structural innovation has the same marker
+    int      from, to;      ///< source and target node indices
+    double   weight;        ///< connection weight
+    int      born;          ///< generation in which the gene appeared
 } nb_conn_info;
 
 /// A minimal genome: the biases and inputs each connected to every output with weights ~U(-r, r)
 /// drawn from seed. Caller owns *out.
 NB_API nb_status nb_genome_create_minimal(const nb_neat_config *cfg, uint64_t seed, nb_genome **out,
                                           char *msg, size_t msg_size);
-/// Deep copy; caller owns *out.
+/// Deep copy; caller owns *out. NB_ERR_INVALID_ARG for NULL arguments, NB_ERR_NOMEM.
 NB_API nb_status nb_genome_clone(const nb_genome *g, nb_genome **out);
 /// NULL-safe.
 NB_API void nb_genome_destroy(nb_genome *g);
-NB_API int nb_genome_num_inputs(const nb_genome *g);   ///< sensor inputs (biases excluded)
-NB_API int nb_genome_num_outputs(const nb_genome *g);
-NB_API int nb_genome_num_nodes(const nb_genome *g);    ///< all neurons, biases included
-NB_API int nb_genome_num_conns(const nb_genome *g);
+NB_API int nb_genome_num_inputs(const nb_genome *g);   ///< sensor inputs (biases excluded); 0 if g is NULL
+NB_API int nb_genome_num_outputs(const nb_genome *g);  ///< output neurons; 0 if g is NULL
+NB_API int nb_genome_num_nodes(const nb_genome *g);    ///< all neurons, biases included; 0 if g is NULL
+NB_API int nb_genome_num_conns(const nb_genome *g);    ///< connection genes; 0 if g is NULL
 /// Node i (0 <= i < num_nodes). Returns NB_ERR_INVALID_ARG out of range.
 NB_API nb_status nb_genome_node(const nb_genome *g, int i, nb_node_info *out);
 /// Connection i (0 <= i < num_conns), in marker order.
 NB_API nb_status nb_genome_conn(const nb_genome *g, int i, nb_conn_info *out);
-/// Compatibility distance delta = G/N^k + c*W under cfg's c and k.
+/// Compatibility distance delta = G/N^k + c*W under cfg's c and k; NaN if an argument is NULL.
 NB_API double nb_genome_distance(const nb_genome *a, const nb_genome *b, const nb_neat_config *cfg);
 
 /* ---------------------------------------------------------------- population */
 
+/// A population: the current generation, its species, the innovation records and the RNG.
 typedef struct nb_pop nb_pop;
 
 /// Generation 0: pop_size mutated copies of the minimal genome. Same cfg + seed -> same run,
@@ -106,8 +111,8 @@ typedef struct nb_pop nb_pop;
 NB_API nb_status nb_pop_create(const nb_neat_config *cfg, uint64_t seed, nb_pop **out, char *msg, size_t msg_size);
 /// NULL-safe.
 NB_API void nb_pop_destroy(nb_pop *p);
-NB_API int nb_pop_size(const nb_pop *p);
-NB_API int nb_pop_generation(const nb_pop *p);
+NB_API int nb_pop_size(const nb_pop *p);        ///< individuals per generation; 0 if p is NULL
+NB_API int nb_pop_generation(const nb_pop *p);  ///< the current generation (0 first); 0 if p is NULL
 /// Borrowed pointer to individual i of the current generation; valid until nb_pop_advance/destroy.
 NB_API const nb_genome *nb_pop_genome(const nb_pop *p, int i);
 /// Reports the fitness (finite, >= 0) of individual i. May be called from any thread for distinct i.
@@ -121,14 +126,16 @@ NB_API const nb_genome *nb_pop_best(const nb_pop *p, double *fitness);
 /// Statistics of the generation last evaluated (valid after an advance).
 typedef struct nb_pop_stats {
     int    generation;       ///< the generation these numbers describe
-    double best_fitness, mean_fitness;
-    int    num_species;
-    double compat_threshold;
-    double mean_nodes, mean_conns;
+    double best_fitness, mean_fitness;  ///< of the reported fitnesses (new-species bonus not included)
+    int    num_species;      ///< species after speciation
+    double compat_threshold; ///< the steered threshold that gave them
+    double mean_nodes, mean_conns;      ///< genome sizes, averaged over the generation
 } nb_pop_stats;
+/// Fills out; NB_ERR_STATE before the first nb_pop_advance.
 NB_API nb_status nb_pop_stats_get(const nb_pop *p, nb_pop_stats *out);
 /// Species id of individual i in the current generation (after speciation), or -1.
 NB_API int nb_pop_species_of(const nb_pop *p, int i);
+/// Borrowed: the config the population runs with (valid while p lives); NULL if p is NULL.
 NB_API const nb_neat_config *nb_pop_config(const nb_pop *p);
 /// Tells the population that the fitness function has changed (e.g. a fading support harness):
 /// every species forgets its record fitness and restarts its stagnation clock, so fitnesses that

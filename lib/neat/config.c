@@ -120,5 +120,10 @@ nb_status nb_neat_config_validate(const nb_neat_config *cfg, char *msg, size_t m
     if ((long)cfg->num_inputs + cfg->num_outputs + 2 > 200000)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "config: num_inputs + num_outputs = %ld too large",
                        (long)cfg->num_inputs + cfg->num_outputs);
+    /* the minimal genome connects both biases and every input to every output */
+    if ((2LL + cfg->num_inputs) * cfg->num_outputs > NB_MAX_MINIMAL_CONNS)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
+                       "config: (2 + num_inputs %d) x num_outputs %d = %lld connections in a minimal genome, more than %d",
+                       cfg->num_inputs, cfg->num_outputs, (2LL + cfg->num_inputs) * cfg->num_outputs, NB_MAX_MINIMAL_CONNS);
     return NB_OK;
 }

@@ -92,7 +92,7 @@ nb_status nb_genome_create_minimal(const nb_neat_config *cfg, uint64_t seed, nb_
     ni = cfg->num_inputs;
     no = cfg->num_outputs;
     nf = nb__num_fixed(ni, no);
-    g = nb__genome_new(ni, no, nf + 2, (2 + ni) * no + 4);
+    g = nb__genome_new(ni, no, nf + 2, (2 + ni) * no + 4); /* <= NB_MAX_MINIMAL_CONNS + 4: validated */
     if (!g)
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_genome_create_minimal: out of memory");
     for (i = 0; i < nf; i++) {
