@@ -70,9 +70,20 @@ START_TEST(test_inputs_mirrored)
     m.foot_offset[1][0] = s.foot_offset[0][0]; m.foot_offset[1][1] = -s.foot_offset[0][1];
     m.foot_offset[0][0] = s.foot_offset[1][0]; m.foot_offset[0][1] = -s.foot_offset[1][1];
     m.com_vel[1] = -s.com_vel[1];
-    nb_controller_inputs(&sc, &s, 0, inR);
-    nb_controller_inputs(&sc, &m, 1, inL);
+    ck_assert_int_eq(nb_controller_inputs(&sc, &s, 0, inR), NB_OK);
+    ck_assert_int_eq(nb_controller_inputs(&sc, &m, 1, inL), NB_OK);
     for (i = 0; i < NB_CONTROLLER_NUM_INPUTS; i++) ck_assert_double_eq(inR[i], inL[i]);
+    /* a side other than 0/1, or a NULL argument: refused, inputs untouched */
+    {
+        double keep[NB_CONTROLLER_NUM_INPUTS];
+        memcpy(keep, inL, sizeof keep);
+        ck_assert_int_eq(nb_controller_inputs(&sc, &s, 2, inL), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(&sc, &s, -1, inL), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(NULL, &s, 0, inL), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(&sc, NULL, 0, inL), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(&sc, &s, 0, NULL), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(memcmp(keep, inL, sizeof keep), 0);
+    }
     /* and the scaling is what the header says */
     ck_assert_double_eq_tol(inR[1], 0.93 / 0.95, 1e-15);
     ck_assert_double_eq_tol(inR[2], 0.7 / 1.45, 1e-15);
@@ -519,6 +530,15 @@ START_TEST(test_trial_config_json)
     ck_assert_ptr_nonnull(strstr(msg, "fall_fraction"));
     ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"harness_gens\":1.5}}", &c, msg, sizeof msg), NB_ERR_SCHEMA);
     ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"duration_s\":", &c, msg, sizeof msg), NB_ERR_PARSE);
+    ck_assert_ptr_nonnull(strstr(msg, "line 1 column"));
+    /* one object, and nothing after it; "trial" an object; no misspelt section */
+    ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"duration_s\":3}} trailing", &c, msg, sizeof msg), NB_ERR_PARSE);
+    ck_assert_int_eq(nb_trial_config_from_json("[1,2,3]", &c, msg, sizeof msg), NB_ERR_SCHEMA);
+    ck_assert_int_eq(nb_trial_config_from_json("42", &c, msg, sizeof msg), NB_ERR_SCHEMA);
+    ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":3}", &c, msg, sizeof msg), NB_ERR_SCHEMA);
+    ck_assert_int_eq(nb_trial_config_from_json("{\"Trial\":{\"duration_s\":-1}}", &c, msg, sizeof msg), NB_ERR_SCHEMA);
+    ck_assert_ptr_nonnull(strstr(msg, "'Trial'"));
+    ck_assert_double_eq(c.duration_s, 20);
     ck_assert_int_eq(c.distance_of, NB_DISTANCE_FOOT_AND_COM);
     ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"distance_of\":\"waist\"}}", &c, msg, sizeof msg),
                      NB_ERR_SCHEMA);

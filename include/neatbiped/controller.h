@@ -44,12 +44,19 @@ typedef struct nb_controller_scales {
 } nb_controller_scales;
 
 /// Scales for a morphology: standing waist height, v_d and leg length of the simulated body.
+/// Reads the embedded anthropometric tables, so it allocates (temporarily, freed on return), as
+/// every nb_morph_* call does: call it while loading, before the control loop.
 NB_API nb_status nb_controller_scales_for(const nb_morph *m, nb_controller_scales *out, char *msg, size_t msg_size);
 
+/// A compiled controller (immutable: one may serve many states and threads).
 typedef struct nb_controller nb_controller;
+/// The run-time state of one controller (both networks' activations and the scales). It holds
+/// pointers into its own memory: it cannot be copied or moved with memcpy; make a second one with
+/// nb_controller_state_init instead.
 typedef struct nb_controller_state nb_controller_state;
 
-/// Compiles a genome (11 inputs, 4 outputs) into a controller. The only call that allocates. Caller owns *out.
+/// Compiles a genome (11 inputs, 4 outputs) into a controller, allocating its memory (see
+/// nb_controller_create_into for none); the control loop itself never allocates. Caller owns *out.
 NB_API nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size);
 /// Bytes nb_controller_create_into needs for g (any alignment of the memory). Does not allocate.
 NB_API nb_status nb_controller_compiled_size(const nb_genome *g, size_t *bytes);
@@ -70,15 +77,16 @@ NB_API size_t nb_controller_state_size(const nb_controller *c);
 NB_API nb_status nb_controller_state_init(const nb_controller *c, const nb_controller_scales *scales,
                                           void *mem, size_t mem_size, nb_controller_state **out,
                                           char *msg, size_t msg_size);
-/// Both networks back to zero activations.
+/// Both networks back to zero activations. NULL-safe.
 NB_API void nb_controller_state_reset(nb_controller_state *st);
 /// One control tick: sensors in, 7 joint targets in [0, 1] out (nb_ctrl order). Refuses non-finite
 /// sensors with NB_ERR_INVALID_ARG (state unchanged). No allocation, no I/O, reentrant.
 NB_API nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors,
                                     double targets01[NB_CTRL_COUNT]);
 /// The 11 network inputs the given side (0 right, 1 left) would see for these sensors.
-NB_API void nb_controller_inputs(const nb_controller_scales *scales, const nb_biped_sensors *s, int side,
-                                 double inputs[NB_CONTROLLER_NUM_INPUTS]);
+/// NB_ERR_INVALID_ARG (inputs untouched) for a NULL argument or a side other than 0 or 1.
+NB_API nb_status nb_controller_inputs(const nb_controller_scales *scales, const nb_biped_sensors *s, int side,
+                                      double inputs[NB_CONTROLLER_NUM_INPUTS]);
 
 #ifdef __cplusplus
 }

@@ -44,9 +44,13 @@ typedef struct nb_trial_config {
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
+/// Fills cfg with the documented defaults (15 s trials, the paper's 0.07 s control period, ...).
 NB_API void nb_trial_config_default(nb_trial_config *cfg);
+/// Checks every field, biped settings included; the message names the field and its value.
 NB_API nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t msg_size);
-/// Reads the "trial" member of a config document (fields not given keep cfg's values).
+/// Reads the "trial" member of a config document (fields not given keep cfg's values). The text
+/// must be one JSON object; other members belong to other readers and are left alone (but not a
+/// misspelt "Trial"); a document without "trial" leaves cfg as it is. cfg is unchanged on error.
 NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
 /// As nb_trial_config_from_json, for settings that a program recorded with nb_trial_config_to_json
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
@@ -70,17 +74,19 @@ typedef enum nb_termination {
     NB_TERM_TOUCHED        ///< (fall_on_touch) a segment other than the feet touched the ground: a fall
                            ///< too (fitness of the previous step)
 } nb_termination;
-/// "running", "time", "fell", "unstable", "touched".
+/// "running", "time", "fell", "unstable", "touched"; "unknown" for another value.
 NB_API const char *nb_termination_str(nb_termination t);
 
+/// How a trial went (nb_trial_result_get, nb_trial_run). Plain data.
 typedef struct nb_trial_result {
     double fitness;           ///< k_d * max(distance, epsilon) (epsilon * k_d when unstable)
     double distance_m;        ///< forward travel d at the end (see nb_distance_of; after a fall: the step before it; 0 if unstable)
     double duration_s;        ///< simulated time when the trial ended
-    nb_termination termination;
+    nb_termination termination;  ///< why it ended (NB_TERM_RUNNING while it runs)
     int    ticks;             ///< controller updates performed
 } nb_trial_result;
 
+/// One trial in progress: its biped, the controller state and the distance so far (opaque).
 typedef struct nb_trial nb_trial;
 
 /// A trial ready to run: builds the biped and the controller state. Caller owns *out.

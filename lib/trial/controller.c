@@ -157,8 +157,8 @@ void nb_controller_state_reset(nb_controller_state *st)
     nb_net_state_reset(st->side[1]);
 }
 
-void nb_controller_inputs(const nb_controller_scales *sc, const nb_biped_sensors *s, int side,
-                          double in[NB_CONTROLLER_NUM_INPUTS])
+static void inputs_of(const nb_controller_scales *sc, const nb_biped_sensors *s, int side,
+                      double in[NB_CONTROLLER_NUM_INPUTS])
 {
     /* The left network sees the world mirrored in the sagittal plane: lateral (y) quantities and
      * the spine's transverse rotation change sign. Per-side joint angles are already mirrored by
@@ -179,6 +179,15 @@ void nb_controller_inputs(const nb_controller_scales *sc, const nb_biped_sensors
     in[10] = s->contact[other];
 }
 
+nb_status nb_controller_inputs(const nb_controller_scales *sc, const nb_biped_sensors *s, int side,
+                               double in[NB_CONTROLLER_NUM_INPUTS])
+{
+    if (!sc || !s || !in) return NB_ERR_INVALID_ARG;
+    if (side != 0 && side != 1) return NB_ERR_INVALID_ARG;
+    inputs_of(sc, s, side, in);
+    return NB_OK;
+}
+
 static int sensors_finite(const nb_biped_sensors *s)
 {
     const double *v = (const double *)s;
@@ -194,9 +203,9 @@ nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *se
     const double *oR, *oL;
     if (!st || !sensors || !t) return NB_ERR_INVALID_ARG;
     if (!sensors_finite(sensors)) return NB_ERR_INVALID_ARG;
-    nb_controller_inputs(&st->scales, sensors, 0, in);
+    inputs_of(&st->scales, sensors, 0, in);
     nb_net_step(st->side[0], in);
-    nb_controller_inputs(&st->scales, sensors, 1, in);
+    inputs_of(&st->scales, sensors, 1, in);
     nb_net_step(st->side[1], in);
     oR = nb_net_outputs(st->side[0]);
     oL = nb_net_outputs(st->side[1]);

@@ -98,6 +98,38 @@ static nb_status read_fields(const cJSON *obj, const char *where, nb_field *f, s
     return NB_OK;
 }
 
+static int nb__strcaseeq(const char *a, const char *b)
+{
+    for (; *a && *b; a++, b++) {
+        char x = *a >= 'A' && *a <= 'Z' ? (char)(*a - 'A' + 'a') : *a, y = *b >= 'A' && *b <= 'Z' ? (char)(*b - 'A' + 'a') : *b;
+        if (x != y) return 0;
+    }
+    return *a == *b;
+}
+
+/* The whole text must be one JSON object (nothing after it); a parse error gives its line and column. */
+static nb_status parse_doc(const char *json, cJSON **out, char *msg, size_t msg_size)
+{
+    const char *end = NULL;
+    cJSON *doc = cJSON_ParseWithOpts(json, &end, 1);
+    *out = NULL;
+    if (!doc) {
+        long line = 1, col = 1;
+        const char *p;
+        for (p = json; end && p < end && *p; p++) {
+            if (*p == '\n') { line++; col = 1; }
+            else col++;
+        }
+        return nb_fail(msg, msg_size, NB_ERR_PARSE, "trial config: malformed JSON at line %ld column %ld", line, col);
+    }
+    if (!cJSON_IsObject(doc)) {
+        cJSON_Delete(doc);
+        return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial config: the document must be a JSON object");
+    }
+    *out = doc;
+    return NB_OK;
+}
+
 nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size)
 {
     cJSON *doc;
@@ -105,11 +137,18 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
     nb_trial_config tmp;
     nb_status s = NB_OK;
     if (!json || !cfg) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_from_json: NULL argument");
-    doc = cJSON_Parse(json);
-    if (!doc) return nb_fail(msg, msg_size, NB_ERR_PARSE, "trial config: malformed JSON");
+    if ((s = parse_doc(json, &doc, msg, msg_size)) != NB_OK) return s;
     tmp = *cfg;
     tr = cJSON_GetObjectItemCaseSensitive(doc, "trial");
-    if (tr) {
+    {   /* other members belong to other readers, but a misspelt "Trial" would pass silently */
+        const cJSON *it;
+        cJSON_ArrayForEach(it, doc)
+            if (it->string && strcmp(it->string, "trial") != 0 && nb__strcaseeq(it->string, "trial"))
+                s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial config: member '%s' (the section is \"trial\")", it->string);
+    }
+    if (s == NB_OK && tr && !cJSON_IsObject(tr))
+        s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial config: \"trial\" must be an object");
+    if (s == NB_OK && tr) {
         nb_field f[] = {
             {"duration_s", &tmp.duration_s, NULL}, {"control_period_s", &tmp.control_period_s, NULL},
             {"k_d", &tmp.k_d, NULL}, {"epsilon", &tmp.epsilon, NULL}, {"fall_fraction", &tmp.fall_fraction, NULL},
@@ -177,8 +216,7 @@ nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *
     if (!json || !cfg)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_from_recorded_json: NULL argument");
     nb_trial_config_default(&tmp);
-    doc = cJSON_Parse(json);
-    if (!doc) return nb_fail(msg, msg_size, NB_ERR_PARSE, "trial config: malformed JSON");
+    if ((s = parse_doc(json, &doc, msg, msg_size)) != NB_OK) return s;
     tr = cJSON_GetObjectItemCaseSensitive(doc, "trial");
     /* every field that nb_trial_config_to_json writes must be there: recorded settings never fall
      * back on today's defaults, except for the fields that did not exist when they were written */
