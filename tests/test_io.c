@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "support/fixtures.h"
@@ -492,6 +493,16 @@ START_TEST(test_atomic_writes)
     ck_assert_int_eq(nb_file_read(tpath("a.txt"), &text, &len, msg, sizeof msg), NB_OK);
     ck_assert_str_eq(text, "new!");
     nb_free(text);
+    /* a new file is 0644; a replaced file keeps its own mode */
+    {
+        struct stat st;
+        ck_assert_int_eq(stat(tpath("a.txt"), &st), 0);
+        ck_assert_int_eq(st.st_mode & 07777, 0644);
+        ck_assert_int_eq(chmod(tpath("a.txt"), 0600), 0);
+        ck_assert_int_eq(nb_file_write_atomic(tpath("a.txt"), "newer", 5, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(stat(tpath("a.txt"), &st), 0);
+        ck_assert_int_eq(st.st_mode & 07777, 0600);
+    }
     /* a folder that does not exist: an error naming the path, nothing written */
     ck_assert_int_eq(nb_file_write_atomic(tpath("no/such/dir/x.json"), "x", 1, msg, sizeof msg), NB_ERR_IO);
     ck_assert_ptr_nonnull(strstr(msg, "no/such/dir/x.json"));

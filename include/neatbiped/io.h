@@ -19,20 +19,30 @@ extern "C" {
 
 /// Genome to a JSON string (caller frees with nb_free).
 NB_API nb_status nb_genome_to_json(const nb_genome *g, char **json, char *msg, size_t msg_size);
+/// Genome from JSON text (a genome document, or a champion file's "genome" member); caller owns *out
+/// (NULL on error). Every double reads back bit for bit; malformed, truncated or inconsistent input
+/// (dangling endpoints, duplicate markers) is an error naming the field.
 NB_API nb_status nb_genome_from_json(const char *json, nb_genome **out, char *msg, size_t msg_size);
+/// Writes nb_genome_to_json's text to path atomically.
 NB_API nb_status nb_genome_save(const nb_genome *g, const char *path, char *msg, size_t msg_size);
 /// Reads a genome file. Also accepts a champion file whose "genome" member holds the genome.
 NB_API nb_status nb_genome_load(const char *path, nb_genome **out, char *msg, size_t msg_size);
 
-/// NEAT config from JSON text: either a bare object of fields or a document with a "neat"
-/// member (other members are ignored). Fields not given keep cfg's current values; unknown
-/// fields and out-of-range values are errors.
+/// NEAT config from JSON text: either a document with a "neat" member (other members are ignored),
+/// or an object of fields (beside which "schema", "version", "about" and "trial" may stand). Fields
+/// not given keep cfg's current values; unknown fields and out-of-range values are errors (cfg is
+/// unchanged then).
 NB_API nb_status nb_neat_config_from_json(const char *json, nb_neat_config *cfg, char *msg, size_t msg_size);
+/// Every field of cfg as a config document (caller frees with nb_free); NB_ERR_INVALID_ARG if a
+/// double field is NaN or infinite (JSON cannot hold it). Ranges are not checked here.
 NB_API nb_status nb_neat_config_to_json(const nb_neat_config *cfg, char **json, char *msg, size_t msg_size);
+/// nb_neat_config_from_json on a file's text; errors name the file.
 NB_API nb_status nb_neat_config_load(const char *path, nb_neat_config *cfg, char *msg, size_t msg_size);
 
 /// Whole population (config, RNG state, markers, genomes, species, fitnesses, history): resuming
 /// continues bit-identically to the uninterrupted run, and saving does not perturb the run.
+/// nb_pop_save writes the checkpoint atomically; nb_pop_load reads one (caller owns *out, NULL on
+/// error); nb_pop_to_json / nb_pop_from_json do the same with text (caller frees with nb_free).
 NB_API nb_status nb_pop_save(const nb_pop *p, const char *path, char *msg, size_t msg_size);
 NB_API nb_status nb_pop_load(const char *path, nb_pop **out, char *msg, size_t msg_size);
 NB_API nb_status nb_pop_to_json(const nb_pop *p, char **json, char *msg, size_t msg_size);

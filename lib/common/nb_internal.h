@@ -32,6 +32,15 @@ NB_HIDDEN void nb_c_numeric_leave(nb_c_numeric *s);
 struct cJSON;
 NB_HIDDEN char *nb__json_print(const struct cJSON *item);
 
+/* Atomic writes in two halves (lib/io/json.c), for writers of several files (lib/export): text into
+ * a new temporary file beside path (a unique mkstemp name; the mode of the file it will replace,
+ * 0644 for a new one; fsync'ed), its name in *tmp (NULL on failure); then nb__file_commit renames
+ * it over path and fsyncs the folder (best effort). commit frees tmp, and removes the file if the
+ * rename fails; a writer that gives up before commit removes and frees it itself. */
+NB_HIDDEN nb_status nb__file_write_tmp(const char *path, const char *text, size_t len, char **tmp, char *msg,
+                                       size_t msg_size);
+NB_HIDDEN nb_status nb__file_commit(char *tmp, const char *path, char *msg, size_t msg_size);
+
 #ifdef __cplusplus
 }
 #endif

@@ -89,20 +89,29 @@ nb_status nb_file_read(const char *path, char **text, size_t *len, char *msg, si
     for (;;) {
         size_t got;
         if (cap - n < 65536 + 1) {
+            const size_t most = ((size_t)1 << 31) + 1; /* 2 GiB of text and its NUL */
             size_t nc = cap ? cap * 2 : 65536 + 1;
             char *nb;
-            if (nc > ((size_t)1 << 31)) {
-                free(buf);
-                fclose(f);
-                return nb_fail(msg, msg_size, NB_ERR_IO, "%s: file larger than 2 GiB", path);
+            if (nc > most)
+                nc = most;
+            if (nc <= cap && n + 1 >= cap) {
+                int more = fgetc(f) != EOF;
+                if (more || ferror(f)) {
+                    free(buf);
+                    fclose(f);
+                    return nb_fail(msg, msg_size, NB_ERR_IO, more ? "%s: file larger than 2 GiB" : "%s: read error", path);
+                }
+                break;   /* exactly 2 GiB */
             }
-            if (!(nb = (char *)realloc(buf, nc))) {
-                free(buf);
-                fclose(f);
-                return nb_fail(msg, msg_size, NB_ERR_NOMEM, "%s: out of memory reading the file", path);
+            if (nc > cap) {
+                if (!(nb = (char *)realloc(buf, nc))) {
+                    free(buf);
+                    fclose(f);
+                    return nb_fail(msg, msg_size, NB_ERR_NOMEM, "%s: out of memory reading the file", path);
+                }
+                buf = nb;
+                cap = nc;
             }
-            buf = nb;
-            cap = nc;
         }
         got = fread(buf + n, 1, cap - n - 1, f);
         n += got;
@@ -123,13 +132,16 @@ nb_status nb_file_read(const char *path, char **text, size_t *len, char *msg, si
     return NB_OK;
 }
 
-nb_status nb_file_write_atomic(const char *path, const char *text, size_t len, char *msg, size_t msg_size)
+nb_status nb__file_write_tmp(const char *path, const char *text, size_t len, char **tmp_out, char *msg, size_t msg_size)
 {
     char *tmp;
     size_t pl;
     int fd;
     const char *p;
     size_t left;
+    struct stat old;
+    mode_t mode = 0644;   /* a new file's mode; a replaced file keeps its own */
+    *tmp_out = NULL;
     if (!path || (!text && len))
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_file_write_atomic: path or text is NULL");
     pl = strlen(path);
@@ -137,7 +149,9 @@ nb_status nb_file_write_atomic(const char *path, const char *text, size_t len, c
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "%s: out of memory", path);
     memcpy(tmp, path, pl);
     memcpy(tmp + pl, ".tmp.XXXXXX", 12);
-    if ((fd = mkstemp(tmp)) < 0) {
+    if (stat(path, &old) == 0 && S_ISREG(old.st_mode))
+        mode = old.st_mode & 07777;
+    if ((fd = mkstemp(tmp)) < 0) {   /* a unique name: two writers, threads or processes, never meet */
         nb_status s = nb_fail(msg, msg_size, NB_ERR_IO, "%s: cannot create a temporary file beside it: %s", path,
                               strerror(errno));
         free(tmp);
@@ -158,14 +172,30 @@ nb_status nb_file_write_atomic(const char *path, const char *text, size_t len, c
         p += w;
         left -= (size_t)w;
     }
-    if (fsync(fd) != 0 || fchmod(fd, 0644) != 0) {
-        nb_status s = nb_fail(msg, msg_size, NB_ERR_IO, "%s: fsync failed: %s", path, strerror(errno));
+    if (fchmod(fd, mode) != 0 || fsync(fd) != 0) {
+        nb_status s = nb_fail(msg, msg_size, NB_ERR_IO, "%s: cannot write the temporary file %s: %s", path, tmp,
+                              strerror(errno));
         close(fd);
         unlink(tmp);
         free(tmp);
         return s;
     }
-    if (close(fd) != 0 || rename(tmp, path) != 0) {
+    if (close(fd) != 0) {
+        nb_status s = nb_fail(msg, msg_size, NB_ERR_IO, "%s: cannot write the temporary file %s: %s", path, tmp,
+                              strerror(errno));
+        unlink(tmp);
+        free(tmp);
+        return s;
+    }
+    *tmp_out = tmp;
+    return NB_OK;
+}
+
+nb_status nb__file_commit(char *tmp, const char *path, char *msg, size_t msg_size)
+{
+    size_t pl = strlen(path);
+    int fd;
+    if (rename(tmp, path) != 0) {
         nb_status s = nb_fail(msg, msg_size, NB_ERR_IO, "%s: cannot replace the file: %s", path, strerror(errno));
         unlink(tmp);
         free(tmp);
@@ -195,6 +225,13 @@ nb_status nb_file_write_atomic(const char *path, const char *text, size_t len, c
         }
     }
     return NB_OK;
+}
+
+nb_status nb_file_write_atomic(const char *path, const char *text, size_t len, char *msg, size_t msg_size)
+{
+    char *tmp;
+    nb_status s = nb__file_write_tmp(path, text, len, &tmp, msg, msg_size);
+    return s == NB_OK ? nb__file_commit(tmp, path, msg, msg_size) : s;
 }
 
 /* ------------------------------------------------------------------ helpers */
@@ -772,6 +809,18 @@ nb_status nb_neat_config_to_json(const nb_neat_config *cfg, char **json, char *m
         *json = NULL;
     if (!cfg || !json)
         return cfail(&c, NB_ERR_INVALID_ARG, "", "cfg or json is NULL");
+    {   /* JSON has no NaN or infinity: such a field would be written as text no reader takes back */
+        int i;
+        for (i = 0; i < nb__config_num_fields; i++) {
+            const nb_config_field *f = &nb__config_fields[i];
+            double v;
+            if (f->is_int)
+                continue;
+            v = *(const double *)(const void *)((const char *)cfg + f->offset);
+            if (!isfinite(v))
+                return cfail(&c, NB_ERR_INVALID_ARG, "", "field \"%s\" = %g is not finite", f->name, v);
+        }
+    }
     if (!(o = cJSON_CreateObject()))
         return nomem(&c);
     if (add_str(o, "schema", "neatbiped.config") || add_num(o, "version", NB_CONFIG_SCHEMA_VERSION) ||
