@@ -531,6 +531,26 @@ START_TEST(test_bad_input)
     ck_assert_ptr_nonnull(fgets(buf, sizeof buf, f));
     fclose(f);
     ck_assert_str_eq(buf, "old\n");
+    /* the source's rename fails after the header's (a folder in the source's place): the old header
+     * is put back, and no temporary file is left */
+    ck_assert_int_eq(mkdir(nb_test_in_dir("src.c"), 0755), 0);
+    write_text(nb_test_in_dir("src.h"), "OLD\n");
+    ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("src.c"), NULL, NULL, msg, sizeof msg), NB_ERR_IO);
+    ck_assert_msg(strstr(msg, "src.c") != NULL, "%s", msg);
+    f = fopen(nb_test_in_dir("src.h"), "r");
+    ck_assert_ptr_nonnull(f);
+    ck_assert_ptr_nonnull(fgets(buf, sizeof buf, f));
+    fclose(f);
+    ck_assert_str_eq(buf, "OLD\n");
+    {
+        char cmd[600];
+        snprintf(cmd, sizeof cmd, "test -z \"$(ls -A '%s' | grep -e tmp -e bak)\"", nb_test_in_dir(""));
+        ck_assert_msg(system(cmd) == 0, "temporary files left in %s", nb_test_in_dir(""));
+    }
+    /* and with no header before: none after */
+    remove(nb_test_in_dir("src.h"));
+    ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("src.c"), NULL, NULL, msg, sizeof msg), NB_ERR_IO);
+    ck_assert_int_eq(access(nb_test_in_dir("src.h"), F_OK), -1);
     /* bad options */
     o.prefix = "9lives_";
     ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);

@@ -12,6 +12,7 @@
  * float mode the weight is first rounded to float and printed with 9 digits, which reads back as
  * that float. */
 #include "neatbiped/export.h"
+#include "neatbiped/io.h"
 #include "neatbiped/net.h"
 #include "nb_internal.h"
 #include "../net/nb_net_exp.h"
@@ -271,7 +272,8 @@ static void put_poly_exp(sbuf *b, const gen *G)
     const char *p = poly_exp_text;
     sb_printf(b,
         "/* e^x exactly as libneatbiped's network runtime computes it (lib/net: x = k ln2 + r, a\n"
-        " * degree-10 minimax polynomial by Estrin's scheme, times 2^k from the exponent bits; x clamped\n"
+        " * e^r = 1 + r + r^2 P(r), P a degree-8 minimax polynomial evaluated by Estrin's scheme, times\n"
+        " * 2^k from the exponent bits; x clamped\n"
         " * to [-708, 708]). */\n"
         "static double %s(double x)\n{", G->expname);
     while (*p == ' ' || *p == '{') p++;
@@ -637,39 +639,6 @@ void nb_export_text_free(char *text) { free(text); }
 /* ------------------------------------------------------------------ files */
 
 /* Writes text to a fresh temporary file next to path; *tmp receives its (allocated) name. */
-static nb_status write_tmp(const char *path, const char *text, char **tmp, char *msg, size_t msg_size)
-{
-    size_t n = strlen(path) + 32, len = strlen(text);
-    FILE *f;
-    int err;
-    *tmp = (char *)malloc(n);
-    if (!*tmp) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "export: out of memory");
-    snprintf(*tmp, n, "%s.tmp%ld", path, (long)getpid());
-    f = fopen(*tmp, "w");
-    if (!f) {
-        err = errno;
-        free(*tmp);
-        *tmp = NULL;
-        return nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot write '%s': %s", path, strerror(err));
-    }
-    if (fwrite(text, 1, len, f) != len || fflush(f) != 0 || fsync(fileno(f)) != 0) {
-        err = errno;
-        fclose(f);
-        remove(*tmp);
-        free(*tmp);
-        *tmp = NULL;
-        return nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot write '%s': %s", path, strerror(err));
-    }
-    if (fclose(f) != 0) {
-        err = errno;
-        remove(*tmp);
-        free(*tmp);
-        *tmp = NULL;
-        return nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot write '%s': %s", path, strerror(err));
-    }
-    return NB_OK;
-}
-
 /* The folder of path (its identity: device and inode) and its last component. Returns 0, -1 if the
  * folder cannot be examined, -2 if memory ran out. */
 static int folder_of(const char *path, struct stat *st, const char **base)
@@ -734,24 +703,37 @@ nb_status nb_controller_export_c(const nb_genome *g, const char *c_path, const c
     }
     hname = opt && opt->header_name ? opt->header_name : base_name(h_path);
     s = export_text(g, opt, hname, &ctext, &htext, msg, msg_size);
-    if (s == NB_OK) s = write_tmp(h_path, htext, &htmp, msg, msg_size);
-    if (s == NB_OK) s = write_tmp(c_path, ctext, &ctmp, msg, msg_size);
-    if (s == NB_OK && rename(htmp, h_path) != 0) {
-        err = errno;
-        s = nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot write '%s': %s", h_path, strerror(err));
-    }
+    if (s == NB_OK) s = nb__file_write_tmp(h_path, htext, strlen(htext), &htmp, msg, msg_size);
+    if (s == NB_OK) s = nb__file_write_tmp(c_path, ctext, strlen(ctext), &ctmp, msg, msg_size);
     if (s == NB_OK) {
-        free(htmp);
-        htmp = NULL;
-        if (rename(ctmp, c_path) != 0) {
-            err = errno;
-            s = nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot write '%s': %s", c_path, strerror(err));
+        /* Two renames: if the source's fails after the header's, the old header (read first) is
+         * written back, or the new one removed if there was none. */
+        char *old = NULL;
+        size_t old_len = 0;
+        int had_header = access(h_path, F_OK) == 0;
+        if (had_header) s = nb_file_read(h_path, &old, &old_len, msg, msg_size);
+        if (s == NB_OK) {
+            s = nb__file_commit(htmp, h_path, msg, msg_size);
+            htmp = NULL;   /* freed (and removed on failure) by commit */
         }
+        if (s == NB_OK) {
+            s = nb__file_commit(ctmp, c_path, msg, msg_size);
+            ctmp = NULL;
+            if (s != NB_OK) {
+                if (had_header) (void)nb_file_write_atomic(h_path, old, old_len, NULL, 0);
+                else (void)remove(h_path);
+            }
+        }
+        free(old);
     }
-    if (htmp) remove(htmp);
-    if (ctmp && s != NB_OK) remove(ctmp);
-    free(htmp);
-    free(ctmp);
+    if (htmp) {
+        remove(htmp);
+        free(htmp);
+    }
+    if (ctmp) {
+        remove(ctmp);
+        free(ctmp);
+    }
     free(ctext);
     free(htext);
     free(hp);
