@@ -508,6 +508,15 @@ START_TEST(instability_reported)
     }
     ck_assert_int_eq(st, NB_ERR_UNSTABLE);
     ck_assert_msg(strstr(msg, "t=") != NULL && strstr(msg, "joint") != NULL, "message: %s", msg);
+    /* a diverged world is not stepped again: time stands still, and it still reads and destroys */
+    {
+        double t = nb_biped_time(b);
+        nb_biped_sensors sn;
+        ck_assert_int_eq(nb_biped_step(b, msg, sizeof msg), NB_ERR_STATE);
+        ck_assert_msg(strstr(msg, "destroy") != NULL, "message: %s", msg);
+        ck_assert_double_eq(nb_biped_time(b), t);
+        ck_assert_int_eq(nb_biped_sensors_get(b, &sn), NB_OK);
+    }
     nb_biped_destroy(b);
 }
 END_TEST

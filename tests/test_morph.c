@@ -69,6 +69,15 @@ START_TEST(bad_input_refused)
     ck_assert_ptr_nonnull(strstr(msg, "robot-p50"));
     ck_assert_int_eq(nb_morph_from_name("male-p50x", &m, msg, sizeof msg), NB_ERR_NOT_FOUND);
     ck_assert_int_eq(nb_morph_from_name("male-h50-w50", &m, msg, sizeof msg), NB_ERR_NOT_FOUND);
+    /* numbers are plain decimals (no hex, exponent or sign), and each body has one name */
+    ck_assert_int_eq(nb_morph_from_name("male-p0x32", &m, msg, sizeof msg), NB_ERR_NOT_FOUND);
+    ck_assert_int_eq(nb_morph_from_name("male-p5e1", &m, msg, sizeof msg), NB_ERR_NOT_FOUND);
+    ck_assert_int_eq(nb_morph_from_name("male-p50.", &m, msg, sizeof msg), NB_ERR_NOT_FOUND);
+    ck_assert_int_eq(nb_morph_from_name("male-p+50", &m, msg, sizeof msg), NB_ERR_NOT_FOUND);
+    ck_assert_int_eq(nb_morph_from_name("male-p05", &m, msg, sizeof msg), NB_ERR_NOT_FOUND);
+    ck_assert_ptr_nonnull(strstr(msg, "write it as 'male-p5'"));
+    ck_assert_int_eq(nb_morph_from_name("female-h12.50-w50-b90", &m, msg, sizeof msg), NB_ERR_NOT_FOUND);
+    ck_assert_ptr_nonnull(strstr(msg, "'female-h12.5-w50-b90'"));
     ck_assert_int_eq(nb_morph_from_name("male-p0", &m, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_ptr_nonnull(strstr(msg, "percentile 0"));
     ck_assert_int_eq(nb_morph_from_name("female-p99", &m, msg, sizeof msg), NB_ERR_INVALID_ARG);
@@ -224,6 +233,24 @@ START_TEST(mjcf_written)
     /* an unwritable place is an IO error naming the file, and leaves nothing behind */
     ck_assert_int_eq(nb_morph_export_mjcf(&m, NULL, "/nonexistent-dir/x.xml", msg, sizeof msg), NB_ERR_IO);
     ck_assert_ptr_nonnull(strstr(msg, "/nonexistent-dir/x.xml"));
+    /* a config nb_biped_config_validate refuses, or a name XML cannot hold as it is: refused too */
+    {
+        nb_biped_config bad;
+        nb_morph odd = m;
+        nb_biped_config_default(&bad);
+        bad.friction = NAN;
+        ck_assert_int_eq(nb_morph_export_mjcf(&m, &bad, path, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "friction") != NULL, "%s", msg);
+        nb_biped_config_default(&bad);
+        bad.solver_iterations = -5;
+        ck_assert_int_eq(nb_morph_export_mjcf(&m, &bad, path, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        snprintf(odd.name, sizeof odd.name, "a\"><evil/>");
+        ck_assert_int_eq(nb_morph_export_mjcf(&odd, NULL, path, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "cannot go into MJCF") != NULL, "%s", msg);
+        snprintf(odd.name, sizeof odd.name, "a--b");
+        ck_assert_int_eq(nb_morph_export_mjcf(&odd, NULL, path, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(access(path, F_OK), -1);
+    }
     m.height_m = -1;
     ck_assert_int_eq(nb_morph_export_mjcf(&m, NULL, path, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(access(path, F_OK), -1);

@@ -14,12 +14,13 @@
 extern "C" {
 #endif
 
+/// Which of the anthropometric tables (female or male) a body is drawn from.
 typedef enum nb_sex { NB_SEX_FEMALE = 0, NB_SEX_MALE = 1 } nb_sex;
 
 /// A body: sex plus stature, body mass and bi-iliac breadth. Plain data.
 typedef struct nb_morph {
     char   name[64];    ///< e.g. "female-p50", or "custom"
-    nb_sex sex;
+    nb_sex sex;         ///< the tables it was drawn from
     double height_m;    ///< stature
     double mass_kg;     ///< total body mass
     double breadth_m;   ///< bi-iliac (bicristal) breadth
@@ -27,7 +28,10 @@ typedef struct nb_morph {
 
 /// Named morphology from the tables compiled into the library (data/morphology/):
 /// "female-p50", "male-p95" (all three measures at one percentile), or
-/// "male-h5-w95-b95" (height, weight, breadth percentiles; 5 <= p <= 95).
+/// "male-h5-w95-b95" (height, weight, breadth percentiles; 5 <= p <= 95). A percentile is a plain
+/// decimal written as nb_morph_from_percentiles names it ("p12.5", not "p12.50" or "p05"), so that
+/// one body has one name. Reads the embedded tables: allocates temporarily, as every nb_morph_*
+/// and nb_body_spec_from_morph call does. *out is untouched on error.
 NB_API nb_status nb_morph_from_name(const char *name, nb_morph *out, char *msg, size_t msg_size);
 /// Raw measures; refuses non-finite, non-positive or implausible values (outside ~0.5x..2x the tables).
 NB_API nb_status nb_morph_from_measures(nb_sex sex, double height_m, double mass_kg, double breadth_m,
@@ -82,16 +86,16 @@ NB_API nb_status nb_body_spec_from_morph(const nb_morph *m, nb_body_spec *out, c
 /// Simulation settings. nb_biped_config_default fills in the library's tuned values.
 typedef struct nb_biped_config {
     double dt;                 ///< physics step, s
-    int    solver_iterations;
+    int    solver_iterations;  ///< sequential-impulse solver iterations per step (1..1000)
     double friction;           ///< foot-ground friction coefficient
     double pd_gain;            ///< joint servo gain (see lib/biped for its exact meaning)
     double harness_lateral;    ///< harness stiffnesses at h_s = 1 (see lib/biped)
-    double harness_vertical;
-    double harness_torsional;
+    double harness_vertical;   ///< vertical spring, 1/s^2 (see apply_harness in lib/biped/biped.cpp)
+    double harness_torsional;  ///< torsional spring, dimensionless (k = harness_torsional * M g l)
     double harness_weight_support; ///< most of the body weight the vertical support carries at h_s = 1 (fraction)
     double torque_scale;       ///< multiplies every joint torque limit (1 = the body's; 0 = limp, motors off)
     double linear_damping;     ///< Bullet rigid-body damping (fraction of velocity lost per second)
-    double angular_damping;
+    double angular_damping;    ///< the same for angular velocity
     double max_servo_speed;    ///< servo target-velocity clamp, rad/s
     double limit_erp;          ///< joint-limit error reduction per step, (0, 1] (Bullet's stop ERP)
 } nb_biped_config;
@@ -100,10 +104,12 @@ NB_API void nb_biped_config_default(nb_biped_config *cfg);
 /// Checks every field (what nb_biped_create checks); the message names the field and its value.
 NB_API nb_status nb_biped_config_validate(const nb_biped_config *cfg, char *msg, size_t msg_size);
 
+/// A simulated biped in its own Bullet world (opaque).
 typedef struct nb_biped nb_biped;
 
 /// Builds a fresh world with the biped standing on flat ground, feet together, at time 0.
-/// Caller owns *out. One biped per thread at a time; distinct bipeds may step on distinct threads.
+/// Caller owns *out; cfg NULL = nb_biped_config_default. A biped is not thread-safe: one thread at a
+/// time may call its functions. Distinct bipeds may be used on distinct threads at once.
 NB_API nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_biped **out,
                                  char *msg, size_t msg_size);
 /// NULL-safe.
@@ -122,7 +128,8 @@ NB_API nb_status nb_biped_dof_targets(const nb_biped *b, double out[NB_DOF_COUNT
 NB_API nb_status nb_biped_set_harness(nb_biped *b, double hs);
 /// Advances one physics step of cfg.dt. Returns NB_ERR_UNSTABLE (with a message) when the
 /// simulation diverged (NaN, runaway speeds, joints pulled apart or far outside their ranges);
-/// the biped must then be destroyed. Allocates nothing once Bullet has sized its solver pools,
+/// after that (or NB_ERR_NOMEM / NB_ERR_INTERNAL from a step) every further step returns
+/// NB_ERR_STATE, and the biped can only be read and destroyed. Allocates nothing once Bullet has sized its solver pools,
 /// which it does during the first few steps of a new biped (about 40 small allocations in steps
 /// 0-5); from the first control tick on (17 steps) no step allocates (tests/test_biped, test_embed).
 NB_API nb_status nb_biped_step(nb_biped *b, char *msg, size_t msg_size);
@@ -135,16 +142,19 @@ typedef struct nb_biped_sensors {
     double waist_height;             ///< waist CoM height, m
     double com_vel[2];               ///< body CoM velocity on the ground plane (x, y), m/s
 } nb_biped_sensors;
+/// The sensors after the last step (at t = 0: the standing pose). No allocation.
 NB_API nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out);
 
 NB_API double nb_biped_time(const nb_biped *b);          ///< simulated seconds since creation
 NB_API double nb_biped_dt(const nb_biped *b);            ///< the physics step
+/// The body this biped was built from (nb_body_spec_from_morph of its morphology).
 NB_API nb_status nb_biped_spec(const nb_biped *b, nb_body_spec *out);
 /// All 15 joint angles (nb_dof order), rad, mirrored per side as described above.
 NB_API nb_status nb_biped_joint_angles(const nb_biped *b, double out[NB_DOF_COUNT]);
-/// World position of a segment's CoM and its orientation quaternion (x, y, z, w).
+/// World position of a segment's CoM and its orientation quaternion (x, y, z, w); either output
+/// may be NULL when not wanted.
 NB_API nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], double quat[4]);
-/// Body CoM position and velocity, world frame.
+/// Body CoM position and velocity, world frame; either output may be NULL when not wanted.
 NB_API nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3]);
 /// Foot contact as seen by the last step: out[0] right, out[1] left, 1 if touching the ground.
 /// A new biped stands with its soles 1 mm above the ground (nothing starts interpenetrating) and

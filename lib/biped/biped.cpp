@@ -125,6 +125,7 @@ struct nb_biped {
     long steps;
     int contact[2];
     unsigned ground_mask;   /* bit s: segment s touches the ground */
+    int failed;             /* a step failed (diverged, out of memory): no further step runs */
 };
 
 /* ---- helpers ----------------------------------------------------------------------------- */
@@ -566,9 +567,8 @@ nb_status nb_biped_set_harness(nb_biped *b, double hs)
     return NB_OK;
 }
 
-nb_status nb_biped_step(nb_biped *b, char *msg, size_t msg_size)
+static nb_status step_once(nb_biped *b, char *msg, size_t msg_size)
 {
-    if (!b) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "biped is NULL");
     try {
         drive(b);
         apply_harness(b);
@@ -613,6 +613,18 @@ nb_status nb_biped_step(nb_biped *b, char *msg, size_t msg_size)
         return nb_fail(msg, msg_size, NB_ERR_INTERNAL, "nb_biped_step: unexpected exception in Bullet");
     }
     return NB_OK;
+}
+
+nb_status nb_biped_step(nb_biped *b, char *msg, size_t msg_size)
+{
+    nb_status s;
+    if (!b) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "biped is NULL");
+    /* a world that diverged (or lost memory halfway through a step) is not stepped again */
+    if (b->failed)
+        return nb_fail(msg, msg_size, NB_ERR_STATE, "t=%.4f s: an earlier step failed; destroy this biped", b->time);
+    s = step_once(b, msg, msg_size);
+    if (s != NB_OK) b->failed = 1;
+    return s;
 }
 
 nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out)

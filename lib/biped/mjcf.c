@@ -2,7 +2,9 @@
  * the Bullet body, with position actuators (forcerange = the torque limits) so the body can be opened
  * and compared in MuJoCo. The hips' locked transverse axes are left out (15 hinge joints). */
 #include "neatbiped/biped.h"
+#include "neatbiped/io.h"
 #include "nb_internal.h"
+#include <stdlib.h>
 
 #include <errno.h>
 #include <stdio.h>
@@ -105,29 +107,33 @@ static nb_status export_mjcf_c_locale(const nb_morph *m, const nb_biped_config *
     nb_biped_config def;
     nb_body_spec sp;
     nb_status st;
-    char tmp[4096];
+    char *text = NULL;
+    size_t len = 0;
+    const char *c;
     FILE *f;
     int bad;
     if (!path || !*path) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "path is NULL or empty");
+    if (!m) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "morphology is NULL");
     if (!cfg) { nb_biped_config_default(&def); cfg = &def; }
-    if (!(cfg->dt > 0) || !(cfg->pd_gain > 0) || !(cfg->torque_scale >= 0))
-        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "config: dt, pd_gain must be > 0 and torque_scale >= 0");
+    if ((st = nb_biped_config_validate(cfg, msg, msg_size)) != NB_OK) return st;
+    /* the name goes into XML attributes and a comment as it is: letters, digits, '.', '_', '-' only,
+     * and no "--" (which a comment cannot hold) */
+    for (c = m->name; *c; c++)
+        if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') || *c == '.' || *c == '_' ||
+              (*c == '-' && c[1] != '-')))
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
+                           "morphology name '%.40s' cannot go into MJCF (letters, digits, '.', '_' and single '-' only)",
+                           m->name);
     if ((st = nb_body_spec_from_morph(m, &sp, msg, msg_size)) != NB_OK) return st;
-    if (strlen(path) + 5 > sizeof tmp) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "path is too long");
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    f = fopen(tmp, "w");
-    if (!f) return nb_fail(msg, msg_size, NB_ERR_IO, "%s: cannot open for writing: %s", tmp, strerror(errno));
+    if (!(f = open_memstream(&text, &len))) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "MJCF export: out of memory");
     write_model(f, m, cfg, &sp);
     bad = ferror(f);
     if (fclose(f) != 0) bad = 1;
-    if (bad) {
-        remove(tmp);
-        return nb_fail(msg, msg_size, NB_ERR_IO, "%s: write failed", tmp);
+    if (bad || !text) {
+        free(text);
+        return nb_fail(msg, msg_size, NB_ERR_NOMEM, "MJCF export: out of memory");
     }
-    if (rename(tmp, path) != 0) {
-        int e = errno;
-        remove(tmp);
-        return nb_fail(msg, msg_size, NB_ERR_IO, "%s: cannot rename into place: %s", path, strerror(e));
-    }
-    return NB_OK;
+    st = nb_file_write_atomic(path, text, len, msg, msg_size);
+    free(text);
+    return st;
 }

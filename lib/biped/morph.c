@@ -163,22 +163,33 @@ nb_status nb_morph_from_percentiles(nb_sex sex, double p_height, double p_weight
     return NB_OK;
 }
 
-/* Parses a percentile at *s ("50", "12.5"); advances *s. */
+/* Parses a percentile at *s: digits, optionally '.' and more digits ("50", "12.5"; no sign,
+ * exponent or hex, which strtod alone would take); advances *s. */
 static int parse_pct(const char **s, double *p)
 {
-    char *end;
+    char buf[32], *end;
+    size_t n = 0;
     nb_c_numeric cn; /* '.' is the decimal point whatever the host's locale */
-    if (!isdigit((unsigned char)**s)) return 0;
+    while (isdigit((unsigned char)(*s)[n])) n++;
+    if (n == 0) return 0;
+    if ((*s)[n] == '.') {
+        if (!isdigit((unsigned char)(*s)[n + 1])) return 0;
+        n++;
+        while (isdigit((unsigned char)(*s)[n])) n++;
+    }
+    if (n >= sizeof buf) return 0;
+    memcpy(buf, *s, n);
+    buf[n] = '\0';
     nb_c_numeric_enter(&cn);
-    *p = strtod(*s, &end);
+    *p = strtod(buf, &end);
     nb_c_numeric_leave(&cn);
-    if (end == *s) return 0;
-    *s = end;
+    *s += n;
     return 1;
 }
 
 nb_status nb_morph_from_name(const char *name, nb_morph *out, char *msg, size_t msg_size)
 {
+    nb_morph tmp;
     nb_sex sex;
     const char *s;
     double ph, pw, pb;
@@ -204,13 +215,28 @@ nb_status nb_morph_from_name(const char *name, nb_morph *out, char *msg, size_t 
     } else {
         goto bad;
     }
-    st = nb_morph_from_percentiles(sex, ph, pw, pb, out, msg, msg_size);
+    st = nb_morph_from_percentiles(sex, ph, pw, pb, &tmp, msg, msg_size);
     if (st == NB_ERR_INVALID_ARG) {
         char inner[160];
         snprintf(inner, sizeof inner, "%s", msg && msg_size ? msg : "percentile out of range");
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "morphology '%.60s': %s", name, inner);
     }
-    if (st == NB_OK) snprintf(out->name, sizeof out->name, "%.63s", name);
+    if (st == NB_OK) {
+        /* one body, one name: "male-p05", "male-p50.0" or "male-p12.50" would name the same body as
+         * "male-p5", "male-p50", "male-p12.5" and end up as different names in the files */
+        char canon[64];
+        nb_c_numeric cn;
+        nb_c_numeric_enter(&cn);
+        if (name[strlen(sex == NB_SEX_MALE ? "male-" : "female-")] == 'p')
+            snprintf(canon, sizeof canon, "%s-p%g", sex == NB_SEX_MALE ? "male" : "female", ph);
+        else
+            snprintf(canon, sizeof canon, "%s-h%g-w%g-b%g", sex == NB_SEX_MALE ? "male" : "female", ph, pw, pb);
+        nb_c_numeric_leave(&cn);
+        if (strcmp(canon, name) != 0)
+            return nb_fail(msg, msg_size, NB_ERR_NOT_FOUND, "morphology '%.60s': write it as '%s'", name, canon);
+        snprintf(tmp.name, sizeof tmp.name, "%.63s", name);
+        *out = tmp;   /* out untouched on every error */
+    }
     return st;
 bad:
     return nb_fail(msg, msg_size, NB_ERR_NOT_FOUND,
