@@ -216,6 +216,8 @@ START_TEST(test_census_small_and_layout)
     ck_assert_uint_eq(sum(c4, 199), 0);
     ck_assert_int_eq(nb_motif_census(g, 4, 1, c4, 198, msg, sizeof msg), NB_ERR_BUFFER);
     ck_assert_ptr_nonnull(strstr(msg, "199"));
+    ck_assert_int_eq(nb_motif_census(g, 4, 1, NULL, 199, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "counts is NULL"));
     ck_assert_int_eq(nb_motif_census(g, 5, 1, c4, 199, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_ptr_nonnull(strstr(msg, "size = 5"));
     ck_assert_int_eq(nb_motif_census(NULL, 3, 1, c3, 13, NULL, 0), NB_ERR_INVALID_ARG);

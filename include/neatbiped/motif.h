@@ -45,6 +45,7 @@ extern "C" {
 
 /* ---------------------------------------------------------------- directed graph */
 
+/// A directed graph without self-loops or duplicate edges (opaque).
 typedef struct nb_digraph nb_digraph;
 
 /// Empty graph on num_nodes nodes (0 .. NB_DIGRAPH_MAX_NODES). Caller owns *out (nb_digraph_destroy).
@@ -171,6 +172,7 @@ typedef struct nb_motif_stat {
     double p;      ///< fraction of random networks whose frequency is >= real (the paper's p)
 } nb_motif_stat;
 
+/// An immutable motif analysis result: per motif, the real count and its significance (opaque).
 typedef struct nb_motif_result nb_motif_result;
 
 /// Census of g and of cfg->num_random random networks, in parallel. Deterministic: the same g and

@@ -13,7 +13,10 @@
 extern "C" {
 #endif
 
+/// A compiled network: immutable, shareable between threads.
 typedef struct nb_net nb_net;
+/// The activations of one network. A state holds pointers into its own memory: it cannot be
+/// copied or moved with memcpy (make another with nb_net_state_init / _create and step both).
 typedef struct nb_net_state nb_net_state;
 
 /// Compiles a genome into one contiguous block it allocates. Caller owns *out (nb_net_destroy).
@@ -32,10 +35,10 @@ NB_API nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size,
                                      size_t msg_size);
 /// NULL-safe. Frees a net from nb_net_compile; no-op for one from nb_net_compile_into.
 NB_API void nb_net_destroy(nb_net *net);
-NB_API int nb_net_num_inputs(const nb_net *net);   ///< sensor inputs (biases excluded)
-NB_API int nb_net_num_outputs(const nb_net *net);
-NB_API int nb_net_num_neurons(const nb_net *net);
-NB_API int nb_net_num_conns(const nb_net *net);
+NB_API int nb_net_num_inputs(const nb_net *net);   ///< sensor inputs (biases excluded); 0 if net is NULL
+NB_API int nb_net_num_outputs(const nb_net *net);  ///< output neurons; 0 if net is NULL
+NB_API int nb_net_num_neurons(const nb_net *net);  ///< all neurons, biases and inputs included; 0 if NULL
+NB_API int nb_net_num_conns(const nb_net *net);    ///< connections; 0 if net is NULL
 
 /// Bytes an nb_net_state for this net needs (alignment: that of double).
 NB_API size_t nb_net_state_size(const nb_net *net);
@@ -46,14 +49,15 @@ NB_API nb_status nb_net_state_init(const nb_net *net, void *mem, size_t mem_size
 NB_API nb_status nb_net_state_create(const nb_net *net, nb_net_state **out);
 /// NULL-safe; only for states from nb_net_state_create.
 NB_API void nb_net_state_destroy(nb_net_state *st);
-/// All activations to 0 (biases keep their values).
+/// All activations to 0 (biases keep their values). NULL-safe.
 NB_API void nb_net_state_reset(nb_net_state *st);
-/// Value of the host-set bias neuron (node 1): +1 right, -1 left.
+/// Value of the host-set bias neuron (node 1): +1 right, -1 left. NULL-safe.
 NB_API void nb_net_state_set_side_bias(nb_net_state *st, double v);
 /// One synchronous cycle, never allocating: the biases and inputs (num_inputs values; may be NULL
 /// when 0) overwrite their slots of the current activations y(t), then every output and hidden
 /// neuron becomes sigma(sum w*y(t)). An input thus reaches a neuron it feeds directly in this
-/// step's outputs, and one d connections away after d steps. See lib/net/net.c.
+/// step's outputs, and one d connections away after d steps. See lib/net/net.c. The hot path: it
+/// checks nothing (st must be a valid state; NaN inputs spread through the network).
 NB_API void nb_net_step(nb_net_state *st, const double *inputs);
 /// Borrowed pointer to the num_outputs output activations after the last step; valid until
 /// the next nb_net_step/reset (the two activation buffers are swapped each step).

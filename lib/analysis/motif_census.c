@@ -350,9 +350,10 @@ nb_status nb_motif_census(const nb_digraph *g, int size, int induced, uint64_t *
     if (size != 0 && size != 3 && size != 4)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_motif_census: size = %d (expected 3, 4 or 0 for both)",
                        size);
-    if (!counts || num_counts < (size_t)nb_motif_num_motifs(size))
+    if (!counts) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_motif_census: counts is NULL");
+    if (num_counts < (size_t)nb_motif_num_motifs(size))
         return nb_fail(msg, msg_size, NB_ERR_BUFFER, "nb_motif_census: counts holds %lu, needs %d",
-                       counts ? (unsigned long)num_counts : 0ul, nb_motif_num_motifs(size));
+                       (unsigned long)num_counts, nb_motif_num_motifs(size));
     if (nb_motif_work_init(&w, g, NB_MOTIF_NULL_DEGREE) != NB_OK)
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_motif_census: out of memory for %d nodes", g->n);
     nb_motif_work_census(&w, size, induced, counts);
