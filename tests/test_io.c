@@ -303,6 +303,13 @@ START_TEST(test_config_json)
     ck_assert_int_eq(d.num_inputs, 12);
     nb_free(s);
     nb_free(t);
+    /* JSON holds no NaN or infinity: refused by name, nothing returned */
+    c.weight_max = INFINITY;
+    s = (char *)1;
+    ck_assert_int_eq(nb_neat_config_to_json(&c, &s, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_null(s);
+    ck_assert_ptr_nonnull(strstr(msg, "weight_max"));
+    c.weight_max = 30;
     /* bare object: only the given fields change */
     nb_neat_config_default(&d);
     ck_assert_int_eq(nb_neat_config_from_json("{\"pop_size\":100,\"add_node_prob\":0.5}", &d, msg, sizeof msg), NB_OK);

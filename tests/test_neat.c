@@ -64,6 +64,20 @@ START_TEST(test_config_default_and_validate)
     c.add_node_prob = NAN;
     ck_assert_int_eq(nb_neat_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_neat_config_validate(NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    /* a minimal genome whose connection count would overflow: refused before anything is built */
+    nb_neat_config_default(&c);
+    c.num_inputs = 47000;
+    c.num_outputs = 47000;
+    ck_assert_int_eq(nb_neat_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "connections in a minimal genome"));
+    {
+        nb_genome *g = NULL;
+        ck_assert_int_eq(nb_genome_create_minimal(&c, 1, &g, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_ptr_null(g);
+    }
+    c.num_inputs = 100000;
+    c.num_outputs = 99;   /* 100002 x 99 < 1e7: allowed */
+    ck_assert_int_eq(nb_neat_config_validate(&c, msg, sizeof msg), NB_OK);
 }
 END_TEST
 
