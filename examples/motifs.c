@@ -15,6 +15,7 @@
  * motifs --classes prints the table of class ids (tests/vectors/motif_classes.tsv). */
 #include "neatbiped/io.h"
 #include "neatbiped/motif.h"
+#include "cli.h"
 
 #include <errno.h>
 #include <math.h>
@@ -50,20 +51,6 @@ static int list_classes(void)
             printf("\n");
         }
     return 0;
-}
-
-static int parse_int(const char *opt, const char *s, long lo, long hi, long *out)
-{
-    char *end;
-    long v;
-    errno = 0;
-    v = strtol(s, &end, 10);
-    if (errno || *end || end == s || v < lo || v > hi) {
-        fprintf(stderr, "motifs: %s %s: expected an integer in %ld..%ld\n", opt, s, lo, hi);
-        return 0;
-    }
-    *out = v;
-    return 1;
 }
 
 static nb_status load_edges(const char *path, nb_digraph **out, char *msg, size_t msg_size)
@@ -202,6 +189,7 @@ int main(int argc, char **argv)
     long v;
     char msg[512];
 
+    cli_prog = "motifs";
     nb_motif_config_default(&cfg);
     files = (const char **)calloc((size_t)argc, sizeof *files);
     if (!files) return 1;
@@ -215,29 +203,18 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--induced")) cfg.induced = 1;
         else if (!strcmp(a, "--noninduced")) cfg.induced = 0;
         else if (has && !strcmp(a, "--size")) {
-            if (!parse_int(a, argv[++i], 3, 4, &v)) { rc = 2; goto done; }
+            if (cli_long(a, argv[++i], 3, 4, &v)) { rc = 2; goto done; }
             cfg.size = (int)v;
         } else if (has && !strcmp(a, "--random")) {
-            if (!parse_int(a, argv[++i], 1, 100000000, &v)) { rc = 2; goto done; }
+            if (cli_long(a, argv[++i], 1, 100000000, &v)) { rc = 2; goto done; }
             cfg.num_random = (int)v;
         } else if (has && !strcmp(a, "--threads")) {
-            if (!parse_int(a, argv[++i], 0, 256, &v)) { rc = 2; goto done; }
+            if (cli_long(a, argv[++i], 0, 256, &v)) { rc = 2; goto done; }
             cfg.num_threads = (int)v;
         } else if (has && !strcmp(a, "--seed")) {
-            char *end;
-            errno = 0;
-            cfg.seed = strtoull(argv[++i], &end, 10);
-            if (errno || *end || argv[i][0] == '-' || end == argv[i]) {
-                fprintf(stderr, "motifs: --seed %s: expected an unsigned 64-bit integer\n", argv[i]);
-                rc = 2; goto done;
-            }
+            if (cli_u64(a, argv[++i], &cfg.seed)) { rc = 2; goto done; }
         } else if (has && !strcmp(a, "--switches")) {
-            char *end;
-            cfg.switches_per_edge = strtod(argv[++i], &end);
-            if (*end || end == argv[i] || !(cfg.switches_per_edge >= 0)) {
-                fprintf(stderr, "motifs: --switches %s: expected a number >= 0\n", argv[i]);
-                rc = 2; goto done;
-            }
+            if (cli_double(a, argv[++i], 0.0, 1e6, &cfg.switches_per_edge)) { rc = 2; goto done; }
         } else if (has && !strcmp(a, "--null")) {
             i++;
             if (!strcmp(argv[i], "mutual")) cfg.null_model = NB_MOTIF_NULL_MUTUAL;
@@ -245,7 +222,12 @@ int main(int argc, char **argv)
             else { fprintf(stderr, "motifs: --null %s: expected mutual or degree\n", argv[i]); rc = 2; goto done; }
         } else if (has && !strcmp(a, "--draw")) draw_dir = argv[++i];
         else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "motifs: unknown or incomplete option %s\n", a);
+            static const char *const valued[] = {"--size", "--random", "--threads", "--seed", "--switches", "--null", "--draw"};
+            size_t k;
+            int needs = 0;
+            for (k = 0; k < sizeof valued / sizeof valued[0]; k++) needs |= !strcmp(a, valued[k]);
+            if (needs) fprintf(stderr, "motifs: %s needs a value\n", a);
+            else fprintf(stderr, "motifs: unknown option '%s'\n", a);
             usage(stderr);
             rc = 2; goto done;
         } else files[nfiles++] = a;

@@ -156,11 +156,11 @@ START_TEST(test_cli_genome_and_errors)
     free(out);
     snprintf(cmd, sizeof cmd, "%s/motifs '%s' --size 5 2>&1", bin(), gpath);
     ck_assert_int_eq(run(cmd, &out), 2);
-    ck_assert_ptr_nonnull(strstr(out, "--size 5"));
+    ck_assert_ptr_nonnull(strstr(out, "--size expects a whole number in [3, 4], not '5'"));
     free(out);
     snprintf(cmd, sizeof cmd, "%s/motifs '%s' --bogus 2>&1", bin(), gpath);
     ck_assert_int_eq(run(cmd, &out), 2);
-    ck_assert_ptr_nonnull(strstr(out, "--bogus"));
+    ck_assert_ptr_nonnull(strstr(out, "unknown option '--bogus'"));
     free(out);
     snprintf(cmd, sizeof cmd, "%s/motifs --edges '%s' 2>&1", bin(), gpath); /* a genome is not an edge list */
     ck_assert_int_eq(run(cmd, &out), 1);
