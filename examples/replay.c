@@ -33,7 +33,9 @@ static void usage(FILE *f)
                "Runs one trial of GENOME and prints how far it walked. Defaults: the harness off (H = 0; 1 is\n"
                "the full support of generation 0); the morphology and trial settings a champion file records\n"
                "(else female-p50 and the library defaults); --config FILE takes the \"trial\" section of a\n"
-               "config instead; --seconds overrides the trial's length. --csv writes one row per control tick.\n"
+               "config instead; --seconds overrides the trial's length. --csv writes one row per control tick:\n"
+               "angle_* in rad, target_* in the controller's output units [0, 1] (0.1 and 0.9 are the ends of\n"
+               "the joint's range), positions in m (x forward, z up), contact_* 1 when the foot touches.\n"
                "Exit status: 0 done, 1 error, 2 bad usage.\n");
 }
 
