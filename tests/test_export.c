@@ -551,6 +551,22 @@ START_TEST(test_bad_input)
     remove(nb_test_in_dir("src.h"));
     ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("src.c"), NULL, NULL, msg, sizeof msg), NB_ERR_IO);
     ck_assert_int_eq(access(nb_test_in_dir("src.h"), F_OK), -1);
+    /* a header that is a symlink stays that symlink; a FIFO in its place is refused (no hang) */
+    write_text(nb_test_in_dir("real.h"), "OLD\n");
+    ck_assert_int_eq(symlink("real.h", nb_test_in_dir("src.h")), 0);
+    ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("src.c"), NULL, NULL, msg, sizeof msg), NB_ERR_IO);
+    {
+        char target[64];
+        ssize_t n = readlink(nb_test_in_dir("src.h"), target, sizeof target - 1);
+        ck_assert_int_eq((int)n, 6);
+        target[n] = '\0';
+        ck_assert_str_eq(target, "real.h");
+    }
+    remove(nb_test_in_dir("src.h"));
+    ck_assert_int_eq(mkfifo(nb_test_in_dir("src.h"), 0644), 0);
+    ck_assert_int_eq(nb_controller_export_c(g, nb_test_in_dir("src.c"), NULL, NULL, msg, sizeof msg), NB_ERR_IO);
+    ck_assert_msg(strstr(msg, "not a regular file") != NULL, "%s", msg);
+    remove(nb_test_in_dir("src.h"));
     /* bad options */
     o.prefix = "9lives_";
     ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);

@@ -677,6 +677,88 @@ static int same_file(const char *a, const char *b)
     return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino && strcmp(ba, bb) == 0;
 }
 
+/* What was at the header's path before an export, so that a failed export can put it back:
+ * nothing, a regular file (kept as a hard link beside it, or as its text where links are not
+ * possible), or a symlink (its target text). Anything else (a folder, a FIFO) is refused up front:
+ * it is not a header, and renaming over it would lose it. */
+typedef struct hdr_backup {
+    int kind;       /* 0 none, 1 hard link `link`, 2 text `text`, 3 symlink to `text` */
+    char *link;
+    char *text;
+    size_t len;
+} hdr_backup;
+
+static nb_status backup_header(const char *h, hdr_backup *bk, char *msg, size_t msg_size)
+{
+    struct stat st;
+    memset(bk, 0, sizeof *bk);
+    if (lstat(h, &st) != 0) {
+        if (errno == ENOENT) return NB_OK;
+        return nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot examine '%s': %s", h, strerror(errno));
+    }
+    if (S_ISLNK(st.st_mode)) {
+        size_t cap = (size_t)st.st_size + 2;
+        ssize_t n;
+        if (!(bk->text = (char *)malloc(cap))) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "export: out of memory");
+        n = readlink(h, bk->text, cap - 1);
+        if (n < 0 || (size_t)n >= cap - 1) {
+            free(bk->text);
+            bk->text = NULL;
+            return nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot read the symlink '%s'", h);
+        }
+        bk->text[n] = '\0';
+        bk->kind = 3;
+        return NB_OK;
+    }
+    if (!S_ISREG(st.st_mode))
+        return nb_fail(msg, msg_size, NB_ERR_IO, "export: '%s' exists and is not a regular file", h);
+    {
+        size_t n = strlen(h) + 40;
+        int k;
+        if (!(bk->link = (char *)malloc(n))) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "export: out of memory");
+        for (k = 0; k < 100; k++) {
+            snprintf(bk->link, n, "%s.bak.%ld.%d", h, (long)getpid(), k);
+            if (link(h, bk->link) == 0) {
+                bk->kind = 1;
+                return NB_OK;
+            }
+            if (errno != EEXIST) break;
+        }
+        free(bk->link);
+        bk->link = NULL;
+    }
+    /* no hard links here: keep its text */
+    if (nb_file_read(h, &bk->text, &bk->len, NULL, 0) != NB_OK)
+        return nb_fail(msg, msg_size, NB_ERR_IO, "export: cannot keep a copy of '%s' while replacing it", h);
+    bk->kind = 2;
+    return NB_OK;
+}
+
+static int restore_header(const char *h, hdr_backup *bk)
+{
+    switch (bk->kind) {
+    case 0: return remove(h) == 0 || errno == ENOENT ? 0 : -1;
+    case 1:
+        if (rename(bk->link, h) != 0) return -1;
+        free(bk->link);
+        bk->link = NULL;
+        bk->kind = 0;
+        return 0;
+    case 2: return nb_file_write_atomic(h, bk->text, bk->len, NULL, 0) == NB_OK ? 0 : -1;
+    default: return (remove(h) == 0 && symlink(bk->text, h) == 0) ? 0 : -1;
+    }
+}
+
+static void drop_backup(hdr_backup *bk)
+{
+    if (bk->link) {
+        (void)unlink(bk->link);
+        free(bk->link);
+    }
+    free(bk->text);
+    memset(bk, 0, sizeof *bk);
+}
+
 nb_status nb_controller_export_c(const nb_genome *g, const char *c_path, const char *h_path,
                                  const nb_export_options *opt, char *msg, size_t msg_size)
 {
@@ -706,25 +788,23 @@ nb_status nb_controller_export_c(const nb_genome *g, const char *c_path, const c
     if (s == NB_OK) s = nb__file_write_tmp(h_path, htext, strlen(htext), &htmp, msg, msg_size);
     if (s == NB_OK) s = nb__file_write_tmp(c_path, ctext, strlen(ctext), &ctmp, msg, msg_size);
     if (s == NB_OK) {
-        /* Two renames: if the source's fails after the header's, the old header (read first) is
-         * written back, or the new one removed if there was none. */
-        char *old = NULL;
-        size_t old_len = 0;
-        int had_header = access(h_path, F_OK) == 0;
-        if (had_header) s = nb_file_read(h_path, &old, &old_len, msg, msg_size);
+        /* Two renames: if the source's fails after the header's, the old header goes back. */
+        hdr_backup bk;
+        s = backup_header(h_path, &bk, msg, msg_size);
         if (s == NB_OK) {
             s = nb__file_commit(htmp, h_path, msg, msg_size);
             htmp = NULL;   /* freed (and removed on failure) by commit */
-        }
-        if (s == NB_OK) {
-            s = nb__file_commit(ctmp, c_path, msg, msg_size);
-            ctmp = NULL;
-            if (s != NB_OK) {
-                if (had_header) (void)nb_file_write_atomic(h_path, old, old_len, NULL, 0);
-                else (void)remove(h_path);
+            if (s == NB_OK) {
+                s = nb__file_commit(ctmp, c_path, msg, msg_size);
+                ctmp = NULL;
+                if (s != NB_OK && restore_header(h_path, &bk) != 0) {
+                    size_t n = strlen(msg ? msg : "");
+                    if (msg && msg_size > n + 1)
+                        snprintf(msg + n, msg_size - n, "; and the old '%s' could not be put back", h_path);
+                }
             }
         }
-        free(old);
+        drop_backup(&bk);
     }
     if (htmp) {
         remove(htmp);
