@@ -78,6 +78,10 @@ START_TEST(bad_input_refused)
     ck_assert_ptr_nonnull(strstr(msg, "write it as 'male-p5'"));
     ck_assert_int_eq(nb_morph_from_name("female-h12.50-w50-b90", &m, msg, sizeof msg), NB_ERR_NOT_FOUND);
     ck_assert_ptr_nonnull(strstr(msg, "'female-h12.5-w50-b90'"));
+    ck_assert_int_eq(nb_morph_from_name("male-h50-w50-b50", &m, msg, sizeof msg), NB_ERR_NOT_FOUND);
+    ck_assert_ptr_nonnull(strstr(msg, "write it as 'male-p50'"));
+    ck_assert_int_eq(nb_morph_from_name("female-p5.0000001", &m, msg, sizeof msg), NB_ERR_NOT_FOUND);
+    ck_assert_ptr_nonnull(strstr(msg, "6 significant digits"));
     ck_assert_int_eq(nb_morph_from_name("male-p0", &m, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_ptr_nonnull(strstr(msg, "percentile 0"));
     ck_assert_int_eq(nb_morph_from_name("female-p99", &m, msg, sizeof msg), NB_ERR_INVALID_ARG);

@@ -222,18 +222,26 @@ nb_status nb_morph_from_name(const char *name, nb_morph *out, char *msg, size_t 
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "morphology '%.60s': %s", name, inner);
     }
     if (st == NB_OK) {
-        /* one body, one name: "male-p05", "male-p50.0" or "male-p12.50" would name the same body as
-         * "male-p5", "male-p50", "male-p12.5" and end up as different names in the files */
-        char canon[64];
-        nb_c_numeric cn;
-        nb_c_numeric_enter(&cn);
-        if (name[strlen(sex == NB_SEX_MALE ? "male-" : "female-")] == 'p')
-            snprintf(canon, sizeof canon, "%s-p%g", sex == NB_SEX_MALE ? "male" : "female", ph);
-        else
-            snprintf(canon, sizeof canon, "%s-h%g-w%g-b%g", sex == NB_SEX_MALE ? "male" : "female", ph, pw, pb);
-        nb_c_numeric_leave(&cn);
-        if (strcmp(canon, name) != 0)
-            return nb_fail(msg, msg_size, NB_ERR_NOT_FOUND, "morphology '%.60s': write it as '%s'", name, canon);
+        /* one body, one name, the one nb_morph_from_percentiles gives: "male-p05", "male-p50.0" or
+         * "male-h50-w50-b50" name the body "male-p5", "male-p50" and "male-p50" name. A name keeps
+         * 6 significant digits (%g): a percentile with more would name another body. */
+        const double pct[3] = {ph, pw, pb};
+        int k;
+        for (k = 0; k < 3; k++) {
+            char buf[32], *end;
+            double back;
+            nb_c_numeric cn;
+            nb_c_numeric_enter(&cn);
+            snprintf(buf, sizeof buf, "%g", pct[k]);
+            back = strtod(buf, &end);
+            nb_c_numeric_leave(&cn);
+            if (back != pct[k])
+                return nb_fail(msg, msg_size, NB_ERR_NOT_FOUND,
+                               "morphology '%.60s': a percentile in a name has at most 6 significant digits "
+                               "(use nb_morph_from_percentiles for more)", name);
+        }
+        if (strcmp(tmp.name, name) != 0)
+            return nb_fail(msg, msg_size, NB_ERR_NOT_FOUND, "morphology '%.60s': write it as '%s'", name, tmp.name);
         snprintf(tmp.name, sizeof tmp.name, "%.63s", name);
         *out = tmp;   /* out untouched on every error */
     }
