@@ -8,6 +8,7 @@
 #include <cjson/cJSON.h>
 #include "neatbiped/io.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -24,7 +25,7 @@ static inline int cli_long(const char *opt, const char *v, long lo, long hi, lon
     long x;
     errno = 0;
     x = strtol(v, &end, 10);
-    if (errno || end == v || *end || x < lo || x > hi) {
+    if (errno || end == v || *end || isspace((unsigned char)v[0]) || x < lo || x > hi) {
         fprintf(stderr, "%s: %s expects a whole number in [%ld, %ld], not '%s'\n", cli_prog, opt, lo, hi, v);
         return -1;
     }
@@ -39,7 +40,7 @@ static inline int cli_double(const char *opt, const char *v, double lo, double h
     double x;
     errno = 0;
     x = strtod(v, &end);
-    if (errno || end == v || *end || !(x >= lo && x <= hi)) {
+    if (errno || end == v || *end || isspace((unsigned char)v[0]) || !(x >= lo && x <= hi)) {
         fprintf(stderr, "%s: %s expects a number in [%g, %g], not '%s'\n", cli_prog, opt, lo, hi, v);
         return -1;
     }
@@ -47,14 +48,14 @@ static inline int cli_double(const char *opt, const char *v, double lo, double h
     return 0;
 }
 
-/* A seed: a base-10 integer in [0, 2^64 - 1]; a sign is refused (strtoull would wrap "-1"). */
+/* A seed: a base-10 integer in [0, 2^64 - 1], digits only (no sign, no leading blank). */
 static inline int cli_u64(const char *opt, const char *v, uint64_t *out)
 {
     char *end;
     unsigned long long x;
     errno = 0;
     x = strtoull(v, &end, 10);
-    if (errno || end == v || *end || v[0] == '-' || v[0] == '+' || v[0] == ' ') {
+    if (errno || end == v || *end || !isdigit((unsigned char)v[0])) {   /* strtoull skips blanks, wraps "-1" */
         fprintf(stderr, "%s: %s expects a whole number in [0, 18446744073709551615], not '%s'\n", cli_prog, opt, v);
         return -1;
     }

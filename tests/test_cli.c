@@ -124,14 +124,14 @@ END_TEST
 /* A file that cannot be opened is named once by every program that reads one. */
 START_TEST(test_missing_file_named_once)
 {
-    static const char *const progs[] = {"motifs %s", "replay %s", "nbexport %s -o /tmp/nb_cli_unused.c", "embed_loop %s",
-                                        "evolve --config %s --gens 1 --out /tmp/nb_cli_unused"};
+    static const char *const progs[] = {"motifs %s", "replay %s", "nbexport %s -o %s/unused.c", "embed_loop %s",
+                                        "evolve --config %s --gens 1 --out %s/unused"};
     size_t k;
     for (k = 0; k < sizeof progs / sizeof progs[0]; k++) {
         char fmt[256], cmd[2048], *out = NULL, *at;
         int st;
         snprintf(fmt, sizeof fmt, "%%s/%s", progs[k]);
-        snprintf(cmd, sizeof cmd, fmt, g_bin, "/nonexistent-nb.json");
+        snprintf(cmd, sizeof cmd, fmt, g_bin, "/nonexistent-nb.json", g_dir);   /* outputs in the test's folder */
         st = run(&out, "%s", cmd);
         at = strstr(out, "/nonexistent-nb.json: cannot open");
         ck_assert_msg(st == 1 || st == 2, "%s: status %d", cmd, st);
@@ -184,8 +184,17 @@ END_TEST
 
 START_TEST(test_evolve_defaults)
 {
-    char cmd[4096];
-    /* started outside the tree, without NB_DATA: the tree's data/configs/paper.json is found */
+    char cmd[4096], probe[1400];
+    /* started outside the tree, without NB_DATA: the tree's data/configs/paper.json is found, on
+     * Linux, from the program's own path (NB_BIN = <tree>/<build>/bin) */
+    snprintf(probe, sizeof probe, "%s/../../data/configs/paper.json", g_bin);
+#ifdef __linux__
+    if (access(probe, F_OK) != 0)
+#endif
+    {
+        fprintf(stderr, "test_evolve_defaults: skipped (not Linux, or NB_BIN is not <tree>/<build>/bin)\n");
+        return;
+    }
     snprintf(cmd, sizeof cmd, "cd %s && env -u NB_DATA %%s/evolve --pop 8 --gens 1 --trial-seconds 0.1 --threads 0 --out run%%s",
              g_dir);
     expect(0, "population 8", cmd, "");

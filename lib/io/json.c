@@ -150,7 +150,7 @@ nb_status nb__file_write_tmp(const char *path, const char *text, size_t len, cha
     memcpy(tmp, path, pl);
     memcpy(tmp + pl, ".tmp.XXXXXX", 12);
     if (stat(path, &old) == 0 && S_ISREG(old.st_mode))
-        mode = old.st_mode & 07777;
+        mode = old.st_mode & 0777;   /* not setuid, setgid or sticky */
     if ((fd = mkstemp(tmp)) < 0) {   /* a unique name: two writers, threads or processes, never meet */
         nb_status s = nb_fail(msg, msg_size, NB_ERR_IO, "%s: cannot create a temporary file beside it: %s", path,
                               strerror(errno));

@@ -177,7 +177,8 @@ def load_champion(path):
         raise ParseError("%s: malformed JSON (%s)" % (path, e)) from None
     genome = Genome.from_json(text)
     prov = doc.get("provenance") if isinstance(doc.get("provenance"), dict) else {}
-    morph = Morphology.from_name(prov["morph"]) if isinstance(prov.get("morph"), str) else None
+    name = prov.get("morph") if isinstance(prov.get("morph"), str) else doc.get("morph")   # as the C programs read it
+    morph = Morphology.from_name(name) if isinstance(name, str) else None
     trial = TrialConfig.from_recorded(text) if "trial" in doc else None
     result = doc.get("result") if isinstance(doc.get("result"), dict) else {}
     return Champion(genome, morph, trial, prov, result)
@@ -749,6 +750,7 @@ def _c_params(sig):
             continue
         decl, _, default = p.partition("=")
         name = decl.split()[-1].lstrip("*&")
+        name = {"IN_ARRAY1": "values", "IN_IARRAY1": "values"}.get(name, name)   # numpy typemap names
         extra = {"default": _CDefault(default.strip())} if default else {}
         params.append(_inspect.Parameter(name, _inspect.Parameter.POSITIONAL_OR_KEYWORD, **extra))
     return params
@@ -758,6 +760,7 @@ def _apply_signatures():
     """Each SWIG proxy (which takes *args, **kwargs) gets its C parameter names: the signature line
     first in its docstring, and __signature__ for help() and inspect."""
     for key, sig in _SIGNATURES.items():
+        sig = sig.replace("IN_IARRAY1", "values").replace("IN_ARRAY1", "values")
         owner, _, name = key.rpartition(".")
         f = vars(getattr(_core, owner)).get(name) if owner and hasattr(_core, owner) else vars(_core).get(name)
         if not isinstance(f, _types.FunctionType) or f.__module__ != _core.__name__:
