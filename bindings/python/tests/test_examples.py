@@ -145,3 +145,19 @@ def test_farm_example_matches_one_process(tmp_path):
                "--check", "--out", "farm"], tmp_path)
     assert "one-process run: bit-identical checkpoint" in out
     assert nb.Genome.load(str(tmp_path / "farm" / "champion.json")).num_inputs == 11
+
+
+def test_oscillation_probe(tmp_path):
+    """The probe runs a shipped champion four ways and reports the frozen-body check."""
+    champ = os.path.join(ROOT, "data", "champions", "male-p50.json")
+    out = run([os.path.join(EX, "oscillation_probe.py"), champ, "--ticks", "20"], tmp_path)
+    assert "body frozen at the standing pose" in out
+    for label in ("closed loop", "hip sagittal angles held", "hip angles held", "contacts held"):
+        assert label in out
+    closed = [l for l in out.splitlines() if "closed loop" in l][0]
+    # the closed loop reproduces the trial: the same CoM travel as a 20-tick replay of the champion
+    c = nb.load_champion(champ)
+    t = nb.Trial(c.genome, c.morph, c.trial, 0.0)
+    for _ in range(20):
+        t.tick()
+    assert ("CoM x %.2f m" % t.biped.com[0][0]) in closed
