@@ -56,7 +56,7 @@ SHARED := $(BUILD)/lib/libneatbiped.so.$(VERSION)
 # Debian packages the build and the tests need (run as root, or with sudo available).
 DEB_PACKAGES := build-essential pkg-config libbullet-dev libcjson-dev check libsubunit-dev swig python3-dev python3-venv locales
 
-.PHONY: deps all lib programs test check-test py-test python asan-test bench demo install uninstall clean
+.PHONY: deps all lib programs test check-test py-test python asan-test bench demo install uninstall clean FORCE
 .DELETE_ON_ERROR:
 
 all: lib programs
@@ -87,6 +87,15 @@ $(BUILD)/tools/embed: tools/embed.c
 $(BUILD)/gen/embedded.c: $(BUILD)/tools/embed $(EMBED_FILES)
 	@mkdir -p $(dir $@)
 	$(BUILD)/tools/embed $@ $(EMBED_FILES)
+
+# The source's git commit, compiled into the library (nb_build_id) so that what a run records can
+# be traced to its code; the header is rewritten only when the id changes ("unknown" outside git).
+BUILD_ID := $(shell git describe --always --dirty --abbrev=12 2>/dev/null || echo unknown)
+$(BUILD)/gen/nb_build_id.h: FORCE
+	@mkdir -p $(dir $@)
+	@printf '#define NB_BUILD_ID "%s"\n' '$(BUILD_ID)' > $@.tmp; cmp -s $@.tmp $@ || mv $@.tmp $@; rm -f $@.tmp
+$(BUILD)/obj/lib/common/status.o: $(BUILD)/gen/nb_build_id.h
+FORCE:
 
 $(BUILD)/obj/gen/embedded.o: $(BUILD)/gen/embedded.c
 	@mkdir -p $(dir $@)

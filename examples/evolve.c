@@ -239,6 +239,7 @@ static nb_status write_champion(const char *path, const nb_genome *g, const run_
     cJSON_AddNumberToObject(prov, "evaluations", (double)rs->evaluations);
     cJSON_AddStringToObject(prov, "morph", rs->morph);
     cJSON_AddStringToObject(prov, "library", nb_version());
+    cJSON_AddStringToObject(prov, "build", nb_build_id());
     res = cJSON_AddObjectToObject(doc, "result");
     cJSON_AddNumberToObject(res, "distance_m", r->distance_m);
     cJSON_AddNumberToObject(res, "duration_s", r->duration_s);

@@ -208,6 +208,29 @@ START_TEST(test_evolve_defaults)
 }
 END_TEST
 
+/* evolve's champion records the build it came from: the library's git describe, as the tree is now
+ * (make test builds first) */
+START_TEST(test_build_id_recorded)
+{
+    char *out = NULL, *desc = NULL, cmd[4096];
+    int st;
+    if (run(&desc, "git -C '%s' describe --always --dirty --abbrev=12", g_root) != 0) {
+        fprintf(stderr, "test_build_id_recorded: skipped (not a git tree)\n");
+        free(desc);
+        return;
+    }
+    desc[strcspn(desc, "\n")] = '\0';
+    snprintf(cmd, sizeof cmd, "%s/evolve --pop 8 --gens 1 --trial-seconds 0.1 --out %s/bid --quiet", g_bin, g_dir);
+    st = run(&out, "%s", cmd);
+    ck_assert_msg(st == 0, "%s", out);
+    free(out);
+    st = run(&out, "grep -o '\"build\":[[:space:]]*\"[^\"]*\"' %s/bid/champion.json %s/bid/best_gen.json", g_dir, g_dir);
+    ck_assert_msg(st == 0 && strstr(out, desc), "want build %s in the champion's provenance, got:\n%s", desc, out);
+    free(out);
+    free(desc);
+}
+END_TEST
+
 START_TEST(test_config_sections)
 {
     /* a config document with a "trial" section and the NEAT fields at its top level (no "neat") */
@@ -253,6 +276,7 @@ int main(void)
     tcase_add_test(tc, test_nbexport);
     tcase_add_test(tc, test_evolve_defaults);
     tcase_add_test(tc, test_config_sections);
+    tcase_add_test(tc, test_build_id_recorded);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);

@@ -379,6 +379,8 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 const char *status_str(int status) { return nb_status_str((nb_status)status); }
 /// Library version string.
 const char *version(void) { return nb_version(); }
+/// The source the library was built from (git describe of its tree at build time, or "unknown").
+const char *build_id(void) { return nb_build_id(); }
 /// h_s = 1 - sin(pi/2 * g / gens) for g < gens, else 0.
 double harness_strength(int generation, int gens) { return nb_harness_strength(generation, gens); }
 /// "running", "time", "fell", "unstable", "touched".

@@ -44,6 +44,10 @@ NB_API const char *nb_status_str(nb_status s);
 
 /// Library version string, e.g. "0.1.0". Static storage.
 NB_API const char *nb_version(void);
+/// The source the library was built from: `git describe --always --dirty` of its tree at build
+/// time (e.g. "3ccb4d8a1b2c", "...-dirty" with uncommitted changes), or "unknown" outside git.
+/// Static storage. evolve records it in every champion's provenance.
+NB_API const char *nb_build_id(void);
 
 #ifdef __cplusplus
 }

@@ -41,7 +41,7 @@ from . import core as _core
 from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedConfig, ControllerScales, TrialConfig,
                    TrialResult, Genome, Population, Network, NetworkState, Biped, Controller, ControllerState, Trial,
                    BodySpec, Digraph, MotifConfig, MotifClass, MotifResult,
-                   status_str, version, harness_strength, termination_str, distance_of_str, dof_name, segment_name, sensor_name, live_objects,
+                   status_str, version, build_id, harness_strength, termination_str, distance_of_str, dof_name, segment_name, sensor_name, live_objects,
                    raise_status, run_trial, controller_inputs, read_file, write_file_atomic,
                    motif_num_classes, motif_num_motifs, motif_class_of_code, motif_class_of_igraph, motif_containment,
                    motif_class, motif_class_dot, motif_class_svg)
@@ -784,7 +784,7 @@ __all__ = [
     "Trial", "BodySpec", "Digraph", "MotifConfig", "MotifClass", "MotifResult", "MotifStat", "motif_analyze",
     "motif_pool", "motif_class", "motif_classes", "motif_class_dot", "motif_class_svg", "motif_num_classes",
     "motif_num_motifs", "motif_class_of_code", "motif_class_of_igraph", "motif_containment",
-    "status_str", "version", "harness_strength", "termination_str", "distance_of_str", "dof_name", "segment_name",
+    "status_str", "version", "build_id", "harness_strength", "termination_str", "distance_of_str", "dof_name", "segment_name",
     "sensor_name", "live_objects", "raise_status", "read_file", "Champion", "load_champion", "write_file_atomic", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",
 ]

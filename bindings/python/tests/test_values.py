@@ -117,3 +117,12 @@ def test_signatures_have_parameter_names():
     assert list(inspect.signature(nb.run_trial).parameters)[:2] == ["genome", "morph"]
     assert nb.Population.set_fitness.__doc__.startswith("set_fitness(Population self, int i, double fitness)")
     assert "Reports the fitness" in nb.Population.set_fitness.__doc__      # the C comment is kept
+
+
+def test_build_id_is_the_trees(root):
+    """The extension links the library built from this tree: its build id is the tree's git describe."""
+    r = subprocess.run(["git", "-C", root, "describe", "--always", "--dirty", "--abbrev=12"], capture_output=True,
+                       text=True)
+    if r.returncode != 0:
+        pytest.skip("not a git tree")
+    assert nb.build_id() == r.stdout.strip()
