@@ -419,6 +419,32 @@ void raise_status(int status, const char *message)
 %}
 
 /* ------------------------------------------------------------------ value classes */
+/* copy(): an independent object with the same field values (the language maps its own copy
+ * protocol onto it; a shallow copy of the wrapper would share the C struct). */
+%define NBS_VALUE_COPY(T)
+%extend T {
+    %newobject copy;
+    /// An independent copy (same field values, its own memory).
+    T *copy() {
+        T *c = (T *)malloc(sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        *c = *$self;
+        return c;
+    }
+}
+%enddef
+NBS_VALUE_COPY(nb_node_info)
+NBS_VALUE_COPY(nb_conn_info)
+NBS_VALUE_COPY(nb_pop_stats)
+NBS_VALUE_COPY(nb_morph)
+NBS_VALUE_COPY(nb_body_spec)
+NBS_VALUE_COPY(nb_biped_config)
+NBS_VALUE_COPY(nb_trial_config)
+NBS_VALUE_COPY(nb_controller_scales)
+NBS_VALUE_COPY(nb_trial_result)
+NBS_VALUE_COPY(nb_motif_class)
+NBS_VALUE_COPY(nb_motif_stat)
+
 %extend nb_neat_config {
     /// The paper's defaults with num_inputs inputs and num_outputs outputs.
     nb_neat_config(int num_inputs = 0, int num_outputs = 0) {

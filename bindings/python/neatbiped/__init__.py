@@ -108,7 +108,12 @@ def _neat_load(cls, path):
 
 NeatConfig.from_json = classmethod(_neat_from_json)
 NeatConfig.load = classmethod(_neat_load)
-NeatConfig.__reduce__ = lambda self: (NeatConfig.from_json, (self.to_json(),))
+def _neat_config_from_text(text):
+    """Module-level, so that pickle can name it (it cannot name a classmethod's function)."""
+    return NeatConfig.from_json(text)
+
+
+NeatConfig.__reduce__ = lambda self: (_neat_config_from_text, (self.to_json(),))
 
 # ------------------------------------------------------------------ TrialConfig: keep-alive of .biped
 
@@ -715,6 +720,42 @@ for _cls in (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedConfig, 
              TrialResult, MotifConfig):
     _closed(_cls)
 del _cls
+
+# copy.copy / copy.deepcopy give independent objects (a plain copy of the wrapper shared the C
+# struct: changing the copy changed the original); pickling for the configs and bodies.
+for _cls in (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BodySpec, BipedConfig, ControllerScales,
+             TrialConfig, TrialResult, MotifConfig, MotifClass, _core.MotifStatC):
+    _cls.__copy__ = lambda self: self.copy()
+    _cls.__deepcopy__ = lambda self, memo: self.copy()
+del _cls
+
+
+def _biped_config_from_fields(fields):
+    c = BipedConfig()
+    for k, v in fields.items():
+        setattr(c, k, v)
+    return c
+
+
+def _morph_from_fields(name, sex, height_m, mass_kg, breadth_m):
+    try:
+        m = Morphology.from_name(name)
+        if (m.sex, m.height_m, m.mass_kg, m.breadth_m) == (sex, height_m, mass_kg, breadth_m):
+            return m
+    except NeatBipedError:
+        pass
+    return Morphology.from_measures(sex, height_m, mass_kg, breadth_m)
+
+
+def _trial_config_from_text(text):
+    return TrialConfig.from_json(text)
+
+
+TrialConfig.__reduce__ = lambda self: (_trial_config_from_text, ('{"trial": %s}' % self.to_json(),))
+BipedConfig.__reduce__ = lambda self: (_biped_config_from_fields, (
+    {k: getattr(self, k) for k in _fields(self) if k != "thisown"},))
+Morphology.__reduce__ = lambda self: (_morph_from_fields, (self.name, self.sex, self.height_m, self.mass_kg,
+                                                             self.breadth_m))
 
 # ------------------------------------------------------------------ signatures of the wrapped functions
 

@@ -126,3 +126,31 @@ def test_build_id_is_the_trees(root):
     if r.returncode != 0:
         pytest.skip("not a git tree")
     assert nb.build_id() == r.stdout.strip()
+
+
+def test_copies_are_independent_and_configs_pickle(biped_config):
+    import copy
+    import pickle
+    t = nb.TrialConfig()
+    t.duration_s = 3
+    t.biped.pd_gain = 12
+    for c in (copy.copy(t), copy.deepcopy(t), pickle.loads(pickle.dumps(t))):
+        assert (c.duration_s, c.biped.pd_gain) == (3, 12)
+        c.duration_s = 7
+        c.biped.pd_gain = 5
+        assert (t.duration_s, t.biped.pd_gain) == (3, 12)   # a copy shared the C struct before
+    b = pickle.loads(pickle.dumps(t.biped))
+    assert b.as_dict() == t.biped.as_dict()
+    n = nb.NeatConfig(11, 4)
+    n.pop_size = 77
+    assert pickle.loads(pickle.dumps(n)).pop_size == 77      # pickling NeatConfig failed before
+    for m in (nb.Morphology.from_name("male-p12.5"), nb.Morphology.from_measures(nb.MALE, 1.8, 80, 0.3)):
+        m2 = pickle.loads(pickle.dumps(m))
+        assert (m2.name, m2.sex, m2.height_m, m2.mass_kg, m2.breadth_m) == (m.name, m.sex, m.height_m, m.mass_kg,
+                                                                             m.breadth_m)
+    r = nb.run_trial(nb.Genome.minimal(biped_config, 1), nb.Morphology.from_name("female-p50"), t)
+    assert copy.deepcopy(r).distance_m == r.distance_m
+    s = nb.ControllerScales.for_morph(nb.Morphology.from_name("female-p50"))
+    s2 = copy.copy(s)
+    s2.speed = 99
+    assert s.speed != 99
