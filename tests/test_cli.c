@@ -2,6 +2,8 @@
  * message naming the problem and exit status 2, never a silent default; --help goes to stdout with
  * status 0; defaults that come from files (the config, a champion's morphology) are found.
  * Needs NB_BIN (set by make test) pointing at the built programs; runs from the repository root. */
+#include "support/fixtures.h"
+
 #include <check.h>
 #include <limits.h>
 #include <stdarg.h>
@@ -16,29 +18,16 @@
 
 static char g_dir[256], g_bin[1200], g_root[1024];
 
-/* Runs a shell command (stdout and stderr together into *out, caller frees); returns the exit status. */
+/* Runs a shell command, stdout and stderr together into *out (caller frees); returns the exit status. */
 static int run(char **out, const char *fmt, ...)
 {
     char cmd[8192];
     va_list ap;
-    FILE *p;
-    size_t cap = 1 << 16, len = 0, n;
-    char *buf = (char *)malloc(cap);
-    int st;
     va_start(ap, fmt);
     vsnprintf(cmd, sizeof cmd - 8, fmt, ap);
     va_end(ap);
     strcat(cmd, " 2>&1");
-    p = popen(cmd, "r");
-    ck_assert_ptr_nonnull(p);
-    while ((n = fread(buf + len, 1, cap - len - 1, p)) > 0) {
-        len += n;
-        if (cap - len < 1024) buf = (char *)realloc(buf, cap *= 2);
-    }
-    buf[len] = 0;
-    st = pclose(p);
-    *out = buf;
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return nb_test_capture(cmd, out);
 }
 
 /* exit status and a piece of the output, for one command */

@@ -4,6 +4,8 @@
 #include "neatbiped/motif.h"
 #include "neatbiped/neat.h"
 
+#include "support/fixtures.h"
+
 #include <check.h>
 #include <cjson/cJSON.h>
 #include <stdio.h>
@@ -22,22 +24,7 @@ static const char *bin(void)
 }
 
 /* Runs a command, returns its exit status; stdout into *out (caller frees). */
-static int run(const char *cmd, char **out)
-{
-    FILE *p = popen(cmd, "r");
-    size_t cap = 1 << 16, len = 0, n;
-    char *buf = (char *)malloc(cap);
-    int st;
-    ck_assert_ptr_nonnull(p);
-    while ((n = fread(buf + len, 1, cap - len - 1, p)) > 0) {
-        len += n;
-        if (cap - len < 1024) buf = (char *)realloc(buf, cap *= 2);
-    }
-    buf[len] = 0;
-    st = pclose(p);
-    *out = buf;
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
+static int run(const char *cmd, char **out) { return nb_test_capture(cmd, out); }
 
 /* 5 disjoint 3-cycles and a long chain: the 3-cycle is over-represented against the mutual null */
 static void write_cycles(const char *path, int offset)

@@ -6,6 +6,7 @@
 #include <check.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/wait.h>
 #include <string.h>
 
 static char g_dir[64];
@@ -93,3 +94,31 @@ int nb_test_decimal_comma(const char *what)
 }
 
 void nb_test_c_numeric(void) { setlocale(LC_NUMERIC, "C"); }
+
+int nb_test_capture(const char *cmd, char **out)
+{
+    FILE *p = popen(cmd, "r");
+    size_t cap = 1 << 16, len = 0, n;
+    char *buf = (char *)malloc(cap);
+    int st;
+    if (!p || !buf) {
+        fprintf(stderr, "nb_test_capture: cannot run %s\n", cmd);
+        exit(1);
+    }
+    while ((n = fread(buf + len, 1, cap - len - 1, p)) > 0) {
+        len += n;
+        if (cap - len < 1024) {
+            char *bigger = (char *)realloc(buf, cap *= 2);
+            if (!bigger) {
+                fprintf(stderr, "nb_test_capture: out of memory\n");
+                exit(1);
+            }
+            buf = bigger;
+        }
+    }
+    buf[len] = 0;
+    st = pclose(p);
+    *out = buf;
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+

@@ -23,6 +23,10 @@ nb_pop *nb_test_grown_pop(uint64_t seed, int gens);
  * controller genome. Caller destroys. */
 nb_genome *nb_test_grown_genome(uint64_t seed, int gens);
 
+/* Runs a shell command; its standard output (and whatever the command redirects there) into *out
+ * (NUL-terminated, caller frees). Returns the exit status, or -1 if it did not exit normally. */
+int nb_test_capture(const char *cmd, char **out);
+
 /* Sets LC_NUMERIC to a locale with a decimal comma (de_DE.UTF-8, fr_FR.UTF-8; `make deps`
  * generates de_DE.UTF-8) and returns 1, or prints that the check is skipped and returns 0.
  * nb_test_c_numeric() goes back to "C". */
