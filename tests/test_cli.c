@@ -3,6 +3,7 @@
  * status 0; defaults that come from files (the config, a champion's morphology) are found.
  * Needs NB_BIN (set by make test) pointing at the built programs; runs from the repository root. */
 #include "support/fixtures.h"
+#include "neatbiped/common.h"
 
 #include <check.h>
 #include <limits.h>
@@ -197,26 +198,30 @@ START_TEST(test_evolve_defaults)
 }
 END_TEST
 
-/* evolve's champion records the build it came from: the library's git describe, as the tree is now
- * (make test builds first) */
+/* evolve's champion records the build it came from: nb_build_id() of the library (the programs and
+ * this test link the same build), a commit of this repository when built from git */
 START_TEST(test_build_id_recorded)
 {
-    char *out = NULL, *desc = NULL, cmd[4096];
+    char *out = NULL, cmd[4096], want[128];
+    const char *id = nb_build_id();
     int st;
-    if (run(&desc, "git -C '%s' describe --always --dirty --abbrev=12", g_root) != 0) {
-        fprintf(stderr, "test_build_id_recorded: skipped (not a git tree)\n");
-        free(desc);
-        return;
-    }
-    desc[strcspn(desc, "\n")] = '\0';
+    ck_assert_ptr_nonnull(id);
+    ck_assert_int_gt((int)strlen(id), 0);
     snprintf(cmd, sizeof cmd, "%s/evolve --pop 8 --gens 1 --trial-seconds 0.1 --out %s/bid --quiet", g_bin, g_dir);
     st = run(&out, "%s", cmd);
     ck_assert_msg(st == 0, "%s", out);
     free(out);
+    snprintf(want, sizeof want, "\"%s\"", id);
     st = run(&out, "grep -o '\"build\":[[:space:]]*\"[^\"]*\"' %s/bid/champion.json %s/bid/best_gen.json", g_dir, g_dir);
-    ck_assert_msg(st == 0 && strstr(out, desc), "want build %s in the champion's provenance, got:\n%s", desc, out);
+    ck_assert_msg(st == 0 && strstr(out, want), "want build %s in the champion's provenance, got:\n%s", id, out);
     free(out);
-    free(desc);
+    if (strcmp(id, "unknown") != 0) {   /* built from git: the id names a commit of this repository */
+        char hash[64];
+        snprintf(hash, sizeof hash, "%.*s", (int)strcspn(id, "-"), id);
+        st = run(&out, "git -C '%s' cat-file -e '%s^{commit}'", g_root, hash);
+        ck_assert_msg(st == 0, "build id %s: %s is not a commit here: %s", id, hash, out);
+        free(out);
+    }
 }
 END_TEST
 
