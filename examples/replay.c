@@ -147,7 +147,7 @@ int main(int argc, char **argv)
         nb_free(text);
         text = NULL;
     }
-    if (seconds > 0) tcfg.duration_s = seconds;
+    if (seconds > 0) { tcfg.duration_s = seconds; tcfg.unassisted_duration_s = 0; }   /* the one length, with or without harness */
     if ((s = nb_trial_create(g, &morph, &tcfg, harness, &t, msg, sizeof msg)) != NB_OK) {
         fprintf(stderr, "replay: %s\n", msg);
         { rc = 1; goto out; }

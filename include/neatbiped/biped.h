@@ -98,9 +98,25 @@ typedef struct nb_biped_config {
     double angular_damping;    ///< the same for angular velocity
     double max_servo_speed;    ///< servo target-velocity clamp, rad/s
     double limit_erp;          ///< joint-limit error reduction per step, (0, 1] (Bullet's stop ERP)
+    /// Error reduction per step of the joints' locked axes (the pivots held together, the hips'
+    /// locked transverse axes), (0, 1]. 0.2 is Bullet's own value and what every file written
+    /// before this field ran with.
+    double joint_erp;
+    /// 1: Bullet's split-impulse position correction for contacts (its default, and the value of
+    /// every file written before this field); 0: the contacts' position error folded into the velocity
+    /// solve (Baumgarte), as the joints are.
+    int    split_impulse;
+    /// Share of the last step's impulses that the solver starts from (Bullet's warm-starting factor,
+    /// [0, 1]); 0.85 is Bullet's value and what every file written before this field ran with.
+    double warmstart;
 } nb_biped_config;
-/// Fills cfg with the library's defaults (dt = 0.07/17 s so a 0.07 s control period is 17 steps).
+/// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
+/// steps), 8 solver iterations, joint_erp 0.8 (see lib/biped/biped.cpp and bench/README.md).
 NB_API void nb_biped_config_default(nb_biped_config *cfg);
+/// The physics before v2 (dt = 0.07/17 s, 10 iterations, joint_erp 0.2, split impulse, warm start
+/// 0.85), every other field as nb_biped_config_default: what files that do not name the v2 fields
+/// (joint_erp, split_impulse, warmstart) ran with. Kept so that they replay and resume bit for bit.
+NB_API void nb_biped_config_default_v1(nb_biped_config *cfg);
 /// Checks every field (what nb_biped_create checks); the message names the field and its value.
 NB_API nb_status nb_biped_config_validate(const nb_biped_config *cfg, char *msg, size_t msg_size);
 

@@ -77,8 +77,21 @@ NB_API size_t nb_controller_state_size(const nb_controller *c);
 NB_API nb_status nb_controller_state_init(const nb_controller *c, const nb_controller_scales *scales,
                                           void *mem, size_t mem_size, nb_controller_state **out,
                                           char *msg, size_t msg_size);
-/// Both networks back to zero activations. NULL-safe.
+/// Both networks back to zero activations, the output filter back to the standing pose. NULL-safe.
 NB_API void nb_controller_state_reset(nb_controller_state *st);
+/// The output filter: a first-order low-pass on each of the 7 targets, updated once per step,
+///   y <- y + alpha * (target - y),   alpha = 1 - exp(-period_s / tau_s),
+/// starting from the standing pose (every controlled joint at 0 rad: outputs 0.5, 0.1 + 0.8/3,
+/// 0.5, 0.1, ...). tau_s = 0 turns it off (the default: the targets are the networks' outputs, the
+/// paper). A muscle-like activation between the networks and the servos: with tau_s 0.1 and the
+/// paper's 0.07 s period (alpha 0.50), a target flipping every tick (7.1 Hz) keeps a third of its
+/// swing, a 1 Hz stride pattern 0.85 of it. Resets the filter to the pose; no allocation.
+/// NB_ERR_INVALID_ARG (state unchanged) for tau_s outside [0, 10] or period_s outside (0, 1].
+NB_API nb_status nb_controller_state_set_filter(nb_controller_state *st, double tau_s, double period_s,
+                                                char *msg, size_t msg_size);
+/// The filter coefficient alpha of nb_controller_state_set_filter (1 when tau_s = 0), as the C
+/// export writes it. Same checks and errors.
+NB_API nb_status nb_controller_filter_alpha(double tau_s, double period_s, double *alpha, char *msg, size_t msg_size);
 /// One control tick: sensors in, 7 joint targets in [0, 1] out (nb_ctrl order). Refuses non-finite
 /// sensors with NB_ERR_INVALID_ARG (state unchanged). No allocation, no I/O, reentrant.
 NB_API nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors,

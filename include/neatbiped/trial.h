@@ -41,6 +41,14 @@ typedef struct nb_trial_config {
     /// median man's waist is at 0.65 m, above half its 1.15 m, and harness-phase champions slid
     /// forward on their knees. 0: the paper's waist test only. JSON "fall_on_touch" (true/false).
     int fall_on_touch;
+    /// Length of a trial without the harness (h_s = 0: after the harness has faded, and the
+    /// champion's re-run), s; 0 (default) = duration_s. Longer unassisted trials let a walker that
+    /// keeps going beat one that falls at 20 s, while a fall still ends a trial early (cheap).
+    double unassisted_duration_s;
+    /// Time constant of the first-order low-pass filter on every controller output, s (0 = none,
+    /// the paper and the default): a muscle-like activation between the networks and the servos,
+    /// see nb_controller_state_set_filter. It belongs to the controller (exported with it).
+    double output_tau_s;
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -56,7 +64,8 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped), so old runs
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s" and "output_tau_s" 0;
+/// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
 /// The "trial" member as a JSON object string (caller frees with nb_free).

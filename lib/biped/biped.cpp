@@ -298,6 +298,9 @@ static nb_status check_config(const nb_biped_config *c, char *msg, size_t msg_si
     NB_CK(std::isfinite(c->angular_damping) && c->angular_damping >= 0 && c->angular_damping <= 1, angular_damping);
     NB_CK(std::isfinite(c->limit_erp) && c->limit_erp > 0 && c->limit_erp <= 1, limit_erp);
     NB_CK(std::isfinite(c->max_servo_speed) && c->max_servo_speed > 0 && c->max_servo_speed <= 1000, max_servo_speed);
+    NB_CK(std::isfinite(c->joint_erp) && c->joint_erp > 0 && c->joint_erp <= 1, joint_erp);
+    NB_CK(std::isfinite(c->warmstart) && c->warmstart >= 0 && c->warmstart <= 1, warmstart);
+    NB_CK(c->split_impulse == 0 || c->split_impulse == 1, split_impulse);
 #undef NB_CK
     return NB_OK;
 }
@@ -349,6 +352,8 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
     btContactSolverInfo &si = b->world->getSolverInfo();
     si.m_numIterations = cfg.solver_iterations;
     si.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+    si.m_splitImpulse = cfg.split_impulse;
+    si.m_warmstartingFactor = cfg.warmstart;
 
     /* ground: a static plane z = 0 */
     b->ground_shape = new btStaticPlaneShape(btVector3(0, 0, 1), 0);
@@ -422,10 +427,15 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
             fa.setRotation(q);
             fb.setRotation(q);
             btHingeConstraint *h = new btHingeConstraint(A, B, fa, fb, false);
+            /* the pivot and the two locked axes; Bullet's default takes the world's m_erp (0.2) */
+            if (cfg.joint_erp != 0.2) h->setParam(BT_CONSTRAINT_ERP, cfg.joint_erp, -1);
             b->joint[j] = h;
         } else {
             btGeneric6DofSpring2Constraint *c = new btGeneric6DofSpring2Constraint(A, B, fa, fb, RO_XYZ);
-            for (int k = 0; k < 3; k++) c->setLimit(k, 0, 0);
+            for (int k = 0; k < 3; k++) {
+                c->setLimit(k, 0, 0);
+                if (cfg.joint_erp != 0.2) c->setParam(BT_CONSTRAINT_STOP_ERP, cfg.joint_erp, k);
+            }
             b->joint[j] = c;
         }
         b->world->addConstraint(b->joint[j], true);
@@ -452,8 +462,11 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
         }
     }
     /* the hips' transverse axes: locked */
-    static_cast<btGeneric6DofSpring2Constraint *>(b->joint[J_HIP_R])->setLimit(5, 0, 0);
-    static_cast<btGeneric6DofSpring2Constraint *>(b->joint[J_HIP_L])->setLimit(5, 0, 0);
+    for (int j = J_HIP_R; j <= J_HIP_L; j += J_HIP_L - J_HIP_R) {
+        btGeneric6DofSpring2Constraint *c = static_cast<btGeneric6DofSpring2Constraint *>(b->joint[j]);
+        c->setLimit(5, 0, 0);
+        if (cfg.joint_erp != 0.2) c->setParam(BT_CONSTRAINT_STOP_ERP, cfg.joint_erp, 5);
+    }
 
     warm_caches(b);
     for (int d = 0; d < NB_DOF_COUNT; d++) b->target[d] = 0;  /* the standing pose */
@@ -468,7 +481,23 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
 
 extern "C" {
 
+/* Physics v2 (the default since 2026-12): 10 steps of 7 ms per 0.07 s control tick and 8 solver
+ * iterations, with the joints' locked axes corrected at ERP 0.8 instead of Bullet's 0.2, which keeps
+ * the pivots as close as v1's 17 steps did (measured: standing, the largest pivot gap after the
+ * first second is 0.9-1.3 mm in both). 1.8x fewer instructions per simulated second than v1
+ * (callgrind, a harness-phase trial); 10 steps with 6 iterations, or 8 steps with 8, are cheaper
+ * still but the median and tall women fall over while standing. See bench/README.md. */
 void nb_biped_config_default(nb_biped_config *cfg)
+{
+    if (!cfg) return;
+    nb_biped_config_default_v1(cfg);
+    cfg->dt = 0.07 / 10.0;
+    cfg->solver_iterations = 8;
+    cfg->joint_erp = 0.8;
+}
+
+/* Physics v1: the settings of every file written before the v2 fields existed. */
+void nb_biped_config_default_v1(nb_biped_config *cfg)
 {
     if (!cfg) return;
     cfg->dt = 0.07 / 17.0;
@@ -491,6 +520,9 @@ void nb_biped_config_default(nb_biped_config *cfg)
     cfg->angular_damping = 0.05;
     cfg->max_servo_speed = 10.0;
     cfg->limit_erp = 0.8;
+    cfg->joint_erp = 0.2;
+    cfg->split_impulse = 1;
+    cfg->warmstart = 0.85;
 }
 
 nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_biped **out, char *msg, size_t msg_size)

@@ -16,7 +16,13 @@ struct nb_controller_state {
     const nb_controller *ctrl;
     nb_controller_scales scales;
     nb_net_state *side[2];    /* 0 right, 1 left; both live in the host's memory after this header */
+    double alpha;             /* output filter: 1 - exp(-period / tau); 1 = no filter */
+    double filtered[NB_CTRL_COUNT];
 };
+
+/* The standing pose in output units (nb_biped_set_targets): every controlled joint at 0 rad. The hip
+ * coronal range [-pi/48, pi/24] has 0 at a third of the way; the knee's [0, 3 pi/4] at its lower end. */
+static const double kPose01[NB_CTRL_COUNT] = {0.5, 0.1 + 0.8 / 3.0, 0.5, 0.1, 0.1 + 0.8 / 3.0, 0.5, 0.1};
 
 #define NB_ALIGN16(n) (((n) + 15u) & ~(size_t)15u)
 
@@ -146,7 +152,32 @@ nb_status nb_controller_state_init(const nb_controller *c, const nb_controller_s
     }
     nb_net_state_set_side_bias(st->side[0], 1.0);
     nb_net_state_set_side_bias(st->side[1], -1.0);
+    st->alpha = 1.0;
+    memcpy(st->filtered, kPose01, sizeof st->filtered);
     *out = st;
+    return NB_OK;
+}
+
+nb_status nb_controller_filter_alpha(double tau_s, double period_s, double *alpha, char *msg, size_t msg_size)
+{
+    if (!alpha) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "output filter: NULL alpha");
+    if (!isfinite(tau_s) || tau_s < 0 || tau_s > 10)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "output filter: tau_s = %g is out of range [0, 10]", tau_s);
+    if (!isfinite(period_s) || period_s <= 0 || period_s > 1)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "output filter: period_s = %g is out of range (0, 1]", period_s);
+    *alpha = tau_s > 0 ? 1.0 - exp(-period_s / tau_s) : 1.0;
+    return NB_OK;
+}
+
+nb_status nb_controller_state_set_filter(nb_controller_state *st, double tau_s, double period_s, char *msg,
+                                         size_t msg_size)
+{
+    double a;
+    nb_status s;
+    if (!st) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "output filter: NULL state");
+    if ((s = nb_controller_filter_alpha(tau_s, period_s, &a, msg, msg_size)) != NB_OK) return s;
+    st->alpha = a;
+    memcpy(st->filtered, kPose01, sizeof st->filtered);
     return NB_OK;
 }
 
@@ -155,6 +186,7 @@ void nb_controller_state_reset(nb_controller_state *st)
     if (!st) return;
     nb_net_state_reset(st->side[0]);
     nb_net_state_reset(st->side[1]);
+    memcpy(st->filtered, kPose01, sizeof st->filtered);
 }
 
 static void inputs_of(const nb_controller_scales *sc, const nb_biped_sensors *s, int side,
@@ -216,5 +248,12 @@ nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *se
     t[NB_CTRL_HIP_L_SAGITTAL] = oL[1];
     t[NB_CTRL_KNEE_L] = oL[2];
     t[NB_CTRL_SPINE_TRANSVERSE] = 0.5 * (oR[3] + oL[3]);   /* the paper: the mean of the two outputs */
+    if (st->alpha != 1.0) {   /* the first-order activation filter (exactly the targets above when off) */
+        int i;
+        for (i = 0; i < NB_CTRL_COUNT; i++) {
+            st->filtered[i] = st->filtered[i] + st->alpha * (t[i] - st->filtered[i]);
+            t[i] = st->filtered[i];
+        }
+    }
     return NB_OK;
 }

@@ -49,6 +49,10 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
     NB_CHECK(cfg->harness_gens >= 0 && cfg->harness_gens <= 1000000, "harness_gens", cfg->harness_gens);
     NB_CHECK(nb_distance_of_str(cfg->distance_of) != NULL, "distance_of", cfg->distance_of);
     NB_CHECK(cfg->fall_on_touch == 0 || cfg->fall_on_touch == 1, "fall_on_touch", cfg->fall_on_touch);
+    NB_CHECK(isfinite(cfg->unassisted_duration_s) && cfg->unassisted_duration_s >= 0 && cfg->unassisted_duration_s <= 3600,
+             "unassisted_duration_s", cfg->unassisted_duration_s);
+    NB_CHECK(isfinite(cfg->output_tau_s) && cfg->output_tau_s >= 0 && cfg->output_tau_s <= 10, "output_tau_s",
+             cfg->output_tau_s);
     if (nb_biped_config_validate(&cfg->biped, msg, msg_size) != NB_OK) return NB_ERR_INVALID_ARG;
     NB_CHECK(cfg->control_period_s / cfg->biped.dt <= 1e6, "control_period_s", cfg->control_period_s);
     n = steps_per_tick(cfg);
@@ -153,6 +157,7 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
             {"duration_s", &tmp.duration_s, NULL}, {"control_period_s", &tmp.control_period_s, NULL},
             {"k_d", &tmp.k_d, NULL}, {"epsilon", &tmp.epsilon, NULL}, {"fall_fraction", &tmp.fall_fraction, NULL},
             {"harness_gens", NULL, &tmp.harness_gens},
+            {"unassisted_duration_s", &tmp.unassisted_duration_s, NULL}, {"output_tau_s", &tmp.output_tau_s, NULL},
         };
         const cJSON *dof = cJSON_GetObjectItemCaseSensitive(tr, "distance_of");
         const cJSON *fot = cJSON_GetObjectItemCaseSensitive(tr, "fall_on_touch");
@@ -185,6 +190,9 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
                 {"angular_damping", &tmp.biped.angular_damping, NULL},
                 {"max_servo_speed", &tmp.biped.max_servo_speed, NULL},
                 {"limit_erp", &tmp.biped.limit_erp, NULL},
+                {"joint_erp", &tmp.biped.joint_erp, NULL},
+                {"split_impulse", NULL, &tmp.biped.split_impulse},
+                {"warmstart", &tmp.biped.warmstart, NULL},
             };
             s = read_fields(bp, "trial.biped", g, sizeof g / sizeof g[0], NULL, msg, msg_size);
         }
@@ -203,6 +211,12 @@ static int later_field(const char *name, nb_trial_config *ran_with)
     if (strcmp(name, "fall_on_touch") == 0) { ran_with->fall_on_touch = 0; return 1; }
     /* before it, the vertical support was uncapped; 10 body weights is the most the field takes */
     if (strcmp(name, "biped.harness_weight_support") == 0) { ran_with->biped.harness_weight_support = 10.0; return 1; }
+    if (strcmp(name, "unassisted_duration_s") == 0) { ran_with->unassisted_duration_s = 0.0; return 1; }
+    if (strcmp(name, "output_tau_s") == 0) { ran_with->output_tau_s = 0.0; return 1; }
+    /* physics v1 (nb_biped_config_default_v1): dt and solver_iterations are in every recorded file */
+    if (strcmp(name, "biped.joint_erp") == 0) { ran_with->biped.joint_erp = 0.2; return 1; }
+    if (strcmp(name, "biped.split_impulse") == 0) { ran_with->biped.split_impulse = 1; return 1; }
+    if (strcmp(name, "biped.warmstart") == 0) { ran_with->biped.warmstart = 0.85; return 1; }
     return 0;
 }
 
@@ -279,7 +293,8 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
     bad = !o || !b;
     bad = bad || add_num(o, "duration_s", cfg->duration_s) || add_num(o, "control_period_s", cfg->control_period_s) ||
           add_num(o, "k_d", cfg->k_d) || add_num(o, "epsilon", cfg->epsilon) ||
-          add_num(o, "fall_fraction", cfg->fall_fraction) || add_num(o, "harness_gens", cfg->harness_gens);
+          add_num(o, "fall_fraction", cfg->fall_fraction) || add_num(o, "harness_gens", cfg->harness_gens) ||
+          add_num(o, "unassisted_duration_s", cfg->unassisted_duration_s) || add_num(o, "output_tau_s", cfg->output_tau_s);
     bad = bad || !nb_distance_of_str(cfg->distance_of) ||
           !cJSON_AddStringToObject(o, "distance_of", nb_distance_of_str(cfg->distance_of)) ||
           !cJSON_AddBoolToObject(o, "fall_on_touch", cfg->fall_on_touch != 0);
@@ -292,7 +307,9 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
           add_num(b, "torque_scale", cfg->biped.torque_scale) ||
           add_num(b, "linear_damping", cfg->biped.linear_damping) ||
           add_num(b, "angular_damping", cfg->biped.angular_damping) ||
-          add_num(b, "max_servo_speed", cfg->biped.max_servo_speed) || add_num(b, "limit_erp", cfg->biped.limit_erp);
+          add_num(b, "max_servo_speed", cfg->biped.max_servo_speed) || add_num(b, "limit_erp", cfg->biped.limit_erp) ||
+          add_num(b, "joint_erp", cfg->biped.joint_erp) || add_num(b, "split_impulse", cfg->biped.split_impulse) ||
+          add_num(b, "warmstart", cfg->biped.warmstart);
     if (!bad && cJSON_AddItemToObject(o, "biped", b)) b = NULL;
     else bad = 1;
     if (!bad) *json = nb__json_print(o);
@@ -340,6 +357,7 @@ struct nb_trial {
     nb_controller_state *cst;
     void *cmem;
     int steps_per_tick;
+    double duration_s;     /* duration_s, or unassisted_duration_s without the harness */
     double start_x;        /* hindmost foot at the start */
     double start_com_x;    /* centre of mass at the start */
     double waist0;         /* waist CoM height at the start */
@@ -385,12 +403,15 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
     if (!t) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_create: out of memory");
     t->cfg = *cfg;
     t->steps_per_tick = steps_per_tick(cfg);
+    t->duration_s = harness == 0 && cfg->unassisted_duration_s > 0 ? cfg->unassisted_duration_s : cfg->duration_s;
     if ((s = nb_controller_create(g, &t->ctrl, msg, msg_size)) != NB_OK) goto fail;
     if ((s = nb_controller_scales_for(m, &sc, msg, msg_size)) != NB_OK) goto fail;
     sz = nb_controller_state_size(t->ctrl);
     t->cmem = malloc(sz);
     if (!t->cmem) { s = nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_create: out of memory"); goto fail; }
     if ((s = nb_controller_state_init(t->ctrl, &sc, t->cmem, sz, &t->cst, msg, msg_size)) != NB_OK) goto fail;
+    if ((s = nb_controller_state_set_filter(t->cst, cfg->output_tau_s, cfg->control_period_s, msg, msg_size)) != NB_OK)
+        goto fail;
     if ((s = nb_biped_create(m, &cfg->biped, &t->biped, msg, msg_size)) != NB_OK) goto fail;
     if ((s = nb_biped_set_harness(t->biped, harness)) != NB_OK) { nb_fail(msg, msg_size, s, "nb_trial_create: harness refused"); goto fail; }
     t->start_x = hindmost_foot_x(t->biped);
@@ -456,7 +477,7 @@ nb_status nb_trial_tick(nb_trial *t, int *done)
         t->res.distance_m = d;
         t->res.fitness = t->cfg.k_d * (d > t->cfg.epsilon ? d : t->cfg.epsilon);
         t->res.duration_s = nb_biped_time(t->biped);
-        if (t->res.duration_s >= t->cfg.duration_s - 1e-9) {
+        if (t->res.duration_s >= t->duration_s - 1e-9) {
             t->res.termination = NB_TERM_TIME;
             break;
         }
