@@ -41,8 +41,18 @@ START_TEST(config_default)
     nb_body_spec sp;
     nb_morph m;
     char msg[256];
-    nb_biped_config_default(&c);
+    nb_biped_config_default_v1(&c);   /* physics v1: what files without the v2 fields ran with */
     ck_assert_double_eq_tol(c.dt * 17, 0.07, 1e-15);
+    ck_assert_int_eq(c.solver_iterations, 10);
+    ck_assert_double_eq(c.joint_erp, 0.2);
+    ck_assert_double_eq(c.warmstart, 0.85);
+    ck_assert_int_eq(c.split_impulse, 1);
+    nb_biped_config_default(&c);      /* physics v2, the default */
+    ck_assert_double_eq_tol(c.dt * 10, 0.07, 1e-15);
+    ck_assert_int_eq(c.solver_iterations, 8);
+    ck_assert_double_eq(c.joint_erp, 0.8);
+    ck_assert_double_eq(c.warmstart, 0.85);
+    ck_assert_int_eq(c.split_impulse, 1);
     ck_assert_double_eq(c.torque_scale, 1.0);
     b = make("male-p50", &c);
     ck_assert_double_eq(nb_biped_dt(b), c.dt);
@@ -145,14 +155,21 @@ START_TEST(falls_without_torque)
 END_TEST
 
 /* Every joint driven to its extremes (harness on so the body stays up): angles stay within range. */
+/* Every joint slammed into its stops at full torque, under the harness. Bullet's limits act once a
+ * joint has reached its stop, so the overshoot grows with the step: at most 0.04 rad with physics
+ * v1 (4.1 ms), 0.12 rad with v2 (7 ms; spine sagittal, driving the 30 kg trunk), measured. */
 START_TEST(joint_limits_hold)
 {
-    nb_biped *b = make("male-p50", NULL);
+    nb_biped_config c;
+    nb_biped *b;
     nb_body_spec sp;
     double a[NB_DOF_COUNT], over = 0;
     int phase, d, worst = -1;
     long i;
-    const double tol = 0.05;
+    const double tol = _i == 0 ? 0.05 : 0.15;
+    if (_i == 0) nb_biped_config_default_v1(&c);
+    else nb_biped_config_default(&c);
+    b = make("male-p50", &c);
     nb_biped_spec(b, &sp);
     ck_assert_int_eq(nb_biped_set_harness(b, 1.0), NB_OK);
     for (phase = 0; phase < 4; phase++) {
@@ -532,7 +549,7 @@ int main(void)
     tcase_add_test(tc, standing_geometry);
     tcase_add_loop_test(tc, stands_10s, 0, 6);
     tcase_add_test(tc, falls_without_torque);
-    tcase_add_test(tc, joint_limits_hold);
+    tcase_add_loop_test(tc, joint_limits_hold, 0, 2);   /* physics v1, v2 */
     tcase_add_test(tc, targets_map);
     tcase_add_loop_test(tc, sensors_in_range, 0, 3);
     tcase_add_test(tc, contact_sensor);

@@ -138,7 +138,7 @@ START_TEST(test_stand_embed_usage)
     expect(2, "stand: SECONDS expects a number in [0, 3600], not 'extra'", "%s/stand female-p50 %s", "extra");
     expect(2, "stand: HARNESS expects", "%s/stand female-p50 1 %s", "2");
     expect(2, "unknown morphology 'nobody'", "%s/stand %s", "nobody");
-    expect(0, "female-p50: 24 steps in", "%s/stand female-p50 %s", "0.1");
+    expect(0, "female-p50: 14 steps in", "%s/stand female-p50 %s", "0.1");   /* 0.1 s of 7 ms steps */
     expect(2, "embed_loop: unknown option '--frob'", "%s/embed_loop %s", "--frob");
     expect(2, "embed_loop: --seconds expects a number in [0.001, 3600], not 'abc'", "%s/embed_loop --seconds %s", "abc");
     expect(2, "embed_loop: --seconds needs a value", "%s/embed_loop %s", "--seconds");

@@ -366,7 +366,8 @@ START_TEST(test_trial_feet_thrown_forward)
     ck_assert_msg(nb_genome_load("data/runs/male-p50-s1/champion.json", &g, msg, sizeof msg) == NB_OK, "%s", msg);
     ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
     nb_trial_config_default(&tc);
-    tc.biped.harness_weight_support = 1.0;   /* the settings it was evolved with (full support) */
+    nb_biped_config_default_v1(&tc.biped);    /* the settings it was evolved with: physics v1, */
+    tc.biped.harness_weight_support = 1.0;   /* full support */
     tc.distance_of = NB_DISTANCE_HINDMOST_FOOT;
     ck_assert_int_eq(nb_trial_run(g, &m, &tc, 0.0, &foot, msg, sizeof msg), NB_OK);
     tc.distance_of = NB_DISTANCE_FOOT_AND_COM;
