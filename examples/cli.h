@@ -7,6 +7,7 @@
 
 #include <cjson/cJSON.h>
 #include "neatbiped/io.h"
+#include "neatbiped/trial.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -84,6 +85,23 @@ static inline int cli_champion_morph(const char *path, char *buf, size_t size)
     cJSON_Delete(doc);
     nb_free(text);
     return ok;
+}
+
+/* The trial settings a champion file records ("trial", as evolve writes it) into *out (which the
+ * caller has set to its defaults). Returns 1 if the file records them, 0 if it records none (a plain
+ * genome file, or unreadable: the caller's loader says why), -1 if they are refused (msg says why). */
+static inline int cli_champion_trial(const char *path, nb_trial_config *out, char *msg, size_t msg_size)
+{
+    char *text = NULL;
+    cJSON *doc;
+    int rc = 0;
+    if (nb_file_read(path, &text, NULL, NULL, 0) != NB_OK) return 0;
+    doc = cJSON_Parse(text);
+    if (doc && cJSON_IsObject(cJSON_GetObjectItemCaseSensitive(doc, "trial")))
+        rc = nb_trial_config_from_recorded_json(text, out, msg, msg_size) == NB_OK ? 1 : -1;
+    cJSON_Delete(doc);
+    nb_free(text);
+    return rc;
 }
 
 /* The data folder (configs/, champions/, ...) as a prefix for paths: $NB_DATA if set; else "data"

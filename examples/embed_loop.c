@@ -20,7 +20,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define CONTROL_PERIOD_S 0.07
 #define STATE_CAPACITY (64 * 1024) /* bytes reserved for the controller state */
 
 /* ---------------------------------------------------------------- static memory of the "firmware" */
@@ -92,6 +91,7 @@ int main(int argc, char **argv)
     nb_controller_scales scales;
     nb_morph morph;
     nb_biped_config bcfg;
+    nb_trial_config tcfg;
     nb_biped *robot = NULL;
     size_t need;
     long step = 0, steps_per_tick;
@@ -121,6 +121,12 @@ int main(int argc, char **argv)
         return 1;
     }
     if (!morph_name[0] && !cli_champion_morph(path, morph_name, sizeof morph_name)) strcpy(morph_name, "female-p50");
+    /* the physics, control period and output filter the champion was evolved with (else the defaults) */
+    nb_trial_config_default(&tcfg);
+    if (cli_champion_trial(path, &tcfg, msg, sizeof msg) < 0) {
+        fprintf(stderr, "embed_loop: %s: trial settings: %s\n", path, msg);
+        return 1;
+    }
 
     /* Loading: the only part that parses or allocates. */
     if ((s = nb_genome_load(path, &genome, msg, sizeof msg)) != NB_OK ||
@@ -138,16 +144,17 @@ int main(int argc, char **argv)
         goto out;
     }
     if ((s = nb_controller_state_init(ctrl, &scales, g_state_mem.bytes, sizeof g_state_mem.bytes, &g_ctrl, msg,
-                                      sizeof msg)) != NB_OK) {
+                                      sizeof msg)) != NB_OK ||
+        (s = nb_controller_state_set_filter(g_ctrl, tcfg.output_tau_s, tcfg.control_period_s, msg, sizeof msg)) != NB_OK) {
         fprintf(stderr, "embed_loop: %s\n", msg);
         goto out;
     }
-    nb_biped_config_default(&bcfg);
+    bcfg = tcfg.biped;
     if ((s = nb_biped_create(&morph, &bcfg, &robot, msg, sizeof msg)) != NB_OK) {
         fprintf(stderr, "embed_loop: %s\n", msg);
         goto out;
     }
-    steps_per_tick = (long)(CONTROL_PERIOD_S / nb_biped_dt(robot) + 0.5);
+    steps_per_tick = (long)(tcfg.control_period_s / nb_biped_dt(robot) + 0.5);
     start_x = hindmost_foot_x(robot);
     start_com = com_x(robot);
     {

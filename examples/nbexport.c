@@ -8,7 +8,9 @@
  *   --prefix P  prefix of every generated name (default nbc_)
  *   --float     float32 arithmetic (default double: bit-identical to nb_controller_step)
  *   --morph N   also bake in the sensor scales of morphology N as <prefix>default_scales (default:
- *               the morphology a champion file records; a plain genome gets no default scales) */
+ *               the morphology a champion file records; a plain genome gets no default scales)
+ *   --filter-tau S  the controller's output filter time constant, s (default: the output_tau_s and
+ *               control period a champion file records; a plain genome: 0, none) */
 #include "neatbiped/neatbiped.h"
 #include "neatbiped/export.h"
 #include "cli.h"
@@ -24,7 +26,9 @@ static int usage(FILE *f)
                "  --prefix P  prefix of every generated name (default nbc_)\n"
                "  --float     float32 arithmetic (default double: bit-identical to nb_controller_step)\n"
                "  --morph N   bake in morphology N's sensor scales as <prefix>default_scales (default: the\n"
-               "              morphology a champion file records; a plain genome gets none)\n");
+               "              morphology a champion file records; a plain genome gets none)\n"
+               "  --filter-tau S  output filter time constant, s, at a 0.07 s period (default: the output_tau_s and\n"
+               "              control_period_s a champion file records; a plain genome: 0, no filter)\n");
     return f == stdout ? 0 : 2;
 }
 
@@ -36,6 +40,8 @@ int main(int argc, char **argv)
     nb_genome *g = NULL;
     nb_morph morph;
     char msg[512] = "", champ_morph[64];
+    double filter_tau = -1;
+    nb_trial_config tcfg;
     int i;
 
     nb_export_options_default(&opt);
@@ -46,6 +52,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--header")) { NEEDV; header = v; }
         else if (!strcmp(a, "--prefix")) { NEEDV; opt.prefix = v; }
         else if (!strcmp(a, "--morph")) { NEEDV; morph_name = v; }
+        else if (!strcmp(a, "--filter-tau")) { NEEDV; if (cli_double(a, v, 0, 10, &filter_tau)) return 2; }
         else if (!strcmp(a, "--float")) opt.precision = NB_EXPORT_FLOAT;
         else if (!strcmp(a, "--double")) opt.precision = NB_EXPORT_DOUBLE;
         else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(stdout);
@@ -56,6 +63,14 @@ int main(int argc, char **argv)
     }
     if (!genome || !out) return usage(stderr);
     if (!morph_name && cli_champion_morph(genome, champ_morph, sizeof champ_morph)) morph_name = champ_morph;
+    nb_trial_config_default(&tcfg);
+    tcfg.output_tau_s = 0;
+    if (cli_champion_trial(genome, &tcfg, msg, sizeof msg) < 0) {
+        fprintf(stderr, "nbexport: %s: trial settings: %s\n", genome, msg);
+        return 1;
+    }
+    opt.filter_tau_s = filter_tau >= 0 ? filter_tau : tcfg.output_tau_s;
+    opt.period_s = tcfg.control_period_s;
     if (morph_name) {
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK ||
             nb_controller_scales_for(&morph, &scales, msg, sizeof msg) != NB_OK) {
@@ -73,9 +88,13 @@ int main(int argc, char **argv)
         nb_genome_destroy(g);
         return 1;
     }
-    printf("nbexport: %s -> %s (%d neurons, %d connections, %s, %s%s)\n", genome, out, nb_genome_num_nodes(g),
-           nb_genome_num_conns(g), opt.precision == NB_EXPORT_FLOAT ? "float32" : "double",
-           morph_name ? "default scales of " : "no default scales", morph_name ? morph_name : "");
+    {
+        char filt[64] = "no output filter";
+        if (opt.filter_tau_s > 0) snprintf(filt, sizeof filt, "output filter tau %g s", opt.filter_tau_s);
+        printf("nbexport: %s -> %s (%d neurons, %d connections, %s, %s%s, %s)\n", genome, out, nb_genome_num_nodes(g),
+               nb_genome_num_conns(g), opt.precision == NB_EXPORT_FLOAT ? "float32" : "double",
+               morph_name ? "default scales of " : "no default scales", morph_name ? morph_name : "", filt);
+    }
     nb_genome_destroy(g);
     return 0;
 }

@@ -122,6 +122,8 @@ static double *biped_sequence(const nb_genome *g, int n, int *n_out, nb_controll
 /* Per tick 8 doubles: the step's status (0 ok, else nonzero) and the 7 targets (the targets buffer
  * persists, so a refused tick repeats the previous targets). reset_at: tick before which the
  * state is reset (-1: never). */
+static double g_filter_tau = 0;   /* the output filter of library_run and build_exported (0 = none) */
+
 static double *library_run(const nb_genome *g, const nb_controller_scales *sc, const double *seq, int n, int reset_at)
 {
     nb_controller *c = NULL;
@@ -134,6 +136,7 @@ static double *library_run(const nb_genome *g, const nb_controller_scales *sc, c
     mem = malloc(nb_controller_state_size(c));
     ck_assert_msg(nb_controller_state_init(c, sc, mem, nb_controller_state_size(c), &st, msg, sizeof msg) == NB_OK,
                   "%s", msg);
+    ck_assert_msg(nb_controller_state_set_filter(st, g_filter_tau, 0.07, msg, sizeof msg) == NB_OK, "%s", msg);
     for (t = 0; t < n; t++) {
         nb_biped_sensors s;
         if (t == reset_at) nb_controller_state_reset(st);
@@ -215,6 +218,7 @@ static const char *build_exported(const nb_genome *g, const char *prefix, nb_exp
     nb_export_options_default(&o);
     o.prefix = prefix;
     o.precision = prec;
+    o.filter_tau_s = g_filter_tau;
     snprintf(hname, sizeof hname, "%s_ctl.h", tag);
     snprintf(cpath, sizeof cpath, "%s/%s_ctl.c", nb_test_dir(), tag);
     snprintf(hpath, sizeof hpath, "%s/%s", nb_test_dir(), hname);
@@ -328,6 +332,45 @@ START_TEST(test_double_bit_identical_biped)
     free(got);
     free(seq);
     nb_genome_destroy(g);
+}
+END_TEST
+
+/* The output filter (trial output_tau_s): exported with the controller, bit for bit in double,
+ * reset with it, and within the float bound in float32. */
+START_TEST(test_filter_exported)
+{
+    int k, n = 3000;
+    double *seq = synthetic_sequence(n, 7), worst = 0;
+    g_filter_tau = 0.1;
+    for (k = 0; k < 3; k++) {
+        nb_genome *g = k < 2 ? nb_test_grown_genome(31 + (uint64_t)k, 25) : minimal_genome(11, 4, 9);
+        const char *bin = build_exported(g, "nbc_", NB_EXPORT_DOUBLE, "fd");
+        double *ref = library_run(g, &k_scales, seq, n, 1700), *got = exported_run(bin, &k_scales, seq, n, 1700);
+        double *plain, d;
+        if (memcmp(ref, got, (size_t)n * 8 * sizeof(double))) first_diff(ref, got, n);
+        ck_assert_msg(memcmp(ref, got, (size_t)n * 8 * sizeof(double)) == 0,
+                      "genome %d: exported filtered controller differs (max %.3g)", k, max_diff(ref, got, n));
+        free(got);
+        bin = build_exported(g, "nbc_", NB_EXPORT_FLOAT, "ff");
+        got = exported_run(bin, &k_scales, seq, n, 1700);
+        d = max_diff(ref, got, n);
+        if (d > worst) worst = d;
+        free(got);
+        /* and the filter does something: the unfiltered targets differ */
+        g_filter_tau = 0;
+        plain = library_run(g, &k_scales, seq, n, 1700);
+        g_filter_tau = 0.1;
+        ck_assert_double_gt(max_diff(ref, plain, n), 1e-3);
+        /* the first tick starts from the standing pose: y = pose + alpha (out - pose) */
+        ck_assert_double_eq_tol(ref[1 + 3], 0.1 + (1 - exp(-0.7)) * (plain[1 + 3] - 0.1), 1e-15);
+        free(plain);
+        free(ref);
+        nb_genome_destroy(g);
+    }
+    g_filter_tau = 0;
+    fprintf(stderr, "filtered float export: worst %.3g\n", worst);
+    ck_assert_double_lt(worst, 1e-5);
+    free(seq);
 }
 END_TEST
 
@@ -701,6 +744,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_grown_genomes_are_complex);
     tcase_add_test(tc, test_double_bit_identical_synthetic);
     tcase_add_test(tc, test_double_bit_identical_biped);
+    tcase_add_test(tc, test_filter_exported);
     tcase_add_test(tc, test_float_close_to_double);
     tcase_add_test(tc, test_generated_text_shape);
     tcase_add_test(tc, test_two_prefixes_link_together);

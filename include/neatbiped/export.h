@@ -14,7 +14,7 @@
 /// Generated API (prefix P, upper-case PU; "nbc_" by default), all in the generated header:
 ///   PU_NUM_SENSORS (16), PU_NUM_TARGETS (7), PU_NUM_NEURONS, PU_NUM_CONNS, typedef P_real;
 ///   P_sensors (the fields of nb_biped_sensors, same order), P_scales (as nb_controller_scales),
-///   P_state (plain data; all-zero bytes = reset state);
+///   P_state (plain data; all-zero bytes = reset state); PU_FILTER_ALPHA (only with a filter);
 ///   void P_state_reset(P_state *st);
 ///   int  P_state_step(P_state *st, const P_sensors *s, const P_scales *sc, P_real targets[7]);
 ///   int  P_state_step_array(P_state *st, const P_real s[16], const P_scales *sc, P_real targets[7]);
@@ -47,6 +47,11 @@ typedef struct nb_export_options {
     nb_export_precision precision;       ///< default NB_EXPORT_DOUBLE
     const char *header_name;             ///< name in the source's #include "..." (NULL: the header path's basename)
     const nb_controller_scales *scales;  ///< if non-NULL, baked in as P_default_scales (borrowed for the call)
+    /// The controller's output filter (nb_controller_state_set_filter): time constant, s; 0 (default)
+    /// = none. With a filter the state also holds the 7 filtered targets (still: all-zero bytes =
+    /// reset state, the filter then starting from the standing pose as the library's does).
+    double filter_tau_s;
+    double period_s;                     ///< control period the filter assumes, s (default 0.07)
 } nb_export_options;
 
 /// Defaults: prefix "nbc_", double precision, header named after h_path, no default scales.

@@ -230,6 +230,8 @@ void nb_export_options_default(nb_export_options *opt)
     opt->precision = NB_EXPORT_DOUBLE;
     opt->header_name = NULL;
     opt->scales = NULL;
+    opt->filter_tau_s = 0.0;
+    opt->period_s = 0.07;
 }
 
 static nb_status check_prefix(const char *p, char *msg, size_t msg_size)
@@ -263,6 +265,7 @@ typedef struct gen {
     const char *expf_;  /* "exp" or "expf" */
     const char *itype;  /* index type */
     sig_kind sig;       /* double mode: which exponential */
+    double alpha;       /* output filter coefficient; 1 = none */
     char expname[MAX_PREFIX + 8];
 } gen;
 
@@ -344,6 +347,23 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "    %sreal length;       /* leg length, m */\n"
         "} %sscales;\n\n",
         P, P, P, P, P);
+    if (G->alpha != 1.0) {
+        sb_printf(b,
+            "/* Output filter (libneatbiped's nb_controller_state_set_filter, tau %g s at a %g s period): each\n"
+            " * target y <- y + ALPHA * (network output - y), starting from the standing pose. */\n"
+            "#define %sFILTER_ALPHA ", o->filter_tau_s, o->period_s, U);
+        put_real(b, G, G->alpha);
+        sb_printf(b, "\n\n");
+        sb_printf(b,
+            "/* Run-time state: the activations of the right [0] and left [1] network and the filtered\n"
+            " * targets. Plain data; all-zero bytes (e.g. a static object) are a reset state. */\n"
+            "typedef struct %sstate {\n"
+            "    %sreal y[2][%sNUM_NEURONS];\n"
+            "    %sreal filtered[%sNUM_TARGETS];\n"
+            "    int filter_primed;   /* 0: the filter starts from the standing pose at the next step */\n"
+            "} %sstate;\n\n",
+            P, P, U, P, U, P);
+    } else
     sb_printf(b,
         "/* Run-time state: the activations of the right [0] and left [1] network. Plain data;\n"
         " * all-zero bytes (e.g. a static object) are a reset state. */\n"
@@ -437,7 +457,17 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "    int i;\n"
         "    if (!st) return;\n"
         "    for (i = 0; i < %sNUM_NEURONS; i++) st->y[0][i] = st->y[1][i] = 0;\n"
-        "}\n\n", P, P, U);
+        "%s"
+        "}\n\n", P, P, U, G->alpha != 1.0 ? "    st->filter_primed = 0;\n" : "");
+    if (G->alpha != 1.0) {   /* the standing pose in output units, as lib/trial/controller.c's kPose01 */
+        static const double pose[NB_CTRL_COUNT] = {0.5, 0.1 + 0.8 / 3.0, 0.5, 0.1, 0.1 + 0.8 / 3.0, 0.5, 0.1};
+        sb_printf(b, "static const %sreal %spose[%sNUM_TARGETS] = {", P, P, U);
+        for (i = 0; i < NB_CTRL_COUNT; i++) {
+            sb_printf(b, i ? ", " : "");
+            put_real(b, G, pose[i]);
+        }
+        sb_printf(b, "};\n\n");
+    }
     /* checks */
     sb_printf(b,
         "static int %ssensors_ok(const %ssensors *s)\n{\n"
@@ -492,6 +522,7 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "int %sstate_step(%sstate *st, const %ssensors *s, const %sscales *sc, %sreal targets[%sNUM_TARGETS])\n{\n"
         "    %sreal in[11];\n"
         "    const %sreal *oR, *oL;\n"
+        "%s"
         "    if (!st || !s || !sc || !targets || !%ssensors_ok(s)) return -1;\n"
         "    if (!%sscales_ok(sc)) return -2;\n"
         "    %sinputs(s, sc, 0, in);\n"
@@ -506,10 +537,19 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "    targets[4] = oL[0];\n"
         "    targets[5] = oL[1];\n"
         "    targets[6] = oL[2];\n"
-        "    targets[0] = 0.5%s * (oR[3] + oL[3]);\n"
-        "    return 0;\n"
-        "}\n\n",
-        P, P, P, P, P, U, P, P, P, P, P, P, L, P, P, L, U, U, L);
+        "    targets[0] = 0.5%s * (oR[3] + oL[3]);\n",
+        P, P, P, P, P, U, P, P, G->alpha != 1.0 ? "    int i;\n" : "", P, P, P, P, L, P, P, L, U, U, L);
+    if (G->alpha != 1.0)   /* the output filter, as nb_controller_step: f = f + alpha * (t - f) */
+        sb_printf(b,
+            "    if (!st->filter_primed) {\n"
+            "        for (i = 0; i < %sNUM_TARGETS; i++) st->filtered[i] = %spose[i];\n"
+            "        st->filter_primed = 1;\n"
+            "    }\n"
+            "    for (i = 0; i < %sNUM_TARGETS; i++) {\n"
+            "        st->filtered[i] = st->filtered[i] + %sFILTER_ALPHA * (targets[i] - st->filtered[i]);\n"
+            "        targets[i] = st->filtered[i];\n"
+            "    }\n", U, P, U, U);
+    sb_printf(b, "    return 0;\n}\n\n");
     sb_printf(b,
         "int %sstate_step_array(%sstate *st, const %sreal a[%sNUM_SENSORS], const %sscales *sc,\n"
         "    %sreal targets[%sNUM_TARGETS])\n{\n"
@@ -611,6 +651,10 @@ static nb_status export_text_c_locale(const nb_genome *g, const nb_export_option
         G.expf_ = G.expname;
     }
     G.itype = (c.n <= 65535 && c.nc <= 65535) ? "uint16_t" : "int32_t";
+    if ((s = nb_controller_filter_alpha(o.filter_tau_s, o.period_s, &G.alpha, msg, msg_size)) != NB_OK) {
+        csr_free(&c);
+        return s;
+    }
     gen_header(&bh, &G, &c, &o);
     gen_source(&bc, &G, &c, &o, hname);
     csr_free(&c);
