@@ -1,6 +1,7 @@
-/* Bench: physics steps per second of the standing biped (one thread, the library's dt).
- * usage: biped_steps [morphology] [seconds-per-run] [runs]   prints the median run and a stability check
- *        biped_steps --export-mjcf PATH [morphology]         writes the same body as MJCF */
+/* Bench: physics steps per second of the standing biped (one thread).
+ * usage: biped_steps [--physics v1|v2] [morphology] [seconds-per-run] [runs]   the median run, a stability check
+ *        biped_steps [--physics v1|v2] --export-mjcf PATH [morphology]         the same body as MJCF (its dt)
+ * --physics: v2 (nb_biped_config_default, the default) or v1 (nb_biped_config_default_v1). */
 #include "neatbiped/biped.h"
 
 #include <stdio.h>
@@ -28,10 +29,18 @@ int main(int argc, char **argv)
     const char *name = "male-p50";
     double secs = 10.0, rates[32], z0 = 0, zmin = 1e9, zmax = 0;
     int runs = 5, r;
+    nb_biped_config cfg;
+    nb_biped_config_default(&cfg);
+    if (argc > 2 && strcmp(argv[1], "--physics") == 0) {
+        if (strcmp(argv[2], "v1") == 0) nb_biped_config_default_v1(&cfg);
+        else if (strcmp(argv[2], "v2") != 0) { fprintf(stderr, "biped_steps: --physics v1 or v2\n"); return 2; }
+        argv += 2;
+        argc -= 2;
+    }
     if (argc > 2 && strcmp(argv[1], "--export-mjcf") == 0) {
         if (argc > 3) name = argv[3];
         if (nb_morph_from_name(name, &m, msg, sizeof msg) != NB_OK ||
-            nb_morph_export_mjcf(&m, NULL, argv[2], msg, sizeof msg) != NB_OK) {
+            nb_morph_export_mjcf(&m, &cfg, argv[2], msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "biped_steps: %s\n", msg);
             return 1;
         }
@@ -47,7 +56,7 @@ int main(int argc, char **argv)
         nb_biped_sensors s;
         long i, n;
         double t0, t1;
-        if (nb_biped_create(&m, NULL, &b, msg, sizeof msg) != NB_OK) { fprintf(stderr, "biped_steps: %s\n", msg); return 1; }
+        if (nb_biped_create(&m, &cfg, &b, msg, sizeof msg) != NB_OK) { fprintf(stderr, "biped_steps: %s\n", msg); return 1; }
         n = (long)(secs / nb_biped_dt(b) + 0.5);
         nb_biped_sensors_get(b, &s);
         z0 = s.waist_height;
@@ -64,11 +73,7 @@ int main(int argc, char **argv)
         nb_biped_destroy(b);
     }
     qsort(rates, (size_t)runs, sizeof rates[0], cmp);
-    {
-        nb_biped_config c;
-        nb_biped_config_default(&c);
-        printf("steps_per_s %.0f\nsim_rate %.1f\nstood %d\n", rates[runs / 2], rates[runs / 2] * c.dt,
-               zmin > 0.95 * z0 && zmax < 1.05 * z0);
-    }
+    printf("steps_per_s %.0f\nsim_rate %.1f\nstood %d\n", rates[runs / 2], rates[runs / 2] * cfg.dt,
+           zmin > 0.95 * z0 && zmax < 1.05 * z0);
     return 0;
 }

@@ -2,12 +2,13 @@
  * evaluated under the full harness (every trial runs its whole length: the cost of the paper's first
  * generations; full weight support so that no trial ends early) on 1 thread and on all cores; prints evaluations/s, simulated s per wall s, and the
  * seconds one generation of 512 would take at that rate.
- * usage: trial_bench [N] [trial_seconds] [repeats] */
+ * usage: trial_bench [N] [trial_seconds] [repeats] [v1|v2]   (v2: the default physics; v1: the old one) */
 #include "neatbiped/neatbiped.h"
 
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -71,6 +72,8 @@ int main(int argc, char **argv)
     c.pop_size = n;
     if (nb_pop_create(&c, 1, &j.p, NULL, 0) != NB_OK || nb_morph_from_name("female-p50", &j.m, NULL, 0) != NB_OK) return 1;
     nb_trial_config_default(&j.tc);
+    if (argc > 4 && strcmp(argv[4], "v1") == 0) nb_biped_config_default_v1(&j.tc.biped);
+    else if (argc > 4 && strcmp(argv[4], "v2") != 0) { fprintf(stderr, "trial_bench: physics v1 or v2\n"); return 2; }
     /* full weight support and no touch rule: no trial ends early, so this is the cost of a
      * generation in which every trial runs its whole length (the worst case of evolve's generations);
      * the touch test itself still runs every step (nb_biped_step reads the ground contacts) */
@@ -85,9 +88,9 @@ int main(int argc, char **argv)
         for (r = 0; r < reps && r < 16; r++) wall[r] = run(&j, t, &sim);
         qsort(wall, (size_t)r, sizeof wall[0], cmp);
         med = wall[r / 2];
-        printf("bench trial_evals_per_s_%dcore %.1f evals/s\n", t, n / med);
-        printf("bench trial_sim_rate_%dcore %.1f sim-s/s\n", t, sim / med);
-        printf("bench trial_gen512_seconds_%dcore %.1f s\n", t, 512.0 * med / n);
+        printf("trial_evals_per_s_%dcore %.1f\n", t, n / med);
+        printf("trial_sim_rate_%dcore %.1f\n", t, sim / med);
+        printf("trial_gen512_seconds_%dcore %.1f\n", t, 512.0 * med / n);
     }
     nb_pop_destroy(j.p);
     return 0;

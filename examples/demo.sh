@@ -10,7 +10,7 @@ echo "== evolve: female-p50, population 96, 12 generations, 8 s trials, harness 
 echo "== replay of the demo's champion (harness off)"
 "$BUILD/bin/replay" "$OUT/champion.json" --morph female-p50 --seconds 8
 shopt -s nullglob
-for c in data/champions/*.json; do
+for c in data/champions/*.json data/champions/v6/*.json; do
   # a champion file carries its morphology and trial settings; replay uses them
   echo "== replay of the shipped walker $c (harness off)"
   "$BUILD/bin/replay" "$c"

@@ -62,13 +62,14 @@ static double com_x(const nb_biped *b)
 
 /* ---------------------------------------------------------------- start-up (may allocate, may fail) */
 
-/* The first data/champions/NAME.json in name order, or NULL. */
-static const char *default_genome(char *buf, size_t size)
+/* The first NAME.json in name order of data/champions (the walkers), else of data/champions/v6 (the
+ * earlier shufflers), or NULL. */
+static const char *first_in(const char *sub, char *buf, size_t size)
 {
     char data[4096], dir[4200], best[256] = "";
     DIR *d;
     struct dirent *e;
-    snprintf(dir, sizeof dir, "%s/champions", cli_data_dir(data, sizeof data));
+    snprintf(dir, sizeof dir, "%s/%s", cli_data_dir(data, sizeof data), sub);
     if (!(d = opendir(dir))) return NULL;
     while ((e = readdir(d))) {
         size_t n = strlen(e->d_name);
@@ -79,6 +80,12 @@ static const char *default_genome(char *buf, size_t size)
     if (!best[0]) return NULL;
     snprintf(buf, size, "%s/%s", dir, best);
     return buf;
+}
+
+static const char *default_genome(char *buf, size_t size)
+{
+    const char *p = first_in("champions", buf, size);
+    return p ? p : first_in("champions/v6", buf, size);
 }
 
 int main(int argc, char **argv)

@@ -68,6 +68,18 @@ static void csv_row(FILE *f, const nb_trial *t)
     fprintf(f, ",%.5f,%.5f,%.5f,%d,%d\n", p[0], p[1], p[2], c[0], c[1]);
 }
 
+/* "gait": the figures of include/neatbiped/gait.h (nb_gait_metrics_to_json), null with < 3 samples. */
+static void add_gait(cJSON *o, const nb_gait *gait)
+{
+    nb_gait_metrics m;
+    char *j = NULL;
+    if (nb_gait_metrics_get(gait, &m, NULL, 0) != NB_OK || nb_gait_metrics_to_json(&m, &j, NULL, 0) != NB_OK)
+        cJSON_AddNullToObject(o, "gait");
+    else
+        cJSON_AddRawToObject(o, "gait", j);
+    nb_free(j);
+}
+
 int main(int argc, char **argv)
 {
     const char *path = NULL, *morph_name = NULL, *config = NULL, *csv = NULL;
@@ -79,6 +91,7 @@ int main(int argc, char **argv)
     nb_trial_config tcfg;
     nb_trial *t = NULL;
     nb_trial_result r;
+    nb_gait *gait = NULL;
     FILE *cf = NULL;
     nb_status s;
     int rc = 1;
@@ -152,6 +165,16 @@ int main(int argc, char **argv)
         fprintf(stderr, "replay: %s\n", msg);
         { rc = 1; goto out; }
     }
+    {   /* the gait metrics of --json: one sample per control tick, as the CSV's rows */
+        double len = tcfg.unassisted_duration_s > 0 && harness == 0 ? tcfg.unassisted_duration_s : tcfg.duration_s;
+        double tg[NB_CTRL_COUNT];
+        if ((s = nb_gait_create((int)(len / tcfg.control_period_s) + 3, &gait, msg, sizeof msg)) != NB_OK) {
+            fprintf(stderr, "replay: %s\n", msg);
+            { rc = 1; goto out; }
+        }
+        nb_trial_targets(t, tg);
+        nb_gait_add(gait, nb_trial_biped(t), tg);
+    }
     if (csv) {
         cf = fopen(csv, "w");
         if (!cf) { fprintf(stderr, "replay: cannot write %s: %s\n", csv, strerror(errno)); { rc = 1; goto out; } }
@@ -161,6 +184,11 @@ int main(int argc, char **argv)
     while (!done) {
         if ((s = nb_trial_tick(t, &done)) != NB_OK) { fprintf(stderr, "replay: %s\n", nb_status_str(s)); { rc = 1; goto out; } }
         if (cf) csv_row(cf, t);
+        {
+            double tg[NB_CTRL_COUNT];
+            nb_trial_targets(t, tg);
+            nb_gait_add(gait, nb_trial_biped(t), tg);
+        }
     }
     nb_trial_result_get(t, &r);
     if (cf) {
@@ -181,6 +209,7 @@ int main(int argc, char **argv)
         cJSON_AddBoolToObject(o, "fall_on_touch", tcfg.fall_on_touch != 0);
         cJSON_AddNumberToObject(o, "fitness", floor(r.fitness * 1e6 + 0.5) / 1e6);
         cJSON_AddNumberToObject(o, "ticks", r.ticks);
+        add_gait(o, gait);
         line = cJSON_PrintUnformatted(o);
         if (line) puts(line);
         cJSON_free(line);
@@ -193,6 +222,7 @@ int main(int argc, char **argv)
 out:   /* every exit once the genome is loaded: nothing left allocated */
     if (cf) fclose(cf);
     nb_free(text);
+    nb_gait_destroy(gait);
     nb_trial_destroy(t);
     nb_genome_destroy(g);
     return rc;

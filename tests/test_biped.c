@@ -538,6 +538,105 @@ START_TEST(instability_reported)
 }
 END_TEST
 
+
+/* ---- fidelity of the physics (v1 and v2) ---------------------------------------------------- */
+
+static void physics_of(int i, nb_biped_config *c)
+{
+    if (i == 0) nb_biped_config_default_v1(c);
+    else nb_biped_config_default(c);
+    if (i == 2) c->contact_multipoint = 1;   /* v2 with every contact point at once */
+}
+
+/* A passive pendulum: the waist pinned 5 cm up, the right hip's sagittal servo off after a 0.1 rad
+ * start, knee and ankle held by their servos (a rigid leg swinging about the hip; a servo that holds
+ * its joint still does no work), no damping. The leg's energy stays within 8 % of its swing energy
+ * over 10 s (measured: 2.8 % with v1, 4.6 % with v2: the solver's position correction, not a drift). */
+START_TEST(pendulum_conserves_energy)
+{
+    nb_biped_config c;
+    nb_biped *b;
+    nb_body_spec sp;
+    double e0, emin, emax, swing, a[NB_DOF_COUNT], amin = 9, amax = -9;
+    const unsigned leg = (1u << NB_SEG_THIGH_R) | (1u << NB_SEG_SHANK_R) | (1u << NB_SEG_FOOT_R);
+    long i, n;
+    physics_of(_i, &c);
+    c.angular_damping = 0;
+    b = make("male-p50", &c);
+    nb_biped_spec(b, &sp);
+    nb_biped_test_lift(b, 0.05);
+    nb_biped_test_pin(b, NB_SEG_WAIST);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_SAGITTAL, 0.10), NB_OK);
+    for (i = 0; i < steps_for(b, 1.0); i++) step_ok(b);
+    nb_biped_test_free_dof(b, NB_DOF_HIP_R_SAGITTAL);
+    e0 = emin = emax = nb_biped_test_energy(b, leg);
+    n = steps_for(b, 10.0);
+    for (i = 0; i < n; i++) {
+        double e;
+        step_ok(b);
+        e = nb_biped_test_energy(b, leg);
+        if (e < emin) emin = e;
+        if (e > emax) emax = e;
+        nb_biped_joint_angles(b, a);
+        if (a[NB_DOF_HIP_R_SAGITTAL] < amin) amin = a[NB_DOF_HIP_R_SAGITTAL];
+        if (a[NB_DOF_HIP_R_SAGITTAL] > amax) amax = a[NB_DOF_HIP_R_SAGITTAL];
+    }
+    swing = (sp.seg_mass[NB_SEG_THIGH_R] + sp.seg_mass[NB_SEG_SHANK_R] + sp.seg_mass[NB_SEG_FOOT_R]) * 9.81 *
+            0.5 * sp.leg_length * (1 - cos(0.10));
+    printf("pendulum (physics v%d): swing %.3f..%.3f rad, energy %.4f..%.4f J (start %.4f), %.1f %% of the swing's %.3f J\n",
+           _i + 1, amin, amax, emin, emax, e0, 100 * (emax - emin) / swing, swing);
+    ck_assert_msg(amax > 0.09 && amin < -0.09, "the leg did not swing: %.3f..%.3f rad", amin, amax);
+    ck_assert_msg(amax < sp.dof_range[NB_DOF_HIP_R_SAGITTAL][1] && amin > sp.dof_range[NB_DOF_HIP_R_SAGITTAL][0],
+                  "the swing reached a joint limit");
+    ck_assert_msg(emax - emin < 0.08 * swing, "energy varied by %.4f J, %.1f %% of the swing", emax - emin,
+                  100 * (emax - emin) / swing);
+    nb_biped_destroy(b);
+}
+END_TEST
+
+/* Dropped from 5 cm, the body lands on its feet and comes to rest standing, its soles less than 5 mm
+ * into the ground at rest (the last second). At impact a sole dips deeper (measured 1.8 mm with v1,
+ * 10.7 mm with v2, 2.6 mm with v2 and contact_multipoint: a foot landing on an edge gets one contact
+ * point per step unless contact_multipoint is on); bounded at 12 mm, 5 mm with multipoint. */
+START_TEST(drop_lands_on_feet)
+{
+    nb_biped_config c;
+    nb_biped *b;
+    nb_body_spec sp;
+    nb_biped_sensors s;
+    double z0, sink = 0, rest_sink = 0, p[3];
+    int side, contacts[2];
+    long i, n;
+    physics_of(_i, &c);
+    b = make("female-p50", &c);
+    nb_biped_spec(b, &sp);
+    nb_biped_sensors_get(b, &s);
+    z0 = s.waist_height;
+    nb_biped_test_lift(b, 0.05);
+    n = steps_for(b, 3.0);
+    for (i = 0; i < n; i++) {
+        step_ok(b);
+        for (side = 0; side < 2; side++) {
+            double half = 0.5 * sp.seg_size[NB_SEG_FOOT_R][2];
+            nb_biped_segment_pose(b, side ? NB_SEG_FOOT_L : NB_SEG_FOOT_R, p, NULL);
+            if (half - p[2] > sink) sink = half - p[2];
+            if (i >= n - steps_for(b, 1.0) && half - p[2] > rest_sink) rest_sink = half - p[2];
+        }
+    }
+    nb_biped_sensors_get(b, &s);
+    nb_biped_contacts(b, contacts);
+    printf("drop (physics v%d%s): rest waist %.4f m (standing %.4f), soles at most %.2f mm into the ground at rest, "
+           "%.2f mm at impact\n", _i ? 2 : 1, _i == 2 ? " + contact_multipoint" : "", s.waist_height, z0, 1e3 * rest_sink,
+           1e3 * sink);
+    ck_assert(contacts[0] && contacts[1]);
+    ck_assert_uint_eq(nb_biped_ground_mask(b), (1u << NB_SEG_FOOT_R) | (1u << NB_SEG_FOOT_L));
+    ck_assert_msg(fabs(s.waist_height - z0) < 0.01, "waist at %.4f, standing %.4f", s.waist_height, z0);
+    ck_assert_msg(rest_sink < 0.005, "a sole rests %.2f mm into the ground", 1e3 * rest_sink);
+    ck_assert_msg(sink < (_i == 1 ? 0.012 : 0.005), "a sole sank %.2f mm at impact", 1e3 * sink);
+    nb_biped_destroy(b);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("biped");
@@ -550,6 +649,8 @@ int main(void)
     tcase_add_loop_test(tc, stands_10s, 0, 6);
     tcase_add_test(tc, falls_without_torque);
     tcase_add_loop_test(tc, joint_limits_hold, 0, 2);   /* physics v1, v2 */
+    tcase_add_loop_test(tc, pendulum_conserves_energy, 0, 2);
+    tcase_add_loop_test(tc, drop_lands_on_feet, 0, 3);   /* v1, v2, v2 + contact_multipoint */
     tcase_add_test(tc, targets_map);
     tcase_add_loop_test(tc, sensors_in_range, 0, 3);
     tcase_add_test(tc, contact_sensor);

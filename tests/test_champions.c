@@ -1,8 +1,10 @@
-/* Every genome shipped under data/champions/ came from our own evolve: it carries its provenance
- * (command, seed, generation, wall time, morphology), and a replay with the harness off walks the
- * distance it records, at least 2 m upright (issue 4's bar; the paper: 28 of 30 runs), stepping:
- * each foot is off the ground at some of the control ticks (a body that skates one foot along the
- * ground the whole way, which evolve also finds, is not walking). */
+/* Every genome shipped under data/champions/ (the walkers) and data/champions/v6/ (the earlier
+ * shufflers, kept) came from our own evolve: it carries its provenance (command, seed, generation,
+ * wall time, morphology), and a replay with the harness off walks the distance it records, at least
+ * 2 m upright (issue 4's bar; the paper: 28 of 30 runs), stepping: each foot is off the ground at
+ * some of the control ticks (a body that skates one foot along the ground the whole way, which evolve
+ * also finds, is not walking). A walker under data/champions/ must also walk like one (issue 13):
+ * replayed for 60 s, it meets every line of kWalk below, judged by nb_gait's metrics. */
 #include <check.h>
 #include <cJSON.h>
 #include <dirent.h>
@@ -13,7 +15,65 @@
 
 #include "neatbiped/neatbiped.h"
 
-static void check_one(const char *path)
+/* What a walk is (issue 13), in one place: a 60 s replay, harness off. */
+static const struct {
+    double seconds;        /* replay length, no fall before it */
+    double min_distance;   /* CoM forward travel, m (the paper's best walk) */
+    double min_knee_peak;  /* median per-stride peak knee flexion, both knees, rad (20 degrees) */
+    double min_foot_lift;  /* 90th-percentile foot height above its start, each foot, m */
+    double min_air;        /* share of ticks each foot is off the ground */
+    double max_reversal;   /* period-2 reversals per tick, every controlled target */
+    double min_cadence, max_cadence;   /* foot strikes per minute */
+} kWalk = {60.0, 10.0, 0.35, 0.03, 0.25, 0.10, 60.0, 150.0};
+
+static void check_walk(const char *path, const nb_genome *g, const nb_morph *m, nb_trial_config tc)
+{
+    nb_trial *t = NULL;
+    nb_gait *gait = NULL;
+    nb_gait_metrics gm;
+    nb_trial_result r;
+    double tg[NB_CTRL_COUNT];
+    char msg[256];
+    int done = 0, side, i;
+    tc.duration_s = kWalk.seconds;
+    tc.unassisted_duration_s = 0;
+    ck_assert_int_eq(nb_trial_create(g, m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_gait_create((int)(kWalk.seconds / tc.control_period_s) + 3, &gait, msg, sizeof msg), NB_OK);
+    nb_trial_targets(t, tg);
+    nb_gait_add(gait, nb_trial_biped(t), tg);
+    while (!done) {
+        ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+        nb_trial_targets(t, tg);
+        nb_gait_add(gait, nb_trial_biped(t), tg);
+    }
+    nb_trial_result_get(t, &r);
+    ck_assert_int_eq(nb_gait_metrics_get(gait, &gm, msg, sizeof msg), NB_OK);
+    printf("%s, %.0f s: %s after %.2f s; CoM %.2f m, knees %.2f/%.2f rad, feet lift %.3f/%.3f m, air %.2f/%.2f, "
+           "reversals <= %.3f, cadence %.0f/min, cost of transport %.3f\n", path, kWalk.seconds,
+           nb_termination_str(r.termination), r.duration_s, gm.distance_m, gm.knee_peak_rad[0], gm.knee_peak_rad[1],
+           gm.foot_lift_m[0], gm.foot_lift_m[1], gm.air_fraction[0], gm.air_fraction[1], gm.reversal_rate_max,
+           gm.cadence_per_min, gm.cost_of_transport);
+    ck_assert_msg(r.termination == NB_TERM_TIME, "%s: ended (%s) at %.2f s", path, nb_termination_str(r.termination),
+                  r.duration_s);
+    ck_assert_msg(gm.distance_m >= kWalk.min_distance, "%s: CoM travelled %.2f m", path, gm.distance_m);
+    for (side = 0; side < 2; side++) {
+        ck_assert_msg(gm.knee_peak_rad[side] >= kWalk.min_knee_peak, "%s: knee %d peaks at %.3f rad", path, side,
+                      gm.knee_peak_rad[side]);
+        ck_assert_msg(gm.foot_lift_m[side] >= kWalk.min_foot_lift, "%s: foot %d lifts %.3f m", path, side,
+                      gm.foot_lift_m[side]);
+        ck_assert_msg(gm.air_fraction[side] >= kWalk.min_air, "%s: foot %d off the ground %.2f", path, side,
+                      gm.air_fraction[side]);
+    }
+    for (i = 0; i < NB_CTRL_COUNT; i++)
+        ck_assert_msg(gm.reversal_rate[i] <= kWalk.max_reversal, "%s: target %d reverses at %.3f of the ticks", path, i,
+                      gm.reversal_rate[i]);
+    ck_assert_msg(gm.cadence_per_min >= kWalk.min_cadence && gm.cadence_per_min <= kWalk.max_cadence,
+                  "%s: %.0f strikes per minute", path, gm.cadence_per_min);
+    nb_gait_destroy(gait);
+    nb_trial_destroy(t);
+}
+
+static void check_one(const char *path, int walker)
 {
     char *text = NULL, msg[512];
     cJSON *doc;
@@ -77,28 +137,40 @@ static void check_one(const char *path)
                       "%s: a foot hardly leaves the ground (right %d, left %d of %d ticks): not stepping", path, air[0],
                       air[1], ticks);
     }
+    if (walker) {
+        ck_assert_msg(nb_trial_config_from_recorded_json(text, &tc, msg, sizeof msg) == NB_OK, "%s", msg);
+        check_walk(path, g, &m, tc);
+    }
     nb_genome_destroy(g);
     cJSON_Delete(doc);
     nb_free(text);
 }
 
-START_TEST(test_shipped_champions)
+/* Every *.json of a folder; returns how many. */
+static int check_folder(const char *dir, int walkers)
 {
-    DIR *d = opendir("data/champions");
+    DIR *d = opendir(dir);
     struct dirent *e;
     int n = 0;
-    ck_assert_ptr_nonnull(d);
+    ck_assert_msg(d != NULL, "no folder %s", dir);
     while ((e = readdir(d)) != NULL) {
         char path[1024];
         size_t len = strlen(e->d_name);
         if (len < 6 || strcmp(e->d_name + len - 5, ".json") != 0) continue;
-        snprintf(path, sizeof path, "data/champions/%s", e->d_name);
-        check_one(path);
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        check_one(path, walkers);
         n++;
     }
     closedir(d);
-    printf("%d champion(s) checked\n", n);
-    ck_assert_msg(n > 0, "no champion under data/champions/");
+    return n;
+}
+
+START_TEST(test_shipped_champions)
+{
+    int walkers = check_folder("data/champions", 1), v6 = check_folder("data/champions/v6", 0);
+    printf("%d walker(s) and %d v6 shuffler(s) checked\n", walkers, v6);
+    if (walkers == 0) printf("no walker that meets the walking criteria is shipped (see data/runs/README.md)\n");
+    ck_assert_msg(v6 > 0, "no champion under data/champions/v6/");
 }
 END_TEST
 

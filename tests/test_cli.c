@@ -15,7 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#define CHAMP "data/champions/male-p50.json"
+#define CHAMP "data/champions/v6/male-p50.json"
 
 static char g_dir[256], g_bin[1200], g_root[1024];
 

@@ -149,6 +149,7 @@ struct nb_swig_biped { nb_biped *b; struct nb_swig_trial *trial; int guard; };
 struct nb_swig_trial { nb_trial *t; int guard; };
 struct nb_swig_cstate { nb_controller_state *st; void *mem; const nb_controller *ctrl; };
 struct nb_swig_nstate { nb_net_state *st; const nb_net *net; };
+struct nb_swig_gait { nb_gait *g; };
 /* A Digraph: census, randomisation and analysis read it with the GIL released (read guard);
  * add_edge needs it alone (write guard). */
 struct nb_swig_digraph { nb_digraph *g; int guard; };
@@ -159,6 +160,7 @@ typedef struct nb_swig_biped nb_swig_biped;
 typedef struct nb_swig_trial nb_swig_trial;
 typedef struct nb_swig_cstate nb_swig_cstate;
 typedef struct nb_swig_nstate nb_swig_nstate;
+typedef struct nb_swig_gait nb_swig_gait;
 typedef struct nb_swig_digraph nb_swig_digraph;
 
 /* A Trial's biped view shares the Trial's guard. */
@@ -317,6 +319,7 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 %rename(Controller) nb_controller;
 %rename(ControllerState) nb_swig_cstate;
 %rename(Trial) nb_swig_trial;
+%rename(Gait) nb_swig_gait;
 %rename(BodySpec) nb_body_spec;
 %rename(Digraph) nb_swig_digraph;
 %rename(MotifConfig) nb_motif_config;
@@ -1180,6 +1183,8 @@ struct nb_swig_biped {};
     double dt() { return nb_biped_dt($self->b); }
     /// Largest joint pivot gap of the last step, m.
     double joint_gap() { return nb_biped_joint_gap($self->b); }
+    /// Mechanical work of the joints since creation, J (sum of |tau . omega| dt).
+    double work() { return nb_biped_work($self->b); }
     %newobject body_spec;
     /// The body this biped simulates (sizes, masses, ranges, torque limits).
     nb_body_spec *body_spec() {
@@ -1244,8 +1249,12 @@ struct nb_swig_cstate {};
         return w;
     }
     ~nb_swig_cstate() { NBS_LIVE_DEC(); free($self->mem); free($self); }
-    /// Both networks back to zero activations.
+    /// Both networks back to zero activations (and the output filter back to the standing pose).
     void reset() { nb_controller_state_reset($self->st); }
+    /// The output filter: y <- y + alpha (target - y), alpha = 1 - exp(-period_s / tau_s); 0 = off.
+    void set_filter(double tau_s, double period_s = 0.07) {
+        nbs_check(nb_controller_state_set_filter($self->st, tau_s, period_s, NBS_MSG));
+    }
     /// One control tick: 16 sensor values in, the 7 targets in [0, 1] out.
     void step(const double *IN_ARRAY1, int DIM1, double ARGOUT_ARRAY1[NB_CTRL_COUNT]) {
         nb_biped_sensors s;
@@ -1266,6 +1275,62 @@ void controller_inputs(const nb_controller_scales *scales, const double *IN_ARRA
     nb_controller_inputs(scales, &s, side, ARGOUT_ARRAY1);
 }
 %}
+
+/* ------------------------------------------------------------------ Gait */
+/// Gait metrics of a replay (gait.h): add one sample per control tick, then metrics_json().
+struct nb_swig_gait {};
+%extend nb_swig_gait {
+    /// A recorder for up to capacity samples (60 s at 0.07 s: 858).
+    nb_swig_gait(int capacity = 100000) {
+        nb_swig_gait *w;
+        nb_gait *g = NULL;
+        if (nbs_check(nb_gait_create(capacity, &g, NBS_MSG))) return NULL;
+        w = (nb_swig_gait *)calloc(1, sizeof *w);
+        if (!w) { nb_gait_destroy(g); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        w->g = g;
+        NBS_LIVE_INC();
+        return w;
+    }
+    ~nb_swig_gait() { NBS_LIVE_DEC(); nb_gait_destroy($self->g); free($self); }
+    /// One sample of biped with the 7 targets in force.
+    void add(const nb_swig_biped *biped, const double IN_ARRAY1[NB_CTRL_COUNT]) {
+        nb_status s;
+        if (!biped) { nbs_fail(NB_ERR_INVALID_ARG, "Gait.add: a Biped is required"); return; }
+        if (nbs_read_enter(NBS_BGUARD(biped), "Biped")) return;
+        s = nb_gait_add($self->g, biped->b, IN_ARRAY1);
+        nbs_read_leave(NBS_BGUARD(biped));
+        if (s == NB_ERR_BUFFER) nbs_fail(s, "Gait.add: all %d samples are used", nb_gait_samples($self->g));
+        else if (s != NB_OK) nbs_fail(s, "Gait.add: non-finite target, or a biped of another body than the earlier samples'");
+    }
+    /// One sample of a trial's biped and its last targets (call it after each tick).
+    void add_trial(const nb_swig_trial *trial) {
+        double tg[NB_CTRL_COUNT];
+        nb_status s;
+        if (!trial) { nbs_fail(NB_ERR_INVALID_ARG, "Gait.add_trial: a Trial is required"); return; }
+        if (nbs_read_enter((int *)&trial->guard, "Trial")) return;
+        nb_trial_targets(trial->t, tg);
+        s = nb_gait_add($self->g, nb_trial_biped(trial->t), tg);
+        nbs_read_leave((int *)&trial->guard);
+        if (s == NB_ERR_BUFFER) nbs_fail(s, "Gait.add_trial: all %d samples are used", nb_gait_samples($self->g));
+        else if (s != NB_OK) nbs_fail(s, "Gait.add_trial: a biped of another body than the earlier samples'");
+    }
+    /// Samples recorded so far.
+    int samples() { return nb_gait_samples($self->g); }
+    /// Forgets the samples.
+    void clear() { nb_gait_clear($self->g); }
+    %newobject metrics_json;
+    /// The metrics as JSON (nb_gait_metrics_to_json); at least 3 samples needed.
+    char *metrics_json() {
+        nb_gait_metrics m;
+        char *j = NULL, *out;
+        if (nbs_check(nb_gait_metrics_get($self->g, &m, NBS_MSG))) return NULL;
+        if (nbs_check(nb_gait_metrics_to_json(&m, &j, NBS_MSG))) return NULL;
+        out = strdup(j);
+        nb_free(j);
+        if (!out) nbs_fail(NB_ERR_NOMEM, "out of memory");
+        return out;
+    }
+}
 
 /* ------------------------------------------------------------------ Trial */
 %newobject run_trial;

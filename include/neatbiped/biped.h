@@ -109,6 +109,11 @@ typedef struct nb_biped_config {
     /// Share of the last step's impulses that the solver starts from (Bullet's warm-starting factor,
     /// [0, 1]); 0.85 is Bullet's value and what every file written before this field ran with.
     double warmstart;
+    /// 1: the feet's contact with the ground gets its full set of points (up to 4 corners) in the
+    /// step it starts (Bullet's plane-convex multipoint perturbation, 3 iterations); 0: one new point
+    /// per step, the manifold filling up over the next steps (Bullet's default, and every file written
+    /// before this field). With 0 a foot landing on an edge sinks up to ~1 cm at v2's 7 ms step.
+    int    contact_multipoint;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
 /// steps), 8 solver iterations, joint_erp 0.8 (see lib/biped/biped.cpp and bench/README.md).
@@ -182,6 +187,11 @@ NB_API nb_status nb_biped_contacts(const nb_biped *b, int out[2]);
 NB_API unsigned nb_biped_ground_mask(const nb_biped *b);
 /// Largest joint pivot gap (m) seen in the last step, a measure of joint separation.
 NB_API double nb_biped_joint_gap(const nb_biped *b);
+/// Mechanical work of the joints since creation, J: the sum over physics steps and the 7 joints of
+/// |tau . (omega_B - omega_A)| dt, tau the joint's constraint torque about its pivot (servos, limits
+/// and locked axes together), as the solver applied it. Its ratio to m g d is the mechanical cost
+/// of transport (nb_gait_metrics). 0 if b is NULL.
+NB_API double nb_biped_work(const nb_biped *b);
 /// Static name of a DoF ("hip_r_coronal") or segment ("thigh_l"); "?" if out of range.
 NB_API const char *nb_dof_name(nb_dof d);
 NB_API const char *nb_segment_name(nb_segment s);  ///< see nb_dof_name

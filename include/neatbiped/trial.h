@@ -65,7 +65,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
 /// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s" and "output_tau_s" 0;
-/// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85: physics v1), so old runs
+/// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
 /// The "trial" member as a JSON object string (caller frees with nb_free).

@@ -114,6 +114,7 @@ struct nb_biped {
     btBoxShape *shape[NB_SEG_COUNT];
     btRigidBody *body[NB_SEG_COUNT];
     btTypedConstraint *joint[J_COUNT];
+    btJointFeedback feedback[J_COUNT];  /* constraint force and torque on each body, after each step */
     btVector3 pivot_a[J_COUNT], pivot_b[J_COUNT];  /* joint pivot in A's and B's local frames */
     int joint_a[J_COUNT], joint_b[J_COUNT];
     double target[NB_DOF_COUNT];  /* nb convention, rad */
@@ -126,6 +127,8 @@ struct nb_biped {
     int contact[2];
     unsigned ground_mask;   /* bit s: segment s touches the ground */
     int failed;             /* a step failed (diverged, out of memory): no further step runs */
+    double work;            /* sum over steps and joints of |tau . omega_rel| dt, J */
+    unsigned free_mask;     /* test hook: DoFs whose servo is off (bit d) */
 };
 
 /* ---- helpers ----------------------------------------------------------------------------- */
@@ -195,6 +198,7 @@ static void drive(nb_biped *b)
     if (!(b->cfg.torque_scale > 0)) return;
     for (int d = 0; d < NB_DOF_COUNT; d++) {
         const DofMap &m = kDof[d];
+        if (b->free_mask >> d & 1u) continue;
         double w = gain * (b->target[d] - b->angle[d]);
         if (w > vmax) w = vmax;
         if (w < -vmax) w = -vmax;
@@ -301,6 +305,7 @@ static nb_status check_config(const nb_biped_config *c, char *msg, size_t msg_si
     NB_CK(std::isfinite(c->joint_erp) && c->joint_erp > 0 && c->joint_erp <= 1, joint_erp);
     NB_CK(std::isfinite(c->warmstart) && c->warmstart >= 0 && c->warmstart <= 1, warmstart);
     NB_CK(c->split_impulse == 0 || c->split_impulse == 1, split_impulse);
+    NB_CK(c->contact_multipoint == 0 || c->contact_multipoint == 1, contact_multipoint);
 #undef NB_CK
     return NB_OK;
 }
@@ -344,6 +349,7 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
     ci.m_defaultMaxPersistentManifoldPoolSize = 64;  /* a handful of pairs: keep world creation cheap */
     ci.m_defaultMaxCollisionAlgorithmPoolSize = 64;
     b->ccfg = new btDefaultCollisionConfiguration(ci);
+    if (cfg.contact_multipoint) b->ccfg->setPlaneConvexMultipointIterations(3, 3);
     b->disp = new btCollisionDispatcher(b->ccfg);
     b->bp = new btDbvtBroadphase();
     b->solver = new NbSolver();
@@ -438,6 +444,9 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
             }
             b->joint[j] = c;
         }
+        /* feedback only records the solver's impulses (zeroed each step): it changes no result */
+        b->joint[j]->enableFeedback(true);
+        b->joint[j]->setJointFeedback(&b->feedback[j]);
         b->world->addConstraint(b->joint[j], true);
     }
     /* ranges and motors */
@@ -523,6 +532,7 @@ void nb_biped_config_default_v1(nb_biped_config *cfg)
     cfg->joint_erp = 0.2;
     cfg->split_impulse = 1;
     cfg->warmstart = 0.85;
+    cfg->contact_multipoint = 0;
 }
 
 nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_biped **out, char *msg, size_t msg_size)
@@ -599,6 +609,23 @@ nb_status nb_biped_set_harness(nb_biped *b, double hs)
     return NB_OK;
 }
 
+/* The joints' mechanical work in the last step: per joint, the constraint's torque about the pivot
+ * (the torque on B less the moment of the pivot force about B's centre) dotted with the relative
+ * angular velocity, |.| summed over joints (motors, limits and locked axes alike: the locked ones do
+ * no work to speak of). */
+static void accumulate_work(nb_biped *b)
+{
+    double w = 0;
+    for (int j = 0; j < J_COUNT; j++) {
+        const btRigidBody *A = b->body[b->joint_a[j]], *B = b->body[b->joint_b[j]];
+        const btJointFeedback &f = b->feedback[j];
+        btVector3 r = B->getCenterOfMassTransform() * b->pivot_b[j] - B->getCenterOfMassPosition();
+        btVector3 tau = f.m_appliedTorqueBodyB - r.cross(f.m_appliedForceBodyB);
+        w += std::fabs(tau.dot(B->getAngularVelocity() - A->getAngularVelocity()));
+    }
+    b->work += w * b->cfg.dt;
+}
+
 static nb_status step_once(nb_biped *b, char *msg, size_t msg_size)
 {
     try {
@@ -639,6 +666,7 @@ static nb_status step_once(nb_biped *b, char *msg, size_t msg_size)
                                nb_dof_name((nb_dof)d), a, b->spec.dof_range[d][0], b->spec.dof_range[d][1]);
         }
         read_contacts(b);
+        accumulate_work(b);
     } catch (const std::bad_alloc &) {
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_biped_step: out of memory in Bullet");
     } catch (...) {
@@ -735,6 +763,8 @@ nb_status nb_biped_contacts(const nb_biped *b, int out[2])
 
 double nb_biped_joint_gap(const nb_biped *b) { return b ? b->gap : 0.0; }
 
+double nb_biped_work(const nb_biped *b) { return b ? b->work : 0.0; }
+
 uint64_t nb_biped_state_hash(const nb_biped *b)
 {
     uint64_t h = 1469598103934665603ULL;
@@ -771,6 +801,51 @@ static void *count_alloc(size_t n)
 }
 static void count_free(void *p) { std::free(p); }
 
+NB_HIDDEN void nb_biped_test_lift(nb_biped *b, double dz);
+NB_HIDDEN void nb_biped_test_pin(nb_biped *b, int segment);
+NB_HIDDEN void nb_biped_test_free_dof(nb_biped *b, int dof);
+NB_HIDDEN double nb_biped_test_energy(const nb_biped *b, unsigned mask);
+void nb_biped_test_lift(nb_biped *b, double dz)
+{
+    for (int s = 0; s < NB_SEG_COUNT; s++) {
+        btTransform t = b->body[s]->getWorldTransform();
+        t.setOrigin(t.getOrigin() + btVector3(0, 0, dz));
+        b->body[s]->setWorldTransform(t);
+        b->body[s]->setCenterOfMassTransform(t);
+    }
+    b->world->updateAabbs();
+}
+void nb_biped_test_pin(nb_biped *b, int s)
+{
+    btRigidBody *rb = b->body[s];
+    rb->setMassProps(0, btVector3(0, 0, 0));
+    rb->updateInertiaTensor();
+    rb->setLinearVelocity(btVector3(0, 0, 0));
+    rb->setAngularVelocity(btVector3(0, 0, 0));
+}
+void nb_biped_test_free_dof(nb_biped *b, int d)
+{
+    const DofMap &m = kDof[d];
+    b->free_mask |= 1u << d;
+    if (m.axis < 0) static_cast<btHingeConstraint *>(b->joint[m.joint])->enableAngularMotor(false, 0, 0);
+    else static_cast<btGeneric6DofSpring2Constraint *>(b->joint[m.joint])->enableMotor(3 + m.axis, false);
+}
+double nb_biped_test_energy(const nb_biped *b, unsigned mask)
+{
+    double e = 0;
+    for (int s = 0; s < NB_SEG_COUNT; s++) {
+        if (!(mask >> s & 1u)) continue;
+        const btRigidBody *rb = b->body[s];
+        const double mass = b->spec.seg_mass[s];
+        btVector3 v = rb->getLinearVelocity(), w = rb->getAngularVelocity();
+        /* rotational energy in the body frame: 1/2 w_b . I w_b */
+        btVector3 wb = rb->getCenterOfMassTransform().getBasis().transpose() * w;
+        const double *I = b->spec.seg_inertia[s];
+        e += 0.5 * mass * v.length2() + 0.5 * (I[0] * wb.x() * wb.x() + I[1] * wb.y() * wb.y() + I[2] * wb.z() * wb.z()) +
+             mass * kG * rb->getCenterOfMassPosition().z();
+    }
+    return e;
+}
 NB_HIDDEN void nb_biped_test_count_bullet_allocs(void);
 NB_HIDDEN long nb_biped_test_bullet_allocs(void);
 void nb_biped_test_count_bullet_allocs(void) { btAlignedAllocSetCustom(count_alloc, count_free); }

@@ -193,6 +193,7 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
                 {"joint_erp", &tmp.biped.joint_erp, NULL},
                 {"split_impulse", NULL, &tmp.biped.split_impulse},
                 {"warmstart", &tmp.biped.warmstart, NULL},
+                {"contact_multipoint", NULL, &tmp.biped.contact_multipoint},
             };
             s = read_fields(bp, "trial.biped", g, sizeof g / sizeof g[0], NULL, msg, msg_size);
         }
@@ -217,6 +218,7 @@ static int later_field(const char *name, nb_trial_config *ran_with)
     if (strcmp(name, "biped.joint_erp") == 0) { ran_with->biped.joint_erp = 0.2; return 1; }
     if (strcmp(name, "biped.split_impulse") == 0) { ran_with->biped.split_impulse = 1; return 1; }
     if (strcmp(name, "biped.warmstart") == 0) { ran_with->biped.warmstart = 0.85; return 1; }
+    if (strcmp(name, "biped.contact_multipoint") == 0) { ran_with->biped.contact_multipoint = 0; return 1; }
     return 0;
 }
 
@@ -309,7 +311,7 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
           add_num(b, "angular_damping", cfg->biped.angular_damping) ||
           add_num(b, "max_servo_speed", cfg->biped.max_servo_speed) || add_num(b, "limit_erp", cfg->biped.limit_erp) ||
           add_num(b, "joint_erp", cfg->biped.joint_erp) || add_num(b, "split_impulse", cfg->biped.split_impulse) ||
-          add_num(b, "warmstart", cfg->biped.warmstart);
+          add_num(b, "warmstart", cfg->biped.warmstart) || add_num(b, "contact_multipoint", cfg->biped.contact_multipoint);
     if (!bad && cJSON_AddItemToObject(o, "biped", b)) b = NULL;
     else bad = 1;
     if (!bad) *json = nb__json_print(o);

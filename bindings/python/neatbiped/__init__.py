@@ -39,7 +39,7 @@ from ._errors import (NeatBipedError, InvalidArgError, NoMemError, IOFailedError
                       VersionError, NotFoundError, StateError, UnstableError, BufferError_, InternalError)
 from . import core as _core
 from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedConfig, ControllerScales, TrialConfig,
-                   TrialResult, Genome, Population, Network, NetworkState, Biped, Controller, ControllerState, Trial,
+                   TrialResult, Genome, Population, Network, NetworkState, Biped, Controller, ControllerState, Trial, Gait,
                    BodySpec, Digraph, MotifConfig, MotifClass, MotifResult,
                    status_str, version, build_id, harness_strength, termination_str, distance_of_str, dof_name, segment_name, sensor_name, live_objects,
                    raise_status, run_trial, controller_inputs, read_file, write_file_atomic,
@@ -170,6 +170,14 @@ TrialConfig.as_dict.__doc__ = "The settings as the JSON \"trial\" member has the
 Champion = _collections.namedtuple("Champion", "genome morph trial provenance result")
 Champion.__doc__ = """A champion file: genome (Genome), morph (the Morphology it was evolved for, or None), trial
 (the TrialConfig it was measured with, or None), provenance and result (dicts, as recorded)."""
+
+
+def _gait_metrics(self):
+    """The gait metrics (include/neatbiped/gait.h) as a dict; pairs are [right, left], None where undefined."""
+    return _json.loads(self.metrics_json())
+
+
+Gait.metrics = _gait_metrics
 
 
 def load_champion(path):

@@ -64,7 +64,7 @@ def test_trial_equals_python_loop(walker):
     b = nb.Biped(m, tc.biped)
     cs = nb.Controller(walker).new_state(m.scales())
     steps = int(round(tc.control_period_s / b.dt))
-    assert steps == 17
+    assert steps == 10   # physics v2: 10 steps of 7 ms per 0.07 s tick
     compared = 0
     for _ in range(10):
         s = b.sensors

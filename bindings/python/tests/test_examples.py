@@ -129,7 +129,7 @@ def test_gait_report(tmp_path, replay_bin):
     assert rep["target_reversals"]["hip_r_sagittal"] == 8 and rep["target_reversals"]["knee_r"] == 0
     assert abs(rep["angle_range_rad"]["knee_r"][1] - 1.0) < 1e-12
     # a shipped walker: the feet's travel matches the replay's distance
-    champ = os.path.join(ROOT, "data", "champions", "female-p50.json")
+    champ = os.path.join(ROOT, "data", "champions", "v6", "female-p50.json")
     subprocess.run([replay_bin, champ, "--csv", str(tmp_path / "c.csv")], check=True, capture_output=True)
     rep = json.loads(run([os.path.join(EX, "gait_report.py"), "c.csv", "--json"], tmp_path))
     d = json.loads(subprocess.run([replay_bin, champ, "--json"], check=True, capture_output=True,
@@ -149,7 +149,7 @@ def test_farm_example_matches_one_process(tmp_path):
 
 def test_oscillation_probe(tmp_path):
     """The probe runs a shipped champion four ways and reports the frozen-body check."""
-    champ = os.path.join(ROOT, "data", "champions", "male-p50.json")
+    champ = os.path.join(ROOT, "data", "champions", "v6", "male-p50.json")
     out = run([os.path.join(EX, "oscillation_probe.py"), champ, "--ticks", "20"], tmp_path)
     assert "body frozen at the standing pose" in out
     for label in ("closed loop", "hip sagittal angles held", "hip angles held", "contacts held"):

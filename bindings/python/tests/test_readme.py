@@ -35,7 +35,7 @@ def test_c_embedding_snippets_compile(tmp_path):
     src.write_text(lib_snippet)
     subprocess.run([cc] + CFLAGS + ["-I" + os.path.join(ROOT, "include"), str(src)], check=True)
     # the exported controller's snippet: nbexport as the README says, the host's own I/O declared
-    subprocess.run([program("nbexport"), os.path.join(ROOT, "data", "champions", "male-p50.json"), "-o",
+    subprocess.run([program("nbexport"), os.path.join(ROOT, "data", "champions", "v6", "male-p50.json"), "-o",
                     str(tmp_path / "controller.c")], check=True, capture_output=True)
     host = tmp_path / "main.c"
     host.write_text("#include \"controller.h\"\nvoid read_sensors(nbc_sensors *s);\n"

@@ -72,7 +72,7 @@ def test_network_step_refuses_non_finite(biped_config):
 
 
 def test_load_champion_repeats_the_recorded_trial(root, replay_bin):
-    paths = sorted(glob.glob(os.path.join(root, "data", "champions", "*.json")))
+    paths = sorted(glob.glob(os.path.join(root, "data", "champions", "**", "*.json"), recursive=True))
     assert paths
     for p in paths:
         c = nb.load_champion(p)
