@@ -555,6 +555,14 @@ NBS_VALUE_COPY(nb_motif_stat)
         return c;
     }
     ~nb_biped_config() { free($self); }
+    %newobject v1;
+    /// The physics before v2 (nb_biped_config_default_v1: dt 0.07/17 s, 10 iterations, joint ERP 0.2).
+    static nb_biped_config *v1() {
+        nb_biped_config *c = (nb_biped_config *)calloc(1, sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        nb_biped_config_default_v1(c);
+        return c;
+    }
 }
 
 %extend nb_trial_config {

@@ -12,9 +12,12 @@ all in the controller's [0, 1] output units, clipped. The trial's rules decide: 
 below half its start height) or any segment other than the feet on the ground ends it; d is the
 hindmost foot's travel capped by the CoM's.
 
-    open_loop_gait.py                      # the stored gait on male-p50 (found by --search 3000)
+    open_loop_gait.py                      # the stored gait on male-p50, physics v2 (found by --search 3000)
+    open_loop_gait.py --physics v1         # the gait stored for physics v1, on v1
     open_loop_gait.py --search 3000 --seed 2 --morph male-p50
-Measured (male-p50, 15 s): 4.04 m, feet only, 0.27 m/s with straight knees and a wide lateral sway.
+Measured (male-p50, 15 s): physics v1, 4.04 m, feet only, 0.27 m/s with straight knees and a wide
+lateral sway; physics v2 (the default), 1.04 m. A gait found this way is tuned to one physics: the v1
+gait covers 0.05 m on v2 (and 0.47 m on v1 with 8 solver iterations instead of 10).
 """
 import argparse
 import json
@@ -25,10 +28,15 @@ import numpy as np
 
 import neatbiped as nb
 
-# (T, ah, oh, ak, ok, phk, ac, oc, phc, asp): --search 3000 --seed 2 on male-p50
-STORED = [0.7175351906631315, 0.1932994911404105, 0.24464573341374923, 0.1660919500084971,
-          -0.22878056415046433, -1.1000078918470098, 0.5102284833794469, -0.039506160588862055,
-          -3.192507734162777, -0.16606372097565775]
+# (T, ah, oh, ak, ok, phk, ac, oc, phc, asp): --search 3000 --seed 2 on male-p50, per physics
+STORED = {
+    "v1": [0.7175351906631315, 0.1932994911404105, 0.24464573341374923, 0.1660919500084971,
+           -0.22878056415046433, -1.1000078918470098, 0.5102284833794469, -0.039506160588862055,
+           -3.192507734162777, -0.16606372097565775],
+    "v2": [0.5100338361083918, 0.18352246626117458, 0.13593964403130615, 0.3472656922189376,
+           -0.1420600265336214, -0.6358029232321756, 0.47719547966958475, 0.037603721359385577,
+           -3.0500119560746377, 0.07311001849506285],
+}
 FEET = (1 << nb.NB_SEG_FOOT_R) | (1 << nb.NB_SEG_FOOT_L)
 
 
@@ -91,10 +99,13 @@ def main():
     ap.add_argument("--seconds", type=float, default=15.0)
     ap.add_argument("--search", type=int, default=0, help="random search + hill climb of N trials")
     ap.add_argument("--seed", type=int, default=2)
+    ap.add_argument("--physics", choices=("v1", "v2"), default="v2", help="the biped's physics (default v2)")
     a = ap.parse_args()
     morph = nb.Morphology.from_name(a.morph)
     tc = nb.TrialConfig()
-    p = search(a.search, a.seed, morph, tc, a.seconds) if a.search > 0 else STORED
+    if a.physics == "v1":
+        tc.biped = nb.BipedConfig.v1()
+    p = search(a.search, a.seed, morph, tc, a.seconds) if a.search > 0 else STORED[a.physics]
     d, t, why = run(p, morph, tc, a.seconds)
     print("open-loop gait on %s: walked %.2f m in %.2f s, ended: %s" % (a.morph, d, t, why))
     print("parameters:", json.dumps(p))
