@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "neatbiped/neatbiped.h"
 
@@ -174,6 +175,35 @@ START_TEST(test_shipped_champions)
 }
 END_TEST
 
+/* data/ holds what a user needs (configs, morphologies, champions, each run's stats, log and champion,
+ * compressed checkpoints of runs to resume) and stays under 8 MB. */
+static long long folder_bytes(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    long long n = 0;
+    ck_assert_msg(d != NULL, "no folder %s", dir);
+    while ((e = readdir(d)) != NULL) {
+        char path[2048];
+        struct stat st;
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        if (lstat(path, &st) != 0) continue;
+        if (S_ISDIR(st.st_mode)) n += folder_bytes(path);
+        else n += (long long)st.st_size;
+    }
+    closedir(d);
+    return n;
+}
+
+START_TEST(test_data_small)
+{
+    long long n = folder_bytes("data");
+    printf("data/ holds %.2f MB\n", n / 1e6);
+    ck_assert_msg(n <= 8000000, "data/ holds %.2f MB, more than 8 MB", n / 1e6);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("champions");
@@ -181,6 +211,7 @@ int main(void)
     SRunner *r;
     int failed;
     tcase_add_test(t, test_shipped_champions);
+    tcase_add_test(t, test_data_small);
     tcase_set_timeout(t, 600);
     suite_add_tcase(s, t);
     r = srunner_create(s);
