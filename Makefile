@@ -40,7 +40,7 @@ LDFLAGS ?=
 
 LIB_C   := $(sort $(wildcard lib/*/*.c))
 LIB_CXX := $(sort $(wildcard lib/*/*.cpp))
-EMBED_FILES := $(sort $(wildcard data/morphology/*.json))
+EMBED_FILES := $(sort $(wildcard data/morphology/*.json)) lib/viewer/viewer.html
 LIB_OBJ := $(patsubst %.c,$(BUILD)/obj/%.o,$(LIB_C)) $(patsubst %.cpp,$(BUILD)/obj/%.o,$(LIB_CXX)) \
            $(BUILD)/obj/gen/embedded.o
 PROGS   := $(patsubst examples/%.c,$(BUILD)/bin/%,$(sort $(wildcard examples/*.c)))
@@ -78,8 +78,8 @@ $(BUILD)/obj/%.o: %.cpp | $(BUILD)/gen/embedded.c
 	@mkdir -p $(dir $@)
 	$(CXX) $(ALL_CXXFLAGS) -MMD -MP -c $< -o $@
 
-# Data files (data/morphology/*.json) are compiled into the library as strings, so a host needs no
-# data directory at run time; the files stay the source of truth.
+# Data files (data/morphology/*.json) and the viewer's page (lib/viewer/viewer.html) are compiled into
+# the library as strings, so a host needs no data directory at run time; the files stay the source of truth.
 $(BUILD)/tools/embed: tools/embed.c
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 -O1 $< -o $@

@@ -11,4 +11,5 @@
 #include "neatbiped/trial.h"
 #include "neatbiped/motif.h"
 #include "neatbiped/export.h"
+#include "neatbiped/viewer.h"
 #endif
