@@ -8,7 +8,8 @@
  * CSV columns: time_s; angle_<dof> (rad, the 15 joint angles); target_<ctrl> (the 7 controlled
  * joints' targets in the controller's output units, [0, 1]: 0.1 and 0.9 are the ends of the joint's
  * range, linear in between); <segment>_x/_y/_z and com_x/_y/_z (m, world frame, x forward, z up);
- * contact_r/_l (1 = the foot touches the ground). One row before the first tick, then one per tick. */
+ * contact_r/_l (1 = the foot touches the ground). One row before the first tick, then one per tick.
+ * --html FILE writes the viewer page of the trial (include/neatbiped/viewer.h): the same frames, in 3D. */
 #include <cJSON.h>
 #include "neatbiped/neatbiped.h"
 #include "cli.h"
@@ -29,13 +30,14 @@ static const char *ctrl_names[NB_CTRL_COUNT] = {"spine_transverse", "hip_r_coron
 
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: replay GENOME [--morph NAME] [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE]\n"
+    fprintf(f, "usage: replay GENOME [--morph NAME] [--config FILE] [--harness H] [--seconds X] [--json] [--csv FILE] [--html FILE]\n"
                "Runs one trial of GENOME and prints how far it walked. Defaults: the harness off (H = 0; 1 is\n"
                "the full support of generation 0); the morphology and trial settings a champion file records\n"
                "(else female-p50 and the library defaults); --config FILE takes the \"trial\" section of a\n"
                "config instead; --seconds overrides the trial's length. --csv writes one row per control tick:\n"
                "angle_* in rad, target_* in the controller's output units [0, 1] (0.1 and 0.9 are the ends of\n"
                "the joint's range), positions in m (x forward, z up), contact_* 1 when the foot touches.\n"
+               "--html writes one self-contained web page that shows the trial in 3D with its joint angles.\n"
                "Exit status: 0 done, 1 error, 2 bad usage.\n");
 }
 
@@ -70,7 +72,7 @@ static void csv_row(FILE *f, const nb_trial *t)
 
 int main(int argc, char **argv)
 {
-    const char *path = NULL, *morph_name = NULL, *config = NULL, *csv = NULL;
+    const char *path = NULL, *morph_name = NULL, *config = NULL, *csv = NULL, *html = NULL;
     double harness = 0.0, seconds = 0.0;
     int json = 0, i, done = 0;
     char msg[512] = "", *text = NULL, champ_morph[64];
@@ -78,6 +80,7 @@ int main(int argc, char **argv)
     nb_morph morph;
     nb_trial_config tcfg;
     nb_trial *t = NULL;
+    nb_replay *rec = NULL;   /* --html */
     nb_trial_result r;
     FILE *cf = NULL;
     nb_status s;
@@ -92,6 +95,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--harness")) { NEEDV; if (cli_double(a, v, 0.0, 1.0, &harness)) return 2; }
         else if (!strcmp(a, "--seconds")) { NEEDV; if (cli_double(a, v, 1e-3, 3600, &seconds)) return 2; }
         else if (!strcmp(a, "--csv")) { NEEDV; csv = v; }
+        else if (!strcmp(a, "--html")) { NEEDV; html = v; }
         else if (!strcmp(a, "--json")) json = 1;
         else if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); return 0; }
         else if (a[0] == '-' && a[1]) { fprintf(stderr, "replay: unknown option '%s'\n", a); usage(stderr); return 2; }
@@ -152,6 +156,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "replay: %s\n", msg);
         { rc = 1; goto out; }
     }
+    if (html && ((s = nb_replay_create(path, &morph, &tcfg, harness, &rec, msg, sizeof msg)) != NB_OK ||
+                 (s = nb_replay_record(rec, t, msg, sizeof msg)) != NB_OK)) {
+        fprintf(stderr, "replay: %s\n", msg);
+        { rc = 1; goto out; }
+    }
     if (csv) {
         cf = fopen(csv, "w");
         if (!cf) { fprintf(stderr, "replay: cannot write %s: %s\n", csv, strerror(errno)); { rc = 1; goto out; } }
@@ -161,12 +170,18 @@ int main(int argc, char **argv)
     while (!done) {
         if ((s = nb_trial_tick(t, &done)) != NB_OK) { fprintf(stderr, "replay: %s\n", nb_status_str(s)); { rc = 1; goto out; } }
         if (cf) csv_row(cf, t);
+        if (rec && (s = nb_replay_record(rec, t, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); { rc = 1; goto out; } }
     }
     nb_trial_result_get(t, &r);
     if (cf) {
         int bad = fclose(cf) != 0;
         cf = NULL;
         if (bad) { fprintf(stderr, "replay: cannot write %s: %s\n", csv, strerror(errno)); rc = 1; goto out; }
+    }
+    if (rec && (s = nb_replay_write_html((const nb_replay *const *)&rec, 1, html, msg, sizeof msg)) != NB_OK) {
+        fprintf(stderr, "replay: %s\n", msg);   /* the message names the file; nothing half-written is left */
+        rc = 1;
+        goto out;
     }
     if (json) {
         cJSON *o = cJSON_CreateObject();
@@ -194,6 +209,7 @@ out:   /* every exit once the genome is loaded: nothing left allocated */
     if (cf) fclose(cf);
     nb_free(text);
     nb_trial_destroy(t);
+    nb_replay_destroy(rec);
     nb_genome_destroy(g);
     return rc;
 }

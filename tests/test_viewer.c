@@ -2,7 +2,9 @@
  * with a second run of the same trial), the page holds them all with no external reference and no
  * way for a label to end the data early, numbers use '.' in any locale, every failure (bad
  * arguments, frames out of order, another body, no frames, an unwritable path, out of memory)
- * gives its error and leaves no file. Runs from the repository root. */
+ * gives its error and leaves no file, and the replay program's --html refuses a truncated or
+ * corrupt genome without writing anything. The page in a browser: bindings/python/tests/test_viewer.py.
+ * Needs NB_BIN (set by make test) for the program checks; runs from the repository root. */
 #include "neatbiped/neatbiped.h"
 #include "support/alloc_count.h"
 #include "support/fixtures.h"
@@ -15,6 +17,8 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#define CHAMP "data/champions/male-p50.json"
 
 static void setup_dir(void) { nb_test_dir_make("viewer"); }
 static void teardown_dir(void) { nb_test_dir_remove(); }
@@ -376,6 +380,60 @@ START_TEST(test_out_of_memory)
 }
 END_TEST
 
+/* The program: --html writes the page of the trial it ran; a truncated or corrupt genome is an
+ * error naming the file, and no page (nor a temporary file) is written. */
+START_TEST(test_replay_program)
+{
+    const char *bin = getenv("NB_BIN") ? getenv("NB_BIN") : "build/bin";
+    char cmd[4096], *out = NULL, *text, *champ;
+    int st;
+    FILE *f;
+    size_t n;
+    use_sub("program");
+    snprintf(cmd, sizeof cmd, "%s/replay %s --seconds 2 --json --html '%s' 2>&1", bin, CHAMP, in_sub("walk.html"));
+    st = nb_test_capture(cmd, &out);
+    ck_assert_msg(st == 0, "%s: %d\n%s", cmd, st, out);
+    ck_assert_msg(strstr(out, "\"ticks\":29"), "%s", out);
+    free(out);
+    text = slurp(in_sub("walk.html"));
+    ck_assert(strstr(text, "\"label\":\"" CHAMP "\""));
+    ck_assert(strstr(text, "\"frames\":30,"));
+    ck_assert(strstr(text, "\"name\":\"male-p50\""));
+    nb_free(text);
+    /* a truncated champion: the first half of the file */
+    champ = slurp(CHAMP);
+    n = strlen(champ) / 2;
+    f = fopen(in_sub("trunc.json"), "w");
+    ck_assert_ptr_nonnull(f);
+    fwrite(champ, 1, n, f);
+    fclose(f);
+    nb_free(champ);
+    snprintf(cmd, sizeof cmd, "%s/replay '%s' --html '%s' 2>&1", bin, in_sub("trunc.json"), in_sub("t.html"));
+    st = nb_test_capture(cmd, &out);
+    ck_assert_msg(st == 1 && strstr(out, "trunc.json: malformed or truncated JSON"), "%s: %d\n%s", cmd, st, out);
+    free(out);
+    ck_assert_int_eq(access(in_sub("t.html"), F_OK), -1);
+    /* a corrupt one: valid JSON, a wrong field; the old page stays as it was */
+    f = fopen(in_sub("bad.json"), "w");
+    ck_assert_ptr_nonnull(f);
+    fputs("{\"schema\": \"neatbiped.genome\", \"version\": 1, \"nodes\": 7}", f);
+    fclose(f);
+    snprintf(cmd, sizeof cmd, "%s/replay '%s' --html '%s' 2>&1", bin, in_sub("bad.json"), in_sub("walk.html"));
+    st = nb_test_capture(cmd, &out);
+    ck_assert_msg(st == 1 && strstr(out, "bad.json: missing field"), "%s: %d\n%s", cmd, st, out);
+    free(out);
+    text = slurp(in_sub("walk.html"));
+    ck_assert(strstr(text, "\"frames\":30,"));
+    nb_free(text);
+    /* an unwritable page */
+    snprintf(cmd, sizeof cmd, "%s/replay %s --seconds 1 --html '%s' 2>&1", bin, CHAMP, in_sub("no/walk.html"));
+    st = nb_test_capture(cmd, &out);
+    ck_assert_msg(st == 1 && strstr(out, "no/walk.html: cannot create"), "%s: %d\n%s", cmd, st, out);
+    free(out);
+    ck_assert_int_eq(dir_entries(), 3);   /* walk.html, trunc.json, bad.json */
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("viewer");
@@ -391,6 +449,7 @@ int main(void)
     tcase_add_test(tc, test_page_numbers_and_locale);
     tcase_add_test(tc, test_write_errors);
     tcase_add_test(tc, test_out_of_memory);
+    tcase_add_test(tc, test_replay_program);
     suite_add_tcase(s, tc);
     sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);
