@@ -54,7 +54,7 @@ STATIC := $(BUILD)/lib/libneatbiped.a
 SHARED := $(BUILD)/lib/libneatbiped.so.$(VERSION)
 
 # Debian packages the build and the tests need (run as root, or with sudo available).
-DEB_PACKAGES := build-essential pkg-config libbullet-dev libcjson-dev check libsubunit-dev swig python3-dev python3-venv locales
+DEB_PACKAGES := build-essential pkg-config libbullet-dev libcjson-dev check libsubunit-dev swig python3-dev python3-venv locales chromium
 
 .PHONY: deps all lib programs test check-test py-test python asan-test bench demo install uninstall clean FORCE
 .DELETE_ON_ERROR:

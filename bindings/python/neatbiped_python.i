@@ -61,6 +61,7 @@ NBS_NOGIL(motif_analyze)
 NBS_NOGIL(motif_pool)
 NBS_NOGIL(nb_swig_digraph::census_into)
 NBS_NOGIL(nb_swig_digraph::randomize)
+NBS_NOGIL(nb_replay::x_run)
 
 /* ------------------------------------------------------------------ keep-alive of borrowing objects */
 %pythonappend nb_swig_pop::genome %{

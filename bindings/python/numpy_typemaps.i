@@ -6,7 +6,8 @@
  *   (double *ARGOUT_ARRAY1, int DIM1|DIM2)   the caller passes the length, returns a new array
  *   (int *ARGOUT_IARRAY1, int DIM1), (uint64_t *ARGOUT_U64ARRAY1, int DIM1)   the same, intc / uint64
  *   (const int *IN_IARRAY1, int DIM1)        a 1-D int vector in
- *   (const nb_motif_result *const *IN_RESULTS, int NUM_RESULTS)   a sequence of MotifResult */
+ *   (const nb_motif_result *const *IN_RESULTS, int NUM_RESULTS)   a sequence of MotifResult
+ *   (const nb_replay *const *IN_REPLAYS, int NUM_REPLAYS)   a sequence of Replay */
 
 %{
 #define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
@@ -80,35 +81,41 @@ NBS_ARGOUT_T(uint64_t, ARGOUT_U64ARRAY1, NPY_UINT64, DIM1)
 }
 %typemap(freearg) (const int *IN_IARRAY1, int DIM1) { Py_XDECREF(nbs_in$argnum); }
 
-/* (const nb_motif_result *const *IN_RESULTS, int NUM_RESULTS): a sequence of MotifResult (None
+/* (const T *const *IN_NAME, int NUM_NAME): a sequence of handle objects of class PYNAME (None
  * becomes NULL, which the library refuses by index). The sequence is copied into a tuple that holds
- * every result for the duration of the call (the GIL may be released meanwhile). */
-%typemap(in) (const nb_motif_result *const *IN_RESULTS, int NUM_RESULTS) (PyObject *nbs_tuple = NULL, nb_motif_result **nbs_list = NULL) {
+ * every object for the duration of the call (the GIL may be released meanwhile). Used for
+ * (const nb_motif_result *const *IN_RESULTS, int NUM_RESULTS) and
+ * (const nb_replay *const *IN_REPLAYS, int NUM_REPLAYS). */
+%define NBS_HANDLE_SEQUENCE(T, IN_NAME, NUM_NAME, PYNAME)
+%typemap(in) (const T *const *IN_NAME, int NUM_NAME) (PyObject *nbs_tuple = NULL, T **nbs_list = NULL) {
     Py_ssize_t nbs_i, nbs_n;
     if (PyUnicode_Check($input) || !PySequence_Check($input)) {
-        PyErr_SetString(PyExc_TypeError, "expected a sequence of MotifResult");
+        PyErr_SetString(PyExc_TypeError, "expected a sequence of " PYNAME);
         SWIG_fail;
     }
     nbs_tuple = PySequence_Tuple($input);
     if (!nbs_tuple) SWIG_fail;
     nbs_n = PyTuple_GET_SIZE(nbs_tuple);
-    if (nbs_n > 1000000) { PyErr_SetString(PyExc_ValueError, "too many results"); SWIG_fail; }
-    nbs_list = (nb_motif_result **)calloc((size_t)(nbs_n ? nbs_n : 1), sizeof *nbs_list);
+    if (nbs_n > 1000000) { PyErr_SetString(PyExc_ValueError, "too many objects in the sequence"); SWIG_fail; }
+    nbs_list = (T **)calloc((size_t)(nbs_n ? nbs_n : 1), sizeof *nbs_list);
     if (!nbs_list) { PyErr_NoMemory(); SWIG_fail; }
     for (nbs_i = 0; nbs_i < nbs_n; nbs_i++) {
         void *nbs_p = NULL;
-        int nbs_res = SWIG_ConvertPtr(PyTuple_GET_ITEM(nbs_tuple, nbs_i), &nbs_p, $descriptor(nb_motif_result *), 0);
+        int nbs_res = SWIG_ConvertPtr(PyTuple_GET_ITEM(nbs_tuple, nbs_i), &nbs_p, $descriptor(T *), 0);
         if (!SWIG_IsOK(nbs_res)) {
-            PyErr_Format(PyExc_TypeError, "item %zd is a %s, not a MotifResult", nbs_i,
+            PyErr_Format(PyExc_TypeError, "item %zd is a %s, not a " PYNAME, nbs_i,
                          Py_TYPE(PyTuple_GET_ITEM(nbs_tuple, nbs_i))->tp_name);
             SWIG_fail;
         }
-        nbs_list[nbs_i] = (nb_motif_result *)nbs_p;
+        nbs_list[nbs_i] = (T *)nbs_p;
     }
     $1 = ($1_ltype)nbs_list;
     $2 = (int)nbs_n;
 }
-%typemap(freearg) (const nb_motif_result *const *IN_RESULTS, int NUM_RESULTS) {
+%typemap(freearg) (const T *const *IN_NAME, int NUM_NAME) {
     free(nbs_list$argnum);
     Py_XDECREF(nbs_tuple$argnum);
 }
+%enddef
+NBS_HANDLE_SEQUENCE(nb_motif_result, IN_RESULTS, NUM_RESULTS, "MotifResult")
+NBS_HANDLE_SEQUENCE(nb_replay, IN_REPLAYS, NUM_REPLAYS, "Replay")

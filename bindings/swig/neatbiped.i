@@ -17,13 +17,14 @@
  *       (const nb_motif_result *const *IN_RESULTS, int NUM_RESULTS)
  *                                             a sequence of MotifResult objects (None -> NULL),
  *                                             each kept alive for the call
+ *       (const nb_replay *const *IN_REPLAYS, int NUM_REPLAYS)   the same for Replay objects
  *   - objects that borrow from a parent (marked "borrows" below) must keep the parent alive.
  *
  * Handles become classes: Genome, Network, NetworkState, Population, Biped, Controller,
  * ControllerState, Trial; plain C structs become value classes: NeatConfig, PopStats, NodeInfo,
  * ConnInfo, Morphology, BipedConfig, TrialConfig, TrialResult, ControllerScales, BodySpec.
  * Motif analysis (motif.h): Digraph (handle, guarded), MotifResult (immutable handle), and the
- * value classes MotifConfig, MotifClass, MotifStatC.
+ * value classes MotifConfig, MotifClass, MotifStatC. Replay viewer (viewer.h): Replay (handle).
  *
  * Concurrency: objects that a long call may be using while the language runtime lets other threads
  * run (Population, Biped, Trial, and a Population's genome views) carry a small atomic guard; a call
@@ -323,6 +324,9 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 %rename(MotifClass) nb_motif_class;
 %rename(MotifStatC) nb_motif_stat;
 %rename(MotifResult) nb_motif_result;
+%rename(Replay) nb_replay;
+/* A frame's arrays are read through the page or the C API; the bindings give counts and results. */
+%ignore nb_replay_frame;
 
 /* Values made by the library's checked constructors are read-only through the bindings. */
 %immutable nb_morph::name;
@@ -369,6 +373,7 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 %include "neatbiped/io.h"
 %include "neatbiped/export.h"
 %include "neatbiped/motif.h"
+%include "neatbiped/viewer.h"
 
 #define NB_SENSOR_COUNT 16
 
@@ -1640,5 +1645,90 @@ nb_motif_result *motif_pool(const nb_motif_result *const *IN_RESULTS, int NUM_RE
     if (nbs_check(nb_motif_pool(IN_RESULTS, NUM_RESULTS, &r, NBS_MSG))) return NULL;
     NBS_LIVE_INC();
     return r;
+}
+%}
+
+
+/* ------------------------------------------------------------------ replay viewer (viewer.h) */
+
+/// The recording of one trial for the viewer page: every segment's pose, the foot contacts and the
+/// controlled joints' angles and targets, one frame per record() (run(): the start and every
+/// control tick); to_html() / write_html() give the self-contained page.
+struct nb_replay {};
+%extend nb_replay {
+    /// An empty recording of a trial of morph with settings cfg (None = defaults) and harness;
+    /// label names the genome on the page (e.g. its file path; None = "genome").
+    nb_replay(const char *label, const nb_morph *morph, const nb_trial_config *cfg = NULL, double harness = 0.0) {
+        nb_replay *r = NULL;
+        if (!morph) { nbs_fail(NB_ERR_INVALID_ARG, "Replay: a Morphology is required"); return NULL; }
+        if (nbs_check(nb_replay_create(label, morph, cfg, harness, &r, NBS_MSG))) return NULL;
+        NBS_LIVE_INC();
+        return r;
+    }
+    ~nb_replay() { NBS_LIVE_DEC(); nb_replay_destroy($self); }
+    /// Appends a frame: the state of trial now (a trial of this replay's body, later than the last frame).
+    void x_record(nb_swig_trial *trial) {
+        if (!trial) { nbs_fail(NB_ERR_INVALID_ARG, "Replay.record: a Trial is required, got None"); return; }
+        if (nbs_read_enter(&trial->guard, "Trial")) return;
+        nbs_check(nb_replay_record($self, trial->t, NBS_MSG));
+        nbs_read_leave(&trial->guard);
+    }
+    %newobject x_run;
+    /// Runs a whole trial of genome (cfg None = defaults) and records it: the start and every control tick.
+    static nb_replay *x_run(const nb_swig_genome *genome, const nb_morph *morph, const nb_trial_config *cfg = NULL,
+                            double harness = 0.0, const char *label = NULL) {
+        nb_replay *r = NULL;
+        nb_status s;
+        const nb_genome *g;
+        if (!morph) { nbs_fail(NB_ERR_INVALID_ARG, "Replay.run: a Morphology is required"); return NULL; }
+        if (!(g = nbs_genome_acquire(genome, "Replay.run"))) return NULL;
+        s = nb_replay_run(g, label, morph, cfg, harness, &r, NULL, NBS_MSG);
+        nbs_genome_release(genome);
+        if (nbs_check(s)) return NULL;
+        NBS_LIVE_INC();
+        return r;
+    }
+    /// Number of frames recorded.
+    int x_num_frames() { return nb_replay_num_frames($self); }
+    %newobject x_result;
+    /// The trial's result as of the last frame (StateError before the first).
+    nb_trial_result *x_result() {
+        nb_trial_result *r = (nb_trial_result *)calloc(1, sizeof *r);
+        if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nb_replay_result($self, r) != NB_OK) {
+            free(r);
+            nbs_fail(NB_ERR_STATE, "Replay.result: no frame recorded yet");
+            return NULL;
+        }
+        return r;
+    }
+    %newobject x_to_html;
+    /// The viewer page of this replay alone (text).
+    char *x_to_html() {
+        char *h = NULL;
+        const nb_replay *one = $self;
+        if (nbs_check(nb_replay_to_html(&one, 1, &h, NULL, NBS_MSG))) return NULL;
+        return nbs_take_string(h);
+    }
+    /// Writes the viewer page of this replay alone to path, atomically.
+    void x_write_html(const char *path) {
+        const nb_replay *one = $self;
+        nbs_check(nb_replay_write_html(&one, 1, path, NBS_MSG));
+    }
+}
+
+%newobject replays_to_html;
+%inline %{
+/// The viewer page of several replays side by side (text).
+char *replays_to_html(const nb_replay *const *IN_REPLAYS, int NUM_REPLAYS)
+{
+    char *h = NULL;
+    if (nbs_check(nb_replay_to_html(IN_REPLAYS, NUM_REPLAYS, &h, NULL, NBS_MSG))) return NULL;
+    return nbs_take_string(h);
+}
+/// Writes the viewer page of several replays side by side to path, atomically.
+void write_replays_html(const nb_replay *const *IN_REPLAYS, int NUM_REPLAYS, const char *path)
+{
+    nbs_check(nb_replay_write_html(IN_REPLAYS, NUM_REPLAYS, path, NBS_MSG));
 }
 %}

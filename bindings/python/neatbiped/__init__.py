@@ -3,8 +3,9 @@ after Allen & Faloutsos, "Complex Networks of Simple Neurons for Bipedal Locomot
 
 Classes: Genome, NeatConfig, Population, Network, NetworkState, Morphology, BodySpec, BipedConfig,
 Biped, Controller, ControllerScales, ControllerState, TrialConfig, Trial, TrialResult; network motif
-analysis: Digraph, MotifConfig, MotifClass, MotifResult, MotifStat; functions run_trial, load_champion,
-controller_inputs, harness_strength, motif_analyze, motif_pool, motif_class, motif_classes. Every C
+analysis: Digraph, MotifConfig, MotifClass, MotifResult, MotifStat; the replay viewer: Replay, replay_html,
+write_replays_html; functions run_trial, load_champion, controller_inputs, harness_strength,
+motif_analyze, motif_pool, motif_class, motif_classes. Every C
 error status raises a subclass of NeatBipedError (see neatbiped._errors) whose text is the
 library's message.
 
@@ -40,7 +41,7 @@ from ._errors import (NeatBipedError, InvalidArgError, NoMemError, IOFailedError
 from . import core as _core
 from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedConfig, ControllerScales, TrialConfig,
                    TrialResult, Genome, Population, Network, NetworkState, Biped, Controller, ControllerState, Trial,
-                   BodySpec, Digraph, MotifConfig, MotifClass, MotifResult,
+                   BodySpec, Digraph, MotifConfig, MotifClass, MotifResult, Replay,
                    status_str, version, build_id, harness_strength, termination_str, distance_of_str, dof_name, segment_name, sensor_name, live_objects,
                    raise_status, run_trial, controller_inputs, read_file, write_file_atomic,
                    motif_num_classes, motif_num_motifs, motif_class_of_code, motif_class_of_igraph, motif_containment,
@@ -694,6 +695,85 @@ def motif_pool(results):
     every result; mean, sd, z and p are those of the sums. The GIL is released."""
     return _motif_pool(tuple(results))
 
+# ------------------------------------------------------------------ replay viewer
+
+_prop(Replay, "num_frames", doc="frames recorded (run(): the start and one per control tick, ticks + 1)")
+_prop(Replay, "result", doc="the trial's TrialResult as of the last frame, a copy")
+Replay.__repr__ = lambda self: "<Replay: %d frames>" % self.num_frames
+
+
+def replays_to_html(replays):
+    """The viewer page (text) of several Replays side by side, on one clock."""
+    return _core.replays_to_html(tuple(replays))
+
+
+def write_replays_html(replays, path):
+    """Writes the viewer page of several Replays side by side to path atomically (on any error the old
+    file is left as it was and no partial page exists)."""
+    _core.write_replays_html(tuple(replays), path)
+
+
+def _as_list(x):
+    return list(x) if isinstance(x, (list, tuple)) else [x]
+
+
+def replay_html(genomes, out_path, morph=None, seconds=None, harness=0.0, trial=None, labels=None):
+    """Runs each genome's trial, records it, and writes the viewer page (one self-contained HTML file,
+    several replays side by side) to out_path atomically, as ``replay GENOME --html FILE`` does;
+    returns the Replays.
+
+    genomes: a genome or champion file's path, a Genome, a Champion, or a list of them. morph: a name
+    or Morphology, or a list of them (one genome and several bodies: the genome on each body); None =
+    what the champion file records, else female-p50. trial: a TrialConfig (None = the settings the
+    champion file records, else the defaults). seconds: the trial's length (overrides them, as
+    replay --seconds). harness: the harness strength (replay --harness). labels: the names shown on
+    the page (default: the file paths as given). A file that cannot be read or parsed raises naming
+    it, and no page is written."""
+    items = _as_list(genomes)
+    morphs = _as_list(morph) if morph is not None else [None]
+    if len(items) == 1 and len(morphs) > 1:
+        items = items * len(morphs)
+    elif len(morphs) == 1:
+        morphs = morphs * len(items)
+    elif len(morphs) != len(items):
+        raise InvalidArgError("replay_html: %d genomes and %d morphologies (give one, or one per genome)"
+                              % (len(items), len(morphs)))
+    if labels is not None and len(_as_list(labels)) != len(items):
+        raise InvalidArgError("replay_html: %d labels for %d replays" % (len(_as_list(labels)), len(items)))
+    if seconds is not None and not (isinstance(seconds, (int, float)) and 1e-3 <= seconds <= 3600):
+        raise InvalidArgError("replay_html: seconds = %r (expected a number in [0.001, 3600])" % (seconds,))
+    replays = []
+    for k, (item, m) in enumerate(zip(items, morphs)):
+        label = None
+        if isinstance(item, str):
+            try:
+                label, c = item, load_champion(item)
+            except NeatBipedError as e:   # every message names the file
+                if item in str(e):
+                    raise
+                raise type(e)("%s: %s" % (item, e)) from None
+        elif isinstance(item, Champion):
+            label, c = "champion", item
+        elif isinstance(item, Genome):
+            label, c = "genome", Champion(item, None, None, {}, {})
+        else:
+            raise TypeError("replay_html: genome %d is a %s (expected a path, a Genome or a Champion)"
+                            % (k, type(item).__name__))
+        if labels is not None:
+            label = str(_as_list(labels)[k])
+        if m is None:
+            m = c.morph if c.morph is not None else Morphology.from_name("female-p50")
+        elif isinstance(m, str):
+            m = Morphology.from_name(m)
+        cfg = (trial if trial is not None else c.trial if c.trial is not None else TrialConfig()).copy()
+        if seconds is not None:
+            cfg.duration_s = float(seconds)
+            cfg.unassisted_duration_s = 0.0   # the one length, with or without harness (as replay)
+        replays.append(Replay.run(c.genome, m, cfg, float(harness), label))
+    write_replays_html(replays, out_path)
+    return replays
+
+
 # ------------------------------------------------------------------ value classes: no new attributes
 
 ConnInfo.from_ = property(lambda self: self._from, doc='source neuron marker (the JSON\'s "from")')
@@ -825,6 +905,7 @@ __all__ = [
     "Trial", "BodySpec", "Digraph", "MotifConfig", "MotifClass", "MotifResult", "MotifStat", "motif_analyze",
     "motif_pool", "motif_class", "motif_classes", "motif_class_dot", "motif_class_svg", "motif_num_classes",
     "motif_num_motifs", "motif_class_of_code", "motif_class_of_igraph", "motif_containment",
+    "Replay", "replay_html", "replays_to_html", "write_replays_html",
     "status_str", "version", "build_id", "harness_strength", "termination_str", "distance_of_str", "dof_name", "segment_name",
     "sensor_name", "live_objects", "raise_status", "read_file", "Champion", "load_champion", "write_file_atomic", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",
