@@ -2,9 +2,10 @@
 rendered in headless Chromium (Debian `chromium`, installed by `make deps`; these tests skip, saying
 so, where it is missing). The page runs its own checks when opened with '#test=T1,T2,...' and
 writes them into its #nb-test element, which --dump-dom prints: no console error, one frame per
-tick (plus the start), the body drawn at the CSV's positions at three times, in view; then a
-screenshot at t = 5 s must show the body's colour in the 3D view. NB_VIEWER_STILL=PATH saves that
-screenshot (palette PNG) as the README's still: NB_VIEWER_STILL=docs/viewer.png make py-test."""
+tick (plus the start), the body drawn at the CSV's positions at three times, in view, the controls
+(wheel, drag, scrubber, speed, play/pause, next frame) doing what they say; then a screenshot at
+t = 5 s must show the body's colour in the 3D view. NB_VIEWER_STILL=PATH saves that screenshot
+(palette PNG) as the README's still: NB_VIEWER_STILL=docs/viewer.png make py-test."""
 import csv
 import html
 import json
@@ -192,6 +193,9 @@ def test_page_in_chromium(walk, tmp_path):
             assert max(abs(a - b) for a, b in zip(got, want)) < 2e-4, (row["time_s"], name, got, want)
         assert chk["in_view"], chk["com_screen"]
     assert p["shown_t"] == 5
+    ctl = res["controls"]
+    assert ctl["speeds"][0] == 0.1 and ctl["speeds"][-1] == 4 and 1 in ctl["speeds"], ctl
+    assert all(ctl[k] for k in ("zoom", "orbit", "scrub", "speed", "play", "pause", "next")), ctl
     assert p["body_pixels"] > 1500, p["body_pixels"]
 
     shot = tmp_path / "shot.png"
@@ -211,6 +215,24 @@ def test_page_in_chromium(walk, tmp_path):
     still = os.environ.get("NB_VIEWER_STILL")
     if still:
         write_palette_png(os.path.join(ROOT, still) if not os.path.isabs(still) else still, img)
+
+
+def test_page_in_firefox(walk, tmp_path):
+    """Where Firefox is installed (it is not one of make deps' packages): its headless screenshot at
+    t = 5 s shows the body in the 3D view (the left part of the page)."""
+    exe = next((p for p in map(shutil.which, ("firefox", "firefox-esr")) if p), None)
+    if not exe:
+        pytest.skip("Firefox is not installed: the page is not tried in it")
+    d, page, rows, info = walk
+    shot, prof = tmp_path / "ff.png", tmp_path / "ff-profile"
+    prof.mkdir()
+    p = subprocess.run([exe, "--headless", "--no-remote", "-profile", str(prof), "--window-size=%d,%d" % WINDOW,
+                        "--screenshot", str(shot), page.as_uri() + "#t=5"], stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, timeout=300)
+    assert p.returncode == 0 and shot.exists(), p.stdout.decode("utf-8", "replace")[-2000:]
+    img = read_png(str(shot))[..., :3]
+    n = body_pixels(img[:, :int(0.55 * img.shape[1])])
+    assert n > 1500, "Firefox shows %d pixels of the body's colour in the 3D view" % n
 
 
 # ------------------------------------------------------------------ Python
