@@ -11,9 +11,11 @@
 /// records the start (t = 0) and then one frame after every control tick (0.07 s with the paper's
 /// settings), so a trial of n ticks gives n + 1 frames, the rows of `replay --csv`; the page
 /// interpolates between frames for smooth playback (linear positions, normalised-linear rotations).
-/// Numbers are written with 4 decimals (0.1 mm, 1e-4 rad): about 0.5 kB a frame, ~120 kB for a
-/// 15 s replay. The page's data is a JSON object (schema "neatbiped-replay-page", version 1) in a
-/// <script type="application/json" id="nb-data"> element.
+/// Numbers are written with 4 decimals (0.1 mm, 1e-4 rad): about 0.6 kB a frame on a 30 kB page,
+/// 150 kB for a 15 s replay, 520 kB for 60 s. The page's data is a JSON object (schema
+/// "neatbiped-replay-page", version 1) in a <script type="application/json" id="nb-data"> element.
+/// Opened with "#t=SECONDS" after its name the page starts paused at that time; "#test=T1,T2,..."
+/// makes it write check results (see bindings/python/tests/test_viewer.py) into #nb-test.
 #ifndef NEATBIPED_VIEWER_H
 #define NEATBIPED_VIEWER_H
 
@@ -42,7 +44,8 @@ typedef struct nb_replay_frame {
     unsigned ground_mask;              ///< every segment touching the ground (nb_biped_ground_mask)
 } nb_replay_frame;
 
-/// The recording of one trial (opaque): its labels and settings, and its frames.
+/// The recording of one trial (opaque): its labels and settings, and its frames. Not thread-safe:
+/// one thread at a time may record into it; distinct replays may be used on distinct threads.
 typedef struct nb_replay nb_replay;
 
 /// An empty recording of a trial of body m with settings cfg (NULL = nb_trial_config_default) and

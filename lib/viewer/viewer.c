@@ -7,7 +7,9 @@
 #include "neatbiped/io.h"
 #include "nb_internal.h"
 
+#include <limits.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -112,9 +114,11 @@ nb_status nb_replay_record(nb_replay *r, const nb_trial *t, char *msg, size_t ms
     nb_biped_contacts(b, f.contact);
     f.ground_mask = nb_biped_ground_mask(b);
     if (r->num_frames == r->cap) {
-        int nc = r->cap ? r->cap * 2 : 256;
+        int nc = r->cap ? (r->cap < INT_MAX / 2 ? r->cap * 2 : INT_MAX) : 256;
         nb_replay_frame *nf;
-        if (nc > 100000000 / (int)sizeof f || !(nf = (nb_replay_frame *)realloc(r->frames, (size_t)nc * sizeof f)))
+        if (r->num_frames == INT_MAX)
+            return nb_fail(msg, msg_size, NB_ERR_STATE, "nb_replay_record: the replay holds %d frames, the most it can", INT_MAX);
+        if ((size_t)nc > SIZE_MAX / sizeof f || !(nf = (nb_replay_frame *)realloc(r->frames, (size_t)nc * sizeof f)))
             return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_replay_record: out of memory for %d frames", nc);
         r->frames = nf;
         r->cap = nc;
