@@ -36,6 +36,14 @@ def _chromium():
     return exe
 
 
+def _browser_env():
+    """The environment without the sanitizer runtime that make py-asan-test preloads into Python (a
+    browser started under it does not come up)."""
+    env = dict(os.environ)
+    env.pop("LD_PRELOAD", None)
+    return env
+
+
 def _run_chromium(tmp_path, url, *args):
     """(stdout, the page's console lines) of one headless Chromium run."""
     exe = _chromium()
@@ -44,7 +52,7 @@ def _run_chromium(tmp_path, url, *args):
            "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-extensions",
            "--hide-scrollbars", "--enable-logging=stderr", "--v=0", "--user-data-dir=%s" % prof,
            "--window-size=%d,%d" % WINDOW] + list(args) + [url]
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=300)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=300, env=_browser_env())
     err = p.stderr.decode("utf-8", "replace")
     console = [ln for ln in err.splitlines() if ":CONSOLE" in ln]
     assert p.returncode == 0, "chromium failed (%d):\n%s" % (p.returncode, err[-3000:])
@@ -228,7 +236,7 @@ def test_page_in_firefox(walk, tmp_path):
     prof.mkdir()
     p = subprocess.run([exe, "--headless", "--no-remote", "-profile", str(prof), "--window-size=%d,%d" % WINDOW,
                         "--screenshot", str(shot), page.as_uri() + "#t=5"], stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, timeout=300)
+                       stderr=subprocess.STDOUT, timeout=300, env=_browser_env())
     assert p.returncode == 0 and shot.exists(), p.stdout.decode("utf-8", "replace")[-2000:]
     img = read_png(str(shot))[..., :3]
     n = body_pixels(img[:, :int(0.55 * img.shape[1])])
