@@ -12,4 +12,5 @@
 #include "neatbiped/gait.h"
 #include "neatbiped/motif.h"
 #include "neatbiped/export.h"
+#include "neatbiped/viewer.h"
 #endif
