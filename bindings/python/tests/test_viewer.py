@@ -350,7 +350,7 @@ def test_sizes(tmp_path):
     sizes = {}
     for sec in (15, 60):
         out = tmp_path / ("w%d.html" % sec)
-        (r,) = nb.replay_html(os.path.join(ROOT, "data/champions/female-p5.json"), str(out), seconds=sec)
+        (r,) = nb.replay_html(os.path.join(ROOT, "data/champions/v6/female-p5.json"), str(out), seconds=sec)
         sizes[sec] = out.stat().st_size
         assert r.result.termination_str == "time" and r.num_frames == r.result.ticks + 1 > sec / 0.07, r.result
     assert 50e3 < sizes[15] < 1e6 and 200e3 < sizes[60] < 4e6, sizes
