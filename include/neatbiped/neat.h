@@ -1,7 +1,10 @@
 /// @file neat.h
 /// NEAT (Stanley & Miikkulainen 2002) as used by Allen & Faloutsos: genomes with historical
 /// markers, the paper's mutations, crossover, speciation with delta = G/N^k + c*W, a population
-/// driven by the host without callbacks (get genome i, report its fitness, advance).
+/// driven by the host without callbacks (get genome i, report its fitness, advance). The
+/// defaults are the walking paper's; Stanley & Miikkulainen's own form (delta = c1*E/N + c2*D/N +
+/// c3*W, uniform weight perturbation, feed-forward only, no side bias, steepened sigmoid) is
+/// selected by config fields (data/configs/stanley2002-*.json).
 ///
 /// Neuron numbering in every genome: node 0 is the constant bias (1.0), node 1 the host-set
 /// bias (+1 right / -1 left for the biped), nodes 2 .. 2+num_inputs-1 the inputs, then the
@@ -51,6 +54,26 @@ typedef struct nb_neat_config {
     double weight_new_gene_fraction; ///< the newest this share of genes (by marker) count as "new" (Stanley: 0.2)
     int    elitism_min_size;       ///< elitism applies to species with at least this many members
     int    species_passes;         ///< max speciation passes per generation when the count is off target
+    /* Added for Stanley & Miikkulainen's form and non-walking hosts; every default below keeps
+     * the behaviour of the fields above bit for bit, and a file without them reads as these. */
+    int    compat_form;            ///< 0: delta = G/N^k + compat_c*W (paper, default); 1: delta = c1*E/N^k + c2*D/N^k + c3*W (Stanley)
+    double compat_c1;              ///< Stanley's excess-gene coefficient (compat_form 1; default 1.0)
+    double compat_c2;              ///< Stanley's disjoint-gene coefficient (compat_form 1; default 1.0)
+    double compat_c3;              ///< Stanley's mean-weight-difference coefficient (compat_form 1; default 0.4)
+    int    compat_norm_min_genes;  ///< N = 1 when the larger genome has fewer connection genes than this (Stanley: 20; default 0: always N)
+    int    weight_perturb_uniform; ///< 0: perturbation N(0, weight_perturb_sigma^2) (default); 1: U(-weight_perturb_power, +weight_perturb_power) (Stanley)
+    double weight_perturb_power;   ///< half-width of the uniform perturbation (weight_perturb_uniform 1; default 2.5)
+    int    allow_recurrent;        ///< 1: new connections may close loops and self-loops (default); 0: the network stays feed-forward
+    int    side_bias;              ///< 1: node 1 (the host-set side bias) is connected like an input (default); 0: never connected
+    int    target_species_fixed;   ///< 1: the threshold stays compat_threshold (no steering toward target_species); default 0
+    double net_steepness;          ///< for hosts: sigma(z) = 1/(1+e^(-s*z)) of the compiled net (nb_net_options_from_config; paper 1, Stanley 4.9)
+    int    net_cycles;             ///< for hosts: synchronous network cycles per nb_net_step (nb_net_options_from_config; default 1)
+    int    mutate_exclusive;       ///< 0: every mutation drawn independently (default); 1: one per child, add node / add conn / remove conn / weights in that order (Stanley)
+    int    add_node_split_bias;    ///< 1: a node may split a connection from a bias (default); 0: never (Stanley's NEAT C++)
+    double crossover_mutate_prob;  ///< chance that a child of crossover is also mutated (default 1; Stanley 0.8)
+    int    tie_break_hash;         ///< 0: equal fitnesses in a species rank by index (default); 1: by genome hash, then index (no fixed favourite on a plateau)
+    double new_conn_weight_range;  ///< an added connection's weight ~ U(-r, r); negative (default -1): r = weight_replace_range (Stanley: 1)
+    double crossover_average_prob; ///< chance that a crossover averages the matching weights instead of picking each from a parent (default 0; Stanley 0.4)
 } nb_neat_config;
 
 /// Fills cfg with the paper's defaults (num_inputs/num_outputs: 0; the host sets them).
@@ -98,8 +121,17 @@ NB_API int nb_genome_num_conns(const nb_genome *g);    ///< connection genes; 0 
 NB_API nb_status nb_genome_node(const nb_genome *g, int i, nb_node_info *out);
 /// Connection i (0 <= i < num_conns), in marker order.
 NB_API nb_status nb_genome_conn(const nb_genome *g, int i, nb_conn_info *out);
-/// Compatibility distance delta = G/N^k + c*W under cfg's c and k; NaN if an argument is NULL.
+/// Compatibility distance under cfg: delta = G/N^k + c*W (compat_form 0) or c1*E/N^k + c2*D/N^k +
+/// c3*W (compat_form 1), over connection genes (G = E + D unmatched: E excess, D disjoint; W the
+/// mean |weight difference| of matching genes; N the larger genome's gene count, 1 below
+/// compat_norm_min_genes). NaN if an argument is NULL.
 NB_API double nb_genome_distance(const nb_genome *a, const nb_genome *b, const nb_neat_config *cfg);
+/// Content identity: a 64-bit hash of everything that decides the network (inputs, outputs, node
+/// markers and kinds, connection markers, endpoints and weight bits; not the birth generations).
+/// Equal genomes hash equal, in every process and build; different ones collide with chance
+/// ~2^-64. A host of a deterministic task may reuse the fitness of a genome whose hash it has
+/// already evaluated (an elite copied unchanged). 0 if g is NULL.
+NB_API uint64_t nb_genome_hash(const nb_genome *g);
 
 /* ---------------------------------------------------------------- population */
 
@@ -130,6 +162,7 @@ typedef struct nb_pop_stats {
     int    num_species;      ///< species after speciation
     double compat_threshold; ///< the steered threshold that gave them
     double mean_nodes, mean_conns;      ///< genome sizes, averaged over the generation
+    int    champion;         ///< index (in that generation) of its best individual, the lowest on ties; -1 if unknown (a checkpoint written before this field)
 } nb_pop_stats;
 /// Fills out; NB_ERR_STATE before the first nb_pop_advance.
 NB_API nb_status nb_pop_stats_get(const nb_pop *p, nb_pop_stats *out);

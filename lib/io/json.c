@@ -906,7 +906,8 @@ static cJSON *pop_tree(const nb_pop *p)
         if (add_item(o, "stats", x) || add_num(x, "generation", p->stats.generation) ||
             add_double(x, "best_fitness", p->stats.best_fitness) || add_double(x, "mean_fitness", p->stats.mean_fitness) ||
             add_num(x, "num_species", p->stats.num_species) || add_double(x, "compat_threshold", p->stats.compat_threshold) ||
-            add_double(x, "mean_nodes", p->stats.mean_nodes) || add_double(x, "mean_conns", p->stats.mean_conns))
+            add_double(x, "mean_nodes", p->stats.mean_nodes) || add_double(x, "mean_conns", p->stats.mean_conns) ||
+            add_num(x, "champion", p->stats.champion))
             goto fail;
     } else if (add_item(o, "stats", cJSON_CreateNull()))
         goto fail;
@@ -1129,6 +1130,10 @@ static nb_status pop_from_tree(const ctx *c, const cJSON *o, nb_pop **out)
             (s = get_number(c, x, "stats", "compat_threshold", &p->stats.compat_threshold)) ||
             (s = get_number(c, x, "stats", "mean_nodes", &p->stats.mean_nodes)) ||
             (s = get_number(c, x, "stats", "mean_conns", &p->stats.mean_conns)))
+            goto fail;
+        /* "champion" came later: -1 (unknown) in a checkpoint written before it */
+        p->stats.champion = -1;
+        if (member(x, "champion") && (s = get_int(c, x, "stats", "champion", 0, n - 1, &p->stats.champion)))
             goto fail;
         p->has_stats = 1;
     }

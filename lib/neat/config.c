@@ -14,7 +14,17 @@
  *   crossover_prob 0.75, interspecies_prob 0.01
  *   compat_c 0.5, compat_threshold 0.3 (initial; steered), compat_threshold_min 0.01
  *   new_species_bonus_gens 5, elitism 1 (species of >= 5 members), survival_fraction 0.2,
- *   stagnation_gens 20, species_passes 12. */
+ *   stagnation_gens 20, species_passes 12.
+ * Fields for Stanley & Miikkulainen's form and for other hosts, each defaulting to the behaviour
+ * the library had before them (a recorded config or checkpoint without them reads as these):
+ *   compat_form 0 (the paper's delta), compat_c1 1.0, compat_c2 1.0, compat_c3 0.4 (Stanley's
+ *   coefficients, used with compat_form 1), compat_norm_min_genes 0 (always divide by N),
+ *   weight_perturb_uniform 0 (Gaussian), weight_perturb_power 2.5 (Stanley's NEAT C++ value, used
+ *   with weight_perturb_uniform 1), allow_recurrent 1, side_bias 1, target_species_fixed 0,
+ *   net_steepness 1.0, net_cycles 1, mutate_exclusive 0 (each mutation drawn on its own),
+ *   add_node_split_bias 1, crossover_mutate_prob 1.0, tie_break_hash 0,
+ *   new_conn_weight_range -1 (an added connection's weight ~ U(-weight_replace_range, +)),
+ *   crossover_average_prob 0. */
 #include "neat_internal.h"
 #include "nb_config_fields.h"
 
@@ -55,6 +65,24 @@ void nb_neat_config_default(nb_neat_config *cfg)
     cfg->weight_new_gene_fraction = 0.2;
     cfg->elitism_min_size = 5;
     cfg->species_passes = 12;
+    cfg->compat_form = 0;
+    cfg->compat_c1 = 1.0;
+    cfg->compat_c2 = 1.0;
+    cfg->compat_c3 = 0.4;
+    cfg->compat_norm_min_genes = 0;
+    cfg->weight_perturb_uniform = 0;
+    cfg->weight_perturb_power = 2.5;
+    cfg->allow_recurrent = 1;
+    cfg->side_bias = 1;
+    cfg->target_species_fixed = 0;
+    cfg->net_steepness = 1.0;
+    cfg->net_cycles = 1;
+    cfg->mutate_exclusive = 0;
+    cfg->add_node_split_bias = 1;
+    cfg->crossover_mutate_prob = 1.0;
+    cfg->tie_break_hash = 0;
+    cfg->new_conn_weight_range = -1.0;
+    cfg->crossover_average_prob = 0.0;
 }
 
 #define F_INT(name, lo, hi) { #name, offsetof(nb_neat_config, name), 1, lo, hi }
@@ -90,6 +118,24 @@ NB_HIDDEN const nb_config_field nb__config_fields[] = {
     F_DBL(weight_new_gene_fraction, 0, 1),
     F_INT(elitism_min_size, 1, 1000000),
     F_INT(species_passes, 1, 100),
+    F_INT(compat_form, 0, 1),
+    F_DBL(compat_c1, 0, 1e6),
+    F_DBL(compat_c2, 0, 1e6),
+    F_DBL(compat_c3, 0, 1e6),
+    F_INT(compat_norm_min_genes, 0, 1000000000),
+    F_INT(weight_perturb_uniform, 0, 1),
+    F_DBL(weight_perturb_power, 0, 1e6),
+    F_INT(allow_recurrent, 0, 1),
+    F_INT(side_bias, 0, 1),
+    F_INT(target_species_fixed, 0, 1),
+    F_DBL(net_steepness, 1e-6, 1e6),
+    F_INT(net_cycles, 1, 1000),
+    F_INT(mutate_exclusive, 0, 1),
+    F_INT(add_node_split_bias, 0, 1),
+    F_DBL(crossover_mutate_prob, 0, 1),
+    F_INT(tie_break_hash, 0, 1),
+    F_DBL(new_conn_weight_range, -1, 1e6),
+    F_DBL(crossover_average_prob, 0, 1),
 };
 NB_HIDDEN const int nb__config_num_fields = (int)(sizeof nb__config_fields / sizeof nb__config_fields[0]);
 

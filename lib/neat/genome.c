@@ -102,12 +102,16 @@ nb_status nb_genome_create_minimal(const nb_neat_config *cfg, uint64_t seed, nb_
     }
     g->num_nodes = nf;
     nb_rng_seed(&rng, seed, 1);
-    /* connection from source s (bias or input) to output o has marker o_index*(2+ni) + s */
+    /* connection from source s (bias or input) to output o has marker o_index*(2+ni) + s; without
+     * the side bias (cfg->side_bias 0) the source 1 is left out and its markers stay unused, so
+     * the others keep their numbers */
     k = 0;
     for (j = 0; j < no; j++)
         for (i = 0; i < 2 + ni; i++) {
             nb_conn_gene *c = &g->conns[k];
-            c->marker = (uint32_t)k;
+            if (i == 1 && !cfg->side_bias)
+                continue;
+            c->marker = (uint32_t)(j * (2 + ni) + i);
             c->from = (uint32_t)i;
             c->to = (uint32_t)(2 + ni + j);
             c->weight = (2.0 * nb_rng_uniform(&rng) - 1.0) * cfg->init_weight_range;
@@ -260,13 +264,16 @@ nb_status nb__genome_check(const nb_genome *g, char *msg, size_t msg_size)
     return NB_OK;
 }
 
-/* delta = G / N^k + c * W. G counts CONNECTION genes without a matching marker (disjoint and
- * excess); node genes are not counted (a node is implied by its connections). N is the number of
- * connection genes of the larger genome (N < 1 is taken as 1). W is the mean |weight difference|
- * of matching connection genes (0 if none match). */
+/* delta = G / N^k + c * W (compat_form 0) or c1 * E / N^k + c2 * D / N^k + c3 * W (compat_form 1).
+ * G = E + D counts CONNECTION genes without a matching marker: excess genes E lie beyond the other
+ * genome's highest marker, disjoint genes D within it; node genes are not counted (a node is
+ * implied by its connections). N is the number of connection genes of the larger genome, taken
+ * as 1 when it is below compat_norm_min_genes (Stanley: "N can be set to 1 if both genomes are
+ * small") or below 1. W is the mean |weight difference| of matching connection genes (0 if none
+ * match). Form 0 adds the integer G before dividing, as it always did. */
 double nb_genome_distance(const nb_genome *a, const nb_genome *b, const nb_neat_config *cfg)
 {
-    int i = 0, j = 0, match = 0, unmatched = 0, n;
+    int i = 0, j = 0, match = 0, disjoint = 0, excess, n;
     double wsum = 0.0, nk, d;
     if (!a || !b || !cfg)
         return NAN;
@@ -278,22 +285,68 @@ double nb_genome_distance(const nb_genome *a, const nb_genome *b, const nb_neat_
             i++;
             j++;
         } else if (ma < mb) {
-            unmatched++;
+            disjoint++;
             i++;
         } else {
-            unmatched++;
+            disjoint++;
             j++;
         }
     }
-    unmatched += (a->num_conns - i) + (b->num_conns - j);
+    excess = (a->num_conns - i) + (b->num_conns - j);
     n = a->num_conns > b->num_conns ? a->num_conns : b->num_conns;
-    if (n < 1)
+    if (n < 1 || n < cfg->compat_norm_min_genes)
         n = 1;
     nk = cfg->compat_k == 1.0 ? (double)n : pow((double)n, cfg->compat_k);
-    d = (double)unmatched / nk;
+    if (cfg->compat_form == 1) {
+        d = cfg->compat_c1 * (double)excess / nk + cfg->compat_c2 * (double)disjoint / nk;
+        if (match > 0)
+            d += cfg->compat_c3 * (wsum / match);
+        return d;
+    }
+    d = (double)(disjoint + excess) / nk;
     if (match > 0)
         d += cfg->compat_c * (wsum / match);
     return d;
+}
+
+/* FNV-1a over 64-bit words, each word mixed first (splitmix64's finaliser) so that nearby values
+ * spread; the fields in a fixed order with fixed widths, so the value is the same everywhere. */
+static uint64_t mix64(uint64_t x)
+{
+    x ^= x >> 30;
+    x *= 0xbf58476d1ce4e5b9ULL;
+    x ^= x >> 27;
+    x *= 0x94d049bb133111ebULL;
+    x ^= x >> 31;
+    return x;
+}
+
+static uint64_t hash_word(uint64_t h, uint64_t w)
+{
+    h ^= mix64(w);
+    h *= 0x100000001b3ULL;
+    return h;
+}
+
+uint64_t nb_genome_hash(const nb_genome *g)
+{
+    uint64_t h = 0xcbf29ce484222325ULL;
+    int i;
+    if (!g)
+        return 0;
+    h = hash_word(h, ((uint64_t)(uint32_t)g->num_inputs << 32) | (uint32_t)g->num_outputs);
+    h = hash_word(h, ((uint64_t)(uint32_t)g->num_nodes << 32) | (uint32_t)g->num_conns);
+    for (i = 0; i < g->num_nodes; i++)
+        h = hash_word(h, ((uint64_t)g->nodes[i].marker << 8) | (uint64_t)(g->nodes[i].kind & 0xff));
+    for (i = 0; i < g->num_conns; i++) {
+        const nb_conn_gene *c = &g->conns[i];
+        uint64_t wb;
+        memcpy(&wb, &c->weight, sizeof wb);
+        h = hash_word(h, c->marker);
+        h = hash_word(h, ((uint64_t)c->from << 32) | c->to);
+        h = hash_word(h, wb);
+    }
+    return h ? h : 1; /* 0 is kept for "no genome" */
 }
 
 /* ------------------------------------------------------------------ innovations */
@@ -303,8 +356,10 @@ void nb__innov_clear(nb_innov_table *t) { t->n = 0; }
 void nb__innov_free(nb_innov_table *t)
 {
     free(t->v);
+    free(t->scratch);
     t->v = NULL;
-    t->n = t->cap = 0;
+    t->scratch = NULL;
+    t->n = t->cap = t->scratch_cap = 0;
 }
 
 static nb_innov *innov_push(nb_innov_table *t)
@@ -359,8 +414,11 @@ int nb__mutate_weights(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng)
         if (pr > 1.0) pr = 1.0;
         if (u < pr)
             c->weight = (2.0 * nb_rng_uniform(rng) - 1.0) * cfg->weight_replace_range;
-        else if (u < pr + pp)
-            c->weight = clampw(c->weight + cfg->weight_perturb_sigma * nb_rng_normal(rng), cfg->weight_max);
+        else if (u < pr + pp) {
+            double delta = cfg->weight_perturb_uniform ? (2.0 * nb_rng_uniform(rng) - 1.0) * cfg->weight_perturb_power
+                                                       : cfg->weight_perturb_sigma * nb_rng_normal(rng);
+            c->weight = clampw(c->weight + delta, cfg->weight_max);
+        }
     }
     return 0;
 }
@@ -399,15 +457,38 @@ static void remove_conn_at(nb_genome *g, int i)
 /* Splits a random connection a -> b (weight w) into a -> n (weight 1) and n -> b (weight w);
  * the split connection is removed. Markers come from the generation's table keyed by the split
  * connection's marker. */
+static int add_node_at(nb_genome *g, int ci, nb_innov_table *t, int gen);
+
 int nb__mutate_add_node(nb_genome *g, nb_rng *rng, nb_innov_table *t, int gen)
 {
-    int ci, i;
+    if (g->num_conns == 0)
+        return 0;
+    return add_node_at(g, (int)nb_rng_below(rng, (uint32_t)g->num_conns), t, gen);
+}
+
+/* add_node_split_bias 0 (Stanley's NEAT C++): the split connection does not come from a bias;
+ * up to 20 random picks, no change if all come from one */
+static int mutate_add_node_cfg(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng, nb_innov_table *t, int gen)
+{
+    int attempt;
+    if (cfg->add_node_split_bias)
+        return nb__mutate_add_node(g, rng, t, gen);
+    if (g->num_conns == 0)
+        return 0;
+    for (attempt = 0; attempt < 20; attempt++) {
+        int ci = (int)nb_rng_below(rng, (uint32_t)g->num_conns);
+        if (g->conns[ci].from > 1)
+            return add_node_at(g, ci, t, gen);
+    }
+    return 0;
+}
+
+static int add_node_at(nb_genome *g, int ci, nb_innov_table *t, int gen)
+{
+    int i;
     nb_conn_gene old, c1, c2;
     nb_innov *e = NULL;
     uint32_t node, m1, m2;
-    if (g->num_conns == 0)
-        return 0;
-    ci = (int)nb_rng_below(rng, (uint32_t)g->num_conns);
     old = g->conns[ci];
     for (i = 0; i < t->n; i++)
         if (t->v[i].kind == 1 && t->v[i].a == old.marker) {
@@ -453,8 +534,53 @@ int nb__mutate_add_node(nb_genome *g, nb_rng *rng, nb_innov_table *t, int gen)
     return 0;
 }
 
+/* Whether node marker `target` can be reached from node marker `start` along connections (a path
+ * of length >= 0). Depth-first over node indices with the table's scratch, which grows only when
+ * a genome is larger than any before it (so the inner loop of nb_pop_advance does not allocate).
+ * Returns 1 / 0, or -1 on allocation failure. */
+static int reaches(const nb_genome *g, nb_innov_table *t, uint32_t start, uint32_t target)
+{
+    int n = g->num_nodes, top = 0, i, k;
+    if (start == target)
+        return 1;
+    if (t->scratch_cap < 2 * n) {
+        int cap = 2 * n > 64 ? 2 * n : 64;
+        int *v = (int *)realloc(t->scratch, (size_t)cap * sizeof *v);
+        if (!v)
+            return -1;
+        t->scratch = v;
+        t->scratch_cap = cap;
+    }
+    /* scratch[0 .. n): visited flags by node index; scratch[n ..): the stack of node indices */
+    for (i = 0; i < n; i++)
+        t->scratch[i] = 0;
+    i = nb__genome_find_node(g, start);
+    if (i < 0)
+        return 0;
+    t->scratch[i] = 1;
+    t->scratch[n + top++] = i;
+    while (top > 0) {
+        uint32_t u = g->nodes[t->scratch[n + --top]].marker;
+        for (k = 0; k < g->num_conns; k++) {
+            int v;
+            if (g->conns[k].from != u)
+                continue;
+            if (g->conns[k].to == target)
+                return 1;
+            v = nb__genome_find_node(g, g->conns[k].to);
+            if (v >= 0 && !t->scratch[v]) {
+                t->scratch[v] = 1;
+                t->scratch[n + top++] = v; /* each node pushed once: top < n */
+            }
+        }
+    }
+    return 0;
+}
+
 /* Adds a connection between two unconnected nodes, or (self_loop_fraction of the time) a
- * self-loop; never into a bias or input. Up to 20 random attempts; no change if all fail. */
+ * self-loop; never into a bias or input. With allow_recurrent 0, never a self-loop nor a
+ * connection that closes a loop; with side_bias 0, never one from node 1. Up to 20 random
+ * attempts; no change if all fail. */
 int nb__mutate_add_conn(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng, nb_innov_table *t, int gen)
 {
     int attempt, first_target = 2 + g->num_inputs;
@@ -466,15 +592,24 @@ int nb__mutate_add_conn(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng, nb
         nb_conn_gene c;
         int ti = first_target + (int)nb_rng_below(rng, (uint32_t)ntargets);
         to = g->nodes[ti].marker;
-        if (nb_rng_uniform(rng) < cfg->self_loop_fraction)
+        if (cfg->allow_recurrent && nb_rng_uniform(rng) < cfg->self_loop_fraction)
             from = to;
         else {
             from = g->nodes[nb_rng_below(rng, (uint32_t)g->num_nodes)].marker;
             if (from == to)
                 continue;
         }
+        if (from == 1 && !cfg->side_bias)
+            continue;
         if (nb__genome_has_edge(g, from, to))
             continue;
+        if (!cfg->allow_recurrent) {
+            int r = reaches(g, t, to, from);
+            if (r < 0)
+                return -1;
+            if (r)
+                continue;
+        }
         if (nb__genome_reserve(g, g->num_nodes, g->num_conns + 1) != 0)
             return -1;
         if (innov_conn(t, from, to, &marker) != 0)
@@ -484,7 +619,8 @@ int nb__mutate_add_conn(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng, nb
         c.marker = marker;
         c.from = from;
         c.to = to;
-        c.weight = (2.0 * nb_rng_uniform(rng) - 1.0) * cfg->weight_replace_range;
+        c.weight = (2.0 * nb_rng_uniform(rng) - 1.0) *
+                   (cfg->new_conn_weight_range < 0.0 ? cfg->weight_replace_range : cfg->new_conn_weight_range);
         c.born = gen;
         insert_conn(g, &c);
         return 0;
@@ -520,10 +656,24 @@ int nb__mutate_remove_conn(nb_genome *g, nb_rng *rng)
 }
 
 /* Applies the paper's mutations to a child in a fixed order: structural (add node, add
- * connection, remove connection, each with its probability), then the weights. */
+ * connection, remove connection, each with its probability), then the weights. With
+ * mutate_exclusive 1 at most one of them, in that order (the first whose draw succeeds). */
 int nb__genome_mutate(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng, nb_innov_table *t, int gen)
 {
-    if (nb_rng_uniform(rng) < cfg->add_node_prob && nb__mutate_add_node(g, rng, t, gen) != 0)
+    if (cfg->mutate_exclusive) {
+        /* Stanley's NEAT: a child with a new node or connection keeps its parents' weights, so
+         * the innovation is tried on a known network; only the others get weight mutations */
+        if (nb_rng_uniform(rng) < cfg->add_node_prob)
+            return mutate_add_node_cfg(g, cfg, rng, t, gen);
+        if (nb_rng_uniform(rng) < cfg->add_conn_prob)
+            return nb__mutate_add_conn(g, cfg, rng, t, gen);
+        if (nb_rng_uniform(rng) < cfg->remove_conn_prob)
+            return nb__mutate_remove_conn(g, rng);
+        if (nb_rng_uniform(rng) < cfg->weight_mutate_prob)
+            nb__mutate_weights(g, cfg, rng);
+        return 0;
+    }
+    if (nb_rng_uniform(rng) < cfg->add_node_prob && mutate_add_node_cfg(g, cfg, rng, t, gen) != 0)
         return -1;
     if (nb_rng_uniform(rng) < cfg->add_conn_prob && nb__mutate_add_conn(g, cfg, rng, t, gen) != 0)
         return -1;
@@ -539,6 +689,13 @@ int nb__genome_mutate(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng, nb_i
  * parent with equal chance. */
 nb_genome *nb__crossover(const nb_genome *fit, const nb_genome *other, nb_rng *rng)
 {
+    return nb__crossover_avg(fit, other, 0, rng);
+}
+
+/* average 1: every matching connection takes the mean of the parents' weights (Stanley's NEAT
+ * C++ does this for a share of its crossovers, crossover_average_prob) */
+nb_genome *nb__crossover_avg(const nb_genome *fit, const nb_genome *other, int average, nb_rng *rng)
+{
     nb_genome *c;
     int i, j = 0;
     if (nb_genome_clone(fit, &c) != NB_OK)
@@ -547,8 +704,12 @@ nb_genome *nb__crossover(const nb_genome *fit, const nb_genome *other, nb_rng *r
         uint32_t m = c->conns[i].marker;
         while (j < other->num_conns && other->conns[j].marker < m)
             j++;
-        if (j < other->num_conns && other->conns[j].marker == m && nb_rng_uniform(rng) < 0.5)
-            c->conns[i].weight = other->conns[j].weight;
+        if (j < other->num_conns && other->conns[j].marker == m) {
+            if (average)
+                c->conns[i].weight = 0.5 * (c->conns[i].weight + other->conns[j].weight);
+            else if (nb_rng_uniform(rng) < 0.5)
+                c->conns[i].weight = other->conns[j].weight;
+        }
     }
     return c;
 }

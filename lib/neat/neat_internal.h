@@ -50,6 +50,7 @@ typedef struct nb_innov_table {
     int n, cap;
     nb_innov *v;
     uint32_t next_node, next_conn;
+    int *scratch, scratch_cap; /* add-conn's loop check (allow_recurrent 0); grown, never shrunk */
 } nb_innov_table;
 
 typedef struct nb_species {
@@ -101,6 +102,7 @@ NB_HIDDEN int nb__mutate_add_node(nb_genome *g, nb_rng *rng, nb_innov_table *t, 
 NB_HIDDEN int nb__mutate_add_conn(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng, nb_innov_table *t, int gen);
 NB_HIDDEN int nb__mutate_remove_conn(nb_genome *g, nb_rng *rng);
 NB_HIDDEN nb_genome *nb__crossover(const nb_genome *fit, const nb_genome *other, nb_rng *rng);
+NB_HIDDEN nb_genome *nb__crossover_avg(const nb_genome *fit, const nb_genome *other, int average, nb_rng *rng);
 NB_HIDDEN void nb__innov_clear(nb_innov_table *t);
 NB_HIDDEN void nb__innov_free(nb_innov_table *t);
 /* Builds a population from parts (loader): takes ownership of nothing; validates. */

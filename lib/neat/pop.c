@@ -20,7 +20,7 @@
  *     represented by its champion: each genome joins the first species (by id) within the
  *     threshold, or founds a new one. Species left empty die, so the count can fall as well as
  *     rise;
- *  6. threshold control: if the count is outside target +- max(1, target/5), the threshold is
+ *  6. threshold control (unless target_species_fixed): if the count is outside target +- max(1, target/5), the threshold is
  *     scaled by (count/target)^0.5 until a too-high and a too-low threshold are known, then
  *     bisected between them, and step 5 is redone from the same representatives (at most
  *     species_passes passes in all). Because each pass re-speciates from scratch, the count
@@ -192,6 +192,12 @@ static int speciate_controlled(const nb_neat_config *cfg, nb_genome *const *geno
     double lo = 0.0, hi = 0.0;
     nb_species *best_s = NULL;
     int best_n = 0, best_next = *next_id_io;
+    if (cfg->target_species_fixed) {
+        /* Stanley's fixed threshold: one pass at compat_threshold, no steering */
+        if (speciate(cfg, genomes, n, old, nold, thr, gen, *next_id_io, sp_of, out, nout, next_id_io) != 0)
+            return -1;
+        return 0;
+    }
     for (pass = 0; pass < cfg->species_passes; pass++) {
         nb_species *s;
         int ns, next;
@@ -257,7 +263,8 @@ nb_status nb_pop_create(const nb_neat_config *cfg, uint64_t seed, nb_pop **out, 
         return st;
     }
     p->next_node_marker = (uint32_t)nb__num_fixed(cfg->num_inputs, cfg->num_outputs);
-    p->next_conn_marker = (uint32_t)proto->num_conns;
+    /* the minimal genome's markers are o * (2 + ni) + s, some unused without the side bias */
+    p->next_conn_marker = (uint32_t)((2 + cfg->num_inputs) * cfg->num_outputs);
     memset(&t, 0, sizeof t);
     t.next_node = p->next_node_marker;
     t.next_conn = p->next_conn_marker;
@@ -342,8 +349,10 @@ int nb_pop_species_of(const nb_pop *p, int i)
     return p->species_of[i];
 }
 
-/* member order inside a species: fitness descending, then index ascending (a total order) */
-static void sort_members(int *m, int n, const double *fit)
+/* member order inside a species: fitness descending, then (tie_break_hash: genome hash ascending,
+ * which orders equal fitnesses by content, as arbitrarily as a shuffle but deterministically)
+ * index ascending (a total order). key is NULL without tie_break_hash. */
+static void sort_members(int *m, int n, const double *fit, const uint64_t *key)
 {
     /* insertion sort: stable and deterministic */
     int i, j;
@@ -351,8 +360,15 @@ static void sort_members(int *m, int n, const double *fit)
         int v = m[i];
         for (j = i; j > 0; j--) {
             int u = m[j - 1];
-            if (fit[u] > fit[v] || (fit[u] == fit[v] && u < v))
+            if (fit[u] > fit[v])
                 break;
+            if (fit[u] == fit[v]) {
+                if (key && key[u] != key[v]) {
+                    if (key[u] < key[v])
+                        break;
+                } else if (u < v)
+                    break;
+            }
             m[j] = u;
         }
         m[j] = v;
@@ -419,6 +435,7 @@ nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size)
     int i, j, s, ns, n, gbest = 0, gen, k;
     int *members = NULL, *start = NULL, *cnt = NULL, *fill = NULL, *kids = NULL, *sp_of = NULL;
     double *share = NULL, *rem = NULL, sumfit = 0.0;
+    uint64_t *key = NULL;
     nb_genome **next = NULL, *newbest = NULL;
     nb_species *sp, *cp = NULL, *fresh = NULL;
     int nfresh = 0, next_id;
@@ -473,8 +490,14 @@ nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size)
         int slot = find_slot(sp, ns, p->species_of[i]);
         members[start[slot] + fill[slot]++] = i;
     }
+    if (cfg->tie_break_hash) {
+        if (!(key = (uint64_t *)malloc((size_t)n * sizeof *key)))
+            goto fail;
+        for (i = 0; i < n; i++)
+            key[i] = nb_genome_hash(p->genomes[i]);
+    }
     for (s = 0; s < ns; s++)
-        sort_members(members + start[s], cnt[s], p->fitness);
+        sort_members(members + start[s], cnt[s], p->fitness, key);
     if (!p->best || p->fitness[gbest] > p->best_fitness)
         if (nb_genome_clone(p->genomes[gbest], &newbest) != NB_OK)
             goto fail;
@@ -527,8 +550,15 @@ nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size)
                     a = b;
                     b = tmp;
                 }
-                if (!(next[k] = nb__crossover(p->genomes[a], p->genomes[b], &rng)))
-                    goto fail;
+                {
+                    /* no draw at the default crossover_average_prob 0 */
+                    int avg = cfg->crossover_average_prob > 0.0 && nb_rng_uniform(&rng) < cfg->crossover_average_prob;
+                    if (!(next[k] = nb__crossover_avg(p->genomes[a], p->genomes[b], avg, &rng)))
+                        goto fail;
+                }
+                /* Stanley: some children of crossover are not mutated (no draw at the default 1) */
+                if (cfg->crossover_mutate_prob < 1.0 && nb_rng_uniform(&rng) >= cfg->crossover_mutate_prob)
+                    continue;
             } else if (nb_genome_clone(p->genomes[a], &next[k]) != NB_OK)
                 goto fail;
             if (nb__genome_mutate(next[k], cfg, &rng, &t, gen) != 0)
@@ -561,6 +591,7 @@ nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size)
     p->stats.mean_fitness = sumfit / n;
     p->stats.num_species = ns;
     p->stats.compat_threshold = p->threshold;
+    p->stats.champion = gbest;
     {
         double mn = 0.0, mc = 0.0;
         for (i = 0; i < n; i++) {
@@ -614,6 +645,7 @@ done:
     free(rem);
     free(cp);
     free(sp_of);
+    free(key);
     nb__innov_free(&t);
     return st;
 }

@@ -27,6 +27,11 @@
  * and the portable scalar path give the same bits; a test compares every path the CPU has.
  * The logistic's exponential is nb_net_exp.h's (shared with lib/export).
  *
+ * Options (nb_net_options): a steepness s is folded into the weights at compile time (w stored as
+ * s*w; s = 1 stores w itself, so the default network is unchanged to the bit and its step does
+ * not pay for the option); cycles > 1 repeats the whole cycle with the same inputs inside
+ * nb_net_step. The test helpers nb__net_step_scalar / _path always do ONE cycle.
+ *
  * The state is two buffers of doubles that are swapped each step: no allocation, no copying. */
 #include "neatbiped/net.h"
 #include "nb_internal.h"
@@ -52,6 +57,8 @@ typedef struct nb_net_ent {
 
 struct nb_net {
     int n, ni, no, nc, first, nt, nblk;
+    int cycles;              /* options.cycles: cycles per nb_net_step */
+    double steepness;        /* options.steepness, already folded into ent[].w */
     size_t nent;             /* entries of all blocks */
     const nb_net_ent *ent;   /* nent entries, block after block */
     const int32_t *blen;     /* nblk block lengths */
@@ -144,8 +151,51 @@ nb_status nb_net_compiled_size(const nb_genome *g, size_t *bytes)
     return NB_OK;
 }
 
+void nb_net_options_default(nb_net_options *o)
+{
+    if (!o)
+        return;
+    o->steepness = 1.0;
+    o->cycles = 1;
+}
+
+void nb_net_options_from_config(const nb_neat_config *cfg, nb_net_options *o)
+{
+    nb_net_options_default(o);
+    if (!o || !cfg)
+        return;
+    o->steepness = cfg->net_steepness;
+    o->cycles = cfg->net_cycles;
+}
+
+void nb_net_options_get(const nb_net *net, nb_net_options *out)
+{
+    nb_net_options_default(out);
+    if (!out || !net)
+        return;
+    out->steepness = net->steepness;
+    out->cycles = net->cycles;
+}
+
+static nb_status check_options(const nb_net_options *o, char *msg, size_t msg_size)
+{
+    if (!(o->steepness >= 1e-6 && o->steepness <= 1e6)) /* also refuses NaN */
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_compile: option steepness = %.17g out of range [1e-06, 1e+06]",
+                       o->steepness);
+    if (o->cycles < 1 || o->cycles > 1000)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_compile: option cycles = %d out of range [1, 1000]", o->cycles);
+    return NB_OK;
+}
+
 nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net **out, char *msg, size_t msg_size)
 {
+    return nb_net_compile_into_with(g, NULL, mem, size, out, msg, msg_size);
+}
+
+nb_status nb_net_compile_into_with(const nb_genome *g, const nb_net_options *opt, void *mem, size_t size, nb_net **out,
+                                   char *msg, size_t msg_size)
+{
+    nb_net_options o;
     int32_t deg[NB_NET_CHUNK], ord[NB_NET_CHUNK], fill[NB_NET_CHUNK];
     size_t nent, off_ent, off_blen, off_dst, need, pad, e0;
     int nblk, first, nt, c0, b0, bad = 0, i, k;
@@ -162,6 +212,12 @@ nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_compile: genome is NULL");
     if (!mem)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_compile_into: mem is NULL");
+    if (opt)
+        o = *opt;
+    else
+        nb_net_options_default(&o);
+    if ((s = check_options(&o, msg, msg_size)) != NB_OK)
+        return s;
     if ((s = plan(g, &nent, &nblk, msg, msg_size)) != NB_OK)
         return s;
     need = layout(nent, nblk, &off_ent, &off_blen, &off_dst);
@@ -189,6 +245,8 @@ nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net
     net->blen = blen;
     net->dst = dst;
     net->alloc = NULL;
+    net->cycles = o.cycles;
+    net->steepness = o.steepness;
     /* padding everywhere (w = +0.0 from neuron 0), then the connections in genome order */
     for (e0 = 0; e0 < nent; e0++)
         for (i = 0; i < W; i++) {
@@ -220,7 +278,7 @@ nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net
                 continue;
             q = deg[t];
             e = &ent[boff[q / W] + (size_t)fill[t]++];
-            e->w[q % W] = g->conns[k].weight;
+            e->w[q % W] = o.steepness * g->conns[k].weight; /* exact (the weight itself) when 1 */
             e->s[q % W] = (int32_t)nb__genome_find_node(g, g->conns[k].from);
         }
         e0 = at;
@@ -231,6 +289,11 @@ nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net
 }
 
 nb_status nb_net_compile(const nb_genome *g, nb_net **out, char *msg, size_t msg_size)
+{
+    return nb_net_compile_with(g, NULL, out, msg, msg_size);
+}
+
+nb_status nb_net_compile_with(const nb_genome *g, const nb_net_options *opt, nb_net **out, char *msg, size_t msg_size)
 {
     size_t bytes, nent, a, b, c;
     int nblk;
@@ -246,7 +309,7 @@ nb_status nb_net_compile(const nb_genome *g, nb_net **out, char *msg, size_t msg
     bytes = layout(nent, nblk, &a, &b, &c) + NB_NET_ALIGN - 1;
     if (!(mem = malloc(bytes)))
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_net_compile: out of memory");
-    if ((s = nb_net_compile_into(g, mem, bytes, out, msg, msg_size)) != NB_OK) {
+    if ((s = nb_net_compile_into_with(g, opt, mem, bytes, out, msg, msg_size)) != NB_OK) {
         free(mem);
         return s;
     }
@@ -494,7 +557,14 @@ __attribute__((target("avx2"))) static void step_avx2(nb_net_state *st, const do
 #endif
 static void step_base(nb_net_state *st, const double *in) { step_vector(st, in); }
 
-NB_STEP_CLONES void nb_net_step(nb_net_state *st, const double *inputs) { step_vector(st, inputs); }
+/* cycles > 1 (an option, default 1) repeats the cycle with the same inputs; one inlined copy */
+NB_STEP_CLONES void nb_net_step(nb_net_state *st, const double *inputs)
+{
+    int c = st->net->cycles;
+    do
+        step_vector(st, inputs);
+    while (--c > 0);
+}
 
 /* hidden helper for the tests: one step by a given path (0 scalar, 1 SIMD baseline, 2 AVX2,
  * 3 x86-64-v4); returns 0 if this build or CPU lacks the path (nothing done then). */
@@ -521,7 +591,13 @@ int nb__net_step_path(nb_net_state *st, const double *inputs, int path)
     }
 }
 #else
-void nb_net_step(nb_net_state *st, const double *inputs) { nb__net_step_scalar(st, inputs); }
+void nb_net_step(nb_net_state *st, const double *inputs)
+{
+    int c = st->net->cycles;
+    do
+        nb__net_step_scalar(st, inputs);
+    while (--c > 0);
+}
 NB_HIDDEN int nb__net_step_path(nb_net_state *st, const double *inputs, int path);
 int nb__net_step_path(nb_net_state *st, const double *inputs, int path)
 {
