@@ -3,15 +3,19 @@
  *   build/bin/xor [--seed S] [--json] [--pop N] [--max-gens G] [--config FILE]
  *   (defaults: seed 1, population 150, at most 300 generations; --pop overrides the config's pop_size)
  *
- * Network: 2 inputs, 1 output; the side-bias neuron stays +1. Each of the four patterns is
- * evaluated from a reset state by holding the inputs for XOR_CYCLES = 6 synchronous cycles and
+ * Network: 2 inputs, 1 output; the side-bias neuron stays +1 (a config with side_bias 0 leaves it
+ * unconnected); compiled with the config's net_steepness and net_cycles (nb_net_options_from_config).
+ * Each of the four patterns is evaluated from a reset state by holding the inputs for XOR_CYCLES = 6 nb_net_step calls and
  * reading the output after the last one (enough for any path of up to 6 connections; the net
  * is recurrent, so nothing guarantees a fixed point, and a fixed count keeps it deterministic).
  * Fitness (4 - sum |error|)^2 as Stanley; solved when every output rounds to its target.
  * The config is data/configs/xor.json's values (built in; --config FILE loads a file on top).
  * Prints progress, or with --json ONE line:
- *   {"seed":S,"solved":true,"generations":G,"evaluations":E,"nodes":N,"conns":C}
- * "generations" counts generations evaluated up to and including the solving one. */
+ *   {"seed":S,"solved":true,"generations":G,"evaluations":E,"nodes":N,"conns":C,"to_solver":T}
+ * "generations" counts generations evaluated up to and including the solving one; "evaluations"
+ * every network of those generations (G x pop_size); "to_solver" the networks evaluated up to and
+ * including the first solver (index order), Stanley's count (NEAT C++: pop_size * (gen - 1) +
+ * the winner's number), which S&M 2002's 4,755 is. Unsolved: both are the evaluations used. */
 #include <neatbiped/io.h>
 #include <neatbiped/neat.h>
 #include <neatbiped/net.h>
@@ -53,13 +57,13 @@ static void xor_config(nb_neat_config *c)
 }
 
 /* returns fitness; *solved set when all four outputs round correctly */
-static double evaluate(const nb_genome *g, void *mem, size_t mem_size, int *solved)
+static double evaluate(const nb_genome *g, const nb_net_options *opt, void *mem, size_t mem_size, int *solved)
 {
     nb_net *net;
     nb_net_state *st;
     double err = 0.0;
     int p, k, ok = 1;
-    if (nb_net_compile(g, &net, NULL, 0) != NB_OK)
+    if (nb_net_compile_with(g, opt, &net, NULL, 0) != NB_OK)
         return 0.0;
     if (nb_net_state_size(net) > mem_size || nb_net_state_init(net, mem, mem_size, &st) != NB_OK) {
         nb_net_destroy(net);
@@ -94,6 +98,7 @@ int main(int argc, char **argv)
     int json = 0, pop = 0, max_gens = 300, i, gen;
     const char *config = NULL;
     nb_neat_config cfg;
+    nb_net_options opt;
     nb_pop *P;
     char msg[512];
     static double mem[1 << 16];
@@ -123,6 +128,7 @@ int main(int argc, char **argv)
                 cfg.num_inputs, cfg.num_outputs);
         return 2;
     }
+    nb_net_options_from_config(&cfg, &opt); /* the config's net_steepness / net_cycles (defaults: the paper's net) */
     if (nb_pop_create(&cfg, seed, &P, msg, sizeof msg) != NB_OK) {
         fprintf(stderr, "xor: %s\n", msg);
         return 2;
@@ -132,7 +138,7 @@ int main(int argc, char **argv)
         double best = -1.0;
         for (i = 0; i < nb_pop_size(P); i++) {
             int solved = 0;
-            double f = evaluate(nb_pop_genome(P, i), mem, sizeof mem, &solved);
+            double f = evaluate(nb_pop_genome(P, i), &opt, mem, sizeof mem, &solved);
             evals++;
             nb_pop_set_fitness(P, i, f);
             if (f > best)
@@ -143,8 +149,10 @@ int main(int argc, char **argv)
         if (solved_idx >= 0) {
             const nb_genome *g = nb_pop_genome(P, solved_idx);
             if (json)
-                printf("{\"seed\":%llu,\"solved\":true,\"generations\":%d,\"evaluations\":%ld,\"nodes\":%d,\"conns\":%d}\n",
-                       (unsigned long long)seed, gen + 1, evals, nb_genome_num_nodes(g), nb_genome_num_conns(g));
+                printf("{\"seed\":%llu,\"solved\":true,\"generations\":%d,\"evaluations\":%ld,\"nodes\":%d,\"conns\":%d,"
+                       "\"to_solver\":%ld}\n",
+                       (unsigned long long)seed, gen + 1, evals, nb_genome_num_nodes(g), nb_genome_num_conns(g),
+                       evals - nb_pop_size(P) + solved_idx + 1);
             else
                 printf("seed %llu: solved in generation %d (%ld evaluations), %d nodes, %d connections\n", (unsigned long long)seed, gen + 1,
                        evals, nb_genome_num_nodes(g), nb_genome_num_conns(g));
@@ -164,8 +172,8 @@ int main(int argc, char **argv)
         }
     }
     if (json)
-        printf("{\"seed\":%llu,\"solved\":false,\"generations\":%d,\"evaluations\":%ld,\"nodes\":0,\"conns\":0}\n", (unsigned long long)seed,
-               max_gens, evals);
+        printf("{\"seed\":%llu,\"solved\":false,\"generations\":%d,\"evaluations\":%ld,\"nodes\":0,\"conns\":0,\"to_solver\":%ld}\n",
+               (unsigned long long)seed, max_gens, evals, evals);
     else
         printf("seed %llu: not solved in %d generations\n", (unsigned long long)seed, max_gens);
     nb_pop_destroy(P);
