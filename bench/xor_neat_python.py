@@ -5,8 +5,12 @@ same criterion as build/bin/xor; at most 300 generations per seed.
 
     python3 xor_neat_python.py [FIRST_SEED LAST_SEED]   (default 1 10)
 
-Prints one JSON line per seed ({"seed":S,"solved":..,"generations":G}), then a summary line
-"neat-python xor: solved K of N, median generations M" (unsolved seeds count as 300)."""
+Prints one JSON line per seed ({"seed":S,"solved":..,"generations":G,"evaluations":E,"to_solver":T}),
+then a summary
+line "neat-python xor: solved K of N, median generations M, mean evaluations E" (unsolved seeds
+count as 300 generations and the genomes they evaluated). "evaluations" counts every genome of
+every generation up to and including the solving one, "to_solver" those up to and including the
+first solver, as build/bin/xor's fields."""
 import json
 import os
 import random
@@ -46,12 +50,15 @@ class Solved(Exception):
 def run(seed, cfg):
     random.seed(seed)
     pop = neat.Population(cfg)
-    gen = [0]
+    gen = [0, 0, 0]
 
     def eval_genomes(genomes, config):
         gen[0] += 1
+        gen[1] += len(genomes)
         solved = False
         for _, g in genomes:
+            if not solved:
+                gen[2] += 1
             net = neat.nn.FeedForwardNetwork.create(g, config)
             err, ok = 0.0, True
             for x, y in CASES:
@@ -66,8 +73,8 @@ def run(seed, cfg):
     try:
         pop.run(eval_genomes, MAX_GENS)
     except Solved:
-        return True, gen[0]
-    return False, MAX_GENS
+        return True, gen[0], gen[1], gen[2]
+    return False, MAX_GENS, gen[1], gen[1]
 
 
 def make_config():
@@ -84,13 +91,15 @@ def make_config():
 
 def main():
     first, last = (int(sys.argv[1]), int(sys.argv[2])) if len(sys.argv) >= 3 else (1, 10)
-    gens, solved = [], 0
+    gens, evals, solved = [], [], 0
     for s in range(first, last + 1):
-        ok, g = run(s, make_config())
+        ok, g, e, t = run(s, make_config())
         solved += ok
         gens.append(g)
-        print(json.dumps({"seed": s, "solved": ok, "generations": g}), flush=True)
-    print("neat-python xor: solved %d of %d, median generations %g" % (solved, len(gens), statistics.median(gens)))
+        evals.append(e)
+        print(json.dumps({"seed": s, "solved": ok, "generations": g, "evaluations": e, "to_solver": t}), flush=True)
+    print("neat-python xor: solved %d of %d, median generations %g, mean evaluations %.0f" %
+          (solved, len(gens), statistics.median(gens), statistics.mean(evals)))
 
 
 if __name__ == "__main__":
