@@ -154,6 +154,7 @@ START_TEST(test_defaults_bit_identical)
     ck_assert_int_eq(c.tie_break_hash, 0);
     ck_assert(c.new_conn_weight_range == -1.0);
     ck_assert(c.crossover_average_prob == 0.0);
+    ck_assert_int_eq(c.add_node_prefer_old, 0);
     nb_neat_config_default(&d);
     ck_assert_int_eq(nb_neat_config_from_json("{\"pop_size\":100}", &d, msg, sizeof msg), NB_OK);
     d.pop_size = c.pop_size;
@@ -493,6 +494,24 @@ START_TEST(test_mutate_exclusive)
             }
         nb_genome_destroy(h);
     }
+    /* ... and with add_node_prefer_old, in a small genome, mostly one of the oldest: marker 2
+     * (input 0 -> output 0) far more often than marker 7 (input 0 -> output 1); uniform: alike */
+    for (trial = 0; trial < 2; trial++) {
+        int old2 = 0, new7 = 0, i;
+        c.add_node_prefer_old = 1 - trial;
+        for (i = 0; i < 2000; i++) {
+            ck_assert_int_eq(nb_genome_clone(g, &h), NB_OK);
+            nb__innov_clear(&t);
+            ck_assert_int_eq(nb__genome_mutate(h, &c, &r, &t, 1), 0);
+            old2 += nb__genome_find_conn(h, 2) < 0;
+            new7 += nb__genome_find_conn(h, 7) < 0;
+            nb_genome_destroy(h);
+        }
+        if (trial == 0)
+            ck_assert_msg(old2 > 3 * new7, "prefer_old: marker 2 split %d times, 7 %d times", old2, new7);
+        else
+            ck_assert_msg(old2 < 2 * new7 && new7 < 2 * old2, "uniform: marker 2 split %d times, 7 %d times", old2, new7);
+    }
     nb__innov_free(&t);
     nb_genome_destroy(g);
 }
@@ -788,10 +807,11 @@ START_TEST(test_options_wired)
         "{\"compat_form\":1}", "{\"compat_norm_min_genes\":20}", "{\"weight_perturb_uniform\":1}",
         "{\"allow_recurrent\":0}", "{\"side_bias\":0}", "{\"target_species_fixed\":1}", "{\"mutate_exclusive\":1}",
         "{\"add_node_split_bias\":0}", "{\"crossover_mutate_prob\":0.8}", "{\"tie_break_hash\":1}",
-        "{\"new_conn_weight_range\":1.0}", "{\"crossover_average_prob\":0.4}"};
+        "{\"new_conn_weight_range\":1.0}", "{\"crossover_average_prob\":0.4}", "{\"add_node_prefer_old\":1}"};
     static const char *defaults = "{\"compat_form\":0,\"compat_norm_min_genes\":0,\"weight_perturb_uniform\":0,"
         "\"allow_recurrent\":1,\"side_bias\":1,\"target_species_fixed\":0,\"mutate_exclusive\":0,\"add_node_split_bias\":1,"
         "\"crossover_mutate_prob\":1.0,\"tie_break_hash\":0,\"new_conn_weight_range\":-1,\"crossover_average_prob\":0,"
+        "\"add_node_prefer_old\":0,"
         "\"compat_c1\":3,\"compat_c2\":3,\"compat_c3\":3,\"weight_perturb_power\":9,\"net_steepness\":4.9,\"net_cycles\":5}";
     uint64_t base = fp_with("{}");
     size_t i;

@@ -74,6 +74,7 @@ typedef struct nb_neat_config {
     int    tie_break_hash;         ///< 0: equal fitnesses in a species rank by index (default); 1: by genome hash, then index (no fixed favourite on a plateau)
     double new_conn_weight_range;  ///< an added connection's weight ~ U(-r, r); negative (default -1): r = weight_replace_range (Stanley: 1)
     double crossover_average_prob; ///< chance that a crossover averages the matching weights instead of picking each from a parent (default 0; Stanley 0.4)
+    int    add_node_prefer_old;    ///< 0: the split connection is drawn uniformly (default); 1: in genomes of < 15 connections from the oldest on, each taken with 0.3 (Stanley's NEAT C++)
 } nb_neat_config;
 
 /// Fills cfg with the paper's defaults (num_inputs/num_outputs: 0; the host sets them).

@@ -24,7 +24,7 @@
  *   net_steepness 1.0, net_cycles 1, mutate_exclusive 0 (each mutation drawn on its own),
  *   add_node_split_bias 1, crossover_mutate_prob 1.0, tie_break_hash 0,
  *   new_conn_weight_range -1 (an added connection's weight ~ U(-weight_replace_range, +)),
- *   crossover_average_prob 0. */
+ *   crossover_average_prob 0, add_node_prefer_old 0. */
 #include "neat_internal.h"
 #include "nb_config_fields.h"
 
@@ -83,6 +83,7 @@ void nb_neat_config_default(nb_neat_config *cfg)
     cfg->tie_break_hash = 0;
     cfg->new_conn_weight_range = -1.0;
     cfg->crossover_average_prob = 0.0;
+    cfg->add_node_prefer_old = 0;
 }
 
 #define F_INT(name, lo, hi) { #name, offsetof(nb_neat_config, name), 1, lo, hi }
@@ -136,6 +137,7 @@ NB_HIDDEN const nb_config_field nb__config_fields[] = {
     F_INT(tie_break_hash, 0, 1),
     F_DBL(new_conn_weight_range, -1, 1e6),
     F_DBL(crossover_average_prob, 0, 1),
+    F_INT(add_node_prefer_old, 0, 1),
 };
 NB_HIDDEN const int nb__config_num_fields = (int)(sizeof nb__config_fields / sizeof nb__config_fields[0]);
 

@@ -471,13 +471,21 @@ int nb__mutate_add_node(nb_genome *g, nb_rng *rng, nb_innov_table *t, int gen)
 static int mutate_add_node_cfg(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng, nb_innov_table *t, int gen)
 {
     int attempt;
-    if (cfg->add_node_split_bias)
+    if (cfg->add_node_split_bias && !cfg->add_node_prefer_old)
         return nb__mutate_add_node(g, rng, t, gen);
     if (g->num_conns == 0)
         return 0;
     for (attempt = 0; attempt < 20; attempt++) {
-        int ci = (int)nb_rng_below(rng, (uint32_t)g->num_conns);
-        if (g->conns[ci].from > 1)
+        int ci;
+        if (cfg->add_node_prefer_old && g->num_conns < 15) {
+            /* Stanley's NEAT C++ for small genomes: from the oldest gene on, each taken with 0.3 */
+            for (ci = 0; ci < g->num_conns && nb_rng_uniform(rng) >= 0.3; ci++)
+                ;
+            if (ci == g->num_conns)
+                continue;
+        } else
+            ci = (int)nb_rng_below(rng, (uint32_t)g->num_conns);
+        if (cfg->add_node_split_bias || g->conns[ci].from > 1)
             return add_node_at(g, ci, t, gen);
     }
     return 0;
