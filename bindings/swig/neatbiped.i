@@ -734,7 +734,16 @@ struct nb_swig_genome {};
         if (s != NB_OK) { free(c); return NULL; }
         return c;
     }
-    /// Compatibility distance to other under cfg's c and k.
+    /// Content identity: nb_genome_hash (equal genomes, equal values, in every process).
+    uint64_t content_hash() {
+        const nb_genome *g;
+        uint64_t h;
+        if (!(g = nbs_genome_acquire($self, "Genome.content_hash"))) return 0;
+        h = nb_genome_hash(g);
+        nbs_genome_release($self);
+        return h;
+    }
+    /// Compatibility distance to other under cfg's form and coefficients.
     double distance(const nb_swig_genome *other, const nb_neat_config *cfg) {
         const nb_genome *a, *b;
         double d;

@@ -107,6 +107,16 @@ def test_distance(biped_config, evolved_genomes):
     assert a.distance(b, biped_config) > 0.0
 
 
+def test_content_hash_and_stanley_distance(biped_config, evolved_genomes):
+    a, b = evolved_genomes[0], evolved_genomes[-1]
+    assert a.content_hash() == nb.Genome.from_json(a.to_json()).content_hash()
+    assert a.content_hash() != b.content_hash()
+    cfg = biped_config.copy()
+    cfg.compat_form = 1
+    cfg.compat_norm_min_genes = 10 ** 6  # N = 1: the unmatched genes count in full
+    assert a.distance(b, cfg) > a.distance(b, biped_config)
+
+
 def test_export_c_options(tmp_path, biped_config):
     g = nb.Genome.minimal(biped_config, 4)
     plain = g.export_c_text()
