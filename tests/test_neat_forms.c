@@ -703,6 +703,8 @@ START_TEST(test_net_options)
         in[0] = -in[0];
     }
     /* refused, by name */
+    nb_net_destroy(b);
+    b = NULL;
     o.cycles = 0;
     ck_assert_int_eq(nb_net_compile_with(g, &o, &b, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_ptr_nonnull(strstr(msg, "cycles"));
