@@ -563,6 +563,13 @@ int main(int argc, char **argv)
             fprintf(stderr, "evolve: %s\n", msg);
             { rc = 2; goto out; }
         }
+        /* the biped's controller compiles the paper's network: say so rather than ignore the options */
+        if (ncfg.net_steepness != 1.0 || ncfg.net_cycles != 1) {
+            fprintf(stderr, "evolve: %s: net_steepness %g / net_cycles %d: the biped controller runs the paper's network "
+                            "(steepness 1, one cycle per tick); these fields are for hosts that compile with "
+                            "nb_net_options_from_config\n", config ? config : "the config", ncfg.net_steepness, ncfg.net_cycles);
+            { rc = 2; goto out; }
+        }
         if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 1; goto out; } }
     }
     rs.gens = gens;

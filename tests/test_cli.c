@@ -251,6 +251,13 @@ START_TEST(test_config_sections)
     fclose(f);
     snprintf(cmd, sizeof cmd, "%%s/evolve --config %s --gens 1 --out %s/flat2%%s", path, g_dir);
     expect(2, "unknown field \"pop_sise\"", cmd, "");
+    /* network options the biped controller does not run are refused, not ignored */
+    f = fopen(path, "w");
+    ck_assert_ptr_nonnull(f);
+    fputs("{\"neat\":{\"pop_size\":8,\"num_inputs\":11,\"num_outputs\":4,\"net_steepness\":4.9}}", f);
+    fclose(f);
+    snprintf(cmd, sizeof cmd, "%%s/evolve --config %s --gens 1 --out %s/flat3%%s", path, g_dir);
+    expect(2, "the biped controller runs the paper's network", cmd, "");
 }
 END_TEST
 
