@@ -57,6 +57,7 @@ void nb_genome_destroy(nb_genome *g)
         return;
     free(g->nodes);
     free(g->conns);
+    free(g->node_ix);
     free(g);
 }
 
@@ -124,9 +125,63 @@ int nb_genome_num_outputs(const nb_genome *g) { return g ? g->num_outputs : 0; }
 int nb_genome_num_nodes(const nb_genome *g) { return g ? g->num_nodes : 0; }
 int nb_genome_num_conns(const nb_genome *g) { return g ? g->num_conns : 0; }
 
+/* The node index of a loaded genome: an open-addressing table marker -> index, built once by the
+ * loaders (nb__genome_index) for genomes too large for a binary search per lookup to be cheap
+ * (nb_net_compile looks every connection's endpoints up once per block of neurons). Every answer is
+ * verified against the node array, so a table left stale by a later mutation (which moves nodes)
+ * can only miss, never mislead: a miss, or a probe run longer than NB_INDEX_PROBES (markers chosen
+ * to collide), falls back to the binary search. The table is never written after it is built, so
+ * lookups from several threads are safe. */
+#define NB_INDEX_MIN_NODES 256
+#define NB_INDEX_PROBES 32
+
+/* Fibonacci hashing: the top bits of marker * 2^64/phi, so every bit of the marker counts. */
+static uint32_t index_slot(uint32_t marker, int bits) { return (uint32_t)(((uint64_t)marker * 0x9E3779B97F4A7C15ull) >> (64 - bits)); }
+
+int nb__genome_index(nb_genome *g)
+{
+    uint32_t cap = 2, mask, k;
+    int32_t *ix;
+    int i, bits = 1;
+    free(g->node_ix);
+    g->node_ix = NULL;
+    g->node_ix_bits = 0;
+    if (g->num_nodes < NB_INDEX_MIN_NODES || g->num_nodes > (1 << 28))
+        return 0;
+    while (cap < 2u * (uint32_t)g->num_nodes) {
+        cap <<= 1;
+        bits++;
+    }
+    if (!(ix = (int32_t *)malloc((size_t)cap * sizeof *ix)))
+        return -1;
+    mask = cap - 1;
+    for (k = 0; k < cap; k++)
+        ix[k] = -1;
+    for (i = 0; i < g->num_nodes; i++) {
+        uint32_t h = index_slot(g->nodes[i].marker, bits);
+        while (ix[h] >= 0)
+            h = (h + 1) & mask;
+        ix[h] = (int32_t)i;
+    }
+    g->node_ix = ix;
+    g->node_ix_bits = bits;
+    return 0;
+}
+
 int nb__genome_find_node(const nb_genome *g, uint32_t marker)
 {
     int lo = 0, hi = g->num_nodes - 1;
+    if (g->node_ix) {
+        uint32_t mask = ((uint32_t)1 << g->node_ix_bits) - 1, h = index_slot(marker, g->node_ix_bits);
+        int probe;
+        for (probe = 0; probe < NB_INDEX_PROBES; probe++, h = (h + 1) & mask) {
+            int32_t i = g->node_ix[h];
+            if (i < 0)
+                break;
+            if (i < g->num_nodes && g->nodes[i].marker == marker)
+                return (int)i;
+        }
+    }
     while (lo <= hi) {
         int mid = lo + (hi - lo) / 2;
         uint32_t m = g->nodes[mid].marker;
@@ -209,9 +264,61 @@ void nb__genome_sort(nb_genome *g)
         qsort(g->conns, (size_t)g->num_conns, sizeof *g->conns, cmp_conn);
 }
 
+static const char *kind_str(int k)
+{
+    switch (k) {
+    case NB_NODE_BIAS: return "bias";
+    case NB_NODE_INPUT: return "input";
+    case NB_NODE_OUTPUT: return "output";
+    case NB_NODE_HIDDEN: return "hidden";
+    default: return "unknown";
+    }
+}
+
+/* (from, to, marker) of a connection, sorted to find two connections joining the same pair. */
+typedef struct edge_key { uint32_t from, to, marker; } edge_key;
+
+static int cmp_edge_key(const void *a, const void *b)
+{
+    const edge_key *x = (const edge_key *)a, *y = (const edge_key *)b;
+    if (x->from != y->from) return x->from < y->from ? -1 : 1;
+    if (x->to != y->to) return x->to < y->to ? -1 : 1;
+    return x->marker < y->marker ? -1 : x->marker > y->marker;
+}
+
+/* Two connections joining the same (from, to): of all such pairs, the one whose first marker is
+ * the lowest, and the next marker of that pair (the same pair a scan in marker order meets first).
+ * O(n log n). Returns 1 and fills *a, *b if there is one, 0 if none, -1 if out of memory. */
+static int duplicate_edge(const nb_genome *g, uint32_t *a, uint32_t *b)
+{
+    edge_key *k;
+    int i, found = 0;
+    if (g->num_conns < 2)
+        return 0;
+    if (!(k = (edge_key *)malloc((size_t)g->num_conns * sizeof *k)))
+        return -1;
+    for (i = 0; i < g->num_conns; i++) {
+        k[i].from = g->conns[i].from;
+        k[i].to = g->conns[i].to;
+        k[i].marker = g->conns[i].marker;
+    }
+    qsort(k, (size_t)g->num_conns, sizeof *k, cmp_edge_key);
+    for (i = 0; i + 1 < g->num_conns; i++)
+        if (k[i].from == k[i + 1].from && k[i].to == k[i + 1].to && (!found || k[i].marker < *a)) {
+            *a = k[i].marker;
+            *b = k[i + 1].marker;
+            found = 1;
+            while (i + 1 < g->num_conns && k[i].from == k[i + 1].from && k[i].to == k[i + 1].to)
+                i++;   /* the rest of this pair's group */
+        }
+    free(k);
+    return found;
+}
+
 nb_status nb__genome_check(const nb_genome *g, char *msg, size_t msg_size)
 {
-    int i, j, nf = nb__num_fixed(g->num_inputs, g->num_outputs);
+    int i, nf = nb__num_fixed(g->num_inputs, g->num_outputs);
+    uint32_t da = 0, db = 0;
     if (g->num_nodes < nf)
         return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "genome has %d nodes, needs at least %d (2 biases + %d inputs + %d outputs)",
                        g->num_nodes, nf, g->num_inputs, g->num_outputs);
@@ -224,8 +331,9 @@ nb_status nb__genome_check(const nb_genome *g, char *msg, size_t msg_size)
             return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "nodes: fixed neuron %d must have marker %d (has %lu)", i, i,
                            (unsigned long)n->marker);
         if (n->kind != want)
-            return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "nodes: node with marker %lu has kind %d, expected %d",
-                           (unsigned long)n->marker, n->kind, want);
+            return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "nodes: node with marker %lu has kind \"%s\", expected \"%s\" (the "
+                           "first 2 nodes are biases, then %d inputs, %d outputs, then hidden neurons)",
+                           (unsigned long)n->marker, kind_str(n->kind), kind_str(want), g->num_inputs, g->num_outputs);
         if (n->born < 0)
             return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "nodes: node %lu has born = %d < 0", (unsigned long)n->marker, n->born);
     }
@@ -250,14 +358,17 @@ nb_status nb__genome_check(const nb_genome *g, char *msg, size_t msg_size)
         if (c->born < 0)
             return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "conns: connection %lu has born = %d < 0", (unsigned long)c->marker, c->born);
     }
-    /* duplicate edges: O(n^2) is fine for loader-sized genomes up to a few thousand genes */
-    for (i = 0; i < g->num_conns; i++)
-        for (j = i + 1; j < g->num_conns; j++)
-            if (g->conns[i].from == g->conns[j].from && g->conns[i].to == g->conns[j].to)
-                return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "conns: connections %lu and %lu both join %lu -> %lu",
-                               (unsigned long)g->conns[i].marker, (unsigned long)g->conns[j].marker,
-                               (unsigned long)g->conns[i].from, (unsigned long)g->conns[i].to);
-    return NB_OK;
+    switch (duplicate_edge(g, &da, &db)) {
+    case 0:
+        return NB_OK;
+    case 1: {
+        const nb_conn_gene *c = &g->conns[nb__genome_find_conn(g, da)];
+        return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "conns: connections %lu and %lu both join %lu -> %lu", (unsigned long)da,
+                       (unsigned long)db, (unsigned long)c->from, (unsigned long)c->to);
+    }
+    default:
+        return nb_fail(msg, msg_size, NB_ERR_NOMEM, "out of memory checking the genome's %d connections", g->num_conns);
+    }
 }
 
 /* delta = G / N^k + c * W. G counts CONNECTION genes without a matching marker (disjoint and

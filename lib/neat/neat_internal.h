@@ -36,6 +36,8 @@ struct nb_genome {
     int num_conns, cap_conns;
     nb_node_gene *nodes;
     nb_conn_gene *conns;
+    int32_t *node_ix;       /* loaded genomes of NB_INDEX_MIN_NODES+ nodes: marker -> index table, or NULL */
+    int node_ix_bits;       /* its size is 2^node_ix_bits */
 };
 
 /* One structural innovation of the current generation. */
@@ -85,6 +87,9 @@ NB_HIDDEN int nb__num_fixed(int ni, int no);
 NB_HIDDEN nb_genome *nb__genome_new(int ni, int no, int cap_nodes, int cap_conns);
 NB_HIDDEN int nb__genome_reserve(nb_genome *g, int nodes, int conns);
 NB_HIDDEN int nb__genome_find_node(const nb_genome *g, uint32_t marker); /* index or -1 */
+/* Builds the node index that speeds up nb__genome_find_node on a large genome (loaders call it once
+ * the nodes are sorted); 0, or -1 if out of memory (the genome is then unchanged, and still works). */
+NB_HIDDEN int nb__genome_index(nb_genome *g);
 NB_HIDDEN int nb__genome_find_conn(const nb_genome *g, uint32_t marker); /* index or -1 */
 NB_HIDDEN int nb__genome_has_edge(const nb_genome *g, uint32_t from, uint32_t to);
 /* Checks every invariant; fills msg and returns NB_ERR_SCHEMA on the first violation. */
