@@ -17,6 +17,16 @@ extern "C" {
 #define NB_CONFIG_SCHEMA_VERSION 1
 #define NB_CHECKPOINT_SCHEMA_VERSION 1
 
+/// Limits of what a document may hold (docs/formats.md, "Limits"). A file larger than
+/// NB_MAX_DOCUMENT_BYTES (256 MiB) is refused before it is read: nb_file_read and every *_load;
+/// the environment variable NB_MAX_DOCUMENT_BYTES (a whole number of bytes) replaces the default,
+/// and nb_file_read_max takes a limit per call.
+#define NB_MAX_DOCUMENT_BYTES ((size_t)256 << 20)
+/// A genome document (also inside a checkpoint) may have at most this many neurons...
+#define NB_MAX_GENOME_NODES 1000000
+/// ...and this many connections (NB_MAX_MINIMAL_CONNS: every genome nb_genome_create_minimal makes).
+#define NB_MAX_GENOME_CONNS 10000000
+
 /// Genome to a JSON string (caller frees with nb_free).
 NB_API nb_status nb_genome_to_json(const nb_genome *g, char **json, char *msg, size_t msg_size);
 /// Genome from JSON text (a genome document, or a champion file's "genome" member); caller owns *out
@@ -48,8 +58,13 @@ NB_API nb_status nb_pop_load(const char *path, nb_pop **out, char *msg, size_t m
 NB_API nb_status nb_pop_to_json(const nb_pop *p, char **json, char *msg, size_t msg_size);
 NB_API nb_status nb_pop_from_json(const char *json, nb_pop **out, char *msg, size_t msg_size);
 
-/// Reads a whole file into a NUL-terminated buffer (caller frees with nb_free).
+/// Reads a whole regular file or pipe (a FIFO, /dev/stdin) once into a NUL-terminated buffer
+/// (caller frees with nb_free; *len, if len is not NULL, excludes the NUL). Folders and devices are
+/// refused (NB_ERR_IO) without being opened, and so is a document larger than NB_MAX_DOCUMENT_BYTES
+/// (or the environment's NB_MAX_DOCUMENT_BYTES): a regular file before it is read.
 NB_API nb_status nb_file_read(const char *path, char **text, size_t *len, char *msg, size_t msg_size);
+/// nb_file_read with a limit of max bytes (0: the default of nb_file_read).
+NB_API nb_status nb_file_read_max(const char *path, size_t max, char **text, size_t *len, char *msg, size_t msg_size);
 /// Writes text atomically (tmp + fsync + rename).
 NB_API nb_status nb_file_write_atomic(const char *path, const char *text, size_t len, char *msg, size_t msg_size);
 /// Frees memory returned by the library (JSON strings, file contents).

@@ -73,63 +73,132 @@ void nb_free(void *p) { free(p); }
 
 /* ------------------------------------------------------------------ files */
 
-nb_status nb_file_read(const char *path, char **text, size_t *len, char *msg, size_t msg_size)
+/* The most a document may be: NB_MAX_DOCUMENT_BYTES, or the environment's NB_MAX_DOCUMENT_BYTES (a
+ * whole number of bytes, 1 ..). 0 with a message if the environment's value is not one. */
+static size_t document_limit(const char *path, char *msg, size_t msg_size)
 {
-    FILE *f;
+    const char *env = getenv("NB_MAX_DOCUMENT_BYTES");
+    char *end;
+    unsigned long long v;
+    if (!env || !*env)
+        return (size_t)NB_MAX_DOCUMENT_BYTES;
+    errno = 0;
+    v = strtoull(env, &end, 10);
+    if (errno || *end || end == env || env[0] < '0' || env[0] > '9' || v == 0 || v > (unsigned long long)SIZE_MAX - 1) {
+        nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "%s: not read: the environment's NB_MAX_DOCUMENT_BYTES = '%.40s' is not a "
+                "whole number of bytes >= 1", path, env);
+        return 0;
+    }
+    return (size_t)v;
+}
+
+/* Why a file of this type is not read, or NULL for a regular file or a pipe. */
+static const char *special_file(mode_t m)
+{
+    if (S_ISREG(m) || S_ISFIFO(m))
+        return NULL;
+    if (S_ISDIR(m))
+        return "is a folder, not a file";
+    if (S_ISCHR(m))
+        return "is a character device, not a regular file or a pipe";
+    if (S_ISBLK(m))
+        return "is a block device, not a regular file or a pipe";
+    if (S_ISSOCK(m))
+        return "is a socket, not a regular file or a pipe";
+    return "is not a regular file or a pipe";
+}
+
+/* Reads a regular file or a pipe (a FIFO, /dev/stdin, bash's <(...)) exactly once, so that a stream
+ * can be read; refuses folders and devices (/dev/zero would be read without end) before opening
+ * them, and anything larger than max bytes: a regular file by its size, before reading; a pipe as
+ * soon as it has given more. */
+nb_status nb_file_read_max(const char *path, size_t max, char **text, size_t *len, char *msg, size_t msg_size)
+{
+    struct stat st;
+    const char *why;
     char *buf = NULL;
     size_t n = 0, cap = 0;
+    int fd;
     if (text)
         *text = NULL;
     if (len)
         *len = 0;
     if (!path || !text)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_file_read: path or text is NULL");
-    if (!(f = fopen(path, "rb")))
+    if (max == 0 && !(max = document_limit(path, msg, msg_size)))
+        return NB_ERR_INVALID_ARG;
+    if (max >= SIZE_MAX - 1)
+        max = SIZE_MAX - 2;
+    if (stat(path, &st) != 0)
         return nb_fail(msg, msg_size, NB_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+    if ((why = special_file(st.st_mode)))   /* before open(): opening a device may do something */
+        return nb_fail(msg, msg_size, NB_ERR_IO, "%s: %s", path, why);
+    do
+        fd = open(path, O_RDONLY);   /* a FIFO blocks here until it has a writer */
+    while (fd < 0 && errno == EINTR);
+    if (fd < 0)
+        return nb_fail(msg, msg_size, NB_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+    if (fstat(fd, &st) != 0 || (why = special_file(st.st_mode))) {   /* replaced since the stat */
+        nb_status s = nb_fail(msg, msg_size, NB_ERR_IO, "%s: %s", path, why ? why : strerror(errno));
+        close(fd);
+        return s;
+    }
+    if (S_ISREG(st.st_mode) && (uintmax_t)st.st_size > (uintmax_t)max) {
+        close(fd);
+        return nb_fail(msg, msg_size, NB_ERR_IO, "%s: %jd bytes, more than a document may be (%zu bytes: NB_MAX_DOCUMENT_BYTES)",
+                       path, (intmax_t)st.st_size, max);
+    }
     for (;;) {
-        size_t got;
-        if (cap - n < 65536 + 1) {
-            const size_t most = ((size_t)1 << 31) + 1; /* 2 GiB of text and its NUL */
-            size_t nc = cap ? cap * 2 : 65536 + 1;
+        ssize_t got;
+        if (cap - n < 2) {   /* room for one more byte and the NUL */
+            size_t nc = cap ? cap * 2 : (S_ISREG(st.st_mode) ? (size_t)st.st_size + 2 : 65536);
             char *nb;
-            if (nc > most)
-                nc = most;
-            if (nc <= cap && n + 1 >= cap) {
-                int more = fgetc(f) != EOF;
-                if (more || ferror(f)) {
-                    free(buf);
-                    fclose(f);
-                    return nb_fail(msg, msg_size, NB_ERR_IO, more ? "%s: file larger than 2 GiB" : "%s: read error", path);
-                }
-                break;   /* exactly 2 GiB */
-            }
-            if (nc > cap) {
-                if (!(nb = (char *)realloc(buf, nc))) {
-                    free(buf);
-                    fclose(f);
-                    return nb_fail(msg, msg_size, NB_ERR_NOMEM, "%s: out of memory reading the file", path);
-                }
-                buf = nb;
-                cap = nc;
-            }
-        }
-        got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0) {
-            if (ferror(f)) {
+            if (nc < cap || nc > max + 2)
+                nc = max + 2;   /* enough to see one byte too many */
+            if (nc <= cap) {
                 free(buf);
-                fclose(f);
-                return nb_fail(msg, msg_size, NB_ERR_IO, "%s: read error", path);
+                close(fd);
+                return nb_fail(msg, msg_size, NB_ERR_IO, "%s: more than a document may be (%zu bytes: NB_MAX_DOCUMENT_BYTES)",
+                               path, max);
             }
+            if (!(nb = (char *)realloc(buf, nc))) {
+                free(buf);
+                close(fd);
+                return nb_fail(msg, msg_size, NB_ERR_NOMEM, "%s: out of memory reading the file", path);
+            }
+            buf = nb;
+            cap = nc;
+        }
+        got = read(fd, buf + n, cap - n - 1);
+        if (got < 0 && errno == EINTR)
+            continue;
+        if (got < 0) {
+            nb_status s = nb_fail(msg, msg_size, NB_ERR_IO, "%s: read error: %s", path, strerror(errno));
+            free(buf);
+            close(fd);
+            return s;
+        }
+        if (got == 0)
             break;
+        n += (size_t)got;
+        if (n > max) {
+            free(buf);
+            close(fd);
+            return nb_fail(msg, msg_size, NB_ERR_IO, "%s: more than a document may be (%zu bytes: NB_MAX_DOCUMENT_BYTES)", path,
+                           max);
         }
     }
-    fclose(f);
+    close(fd);
     buf[n] = '\0';
     *text = buf;
     if (len)
         *len = n;
     return NB_OK;
+}
+
+nb_status nb_file_read(const char *path, char **text, size_t *len, char *msg, size_t msg_size)
+{
+    return nb_file_read_max(path, 0, text, len, msg, msg_size);
 }
 
 nb_status nb__file_write_tmp(const char *path, const char *text, size_t len, char **tmp_out, char *msg, size_t msg_size)
@@ -271,10 +340,14 @@ static nb_status load_file(const char *path, from_text_fn parse_text, void *out,
     char *text;
     nb_status st;
     ctx c;
-    if ((st = nb_file_read(path, &text, NULL, msg, msg_size)) != NB_OK)
+    size_t len;
+    if ((st = nb_file_read(path, &text, &len, msg, msg_size)) != NB_OK)
         return st;
     c = make_ctx(path, msg, msg_size);
-    st = parse_text(&c, text, out);
+    if (strlen(text) != len)   /* the parser would stop there and ignore the rest */
+        st = cfail(&c, NB_ERR_PARSE, "", "a NUL byte at offset %zu: not a JSON text", strlen(text));
+    else
+        st = parse_text(&c, text, out);
     nb_free(text);
     return st;
 }
@@ -361,6 +434,79 @@ static nb_status to_text(const ctx *c, cJSON *root, char **json)
     return NB_OK;
 }
 
+static int cmp_str_ptr(const void *a, const void *b) { return strcmp(*(const char *const *)a, *(const char *const *)b); }
+
+/* Two members of one object with the same name: JSON leaves the meaning open (cJSON reads the
+ * first, Python's json the last), so every document is refused with one. Writes the first such name
+ * found (depth first) and where it is ("provenance", "genomes[3].nodes[0]") into *name and where;
+ * returns 1 then, 0 if there is none, -1 if out of memory. O(n log n) over the members. */
+static int duplicate_member(const cJSON *o, char *where, size_t wsize, const char **name)
+{
+    const cJSON *x;
+    size_t wl = strlen(where);
+    int k = 0, i, r;
+    if (cJSON_IsObject(o)) {
+        for (x = o->child; x; x = x->next)
+            k++;
+        if (k > 1) {
+            const char *small[16], **names = k <= 16 ? small : (const char **)malloc((size_t)k * sizeof *names);
+            if (!names)
+                return -1;
+            i = 0;
+            for (x = o->child; x; x = x->next)
+                names[i++] = x->string ? x->string : "";
+            qsort(names, (size_t)k, sizeof *names, cmp_str_ptr);
+            for (i = 0, r = 0; i + 1 < k && !r; i++)
+                if (!strcmp(names[i], names[i + 1])) {
+                    r = 1;
+                    *name = names[i];
+                }
+            if (names != small)
+                free((void *)names);
+            if (r)
+                return 1;
+        }
+    }
+    if (!cJSON_IsObject(o) && !cJSON_IsArray(o))
+        return 0;
+    for (x = o->child, i = 0; x; x = x->next, i++) {
+        if (!cJSON_IsObject(x) && !cJSON_IsArray(x))
+            continue;
+        if (cJSON_IsObject(o))
+            snprintf(where + wl, wsize - wl, "%s%.60s", wl ? "." : "", x->string ? x->string : "");
+        else
+            snprintf(where + wl, wsize - wl, "[%d]", i);
+        if ((r = duplicate_member(x, where, wsize, name)) != 0)
+            return r;
+        where[wl] = '\0';
+    }
+    return 0;
+}
+
+/* Nesting depth of text at its offset end (brackets outside strings), for the message of a
+ * document nested deeper than cJSON reads (CJSON_NESTING_LIMIT, 1000). */
+static long depth_at(const char *text, const char *end)
+{
+    long d = 0, most = 0;
+    int in_str = 0;
+    const char *q;
+    for (q = text; q < end; q++) {
+        if (in_str) {
+            if (*q == '\\' && q + 1 < end)
+                q++;
+            else if (*q == '"')
+                in_str = 0;
+        } else if (*q == '"')
+            in_str = 1;
+        else if (*q == '{' || *q == '[') {
+            if (++d > most)
+                most = d;
+        } else if (*q == '}' || *q == ']')
+            d--;
+    }
+    return most;
+}
+
 static nb_status parse(const ctx *c, const char *text, cJSON **out)
 {
     const char *end = NULL;
@@ -388,9 +534,24 @@ static nb_status parse(const ctx *c, const char *text, cJSON **out)
                 col++;
         }
         off = (size_t)(end - text);
+        if (off < len && depth_at(text, end + 1) > CJSON_NESTING_LIMIT)
+            return cfail(c, NB_ERR_PARSE, "", "JSON nested deeper than %d levels at line %ld column %ld (the reader's limit)",
+                         CJSON_NESTING_LIMIT, line, col);
         if (off >= len)
             return cfail(c, NB_ERR_PARSE, "", "malformed or truncated JSON: unexpected end at line %ld column %ld", line, col);
         return cfail(c, NB_ERR_PARSE, "", "malformed JSON at line %ld column %ld (near '%.12s')", line, col, end);
+    }
+    {
+        char where[256] = "";
+        const char *name = NULL;
+        int r = duplicate_member(root, where, sizeof where, &name);
+        if (r != 0) {
+            nb_status s = r < 0 ? nomem(c)
+                                : cfail(c, NB_ERR_PARSE, where, "duplicate member \"%.60s\" (a name may appear once in an object)",
+                                        name);
+            cJSON_Delete(root);   /* after the message: name points into it */
+            return s;
+        }
     }
     *out = root;
     return NB_OK;
@@ -590,6 +751,12 @@ static nb_status genome_from_tree(const ctx *c, const cJSON *o, const char *wher
         return cfail(c, NB_ERR_SCHEMA, where, "field \"conns\" must be an array");
     {
         int nn = cJSON_GetArraySize(nodes), nc = cJSON_GetArraySize(conns);
+        if (nn > NB_MAX_GENOME_NODES)
+            return cfail(c, NB_ERR_SCHEMA, where, "%d nodes: a genome may have at most %d (NB_MAX_GENOME_NODES)", nn,
+                         NB_MAX_GENOME_NODES);
+        if (nc > NB_MAX_GENOME_CONNS)
+            return cfail(c, NB_ERR_SCHEMA, where, "%d connections: a genome may have at most %d (NB_MAX_GENOME_CONNS)", nc,
+                         NB_MAX_GENOME_CONNS);
         if (!(g = nb__genome_new(ni, no, nn + 2, nc + 4)))
             return nomem(c);
     }
@@ -638,6 +805,10 @@ static nb_status genome_from_tree(const ctx *c, const cJSON *o, const char *wher
     }
     g->num_conns = i;
     nb__genome_sort(g);
+    if (nb__genome_index(g) != 0) {   /* a large genome's node lookups in O(1) (compiling, checking) */
+        s = nomem(c);
+        goto fail;
+    }
     if ((s = nb__genome_check(g, inner, sizeof inner)) != NB_OK) {
         s = cfail(c, s, where, "%s", inner);
         goto fail;
