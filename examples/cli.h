@@ -1,14 +1,17 @@
 /* Shared by the example programs (not part of the library): strict parsing of command-line values,
  * and the morphology a champion file records. Every program reports bad usage the same way:
  *   PROG: OPTION expects a whole number in [LO, HI], not 'TEXT'        (exit status 2)
- * Set cli_prog to the program's name first. */
+ * Set cli_prog to the program's name first. Also: reading a file once (cli_read: a pipe works), a
+ * genome or champion file (cli_champion_load), duplicate JSON members, UTF-8 for JSON output. */
 #ifndef NB_EXAMPLES_CLI_H
 #define NB_EXAMPLES_CLI_H
 
 #include <cjson/cJSON.h>
 #include "neatbiped/io.h"
+#include "neatbiped/trial.h"
 
 #include <ctype.h>
+#include <stdarg.h>
 #include <errno.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -17,6 +20,21 @@
 #include <unistd.h>
 
 static const char *cli_prog = "program";
+
+/* snprintf for messages, which may be cut to the buffer (a long file name): vsnprintf, so that the
+ * compiler does not warn of the cut. */
+static inline void cli_msg(char *msg, size_t size, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+static inline void cli_msg(char *msg, size_t size, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, size, fmt, ap);
+    va_end(ap);
+}
 
 /* The whole text must be a base-10 integer in [lo, hi]. Returns 0, or -1 after the message. */
 static inline int cli_long(const char *opt, const char *v, long lo, long hi, long *out)
@@ -63,27 +81,178 @@ static inline int cli_u64(const char *opt, const char *v, uint64_t *out)
     return 0;
 }
 
-/* The morphology a champion file records ("provenance.morph", as evolve writes it, or a top-level
- * "morph"), into buf. Returns 1 if the file records one, 0 otherwise (a plain genome file, or
- * unreadable: the caller's loader says why). */
-static inline int cli_champion_morph(const char *path, char *buf, size_t size)
+/* Valid UTF-8 for a JSON string: s copied into buf (size > 0) with every byte that does not start a
+ * well-formed UTF-8 sequence (a file name from a non-UTF-8 locale, say) replaced by U+FFFD, the
+ * replacement character; cut at a character boundary if buf is too small. Returns buf. */
+static inline const char *cli_utf8(const char *s, char *buf, size_t size)
 {
-    char *text = NULL;
+    const unsigned char *p = (const unsigned char *)s;
+    size_t n = 0;
+    while (*p) {
+        int len = 0, k;
+        unsigned c = p[0];
+        if (c < 0x80) len = 1;
+        else if (c >= 0xC2 && c <= 0xDF) len = 2;
+        else if (c >= 0xE0 && c <= 0xEF) len = 3;
+        else if (c >= 0xF0 && c <= 0xF4) len = 4;
+        for (k = 1; k < len; k++)
+            if ((p[k] & 0xC0) != 0x80) len = 0;
+        if (len == 3 && ((c == 0xE0 && p[1] < 0xA0) || (c == 0xED && p[1] >= 0xA0))) len = 0;   /* overlong; surrogate */
+        if (len == 4 && ((c == 0xF0 && p[1] < 0x90) || (c == 0xF4 && p[1] >= 0x90))) len = 0;   /* overlong; > U+10FFFF */
+        if (len == 0) {
+            if (n + 3 >= size) break;
+            memcpy(buf + n, "\xEF\xBF\xBD", 3);
+            n += 3;
+            p++;
+        } else {
+            if (n + (size_t)len >= size) break;
+            memcpy(buf + n, p, (size_t)len);
+            n += (size_t)len;
+            p += len;
+        }
+    }
+    buf[n] = '\0';
+    return buf;
+}
+
+/* msg begins with the library's name for text it parsed ("genome JSON: ..."): name the file instead. */
+static inline void cli_name_source(char *msg, size_t size, const char *generic, const char *path)
+{
+    char tmp[1024];
+    size_t gl = strlen(generic);
+    if (!strncmp(msg, generic, gl) && msg[gl] == ':') cli_msg(tmp, sizeof tmp, "%s%s", path, msg + gl);
+    else cli_msg(tmp, sizeof tmp, "%s: %s", path, msg);
+    cli_msg(msg, size, "%s", tmp);
+}
+
+/* A whole file read once, so that a pipe or a FIFO works as input (nb_file_read refuses folders,
+ * devices and documents above NB_MAX_DOCUMENT_BYTES); a NUL byte inside is refused, since the JSON
+ * reader would stop there. Caller frees *text with nb_free. */
+static inline nb_status cli_read(const char *path, char **text, char *msg, size_t size)
+{
+    size_t len = 0;
+    nb_status s = nb_file_read(path, text, &len, msg, size);
+    if (s == NB_OK && strlen(*text) != len) {
+        cli_msg(msg, size, "%s: a NUL byte at offset %lu: not a JSON text", path, (unsigned long)strlen(*text));
+        nb_free(*text);
+        *text = NULL;
+        s = NB_ERR_PARSE;
+    }
+    return s;
+}
+
+static inline int cli_cmp_name(const void *a, const void *b) { return strcmp(*(const char *const *)a, *(const char *const *)b); }
+
+/* Two members of one object with the same name, anywhere in o (JSON leaves their meaning open: cJSON
+ * reads the first, Python the last). Returns 1 after a message naming the name and where it is
+ * (where: the place of o, "" for a document); -1 if out of memory. */
+static inline int cli_duplicate_member(const cJSON *o, const char *where, char *msg, size_t size)
+{
+    const cJSON *x;
+    int i = 0, k = 0, r = 0;
+    if (!cJSON_IsObject(o) && !cJSON_IsArray(o)) return 0;
+    if (cJSON_IsObject(o)) {
+        const char **names;
+        for (x = o->child; x; x = x->next) k++;
+        if (k > 1) {
+            if (!(names = (const char **)malloc((size_t)k * sizeof *names))) {
+                cli_msg(msg, size, "out of memory");
+                return -1;
+            }
+            for (x = o->child; x; x = x->next) names[i++] = x->string ? x->string : "";
+            qsort(names, (size_t)k, sizeof *names, cli_cmp_name);
+            for (i = 0; i + 1 < k && !r; i++)
+                if (!strcmp(names[i], names[i + 1])) {
+                    cli_msg(msg, size, "%s%sduplicate member \"%.60s\" (a name may appear once in an object)", where,
+                             *where ? ": " : "", names[i]);
+                    r = 1;
+                }
+            free((void *)names);
+            if (r) return r;
+        }
+    }
+    for (x = o->child, i = 0; x; x = x->next, i++) {
+        char w[256];
+        if (!cJSON_IsObject(x) && !cJSON_IsArray(x)) continue;
+        if (cJSON_IsObject(o)) snprintf(w, sizeof w, "%s%s%.60s", where, *where ? "." : "", x->string ? x->string : "");
+        else snprintf(w, sizeof w, "%s[%d]", where, i);
+        if ((r = cli_duplicate_member(x, w, msg, size)) != 0) return r;
+    }
+    return 0;
+}
+
+/* A genome or champion file as the programs read it: the genome, and what a champion written by
+ * evolve records beside it (its "provenance.morph", or a top-level "morph"; its "trial" settings). */
+typedef struct cli_champion {
+    nb_genome *genome;        /* owned: cli_champion_free */
+    int has_provenance;       /* a champion file (it has "provenance") */
+    char morph[64];           /* the morphology it records, "" if none */
+    int has_trial;            /* it records trial settings (read into trial when asked for) */
+    nb_trial_config trial;
+} cli_champion;
+
+static inline void cli_champion_free(cli_champion *c)
+{
+    nb_genome_destroy(c->genome);
+    c->genome = NULL;
+}
+
+/* Parses the text of a genome or champion file (path names it in messages). want_trial: also read
+ * the recorded trial settings (nb_trial_config_from_recorded_json). On error c holds nothing. */
+static inline nb_status cli_champion_parse(const char *path, const char *text, int want_trial, cli_champion *c, char *msg,
+                                           size_t size)
+{
     cJSON *doc;
     const cJSON *prov, *m;
-    int ok = 0;
-    if (nb_file_read(path, &text, NULL, NULL, 0) != NB_OK) return 0;
-    doc = cJSON_Parse(text);
-    prov = doc ? cJSON_GetObjectItemCaseSensitive(doc, "provenance") : NULL;
-    m = prov ? cJSON_GetObjectItemCaseSensitive(prov, "morph") : NULL;
-    if (!m && doc) m = cJSON_GetObjectItemCaseSensitive(doc, "morph");
-    if (cJSON_IsString(m) && strlen(m->valuestring) < size) {
-        strcpy(buf, m->valuestring);
-        ok = 1;
+    nb_status s;
+    memset(c, 0, sizeof *c);
+    nb_trial_config_default(&c->trial);
+    /* the genome first: it also checks that the whole text is JSON without duplicate members */
+    if ((s = nb_genome_from_json(text, &c->genome, msg, size)) != NB_OK) {
+        cli_name_source(msg, size, "genome JSON", path);
+        return s;
     }
+    if (!(doc = cJSON_Parse(text))) {
+        cli_msg(msg, size, "%s: out of memory", path);
+        cli_champion_free(c);
+        return NB_ERR_NOMEM;
+    }
+    prov = cJSON_GetObjectItemCaseSensitive(doc, "provenance");
+    c->has_provenance = prov != NULL;
+    m = cJSON_IsObject(prov) ? cJSON_GetObjectItemCaseSensitive(prov, "morph") : NULL;
+    if (!m) m = cJSON_GetObjectItemCaseSensitive(doc, "morph");
+    s = NB_OK;
+    if (prov && !cJSON_IsObject(prov)) {
+        cli_msg(msg, size, "%s: \"provenance\" must be an object", path);
+        s = NB_ERR_SCHEMA;
+    } else if (m && (!cJSON_IsString(m) || strlen(m->valuestring) >= sizeof c->morph)) {
+        cli_msg(msg, size, "%s: the recorded morphology (\"morph\") must be a morphology name (a string of at most %d "
+                 "characters)", path, (int)sizeof c->morph - 1);
+        s = NB_ERR_SCHEMA;
+    } else if (m)
+        strcpy(c->morph, m->valuestring);
+    c->has_trial = cJSON_GetObjectItemCaseSensitive(doc, "trial") != NULL;
     cJSON_Delete(doc);
+    if (s == NB_OK && c->has_trial && want_trial &&
+        (s = nb_trial_config_from_recorded_json(text, &c->trial, msg, size)) != NB_OK) {
+        char inner[512];
+        cli_msg(inner, sizeof inner, "%s", msg);
+        cli_msg(msg, size, "%s: trial settings: %s", path, inner);
+    }
+    if (s != NB_OK) cli_champion_free(c);
+    return s;
+}
+
+/* cli_champion_parse of a file's text, read once (see cli_read). */
+static inline nb_status cli_champion_load(const char *path, int want_trial, cli_champion *c, char *msg, size_t size)
+{
+    char *text = NULL;
+    nb_status s;
+    memset(c, 0, sizeof *c);
+    if ((s = cli_read(path, &text, msg, size)) != NB_OK) return s;
+    s = cli_champion_parse(path, text, want_trial, c, msg, size);
     nb_free(text);
-    return ok;
+    return s;
 }
 
 /* The data folder (configs/, champions/, ...) as a prefix for paths: $NB_DATA if set; else "data"

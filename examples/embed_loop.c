@@ -86,6 +86,7 @@ int main(int argc, char **argv)
 {
     const char *path = NULL;
     char pathbuf[4500], morph_name[64] = "", msg[512] = "";
+    cli_champion champ;
     double seconds = 10.0, waist0, start_x, start_com, next_report = 1.0, distance = 0.0;
     nb_genome *genome = NULL;
     nb_controller *ctrl = NULL;
@@ -120,11 +121,14 @@ int main(int argc, char **argv)
                 cli_data_dir(data, sizeof data));
         return 1;
     }
-    if (!morph_name[0] && !cli_champion_morph(path, morph_name, sizeof morph_name)) strcpy(morph_name, "female-p50");
-
-    /* Loading: the only part that parses or allocates. */
-    if ((s = nb_genome_load(path, &genome, msg, sizeof msg)) != NB_OK ||
-        (s = nb_controller_create(genome, &ctrl, msg, sizeof msg)) != NB_OK ||
+    /* Loading: the only part that parses or allocates. The file is read once (a pipe works). */
+    if ((s = cli_champion_load(path, 0, &champ, msg, sizeof msg)) != NB_OK) {
+        fprintf(stderr, "embed_loop: %s\n", msg);   /* the message names the file */
+        goto out;
+    }
+    genome = champ.genome;
+    if (!morph_name[0]) snprintf(morph_name, sizeof morph_name, "%s", champ.morph[0] ? champ.morph : "female-p50");
+    if ((s = nb_controller_create(genome, &ctrl, msg, sizeof msg)) != NB_OK ||
         (s = nb_morph_from_name(morph_name, &morph, msg, sizeof msg)) != NB_OK ||
         (s = nb_controller_scales_for(&morph, &scales, msg, sizeof msg)) != NB_OK) {
         if (strstr(msg, path)) fprintf(stderr, "embed_loop: %s\n", msg);  /* the message names the file already */

@@ -36,6 +36,7 @@ int main(int argc, char **argv)
     nb_genome *g = NULL;
     nb_morph morph;
     char msg[512] = "", champ_morph[64];
+    cli_champion champ;
     int i;
 
     nb_export_options_default(&opt);
@@ -54,19 +55,26 @@ int main(int argc, char **argv)
         else { fprintf(stderr, "nbexport: one genome at a time ('%s')\n", a); return 2; }
 #undef NEEDV
     }
-    if (!genome || !out) return usage(stderr);
-    if (!morph_name && cli_champion_morph(genome, champ_morph, sizeof champ_morph)) morph_name = champ_morph;
+    if (!genome) { fprintf(stderr, "nbexport: no GENOME given\n"); return usage(stderr); }
+    if (!out) { fprintf(stderr, "nbexport: -o FILE is missing: the C source to write\n"); return usage(stderr); }
+    /* the file is read once (a pipe works): the genome and the morphology a champion records */
+    if (cli_champion_load(genome, 0, &champ, msg, sizeof msg) != NB_OK) {
+        fprintf(stderr, "nbexport: %s\n", msg);
+        return 1;
+    }
+    g = champ.genome;
+    if (!morph_name && champ.morph[0]) {
+        snprintf(champ_morph, sizeof champ_morph, "%s", champ.morph);
+        morph_name = champ_morph;
+    }
     if (morph_name) {
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK ||
             nb_controller_scales_for(&morph, &scales, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "nbexport: %s\n", msg);
+            nb_genome_destroy(g);
             return 2;
         }
         opt.scales = &scales;
-    }
-    if (nb_genome_load(genome, &g, msg, sizeof msg) != NB_OK) {
-        fprintf(stderr, "nbexport: %s\n", msg);
-        return 1;
     }
     if (nb_controller_export_c(g, out, header, &opt, msg, sizeof msg) != NB_OK) {
         fprintf(stderr, "nbexport: %s: %s\n", genome, msg);

@@ -73,7 +73,8 @@ int main(int argc, char **argv)
     const char *path = NULL, *morph_name = NULL, *config = NULL, *csv = NULL;
     double harness = 0.0, seconds = 0.0;
     int json = 0, i, done = 0;
-    char msg[512] = "", *text = NULL, champ_morph[64];
+    char msg[512] = "", *text = NULL, champ_morph[64], utf8_path[3 * 4096 + 4];
+    cli_champion champ;
     nb_genome *g = NULL;
     nb_morph morph;
     nb_trial_config tcfg;
@@ -100,37 +101,24 @@ int main(int argc, char **argv)
 #undef NEEDV
     }
     if (!path) { usage(stderr); return 2; }
-    if ((s = nb_genome_load(path, &g, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); return 1; }
-    nb_trial_config_default(&tcfg);
-    /* a champion file's own morphology and trial settings */
-    if (nb_file_read(path, &text, NULL, NULL, 0) == NB_OK) {
-        cJSON *doc = cJSON_Parse(text);
-        const cJSON *prov = doc ? cJSON_GetObjectItemCaseSensitive(doc, "provenance") : NULL;
-        const cJSON *pm = prov ? cJSON_GetObjectItemCaseSensitive(prov, "morph") : NULL;
-        if (!morph_name && cJSON_IsString(pm)) {
-            snprintf(champ_morph, sizeof champ_morph, "%s", pm->valuestring);
-            morph_name = champ_morph;
-        }
-        const cJSON *tr = doc ? cJSON_GetObjectItemCaseSensitive(doc, "trial") : NULL;
-        if (!config && tr) {
-            if (nb_trial_config_from_recorded_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
-                fprintf(stderr, "replay: %s: trial settings: %s\n", path, msg);
-                { rc = 1; goto out; }
-            }
-        } else if (!config && prov) {
-            fprintf(stderr, "replay: note: %s records no trial settings; using the defaults\n", path);
-        }
-        if (!morph_name && prov && !cJSON_IsString(pm))
-            fprintf(stderr, "replay: note: %s records no morphology; using female-p50\n", path);
-        cJSON_Delete(doc);
-        nb_free(text);
-        text = NULL;
+    /* the file is read once (a pipe works): the genome, and a champion's own morphology and trial settings */
+    if ((s = cli_champion_load(path, !config, &champ, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); return 1; }
+    g = champ.genome;
+    champ.genome = NULL;
+    tcfg = champ.trial;
+    if (!morph_name && champ.morph[0]) {
+        snprintf(champ_morph, sizeof champ_morph, "%s", champ.morph);
+        morph_name = champ_morph;
     }
+    if (!config && !champ.has_trial && champ.has_provenance)
+        fprintf(stderr, "replay: note: %s records no trial settings; using the defaults\n", path);
+    if (!morph_name && champ.has_provenance)
+        fprintf(stderr, "replay: note: %s records no morphology; using female-p50\n", path);
     if (!morph_name) morph_name = "female-p50";
     if ((s = nb_morph_from_name(morph_name, &morph, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); { rc = 2; goto out; } }
     if (config) {
         nb_trial_config_default(&tcfg);
-        if (nb_file_read(config, &text, NULL, msg, sizeof msg) != NB_OK) {
+        if (cli_read(config, &text, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "replay: %s\n", msg);   /* the message names the file */
             { rc = 2; goto out; }
         }
@@ -140,9 +128,11 @@ int main(int argc, char **argv)
         }
         {
             cJSON *doc = cJSON_Parse(text);
-            if (!cJSON_GetObjectItemCaseSensitive(doc, "trial"))
+            int dup = cli_duplicate_member(doc, "", msg, sizeof msg);
+            if (!dup && !cJSON_GetObjectItemCaseSensitive(doc, "trial"))
                 fprintf(stderr, "replay: note: %s has no \"trial\" section; using the default trial settings\n", config);
             cJSON_Delete(doc);
+            if (dup) { fprintf(stderr, "replay: %s: %s\n", config, msg); rc = 2; goto out; }
         }
         nb_free(text);
         text = NULL;
@@ -171,7 +161,7 @@ int main(int argc, char **argv)
     if (json) {
         cJSON *o = cJSON_CreateObject();
         char *line;
-        cJSON_AddStringToObject(o, "genome", path);
+        cJSON_AddStringToObject(o, "genome", cli_utf8(path, utf8_path, sizeof utf8_path));   /* valid JSON for any file name */
         cJSON_AddStringToObject(o, "morph", morph_name);
         cJSON_AddNumberToObject(o, "harness", harness);
         cJSON_AddNumberToObject(o, "distance_m", floor(r.distance_m * 1e4 + 0.5) / 1e4);
