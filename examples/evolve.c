@@ -44,19 +44,26 @@ typedef struct {
 static volatile sig_atomic_t g_stop;   /* the signal that asked to stop, or 0 */
 static void on_signal(int sig) { g_stop = sig; }
 
-/* One evolve per output folder: a POSIX record lock on DIR/.lock, held while the process lives. */
+/* One evolve per output folder: a POSIX record lock on DIR/.lock, held while the process lives.
+ * Returns the descriptor, or -1 if the file cannot be created, -2 if another process holds the
+ * lock, -3 if it cannot be locked (errno says why). */
 static int lock_folder(const char *dir)
 {
     char path[4096];
     struct flock fl;
-    int fd;
+    int fd, e;
     snprintf(path, sizeof path, "%s/.lock", dir);
     fd = open(path, O_RDWR | O_CREAT, 0644);
     if (fd < 0) return -1;
     memset(&fl, 0, sizeof fl);
     fl.l_type = F_WRLCK;
     fl.l_whence = SEEK_SET;
-    if (fcntl(fd, F_SETLK, &fl) != 0) { close(fd); return -1; }
+    if (fcntl(fd, F_SETLK, &fl) != 0) {
+        e = errno;
+        close(fd);
+        errno = e;
+        return e == EACCES || e == EAGAIN ? -2 : -3;
+    }
     return fd;   /* kept open: the lock lasts until exit */
 }
 
@@ -280,10 +287,23 @@ static nb_status save_checkpoint(const char *path, const nb_pop *pop, const run_
     return s;
 }
 
-static int get_num(const cJSON *o, const char *k, double *v)
+/* evolve's own fields of a checkpoint: each one is checked before it is used, and a field out of
+ * range is an error naming it (a cast of 1e308 to long is undefined behaviour, and a resumed run
+ * would record nonsense). A field absent from older checkpoints keeps the caller's default. */
+static int ev_number(const cJSON *ev, const char *key, double lo, double hi, int whole, double *v, const char *path, char *msg,
+                     size_t msg_size)
 {
-    const cJSON *it = cJSON_GetObjectItemCaseSensitive(o, k);
-    if (!cJSON_IsNumber(it)) return 0;
+    const cJSON *it = cJSON_GetObjectItemCaseSensitive(ev, key);
+    if (!it) return 0;
+    if (!cJSON_IsNumber(it) || !isfinite(it->valuedouble) || !(it->valuedouble >= lo && it->valuedouble <= hi) ||
+        (whole && it->valuedouble != floor(it->valuedouble))) {
+        if (cJSON_IsNumber(it))
+            cli_msg(msg, msg_size, "%s: \"evolve\": field \"%s\" = %.17g must be a %s in [%.17g, %.17g]", path, key,
+                    it->valuedouble, whole ? "whole number" : "number", lo, hi);
+        else
+            cli_msg(msg, msg_size, "%s: \"evolve\": field \"%s\" must be a number in [%.17g, %.17g]", path, key, lo, hi);
+        return -1;
+    }
     *v = it->valuedouble;
     return 1;
 }
@@ -295,31 +315,72 @@ static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, 
     static const char key[] = "\n\"population\": ";
     char *text = NULL, *pj, *end;
     cJSON *doc;
-    const cJSON *ev, *it, *sch, *ver;
+    const cJSON *ev, *it, *sch, *ver, *seed;
     double v;
-    nb_status s = nb_file_read(path, &text, NULL, msg, msg_size);
+    nb_status s = cli_read(path, &text, msg, msg_size);
     if (s != NB_OK) return s;
     doc = cJSON_ParseWithOpts(text, NULL, 1);
     sch = doc ? cJSON_GetObjectItemCaseSensitive(doc, "schema") : NULL;
     ver = doc ? cJSON_GetObjectItemCaseSensitive(doc, "version") : NULL;
     ev = doc ? cJSON_GetObjectItemCaseSensitive(doc, "evolve") : NULL;
+    seed = cJSON_IsObject(ev) ? cJSON_GetObjectItemCaseSensitive(ev, "seed") : NULL;
     pj = strstr(text, key);
     end = strrchr(text, '}');
     if (!doc || !cJSON_IsString(sch) || strcmp(sch->valuestring, "neatbiped.evolve_checkpoint") != 0) {
         s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "not an evolve checkpoint (malformed JSON, or no schema "
                      "\"neatbiped.evolve_checkpoint\")", path);
-    } else if (!cJSON_IsNumber(ver) || ver->valueint != 1) {
+    } else if (!cJSON_IsNumber(ver) || ver->valuedouble != 1.0) {
         s = fail_msg(msg, msg_size, NB_ERR_VERSION, "checkpoint version is not 1", path);
-    } else if (!cJSON_IsObject(ev) || !cJSON_IsString(cJSON_GetObjectItemCaseSensitive(ev, "seed")) ||
+    } else if (!cJSON_IsObject(ev) || !cJSON_IsString(seed) ||
                !cJSON_IsString(cJSON_GetObjectItemCaseSensitive(ev, "morph"))) {
         s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "\"evolve\" must give at least \"seed\" and \"morph\" (strings)", path);
     } else if (!cJSON_IsObject(cJSON_GetObjectItemCaseSensitive(doc, "population")) || !pj || !end ||
                end < pj + sizeof key - 1) {
         s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "\"population\" must be the last member, as evolve writes it", path);
     }
+    if (s == NB_OK) {   /* the population's text is checked by nb_pop_from_json; the rest here */
+        cJSON *pop_item = cJSON_DetachItemFromObjectCaseSensitive(doc, "population");
+        int dup = cli_duplicate_member(doc, "", msg, msg_size);
+        cJSON_Delete(pop_item);
+        if (dup) {
+            char inner[400];
+            cli_msg(inner, sizeof inner, "%s", msg);
+            s = fail_msg(msg, msg_size, dup < 0 ? NB_ERR_NOMEM : NB_ERR_PARSE, inner, path);
+        }
+    }
+    if (s == NB_OK) {   /* the seed: a 64-bit decimal, digits only (strtoull took "abc" as 0 and wrapped "-1") */
+        const char *q = seed->valuestring;
+        uint64_t x = 0;
+        for (; *q >= '0' && *q <= '9' && x <= (UINT64_MAX - (uint64_t)(*q - '0')) / 10; q++) x = x * 10 + (uint64_t)(*q - '0');
+        if (*q || !seed->valuestring[0]) {
+            cli_msg(msg, msg_size, "%s: \"evolve\": field \"seed\" = \"%.40s\" must be a whole number in [0, %llu] written in "
+                    "decimal digits", path, seed->valuestring, (unsigned long long)UINT64_MAX);
+            s = NB_ERR_SCHEMA;
+        } else
+            rs->seed = x;
+    }
+    if (s == NB_OK) {
+        /* evaluations: exact in a double up to 2^53; generations and periods: as on the command line */
+        int r;
+        rs->gens = 500;       /* absent from the first checkpoints: 500 and 1 */
+        rs->ckpt_every = 1;
+        if ((r = ev_number(ev, "wall_time_s", 0, 1e15, 0, &v, path, msg, msg_size)) > 0) rs->wall_s = v;
+        if (r >= 0 && (r = ev_number(ev, "evaluations", 0, 9007199254740992.0, 1, &v, path, msg, msg_size)) > 0)
+            rs->evaluations = (long)v;
+        if (r >= 0 && (r = ev_number(ev, "champion_generation", -1, 2000000000, 1, &v, path, msg, msg_size)) > 0)
+            rs->champ_gen = (int)v;
+        if (r >= 0) r = ev_number(ev, "champion_distance_m", -1e300, 1e300, 0, &rs->champ_distance, path, msg, msg_size);
+        if (r >= 0) r = ev_number(ev, "champion_duration_s", 0, 1e300, 0, &rs->champ_duration, path, msg, msg_size);
+        if (r >= 0)
+            r = ev_number(ev, "champion_fitness_in_generation", -1e300, 1e300, 0, &rs->champ_fitness_harness, path, msg, msg_size);
+        if (r >= 0 && (r = ev_number(ev, "gens", 1, 100000000, 1, &v, path, msg, msg_size)) > 0) rs->gens = (int)v;
+        if (r >= 0 && (r = ev_number(ev, "checkpoint_every", 1, 1000000, 1, &v, path, msg, msg_size)) > 0)
+            rs->ckpt_every = (int)v;
+        if (r < 0) s = NB_ERR_SCHEMA;
+    }
     if (s == NB_OK && (s = nb_trial_config_from_recorded_json(text, tc, msg, msg_size)) != NB_OK) {
         char inner[400];
-        snprintf(inner, sizeof inner, "%s", msg);
+        cli_msg(inner, sizeof inner, "%s", msg);
         fail_msg(msg, msg_size, s, inner, path);
     }
     if (s == NB_OK) {
@@ -328,26 +389,23 @@ static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, 
         s = nb_pop_from_json(pj, pop, msg, msg_size);
         if (s != NB_OK) {
             char inner[400];
-            snprintf(inner, sizeof inner, "%s", msg);
+            cli_msg(inner, sizeof inner, "%s", msg);
             fail_msg(msg, msg_size, s, inner, path);
         }
     }
+    if (s == NB_OK && rs->champ_gen >= nb_pop_generation(*pop)) {
+        cli_msg(msg, msg_size, "%s: \"evolve\": field \"champion_generation\" = %d must be below the population's "
+                "generation %d", path, rs->champ_gen, nb_pop_generation(*pop));
+        nb_pop_destroy(*pop);
+        *pop = NULL;
+        s = NB_ERR_SCHEMA;
+    }
     if (s == NB_OK) {
         snprintf(rs->morph, sizeof rs->morph, "%s", cJSON_GetObjectItemCaseSensitive(ev, "morph")->valuestring);
-        rs->seed = strtoull(cJSON_GetObjectItemCaseSensitive(ev, "seed")->valuestring, NULL, 10);
         if ((it = cJSON_GetObjectItemCaseSensitive(ev, "command")) && cJSON_IsString(it))
             snprintf(rs->command, sizeof rs->command, "%s", it->valuestring);
-        if (get_num(ev, "wall_time_s", &v)) rs->wall_s = v;
-        if (get_num(ev, "evaluations", &v)) rs->evaluations = (long)v;
-        if (get_num(ev, "champion_generation", &v)) rs->champ_gen = (int)v;
-        get_num(ev, "champion_distance_m", &rs->champ_distance);
-        get_num(ev, "champion_duration_s", &rs->champ_duration);
-        get_num(ev, "champion_fitness_in_generation", &rs->champ_fitness_harness);
         if ((it = cJSON_GetObjectItemCaseSensitive(ev, "champion_termination")) && cJSON_IsString(it))
             snprintf(rs->champ_term, sizeof rs->champ_term, "%s", it->valuestring);
-        /* the run's target and checkpoint period (absent from the first checkpoints: 500 and 1) */
-        rs->gens = get_num(ev, "gens", &v) && v >= 1 ? (int)v : 500;
-        rs->ckpt_every = get_num(ev, "checkpoint_every", &v) && v >= 1 ? (int)v : 1;
     }
     cJSON_Delete(doc);
     nb_free(text);
@@ -425,7 +483,7 @@ int main(int argc, char **argv)
     int overwrite = 0, ckpt_failed = 0;
     double trial_seconds = 0, t_run0 = now_s(), gen_time_sum = 0;
     uint64_t seed = 1;
-    char msg[MSG] = "", outbuf[512], line[512], cmd[2048], datadir[4096], defconfig[4200];
+    char msg[MSG] = "", outbuf[512], line[512], cmd_raw[2048], cmd[2048], datadir[4096], defconfig[4200];
     nb_neat_config ncfg;
     nb_trial_config tcfg;
     nb_morph morph;
@@ -441,10 +499,11 @@ int main(int argc, char **argv)
     rs.champ_gen = -1;
     cli_prog = "evolve";
     for (i = 0; i < argc; i++) {
-        int w = snprintf(cmd + cl, sizeof cmd - cl, "%s%s", i ? " " : "", argv[i]);
-        if (w < 0 || (size_t)w >= sizeof cmd - cl) break;
+        int w = snprintf(cmd_raw + cl, sizeof cmd_raw - cl, "%s%s", i ? " " : "", argv[i]);
+        if (w < 0 || (size_t)w >= sizeof cmd_raw - cl) break;
         cl += (size_t)w;
     }
+    cli_utf8(cmd_raw, cmd, sizeof cmd);   /* recorded in JSON: a file name that is not UTF-8 gets U+FFFD */
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -494,12 +553,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "evolve: %s holds a run (checkpoint.json): continue it with --resume, or replace it with --overwrite\n", out);
         { rc = 2; goto out; }
     }
-    if (mkdirs(out) != 0) { fprintf(stderr, "evolve: cannot create %s: %s\n", out, strerror(errno)); { rc = 1; goto out; } }
-    if (lock_folder(out) < 0) { fprintf(stderr, "evolve: %s is in use by another evolve (or cannot be locked)\n", out); { rc = 1; goto out; } }
-    remove_stale_tmp(out);
     nb_trial_config_default(&tcfg);
     rs.tcfg = &tcfg;
-
+    /* Everything that can be refused is refused before the folder is made or touched. */
     if (resume) {
         /* Everything that decides the run comes from the checkpoint; flags may only repeat it. */
         if (set_config || pop_size > 0 || trial_seconds > 0 || harness_gens >= 0) {
@@ -507,6 +563,52 @@ int main(int argc, char **argv)
                             "--trial-seconds and --harness-gens\n", ckpt_path);
             { rc = 2; goto out; }
         }
+    } else {
+        if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 2; goto out; } }
+        /* Config: the NEAT part and the trial part of one document, read once (a pipe works). */
+        nb_neat_config_default(&ncfg);
+        ncfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
+        ncfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+        if (cli_read(config, &text, msg, sizeof msg) != NB_OK) {
+            fprintf(stderr, "evolve: %s%s\n", msg, set_config ? "" : " (the default config: give --config FILE, or set NB_DATA)");
+            { rc = 2; goto out; }
+        }
+        /* the NEAT reader also refuses duplicate members anywhere in the document (the trial section too) */
+        if (nb_neat_config_from_json(text, &ncfg, msg, sizeof msg) != NB_OK ||
+            nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
+            cli_name_source(msg, sizeof msg, "config JSON", config);
+            fprintf(stderr, "evolve: %s\n", msg);
+            { rc = 2; goto out; }
+        }
+        nb_free(text);
+        text = NULL;
+        if (pop_size > 0) ncfg.pop_size = pop_size;
+        if (trial_seconds > 0) tcfg.duration_s = trial_seconds;
+        if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
+        if (ncfg.num_inputs != NB_CONTROLLER_NUM_INPUTS || ncfg.num_outputs != NB_CONTROLLER_NUM_OUTPUTS) {
+            fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d and num_outputs %d\n", config,
+                    NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS);
+            { rc = 2; goto out; }
+        }
+        if (nb_neat_config_validate(&ncfg, msg, sizeof msg) != NB_OK || nb_trial_config_validate(&tcfg, msg, sizeof msg) != NB_OK) {
+            fprintf(stderr, "evolve: %s\n", msg);
+            { rc = 2; goto out; }
+        }
+    }
+    {
+        struct stat st;
+        if (stat(out, &st) == 0 && !S_ISDIR(st.st_mode)) { fprintf(stderr, "evolve: --out %s is not a folder\n", out); { rc = 1; goto out; } }
+    }
+    if (mkdirs(out) != 0) { fprintf(stderr, "evolve: cannot create the folder %s: %s\n", out, strerror(errno)); { rc = 1; goto out; } }
+    switch (lock_folder(out)) {
+    case -1: fprintf(stderr, "evolve: cannot create %s/.lock: %s\n", out, strerror(errno)); { rc = 1; goto out; }
+    case -2: fprintf(stderr, "evolve: %s is in use by another evolve (%s/.lock is locked)\n", out, out); { rc = 1; goto out; }
+    case -3: fprintf(stderr, "evolve: cannot lock %s/.lock: %s\n", out, strerror(errno)); { rc = 1; goto out; }
+    default: break;
+    }
+    remove_stale_tmp(out);
+
+    if (resume) {
         if (load_checkpoint(ckpt_path, &pop, &rs, &tcfg, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: resume: %s\n", msg);
             { rc = 1; goto out; }
@@ -535,34 +637,6 @@ int main(int argc, char **argv)
         if (overwrite) { remove(csv_path); remove(champ_path); remove(bestgen_path); }
         snprintf(rs.morph, sizeof rs.morph, "%s", morph_name);
         rs.seed = seed;
-        if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 2; goto out; } }
-        /* Config: the NEAT part and the trial part of one document. */
-        nb_neat_config_default(&ncfg);
-        ncfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
-        ncfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
-        if (nb_file_read(config, &text, NULL, msg, sizeof msg) != NB_OK) {
-            fprintf(stderr, "evolve: %s%s\n", msg, set_config ? "" : " (the default config: give --config FILE, or set NB_DATA)");
-            { rc = 2; goto out; }
-        }
-        if (nb_neat_config_from_json(text, &ncfg, msg, sizeof msg) != NB_OK ||
-            nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
-            fprintf(stderr, "evolve: %s: %s\n", config, msg);
-            { rc = 2; goto out; }
-        }
-        nb_free(text);
-        text = NULL;
-        if (pop_size > 0) ncfg.pop_size = pop_size;
-        if (trial_seconds > 0) tcfg.duration_s = trial_seconds;
-        if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
-        if (ncfg.num_inputs != NB_CONTROLLER_NUM_INPUTS || ncfg.num_outputs != NB_CONTROLLER_NUM_OUTPUTS) {
-            fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d and num_outputs %d\n", config,
-                    NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS);
-            { rc = 2; goto out; }
-        }
-        if (nb_neat_config_validate(&ncfg, msg, sizeof msg) != NB_OK || nb_trial_config_validate(&tcfg, msg, sizeof msg) != NB_OK) {
-            fprintf(stderr, "evolve: %s\n", msg);
-            { rc = 2; goto out; }
-        }
         if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 1; goto out; } }
     }
     rs.gens = gens;
@@ -579,8 +653,8 @@ int main(int argc, char **argv)
         sigaction(SIGTERM, &sa, NULL);
     }
     if (!quiet)
-        printf("evolve: morph %s (%.3f m, %.1f kg), population %d, seed %llu, %d threads, trial %.1f s, harness over %d gens, out %s\n",
-               morph_name, morph.height_m, morph.mass_kg, nb_pop_size(pop), (unsigned long long)seed, threads,
+        printf("evolve: morph %s (%.3f m, %.1f kg), population %d, seed %llu, %d thread%s, trial %.1f s, harness over %d gens, out %s\n",
+               morph_name, morph.height_m, morph.mass_kg, nb_pop_size(pop), (unsigned long long)seed, threads, threads == 1 ? "" : "s",
                tcfg.duration_s, tcfg.harness_gens, out);
 
     for (gen = nb_pop_generation(pop); gen < gens && !g_stop; gen = nb_pop_generation(pop)) {
