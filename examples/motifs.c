@@ -32,6 +32,25 @@ static void usage(FILE *f)
     fprintf(f, "usage: motifs GENOME... [--size 3|4] [--random N] [--seed S] [--switches K] [--threads T]\n"
                "              [--induced|--noninduced] [--null mutual|degree] [--json] [--draw DIR] [--edges]\n"
                "       motifs --classes    (the table of class ids, codes and igraph isoclasses)\n");
+    if (f != stdout) return;
+    fprintf(f, "Network motifs of evolved controllers (Allen & Faloutsos, section V-B): for each network, the\n"
+               "3- and 4-node subgraph classes that occur more often than in random networks with the same\n"
+               "degrees (p < %g, p = the fraction of random networks with a count >= the real one).\n"
+               "  GENOME...      genome or champion files; with --edges, edge-list files (the node count,\n"
+               "                 then \"from to\" pairs of node numbers); two or more are also pooled\n"
+               "  --size 3|4     one motif size (default: both)\n"
+               "  --random N     random networks per network (default 1000)\n"
+               "  --seed S       seed of network 0's random networks; network i uses S + i (default 1)\n"
+               "  --switches K   edge switches per edge building each random network (default 100)\n"
+               "  --threads T    0 = all cores (the default)\n"
+               "  --noninduced   count every subgraph, node set plus edge subset (MAVisto F1, the paper's;\n"
+               "                 the default); --induced: only induced subgraphs (mfinder, FANMOD)\n"
+               "  --null mutual  random networks keep in/out degrees and mutual edges (mfinder; the default);\n"
+               "                 degree: in/out degrees only (igraph rewire)\n"
+               "  --json         one JSON document instead of the table\n"
+               "  --draw DIR     every significant motif as DIR/<net>_s<size>_c<id>.svg and .dot\n"
+               "Exit status: 0 done, 1 an error (a file that cannot be read, a drawing not written), 2 bad usage.\n",
+            SIGNIFICANCE);
 }
 
 /* The class table (also committed as tests/vectors/motif_classes.tsv). */
@@ -53,32 +72,87 @@ static int list_classes(void)
     return 0;
 }
 
-static nb_status load_edges(const char *path, nb_digraph **out, char *msg, size_t msg_size)
+/* One whole number of an edge list at *p (blanks before it skipped, lines counted); 0 at the end of
+ * the text, 1 with the number in *v, -1 if the next word is not a whole number in [lo, hi]. */
+static int edge_number(const char **p, long *line, long lo, long hi, long *v)
 {
-    FILE *f = fopen(path, "r");
-    int n, a, b, r;
+    const char *q = *p, *start;
+    int neg = 0;
+    long x = 0;
+    while (*q == ' ' || *q == '\t' || *q == '\r' || *q == '\n' || *q == '\f' || *q == '\v') {
+        if (*q == '\n') (*line)++;
+        q++;
+    }
+    *p = q;
+    if (!*q) return 0;
+    if (*q == '-' || *q == '+') neg = *q++ == '-';
+    start = q;
+    for (; *q >= '0' && *q <= '9'; q++) {
+        if (x > (hi - lo + 1000) / 10) return -1;   /* far out of range: no overflow */
+        x = x * 10 + (*q - '0');
+    }
+    if (q == start || (*q && !strchr(" \t\r\n\f\v", *q))) return -1;
+    x = neg ? -x : x;
+    if (x < lo || x > hi) return -1;
+    *p = q;
+    *v = x;
+    return 1;
+}
+
+/* An edge-list file's text: the node count (0 .. NB_DIGRAPH_MAX_NODES), then "from to" pairs of
+ * node numbers in [0, count - 1], separated by blanks or line breaks. Errors name the file, the
+ * line and the value. */
+static nb_status edges_from_text(const char *path, const char *text, nb_digraph **out, char *msg, size_t msg_size)
+{
+    const char *p = text;
+    long line = 1, n = 0, a = 0, b = 0;
+    int r;
     nb_status st;
     *out = NULL;
-    if (!f) {
-        snprintf(msg, msg_size, "%s: cannot open: %s", path, strerror(errno));
-        return NB_ERR_IO;
-    }
-    if (fscanf(f, "%d", &n) != 1) {
-        fclose(f);
-        snprintf(msg, msg_size, "%s: expected the node count first", path);
+    if ((r = edge_number(&p, &line, 0, NB_DIGRAPH_MAX_NODES, &n)) != 1) {
+        long big = 0;
+        if (r < 0 && edge_number(&p, &line, 0, 2000000000L, &big) == 1)
+            cli_msg(msg, msg_size, "%s: line %ld: %ld nodes: a motif graph may have at most %d", path, line, big,
+                    NB_DIGRAPH_MAX_NODES);
+        else
+            cli_msg(msg, msg_size, "%s: line %ld: expected the node count first (a whole number in [0, %d]), not '%.20s'",
+                    path, line, NB_DIGRAPH_MAX_NODES, p);
         return NB_ERR_PARSE;
     }
-    st = nb_digraph_create(n, out, msg, msg_size);
-    while (st == NB_OK && (r = fscanf(f, "%d %d", &a, &b)) == 2) st = nb_digraph_add_edge(*out, a, b, msg, msg_size);
-    if (st == NB_OK && !feof(f)) {
-        snprintf(msg, msg_size, "%s: expected \"from to\" pairs after the node count", path);
-        st = NB_ERR_PARSE;
+    if ((st = nb_digraph_create((int)n, out, msg, msg_size)) != NB_OK) return st;
+    for (;;) {
+        long at;
+        if ((r = edge_number(&p, &line, 0, n - 1, &a)) == 0) break;
+        at = line;
+        if (r > 0) r = edge_number(&p, &line, 0, n - 1, &b);
+        if (r <= 0) {
+            if (r == 0)
+                cli_msg(msg, msg_size, "%s: line %ld: an edge from node %ld without its 'to' node", path, at, a);
+            else
+                cli_msg(msg, msg_size, "%s: line %ld: expected a node number in [0, %ld] (\"from to\" pairs after the node "
+                        "count), not '%.20s'", path, line, n - 1, p);
+            nb_digraph_destroy(*out);
+            *out = NULL;
+            return NB_ERR_PARSE;
+        }
+        if ((st = nb_digraph_add_edge(*out, (int)a, (int)b, msg, msg_size)) != NB_OK) {
+            nb_digraph_destroy(*out);
+            *out = NULL;
+            return st;
+        }
     }
-    fclose(f);
-    if (st != NB_OK) {
-        nb_digraph_destroy(*out);
-        *out = NULL;
-    }
+    return NB_OK;
+}
+
+/* An edge-list file, read once (a pipe works). */
+static nb_status load_edges(const char *path, nb_digraph **out, char *msg, size_t msg_size)
+{
+    char *text = NULL;
+    nb_status st = cli_read(path, &text, msg, msg_size);
+    *out = NULL;
+    if (st != NB_OK) return st;
+    st = edges_from_text(path, text, out, msg, msg_size);
+    nb_free(text);
     return st;
 }
 
@@ -135,8 +209,9 @@ static int report(const nb_motif_result *r, const char *title, const char *tag, 
 {
     int i, nsig = 0, ok = 1, N = nb_motif_result_num_random(r);
     if (json) {
+        char name[3 * 4096 + 4];
         printf("%s\n    {\"name\": ", first ? "" : ",");
-        json_string(title);
+        json_string(cli_utf8(title, name, sizeof name));   /* valid JSON for any file name */
         if (g)
             printf(", \"nodes\": %d, \"edges\": %d, \"mutual_pairs\": %d", nb_digraph_num_nodes(g),
                    nb_digraph_num_edges(g), nb_digraph_num_mutual(g));
@@ -237,6 +312,13 @@ int main(int argc, char **argv)
     if (draw_dir && mkdir(draw_dir, 0777) != 0 && errno != EEXIST) {
         fprintf(stderr, "motifs: cannot create %s: %s\n", draw_dir, strerror(errno));
         rc = 1; goto done;
+    }
+    if (draw_dir) {   /* said once, before any work (not once per motif) */
+        struct stat st;
+        if (stat(draw_dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
+            fprintf(stderr, "motifs: --draw %s is not a folder\n", draw_dir);
+            rc = 1; goto done;
+        }
     }
     res = (nb_motif_result **)calloc((size_t)nfiles, sizeof *res);
     graphs = (nb_digraph **)calloc((size_t)nfiles, sizeof *graphs);
