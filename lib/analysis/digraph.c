@@ -11,7 +11,7 @@ nb_status nb_digraph_create(int num_nodes, nb_digraph **out, char *msg, size_t m
     if (!out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_digraph_create: out is NULL");
     *out = NULL;
     if (num_nodes < 0 || num_nodes > NB_DIGRAPH_MAX_NODES)
-        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "num_nodes = %d: a motif graph has 0 .. %d nodes (NB_DIGRAPH_MAX_NODES)",
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "num_nodes = %d is out of range 0..%d (NB_DIGRAPH_MAX_NODES, the most a motif graph has)",
                        num_nodes, NB_DIGRAPH_MAX_NODES);
     g = (nb_digraph *)calloc(1, sizeof *g);
     if (!g) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_digraph_create: out of memory");
