@@ -308,17 +308,19 @@ static int ev_number(const cJSON *ev, const char *key, double lo, double hi, int
     return 1;
 }
 
-/* Loads a checkpoint: the population, evolve's state and the trial settings it ran with. */
-static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, nb_trial_config *tc, char *msg,
-                                 size_t msg_size)
+/* A checkpoint's text (path names it in messages; the text is cut at the population's end): the
+ * population, evolve's state and the trial settings it ran with. tests/fuzz/fuzz_checkpoint.c
+ * feeds it. */
+static nb_status checkpoint_from_text(const char *path, char *text, nb_pop **pop, run_state *rs, nb_trial_config *tc,
+                                      char *msg, size_t msg_size)
 {
     static const char key[] = "\n\"population\": ";
-    char *text = NULL, *pj, *end;
+    char *pj, *end;
     cJSON *doc;
     const cJSON *ev, *it, *sch, *ver, *seed;
     double v;
-    nb_status s = cli_read(path, &text, msg, msg_size);
-    if (s != NB_OK) return s;
+    nb_status s = NB_OK;
+    *pop = NULL;
     doc = cJSON_ParseWithOpts(text, NULL, 1);
     sch = doc ? cJSON_GetObjectItemCaseSensitive(doc, "schema") : NULL;
     ver = doc ? cJSON_GetObjectItemCaseSensitive(doc, "version") : NULL;
@@ -408,6 +410,18 @@ static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, 
             snprintf(rs->champ_term, sizeof rs->champ_term, "%s", it->valuestring);
     }
     cJSON_Delete(doc);
+    return s;
+}
+
+/* Loads a checkpoint file, read once. */
+static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, nb_trial_config *tc, char *msg,
+                                 size_t msg_size)
+{
+    char *text = NULL;
+    nb_status s = cli_read(path, &text, msg, msg_size);
+    *pop = NULL;
+    if (s != NB_OK) return s;
+    s = checkpoint_from_text(path, text, pop, rs, tc, msg, msg_size);
     nb_free(text);
     return s;
 }
