@@ -1,5 +1,5 @@
 # libneatbiped — build, test, bench, install.
-# Targets: all (default) lib programs test asan-test bench demo install uninstall clean
+# Targets: all (default) lib programs test asan-test fuzz bench demo install uninstall clean
 # Sources are found by wildcard: lib/<part>/*.c|*.cpp -> the library, examples/*.c -> build/bin/<name>,
 # tests/test_*.c -> build/tests/test_<name> (each a Check suite), tests/support/*.c linked into every test.
 
@@ -21,9 +21,16 @@ CHECK_CFLAGS := $(shell $(PKG_CONFIG) --cflags check)
 CHECK_LIBS := $(shell $(PKG_CONFIG) --libs check)
 
 OPT ?= -O2
+ifeq ($(SAN),fuzz)
+  # the library for the fuzz targets (make fuzz: clang, libFuzzer's coverage, the same sanitizers)
+  OPT := -O1 -g -fno-omit-frame-pointer
+  SANFLAGS := -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all
+endif
 ifeq ($(SAN),1)
   OPT := -O1 -g -fno-omit-frame-pointer
-  SANFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined
+  # -fsanitize=undefined leaves out float-cast-overflow (a double too large for its int: undefined
+  # behaviour), in GCC and in clang alike; it is asked for by name.
+  SANFLAGS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow
 endif
 
 WARN    := -Wall -Wextra
@@ -53,10 +60,16 @@ WRAP := -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc -Wl,--wrap=free
 STATIC := $(BUILD)/lib/libneatbiped.a
 SHARED := $(BUILD)/lib/libneatbiped.so.$(VERSION)
 
-# Debian packages the build and the tests need (run as root, or with sudo available).
-DEB_PACKAGES := build-essential pkg-config libbullet-dev libcjson-dev check libsubunit-dev swig python3-dev python3-venv locales
+# Debian packages the build and the tests need (run as root, or with sudo available). clang and its
+# runtime (libFuzzer, the sanitizers) build the fuzz targets: libclang-rt-14-dev on Debian 12, whose
+# clang is 14; set CLANG_RT to the package matching another release's clang (Debian 13: libclang-rt-19-dev).
+# python3-pytest, -numpy, -matplotlib: the Python suite's venv uses them instead of PyPI's.
+CLANG_RT ?= libclang-rt-14-dev
+DEB_PACKAGES := build-essential pkg-config libbullet-dev libcjson-dev check libsubunit-dev swig python3-dev python3-venv locales \
+                clang $(CLANG_RT) python3-pytest python3-numpy python3-matplotlib python3-setuptools python3-wheel
 
-.PHONY: deps all lib programs test check-test py-test python asan-test bench demo install uninstall clean FORCE
+.PHONY: deps all lib programs test check-test py-test python asan-test bench demo install uninstall clean FORCE \
+        fuzz fuzz-smoke fuzz-bins fuzz-replay fuzz-build-all
 .DELETE_ON_ERROR:
 
 all: lib programs
@@ -120,12 +133,16 @@ $(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT) $(STATIC)
 	@mkdir -p $(dir $@)
 	$(CC) $(PROG_CFLAGS) -Itests $(CHECK_CFLAGS) $< $(TEST_SUPPORT) -o $@ $(WRAP) $(STATIC) $(CHECK_LIBS) $(DEP_LIBS) $(LDFLAGS)
 
-# All tests: every Check suite, then the Python suite when the bindings exist.
-test: check-test py-test
+# All tests: every Check suite, then the Python suite when the bindings exist, then a few seconds
+# of each fuzz target (skipped, saying so, where clang is absent).
+test: check-test py-test fuzz-smoke
 
-check-test: all $(TESTS)
+# Under the sanitizers (SAN=1) leak detection is asked for explicitly, and every report is fatal.
+SAN_ENV := $(if $(filter 1,$(SAN)),ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
+
+check-test: all $(TESTS) fuzz-replay
 	@fail=0; for t in $(TESTS); do \
-	  echo "== $$t"; NB_BIN=$(BUILD)/bin NB_DATA=data CK_DEFAULT_TIMEOUT=600 $$t || fail=1; \
+	  echo "== $$t"; $(SAN_ENV) NB_BIN=$(BUILD)/bin NB_FUZZ=$(BUILD)/fuzz-replay NB_DATA=data CK_DEFAULT_TIMEOUT=600 $$t || fail=1; \
 	done; \
 	if [ $$fail -ne 0 ]; then echo "check-test: some suites FAILED"; exit 1; fi; echo "check-test: all suites passed"
 
@@ -165,7 +182,59 @@ uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/lib/pkgconfig/neatbiped.pc
 
 clean:
-	rm -rf build build-asan
+	rm -rf build build-asan build-fuzz
+
+# ---------------------------------------------------------------- fuzzing (tests/fuzz, README "Reliability")
+# One libFuzzer target per document parser: tests/fuzz/fuzz_<target>.c. `make fuzz [SECONDS=N]` runs
+# each for N seconds (default 60) under ASan + UBSan (with float-cast-overflow) + leak detection,
+# from seeds made from the shipped files (tests/fuzz/seeds.sh) and the committed corpus
+# (tests/fuzz/corpus/<target>); findings go to $(FUZZ_BUILD)/work. fuzz-smoke: a few seconds each
+# (part of `make test`). The same targets are also built with $(CC) as drivers that replay the
+# committed corpus: the check-test suite test_fuzz_corpus runs them.
+FUZZ_TARGETS := $(patsubst tests/fuzz/fuzz_%.c,%,$(sort $(wildcard tests/fuzz/fuzz_*.c)))
+FUZZ_CC ?= clang
+FUZZ_CXX ?= clang++
+FUZZ_BUILD ?= build-fuzz
+SECONDS ?= 60
+SMOKE_SECONDS ?= 3
+FUZZ_SRC_DEPS := tests/fuzz/fuzz.h examples/cli.h examples/evolve.c examples/motifs.c
+FUZZ_MISSING := clang with libFuzzer (the fuzzer runtime) was not found; make deps installs clang and $(CLANG_RT)
+
+# Prints nothing if $(FUZZ_CC) can build a libFuzzer target, else why not.
+define fuzz_probe
+	d=$$(mktemp -d) && printf '%s\n' '#include <stddef.h>' '#include <stdint.h>' \
+	  'int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }' > $$d/p.c && \
+	  $(FUZZ_CC) -fsanitize=fuzzer,address,undefined $$d/p.c -o $$d/p >/dev/null 2>&1; ok=$$?; rm -rf $$d; \
+	  [ $$ok -eq 0 ] || echo "$(FUZZ_MISSING)"
+endef
+
+# linked by the C++ driver: the library's C++ part needs UBSan's C++ runtime
+$(BUILD)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_SRC_DEPS) $(STATIC)
+	@mkdir -p $(dir $@)
+	$(CC) $(PROG_CFLAGS) -Wno-unused-function -c $< -o $@.o
+	$(CXX) $(SANFLAGS) -fsanitize=fuzzer $@.o -o $@ $(STATIC) $(DEP_LIBS) $(LDFLAGS)
+	rm -f $@.o
+
+$(BUILD)/fuzz-replay/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/replay_main.c $(FUZZ_SRC_DEPS) $(STATIC)
+	@mkdir -p $(dir $@)
+	$(CC) $(PROG_CFLAGS) -Wno-unused-function $< tests/fuzz/replay_main.c -o $@ $(STATIC) $(DEP_LIBS) $(LDFLAGS)
+
+fuzz-replay: $(patsubst %,$(BUILD)/fuzz-replay/fuzz_%,$(FUZZ_TARGETS))
+fuzz-bins: $(patsubst %,$(BUILD)/fuzz/fuzz_%,$(FUZZ_TARGETS))
+
+# The library and the targets built by clang in $(FUZZ_BUILD), the seeds made with this build's evolve.
+fuzz-build-all: programs
+	@why=$$($(fuzz_probe)); if [ -n "$$why" ]; then echo "fuzz: $$why" >&2; exit 1; fi
+	$(MAKE) --no-print-directory BUILD=$(FUZZ_BUILD) SAN=fuzz CC=$(FUZZ_CC) CXX=$(FUZZ_CXX) fuzz-bins
+	sh tests/fuzz/seeds.sh $(FUZZ_BUILD)/seeds $(BUILD)/bin
+
+fuzz: fuzz-build-all
+	sh tests/fuzz/run.sh $(FUZZ_BUILD)/fuzz $(FUZZ_BUILD)/seeds $(FUZZ_BUILD)/work $(SECONDS)
+
+fuzz-smoke:
+	@why=$$($(fuzz_probe)); if [ -n "$$why" ]; then echo "fuzz-smoke: SKIPPED: $$why"; exit 0; fi; \
+	 $(MAKE) --no-print-directory fuzz-build-all && \
+	 sh tests/fuzz/run.sh $(FUZZ_BUILD)/fuzz $(FUZZ_BUILD)/seeds $(FUZZ_BUILD)/smoke $(SMOKE_SECONDS)
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
 
