@@ -22,10 +22,14 @@ SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-o
 py-lib:
 	@$(MAKE) --no-print-directory -f Makefile BUILD=$(BUILD) lib programs
 
+# The venv sees the system's packages: with Debian's python3-numpy, -pytest, -matplotlib,
+# -setuptools and -wheel (make deps) nothing comes from PyPI; whatever is missing is installed
+# from PyPI into the venv.
+PY_NEEDS := setuptools wheel numpy pytest matplotlib
 $(VPY):
-	$(PYTHON) -m venv $(VENV)
-	$(VPY) -m pip install -q --upgrade pip
-	$(VPY) -m pip install -q --upgrade setuptools wheel numpy pytest matplotlib
+	$(PYTHON) -m venv --system-site-packages $(VENV)
+	@missing=$$(for m in $(PY_NEEDS); do $(VPY) -c "import $$m" 2>/dev/null || echo $$m; done); \
+	 if [ -n "$$missing" ]; then echo "py-venv: from PyPI: $$missing"; $(VPY) -m pip install -q $$missing; fi
 
 py-venv: $(VPY)
 
