@@ -129,7 +129,28 @@ def _trial_biped_get(self):
 TrialConfig.biped = property(_trial_biped_get, _trial_biped.fset, doc="physics settings (a view into this config)")
 
 
+def _refuse_duplicates(pairs):
+    seen = set()
+    for k, _ in pairs:
+        if k in seen:
+            raise ParseError('duplicate member "%s" (a name may appear once in an object)' % k)
+        seen.add(k)
+    return dict(pairs)
+
+
+def _loads(text, source):
+    """json.loads that refuses an object with two members of one name, as the C library does (JSON
+    leaves their meaning open: Python's json takes the last, cJSON the first)."""
+    try:
+        return _json.loads(text, object_pairs_hook=_refuse_duplicates)
+    except ParseError as e:
+        raise ParseError("%s: %s" % (source, e)) from None
+    except ValueError as e:
+        raise ParseError("%s: malformed JSON (%s)" % (source, e)) from None
+
+
 def _trial_from_json(cls, text):
+    _loads(text, "trial config")   # duplicate members: the C reader of trial settings does not refuse them yet
     c = cls()
     c.update_json(text)
     return c
@@ -142,6 +163,7 @@ def _trial_from_recorded(cls, text):
     """The trial settings a champion or checkpoint document recorded (its "trial" member): every field
     comes from the document, never from today's defaults (fields added after the file was written
     read as what it ran with), so a replay repeats the measured trial."""
+    _loads(text, "trial config")
     c = cls()
     c.update_recorded_json(text)
     return c
@@ -176,10 +198,7 @@ def load_champion(path):
     """Reads a champion file written by evolve (a plain genome file gives morph and trial None), so
     that ``run_trial(c.genome, c.morph, c.trial)`` repeats the recorded trial."""
     text = read_file(path)
-    try:
-        doc = _json.loads(text)
-    except ValueError as e:
-        raise ParseError("%s: malformed JSON (%s)" % (path, e)) from None
+    doc = _loads(text, path)   # a duplicate member is refused: one file, one body
     genome = Genome.from_json(text)
     prov = doc.get("provenance") if isinstance(doc.get("provenance"), dict) else {}
     name = prov.get("morph") if isinstance(prov.get("morph"), str) else doc.get("morph")   # as the C programs read it
