@@ -166,6 +166,9 @@ bench: all bench-progs
 demo: all
 	bash examples/demo.sh $(BUILD)
 
+# neatbiped.pc: the shared library, with a run-time search path to it (except in /usr, where the
+# loader looks anyway); neatbiped-static.pc: the static one (see the README, "Build, test, install").
+PC_RPATH := $(if $(filter /usr,$(PREFIX)),,-Wl,-rpath,$${libdir})
 install: lib
 	install -d $(DESTDIR)$(PREFIX)/include/neatbiped $(DESTDIR)$(PREFIX)/lib/pkgconfig
 	install -m 644 include/neatbiped/*.h $(DESTDIR)$(PREFIX)/include/neatbiped/
@@ -173,13 +176,15 @@ install: lib
 	install -m 755 $(SHARED) $(DESTDIR)$(PREFIX)/lib/
 	ln -sf libneatbiped.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libneatbiped.so.$(SOVERSION)
 	ln -sf libneatbiped.so.$(SOVERSION) $(DESTDIR)$(PREFIX)/lib/libneatbiped.so
-	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(VERSION)|g' -e 's|@BULLET_PC@|$(BULLET_PC)|g' \
-	    neatbiped.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/neatbiped.pc
+	for pc in neatbiped neatbiped-static; do \
+	  sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(VERSION)|g' -e 's|@LIBS_PRIVATE@|$(strip $(DEP_LIBS))|g' \
+	      -e 's|@RPATH@|$(PC_RPATH)|g' $$pc.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/$$pc.pc || exit 1; \
+	done
 
 uninstall:
 	rm -rf $(DESTDIR)$(PREFIX)/include/neatbiped
 	rm -f $(DESTDIR)$(PREFIX)/lib/libneatbiped.a $(DESTDIR)$(PREFIX)/lib/libneatbiped.so*
-	rm -f $(DESTDIR)$(PREFIX)/lib/pkgconfig/neatbiped.pc
+	rm -f $(DESTDIR)$(PREFIX)/lib/pkgconfig/neatbiped.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/neatbiped-static.pc
 
 clean:
 	rm -rf build build-asan build-fuzz

@@ -36,6 +36,22 @@ START_TEST(test_install_and_pkg_config)
     ck_assert_int_eq(system(cmd), 0);
     snprintf(cmd, sizeof cmd, "grep -qx '0.1.0 1.868' %s/test-install-app.out", build);
     ck_assert_int_eq(system(cmd), 0);
+    /* outside /usr: the program finds the library without LD_LIBRARY_PATH (the .pc's rpath) */
+    snprintf(cmd, sizeof cmd, "env -u LD_LIBRARY_PATH %s/test-install-app > %s/test-install-app.out2 2>&1 && "
+             "grep -qx '0.1.0 1.868' %s/test-install-app.out2", build, build, build);
+    ck_assert_msg(system(cmd) == 0, "the installed program does not find libneatbiped.so.0 by itself");
+    /* --cflags needs neither Bullet's nor cJSON's development files: no public header includes them */
+    snprintf(cmd, sizeof cmd, "PKG_CONFIG_PATH=%s/%s/test-install/lib/pkgconfig pkg-config --cflags neatbiped | grep -qi 'bullet\\|cjson'",
+             cwd, build);
+    ck_assert_msg(system(cmd) != 0, "pkg-config --cflags neatbiped pulls in Bullet's or cJSON's headers");
+    /* neatbiped-static.pc links the static library (pkg-config --static still picks the .so) */
+    snprintf(cmd, sizeof cmd,
+             "export PKG_CONFIG_PATH=%s/%s/test-install/lib/pkgconfig; "
+             "cc -std=c99 -Wall -Werror %s %s/test-install-app.c $(pkg-config --cflags --libs neatbiped-static) -o %s/test-install-static && "
+             "! readelf -d %s/test-install-static | grep -q 'NEEDED.*libneatbiped' && "
+             "env -u LD_LIBRARY_PATH %s/test-install-static | grep -qx '0.1.0 1.868'",
+             cwd, build, san, build, build, build, build);
+    ck_assert_msg(system(cmd) == 0, "neatbiped-static does not link the static library");
     /* the shared library carries its soname */
     snprintf(cmd, sizeof cmd, "readelf -d %s/test-install/lib/libneatbiped.so | grep -q 'SONAME.*libneatbiped.so.0'", build);
     ck_assert_int_eq(system(cmd), 0);
