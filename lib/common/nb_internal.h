@@ -32,6 +32,13 @@ NB_HIDDEN void nb_c_numeric_leave(nb_c_numeric *s);
 struct cJSON;
 NB_HIDDEN char *nb__json_print(const struct cJSON *item);
 
+/* Two members of one object with the same name, anywhere in o: JSON leaves their meaning open
+ * (cJSON reads the first, Python's json the last), so every reader refuses such a document. Writes
+ * the first such name found (depth first) to *name (pointing into o) and where it is ("provenance",
+ * "genomes[3].nodes[0]"; where must hold "" on entry) into where; returns 1 then, 0 if there is
+ * none, -1 if out of memory. O(n log n) over the members (lib/io/json.c). */
+NB_HIDDEN int nb__json_duplicate_member(const struct cJSON *o, char *where, size_t where_size, const char **name);
+
 /* Atomic writes in two halves (lib/io/json.c), for writers of several files (lib/export): text into
  * a new temporary file beside path (a unique mkstemp name; the mode of the file it will replace,
  * 0644 for a new one; fsync'ed), its name in *tmp (NULL on failure); then nb__file_commit renames

@@ -436,11 +436,8 @@ static nb_status to_text(const ctx *c, cJSON *root, char **json)
 
 static int cmp_str_ptr(const void *a, const void *b) { return strcmp(*(const char *const *)a, *(const char *const *)b); }
 
-/* Two members of one object with the same name: JSON leaves the meaning open (cJSON reads the
- * first, Python's json the last), so every document is refused with one. Writes the first such name
- * found (depth first) and where it is ("provenance", "genomes[3].nodes[0]") into *name and where;
- * returns 1 then, 0 if there is none, -1 if out of memory. O(n log n) over the members. */
-static int duplicate_member(const cJSON *o, char *where, size_t wsize, const char **name)
+/* See nb_internal.h. */
+int nb__json_duplicate_member(const cJSON *o, char *where, size_t wsize, const char **name)
 {
     const cJSON *x;
     size_t wl = strlen(where);
@@ -476,7 +473,7 @@ static int duplicate_member(const cJSON *o, char *where, size_t wsize, const cha
             snprintf(where + wl, wsize - wl, "%s%.60s", wl ? "." : "", x->string ? x->string : "");
         else
             snprintf(where + wl, wsize - wl, "[%d]", i);
-        if ((r = duplicate_member(x, where, wsize, name)) != 0)
+        if ((r = nb__json_duplicate_member(x, where, wsize, name)) != 0)
             return r;
         where[wl] = '\0';
     }
@@ -544,7 +541,7 @@ static nb_status parse(const ctx *c, const char *text, cJSON **out)
     {
         char where[256] = "";
         const char *name = NULL;
-        int r = duplicate_member(root, where, sizeof where, &name);
+        int r = nb__json_duplicate_member(root, where, sizeof where, &name);
         if (r != 0) {
             nb_status s = r < 0 ? nomem(c)
                                 : cfail(c, NB_ERR_PARSE, where, "duplicate member \"%.60s\" (a name may appear once in an object)",
