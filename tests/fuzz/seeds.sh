@@ -2,9 +2,10 @@
 # Seed corpora for the fuzz targets, made from the shipped files: tests/fuzz/seeds.sh OUT BIN
 #   genome, champion, trial_config  data/champions/*.json (and each champion's genome alone)
 #   neat_config, trial_config       data/configs/*.json
-#   checkpoint                      a checkpoint evolve (BIN/evolve) writes from data/configs/paper.json
-#                                   with a population of 8, and its population alone (the shipped
-#                                   runs' checkpoints, megabytes each, are larger than an input may be)
+#   checkpoint                      checkpoints evolve (BIN/evolve) writes from data/configs/paper.json
+#                                   with populations of 2 and 4, and their populations alone (the
+#                                   shipped runs' checkpoints, megabytes each, are larger than an
+#                                   input may be)
 #   edges                           each champion's network as an edge list
 #   morph_name                      the morphologies the champions record, and a few more
 set -e
@@ -44,12 +45,15 @@ for k, n in enumerate(sorted(names)):
 open("%s/edges/small.edges" % out, "w").write("4\n0 1\n1 2\n2 0\n2 3\n3 3\n")
 PY
 tmp=$(mktemp -d)
-"$bin/evolve" --config data/configs/paper.json --pop 8 --gens 2 --trial-seconds 0.2 --harness-gens 1 --threads 1 --quiet --out "$tmp/run"
-cp "$tmp/run/checkpoint.json" "$out/checkpoint/evolve-pop8.json"
-python3 - "$tmp/run/checkpoint.json" "$out/checkpoint/population-pop8.json" <<'PY'
+for pop in 2 4; do   # small populations: an input may be 64 KiB (tests/fuzz/run.sh), a population of 8 is 77 KB
+    "$bin/evolve" --config data/configs/paper.json --pop $pop --gens 2 --trial-seconds 0.2 --harness-gens 1 --threads 1 \
+        --quiet --out "$tmp/run$pop"
+    cp "$tmp/run$pop/checkpoint.json" "$out/checkpoint/evolve-pop$pop.json"
+    python3 - "$tmp/run$pop/checkpoint.json" "$out/checkpoint/population-pop$pop.json" <<'PY'
 import sys
 text = open(sys.argv[1]).read()
 at = text.index('\n"population": ') + len('\n"population": ')
 open(sys.argv[2], "w").write(text[at:text.rindex("}")])
 PY
+done
 rm -rf "$tmp"
