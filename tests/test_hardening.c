@@ -21,7 +21,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#define CHAMP "data/champions/male-p50.json"
+#define CHAMP "data/champions/v6/male-p50.json"
 #if defined(__GNUC__)
 #define NB_TEST_PRINTF(a, b) __attribute__((format(printf, a, b)))
 #else

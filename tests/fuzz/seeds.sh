@@ -1,6 +1,6 @@
 #!/bin/sh
 # Seed corpora for the fuzz targets, made from the shipped files: tests/fuzz/seeds.sh OUT BIN
-#   genome, champion, trial_config  data/champions/*.json (and each champion's genome alone)
+#   genome, champion, trial_config  data/champions/v6/*.json (and each champion's genome alone)
 #   neat_config, trial_config       data/configs/*.json
 #   checkpoint                      checkpoints evolve (BIN/evolve) writes from data/configs/paper.json
 #                                   with populations of 2 and 4, and their populations alone (the
@@ -13,7 +13,7 @@ out=$1
 bin=$2
 rm -rf "$out"
 for t in genome champion neat_config trial_config checkpoint edges morph_name; do mkdir -p "$out/$t"; done
-for f in data/champions/*.json; do
+for f in data/champions/v6/*.json; do
     n=$(basename "$f" .json)
     cp "$f" "$out/champion/$n.json"
     cp "$f" "$out/genome/$n.json"
@@ -24,7 +24,7 @@ for f in data/configs/*.json; do
     cp "$f" "$out/neat_config/$n.json"
     cp "$f" "$out/trial_config/config-$n.json"
 done
-python3 - "$out" data/champions/*.json <<'PY'
+python3 - "$out" data/champions/v6/*.json <<'PY'
 import json, sys
 out = sys.argv[1]
 names = {"female-p50", "male-p50", "female-p5", "male-p95", "male-h50-w50-b50", "female-h5-w95-b50", "male-p12.5"}

@@ -6,7 +6,7 @@ import neatbiped as nb
 
 
 def test_duplicate_members_refused(tmp_path, root):
-    text = open("%s/data/champions/male-p50.json" % root).read()
+    text = open("%s/data/champions/v6/male-p50.json" % root).read()
     two_bodies = text.replace('"morph":', '"morph": "female-p50", "morph":', 1)
     p = tmp_path / "two-bodies.json"
     p.write_text(two_bodies)
@@ -21,4 +21,4 @@ def test_duplicate_members_refused(tmp_path, root):
     with pytest.raises(nb.ParseError, match='duplicate member "k_d"'):
         nb.TrialConfig.from_recorded(text.replace('"k_d":1', '"k_d":1,"k_d":2', 1))
     # the file as shipped loads
-    assert nb.load_champion("%s/data/champions/male-p50.json" % root).morph.name == "male-p50"
+    assert nb.load_champion("%s/data/champions/v6/male-p50.json" % root).morph.name == "male-p50"
