@@ -2,8 +2,9 @@
 # Bench: the physics' speed on one core, the default physics (v2) beside the old one (v1) and beside
 # MuJoCo on the same body exported as MJCF with the same time step, all in this run:
 #  - standing: the biped holding its standing pose (every servo at 0);
-#  - walking: a shipped champion's trial, harness off (v2: a champion evolved with v2; v1: one evolved
-#    with v1, each on its own physics), and MuJoCo driven open loop by the v2 walk's servo targets.
+#  - walking: a shipped champion's controller walking for 15 s under a light harness (h_s 0.3, which
+#    keeps it walking the whole trial on either physics; unassisted it falls within 3 s on v2, having
+#    been evolved on v1) on v2 and on v1, and MuJoCo driven open loop by the v2 walk's servo targets.
 set -euo pipefail
 BUILD=${NB_BUILD:-build}
 PY=${NB_PY:-python3}
@@ -12,8 +13,8 @@ WALK=$BUILD/bench/walk_bench
 MORPH=${NB_BIPED_MORPH:-male-p50}
 SECS=${NB_BIPED_SECS:-10}
 RUNS=${NB_BIPED_RUNS:-5}
-WALK_V2=${NB_WALK_V2:-data/champions/female-p50.json}
-WALK_V1=${NB_WALK_V1:-data/champions/v6/female-p50.json}
+WALKER=${NB_WALKER:-data/champions/v6/female-p50.json}
+WALK_H=${NB_WALK_HARNESS:-0.3}
 [ -x "$BIN" ] && [ -x "$WALK" ] || { echo "bench_biped: $BIN / $WALK not built (make bench-progs)" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -41,9 +42,9 @@ done
   echo "bench mujoco_stand_sim_rate_$p $(field sim_rate "$tmp/mj_stand_$p") sim-s/s"
 done
 
-if [ -f "$WALK_V2" ] && [ -f "$WALK_V1" ]; then
-  one "$WALK" "$WALK_V2" --runs "$RUNS" --targets "$tmp/targets_v2" > "$tmp/walk_v2"
-  one "$WALK" "$WALK_V1" --runs "$RUNS" > "$tmp/walk_v1"
+if [ -f "$WALKER" ]; then
+  one "$WALK" "$WALKER" --physics v2 --harness "$WALK_H" --runs "$RUNS" --targets "$tmp/targets_v2" > "$tmp/walk_v2"
+  one "$WALK" "$WALKER" --physics v1 --harness "$WALK_H" --runs "$RUNS" > "$tmp/walk_v1"
   wm=$(sed -n 's/^# [^ ]* on \([^,]*\),.*/\1/p' "$tmp/walk_v2")
   "$BIN" --physics v2 --export-mjcf "$tmp/walk_v2.xml" "$wm"
   for p in v2 v1; do
@@ -58,5 +59,5 @@ if [ -f "$WALK_V2" ] && [ -f "$WALK_V1" ]; then
   done
   [ $have_mujoco = 1 ] && echo "bench mujoco_walk_sim_rate_v2 $(field sim_rate "$tmp/mj_walk") sim-s/s (the v2 walk's targets, open loop)"
 else
-  echo "bench walk_sim_rate skipped (no $WALK_V2 or $WALK_V1)"
+  echo "bench walk_sim_rate skipped (no $WALKER)"
 fi

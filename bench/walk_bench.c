@@ -1,6 +1,7 @@
 /* Bench: the walking trial's physics rate. A champion's controller drives the biped for the trial's
  * length, harness off, on one thread; the median over runs of simulated seconds per wall second.
- * usage: walk_bench CHAMPION [--physics recorded|v1|v2] [--seconds S] [--runs N] [--targets FILE]
+ * usage: walk_bench CHAMPION [--physics recorded|v1|v2] [--harness H] [--seconds S] [--runs N] [--targets FILE]
+ *   --harness   harness strength (default 0: off)
  *   --physics   the champion's recorded trial settings (default), or its settings with physics v1 / v2
  *   --targets   also write the 15 servo targets (rad, nb_dof order) of every control tick, one line
  *               each, for bench/biped_mujoco.py --targets (the same motion driven open loop in MuJoCo)
@@ -29,7 +30,7 @@ static int cmp(const void *a, const void *b)
 int main(int argc, char **argv)
 {
     const char *path = NULL, *physics = "recorded", *targets = NULL;
-    double secs = 0, rates[64];
+    double secs = 0, rates[64], harness = 0;
     int runs = 5, r, i;
     char msg[512], *text = NULL;
     nb_genome *g = NULL;
@@ -41,6 +42,7 @@ int main(int argc, char **argv)
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--physics") && i + 1 < argc) physics = argv[++i];
         else if (!strcmp(argv[i], "--seconds") && i + 1 < argc) secs = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--harness") && i + 1 < argc) harness = atof(argv[++i]);
         else if (!strcmp(argv[i], "--runs") && i + 1 < argc) runs = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--targets") && i + 1 < argc) targets = argv[++i];
         else if (!path && argv[i][0] != '-') path = argv[i];
@@ -83,7 +85,7 @@ int main(int argc, char **argv)
         int done = 0;
         FILE *tf = NULL;
         double t0;
-        if (nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg) != NB_OK) { fprintf(stderr, "walk_bench: %s\n", msg); return 1; }
+        if (nb_trial_create(g, &m, &tc, harness, &t, msg, sizeof msg) != NB_OK) { fprintf(stderr, "walk_bench: %s\n", msg); return 1; }
         if (r == 0 && targets && !(tf = fopen(targets, "w"))) { fprintf(stderr, "walk_bench: cannot write %s\n", targets); return 1; }
         t0 = now();
         while (!done) {
@@ -102,8 +104,8 @@ int main(int argc, char **argv)
         nb_trial_destroy(t);
     }
     qsort(rates, (size_t)runs, sizeof rates[0], cmp);
-    printf("# %s on %s, physics %s (dt %.6f s, %d iterations), %d runs\n", path, m.name, physics, tc.biped.dt,
-           tc.biped.solver_iterations, runs);
+    printf("# %s on %s, physics %s (dt %.6f s, %d iterations), harness %g, %d runs\n", path, m.name, physics, tc.biped.dt,
+           tc.biped.solver_iterations, harness, runs);
     printf("sim_rate %.1f\nsim_seconds %.3f\nwalked %.3f\nended %s\n", rates[runs / 2], res.duration_s, res.distance_m,
            nb_termination_str(res.termination));
     nb_genome_destroy(g);
