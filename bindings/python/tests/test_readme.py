@@ -1,6 +1,6 @@
-"""README.md's code blocks work as written: the Python example runs, the two C embedding snippets
-compile cleanly (-std=c99 -Wall -Wextra -pedantic -Werror) against the headers and an exported
-controller."""
+"""README.md's code blocks work as written: the Python example runs, the C evolve loop builds and runs
+against the library, and the two C embedding snippets compile cleanly (-std=c99 -Wall -Wextra
+-pedantic -Werror) against the headers and an exported controller."""
 import os
 import re
 import subprocess
@@ -28,9 +28,30 @@ def test_python_example_runs():
 CFLAGS = ["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror", "-c", "-o", os.devnull]
 
 
+def test_c_evolve_loop_runs(tmp_path):
+    """The evolve loop, as written but shorter (2 generations of 8, 0.5 s trials), linked with the
+    static library the way a user links it, runs and prints one line per generation."""
+    cc = os.environ.get("CC", "cc")
+    code = blocks("c")[0]
+    assert "nb_pop_advance" in code and "int main(void)" in code
+    code = code.replace("gens = 10", "gens = 2").replace("cfg.pop_size = 64", "cfg.pop_size = 8")
+    code = code.replace("tc.duration_s = 5", "tc.duration_s = 0.5")
+    src, exe = tmp_path / "evolve.c", tmp_path / "evolve"
+    src.write_text(code)
+    build = os.environ.get("NB_BUILD", os.path.join(ROOT, "build"))
+    libs = subprocess.run(["pkg-config", "--libs", "bullet-float64", "libcjson"], check=True, capture_output=True,
+                          text=True).stdout.split()
+    subprocess.run([cc, "-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror", "-I" + os.path.join(ROOT, "include"),
+                    str(src), "-o", str(exe), os.path.join(build, "lib", "libneatbiped.a")] + libs +
+                   ["-lstdc++", "-lm", "-pthread"] + (["-fsanitize=address,undefined"] if "asan" in build else []),
+                   check=True)
+    out = subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout.splitlines()
+    assert len(out) == 2 and out[0].startswith("generation 0: harness 1.00, best ") and out[1].startswith("generation 1:")
+
+
 def test_c_embedding_snippets_compile(tmp_path):
     cc = os.environ.get("CC", "cc")
-    lib_snippet, export_snippet = blocks("c")
+    _, lib_snippet, export_snippet = blocks("c")
     src = tmp_path / "robot.c"
     src.write_text(lib_snippet)
     subprocess.run([cc] + CFLAGS + ["-I" + os.path.join(ROOT, "include"), str(src)], check=True)
@@ -45,6 +66,6 @@ def test_c_embedding_snippets_compile(tmp_path):
 
 
 def test_snippets_found():
-    assert len(blocks("python")) == 1 and len(blocks("c")) == 2
+    assert len(blocks("python")) == 1 and len(blocks("c")) == 3
     if not blocks("sh"):
         pytest.fail("README.md lost its shell blocks")
