@@ -10,7 +10,7 @@ poles 1 m / 0.1 m long (half-lengths 0.5 / 0.05 m), 0.1 / 0.01 kg, hinge frictio
 g = 9.8 m/s^2), RK4 with 0.01 s steps, two per 0.02 s control step, force 10 N * (2y - 1),
 the long pole starting at 0.07 rad, failure at |x| > 2.4 m or a pole beyond 36 degrees, success at
 100,000 steps; inputs x/4.8, x'/2, theta/0.52, theta'/2 per pole; fitness = steps balanced.
-"evaluations" = the genomes evaluated up to and including the first solver (Stanley's count, as
+"evaluations" = the genomes evaluated up to and including the first solver (as
 build/bin/pole's "evaluations"); "generation_evals" = every genome of the generations up to and
 including the solver's.
 

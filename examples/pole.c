@@ -20,8 +20,9 @@
  * theta2'/2); the constant bias is node 0. One nb_net_step per control step under the config's
  * net_steepness and net_cycles.
  * Fitness: the number of control steps balanced (Stanley's). "evaluations" counts the networks
- * evaluated up to and including the first solver (index order) -- Stanley's count (NEAT C++:
- * pop_size * (gen - 1) + the winner's number), which S&M 2002's Table 1 reports; "generation_evals"
+ * evaluated up to and including the first solver (index order), as near as we can come to the count
+ * behind S&M 2002's Table 1 (NEAT C++: pop_size * (gen - 1) + the winner's genome id, its index
+ * among its species' children, so a little lower); "generation_evals"
  * every network of the generations up to and including the solver's (G x pop_size; the rest of
  * the solver's generation is not simulated). Unsolved: both are the evaluations used.
  * Prints progress, or with --json ONE line:

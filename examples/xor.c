@@ -14,8 +14,9 @@
  *   {"seed":S,"solved":true,"generations":G,"evaluations":E,"nodes":N,"conns":C,"to_solver":T}
  * "generations" counts generations evaluated up to and including the solving one; "evaluations"
  * every network of those generations (G x pop_size); "to_solver" the networks evaluated up to and
- * including the first solver (index order), Stanley's count (NEAT C++: pop_size * (gen - 1) +
- * the winner's number), which S&M 2002's 4,755 is. Unsolved: both are the evaluations used. */
+ * including the first solver (index order), as near as we can come to the count behind S&M 2002's
+ * 4,755 (NEAT C++: pop_size * (gen - 1) + the winner's genome id, its index among its species'
+ * children: between (G - 1) x pop_size and to_solver). Unsolved: both are the evaluations used. */
 #include <neatbiped/io.h>
 #include <neatbiped/neat.h>
 #include <neatbiped/net.h>
