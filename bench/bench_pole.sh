@@ -16,13 +16,14 @@
 #   vs S&M2002-NEAT <ratio>x                published mean 4,755 evaluations (32 generations)
 #   bench xor_stanley_solved <pct> %        seeds solved within 300 generations
 # A ratio is the other side's mean evaluations over ours (above 1: ours needs fewer). Evaluations
-# the networks evaluated up to and including the first solver, on both sides (NEAT C++, behind
-# the published figures, counts pop_size * (gen - 1) + the winner's index among its species'
-# children: a little lower); the JSON lines on stderr also give
-# the whole generations' count ("generation_evals" / "evaluations" for xor). The peers are slow (pure Python, 100,000 steps for each solver), so they run fewer seeds
-# (defaults 10 / 20 / 10; set NB_PEER_DOUBLE, NB_PEER_SINGLE, NB_PEER_XOR) and at most 100 / 100 /
-# 300 generations; their unsolved seeds count with the evaluations they used. Medians, worst cases
-# and the per-seed lines go to stderr. About 3 minutes on 2 cores.
+# are the networks evaluated up to and including the first solver, on both sides (NEAT C++,
+# behind the published figures, counts pop_size * (gen - 1) + the winner's index among its
+# species' children: a little lower); the JSON lines on stderr also give the whole generations'
+# count ("generation_evals", or "evaluations" for xor). The peers are slow (pure Python, 100,000
+# steps for each solver), so they run fewer seeds (defaults 10 / 20 / 10; set NB_PEER_DOUBLE,
+# NB_PEER_SINGLE, NB_PEER_XOR) and at most 100 / 100 / 300 generations; their unsolved seeds count
+# with the evaluations they used. Medians, worst cases and the per-seed lines go to stderr. About
+# 4 minutes on 2 cores.
 set -euo pipefail
 B=${NB_BUILD:-build}
 PY=${NB_PY:-}
