@@ -273,7 +273,9 @@ START_TEST(test_gait_of_a_shuffler)
     ck_assert_int_eq(nb_gait_add(gait, nb_trial_biped(t), tg), NB_ERR_BUFFER);
     nb_gait_clear(gait);
     ck_assert_int_eq(nb_gait_samples(gait), 0);
-    ck_assert_int_eq(nb_gait_create(0, &gait, msg, sizeof msg) == NB_ERR_INVALID_ARG, 1);
+    nb_gait_destroy(gait);
+    ck_assert_int_eq(nb_gait_create(0, &gait, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_null(gait);
     nb_trial_destroy(t);
     nb_genome_destroy(g);
 }

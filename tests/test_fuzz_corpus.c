@@ -12,10 +12,10 @@
 #include <string.h>
 
 static const struct { const char *target, *shipped; } g_targets[] = {
-    {"genome", "data/champions/*.json"},
-    {"champion", "data/champions/*.json"},
+    {"genome", "data/champions/v6/*.json"},
+    {"champion", "data/champions/v6/*.json"},
     {"neat_config", "data/configs/*.json"},
-    {"trial_config", "data/configs/*.json data/champions/*.json"},
+    {"trial_config", "data/configs/*.json data/champions/v6/*.json"},
     {"checkpoint", ""},
     {"edges", ""},
     {"morph_name", ""},
