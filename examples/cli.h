@@ -1,8 +1,9 @@
 /* Shared by the example programs (not part of the library): strict parsing of command-line values,
  * and the morphology a champion file records. Every program reports bad usage the same way:
  *   PROG: OPTION expects a whole number in [LO, HI], not 'TEXT'        (exit status 2)
- * Set cli_prog to the program's name first. Also: reading a file once (cli_read: a pipe works), a
- * genome or champion file (cli_champion_load), duplicate JSON members, UTF-8 for JSON output. */
+ * Set cli_prog to the program's name first. Also: reading a file once (cli_read: a pipe works),
+ * duplicate JSON members, UTF-8 for JSON output. Champion and checkpoint files are the library's
+ * documents (nb_champion_load, nb_checkpoint_load: include/neatbiped/document.h). */
 #ifndef NB_EXAMPLES_CLI_H
 #define NB_EXAMPLES_CLI_H
 
@@ -179,80 +180,6 @@ static inline int cli_duplicate_member(const cJSON *o, const char *where, char *
         if ((r = cli_duplicate_member(x, w, msg, size)) != 0) return r;
     }
     return 0;
-}
-
-/* A genome or champion file as the programs read it: the genome, and what a champion written by
- * evolve records beside it (its "provenance.morph", or a top-level "morph"; its "trial" settings). */
-typedef struct cli_champion {
-    nb_genome *genome;        /* owned: cli_champion_free */
-    int has_provenance;       /* a champion file (it has "provenance") */
-    char morph[64];           /* the morphology it records, "" if none */
-    int has_trial;            /* it records trial settings (read into trial when asked for) */
-    nb_trial_config trial;
-} cli_champion;
-
-static inline void cli_champion_free(cli_champion *c)
-{
-    nb_genome_destroy(c->genome);
-    c->genome = NULL;
-}
-
-/* Parses the text of a genome or champion file (path names it in messages). want_trial: also read
- * the recorded trial settings (nb_trial_config_from_recorded_json). On error c holds nothing. */
-static inline nb_status cli_champion_parse(const char *path, const char *text, int want_trial, cli_champion *c, char *msg,
-                                           size_t size)
-{
-    cJSON *doc;
-    const cJSON *prov, *m;
-    nb_status s;
-    memset(c, 0, sizeof *c);
-    nb_trial_config_default(&c->trial);
-    /* the genome first: it also checks that the whole text is JSON without duplicate members */
-    if ((s = nb_genome_from_json(text, &c->genome, msg, size)) != NB_OK) {
-        cli_name_source(msg, size, "genome JSON", path);
-        return s;
-    }
-    if (!(doc = cJSON_Parse(text))) {
-        cli_msg(msg, size, "%s: out of memory", path);
-        cli_champion_free(c);
-        return NB_ERR_NOMEM;
-    }
-    prov = cJSON_GetObjectItemCaseSensitive(doc, "provenance");
-    c->has_provenance = prov != NULL;
-    m = cJSON_IsObject(prov) ? cJSON_GetObjectItemCaseSensitive(prov, "morph") : NULL;
-    if (!m) m = cJSON_GetObjectItemCaseSensitive(doc, "morph");
-    s = NB_OK;
-    if (prov && !cJSON_IsObject(prov)) {
-        cli_msg(msg, size, "%s: \"provenance\" must be an object", path);
-        s = NB_ERR_SCHEMA;
-    } else if (m && (!cJSON_IsString(m) || strlen(m->valuestring) >= sizeof c->morph)) {
-        cli_msg(msg, size, "%s: the recorded morphology (\"morph\") must be a morphology name (a string of at most %d "
-                 "characters)", path, (int)sizeof c->morph - 1);
-        s = NB_ERR_SCHEMA;
-    } else if (m)
-        strcpy(c->morph, m->valuestring);
-    c->has_trial = cJSON_GetObjectItemCaseSensitive(doc, "trial") != NULL;
-    cJSON_Delete(doc);
-    if (s == NB_OK && c->has_trial && want_trial &&
-        (s = nb_trial_config_from_recorded_json(text, &c->trial, msg, size)) != NB_OK) {
-        char inner[512];
-        cli_msg(inner, sizeof inner, "%s", msg);
-        cli_msg(msg, size, "%s: trial settings: %s", path, inner);
-    }
-    if (s != NB_OK) cli_champion_free(c);
-    return s;
-}
-
-/* cli_champion_parse of a file's text, read once (see cli_read). */
-static inline nb_status cli_champion_load(const char *path, int want_trial, cli_champion *c, char *msg, size_t size)
-{
-    char *text = NULL;
-    nb_status s;
-    memset(c, 0, sizeof *c);
-    if ((s = cli_read(path, &text, msg, size)) != NB_OK) return s;
-    s = cli_champion_parse(path, text, want_trial, c, msg, size);
-    nb_free(text);
-    return s;
 }
 
 /* The data folder (configs/, champions/, ...) as a prefix for paths: $NB_DATA if set; else "data"

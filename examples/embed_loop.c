@@ -92,9 +92,9 @@ int main(int argc, char **argv)
 {
     const char *path = NULL;
     char pathbuf[4500], morph_name[64] = "", msg[512] = "";
-    cli_champion champ;
+    nb_champion *champ = NULL;
     double seconds = 10.0, waist0, start_x, start_com, next_report = 1.0, distance = 0.0;
-    nb_genome *genome = NULL;
+    const nb_genome *genome = NULL;
     nb_controller *ctrl = NULL;
     nb_controller_scales scales;
     nb_morph morph;
@@ -129,14 +129,15 @@ int main(int argc, char **argv)
         return 1;
     }
     /* Loading: the only part that parses or allocates. The file is read once (a pipe works). */
-    if ((s = cli_champion_load(path, 1, &champ, msg, sizeof msg)) != NB_OK) {
+    if ((s = nb_champion_load(path, &champ, msg, sizeof msg)) != NB_OK) {
         fprintf(stderr, "embed_loop: %s\n", msg);   /* the message names the file */
         goto out;
     }
-    genome = champ.genome;
-    if (!morph_name[0]) snprintf(morph_name, sizeof morph_name, "%s", champ.morph[0] ? champ.morph : "female-p50");
+    genome = nb_champion_genome(champ);
+    if (!morph_name[0])
+        snprintf(morph_name, sizeof morph_name, "%s", nb_champion_morph(champ) ? nb_champion_morph(champ) : "female-p50");
     /* the physics, control period and output filter the champion was evolved with (else the defaults) */
-    if (champ.has_trial) tcfg = champ.trial;
+    if (nb_champion_trial(champ)) tcfg = *nb_champion_trial(champ);
     else nb_trial_config_default(&tcfg);
     if ((s = nb_controller_create(genome, &ctrl, msg, sizeof msg)) != NB_OK ||
         (s = nb_morph_from_name(morph_name, &morph, msg, sizeof msg)) != NB_OK ||
@@ -204,6 +205,6 @@ int main(int argc, char **argv)
 out:
     nb_biped_destroy(robot);
     nb_controller_destroy(ctrl);
-    nb_genome_destroy(genome);
+    nb_champion_destroy(champ);
     return rc;
 }

@@ -12,7 +12,6 @@
 #include "neatbiped/neatbiped.h"
 #include "cli.h"
 
-#include <cJSON.h>
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
@@ -163,267 +162,88 @@ typedef struct {
     long evaluations;
     int champ_gen;            /* -1: no champion yet; the champion's genome lives in champion.json */
     double champ_distance, champ_duration, champ_fitness_harness;
-    char champ_term[16];
+    nb_termination champ_term;
     const nb_trial_config *tcfg;  /* the trials' settings, recorded in champion files and checkpoints */
     int gens, ckpt_every;     /* the run's target and checkpoint period (a resume keeps them) */
 } run_state;
 
-static nb_status fail_msg(char *msg, size_t msg_size, nb_status s, const char *what, const char *path)
-{
-    if (msg && msg_size) snprintf(msg, msg_size, "%s: %s", path, what);
-    return s;
-}
-
-/* cJSON prints doubles with 15 significant digits where it judges them close enough, so a genome,
- * a population or the trial settings (dt = 0.07/17 must read back to the same bits) must not pass
- * through cJSON's printer: the library's own JSON, which round-trips every double exactly, is
- * spliced in verbatim as the last members of the document. */
-static char *splice(cJSON *head, int formatted, int n, const char *const *keys, const char *const *raws)
-{
-    char *h = formatted ? cJSON_Print(head) : cJSON_PrintUnformatted(head), *out;
-    size_t hn, len;
-    int k, empty;
-    if (!h) return NULL;
-    hn = strlen(h);
-    while (hn > 0 && h[hn - 1] != '}') hn--;      /* drop the closing brace */
-    if (hn == 0) { cJSON_free(h); return NULL; }
-    hn--;
-    while (hn > 0 && (h[hn - 1] == '\n' || h[hn - 1] == '\t' || h[hn - 1] == ' ')) hn--;
-    empty = hn > 0 && h[hn - 1] == '{';
-    len = hn + 8;
-    for (k = 0; k < n; k++) len += strlen(keys[k]) + strlen(raws[k]) + 8;
-    out = malloc(len);
-    if (out) {
-        size_t off = (size_t)sprintf(out, "%.*s", (int)hn, h);
-        for (k = 0; k < n; k++)
-            off += (size_t)sprintf(out + off, "%s\n\"%s\": %s", (empty && k == 0) ? "" : ",", keys[k], raws[k]);
-        sprintf(out + off, "}\n");
-    }
-    cJSON_free(h);
-    return out;
-}
-
-/* Writes doc (consumed) atomically to path, with the trial settings and one more member (raw JSON
- * of the library's own) spliced in verbatim as its last two members. */
-static nb_status write_doc(const char *path, cJSON *doc, int formatted, const nb_trial_config *tc, const char *key,
-                           const char *raw, char *msg, size_t msg_size)
-{
-    const char *keys[2], *raws[2];
-    char *tj = NULL, *text;
-    nb_status s = nb_trial_config_to_json(tc, &tj, msg, msg_size);
-    if (s != NB_OK) { cJSON_Delete(doc); return s; }
-    keys[0] = "trial";   /* a replay or a resume repeats exactly these trials */
-    raws[0] = tj;
-    keys[1] = key;
-    raws[1] = raw;
-    text = splice(doc, formatted, 2, keys, raws);
-    cJSON_Delete(doc);
-    nb_free(tj);
-    if (!text) return fail_msg(msg, msg_size, NB_ERR_NOMEM, "out of memory", path);
-    s = nb_file_write_atomic(path, text, strlen(text), msg, msg_size);
-    free(text);
-    return s;
-}
-
-/* Champion file: the genome with what produced it. */
+/* Champion file (the library's champion document): the genome with what produced it. */
 static nb_status write_champion(const char *path, const nb_genome *g, const run_state *rs, int gen, double wall,
                                 const nb_trial_result *r, double fit_h, char *msg, size_t msg_size)
 {
-    char *gj = NULL;
-    cJSON *doc, *prov, *res;
-    char seed[32];
-    nb_status s = nb_genome_to_json(g, &gj, msg, msg_size);
-    if (s != NB_OK) return s;
-    doc = cJSON_CreateObject();
-    cJSON_AddStringToObject(doc, "schema", "neatbiped.champion");
-    cJSON_AddNumberToObject(doc, "version", 1);
-    prov = cJSON_AddObjectToObject(doc, "provenance");
-    cJSON_AddStringToObject(prov, "command", rs->command);
-    snprintf(seed, sizeof seed, "%llu", (unsigned long long)rs->seed);
-    cJSON_AddStringToObject(prov, "seed", seed);
-    cJSON_AddNumberToObject(prov, "generation", gen);
-    cJSON_AddNumberToObject(prov, "wall_time_s", floor(wall * 10 + 0.5) / 10);
-    cJSON_AddNumberToObject(prov, "evaluations", (double)rs->evaluations);
-    cJSON_AddStringToObject(prov, "morph", rs->morph);
-    cJSON_AddStringToObject(prov, "library", nb_version());
-    cJSON_AddStringToObject(prov, "build", nb_build_id());
-    res = cJSON_AddObjectToObject(doc, "result");
-    cJSON_AddNumberToObject(res, "distance_m", r->distance_m);
-    cJSON_AddNumberToObject(res, "duration_s", r->duration_s);
-    cJSON_AddStringToObject(res, "termination", nb_termination_str(r->termination));
-    cJSON_AddNumberToObject(res, "harness", 0);
-    cJSON_AddNumberToObject(res, "fitness_in_generation", fit_h);
-    s = write_doc(path, doc, 1, rs->tcfg, "genome", gj, msg, msg_size);
-    nb_free(gj);
-    return s;
-}
-
-/* The checkpoint: evolve's own state, the trial settings and the population, in ONE file written
- * atomically, so a crash can never leave the two halves out of step. */
-static nb_status save_checkpoint(const char *path, const nb_pop *pop, const run_state *rs, char *msg, size_t msg_size)
-{
-    cJSON *doc = cJSON_CreateObject(), *ev;
-    char seed[32], *pj = NULL;
+    nb_champion *c = NULL;
+    nb_provenance prov;
+    nb_champion_result res;
     nb_status s;
-    cJSON_AddStringToObject(doc, "schema", "neatbiped.evolve_checkpoint");
-    cJSON_AddNumberToObject(doc, "version", 1);
-    ev = cJSON_AddObjectToObject(doc, "evolve");
-    cJSON_AddStringToObject(ev, "command", rs->command);
-    cJSON_AddStringToObject(ev, "morph", rs->morph);
-    snprintf(seed, sizeof seed, "%llu", (unsigned long long)rs->seed);
-    cJSON_AddStringToObject(ev, "seed", seed);
-    cJSON_AddNumberToObject(ev, "wall_time_s", rs->wall_s);
-    cJSON_AddNumberToObject(ev, "evaluations", (double)rs->evaluations);
-    cJSON_AddNumberToObject(ev, "champion_generation", rs->champ_gen);
-    cJSON_AddNumberToObject(ev, "champion_distance_m", rs->champ_distance);
-    cJSON_AddNumberToObject(ev, "champion_duration_s", rs->champ_duration);
-    cJSON_AddNumberToObject(ev, "champion_fitness_in_generation", rs->champ_fitness_harness);
-    cJSON_AddStringToObject(ev, "champion_termination", rs->champ_term);
-    cJSON_AddNumberToObject(ev, "gens", rs->gens);
-    cJSON_AddNumberToObject(ev, "checkpoint_every", rs->ckpt_every);
-    if ((s = nb_pop_to_json(pop, &pj, msg, msg_size)) != NB_OK) { cJSON_Delete(doc); return s; }
-    s = write_doc(path, doc, 0, rs->tcfg, "population", pj, msg, msg_size);
-    nb_free(pj);
+    memset(&prov, 0, sizeof prov);
+    prov.command = rs->command;
+    prov.seed = rs->seed;
+    prov.generation = gen;
+    prov.wall_time_s = floor(wall * 10 + 0.5) / 10;
+    prov.evaluations = rs->evaluations;
+    prov.library = nb_version();
+    prov.build = nb_build_id();
+    res.distance_m = r->distance_m;
+    res.duration_s = r->duration_s;
+    res.termination = r->termination;
+    res.harness = 0;
+    res.fitness_in_generation = fit_h;
+    if ((s = nb_champion_create(g, &c, msg, msg_size)) == NB_OK &&
+        (s = nb_champion_set_morph(c, rs->morph, msg, msg_size)) == NB_OK &&
+        (s = nb_champion_set_trial(c, rs->tcfg, msg, msg_size)) == NB_OK &&   /* a replay repeats exactly these trials */
+        (s = nb_champion_set_provenance(c, &prov, msg, msg_size)) == NB_OK &&
+        (s = nb_champion_set_result(c, &res, msg, msg_size)) == NB_OK)
+        s = nb_champion_save(c, path, msg, msg_size);
+    nb_champion_destroy(c);
     return s;
 }
 
-/* evolve's own fields of a checkpoint: each one is checked before it is used, and a field out of
- * range is an error naming it (a cast of 1e308 to long is undefined behaviour, and a resumed run
- * would record nonsense). A field absent from older checkpoints keeps the caller's default. */
-static int ev_number(const cJSON *ev, const char *key, double lo, double hi, int whole, double *v, const char *path, char *msg,
-                     size_t msg_size)
+/* The checkpoint (the library's run checkpoint): evolve's own state, the trial settings and the
+ * population, in ONE file written atomically, so a crash can never leave the two halves out of step. */
+static nb_status save_checkpoint(const char *path, nb_checkpoint *ck, const run_state *rs, char *msg, size_t msg_size)
 {
-    const cJSON *it = cJSON_GetObjectItemCaseSensitive(ev, key);
-    if (!it) return 0;
-    if (!cJSON_IsNumber(it) || !isfinite(it->valuedouble) || !(it->valuedouble >= lo && it->valuedouble <= hi) ||
-        (whole && it->valuedouble != floor(it->valuedouble))) {
-        if (cJSON_IsNumber(it))
-            cli_msg(msg, msg_size, "%s: \"evolve\": field \"%s\" = %.17g must be a %s in [%.17g, %.17g]", path, key,
-                    it->valuedouble, whole ? "whole number" : "number", lo, hi);
-        else
-            cli_msg(msg, msg_size, "%s: \"evolve\": field \"%s\" must be a number in [%.17g, %.17g]", path, key, lo, hi);
-        return -1;
-    }
-    *v = it->valuedouble;
-    return 1;
+    nb_run_state st;
+    nb_status s;
+    nb_run_state_default(&st);
+    st.seed = rs->seed;
+    st.wall_time_s = rs->wall_s;
+    st.evaluations = rs->evaluations;
+    st.gens = rs->gens;
+    st.checkpoint_every = rs->ckpt_every;
+    st.champion_generation = rs->champ_gen;
+    st.champion_distance_m = rs->champ_distance;
+    st.champion_duration_s = rs->champ_duration;
+    st.champion_fitness_in_generation = rs->champ_fitness_harness;
+    st.champion_termination = rs->champ_term;
+    if ((s = nb_checkpoint_set_command(ck, rs->command, msg, msg_size)) != NB_OK ||
+        (s = nb_checkpoint_set_run_state(ck, &st, msg, msg_size)) != NB_OK)
+        return s;
+    return nb_checkpoint_save(ck, path, msg, msg_size);
 }
 
-/* A checkpoint's text (path names it in messages; the text is cut at the population's end): the
- * population, evolve's state and the trial settings it ran with. tests/fuzz/fuzz_checkpoint.c
- * feeds it. */
-static nb_status checkpoint_from_text(const char *path, char *text, nb_pop **pop, run_state *rs, nb_trial_config *tc,
-                                      char *msg, size_t msg_size)
-{
-    static const char key[] = "\n\"population\": ";
-    char *pj, *end;
-    cJSON *doc;
-    const cJSON *ev, *it, *sch, *ver, *seed;
-    double v;
-    nb_status s = NB_OK;
-    *pop = NULL;
-    doc = cJSON_ParseWithOpts(text, NULL, 1);
-    sch = doc ? cJSON_GetObjectItemCaseSensitive(doc, "schema") : NULL;
-    ver = doc ? cJSON_GetObjectItemCaseSensitive(doc, "version") : NULL;
-    ev = doc ? cJSON_GetObjectItemCaseSensitive(doc, "evolve") : NULL;
-    seed = cJSON_IsObject(ev) ? cJSON_GetObjectItemCaseSensitive(ev, "seed") : NULL;
-    pj = strstr(text, key);
-    end = strrchr(text, '}');
-    if (!doc || !cJSON_IsString(sch) || strcmp(sch->valuestring, "neatbiped.evolve_checkpoint") != 0) {
-        s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "not an evolve checkpoint (malformed JSON, or no schema "
-                     "\"neatbiped.evolve_checkpoint\")", path);
-    } else if (!cJSON_IsNumber(ver) || ver->valuedouble != 1.0) {
-        s = fail_msg(msg, msg_size, NB_ERR_VERSION, "checkpoint version is not 1", path);
-    } else if (!cJSON_IsObject(ev) || !cJSON_IsString(seed) ||
-               !cJSON_IsString(cJSON_GetObjectItemCaseSensitive(ev, "morph"))) {
-        s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "\"evolve\" must give at least \"seed\" and \"morph\" (strings)", path);
-    } else if (!cJSON_IsObject(cJSON_GetObjectItemCaseSensitive(doc, "population")) || !pj || !end ||
-               end < pj + sizeof key - 1) {
-        s = fail_msg(msg, msg_size, NB_ERR_SCHEMA, "\"population\" must be the last member, as evolve writes it", path);
-    }
-    if (s == NB_OK) {   /* the population's text is checked by nb_pop_from_json; the rest here */
-        cJSON *pop_item = cJSON_DetachItemFromObjectCaseSensitive(doc, "population");
-        int dup = cli_duplicate_member(doc, "", msg, msg_size);
-        cJSON_Delete(pop_item);
-        if (dup) {
-            char inner[400];
-            cli_msg(inner, sizeof inner, "%s", msg);
-            s = fail_msg(msg, msg_size, dup < 0 ? NB_ERR_NOMEM : NB_ERR_PARSE, inner, path);
-        }
-    }
-    if (s == NB_OK) {   /* the seed: a 64-bit decimal, digits only (strtoull took "abc" as 0 and wrapped "-1") */
-        const char *q = seed->valuestring;
-        uint64_t x = 0;
-        for (; *q >= '0' && *q <= '9' && x <= (UINT64_MAX - (uint64_t)(*q - '0')) / 10; q++) x = x * 10 + (uint64_t)(*q - '0');
-        if (*q || !seed->valuestring[0]) {
-            cli_msg(msg, msg_size, "%s: \"evolve\": field \"seed\" = \"%.40s\" must be a whole number in [0, %llu] written in "
-                    "decimal digits", path, seed->valuestring, (unsigned long long)UINT64_MAX);
-            s = NB_ERR_SCHEMA;
-        } else
-            rs->seed = x;
-    }
-    if (s == NB_OK) {
-        /* evaluations: exact in a double up to 2^53; generations and periods: as on the command line */
-        int r;
-        rs->gens = 500;       /* absent from the first checkpoints: 500 and 1 */
-        rs->ckpt_every = 1;
-        if ((r = ev_number(ev, "wall_time_s", 0, 1e15, 0, &v, path, msg, msg_size)) > 0) rs->wall_s = v;
-        if (r >= 0 && (r = ev_number(ev, "evaluations", 0, 9007199254740992.0, 1, &v, path, msg, msg_size)) > 0)
-            rs->evaluations = (long)v;
-        if (r >= 0 && (r = ev_number(ev, "champion_generation", -1, 2000000000, 1, &v, path, msg, msg_size)) > 0)
-            rs->champ_gen = (int)v;
-        if (r >= 0) r = ev_number(ev, "champion_distance_m", -1e300, 1e300, 0, &rs->champ_distance, path, msg, msg_size);
-        if (r >= 0) r = ev_number(ev, "champion_duration_s", 0, 1e300, 0, &rs->champ_duration, path, msg, msg_size);
-        if (r >= 0)
-            r = ev_number(ev, "champion_fitness_in_generation", -1e300, 1e300, 0, &rs->champ_fitness_harness, path, msg, msg_size);
-        if (r >= 0 && (r = ev_number(ev, "gens", 1, 100000000, 1, &v, path, msg, msg_size)) > 0) rs->gens = (int)v;
-        if (r >= 0 && (r = ev_number(ev, "checkpoint_every", 1, 1000000, 1, &v, path, msg, msg_size)) > 0)
-            rs->ckpt_every = (int)v;
-        if (r < 0) s = NB_ERR_SCHEMA;
-    }
-    if (s == NB_OK && (s = nb_trial_config_from_recorded_json(text, tc, msg, msg_size)) != NB_OK) {
-        char inner[400];
-        cli_msg(inner, sizeof inner, "%s", msg);
-        fail_msg(msg, msg_size, s, inner, path);
-    }
-    if (s == NB_OK) {
-        pj += sizeof key - 1;
-        *end = 0;   /* the document's closing brace: what is left is the population's own JSON */
-        s = nb_pop_from_json(pj, pop, msg, msg_size);
-        if (s != NB_OK) {
-            char inner[400];
-            cli_msg(inner, sizeof inner, "%s", msg);
-            fail_msg(msg, msg_size, s, inner, path);
-        }
-    }
-    if (s == NB_OK && rs->champ_gen >= nb_pop_generation(*pop)) {
-        cli_msg(msg, msg_size, "%s: \"evolve\": field \"champion_generation\" = %d must be below the population's "
-                "generation %d", path, rs->champ_gen, nb_pop_generation(*pop));
-        nb_pop_destroy(*pop);
-        *pop = NULL;
-        s = NB_ERR_SCHEMA;
-    }
-    if (s == NB_OK) {
-        snprintf(rs->morph, sizeof rs->morph, "%s", cJSON_GetObjectItemCaseSensitive(ev, "morph")->valuestring);
-        if ((it = cJSON_GetObjectItemCaseSensitive(ev, "command")) && cJSON_IsString(it))
-            snprintf(rs->command, sizeof rs->command, "%s", it->valuestring);
-        if ((it = cJSON_GetObjectItemCaseSensitive(ev, "champion_termination")) && cJSON_IsString(it))
-            snprintf(rs->champ_term, sizeof rs->champ_term, "%s", it->valuestring);
-    }
-    cJSON_Delete(doc);
-    return s;
-}
-
-/* Loads a checkpoint file, read once. */
-static nb_status load_checkpoint(const char *path, nb_pop **pop, run_state *rs, nb_trial_config *tc, char *msg,
+/* Loads a checkpoint file (read once; every field checked by the library, errors naming the file
+ * and the field): the population (owned by *ck), evolve's state into rs and the trial settings. */
+static nb_status load_checkpoint(const char *path, nb_checkpoint **ck, run_state *rs, nb_trial_config *tc, char *msg,
                                  size_t msg_size)
 {
-    char *text = NULL;
-    nb_status s = cli_read(path, &text, msg, msg_size);
-    *pop = NULL;
+    const nb_run_state *st;
+    nb_status s = nb_checkpoint_load(path, ck, msg, msg_size);
     if (s != NB_OK) return s;
-    s = checkpoint_from_text(path, text, pop, rs, tc, msg, msg_size);
-    nb_free(text);
-    return s;
+    st = nb_checkpoint_run_state(*ck);
+    *tc = *nb_checkpoint_trial(*ck);
+    snprintf(rs->command, sizeof rs->command, "%s", nb_checkpoint_command(*ck));
+    snprintf(rs->morph, sizeof rs->morph, "%s", nb_checkpoint_morph(*ck));
+    rs->seed = st->seed;
+    rs->wall_s = st->wall_time_s;
+    rs->evaluations = (long)st->evaluations;
+    rs->champ_gen = st->champion_generation;
+    rs->champ_distance = st->champion_distance_m;
+    rs->champ_duration = st->champion_duration_s;
+    rs->champ_fitness_harness = st->champion_fitness_in_generation;
+    rs->champ_term = st->champion_termination;
+    rs->gens = st->gens;
+    rs->ckpt_every = st->checkpoint_every;
+    return NB_OK;
 }
 
 /* stats.csv is rewritten atomically each generation from the rows kept in memory, so a resume
@@ -501,7 +321,8 @@ int main(int argc, char **argv)
     nb_neat_config ncfg;
     nb_trial_config tcfg;
     nb_morph morph;
-    nb_pop *pop = NULL;
+    nb_pop *pop = NULL;          /* the population, owned by ck once ck exists */
+    nb_checkpoint *ck = NULL;
     nb_trial_result *res = NULL;
     run_state rs;
     csv_rows csv = {0};
@@ -630,7 +451,7 @@ int main(int argc, char **argv)
     remove_stale_tmp(out);
 
     if (resume) {
-        if (load_checkpoint(ckpt_path, &pop, &rs, &tcfg, msg, sizeof msg) != NB_OK) {
+        if (load_checkpoint(ckpt_path, &ck, &rs, &tcfg, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: resume: %s\n", msg);
             { rc = 1; goto out; }
         }
@@ -639,6 +460,7 @@ int main(int argc, char **argv)
                     (unsigned long long)rs.seed);
             { rc = 2; goto out; }
         }
+        pop = nb_checkpoint_pop(ck);
         morph_name = rs.morph;
         seed = rs.seed;
         if (!set_gens) gens = rs.gens;
@@ -658,7 +480,11 @@ int main(int argc, char **argv)
         if (overwrite) { remove(csv_path); remove(champ_path); remove(bestgen_path); }
         snprintf(rs.morph, sizeof rs.morph, "%s", morph_name);
         rs.seed = seed;
-        if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 1; goto out; } }
+        if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK ||
+            nb_checkpoint_create(pop, &tcfg, morph_name, &ck, msg, sizeof msg) != NB_OK) {
+            fprintf(stderr, "evolve: %s\n", msg);
+            { rc = 1; goto out; }
+        }
     }
     rs.gens = gens;
     rs.ckpt_every = ckpt_every;
@@ -715,7 +541,7 @@ int main(int argc, char **argv)
             rs.champ_distance = ua.distance_m;
             rs.champ_duration = ua.duration_s;
             rs.champ_fitness_harness = res[best].fitness;
-            snprintf(rs.champ_term, sizeof rs.champ_term, "%s", nb_termination_str(ua.termination));
+            rs.champ_term = ua.termination;
             if (write_champion(champ_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), &ua,
                                res[best].fitness, msg, sizeof msg) != NB_OK) {
                 fprintf(stderr, "evolve: %s: %s\n", champ_path, msg);
@@ -746,7 +572,7 @@ int main(int argc, char **argv)
         if ((nb_pop_generation(pop) % ckpt_every) == 0 || nb_pop_generation(pop) >= gens || g_stop) {
             rs.wall_s += now_s() - t_run0;
             t_run0 = now_s();
-            ckpt_failed = save_checkpoint(ckpt_path, pop, &rs, msg, sizeof msg) != NB_OK;
+            ckpt_failed = save_checkpoint(ckpt_path, ck, &rs, msg, sizeof msg) != NB_OK;
             if (ckpt_failed) fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", msg);
         }
     }
@@ -758,7 +584,8 @@ out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer
     for (i = 0; i < csv.n; i++) free(csv.rows[i]);
     free(csv.rows);
     free(res);
-    nb_pop_destroy(pop);
+    if (ck) nb_checkpoint_destroy(ck);   /* and its population */
+    else nb_pop_destroy(pop);
     free(ckpt_path); free(csv_path); free(champ_path); free(bestgen_path);
     nb_free(text);
     return rc;

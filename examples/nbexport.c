@@ -37,11 +37,12 @@ int main(int argc, char **argv)
     const char *genome = NULL, *out = NULL, *header = NULL, *morph_name = NULL;
     nb_export_options opt;
     nb_controller_scales scales;
-    nb_genome *g = NULL;
+    const nb_genome *g = NULL;
     nb_morph morph;
     char msg[512] = "", champ_morph[64];
     double filter_tau = -1;
-    cli_champion champ;
+    nb_champion *champ = NULL;
+    const nb_trial_config *rec;
     int i;
 
     nb_export_options_default(&opt);
@@ -64,29 +65,30 @@ int main(int argc, char **argv)
     if (!genome) { fprintf(stderr, "nbexport: no GENOME given\n"); return usage(stderr); }
     if (!out) { fprintf(stderr, "nbexport: -o FILE is missing: the C source to write\n"); return usage(stderr); }
     /* the file is read once (a pipe works): the genome and the morphology a champion records */
-    if (cli_champion_load(genome, 1, &champ, msg, sizeof msg) != NB_OK) {
+    if (nb_champion_load(genome, &champ, msg, sizeof msg) != NB_OK) {
         fprintf(stderr, "nbexport: %s\n", msg);
         return 1;
     }
-    g = champ.genome;
-    if (!morph_name && champ.morph[0]) {
-        snprintf(champ_morph, sizeof champ_morph, "%s", champ.morph);
+    g = nb_champion_genome(champ);
+    rec = nb_champion_trial(champ);
+    if (!morph_name && nb_champion_morph(champ)) {
+        snprintf(champ_morph, sizeof champ_morph, "%s", nb_champion_morph(champ));
         morph_name = champ_morph;
     }
-    opt.filter_tau_s = filter_tau >= 0 ? filter_tau : champ.has_trial ? champ.trial.output_tau_s : 0.0;
-    opt.period_s = champ.has_trial ? champ.trial.control_period_s : 0.07;
+    opt.filter_tau_s = filter_tau >= 0 ? filter_tau : rec ? rec->output_tau_s : 0.0;
+    opt.period_s = rec ? rec->control_period_s : 0.07;
     if (morph_name) {
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK ||
             nb_controller_scales_for(&morph, &scales, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "nbexport: %s\n", msg);
-            nb_genome_destroy(g);
+            nb_champion_destroy(champ);
             return 2;
         }
         opt.scales = &scales;
     }
     if (nb_controller_export_c(g, out, header, &opt, msg, sizeof msg) != NB_OK) {
         fprintf(stderr, "nbexport: %s: %s\n", genome, msg);
-        nb_genome_destroy(g);
+        nb_champion_destroy(champ);
         return 1;
     }
     {
@@ -96,6 +98,6 @@ int main(int argc, char **argv)
                nb_genome_num_conns(g), opt.precision == NB_EXPORT_FLOAT ? "float32" : "double",
                morph_name ? "default scales of " : "no default scales", morph_name ? morph_name : "", filt);
     }
-    nb_genome_destroy(g);
+    nb_champion_destroy(champ);
     return 0;
 }

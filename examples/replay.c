@@ -88,8 +88,8 @@ int main(int argc, char **argv)
     double harness = 0.0, seconds = 0.0;
     int json = 0, i, done = 0;
     char msg[512] = "", *text = NULL, champ_morph[64], utf8_path[3 * 4096 + 4];
-    cli_champion champ;
-    nb_genome *g = NULL;
+    nb_champion *champ = NULL;
+    const nb_genome *g = NULL;
     nb_morph morph;
     nb_trial_config tcfg;
     nb_trial *t = NULL;
@@ -119,17 +119,17 @@ int main(int argc, char **argv)
     }
     if (!path) { usage(stderr); return 2; }
     /* the file is read once (a pipe works): the genome, and a champion's own morphology and trial settings */
-    if ((s = cli_champion_load(path, !config, &champ, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); return 1; }
-    g = champ.genome;
-    champ.genome = NULL;
-    tcfg = champ.trial;
-    if (!morph_name && champ.morph[0]) {
-        snprintf(champ_morph, sizeof champ_morph, "%s", champ.morph);
+    if ((s = nb_champion_load(path, &champ, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); return 1; }
+    g = nb_champion_genome(champ);
+    if (nb_champion_trial(champ)) tcfg = *nb_champion_trial(champ);
+    else nb_trial_config_default(&tcfg);
+    if (!morph_name && nb_champion_morph(champ)) {
+        snprintf(champ_morph, sizeof champ_morph, "%s", nb_champion_morph(champ));
         morph_name = champ_morph;
     }
-    if (!config && !champ.has_trial && champ.has_provenance)
+    if (!config && !nb_champion_trial(champ) && nb_champion_provenance(champ))
         fprintf(stderr, "replay: note: %s records no trial settings; using the defaults\n", path);
-    if (!morph_name && champ.has_provenance)
+    if (!morph_name && nb_champion_provenance(champ))
         fprintf(stderr, "replay: note: %s records no morphology; using female-p50\n", path);
     if (!morph_name) morph_name = "female-p50";
     if ((s = nb_morph_from_name(morph_name, &morph, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); { rc = 2; goto out; } }
@@ -230,6 +230,6 @@ out:   /* every exit once the genome is loaded: nothing left allocated */
     nb_gait_destroy(gait);
     nb_trial_destroy(t);
     nb_replay_destroy(rec);
-    nb_genome_destroy(g);
+    nb_champion_destroy(champ);
     return rc;
 }

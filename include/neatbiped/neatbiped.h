@@ -9,6 +9,7 @@
 #include "neatbiped/biped.h"
 #include "neatbiped/controller.h"
 #include "neatbiped/trial.h"
+#include "neatbiped/document.h"
 #include "neatbiped/gait.h"
 #include "neatbiped/motif.h"
 #include "neatbiped/export.h"

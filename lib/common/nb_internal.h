@@ -32,6 +32,33 @@ NB_HIDDEN void nb_c_numeric_leave(nb_c_numeric *s);
 struct cJSON;
 NB_HIDDEN char *nb__json_print(const struct cJSON *item);
 
+/* The shared JSON toolkit of lib/io/json.c, for the other document readers and writers of lib/io
+ * (document.c). src names the text in messages (a file name, "champion JSON"); where the place in
+ * it ("" for the document, "provenance", "evolve"); every message reads "src: where: ...". */
+struct nb_genome;
+struct nb_pop;
+/* Parses text as one JSON value (messages with line and column; duplicate members refused). */
+NB_HIDDEN nb_status nb__json_parse(const char *src, const char *text, struct cJSON **out, char *msg, size_t msg_size);
+/* A formatted error in that form. */
+NB_HIDDEN nb_status nb__json_fail(const char *src, const char *where, nb_status s, char *msg, size_t msg_size,
+                                  const char *fmt, ...) NB_PRINTF(6, 7);
+/* Member name of o as a finite number in [lo, hi] (a whole number if whole); a missing member is an
+ * error too (test for it first when it is optional). */
+NB_HIDDEN nb_status nb__json_get_number(const char *src, const struct cJSON *o, const char *where, const char *name,
+                                        double lo, double hi, int whole, double *out, char *msg, size_t msg_size);
+/* Member name of o as a string of decimal digits holding a 64-bit number. */
+NB_HIDDEN nb_status nb__json_get_u64(const char *src, const struct cJSON *o, const char *where, const char *name,
+                                     uint64_t *out, char *msg, size_t msg_size);
+/* A genome object (its header checked) and a population checkpoint object, as nb_genome_from_json
+ * and nb_pop_from_json read them. */
+NB_HIDDEN nb_status nb__genome_from_tree(const char *src, const struct cJSON *o, const char *where, struct nb_genome **out,
+                                         char *msg, size_t msg_size);
+NB_HIDDEN nb_status nb__pop_from_tree(const char *src, const struct cJSON *o, struct nb_pop **out, char *msg,
+                                      size_t msg_size);
+/* A double as a raw JSON number that reads back to the same bits (%.17g, '.' whatever the locale);
+ * NULL if v is not finite or out of memory. */
+NB_HIDDEN struct cJSON *nb__json_double(double v);
+
 /* Two members of one object with the same name, anywhere in o: JSON leaves their meaning open
  * (cJSON reads the first, Python's json the last), so every reader refuses such a document. Writes
  * the first such name found (depth first) to *name (pointing into o) and where it is ("provenance",

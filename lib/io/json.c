@@ -659,6 +659,70 @@ static nb_status check_header(const ctx *c, const cJSON *o, const char *schema, 
     return NB_OK;
 }
 
+/* ------------------------------------------------------------------ toolkit for lib/io */
+
+nb_status nb__json_parse(const char *src, const char *text, cJSON **out, char *msg, size_t msg_size)
+{
+    ctx c = make_ctx(src, msg, msg_size);
+    return parse(&c, text, out);
+}
+
+nb_status nb__json_fail(const char *src, const char *where, nb_status s, char *msg, size_t msg_size, const char *fmt, ...)
+{
+    char body[MSG_MAX];
+    va_list ap;
+    ctx c = make_ctx(src, msg, msg_size);
+    va_start(ap, fmt);
+    vsnprintf(body, sizeof body, fmt, ap);
+    va_end(ap);
+    return cfail(&c, s, where, "%s", body);
+}
+
+nb_status nb__json_get_number(const char *src, const cJSON *o, const char *where, const char *name, double lo, double hi,
+                              int whole, double *out, char *msg, size_t msg_size)
+{
+    ctx c = make_ctx(src, msg, msg_size);
+    double v = 0.0;
+    nb_status s;
+    if (whole)
+        return get_intr(&c, o, where, name, lo, hi, out);
+    if ((s = get_number(&c, o, where, name, &v)) != NB_OK)
+        return s;
+    if (v < lo || v > hi)
+        return cfail(&c, NB_ERR_SCHEMA, where, "field \"%s\" = %.17g out of range [%.17g, %.17g]", name, v, lo, hi);
+    *out = v;
+    return NB_OK;
+}
+
+nb_status nb__json_get_u64(const char *src, const cJSON *o, const char *where, const char *name, uint64_t *out,
+                           char *msg, size_t msg_size)
+{
+    ctx c = make_ctx(src, msg, msg_size);
+    return get_u64str(&c, o, where, name, 0, out);
+}
+
+cJSON *nb__json_double(double v)
+{
+    return isfinite(v) ? make_double(v) : NULL;
+}
+
+static nb_status genome_from_tree(const ctx *c, const cJSON *o, const char *where, nb_genome **out);
+static nb_status pop_from_tree(const ctx *c, const cJSON *o, nb_pop **out);
+
+nb_status nb__genome_from_tree(const char *src, const cJSON *o, const char *where, nb_genome **out, char *msg,
+                               size_t msg_size)
+{
+    ctx c = make_ctx(src, msg, msg_size);
+    return genome_from_tree(&c, o, where, out);
+}
+
+nb_status nb__pop_from_tree(const char *src, const cJSON *o, nb_pop **out, char *msg, size_t msg_size)
+{
+    ctx c = make_ctx(src, msg, msg_size);
+    *out = NULL;
+    return pop_from_tree(&c, o, out);
+}
+
 /* ------------------------------------------------------------------ genome */
 
 static const char *kind_name(int k)

@@ -1,11 +1,12 @@
 /* Fuzz target: checkpoints. The input is read both as a population checkpoint (nb_pop_from_json) and
- * as evolve's checkpoint file (its checkpoint_from_text: evolve's own fields, the trial settings and
- * the population); a population that loads must write back to text that reads back to the same
- * text, and must survive a generation (what evolve --resume does next). */
+ * as the run checkpoint evolve writes and resumes (nb_checkpoint_from_json: evolve's own fields, the
+ * trial settings and the population); a population that loads must write back to text that reads
+ * back to the same text, and must survive a generation (what evolve --resume does next); a run
+ * checkpoint that loads must write back to the same text. */
+#include <stdio.h>
 #include "fuzz.h"
-#define main evolve_main
-#include "../../examples/evolve.c"
-#undef main
+#include "neatbiped/neatbiped.h"
+#define MSG 512
 
 static void one_generation(nb_pop *p)
 {
@@ -29,23 +30,30 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char *text = nb_fuzz_text(data, size), msg[MSG];
     nb_pop *p = NULL;
-    run_state rs;
-    nb_trial_config tc;
+    nb_checkpoint *ck = NULL;
     if (!text) return 0;
     if (nb_pop_from_json(text, &p, msg, sizeof msg) == NB_OK) {
         one_generation(p);
         nb_pop_destroy(p);
         p = NULL;
     }
-    memset(&rs, 0, sizeof rs);
-    rs.champ_gen = -1;
-    nb_trial_config_default(&tc);
-    if (checkpoint_from_text("fuzz.json", text, &p, &rs, &tc, msg, sizeof msg) == NB_OK) {
-        NB_FUZZ_ASSERT(p != NULL && rs.gens >= 1 && rs.ckpt_every >= 1 && rs.evaluations >= 0);
-        one_generation(p);
-        nb_pop_destroy(p);
+    if (nb_checkpoint_from_json(text, &ck, msg, sizeof msg) == NB_OK) {
+        const nb_run_state *rs = nb_checkpoint_run_state(ck);
+        char *a = NULL, *b = NULL;
+        nb_checkpoint *ck2 = NULL;
+        NB_FUZZ_ASSERT(rs->gens >= 1 && rs->checkpoint_every >= 1 && rs->evaluations >= 0);
+        NB_FUZZ_ASSERT(nb_trial_config_validate(nb_checkpoint_trial(ck), msg, sizeof msg) == NB_OK);
+        NB_FUZZ_ASSERT(nb_checkpoint_to_json(ck, &a, msg, sizeof msg) == NB_OK);
+        NB_FUZZ_ASSERT(nb_checkpoint_from_json(a, &ck2, msg, sizeof msg) == NB_OK);
+        NB_FUZZ_ASSERT(nb_checkpoint_to_json(ck2, &b, msg, sizeof msg) == NB_OK);
+        NB_FUZZ_ASSERT(strcmp(a, b) == 0);
+        nb_free(a);
+        nb_free(b);
+        nb_checkpoint_destroy(ck2);
+        one_generation(nb_checkpoint_pop(ck));
+        nb_checkpoint_destroy(ck);
     } else
-        NB_FUZZ_ASSERT(p == NULL);
+        NB_FUZZ_ASSERT(ck == NULL);
     free(text);
     return 0;
 }
