@@ -50,10 +50,9 @@ for pop in 2 4; do   # small populations: an input may be 64 KiB (tests/fuzz/run
         --quiet --out "$tmp/run$pop"
     cp "$tmp/run$pop/checkpoint.json" "$out/checkpoint/evolve-pop$pop.json"
     python3 - "$tmp/run$pop/checkpoint.json" "$out/checkpoint/population-pop$pop.json" <<'PY'
-import sys
-text = open(sys.argv[1]).read()
-at = text.index('\n"population": ') + len('\n"population": ')
-open(sys.argv[2], "w").write(text[at:text.rindex("}")])
+import json, sys
+doc = json.load(open(sys.argv[1]))   # floats read and written by repr: the same doubles
+open(sys.argv[2], "w").write(json.dumps(doc["population"], separators=(",", ":")))
 PY
 done
 rm -rf "$tmp"
