@@ -195,6 +195,19 @@ NB_API double nb_biped_work(const nb_biped *b);
 /// Static name of a DoF ("hip_r_coronal") or segment ("thigh_l"); "?" if out of range.
 NB_API const char *nb_dof_name(nb_dof d);
 NB_API const char *nb_segment_name(nb_segment s);  ///< see nb_dof_name
+/// The DoF of a nb_dof_name name ("knee_r"); NB_ERR_NOT_FOUND (message listing the names) otherwise.
+NB_API nb_status nb_dof_from_name(const char *name, nb_dof *out, char *msg, size_t msg_size);
+/// The segment of a nb_segment_name name ("thigh_l"); NB_ERR_NOT_FOUND otherwise.
+NB_API nb_status nb_segment_from_name(const char *name, nb_segment *out, char *msg, size_t msg_size);
+/// "female", "male"; NULL for another value.
+NB_API const char *nb_sex_name(nb_sex s);
+/// The sex of a nb_sex_name name; NB_ERR_NOT_FOUND otherwise.
+NB_API nb_status nb_sex_from_name(const char *name, nb_sex *out, char *msg, size_t msg_size);
+/// Name of a controlled joint ("spine_transverse", "hip_r_coronal", "hip_r_sagittal", "knee_r",
+/// "hip_l_coronal", "hip_l_sagittal", "knee_l"); NULL for another value.
+NB_API const char *nb_ctrl_name(nb_ctrl c);
+/// The controlled joint of a nb_ctrl_name name; NB_ERR_NOT_FOUND otherwise.
+NB_API nb_status nb_ctrl_from_name(const char *name, nb_ctrl *out, char *msg, size_t msg_size);
 /// Hash of the full dynamic state (positions, orientations, velocities of every segment, bits).
 NB_API uint64_t nb_biped_state_hash(const nb_biped *b);
 

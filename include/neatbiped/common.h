@@ -41,6 +41,11 @@ typedef enum nb_status {
 
 /// Static, never-NULL English name of a status ("NB_ERR_PARSE: malformed input").
 NB_API const char *nb_status_str(nb_status s);
+/// Short static name of a status ("ok", "invalid_arg", "nomem", "io", "parse", "schema", "version",
+/// "not_found", "state", "unstable", "buffer", "internal"); NULL for another value.
+NB_API const char *nb_status_name(nb_status s);
+/// The status of a nb_status_name name; NB_ERR_NOT_FOUND (message listing the names) otherwise.
+NB_API nb_status nb_status_from_name(const char *name, nb_status *out, char *msg, size_t msg_size);
 
 /// Library version string, e.g. "0.1.0". Static storage.
 NB_API const char *nb_version(void);

@@ -40,6 +40,10 @@ typedef enum nb_export_precision {
     NB_EXPORT_DOUBLE = 0,  ///< double weights and activations: bit-identical to nb_controller_step
     NB_EXPORT_FLOAT = 1    ///< float32 weights, activations and expf (for FPUs without double)
 } nb_export_precision;
+/// "double", "float"; NULL for another value.
+NB_API const char *nb_export_precision_name(nb_export_precision p);
+/// The precision of a nb_export_precision_name name; NB_ERR_NOT_FOUND otherwise.
+NB_API nb_status nb_export_precision_from_name(const char *name, nb_export_precision *out, char *msg, size_t msg_size);
 
 /// Options of the exporter; nb_export_options_default fills in the defaults. Plain data.
 typedef struct nb_export_options {

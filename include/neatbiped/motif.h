@@ -138,6 +138,10 @@ typedef enum nb_motif_null {
     /// that would make a self-loop or a repeated edge is rejected.
     NB_MOTIF_NULL_DEGREE = 1
 } nb_motif_null;
+/// "mutual", "degree" (motifs --null); NULL for another value.
+NB_API const char *nb_motif_null_name(nb_motif_null m);
+/// The null model of a nb_motif_null_name name; NB_ERR_NOT_FOUND otherwise.
+NB_API nb_status nb_motif_null_from_name(const char *name, nb_motif_null *out, char *msg, size_t msg_size);
 
 /// Settings of a significance test. Plain data; nb_motif_config_default() fills it in.
 typedef struct nb_motif_config {

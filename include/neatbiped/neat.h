@@ -90,6 +90,10 @@ typedef struct nb_genome nb_genome;
 
 /// Kind of a neuron gene.
 typedef enum nb_node_kind { NB_NODE_BIAS = 0, NB_NODE_INPUT, NB_NODE_OUTPUT, NB_NODE_HIDDEN } nb_node_kind;
+/// "bias", "input", "output", "hidden" (the genome document's "kind"); NULL for another value.
+NB_API const char *nb_node_kind_name(nb_node_kind k);
+/// The kind of a nb_node_kind_name name; NB_ERR_NOT_FOUND otherwise.
+NB_API nb_status nb_node_kind_from_name(const char *name, nb_node_kind *out, char *msg, size_t msg_size);
 
 /// Read-only view of one neuron gene.
 typedef struct nb_node_info {

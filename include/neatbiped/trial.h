@@ -26,6 +26,10 @@ typedef enum nb_distance_of {
 } nb_distance_of;
 /// "hindmost_foot_and_com", "hindmost_foot" (NULL for other values).
 NB_API const char *nb_distance_of_str(nb_distance_of d);
+/// The same names as nb_distance_of_str (the convention's name for it); NULL for other values.
+NB_API const char *nb_distance_of_name(nb_distance_of d);
+/// The measure of a nb_distance_of_name name (JSON "distance_of"); NB_ERR_NOT_FOUND otherwise.
+NB_API nb_status nb_distance_of_from_name(const char *name, nb_distance_of *out, char *msg, size_t msg_size);
 
 /// Trial settings; nb_trial_config_default gives the documented defaults.
 typedef struct nb_trial_config {
@@ -85,6 +89,10 @@ typedef enum nb_termination {
 } nb_termination;
 /// "running", "time", "fell", "unstable", "touched"; "unknown" for another value.
 NB_API const char *nb_termination_str(nb_termination t);
+/// The same names as nb_termination_str, but NULL (not "unknown") for another value.
+NB_API const char *nb_termination_name(nb_termination t);
+/// The termination of a nb_termination_name name; NB_ERR_NOT_FOUND otherwise.
+NB_API nb_status nb_termination_from_name(const char *name, nb_termination *out, char *msg, size_t msg_size);
 
 /// How a trial went (nb_trial_result_get, nb_trial_run). Plain data.
 typedef struct nb_trial_result {

@@ -94,14 +94,11 @@ static nb_status check_morph(const char *src, const char *where, const char *m, 
     return NB_OK;
 }
 
-/* nb_termination by its nb_termination_str name; -1 if none. */
+/* nb_termination by its name (nb_termination_from_name); -1 if none. */
 static int termination_from_name(const char *name)
 {
-    int t;
-    for (t = NB_TERM_RUNNING; t <= NB_TERM_TOUCHED; t++)
-        if (!strcmp(name, nb_termination_str((nb_termination)t)))
-            return t;
-    return -1;
+    nb_termination t;
+    return name && nb_termination_from_name(name, &t, NULL, 0) == NB_OK ? (int)t : -1;
 }
 
 /* Trial settings recorded in text's "trial" member (nb_trial_config_from_recorded_json), checked. */
@@ -232,7 +229,7 @@ nb_status nb_champion_set_result(nb_champion *c, const nb_champion_result *r, ch
     if (!c)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_champion_set_result: champion is NULL");
     if (r && (!isfinite(r->distance_m) || !isfinite(r->duration_s) || !isfinite(r->harness) ||
-              !isfinite(r->fitness_in_generation) || termination_from_name(nb_termination_str(r->termination)) < 0))
+              !isfinite(r->fitness_in_generation) || !nb_termination_name(r->termination)))
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
                        "nb_champion_set_result: every number must be finite and termination a nb_termination");
     c->has_result = r != NULL;
@@ -498,7 +495,7 @@ static nb_status check_run_state(const char *src, const nb_run_state *rs, char *
         bad = "champion_duration_s", v = rs->champion_duration_s;
     else if (!(isfinite(rs->champion_fitness_in_generation) && fabs(rs->champion_fitness_in_generation) <= 1e300))
         bad = "champion_fitness_in_generation", v = rs->champion_fitness_in_generation;
-    else if (termination_from_name(nb_termination_str(rs->champion_termination)) < 0)
+    else if (!nb_termination_name(rs->champion_termination))
         bad = "champion_termination", v = (double)rs->champion_termination;
     if (bad)
         return nb__json_fail(src, "evolve", NB_ERR_INVALID_ARG, msg, msg_size, "field \"%s\" = %.17g out of range", bad, v);
