@@ -7,7 +7,6 @@
  * Prints: sim_rate, sim_seconds (simulated per run), walked (distance, m), ended (termination). */
 #include "neatbiped/neatbiped.h"
 
-#include <cJSON.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,13 +30,12 @@ int main(int argc, char **argv)
     const char *path = NULL, *physics = "recorded", *targets = NULL;
     double secs = 0, rates[64];
     int runs = 5, r, i;
-    char msg[512], *text = NULL;
-    nb_genome *g = NULL;
+    char msg[512];
+    nb_champion *champ = NULL;
+    const nb_genome *g = NULL;
     nb_morph m;
     nb_trial_config tc;
     nb_trial_result res;
-    cJSON *doc;
-    const cJSON *prov, *pm;
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--physics") && i + 1 < argc) physics = argv[++i];
         else if (!strcmp(argv[i], "--seconds") && i + 1 < argc) secs = atof(argv[++i]);
@@ -47,24 +45,20 @@ int main(int argc, char **argv)
         else { fprintf(stderr, "walk_bench: bad argument '%s'\n", argv[i]); return 2; }
     }
     if (!path || runs < 1 || runs > 64 || secs < 0) { fprintf(stderr, "usage: walk_bench CHAMPION [--physics recorded|v1|v2] [--seconds S] [--runs N]\n"); return 2; }
-    if (nb_genome_load(path, &g, msg, sizeof msg) != NB_OK || nb_file_read(path, &text, NULL, msg, sizeof msg) != NB_OK) {
+    if (nb_champion_load(path, &champ, msg, sizeof msg) != NB_OK) {
         fprintf(stderr, "walk_bench: %s\n", msg);
         return 1;
     }
-    nb_trial_config_default(&tc);
-    if (nb_trial_config_from_recorded_json(text, &tc, msg, sizeof msg) != NB_OK) {
-        fprintf(stderr, "walk_bench: %s: %s\n", path, msg);
+    g = nb_champion_genome(champ);
+    if (!nb_champion_trial(champ)) {
+        fprintf(stderr, "walk_bench: %s records no trial settings\n", path);
         return 1;
     }
-    doc = cJSON_Parse(text);
-    prov = doc ? cJSON_GetObjectItemCaseSensitive(doc, "provenance") : NULL;
-    pm = prov ? cJSON_GetObjectItemCaseSensitive(prov, "morph") : NULL;
-    if (!cJSON_IsString(pm) || nb_morph_from_name(pm->valuestring, &m, msg, sizeof msg) != NB_OK) {
+    tc = *nb_champion_trial(champ);
+    if (!nb_champion_morph(champ) || nb_morph_from_name(nb_champion_morph(champ), &m, msg, sizeof msg) != NB_OK) {
         fprintf(stderr, "walk_bench: %s records no usable morphology\n", path);
         return 1;
     }
-    cJSON_Delete(doc);
-    nb_free(text);
     if (!strcmp(physics, "v1") || !strcmp(physics, "v2")) {
         nb_biped_config keep = tc.biped;
         if (physics[1] == '1') nb_biped_config_default_v1(&tc.biped);
@@ -106,6 +100,6 @@ int main(int argc, char **argv)
            tc.biped.solver_iterations, runs);
     printf("sim_rate %.1f\nsim_seconds %.3f\nwalked %.3f\nended %s\n", rates[runs / 2], res.duration_s, res.distance_m,
            nb_termination_str(res.termination));
-    nb_genome_destroy(g);
+    nb_champion_destroy(champ);
     return 0;
 }
