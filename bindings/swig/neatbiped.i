@@ -328,6 +328,13 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 %rename(MotifStatC) nb_motif_stat;
 %rename(MotifResult) nb_motif_result;
 %rename(Replay) nb_replay;
+%rename(ChampionDocument) nb_champion;
+%rename(ChampionResult) nb_champion_result;
+/* the provenance's strings are borrowed from the champion: read through ChampionDocument's getters */
+%ignore nb_provenance;
+/* run checkpoints (nb_checkpoint) are wrapped when a binding needs them; evolve is the C program */
+%ignore nb_checkpoint;
+%ignore nb_run_state;
 /* A frame's arrays are read through the page or the C API; the bindings give counts and results. */
 %ignore nb_replay_frame;
 
@@ -342,6 +349,11 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 %immutable nb_trial_result::duration_s;
 %immutable nb_trial_result::termination;
 %immutable nb_trial_result::ticks;
+%immutable nb_champion_result::distance_m;
+%immutable nb_champion_result::duration_s;
+%immutable nb_champion_result::termination;
+%immutable nb_champion_result::harness;
+%immutable nb_champion_result::fitness_in_generation;
 %immutable nb_body_spec::total_mass;
 %immutable nb_body_spec::leg_length;
 %immutable nb_body_spec::hip_offset;
@@ -374,6 +386,7 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 %include "neatbiped/controller.h"
 %include "neatbiped/trial.h"
 %include "neatbiped/io.h"
+%include "neatbiped/document.h"
 %include "neatbiped/export.h"
 %include "neatbiped/motif.h"
 %include "neatbiped/viewer.h"
@@ -450,6 +463,7 @@ NBS_VALUE_COPY(nb_biped_config)
 NBS_VALUE_COPY(nb_trial_config)
 NBS_VALUE_COPY(nb_controller_scales)
 NBS_VALUE_COPY(nb_trial_result)
+NBS_VALUE_COPY(nb_champion_result)
 NBS_VALUE_COPY(nb_motif_class)
 NBS_VALUE_COPY(nb_motif_stat)
 
@@ -616,6 +630,91 @@ NBS_VALUE_COPY(nb_motif_stat)
 %extend nb_trial_result {
     /// "running", "time", "fell", "unstable" or "touched".
     const char *termination_name() { return nb_termination_str($self->termination); }
+}
+
+
+/* ------------------------------------------------------------------ ChampionDocument */
+/// A champion document (document.h): a genome with, each optional, its morphology's name, trial
+/// settings, provenance and result. Read-only through the bindings.
+%nodefaultctor nb_champion;
+struct nb_champion {};
+%extend nb_champion_result {
+    ~nb_champion_result() { free($self); }
+    /// "running", "time", "fell", "unstable" or "touched".
+    const char *termination_name() { return nb_termination_str($self->termination); }
+}
+%extend nb_champion {
+    %newobject x_load;
+    /// A champion (or plain genome) file; errors name the file, the field and the value.
+    static nb_champion *x_load(const char *path) {
+        nb_champion *c = NULL;
+        if (nbs_check(nb_champion_load(path, &c, NBS_MSG))) return NULL;
+        NBS_LIVE_INC();
+        return c;
+    }
+    %newobject x_from_json;
+    /// A champion from its JSON text.
+    static nb_champion *x_from_json(const char *json) {
+        nb_champion *c = NULL;
+        if (nbs_check(nb_champion_from_json(json, &c, NBS_MSG))) return NULL;
+        NBS_LIVE_INC();
+        return c;
+    }
+    ~nb_champion() { NBS_LIVE_DEC(); nb_champion_destroy($self); }
+    %newobject x_to_json;
+    /// The champion document's text.
+    char *x_to_json() {
+        char *j = NULL;
+        if (nbs_check(nb_champion_to_json($self, &j, NBS_MSG))) return NULL;
+        return nbs_take_string(j);
+    }
+    /// Writes the champion document to path atomically.
+    void x_save(const char *path) { nbs_check(nb_champion_save($self, path, NBS_MSG)); }
+    %newobject x_genome;
+    /// An owned copy of the genome.
+    nb_swig_genome *x_genome() {
+        nb_genome *g = NULL;
+        if (nbs_check(nb_genome_clone(nb_champion_genome($self), &g))) return NULL;
+        return nbs_genome_wrap(g);
+    }
+    /// The recorded morphology's name, or None.
+    const char *x_morph_name() { return nb_champion_morph($self); }
+    %newobject x_trial;
+    /// A copy of the recorded trial settings, or None.
+    nb_trial_config *x_trial() {
+        const nb_trial_config *t = nb_champion_trial($self);
+        nb_trial_config *c;
+        if (!t) return NULL;
+        if (!(c = (nb_trial_config *)malloc(sizeof *c))) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        *c = *t;
+        return c;
+    }
+    %newobject x_result;
+    /// A copy of the recorded result, or None.
+    nb_champion_result *x_result() {
+        const nb_champion_result *r = nb_champion_result_get($self);
+        nb_champion_result *c;
+        if (!r) return NULL;
+        if (!(c = (nb_champion_result *)malloc(sizeof *c))) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        *c = *r;
+        return c;
+    }
+    /// 1 if the file records a provenance.
+    int has_provenance() { return nb_champion_provenance($self) != NULL; }
+    /// Provenance: the command line (None if not recorded).
+    const char *provenance_command() { const nb_provenance *p = nb_champion_provenance($self); return p ? p->command : NULL; }
+    /// Provenance: the run's seed (0 if not recorded).
+    uint64_t provenance_seed() { const nb_provenance *p = nb_champion_provenance($self); return p ? p->seed : 0; }
+    /// Provenance: the generation (-1 if not recorded).
+    int provenance_generation() { const nb_provenance *p = nb_champion_provenance($self); return p ? p->generation : -1; }
+    /// Provenance: wall time of the run until then, s.
+    double provenance_wall_time_s() { const nb_provenance *p = nb_champion_provenance($self); return p ? p->wall_time_s : 0; }
+    /// Provenance: trials run until then.
+    int64_t provenance_evaluations() { const nb_provenance *p = nb_champion_provenance($self); return p ? p->evaluations : 0; }
+    /// Provenance: the writer's library version (None if not recorded).
+    const char *provenance_library() { const nb_provenance *p = nb_champion_provenance($self); return p ? p->library : NULL; }
+    /// Provenance: the writer's build (None if not recorded).
+    const char *provenance_build() { const nb_provenance *p = nb_champion_provenance($self); return p ? p->build : NULL; }
 }
 
 /* ------------------------------------------------------------------ Genome */

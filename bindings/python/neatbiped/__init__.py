@@ -41,7 +41,7 @@ from ._errors import (NeatBipedError, InvalidArgError, NoMemError, IOFailedError
 from . import core as _core
 from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedConfig, ControllerScales, TrialConfig,
                    TrialResult, Genome, Population, Network, NetworkState, Biped, Controller, ControllerState, Trial, Gait,
-                   BodySpec, Digraph, MotifConfig, MotifClass, MotifResult, Replay,
+                   BodySpec, Digraph, MotifConfig, MotifClass, MotifResult, Replay, ChampionDocument, ChampionResult,
                    status_str, version, build_id, harness_strength, termination_str, distance_of_str, dof_name, segment_name, sensor_name, live_objects,
                    raise_status, run_trial, controller_inputs, read_file, write_file_atomic,
                    motif_num_classes, motif_num_motifs, motif_class_of_code, motif_class_of_igraph, motif_containment,
@@ -205,16 +205,24 @@ Gait.metrics = _gait_metrics
 
 def load_champion(path):
     """Reads a champion file written by evolve (a plain genome file gives morph and trial None), so
-    that ``run_trial(c.genome, c.morph, c.trial)`` repeats the recorded trial."""
-    text = read_file(path)
-    doc = _loads(text, path)   # a duplicate member is refused: one file, one body
-    genome = Genome.from_json(text)
-    prov = doc.get("provenance") if isinstance(doc.get("provenance"), dict) else {}
-    name = prov.get("morph") if isinstance(prov.get("morph"), str) else doc.get("morph")   # as the C programs read it
-    morph = Morphology.from_name(name) if isinstance(name, str) else None
-    trial = TrialConfig.from_recorded(text) if "trial" in doc else None
-    result = doc.get("result") if isinstance(doc.get("result"), dict) else {}
-    return Champion(genome, morph, trial, prov, result)
+    that ``run_trial(c.genome, c.morph, c.trial)`` repeats the recorded trial. The C library reads
+    the file (nb_champion_load: duplicate members refused, errors naming file, field and value)."""
+    d = ChampionDocument.load(path)
+    name = d.morph_name()
+    prov = {}
+    if d.has_provenance():
+        prov = {"seed": str(d.provenance_seed()), "generation": d.provenance_generation(),
+                "wall_time_s": d.provenance_wall_time_s(), "evaluations": d.provenance_evaluations()}
+        for key, value in (("command", d.provenance_command()), ("morph", name),
+                           ("library", d.provenance_library()), ("build", d.provenance_build())):
+            if value is not None:
+                prov[key] = value
+    r = d.result()
+    result = {} if r is None else {"distance_m": r.distance_m, "duration_s": r.duration_s,
+                                   "termination": r.termination_name(), "harness": r.harness,
+                                   "fitness_in_generation": r.fitness_in_generation}
+    return Champion(d.genome(), Morphology.from_name(name) if name is not None else None, d.trial(), prov, result)
+
 
 # ------------------------------------------------------------------ Genome
 
@@ -932,7 +940,7 @@ __all__ = [
     "Trial", "BodySpec", "Digraph", "MotifConfig", "MotifClass", "MotifResult", "MotifStat", "motif_analyze",
     "motif_pool", "motif_class", "motif_classes", "motif_class_dot", "motif_class_svg", "motif_num_classes",
     "motif_num_motifs", "motif_class_of_code", "motif_class_of_igraph", "motif_containment",
-    "Replay", "replay_html", "replays_to_html", "write_replays_html",
+    "Replay", "replay_html", "replays_to_html", "write_replays_html", "ChampionDocument", "ChampionResult",
     "status_str", "version", "build_id", "harness_strength", "termination_str", "distance_of_str", "dof_name", "segment_name",
     "sensor_name", "live_objects", "raise_status", "read_file", "Champion", "load_champion", "write_file_atomic", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",

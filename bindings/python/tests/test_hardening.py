@@ -10,7 +10,7 @@ def test_duplicate_members_refused(tmp_path, root):
     two_bodies = text.replace('"morph":', '"morph": "female-p50", "morph":', 1)
     p = tmp_path / "two-bodies.json"
     p.write_text(two_bodies)
-    with pytest.raises(nb.ParseError, match='two-bodies.json: duplicate member "morph"'):
+    with pytest.raises(nb.ParseError, match='two-bodies.json: provenance: duplicate member "morph"'):
         nb.load_champion(str(p))
     with pytest.raises(nb.ParseError, match='provenance: duplicate member "morph"'):
         nb.Genome.from_json(two_bodies)
