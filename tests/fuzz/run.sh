@@ -28,9 +28,9 @@ for t in $targets; do
     eps=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
     cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
     ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
-    corp=$(ls "$work/corpus/$t" | wc -l)
+    corp=$(grep -o 'corp: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)   # libFuzzer's corpus (the folder also keeps replaced inputs)
     crashes=$(ls "$work/crashes/$t" | wc -l)
-    printf '%-13s %7s %10s %8s %6s %7s %6s %s\n' "$t" "$ran" "${execs:-?}" "${eps:-?}" "${cov:-?}" "${ft:-?}" "$corp" \
+    printf '%-13s %7s %10s %8s %6s %7s %6s %s\n' "$t" "$ran" "${execs:-?}" "${eps:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" \
         "$crashes$( [ $rc -ne 0 ] && echo " (exit $rc: see $log)")" | tee -a "$work/summary.txt"
     if [ $rc -ne 0 ] || [ "$crashes" -ne 0 ]; then status=1; fi
 done
