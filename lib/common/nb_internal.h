@@ -17,6 +17,9 @@ extern "C" {
 #endif
 
 /* Writes a formatted message into msg (if non-NULL) and returns s. */
+/* The standing pose in controller output units (7 values, nb_ctrl order): where the output filter
+ * starts (lib/trial/controller.c); the C export writes the same values. */
+NB_HIDDEN const double *nb__controller_pose01(void);
 NB_HIDDEN nb_status nb_fail(char *msg, size_t msg_size, nb_status s, const char *fmt, ...) NB_PRINTF(4, 5);
 
 /* Data files compiled into the library (see tools/embed.c); NULL if no such file. */

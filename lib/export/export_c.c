@@ -459,8 +459,8 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "    for (i = 0; i < %sNUM_NEURONS; i++) st->y[0][i] = st->y[1][i] = 0;\n"
         "%s"
         "}\n\n", P, P, U, G->alpha != 1.0 ? "    st->filter_primed = 0;\n" : "");
-    if (G->alpha != 1.0) {   /* the standing pose in output units, as lib/trial/controller.c's kPose01 */
-        static const double pose[NB_CTRL_COUNT] = {0.5, 0.1 + 0.8 / 3.0, 0.5, 0.1, 0.1 + 0.8 / 3.0, 0.5, 0.1};
+    if (G->alpha != 1.0) {   /* the standing pose in output units, where the library's filter starts */
+        const double *pose = nb__controller_pose01();
         sb_printf(b, "static const %sreal %spose[%sNUM_TARGETS] = {", P, P, U);
         for (i = 0; i < NB_CTRL_COUNT; i++) {
             sb_printf(b, i ? ", " : "");

@@ -24,6 +24,8 @@ struct nb_controller_state {
  * coronal range [-pi/48, pi/24] has 0 at a third of the way; the knee's [0, 3 pi/4] at its lower end. */
 static const double kPose01[NB_CTRL_COUNT] = {0.5, 0.1 + 0.8 / 3.0, 0.5, 0.1, 0.1 + 0.8 / 3.0, 0.5, 0.1};
 
+const double *nb__controller_pose01(void) { return kPose01; }
+
 #define NB_ALIGN16(n) (((n) + 15u) & ~(size_t)15u)
 
 nb_status nb_controller_scales_for(const nb_morph *m, nb_controller_scales *out, char *msg, size_t msg_size)
