@@ -520,6 +520,11 @@ START_TEST(test_trial_config_json)
     ck_assert_double_eq(c.biped.friction, 0.8);
     ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"duration\":20}}", &c, msg, sizeof msg), NB_ERR_SCHEMA);
     ck_assert_ptr_nonnull(strstr(msg, "duration"));
+    /* a member twice (issue 17, bug 6): refused, naming it and where, and c unchanged */
+    ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"biped\":{\"dt\":0.005,\"dt\":0.007}}}", &c, msg, sizeof msg),
+                     NB_ERR_PARSE);
+    ck_assert_msg(strstr(msg, "duplicate member \"dt\"") && strstr(msg, "trial.biped"), "%s", msg);
+    ck_assert_double_eq(c.duration_s, 20);
     /* the trial's own non-numeric members are not accepted one level down */
     ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"biped\":{\"fall_on_touch\":true}}}", &c, msg, sizeof msg),
                      NB_ERR_SCHEMA);

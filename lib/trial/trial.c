@@ -130,6 +130,18 @@ static nb_status parse_doc(const char *json, cJSON **out, char *msg, size_t msg_
         cJSON_Delete(doc);
         return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial config: the document must be a JSON object");
     }
+    {   /* two members of one name: cJSON would take the first, Python the last */
+        char where[256] = "";
+        const char *name = NULL;
+        int r = nb__json_duplicate_member(doc, where, sizeof where, &name);
+        if (r != 0) {
+            nb_status s = r < 0 ? nb_fail(msg, msg_size, NB_ERR_NOMEM, "trial config: out of memory")
+                                : nb_fail(msg, msg_size, NB_ERR_PARSE, "trial config: %s%sduplicate member \"%.60s\"", where,
+                                          where[0] ? ": " : "", name);
+            cJSON_Delete(doc);
+            return s;
+        }
+    }
     *out = doc;
     return NB_OK;
 }
