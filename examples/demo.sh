@@ -10,7 +10,8 @@ echo "== evolve: female-p50, population 96, 12 generations, 8 s trials, harness 
 "$BUILD/bin/evolve" --morph female-p50 --pop 96 --gens 12 --trial-seconds 8 --harness-gens 10 --seed 1 --out "$OUT"
 echo "== replay of the demo's champion (harness off)"
 "$BUILD/bin/replay" "$OUT/champion.json" --morph female-p50 --seconds 8 --html "$OUT/demo.html"
-WALKER=$(ls data/champions/female-p50.json data/champions/v6/female-p50.json 2>/dev/null | head -1)
+WALKER=data/champions/female-p50.json
+[ -f "$WALKER" ] || WALKER=data/champions/v6/female-p50.json   # no walker shipped yet: the v6 shuffler
 shopt -s nullglob
 for c in data/champions/*.json data/champions/v6/*.json; do
   # a champion file carries its morphology and trial settings; replay uses them

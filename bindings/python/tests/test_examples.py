@@ -164,3 +164,19 @@ def test_oscillation_probe(tmp_path):
     for _ in range(20):
         t.tick()
     assert ("CoM x %.2f m" % t.biped.com[0][0]) in closed
+
+
+def test_make_demo_runs(tmp_path):
+    """README's first command ends with `make demo`: examples/demo.sh evolves, replays every shipped
+    champion, writes the two viewer pages and names the one to open on its last line."""
+    import shutil
+    from conftest import BUILD
+    build = tmp_path / "build"
+    (build / "bin").mkdir(parents=True)
+    for p in ("evolve", "replay"):
+        shutil.copy(os.path.join(BUILD, "bin", p), build / "bin" / p)
+    out = subprocess.run(["bash", os.path.join(ROOT, "examples", "demo.sh"), str(build)], cwd=ROOT, check=True,
+                         capture_output=True, text=True).stdout.splitlines()
+    assert out[-1].startswith("== to watch the walks, open "), out[-3:]
+    assert (build / "demo-run" / "walker.html").stat().st_size > 50000
+    assert (build / "demo-run" / "demo.html").stat().st_size > 10000
