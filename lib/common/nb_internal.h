@@ -58,6 +58,9 @@ NB_HIDDEN nb_status nb__genome_from_tree(const char *src, const struct cJSON *o,
                                          char *msg, size_t msg_size);
 NB_HIDDEN nb_status nb__pop_from_tree(const char *src, const struct cJSON *o, struct nb_pop **out, char *msg,
                                       size_t msg_size);
+/* Adds x to object o as member name; on failure (x NULL, or out of memory) x is freed and -1
+ * returned, else 0 (lib/io/json.c; every JSON writer of the library uses it). */
+NB_HIDDEN int nb__json_add_item(struct cJSON *o, const char *name, struct cJSON *x);
 /* A double as a raw JSON number that reads back to the same bits (%.17g, '.' whatever the locale);
  * NULL if v is not finite or out of memory. */
 NB_HIDDEN struct cJSON *nb__json_double(double v);

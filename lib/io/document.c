@@ -33,16 +33,7 @@ static char *dup_str(const char *s)
 
 static const cJSON *member(const cJSON *o, const char *name) { return cJSON_GetObjectItemCaseSensitive(o, name); }
 
-static int add_item(cJSON *o, const char *name, cJSON *x)
-{
-    if (!x)
-        return -1;
-    if (!cJSON_AddItemToObject(o, name, x)) {
-        cJSON_Delete(x);
-        return -1;
-    }
-    return 0;
-}
+#define add_item nb__json_add_item
 static int add_double(cJSON *o, const char *name, double v) { return add_item(o, name, nb__json_double(v)); }
 static int add_str(cJSON *o, const char *name, const char *v) { return cJSON_AddStringToObject(o, name, v) ? 0 : -1; }
 static int add_raw(cJSON *o, const char *name, const char *raw) { return cJSON_AddRawToObject(o, name, raw) ? 0 : -1; }

@@ -388,7 +388,8 @@ static int add_double(cJSON *o, const char *name, double v)
 static int add_num(cJSON *o, const char *name, double v) { return cJSON_AddNumberToObject(o, name, v) ? 0 : -1; }
 static int add_str(cJSON *o, const char *name, const char *v) { return cJSON_AddStringToObject(o, name, v) ? 0 : -1; }
 
-static int add_item(cJSON *o, const char *name, cJSON *x)
+/* See nb_internal.h. */
+int nb__json_add_item(cJSON *o, const char *name, cJSON *x)
 {
     if (!x)
         return -1;
@@ -398,6 +399,7 @@ static int add_item(cJSON *o, const char *name, cJSON *x)
     }
     return 0;
 }
+#define add_item nb__json_add_item
 
 static int push(cJSON *a, cJSON *x)
 {

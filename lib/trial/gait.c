@@ -242,11 +242,7 @@ static cJSON *fig(double v)
     return cJSON_CreateRaw(buf);
 }
 
-static int add(cJSON *o, const char *name, cJSON *v)
-{
-    if (!v || !cJSON_AddItemToObject(o, name, v)) { cJSON_Delete(v); return -1; }
-    return 0;
-}
+#define add nb__json_add_item
 
 static int add_pair(cJSON *o, const char *name, double a, double b)
 {
