@@ -637,6 +637,93 @@ START_TEST(drop_lands_on_feet)
 }
 END_TEST
 
+/* The compliant ankle (issue 13: ankle_stiffness > 0): the ankles' sagittal axes are springs about the
+ * standing pose, not held servos. (1) Hanging from a pinned shank, the foot's own weight (its centre ahead
+ * of the ankle) turns it toes-down until the spring balances it: k delta = m_f g r (r the horizontal
+ * offset of the foot's centre from the ankle at the end), within 15 %; the held servo (stiffness 0)
+ * keeps it within 0.01 rad. Damping settles it (the last second moves < 2 mrad). (2) With the
+ * stiffness evolution uses (12 N m/rad/kg), the median bodies stand 10 s on either physics; with
+ * 2 N m/rad/kg, well below the inverted pendulum's g h ~ 10, the median man cannot stand still. */
+START_TEST(compliant_ankle)
+{
+    const int physics = _i;
+    double stiff[2] = {0, 0.02}, got[2];
+    nb_body_spec sp;
+    for (int k = 0; k < 2; k++) {
+        nb_biped_config c;
+        physics_of(physics, &c);
+        c.ankle_stiffness = stiff[k];
+        c.ankle_damping = 0.002;
+        nb_biped *b = make("male-p50", &c);
+        nb_biped_spec(b, &sp);
+        nb_biped_test_lift(b, 0.3);
+        nb_biped_test_pin(b, NB_SEG_SHANK_R);
+        double a[NB_DOF_COUNT], lo = 9, hi = -9, fp[3], fq[4], sp3[3], sq[4];
+        long n = steps_for(b, 6.0);
+        for (long i = 0; i < n; i++) {
+            step_ok(b);
+            if (i >= n - steps_for(b, 1.0)) {
+                nb_biped_joint_angles(b, a);
+                if (a[NB_DOF_ANKLE_R_SAGITTAL] < lo) lo = a[NB_DOF_ANKLE_R_SAGITTAL];
+                if (a[NB_DOF_ANKLE_R_SAGITTAL] > hi) hi = a[NB_DOF_ANKLE_R_SAGITTAL];
+            }
+        }
+        nb_biped_joint_angles(b, a);
+        got[k] = a[NB_DOF_ANKLE_R_SAGITTAL];
+        if (k == 1) {
+            /* the ankle pivot: the bottom of the (vertical, pinned) shank */
+            nb_biped_segment_pose(b, NB_SEG_SHANK_R, sp3, sq);
+            nb_biped_segment_pose(b, NB_SEG_FOOT_R, fp, fq);
+            double r = fp[0] - sp3[0], torque = sp.seg_mass[NB_SEG_FOOT_R] * 9.81 * r;
+            double kk = c.ankle_stiffness * sp.total_mass, want = -torque / kk;
+            printf("compliant ankle (physics v%d): foot hangs at %.4f rad, k delta = m g r predicts %.4f "
+                   "(r %.4f m, k %.2f N m/rad); last second %.5f..%.5f\n", physics + 1, got[k], want, r, kk, lo, hi);
+            ck_assert_msg(r > 0.005, "the foot's centre is not ahead of the ankle (r = %.4f m)", r);
+            ck_assert_msg(fabs(got[k] - want) < 0.15 * fabs(want), "ankle %.4f rad, spring law %.4f", got[k], want);
+            ck_assert_msg(hi - lo < 0.002, "the ankle still moves: %.5f..%.5f rad", lo, hi);
+        } else {
+            ck_assert_msg(fabs(got[k]) < 0.01, "the held ankle gave %.4f rad", got[k]);
+        }
+        nb_biped_destroy(b);
+    }
+    {
+        static const char *bodies[] = {"female-p50", "male-p50"};
+        for (int j = 0; j < 2; j++) {
+            nb_biped_config c;
+            physics_of(physics, &c);
+            c.ankle_stiffness = 12;
+            c.ankle_damping = 0.2;
+            nb_biped *b = make(bodies[j], &c);
+            nb_biped_sensors s;
+            nb_biped_sensors_get(b, &s);
+            double z0 = s.waist_height, zmin = z0;
+            for (long i = 0; i < steps_for(b, 10.0); i++) {
+                step_ok(b);
+                nb_biped_sensors_get(b, &s);
+                if (s.waist_height < zmin) zmin = s.waist_height;
+            }
+            ck_assert_msg(zmin > 0.95 * z0, "%s, compliant ankle 12: waist fell to %.3f of %.3f", bodies[j], zmin, z0);
+            nb_biped_destroy(b);
+        }
+        nb_biped_config c;
+        physics_of(physics, &c);
+        c.ankle_stiffness = 2;
+        c.ankle_damping = 0.2;
+        nb_biped *b = make("male-p50", &c);
+        nb_biped_sensors s;
+        nb_biped_sensors_get(b, &s);
+        double z0 = s.waist_height, zmin = z0;
+        for (long i = 0; i < steps_for(b, 10.0); i++) {
+            step_ok(b);
+            nb_biped_sensors_get(b, &s);
+            if (s.waist_height < zmin) zmin = s.waist_height;
+        }
+        ck_assert_msg(zmin < 0.7 * z0, "a 2 N m/rad/kg ankle held the median man up (waist min %.3f of %.3f)", zmin, z0);
+        nb_biped_destroy(b);
+    }
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("biped");
@@ -651,6 +738,7 @@ int main(void)
     tcase_add_loop_test(tc, joint_limits_hold, 0, 2);   /* physics v1, v2 */
     tcase_add_loop_test(tc, pendulum_conserves_energy, 0, 2);
     tcase_add_loop_test(tc, drop_lands_on_feet, 0, 3);   /* v1, v2, v2 + contact_multipoint */
+    tcase_add_loop_test(tc, compliant_ankle, 0, 2);
     tcase_add_test(tc, targets_map);
     tcase_add_loop_test(tc, sensors_in_range, 0, 3);
     tcase_add_test(tc, contact_sensor);

@@ -114,6 +114,14 @@ typedef struct nb_biped_config {
     /// per step, the manifold filling up over the next steps (Bullet's default, and every file written
     /// before this field). With 0 a foot landing on an edge sinks up to ~1 cm at v2's 7 ms step.
     int    contact_multipoint;
+    /// A compliant ankle (issue 13): > 0 makes each ankle's sagittal axis a spring-damper about the
+    /// standing pose instead of the held servo, with this stiffness in N m/rad per kg of body mass
+    /// (human ankle quasi-stiffness in stance is ~4-7 N m/rad/kg). 0 (the default, and every file
+    /// written before this field): held by the servo like the other uncontrolled axes. The ankle's
+    /// range still stops it.
+    double ankle_stiffness;
+    /// The compliant ankle's damping, N m s/rad per kg of body mass (used when ankle_stiffness > 0).
+    double ankle_damping;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
 /// steps), 8 solver iterations, joint_erp 0.8 (see lib/biped/biped.cpp and bench/README.md).

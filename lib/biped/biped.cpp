@@ -191,6 +191,14 @@ static void com_of(const nb_biped *b, btVector3 &pos, btVector3 &vel)
     vel /= b->spec.total_mass;
 }
 
+/* The compliant ankle (ankle_stiffness > 0): the ankles' sagittal axes are spring-dampers about the
+ * standing pose (Bullet's 6-DoF spring, not stiffness-limited; damping limited to what keeps it
+ * stable), their servo off. */
+static bool is_spring_dof(const nb_biped_config *cfg, int d)
+{
+    return cfg->ankle_stiffness > 0 && (d == NB_DOF_ANKLE_R_SAGITTAL || d == NB_DOF_ANKLE_L_SAGITTAL);
+}
+
 /* Sets every motor's target velocity from the current angles: the servo law above. */
 static void drive(nb_biped *b)
 {
@@ -199,6 +207,7 @@ static void drive(nb_biped *b)
     for (int d = 0; d < NB_DOF_COUNT; d++) {
         const DofMap &m = kDof[d];
         if (b->free_mask >> d & 1u) continue;
+        if (is_spring_dof(&b->cfg, d)) continue;
         double w = gain * (b->target[d] - b->angle[d]);
         if (w > vmax) w = vmax;
         if (w < -vmax) w = -vmax;
@@ -306,6 +315,8 @@ static nb_status check_config(const nb_biped_config *c, char *msg, size_t msg_si
     NB_CK(std::isfinite(c->warmstart) && c->warmstart >= 0 && c->warmstart <= 1, warmstart);
     NB_CK(c->split_impulse == 0 || c->split_impulse == 1, split_impulse);
     NB_CK(c->contact_multipoint == 0 || c->contact_multipoint == 1, contact_multipoint);
+    NB_CK(std::isfinite(c->ankle_stiffness) && c->ankle_stiffness >= 0 && c->ankle_stiffness <= 100, ankle_stiffness);
+    NB_CK(std::isfinite(c->ankle_damping) && c->ankle_damping >= 0 && c->ankle_damping <= 10, ankle_damping);
 #undef NB_CK
     return NB_OK;
 }
@@ -463,7 +474,12 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
             btGeneric6DofSpring2Constraint *c = static_cast<btGeneric6DofSpring2Constraint *>(b->joint[m.joint]);
             c->setLimit(3 + m.axis, lo, hi);
             c->setParam(BT_CONSTRAINT_STOP_ERP, cfg.limit_erp, 3 + m.axis);
-            if (tmax > 0) {
+            if (is_spring_dof(&cfg, d)) {
+                c->enableSpring(3 + m.axis, true);
+                c->setStiffness(3 + m.axis, cfg.ankle_stiffness * sp.total_mass, false);
+                c->setDamping(3 + m.axis, cfg.ankle_damping * sp.total_mass, true);
+                c->setEquilibriumPoint(3 + m.axis, 0);
+            } else if (tmax > 0) {
                 c->enableMotor(3 + m.axis, true);
                 c->setMaxMotorForce(3 + m.axis, tmax);
                 c->setTargetVelocity(3 + m.axis, 0);
@@ -533,6 +549,8 @@ void nb_biped_config_default_v1(nb_biped_config *cfg)
     cfg->split_impulse = 1;
     cfg->warmstart = 0.85;
     cfg->contact_multipoint = 0;
+    cfg->ankle_stiffness = 0.0;   /* held ankles, as the paper */
+    cfg->ankle_damping = 0.0;
 }
 
 nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_biped **out, char *msg, size_t msg_size)

@@ -15,12 +15,23 @@
 static const int mj_axis[NB_DOF_COUNT] = {2, 0, 1, 0, 1, 1, 2, 0, 1, 0, 1, 1, 2, 0, 1};
 static const int mj_sign[NB_DOF_COUNT] = {+1, +1, +1, -1, -1, +1, -1, -1, -1, +1, -1, +1, +1, +1, -1};
 
-static void joint(FILE *f, const nb_body_spec *sp, int d, double px, double py, double pz, const char *ind)
+/* The compliant ankle (ankle_stiffness > 0): the ankles' sagittal axes are springs, not servos. */
+static int spring_dof(const nb_biped_config *cfg, int d)
+{
+    return cfg->ankle_stiffness > 0 && (d == NB_DOF_ANKLE_R_SAGITTAL || d == NB_DOF_ANKLE_L_SAGITTAL);
+}
+
+static void joint(FILE *f, const nb_body_spec *sp, const nb_biped_config *cfg, int d, double px, double py, double pz,
+                  const char *ind)
 {
     double ax[3] = {0, 0, 0};
     ax[mj_axis[d]] = mj_sign[d];
-    fprintf(f, "%s<joint name=\"%s\" type=\"hinge\" pos=\"%.9g %.9g %.9g\" axis=\"%g %g %g\" range=\"%.12g %.12g\"/>\n",
+    fprintf(f, "%s<joint name=\"%s\" type=\"hinge\" pos=\"%.9g %.9g %.9g\" axis=\"%g %g %g\" range=\"%.12g %.12g\"",
             ind, nb_dof_name((nb_dof)d), px, py, pz, ax[0], ax[1], ax[2], sp->dof_range[d][0], sp->dof_range[d][1]);
+    if (spring_dof(cfg, d))
+        fprintf(f, " stiffness=\"%.12g\" damping=\"%.12g\" springref=\"0\"", cfg->ankle_stiffness * sp->total_mass,
+                cfg->ankle_damping * sp->total_mass);
+    fprintf(f, "/>\n");
 }
 
 static void body_open(FILE *f, const nb_body_spec *sp, int s, double x, double y, double z, const char *ind,
@@ -53,9 +64,9 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
     body_open(f, sp, NB_SEG_WAIST, 0, 0, z0 + sp->leg_length + hw / 2, "    ", 2, 0);
     fprintf(f, "      <freejoint name=\"root\"/>\n");
     body_open(f, sp, NB_SEG_TRUNK, 0, 0, hw / 2 + htr / 2, "      ", 2, 0);
-    joint(f, sp, NB_DOF_SPINE_CORONAL, 0, 0, -htr / 2, "        ");
-    joint(f, sp, NB_DOF_SPINE_SAGITTAL, 0, 0, -htr / 2, "        ");
-    joint(f, sp, NB_DOF_SPINE_TRANSVERSE, 0, 0, -htr / 2, "        ");
+    joint(f, sp, cfg, NB_DOF_SPINE_CORONAL, 0, 0, -htr / 2, "        ");
+    joint(f, sp, cfg, NB_DOF_SPINE_SAGITTAL, 0, 0, -htr / 2, "        ");
+    joint(f, sp, cfg, NB_DOF_SPINE_TRANSVERSE, 0, 0, -htr / 2, "        ");
     fprintf(f, "      </body>\n");
     for (side = 0; side < 2; side++) {
         int th = side == 0 ? NB_SEG_THIGH_R : NB_SEG_THIGH_L;
@@ -63,14 +74,14 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
         int ct = side == 0 ? 4 : 8, ca = side == 0 ? 8 : 4;
         double y = side == 0 ? -sp->hip_offset : sp->hip_offset;
         body_open(f, sp, th, 0, y, -hw / 2 - ht / 2, "      ", ct, ca);
-        joint(f, sp, base + 0, 0, 0, ht / 2, "        ");
-        joint(f, sp, base + 1, 0, 0, ht / 2, "        ");
+        joint(f, sp, cfg, base + 0, 0, 0, ht / 2, "        ");
+        joint(f, sp, cfg, base + 1, 0, 0, ht / 2, "        ");
         body_open(f, sp, th + 1, 0, 0, -(ht / 2 + hs / 2), "        ", ct, ca);
-        joint(f, sp, base + 2, 0, 0, hs / 2, "          ");
+        joint(f, sp, cfg, base + 2, 0, 0, hs / 2, "          ");
         body_open(f, sp, th + 2, sp->ankle_offset, 0, -(hs / 2 + hf / 2), "          ", ct, ca);
-        joint(f, sp, base + 4, -sp->ankle_offset, 0, hf / 2, "            ");
-        joint(f, sp, base + 5, -sp->ankle_offset, 0, hf / 2, "            ");
-        joint(f, sp, base + 3, -sp->ankle_offset, 0, hf / 2, "            ");
+        joint(f, sp, cfg, base + 4, -sp->ankle_offset, 0, hf / 2, "            ");
+        joint(f, sp, cfg, base + 5, -sp->ankle_offset, 0, hf / 2, "            ");
+        joint(f, sp, cfg, base + 3, -sp->ankle_offset, 0, hf / 2, "            ");
         fprintf(f, "          </body>\n        </body>\n      </body>\n");
     }
     fprintf(f, "    </body>\n  </worldbody>\n");
@@ -79,6 +90,7 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
     fprintf(f, "  <actuator>\n");
     for (d = 0; d < NB_DOF_COUNT; d++) {
         double T = sp->dof_torque[d] * cfg->torque_scale, kp = T / 0.05;
+        if (spring_dof(cfg, d)) continue;
         fprintf(f, "    <position name=\"%s\" joint=\"%s\" kp=\"%.9g\" kv=\"%.9g\" forcerange=\"%.9g %.9g\" ctrlrange=\"%.12g %.12g\"/>\n",
                 nb_dof_name((nb_dof)d), nb_dof_name((nb_dof)d), kp, kp / cfg->pd_gain, -T, T, sp->dof_range[d][0],
                 sp->dof_range[d][1]);

@@ -206,6 +206,8 @@ nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char
                 {"split_impulse", NULL, &tmp.biped.split_impulse},
                 {"warmstart", &tmp.biped.warmstart, NULL},
                 {"contact_multipoint", NULL, &tmp.biped.contact_multipoint},
+                {"ankle_stiffness", &tmp.biped.ankle_stiffness, NULL},
+                {"ankle_damping", &tmp.biped.ankle_damping, NULL},
             };
             s = read_fields(bp, "trial.biped", g, sizeof g / sizeof g[0], NULL, msg, msg_size);
         }
@@ -231,6 +233,8 @@ static int later_field(const char *name, nb_trial_config *ran_with)
     if (strcmp(name, "biped.split_impulse") == 0) { ran_with->biped.split_impulse = 1; return 1; }
     if (strcmp(name, "biped.warmstart") == 0) { ran_with->biped.warmstart = 0.85; return 1; }
     if (strcmp(name, "biped.contact_multipoint") == 0) { ran_with->biped.contact_multipoint = 0; return 1; }
+    if (strcmp(name, "biped.ankle_stiffness") == 0) { ran_with->biped.ankle_stiffness = 0; return 1; }
+    if (strcmp(name, "biped.ankle_damping") == 0) { ran_with->biped.ankle_damping = 0; return 1; }
     return 0;
 }
 
@@ -323,7 +327,8 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
           add_num(b, "angular_damping", cfg->biped.angular_damping) ||
           add_num(b, "max_servo_speed", cfg->biped.max_servo_speed) || add_num(b, "limit_erp", cfg->biped.limit_erp) ||
           add_num(b, "joint_erp", cfg->biped.joint_erp) || add_num(b, "split_impulse", cfg->biped.split_impulse) ||
-          add_num(b, "warmstart", cfg->biped.warmstart) || add_num(b, "contact_multipoint", cfg->biped.contact_multipoint);
+          add_num(b, "warmstart", cfg->biped.warmstart) || add_num(b, "contact_multipoint", cfg->biped.contact_multipoint) ||
+          add_num(b, "ankle_stiffness", cfg->biped.ankle_stiffness) || add_num(b, "ankle_damping", cfg->biped.ankle_damping);
     if (!bad && cJSON_AddItemToObject(o, "biped", b)) b = NULL;
     else bad = 1;
     if (!bad) *json = nb__json_print(o);
