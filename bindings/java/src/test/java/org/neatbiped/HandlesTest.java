@@ -1,0 +1,115 @@
+package org.neatbiped;
+
+import static org.junit.jupiter.api.Assertions.*;
+
+import java.lang.management.ManagementFactory;
+import org.junit.jupiter.api.Test;
+import org.neatbiped.examples.ControllerLoop;
+
+/** Handles, errors and arrays: close() idempotent, children keep parents, exceptions carry the status. */
+class HandlesTest {
+    static NeatConfig bipedConfig() {
+        return new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
+    }
+
+    @Test
+    void loadedFromTheJar() {
+        assertEquals("jar", NativeLoader.source, "the suite runs without java.library.path");
+        assertFalse(NeatBiped.version().isEmpty());
+    }
+
+    @Test
+    void closeIsIdempotentAndAClosedHandleThrows() {
+        int base = NeatBiped.live_objects();
+        NeatConfig cfg = bipedConfig();
+        Genome g = Genome.minimal(cfg, 1);
+        assertEquals(base + 1, NeatBiped.live_objects());
+        g.close();
+        g.close();
+        assertTrue(g.isClosed());
+        assertEquals(base, NeatBiped.live_objects());
+        IllegalStateException e = assertThrows(IllegalStateException.class, g::num_nodes);
+        assertTrue(e.getMessage().contains("closed"), e.getMessage());
+        assertThrows(IllegalStateException.class, () -> new Controller(g));   // as an argument too
+        cfg.close();
+    }
+
+    @Test
+    void aChildKeepsItsParentAlive() {
+        int base = NeatBiped.live_objects();
+        NeatConfig cfg = bipedConfig();
+        cfg.setPop_size(10);
+        Population pop = new Population(cfg, 1);
+        Genome view = pop.genome(3);
+        int nodes = view.num_nodes();
+        pop.close();                                   // the C population stays for its view
+        assertThrows(IllegalStateException.class, pop::size);
+        assertEquals(nodes, view.num_nodes());
+        assertEquals(base + 2, NeatBiped.live_objects());
+        view.close();                                  // the last child: both go
+        assertEquals(base, NeatBiped.live_objects());
+
+        Genome g = Genome.minimal(cfg, 2);
+        Controller c = new Controller(g);
+        g.close();                                     // the controller keeps what it needs
+        Network net = c.net();
+        ControllerState st;
+        try (Morphology m = Morphology.from_name("female-p50"); ControllerScales sc = ControllerScales.for_morph(m)) {
+            st = new ControllerState(c, sc);
+        }
+        c.close();
+        assertEquals(NeatBiped.NB_CONTROLLER_NUM_INPUTS, net.num_inputs());
+        double[] out = new double[7];
+        st.step(new double[16], out);
+        st.close();
+        net.close();
+        assertEquals(base, NeatBiped.live_objects());
+
+        TrialConfig tc = new TrialConfig();
+        BipedConfig bc = tc.getBiped();
+        tc.close();
+        bc.setPd_gain(21);                             // still the trial config's memory, still alive
+        assertEquals(21, bc.getPd_gain());
+        bc.close();
+        cfg.close();
+    }
+
+    @Test
+    void statusesBecomeExceptionsWithNameAndMessage() {
+        for (int s = nb_status.NB_ERR_INVALID_ARG; s <= nb_status.NB_ERR_INTERNAL; s++) {
+            final int st = s;
+            NeatBipedException e = assertThrows(NeatBipedException.class, () -> NeatBiped.raise_status(st, "boom " + st));
+            assertEquals(st, e.status());
+            assertTrue(e.statusName().startsWith("NB_ERR_"), e.statusName());
+            assertEquals("boom " + st, e.detail());
+        }
+        NeatBipedException e = assertThrows(NeatBipedException.class, () -> Morphology.from_name("femail-p50"));
+        assertEquals("NB_ERR_NOT_FOUND", e.statusName());
+        assertTrue(e.getMessage().contains("femail-p50"), e.getMessage());
+    }
+
+    @Test
+    void arraysAreCheckedAndTheStepAllocatesNothing() {
+        try (NeatConfig cfg = bipedConfig(); Genome g = Genome.minimal(cfg, 1); Controller c = new Controller(g);
+             Morphology m = Morphology.from_name("female-p50"); ControllerScales sc = ControllerScales.for_morph(m);
+             ControllerState st = new ControllerState(c, sc)) {
+            double[] s = new double[16], out = new double[7];
+            NeatBipedException e = assertThrows(NeatBipedException.class, () -> st.step(new double[15], out));
+            assertTrue(e.getMessage().contains("15 values given, 16 needed"), e.getMessage());
+            assertThrows(IllegalArgumentException.class, () -> st.step(s, new double[6]));
+            s[3] = Double.NaN;
+            java.util.Arrays.fill(out, 42);
+            assertThrows(NeatBipedException.class, () -> st.step(s, out));
+            for (double v : out) assertEquals(42, v);  // no output written on error
+            s[3] = 0;
+            long[] x = {1};
+            com.sun.management.ThreadMXBean tb = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
+            for (int i = 0; i < 20000; i++) { ControllerLoop.sensors(x, s); st.step(s, out); }   // warm-up
+            long id = Thread.currentThread().getId();
+            long before = tb.getThreadAllocatedBytes(id);
+            for (int i = 0; i < 100000; i++) { ControllerLoop.sensors(x, s); st.step(s, out); }
+            long bytes = tb.getThreadAllocatedBytes(id) - before;
+            assertTrue(bytes < 4096, bytes + " bytes allocated by 100,000 steps");
+        }
+    }
+}

@@ -1,0 +1,26 @@
+package org.neatbiped.examples;
+
+import org.neatbiped.*;
+
+/** Loads a champion file and replays its trial (its body, its trial settings, harness off), as build/bin/replay does.
+ *  java -cp neatbiped.jar:. org.neatbiped.examples.ReplayChampion data/champions/v6/male-p50.json */
+public final class ReplayChampion {
+    private ReplayChampion() {}
+
+    /** The trial result of the champion in path. */
+    public static TrialResult replay(String path) {
+        try (ChampionDocument doc = ChampionDocument.load(path);
+             Genome genome = doc.genome();
+             Morphology body = Morphology.from_name(doc.morph_name() != null ? doc.morph_name() : "female-p50");
+             TrialConfig trial = doc.trial() != null ? doc.trial() : new TrialConfig()) {
+            return NeatBiped.run_trial(genome, body, trial, 0.0);
+        }
+    }
+
+    public static void main(String[] args) {
+        try (TrialResult r = replay(args.length > 0 ? args[0] : "data/champions/v6/male-p50.json")) {
+            System.out.printf("distance_m %.17g fitness %.17g ticks %d termination %s%n", r.getDistance_m(), r.getFitness(),
+                              r.getTicks(), r.termination_name());
+        }
+    }
+}

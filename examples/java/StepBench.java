@@ -1,0 +1,28 @@
+package org.neatbiped.examples;
+
+import org.neatbiped.*;
+
+/** make bench: ns per ControllerState.step through Java (caller's arrays), the best of 5 runs of 200,000. */
+public final class StepBench {
+    private StepBench() {}
+
+    public static void main(String[] args) {
+        try (ChampionDocument doc = ChampionDocument.load(args[0]); Genome g = doc.genome();
+             Morphology body = Morphology.from_name(doc.morph_name()); TrialConfig tc = doc.trial();
+             ControllerScales sc = ControllerScales.for_morph(body); Controller c = new Controller(g);
+             ControllerState st = new ControllerState(c, sc)) {
+            st.set_filter(tc.getOutput_tau_s(), tc.getControl_period_s());
+            double[] s = new double[16], out = new double[7];
+            ControllerLoop.sensors(new long[] {1}, s);
+            int n = 200000;
+            for (int i = 0; i < n; i++) st.step(s, out);   // warm-up (JIT)
+            double best = Double.MAX_VALUE;
+            for (int rep = 0; rep < 5; rep++) {
+                long t0 = System.nanoTime();
+                for (int i = 0; i < n; i++) st.step(s, out);
+                best = Math.min(best, (System.nanoTime() - t0) / (double) n);
+            }
+            System.out.printf("%.1f%n", best);
+        }
+    }
+}

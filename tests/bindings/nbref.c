@@ -1,0 +1,118 @@
+/* nbref — the C side of the binding suites' comparisons (Java, Lua; built by bindings/bindings.mk).
+ *
+ *   nbref replay FILE            a champion's trial as build/bin/replay runs it (its morphology and
+ *                                trial settings, harness 0): "distance_m fitness ticks" with %.17g
+ *   nbref ctrl FILE TICKS SEED   its controller (scales of its body, its output filter) stepped
+ *                                TICKS times on pseudo-random sensors (nbref_sensors below, which
+ *                                the suites repeat): "hash last0 ... last6" (hash: FNV-1a style
+ *                                over the bits of every output, last: %.17g)
+ *   nbref step FILE TICKS        the cost of one nb_controller_step, ns (make bench)
+ *
+ * The sensors: x <- xorshift64*(x); value = (x >> 11) * 2^-53 * 2 - 1 for the 16 values of a
+ * tick, in the order of the bindings' sensor vector; contacts (7, 8) are -1 (touching) when value > 0, else +1. */
+#include <neatbiped/neatbiped.h>
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static uint64_t next(uint64_t *x)
+{
+    *x ^= *x >> 12;
+    *x ^= *x << 25;
+    *x ^= *x >> 27;
+    return *x * 2685821657736338717ULL;
+}
+
+static void sensors(uint64_t *x, nb_biped_sensors *s)
+{
+    double v[16];
+    int i;
+    for (i = 0; i < 16; i++) v[i] = (double)(next(x) >> 11) * (1.0 / 9007199254740992.0) * 2.0 - 1.0;
+    v[7] = v[7] > 0 ? -1.0 : 1.0;
+    v[8] = v[8] > 0 ? -1.0 : 1.0;
+    for (i = 0; i < NB_CTRL_COUNT; i++) s->joint[i] = v[i];
+    s->contact[0] = v[7]; s->contact[1] = v[8];
+    s->foot_offset[0][0] = v[9]; s->foot_offset[0][1] = v[10];
+    s->foot_offset[1][0] = v[11]; s->foot_offset[1][1] = v[12];
+    s->waist_height = v[13]; s->com_vel[0] = v[14]; s->com_vel[1] = v[15];
+}
+
+static int fail(const char *msg) { fprintf(stderr, "nbref: %s\n", msg); return 1; }
+
+int main(int argc, char **argv)
+{
+    char msg[512];
+    nb_champion *c = NULL;
+    nb_trial_config tc;
+    nb_morph m;
+    const char *morph;
+    if (argc < 3) { fprintf(stderr, "usage: nbref replay FILE | ctrl FILE TICKS SEED | step FILE TICKS\n"); return 2; }
+    if (nb_champion_load(argv[2], &c, msg, sizeof msg)) return fail(msg);
+    if (nb_champion_trial(c)) tc = *nb_champion_trial(c);
+    else nb_trial_config_default(&tc);
+    morph = nb_champion_morph(c) ? nb_champion_morph(c) : "female-p50";
+    if (nb_morph_from_name(morph, &m, msg, sizeof msg)) return fail(msg);
+    if (!strcmp(argv[1], "replay")) {
+        nb_trial *t = NULL;
+        nb_trial_result r;
+        int done = 0;
+        if (nb_trial_create(nb_champion_genome(c), &m, &tc, 0.0, &t, msg, sizeof msg)) return fail(msg);
+        while (!done)
+            if (nb_trial_tick(t, &done)) return fail("trial tick failed");
+        nb_trial_result_get(t, &r);
+        printf("%.17g %.17g %d\n", r.distance_m, r.fitness, r.ticks);
+        nb_trial_destroy(t);
+    } else if (!strcmp(argv[1], "ctrl") || !strcmp(argv[1], "step")) {
+        nb_controller *ctl = NULL;
+        nb_controller_state *st = NULL;
+        nb_controller_scales sc;
+        nb_biped_sensors s;
+        double out[NB_CTRL_COUNT];
+        uint64_t h = 1469598103934665603ULL, x;
+        long k, ticks = argc > 3 ? atol(argv[3]) : 10000;
+        void *mem;
+        int i;
+        x = argc > 4 ? strtoull(argv[4], NULL, 10) : 1;
+        if (nb_controller_create(nb_champion_genome(c), &ctl, msg, sizeof msg) || nb_controller_scales_for(&m, &sc, msg, sizeof msg))
+            return fail(msg);
+        mem = malloc(nb_controller_state_size(ctl));
+        if (!mem || nb_controller_state_init(ctl, &sc, mem, nb_controller_state_size(ctl), &st, msg, sizeof msg) ||
+            nb_controller_state_set_filter(st, tc.output_tau_s, tc.control_period_s, msg, sizeof msg))
+            return fail(mem ? msg : "out of memory");
+        if (!strcmp(argv[1], "step")) {
+            struct timespec a, b;
+            double best = 1e300;
+            int rep;
+            sensors(&x, &s);
+            for (rep = 0; rep < 5; rep++) {
+                clock_gettime(CLOCK_MONOTONIC, &a);
+                for (k = 0; k < ticks; k++) nb_controller_step(st, &s, out);
+                clock_gettime(CLOCK_MONOTONIC, &b);
+                if ((b.tv_sec - a.tv_sec) * 1e9 + (b.tv_nsec - a.tv_nsec) < best) best = (b.tv_sec - a.tv_sec) * 1e9 + (b.tv_nsec - a.tv_nsec);
+            }
+            printf("%.1f\n", best / (double)ticks);
+        } else {
+            for (k = 0; k < ticks; k++) {
+                sensors(&x, &s);
+                if (nb_controller_step(st, &s, out)) return fail("controller step failed");
+                for (i = 0; i < NB_CTRL_COUNT; i++) {
+                    uint64_t bits;
+                    memcpy(&bits, &out[i], sizeof bits);
+                    h = (h ^ bits) * 1099511628211ULL;
+                }
+            }
+            printf("%llu", (unsigned long long)h);
+            for (i = 0; i < NB_CTRL_COUNT; i++) printf(" %.17g", out[i]);
+            printf("\n");
+        }
+        free(mem);
+        nb_controller_destroy(ctl);
+    } else {
+        return fail("unknown command");
+    }
+    nb_champion_destroy(c);
+    return 0;
+}
