@@ -50,7 +50,8 @@ LIB_CXX := $(sort $(wildcard lib/*/*.cpp))
 EMBED_FILES := $(sort $(wildcard data/morphology/*.json)) lib/viewer/viewer.html
 LIB_OBJ := $(patsubst %.c,$(BUILD)/obj/%.o,$(LIB_C)) $(patsubst %.cpp,$(BUILD)/obj/%.o,$(LIB_CXX)) \
            $(BUILD)/obj/gen/embedded.o
-PROGS   := $(patsubst examples/%.c,$(BUILD)/bin/%,$(sort $(wildcard examples/*.c)))
+# examples/lua_host.c embeds Lua: bindings/lua/lua.mk builds it (with liblua5.4 and the SWIG module).
+PROGS   := $(patsubst examples/%.c,$(BUILD)/bin/%,$(filter-out examples/lua_host.c,$(sort $(wildcard examples/*.c))))
 TEST_SRC := $(sort $(wildcard tests/test_*.c))
 TESTS   := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 TEST_SUPPORT := $(sort $(wildcard tests/support/*.c))
@@ -64,11 +65,14 @@ SHARED := $(BUILD)/lib/libneatbiped.so.$(VERSION)
 # runtime (libFuzzer, the sanitizers) build the fuzz targets: libclang-rt-14-dev on Debian 12, whose
 # clang is 14; set CLANG_RT to the package matching another release's clang (Debian 13: libclang-rt-19-dev).
 # python3-pytest, -numpy, -matplotlib: the Python suite's venv uses them instead of PyPI's.
+# default-jdk-headless and junit5: the Java bindings and their suite; liblua5.4-dev, lua5.4 and
+# lua-busted: the Lua module, examples/lua_host.c and their suite.
 CLANG_RT ?= libclang-rt-14-dev
 DEB_PACKAGES := build-essential pkg-config libbullet-dev libcjson-dev check libsubunit-dev swig python3-dev python3-venv locales \
-                clang $(CLANG_RT) python3-pytest python3-numpy python3-matplotlib python3-setuptools python3-wheel chromium
+                clang $(CLANG_RT) python3-pytest python3-numpy python3-matplotlib python3-setuptools python3-wheel chromium \
+                default-jdk-headless junit5 liblua5.4-dev lua5.4 lua-busted
 
-.PHONY: deps all lib programs test check-test py-test python asan-test bench demo install uninstall clean FORCE \
+.PHONY: deps all lib programs test check-test py-test python java-test java lua-test lua asan-test bench demo install uninstall clean FORCE \
         fuzz fuzz-smoke fuzz-bins fuzz-replay fuzz-build-all
 .DELETE_ON_ERROR:
 
@@ -133,9 +137,9 @@ $(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT) $(STATIC)
 	@mkdir -p $(dir $@)
 	$(CC) $(PROG_CFLAGS) -Itests $(CHECK_CFLAGS) $< $(TEST_SUPPORT) -o $@ $(WRAP) $(STATIC) $(CHECK_LIBS) $(DEP_LIBS) $(LDFLAGS)
 
-# All tests: every Check suite, then the Python suite when the bindings exist, then a few seconds
-# of each fuzz target (skipped, saying so, where clang is absent).
-test: check-test py-test fuzz-smoke
+# All tests: every Check suite, then the Python, Java and Lua suites, then a few seconds of each
+# fuzz target (skipped, saying so, where clang is absent).
+test: check-test py-test java-test lua-test fuzz-smoke
 
 # Under the sanitizers (SAN=1) leak detection is asked for explicitly, and every report is fatal.
 SAN_ENV := $(if $(filter 1,$(SAN)),ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
@@ -150,15 +154,30 @@ py-test:
 	@if [ -f bindings/python/pyproject.toml ]; then $(MAKE) --no-print-directory -f bindings/python/python.mk py-test BUILD=$(BUILD); \
 	 else echo "py-test: no Python bindings yet"; fi
 
+# Java (bindings/java/java.mk): the jar with the JNI library inside, and its JUnit 5 suite.
+java:
+	@$(MAKE) --no-print-directory -f bindings/java/java.mk java BUILD=$(BUILD)
+java-test:
+	@$(MAKE) --no-print-directory -f bindings/java/java.mk java-test BUILD=$(BUILD)
+
+# Lua 5.4 (bindings/lua/lua.mk): the module neatbiped.so, examples/lua_host.c, the busted suite.
+lua:
+	@$(MAKE) --no-print-directory -f bindings/lua/lua.mk lua BUILD=$(BUILD)
+lua-test:
+	@$(MAKE) --no-print-directory -f bindings/lua/lua.mk lua-test BUILD=$(BUILD)
+
 # Python bindings: build and pip-install the package into the current Python environment.
 python:
 	@$(MAKE) --no-print-directory -f bindings/python/python.mk python BUILD=$(BUILD)
 
 # The whole C suite under AddressSanitizer and UBSan, in its own build folder, then the Python
-# suite with the extension and the library built the same way.
+# and Lua suites with the extension / module and the library built the same way. The Java suite
+# is not run under ASan: the JVM's own signal handling and JIT do not run under a preloaded
+# libasan (its JNI wrapper is the same SWIG code the Lua and Python runs cover).
 asan-test:
 	$(MAKE) --no-print-directory BUILD=build-asan SAN=1 check-test
 	@if [ -f bindings/python/pyproject.toml ]; then $(MAKE) --no-print-directory -f bindings/python/python.mk py-asan-test BUILD=$(BUILD) ASAN_BUILD=build-asan; fi
+	$(MAKE) --no-print-directory -f bindings/lua/lua.mk lua-asan-test BUILD=$(BUILD) ASAN_BUILD=build-asan
 
 bench: all bench-progs
 	bash bench/run.sh $(BUILD)
