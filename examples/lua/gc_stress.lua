@@ -21,6 +21,15 @@ function M.round(n, close, cfg, scales)
   end
 end
 
+-- resident memory of this process, kB (Linux), or -1
+function M.rss_kb()
+  local f = io.open("/proc/self/status")
+  if not f then return -1 end
+  local kb = f:read("a"):match("VmRSS:%s*(%d+)")
+  f:close()
+  return tonumber(kb) or -1
+end
+
 function M.settle()
   collectgarbage("collect")
   collectgarbage("collect")
@@ -36,8 +45,8 @@ if not pcall(debug.getlocal, 4, 1) then
   for r = 0, 3 do
     M.round(n, r % 2 == 0, cfg, sc)
     local live, kb = M.settle()
-    print(string.format("round %d (%s): live handles %d, Lua memory %.0f kB", r, r % 2 == 0 and "closed" or "dropped",
-                        live - base, kb))
+    print(string.format("round %d (%s): live handles %d, Lua memory %.0f kB, rss %d kB", r,
+                        r % 2 == 0 and "closed" or "dropped", live - base, kb, M.rss_kb()))
   end
 end
 return M
