@@ -42,7 +42,7 @@ if not pcall(debug.getlocal, 4, 1) then
   local m <close> = nb.Morphology.from_name("female-p50")
   local sc <close> = nb.ControllerScales.for_morph(m)
   local base = nb.live_objects()
-  for r = 0, 3 do
+  for r = 0, tonumber(arg[2] or "4") - 1 do
     M.round(n, r % 2 == 0, cfg, sc)
     local live, kb = M.settle()
     print(string.format("round %d (%s): live handles %d, Lua memory %.0f kB, rss %d kB", r,

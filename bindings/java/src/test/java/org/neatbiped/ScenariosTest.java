@@ -85,11 +85,13 @@ class ScenariosTest {
             assertEquals(base, NeatBiped.live_objects());
             GcStress.round(10000, false, cfg, sc);                    // dropped: the Cleaner frees them
             assertEquals(base, GcStress.settle(base), "handles the Cleaner did not free");
+            GcStress.round(10000, false, cfg, sc);                    // the C heap's high-water mark of a dropped round
+            GcStress.settle(base);
             long rss1 = GcStress.rssKb();
-            for (int r = 0; r < 3; r++) { GcStress.round(10000, r % 2 == 0, cfg, sc); GcStress.settle(base); }
+            for (int r = 0; r < 4; r++) { GcStress.round(10000, r % 2 == 0, cfg, sc); GcStress.settle(base); }
             long rss2 = GcStress.rssKb();
             assertEquals(base, NeatBiped.live_objects());
-            assertTrue(rss2 - rss1 < 32 * 1024, "resident memory grew by " + (rss2 - rss1) + " kB over 30,000 more rounds");
+            assertTrue(rss2 - rss1 < 32 * 1024, "resident memory grew by " + (rss2 - rss1) + " kB over 40,000 more rounds");
         }
     }
 }
