@@ -88,15 +88,20 @@ describe("10,000 objects", function()
     assert.are.equal(base, nb.live_objects())          -- closed: freed at once
     gc.round(10000, false, cfg, sc)
     assert.are.equal(base, (gc.settle()))              -- dropped: __gc freed them
-    gc.round(10000, false, cfg, sc)                    -- the C heap's high-water mark of a dropped round
+    -- memory: the live count proves every handle freed; resident memory is checked over closed
+    -- rounds (after a dropped round's high-water mark): Lua's collector does not see the C memory
+    -- behind a userdata, so when a dropped round's garbage goes (and how high the C heap peaks)
+    -- depends on the Lua heap around it
+    gc.round(10000, false, cfg, sc)
     local _, kb1 = gc.settle()
     local rss1 = gc.rss_kb()
-    for r = 1, 4 do gc.round(10000, r % 2 == 0, cfg, sc) end
+    for _ = 1, 4 do gc.round(10000, true, cfg, sc) end
     local live, kb2 = gc.settle()
     local rss2 = gc.rss_kb()
     assert.are.equal(base, live)
-    -- bounded, not zero: the registry's parent table keeps its size until the next rehash
     assert.is_true(kb2 - kb1 < 1024, "Lua memory grew by " .. (kb2 - kb1) .. " kB over 40,000 more rounds")
-    assert.is_true(rss2 - rss1 < 16 * 1024, "resident memory grew by " .. (rss2 - rss1) .. " kB over 40,000 more rounds")
+    assert.is_true(rss2 - rss1 < 4 * 1024, "resident memory grew by " .. (rss2 - rss1) .. " kB over 40,000 more rounds")
+    for _ = 1, 2 do gc.round(10000, false, cfg, sc) end
+    assert.are.equal(base, (gc.settle()))
   end)
 end)
