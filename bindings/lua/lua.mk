@@ -59,9 +59,10 @@ lua-test: lua-lib
 # SAN=1 library; busted runs in the (uninstrumented) lua5.4 with libasan preloaded (leak checks
 # off there: the interpreter's own libraries are not ours), the host with leak detection on.
 ASAN_BUILD ?= $(BUILD)-asan
+ASAN_RT = $(shell $(CC) -print-file-name=libasan.so) $(shell $(CC) -print-file-name=libubsan.so)
 lua-asan-test:
 	@$(MAKE) --no-print-directory -f bindings/lua/lua.mk BUILD=$(ASAN_BUILD) SAN=1 lua-test \
-	  LUA_PRELOAD='LD_PRELOAD="$$(gcc -print-file-name=libasan.so) $$(gcc -print-file-name=libubsan.so)" ASAN_OPTIONS=detect_leaks=0' \
+	  LUA_PRELOAD='NB_SANITIZED=1 LD_PRELOAD="$(ASAN_RT)" ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1' \
 	  LUA_HOST_ENV='ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1'
 
 lua-bench: lua

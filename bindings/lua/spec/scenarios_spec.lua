@@ -100,7 +100,9 @@ describe("10,000 objects", function()
     local rss2 = gc.rss_kb()
     assert.are.equal(base, live)
     assert.is_true(kb2 - kb1 < 1024, "Lua memory grew by " .. (kb2 - kb1) .. " kB over 40,000 more rounds")
-    assert.is_true(rss2 - rss1 < 4 * 1024, "resident memory grew by " .. (rss2 - rss1) .. " kB over 40,000 more rounds")
+    if not os.getenv("NB_SANITIZED") then              -- ASan's quarantine keeps freed memory resident
+      assert.is_true(rss2 - rss1 < 4 * 1024, "resident memory grew by " .. (rss2 - rss1) .. " kB over 40,000 more rounds")
+    end
     for _ = 1, 2 do gc.round(10000, false, cfg, sc) end
     assert.are.equal(base, (gc.settle()))
   end)
