@@ -10,7 +10,16 @@
  *
  * The sensors: x <- xorshift64*(x); value = (x >> 11) * 2^-53 * 2 - 1 for the 16 values of a
  * tick, in the order of the bindings' sensor vector; contacts (7, 8) are -1 (touching) when value > 0, else +1. */
+#define _POSIX_C_SOURCE 200809L   /* clock_gettime */
 #include <neatbiped/neatbiped.h>
+
+/* NB_TICK_MSG: nb_trial_tick and nb_controller_step take a message buffer (issue 20's API, probed
+ * by tests/bindings/nbref.mk), so this file builds before and after that change. */
+#ifdef NB_TICK_MSG
+#  define NBREF_MSG , NULL, 0
+#else
+#  define NBREF_MSG
+#endif
 
 #include <stdint.h>
 #include <stdio.h>
@@ -61,7 +70,7 @@ int main(int argc, char **argv)
         int done = 0;
         if (nb_trial_create(nb_champion_genome(c), &m, &tc, 0.0, &t, msg, sizeof msg)) return fail(msg);
         while (!done)
-            if (nb_trial_tick(t, &done)) return fail("trial tick failed");
+            if (nb_trial_tick(t, &done NBREF_MSG)) return fail("trial tick failed");
         nb_trial_result_get(t, &r);
         printf("%.17g %.17g %d\n", r.distance_m, r.fitness, r.ticks);
         nb_trial_destroy(t);
@@ -89,7 +98,7 @@ int main(int argc, char **argv)
             sensors(&x, &s);
             for (rep = 0; rep < 5; rep++) {
                 clock_gettime(CLOCK_MONOTONIC, &a);
-                for (k = 0; k < ticks; k++) nb_controller_step(st, &s, out);
+                for (k = 0; k < ticks; k++) nb_controller_step(st, &s, out NBREF_MSG);
                 clock_gettime(CLOCK_MONOTONIC, &b);
                 if ((b.tv_sec - a.tv_sec) * 1e9 + (b.tv_nsec - a.tv_nsec) < best) best = (b.tv_sec - a.tv_sec) * 1e9 + (b.tv_nsec - a.tv_nsec);
             }
@@ -97,7 +106,7 @@ int main(int argc, char **argv)
         } else {
             for (k = 0; k < ticks; k++) {
                 sensors(&x, &s);
-                if (nb_controller_step(st, &s, out)) return fail("controller step failed");
+                if (nb_controller_step(st, &s, out NBREF_MSG)) return fail("controller step failed");
                 for (i = 0; i < NB_CTRL_COUNT; i++) {
                     uint64_t bits;
                     memcpy(&bits, &out[i], sizeof bits);

@@ -28,8 +28,10 @@ public final class NativeLoader {
         return os + "-" + arch;
     }
 
-    /** How the library was found ("file", "java.library.path", "jar"), or null before load(). */
-    public static String source;
+    private static String source;
+
+    /** How the library was found: "file" (-Dneatbiped.jni), "java.library.path" or "jar"; null before load(). */
+    public static synchronized String source() { return source; }
 
     public static synchronized void load() {
         if (loaded) return;

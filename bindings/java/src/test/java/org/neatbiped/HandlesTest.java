@@ -14,7 +14,7 @@ class HandlesTest {
 
     @Test
     void loadedFromTheJar() {
-        assertEquals("jar", NativeLoader.source, "the suite runs without java.library.path");
+        assertEquals("jar", NativeLoader.source(), "the suite runs without java.library.path");
         assertFalse(NeatBiped.version().isEmpty());
     }
 

@@ -6,7 +6,7 @@ public final class LoaderCheck {
 
     public static void main(String[] args) {
         String v = NeatBiped.version();
-        System.out.println("neatbiped " + v + " loaded from " + NativeLoader.source);
-        if (!NativeLoader.source.equals(args[0])) System.exit(1);
+        System.out.println("neatbiped " + v + " loaded from " + NativeLoader.source());
+        if (!NativeLoader.source().equals(args[0])) System.exit(1);
     }
 }
