@@ -170,13 +170,13 @@ lua-test:
 python:
 	@$(MAKE) --no-print-directory -f bindings/python/python.mk python BUILD=$(BUILD)
 
-# The whole C suite under AddressSanitizer and UBSan, in its own build folder, then the Python
-# and Lua suites with the extension / module and the library built the same way. The Java suite
-# is not run under ASan: the JVM's own signal handling and JIT do not run under a preloaded
-# libasan (its JNI wrapper is the same SWIG code the Lua and Python runs cover).
+# The whole C suite under AddressSanitizer and UBSan, in its own build folder, then the Python,
+# Java and Lua suites with the extension / JNI library / module and the library built the same way
+# (libasan preloaded into the interpreter or the JVM; leak detection off there, on for lua_host).
 asan-test:
 	$(MAKE) --no-print-directory BUILD=build-asan SAN=1 check-test
 	@if [ -f bindings/python/pyproject.toml ]; then $(MAKE) --no-print-directory -f bindings/python/python.mk py-asan-test BUILD=$(BUILD) ASAN_BUILD=build-asan; fi
+	$(MAKE) --no-print-directory -f bindings/java/java.mk java-asan-test BUILD=$(BUILD) ASAN_BUILD=build-asan
 	$(MAKE) --no-print-directory -f bindings/lua/lua.mk lua-asan-test BUILD=$(BUILD) ASAN_BUILD=build-asan
 
 bench: all bench-progs

@@ -5,6 +5,7 @@
 #   make -f bindings/java/java.mk java        # $(BUILD)/java/neatbiped.jar
 #   make -f bindings/java/java.mk java-test   # the jar, then JUnit 5 (Debian junit5) on it
 #   make -f bindings/java/java.mk java-bench  # one controller step through Java (make bench)
+#   make -f bindings/java/java.mk java-asan-test  # the suite under ASan + UBSan (library in $(ASAN_BUILD))
 BUILD   ?= build
 CC      ?= cc
 JAVAC   ?= javac
@@ -26,8 +27,9 @@ JSAN := $(if $(filter 1,$(SAN)),$(SAN_FLAGS))
 JCFLAGS := -std=c11 -D_POSIX_C_SOURCE=200809L -O2 -g -fPIC -Wall -Wno-unused-function -Wno-discarded-qualifiers \
            -fno-strict-aliasing -ffp-contract=off -Iinclude -I$(JAVA_HOME)/include -I$(JAVA_HOME)/include/linux $(JSAN)
 LIBS := $(BUILD)/lib/libneatbiped.a $(shell pkg-config --libs bullet-float64 libcjson) -lstdc++ -lm -pthread
+NBREF_SAN := $(JSAN)
 
-.PHONY: java java-test java-lib java-bench java-install
+.PHONY: java java-test java-lib java-bench java-install java-asan-test
 include tests/bindings/nbref.mk
 
 java-lib:
@@ -62,7 +64,7 @@ java-test: java-lib
 	$(JAVA_TEST_ENV) $(JAVA_PRELOAD) $(JAVA) $(JAVA_OPTS) -Xmx256m -jar $(JUNIT) --disable-banner --disable-ansi-colors --details=tree --fail-if-no-tests \
 	  --class-path $(JARFILE):$(JDIR)/test-classes --select-package org.neatbiped
 	@echo "java-test: the loader from java.library.path:"
-	$(JAVA_TEST_ENV) $(JAVA) -Djava.library.path=$(JDIR) -cp $(JARFILE):$(JDIR)/test-classes org.neatbiped.LoaderCheck java.library.path
+	$(JAVA_TEST_ENV) $(JAVA_PRELOAD) $(JAVA) -Djava.library.path=$(JDIR) -cp $(JARFILE):$(JDIR)/test-classes org.neatbiped.LoaderCheck java.library.path
 
 java-bench: java-lib
 	@$(MAKE) --no-print-directory -f bindings/java/java.mk BUILD=$(BUILD) $(JARFILE) $(JDIR)/test-classes/.stamp
@@ -72,3 +74,13 @@ java-bench: java-lib
 java-install: java
 	mvn -q -o install:install-file -Dfile=$(JARFILE) -DpomFile=bindings/java/pom.xml || \
 	  { echo "java-install: mvn not available offline; use: cd bindings/java && mvn install"; exit 1; }
+
+# ASan + UBSan: the JNI library built with the sanitizers against $(ASAN_BUILD)'s SAN=1 library,
+# the suite run in the JVM with libasan preloaded. The JVM uses SIGSEGV itself (implicit null
+# checks, safepoints), so ASan must leave that signal alone (handle_segv=0); leak checks are off
+# (the JVM keeps its memory to exit).
+ASAN_BUILD ?= $(BUILD)-asan
+ASAN_RT = $(shell $(CC) -print-file-name=libasan.so) $(shell $(CC) -print-file-name=libubsan.so)
+java-asan-test:
+	@$(MAKE) --no-print-directory -f bindings/java/java.mk BUILD=$(ASAN_BUILD) SAN=1 java-test \
+	  JAVA_PRELOAD='NB_SANITIZED=1 LD_PRELOAD="$(ASAN_RT)" ASAN_OPTIONS=handle_segv=0:detect_leaks=0:allow_user_segv_handler=1 UBSAN_OPTIONS=halt_on_error=1'

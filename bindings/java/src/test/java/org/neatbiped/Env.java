@@ -11,6 +11,20 @@ final class Env {
     static final Path ROOT = Path.of(System.getenv().getOrDefault("NB_ROOT", ".")).toAbsolutePath();
     static final Path BUILD = Path.of(System.getenv().getOrDefault("NB_BUILD", ROOT.resolve("build").toString()));
 
+    /** The live handle count once earlier tests' garbage is gone (the Cleaner frees it in its own
+     *  thread): collects until two readings agree, so a test can count from there. */
+    static int quiesce() throws InterruptedException {
+        int prev = -1;
+        for (int k = 0; k < 100; k++) {
+            System.gc();
+            Thread.sleep(30);
+            int n = NeatBiped.live_objects();
+            if (n == prev) return n;
+            prev = n;
+        }
+        return prev;
+    }
+
     static String data(String rel) { return ROOT.resolve("data").resolve(rel).toString(); }
 
     /** stdout of a C program (NB_REF: tests/bindings/nbref; or build/bin/NAME), failing on a non-zero exit. */

@@ -19,8 +19,8 @@ class HandlesTest {
     }
 
     @Test
-    void closeIsIdempotentAndAClosedHandleThrows() {
-        int base = NeatBiped.live_objects();
+    void closeIsIdempotentAndAClosedHandleThrows() throws InterruptedException {
+        int base = Env.quiesce();
         NeatConfig cfg = bipedConfig();
         Genome g = Genome.minimal(cfg, 1);
         assertEquals(base + 1, NeatBiped.live_objects());
@@ -35,8 +35,8 @@ class HandlesTest {
     }
 
     @Test
-    void aChildKeepsItsParentAlive() {
-        int base = NeatBiped.live_objects();
+    void aChildKeepsItsParentAlive() throws InterruptedException {
+        int base = Env.quiesce();
         NeatConfig cfg = bipedConfig();
         cfg.setPop_size(10);
         Population pop = new Population(cfg, 1);

@@ -80,7 +80,7 @@ class ScenariosTest {
     void tenThousandObjectsClosedOrDroppedLeaveMemoryFlat() throws Exception {
         try (NeatConfig cfg = new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
              Morphology m = Morphology.from_name("female-p50"); ControllerScales sc = ControllerScales.for_morph(m)) {
-            int base = NeatBiped.live_objects();
+            int base = Env.quiesce();
             GcStress.round(10000, true, cfg, sc);                     // closed: freed at once
             assertEquals(base, NeatBiped.live_objects());
             GcStress.round(10000, false, cfg, sc);                    // dropped: the Cleaner frees them
@@ -91,7 +91,8 @@ class ScenariosTest {
             for (int r = 0; r < 4; r++) { GcStress.round(10000, r % 2 == 0, cfg, sc); GcStress.settle(base); }
             long rss2 = GcStress.rssKb();
             assertEquals(base, NeatBiped.live_objects());
-            assertTrue(rss2 - rss1 < 32 * 1024, "resident memory grew by " + (rss2 - rss1) + " kB over 40,000 more rounds");
+            if (System.getenv("NB_SANITIZED") == null)    // ASan's quarantine keeps freed memory resident
+                assertTrue(rss2 - rss1 < 32 * 1024, "resident memory grew by " + (rss2 - rss1) + " kB over 40,000 more rounds");
         }
     }
 }
