@@ -96,3 +96,31 @@ describe("vectors", function()
     assert.are.equal(4, #ns:step_into(inp, 4))         -- or a new one of that length
   end)
 end)
+
+describe("tables of handles and counts", function()
+  it("pool motif results, draw replays, read uint64 counts", function()
+    local cfg <close> = bipedcfg()
+    local g <close> = nb.Genome.minimal(cfg, 1)
+    local d <close> = nb.Digraph.from_genome(g)
+    local mc <close> = nb.MotifConfig()
+    mc.size = 3
+    mc.num_random = 4
+    local a <close> = nb.motif_analyze(d, mc)
+    local pool <close> = nb.motif_pool({a, a})
+    assert.are.equal(4, pool:num_random())             -- random network r of the pool: the sum of each one's r
+    local one, two = a:real_counts_into(a:num_motifs()), pool:real_counts_into(a:num_motifs())
+    for i = 1, #one do assert.are.equal(2 * one[i], two[i]) end
+    assert.are.equal("integer", math.type(one[1]))
+    assert.truthy(tostring(H.error_of(nb.motif_pool, {a, false})):find("element 2 is not", 1, true))
+    local edges = d:edges_into(2 * d:num_edges())
+    local e <close> = nb.Digraph(d:num_nodes(), edges)
+    assert.are.equal(d:num_edges(), e:num_edges())
+
+    local m <close> = nb.Morphology.from_name("female-p50")
+    local tc <close> = nb.TrialConfig()
+    tc.duration_s = 0.5
+    local r <close> = nb.Replay.run(g, m, tc, 0.0, "minimal")
+    assert.is_true(r:num_frames() > 2)
+    assert.truthy(nb.replays_to_html({r, r}):find("minimal", 1, true))
+  end)
+end)

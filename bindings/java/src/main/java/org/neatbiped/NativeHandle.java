@@ -97,14 +97,12 @@ public abstract class NativeHandle implements AutoCloseable {
         return child;
     }
 
-    /** Pointers of handles for a C call taking an array of objects; a closed one (or null) throws. */
+    /** Pointers of handles for a C call taking an array of objects (null elements pass NULL, which
+     *  the C call refuses with its message); a closed one throws. */
     static long[] ptrs(NativeHandle[] hs) {
         if (hs == null) throw new NullPointerException("array is null");
         long[] p = new long[hs.length];
-        for (int i = 0; i < hs.length; i++) {
-            if (hs[i] == null) throw new NullPointerException("element " + i + " is null");
-            p[i] = hs[i].livePtr();
-        }
+        for (int i = 0; i < hs.length; i++) p[i] = hs[i] == null ? 0 : hs[i].livePtr();
         return p;
     }
 

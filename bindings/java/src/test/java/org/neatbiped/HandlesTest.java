@@ -112,4 +112,36 @@ class HandlesTest {
             assertTrue(bytes < 4096, bytes + " bytes allocated by 100,000 steps");
         }
     }
+
+    @Test
+    void arraysOfHandlesAndCounts() {
+        try (NeatConfig cfg = bipedConfig(); Genome g = Genome.minimal(cfg, 1); Digraph d = Digraph.from_genome(g);
+             MotifConfig mc = new MotifConfig()) {
+            mc.setSize(3);
+            mc.setNum_random(4);
+            try (MotifResult a = NeatBiped.motif_analyze(d, mc); MotifResult pool = NeatBiped.motif_pool(new MotifResult[] {a, a})) {
+                assertEquals(4, pool.num_random());     // random network r of the pool: the sum of each one's r
+                long[] real = new long[a.num_motifs()];
+                pool.real_counts_into(real);
+                long[] one = new long[a.num_motifs()];
+                a.real_counts_into(one);
+                for (int i = 0; i < real.length; i++) assertEquals(2 * one[i], real[i]);
+                assertThrows(NeatBipedException.class, () -> NeatBiped.motif_pool(new MotifResult[] {a, null}));
+                MotifResult closed = NeatBiped.motif_analyze(d, mc);
+                closed.close();
+                assertThrows(IllegalStateException.class, () -> NeatBiped.motif_pool(new MotifResult[] {a, closed}));
+            }
+            int[] edges = new int[2 * d.num_edges()];
+            d.edges_into(edges);
+            try (Digraph e = new Digraph(d.num_nodes(), edges)) { assertEquals(d.num_edges(), e.num_edges()); }
+        }
+        try (NeatConfig cfg = bipedConfig(); Genome g = Genome.minimal(cfg, 2); Morphology m = Morphology.from_name("female-p50");
+             TrialConfig tc = new TrialConfig()) {
+            tc.setDuration_s(0.5);
+            try (Replay r = Replay.run(g, m, tc, 0.0, "minimal")) {
+                assertTrue(r.num_frames() > 2);
+                assertTrue(NeatBiped.replays_to_html(new Replay[] {r, r}).contains("minimal"));
+            }
+        }
+    }
 }
