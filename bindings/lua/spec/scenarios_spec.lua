@@ -13,6 +13,8 @@ describe("a shipped champion", function()
       assert.are.equal(bits(tonumber(ref[1])), bits(r.distance_m))
       assert.are.equal(tonumber(ref[2]), r.fitness)
       assert.are.equal(math.tointeger(tonumber(ref[3])), r.ticks)
+      local doc <close> = nb.ChampionDocument.load(path)
+      assert.are.equal(doc:result().distance_m, r.distance_m)   -- the distance the file records
       local json = H.run(H.build .. "/bin/replay", path, "--json")
       local d = json:match('"distance_m":([-0-9.e+]+)')
       assert.are.equal(tonumber(d), tonumber(string.format("%.4g", r.distance_m)))

@@ -24,6 +24,9 @@ class ScenariosTest {
                          "distance " + r.getDistance_m() + " vs C " + ref[0]);
             assertEquals(Double.parseDouble(ref[1]), r.getFitness());
             assertEquals(Integer.parseInt(ref[2]), r.getTicks());
+            try (ChampionDocument doc = ChampionDocument.load(path); ChampionResult rec = doc.result()) {
+                assertEquals(rec.getDistance_m(), r.getDistance_m(), 0.0, "the distance the file records");
+            }
             // and build/bin/replay --json's figure (printed to 4 significant digits)
             Matcher m = Pattern.compile("\"distance_m\":([-0-9.e+]+)").matcher(Env.run("replay", path, "--json"));
             assertTrue(m.find());
