@@ -57,7 +57,7 @@ describe("a bad or truncated file", function()
     local e = bad_file.load_error(p)
     os.remove(p)
     assert.are.equal("NB_ERR_SCHEMA", e.name)
-    assert.truthy(e.message:find(p, 1, true) and e.message:find("'duration_s'", 1, true), e.message)
+    assert.truthy(e.message:find(p, 1, true) and e.message:find("duration_s", 1, true) and e.message:find("trial", 1, true), e.message)
   end)
 
   it("raises NB_ERR_IO naming a missing file", function()

@@ -61,7 +61,7 @@ class ScenariosTest {
         e = BadFile.loadError(bad.toString());
         assertNotNull(e);
         assertEquals("NB_ERR_SCHEMA", e.statusName());
-        assertTrue(e.detail().contains(bad.toString()) && e.detail().contains("'duration_s'"), e.getMessage());
+        assertTrue(e.detail().contains(bad.toString()) && e.detail().contains("duration_s") && e.detail().contains("trial"), e.getMessage());
 
         e = BadFile.loadError(dir.resolve("missing.json").toString());
         assertEquals("NB_ERR_IO", e.statusName());
