@@ -1,0 +1,147 @@
+package org.neatbiped;
+
+import static org.junit.jupiter.api.Assertions.*;
+
+import java.lang.management.ManagementFactory;
+import org.junit.jupiter.api.Test;
+import org.neatbiped.examples.ControllerLoop;
+
+/** Handles, errors and arrays: close() idempotent, children keep parents, exceptions carry the status. */
+class HandlesTest {
+    static NeatConfig bipedConfig() {
+        return new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
+    }
+
+    @Test
+    void loadedFromTheJar() {
+        assertEquals("jar", NativeLoader.source(), "the suite runs without java.library.path");
+        assertFalse(NeatBiped.version().isEmpty());
+    }
+
+    @Test
+    void closeIsIdempotentAndAClosedHandleThrows() throws InterruptedException {
+        int base = Env.quiesce();
+        NeatConfig cfg = bipedConfig();
+        Genome g = Genome.minimal(cfg, 1);
+        assertEquals(base + 1, NeatBiped.live_objects());
+        g.close();
+        g.close();
+        assertTrue(g.isClosed());
+        assertEquals(base, NeatBiped.live_objects());
+        IllegalStateException e = assertThrows(IllegalStateException.class, g::num_nodes);
+        assertTrue(e.getMessage().contains("closed"), e.getMessage());
+        assertThrows(IllegalStateException.class, () -> new Controller(g));   // as an argument too
+        cfg.close();
+    }
+
+    @Test
+    void aChildKeepsItsParentAlive() throws InterruptedException {
+        int base = Env.quiesce();
+        NeatConfig cfg = bipedConfig();
+        cfg.setPop_size(10);
+        Population pop = new Population(cfg, 1);
+        Genome view = pop.genome(3);
+        int nodes = view.num_nodes();
+        pop.close();                                   // the C population stays for its view
+        assertThrows(IllegalStateException.class, pop::size);
+        assertEquals(nodes, view.num_nodes());
+        assertEquals(base + 2, NeatBiped.live_objects());
+        view.close();                                  // the last child: both go
+        assertEquals(base, NeatBiped.live_objects());
+
+        Genome g = Genome.minimal(cfg, 2);
+        Controller c = new Controller(g);
+        g.close();                                     // the controller keeps what it needs
+        Network net = c.net();
+        ControllerState st;
+        try (Morphology m = Morphology.from_name("female-p50"); ControllerScales sc = ControllerScales.for_morph(m)) {
+            st = new ControllerState(c, sc);
+        }
+        c.close();
+        assertEquals(NeatBiped.NB_CONTROLLER_NUM_INPUTS, net.num_inputs());
+        double[] out = new double[7];
+        st.step(new double[16], out);
+        st.close();
+        net.close();
+        assertEquals(base, NeatBiped.live_objects());
+
+        TrialConfig tc = new TrialConfig();
+        BipedConfig bc = tc.getBiped();
+        tc.close();
+        bc.setPd_gain(21);                             // still the trial config's memory, still alive
+        assertEquals(21, bc.getPd_gain());
+        bc.close();
+        cfg.close();
+    }
+
+    @Test
+    void statusesBecomeExceptionsWithNameAndMessage() {
+        for (int s = nb_status.NB_ERR_INVALID_ARG; s <= nb_status.NB_ERR_INTERNAL; s++) {
+            final int st = s;
+            NeatBipedException e = assertThrows(NeatBipedException.class, () -> NeatBiped.raise_status(st, "boom " + st));
+            assertEquals(st, e.status());
+            assertTrue(e.statusName().startsWith("NB_ERR_"), e.statusName());
+            assertEquals("boom " + st, e.detail());
+        }
+        NeatBipedException e = assertThrows(NeatBipedException.class, () -> Morphology.from_name("femail-p50"));
+        assertEquals("NB_ERR_NOT_FOUND", e.statusName());
+        assertTrue(e.getMessage().contains("femail-p50"), e.getMessage());
+    }
+
+    @Test
+    void arraysAreCheckedAndTheStepAllocatesNothing() {
+        try (NeatConfig cfg = bipedConfig(); Genome g = Genome.minimal(cfg, 1); Controller c = new Controller(g);
+             Morphology m = Morphology.from_name("female-p50"); ControllerScales sc = ControllerScales.for_morph(m);
+             ControllerState st = new ControllerState(c, sc)) {
+            double[] s = new double[16], out = new double[7];
+            NeatBipedException e = assertThrows(NeatBipedException.class, () -> st.step(new double[15], out));
+            assertTrue(e.getMessage().contains("15 values given, 16 needed"), e.getMessage());
+            assertThrows(IllegalArgumentException.class, () -> st.step(s, new double[6]));
+            s[3] = Double.NaN;
+            java.util.Arrays.fill(out, 42);
+            assertThrows(NeatBipedException.class, () -> st.step(s, out));
+            for (double v : out) assertEquals(42, v);  // no output written on error
+            s[3] = 0;
+            long[] x = {1};
+            com.sun.management.ThreadMXBean tb = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
+            for (int i = 0; i < 20000; i++) { ControllerLoop.sensors(x, s); st.step(s, out); }   // warm-up
+            long id = Thread.currentThread().getId();
+            long before = tb.getThreadAllocatedBytes(id);
+            for (int i = 0; i < 100000; i++) { ControllerLoop.sensors(x, s); st.step(s, out); }
+            long bytes = tb.getThreadAllocatedBytes(id) - before;
+            assertTrue(bytes < 4096, bytes + " bytes allocated by 100,000 steps");
+        }
+    }
+
+    @Test
+    void arraysOfHandlesAndCounts() {
+        try (NeatConfig cfg = bipedConfig(); Genome g = Genome.minimal(cfg, 1); Digraph d = Digraph.from_genome(g);
+             MotifConfig mc = new MotifConfig()) {
+            mc.setSize(3);
+            mc.setNum_random(4);
+            try (MotifResult a = NeatBiped.motif_analyze(d, mc); MotifResult pool = NeatBiped.motif_pool(new MotifResult[] {a, a})) {
+                assertEquals(4, pool.num_random());     // random network r of the pool: the sum of each one's r
+                long[] real = new long[a.num_motifs()];
+                pool.real_counts_into(real);
+                long[] one = new long[a.num_motifs()];
+                a.real_counts_into(one);
+                for (int i = 0; i < real.length; i++) assertEquals(2 * one[i], real[i]);
+                assertThrows(NeatBipedException.class, () -> NeatBiped.motif_pool(new MotifResult[] {a, null}));
+                MotifResult closed = NeatBiped.motif_analyze(d, mc);
+                closed.close();
+                assertThrows(IllegalStateException.class, () -> NeatBiped.motif_pool(new MotifResult[] {a, closed}));
+            }
+            int[] edges = new int[2 * d.num_edges()];
+            d.edges_into(edges);
+            try (Digraph e = new Digraph(d.num_nodes(), edges)) { assertEquals(d.num_edges(), e.num_edges()); }
+        }
+        try (NeatConfig cfg = bipedConfig(); Genome g = Genome.minimal(cfg, 2); Morphology m = Morphology.from_name("female-p50");
+             TrialConfig tc = new TrialConfig()) {
+            tc.setDuration_s(0.5);
+            try (Replay r = Replay.run(g, m, tc, 0.0, "minimal")) {
+                assertTrue(r.num_frames() > 2);
+                assertTrue(NeatBiped.replays_to_html(new Replay[] {r, r}).contains("minimal"));
+            }
+        }
+    }
+}
