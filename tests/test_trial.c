@@ -509,6 +509,56 @@ START_TEST(test_trial_threads_identical)
 }
 END_TEST
 
+/* The one table of trial and physics fields (lib/trial/trial.c, lib/biped/biped_config.c) drives the
+ * writer, the reader and the checks: every numeric member the writer emits is read back to the same
+ * bits, and -1 (below every field's range) is refused in a document and by the validator, naming
+ * the field and the value. */
+START_TEST(test_trial_config_table)
+{
+    nb_trial_config c, back;
+    char msg[512], *js = NULL, doc[1024];
+    cJSON *o, *b, *it;
+    int numeric = 0, pass;
+    nb_trial_config_default(&c);
+    c.duration_s = 12.345678901234567;
+    c.biped.friction = 0.1 + 0.2;   /* 0.30000000000000004: needs 17 digits */
+    ck_assert_int_eq(nb_trial_config_to_json(&c, &js, msg, sizeof msg), NB_OK);
+    snprintf(doc, sizeof doc, "{\"trial\":%s}", js);
+    nb_trial_config_default(&back);
+    ck_assert_msg(nb_trial_config_from_json(doc, &back, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(memcmp(&c, &back, sizeof c), 0);
+    ck_assert_msg(nb_trial_config_from_recorded_json(doc, &back, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(memcmp(&c, &back, sizeof c), 0);
+    o = cJSON_Parse(js);
+    nb_free(js);
+    b = cJSON_GetObjectItemCaseSensitive(o, "biped");
+    ck_assert_ptr_nonnull(b);
+    for (pass = 0; pass < 2; pass++)
+        cJSON_ArrayForEach(it, (pass ? b : o)) {
+            char one[256];
+            nb_trial_config v = c;
+            if (!cJSON_IsNumber(it)) continue;
+            numeric++;
+            snprintf(one, sizeof one, pass ? "{\"trial\":{\"biped\":{\"%s\":-1}}}" : "{\"trial\":{\"%s\":-1}}", it->string);
+            ck_assert_int_eq(nb_trial_config_from_json(one, &v, msg, sizeof msg), NB_ERR_SCHEMA);
+            ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
+            ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
+        }
+    ck_assert_int_eq(numeric, 8 + 17);   /* every numeric field of nb_trial_config and nb_biped_config */
+    cJSON_Delete(o);
+    /* the validator's messages: the field (biped ones by their path) and the value */
+    c.biped.pd_gain = -1;
+    ck_assert_int_eq(nb_trial_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "biped.pd_gain") && strstr(msg, "-1"), "%s", msg);
+    ck_assert_int_eq(nb_biped_config_validate(&c.biped, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "pd_gain = -1 out of range (0, 1000]"), "%s", msg);
+    c.biped.pd_gain = 20;
+    c.epsilon = 1;   /* an open end */
+    ck_assert_int_eq(nb_trial_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "epsilon = 1 out of range (0, 1)"), "%s", msg);
+}
+END_TEST
+
 START_TEST(test_trial_config_json)
 {
     nb_trial_config c;
@@ -624,6 +674,7 @@ static Suite *suite(void)
     tcase_add_test(t, test_trial_config_recorded);
     tcase_add_test(t, test_trial_threads_identical);
     tcase_add_test(t, test_trial_config_json);
+    tcase_add_test(t, test_trial_config_table);
     tcase_add_test(t, test_trial_bad_args);
     tcase_set_timeout(t, 300);
     suite_add_tcase(s, c);

@@ -283,38 +283,6 @@ static void world_free(nb_biped *b)
     delete b->ccfg;
 }
 
-static nb_status check_config(const nb_biped_config *c, char *msg, size_t msg_size)
-{
-    if (!c) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "biped config: NULL");
-#define NB_CK(cond, field) \
-    if (!(cond)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "config." #field " = %g is out of range", (double)c->field)
-    NB_CK(std::isfinite(c->dt) && c->dt > 1e-5 && c->dt <= 0.02, dt);
-    NB_CK(c->solver_iterations >= 1 && c->solver_iterations <= 1000, solver_iterations);
-    NB_CK(std::isfinite(c->friction) && c->friction >= 0 && c->friction <= 10, friction);
-    NB_CK(std::isfinite(c->pd_gain) && c->pd_gain > 0 && c->pd_gain <= 1000, pd_gain);
-    NB_CK(std::isfinite(c->harness_lateral) && c->harness_lateral >= 0, harness_lateral);
-    NB_CK(std::isfinite(c->harness_vertical) && c->harness_vertical >= 0, harness_vertical);
-    NB_CK(std::isfinite(c->harness_torsional) && c->harness_torsional >= 0, harness_torsional);
-    NB_CK(std::isfinite(c->harness_weight_support) && c->harness_weight_support >= 0 && c->harness_weight_support <= 10,
-          harness_weight_support);
-    NB_CK(std::isfinite(c->torque_scale) && c->torque_scale >= 0 && c->torque_scale <= 100, torque_scale);
-    NB_CK(std::isfinite(c->linear_damping) && c->linear_damping >= 0 && c->linear_damping <= 1, linear_damping);
-    NB_CK(std::isfinite(c->angular_damping) && c->angular_damping >= 0 && c->angular_damping <= 1, angular_damping);
-    NB_CK(std::isfinite(c->limit_erp) && c->limit_erp > 0 && c->limit_erp <= 1, limit_erp);
-    NB_CK(std::isfinite(c->max_servo_speed) && c->max_servo_speed > 0 && c->max_servo_speed <= 1000, max_servo_speed);
-    NB_CK(std::isfinite(c->joint_erp) && c->joint_erp > 0 && c->joint_erp <= 1, joint_erp);
-    NB_CK(std::isfinite(c->warmstart) && c->warmstart >= 0 && c->warmstart <= 1, warmstart);
-    NB_CK(c->split_impulse == 0 || c->split_impulse == 1, split_impulse);
-    NB_CK(c->contact_multipoint == 0 || c->contact_multipoint == 1, contact_multipoint);
-#undef NB_CK
-    return NB_OK;
-}
-
-nb_status nb_biped_config_validate(const nb_biped_config *cfg, char *msg, size_t msg_size)
-{
-    return check_config(cfg, msg, msg_size);
-}
-
 struct NoIsland : public btSimulationIslandManager::IslandCallback {
     void processIsland(btCollisionObject **, int, btPersistentManifold **, int, int) {}
 };
@@ -490,51 +458,6 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
 
 extern "C" {
 
-/* Physics v2 (the default since 2026-12): 10 steps of 7 ms per 0.07 s control tick and 8 solver
- * iterations, with the joints' locked axes corrected at ERP 0.8 instead of Bullet's 0.2, which keeps
- * the pivots as close as v1's 17 steps did (measured: standing, the largest pivot gap after the
- * first second is 0.9-1.3 mm in both). 1.8x fewer instructions per simulated second than v1
- * (callgrind, a harness-phase trial); 10 steps with 6 iterations, or 8 steps with 8, are cheaper
- * still but the median and tall women fall over while standing. See bench/README.md. */
-void nb_biped_config_default(nb_biped_config *cfg)
-{
-    if (!cfg) return;
-    nb_biped_config_default_v1(cfg);
-    cfg->dt = 0.07 / 10.0;
-    cfg->solver_iterations = 8;
-    cfg->joint_erp = 0.8;
-}
-
-/* Physics v1: the settings of every file written before the v2 fields existed. */
-void nb_biped_config_default_v1(nb_biped_config *cfg)
-{
-    if (!cfg) return;
-    cfg->dt = 0.07 / 17.0;
-    cfg->solver_iterations = 10;
-    cfg->friction = 1.0;
-    cfg->pd_gain = 20.0;           /* 1/s: servo target velocity per rad of error */
-    /* harness at h_s = 1 (see apply_harness):
-     *  lateral:  F_y = -M (kl y_w + 2 sqrt(kl) vy_w) on the waist, kl in 1/s^2
-     *  vertical: F_z = min(ws M g, max(0, M (kv (z_w0 - z_w) - 2 sqrt(kv) vz_w))) on the waist (only pushes
- *            up, carries at most ws = harness_weight_support of the body weight)
-     *  torsional: tau = -k q - c w on trunk and waist (q = rotation vector from upright, facing +x),
-     *             k = kt M g l shared by mass, c = 2 sqrt(k I_max): kt is dimensionless
-     *  forward:  F_x = M (v_d - v_CoM,x), spread over the segments by mass. All scaled by h_s. */
-    cfg->harness_lateral = 25.0;
-    cfg->harness_vertical = 400.0;
-    cfg->harness_torsional = 1.0;
-    cfg->harness_weight_support = 0.5;   /* at most half the body weight at h_s = 1 */
-    cfg->torque_scale = 1.0;
-    cfg->linear_damping = 0.0;
-    cfg->angular_damping = 0.05;
-    cfg->max_servo_speed = 10.0;
-    cfg->limit_erp = 0.8;
-    cfg->joint_erp = 0.2;
-    cfg->split_impulse = 1;
-    cfg->warmstart = 0.85;
-    cfg->contact_multipoint = 0;
-}
-
 nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_biped **out, char *msg, size_t msg_size)
 {
     nb_biped_config def;
@@ -543,7 +466,7 @@ nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_bipe
     *out = NULL;
     if (!m) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "morphology is NULL");
     if (!cfg) { nb_biped_config_default(&def); cfg = &def; }
-    if ((st = check_config(cfg, msg, msg_size)) != NB_OK) return st;
+    if ((st = nb_biped_config_validate(cfg, msg, msg_size)) != NB_OK) return st;
     nb_biped *b = static_cast<nb_biped *>(calloc(1, sizeof *b));
     if (!b) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_biped_create: out of memory");
     if ((st = nb_body_spec_from_morph(m, &b->spec, msg, msg_size)) != NB_OK) { free(b); return st; }

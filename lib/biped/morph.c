@@ -4,7 +4,7 @@
 #include "neatbiped/biped.h"
 #include "nb_internal.h"
 
-#include <cJSON.h>
+#include <cjson/cJSON.h>
 #include <ctype.h>
 #include <math.h>
 #include <stdio.h>
@@ -62,13 +62,11 @@ static const cJSON *get(const cJSON *o, const char *key)
     return o ? cJSON_GetObjectItemCaseSensitive(o, key) : NULL;
 }
 
+/* Member key of o (NULL: missing) as a finite number, on lib/common's toolkit. */
 static nb_status get_num(const cJSON *o, const char *key, const char *where, double *v, char *msg, size_t msg_size)
 {
-    const cJSON *n = get(o, key);
-    if (!cJSON_IsNumber(n) || !isfinite(n->valuedouble))
-        return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "anthropometry.json: %s.%s is missing or not a number", where, key);
-    *v = n->valuedouble;
-    return NB_OK;
+    nb__jctx c = nb__jctx_make("anthropometry.json", msg, msg_size);
+    return nb__jnumber(&c, o, where, key, v);
 }
 
 static const char *sex_key(nb_sex s)

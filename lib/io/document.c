@@ -62,20 +62,6 @@ static char *print_doc(const cJSON *doc, int formatted)
     return copy;
 }
 
-/* The text of a file (a NUL byte inside is refused: the reader would stop there). */
-static nb_status read_text(const char *path, char **text, char *msg, size_t msg_size)
-{
-    size_t len = 0;
-    nb_status s = nb_file_read(path, text, &len, msg, msg_size);
-    if (s == NB_OK && strlen(*text) != len) {
-        s = nb__json_fail(path, "", NB_ERR_PARSE, msg, msg_size, "a NUL byte at offset %lu: not a JSON text",
-                          (unsigned long)strlen(*text));
-        nb_free(*text);
-        *text = NULL;
-    }
-    return s;
-}
-
 static nb_status check_morph(const char *src, const char *where, const char *m, char *msg, size_t msg_size)
 {
     if (strlen(m) > NB_DOCUMENT_MORPH_MAX)
@@ -387,7 +373,7 @@ nb_status nb_champion_load(const char *path, nb_champion **out, char *msg, size_
         *out = NULL;
     if (!path)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_champion_load: path is NULL");
-    if ((s = read_text(path, &text, msg, msg_size)) != NB_OK)
+    if ((s = nb__json_read_file(path, &text, msg, msg_size)) != NB_OK)
         return s;
     s = champion_from_text(path, text, out, msg, msg_size);
     nb_free(text);
@@ -683,7 +669,7 @@ nb_status nb_checkpoint_load(const char *path, nb_checkpoint **out, char *msg, s
         *out = NULL;
     if (!path)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_checkpoint_load: path is NULL");
-    if ((s = read_text(path, &text, msg, msg_size)) != NB_OK)
+    if ((s = nb__json_read_file(path, &text, msg, msg_size)) != NB_OK)
         return s;
     s = checkpoint_from_text(path, text, out, msg, msg_size);
     nb_free(text);

@@ -86,9 +86,9 @@ void nb_neat_config_default(nb_neat_config *cfg)
     cfg->add_node_prefer_old = 0;
 }
 
-#define F_INT(name, lo, hi) { #name, offsetof(nb_neat_config, name), 1, lo, hi }
-#define F_DBL(name, lo, hi) { #name, offsetof(nb_neat_config, name), 0, lo, hi }
-NB_HIDDEN const nb_config_field nb__config_fields[] = {
+#define F_INT(name, lo, hi) { #name, offsetof(nb_neat_config, name), NB__FIELD_INT, lo, hi, 0, 0, 0, 0, 0, NULL }
+#define F_DBL(name, lo, hi) { #name, offsetof(nb_neat_config, name), NB__FIELD_DOUBLE, lo, hi, 0, 0, 0, 0, 0, NULL }
+NB_HIDDEN const nb__field nb__config_fields[] = {
     F_INT(pop_size, 2, 1000000),
     F_INT(num_inputs, 0, 100000),
     F_INT(num_outputs, 1, 100000),
@@ -143,24 +143,10 @@ NB_HIDDEN const int nb__config_num_fields = (int)(sizeof nb__config_fields / siz
 
 nb_status nb_neat_config_validate(const nb_neat_config *cfg, char *msg, size_t msg_size)
 {
-    int i;
     if (!cfg)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "config is NULL");
-    for (i = 0; i < nb__config_num_fields; i++) {
-        const nb_config_field *f = &nb__config_fields[i];
-        const char *base = (const char *)cfg + f->offset;
-        if (f->is_int) {
-            int v = *(const int *)(const void *)base;
-            if ((double)v < f->lo || (double)v > f->hi)
-                return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "config field %s = %d out of range [%.17g, %.17g]",
-                               f->name, v, f->lo, f->hi);
-        } else {
-            double v = *(const double *)(const void *)base;
-            if (!isfinite(v) || v < f->lo || v > f->hi)
-                return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "config field %s = %.17g out of range [%.17g, %.17g]",
-                               f->name, v, f->lo, f->hi);
-        }
-    }
+    if (nb__fields_validate(nb__config_fields, nb__config_num_fields, cfg, "config field ", msg, msg_size) != NB_OK)
+        return NB_ERR_INVALID_ARG;
     if (cfg->compat_threshold_min > cfg->compat_threshold)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
                        "config field compat_threshold_min = %.17g exceeds compat_threshold = %.17g",

@@ -2,7 +2,7 @@
 #include "neatbiped/gait.h"
 #include "nb_internal.h"
 
-#include <cJSON.h>
+#include <cjson/cJSON.h>
 #include <stdio.h>
 
 #include <math.h>

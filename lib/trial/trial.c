@@ -2,9 +2,12 @@
 #include "neatbiped/trial.h"
 #include "neatbiped/io.h"
 #include "nb_internal.h"
+#include "../biped/biped_fields.h"
 
-#include <cJSON.h>
+#include <cjson/cJSON.h>
+#include <float.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,18 +16,37 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+static const char *distance_of_name(int v) { return nb_distance_of_name((nb_distance_of)v); }
+typedef char nb__enum_is_int[sizeof(nb_distance_of) == sizeof(int) ? 1 : -1];   /* stored as an int */
+
+/* The trial's own fields, in the order the JSON has them ("biped" follows: lib/biped/biped_config.c):
+ * name, type, lo, hi, open ends, default, later (1: absent from the first recorded files), ran with. */
+#define LO NB__LO_OPEN
+#define HI NB__HI_OPEN
+#define F(name, type, lo, hi, open, def, later, ran_with) \
+    { #name, offsetof(nb_trial_config, name), NB__FIELD_##type, lo, hi, open, def, def, later, ran_with, NULL }
+static const nb__field trial_fields[] = {
+    F(duration_s, DOUBLE, 0, 3600, LO, 15.0, 0, 0),
+    F(control_period_s, DOUBLE, 0, 1, LO, 0.07, 0, 0),
+    F(k_d, DOUBLE, 0, DBL_MAX, LO, 1.0, 0, 0),
+    F(epsilon, DOUBLE, 0, 1, LO | HI, 0.001, 0, 0),
+    F(fall_fraction, DOUBLE, 0, 1, LO | HI, 0.5, 0, 0),
+    F(harness_gens, INT, 0, 1000000, 0, 150, 0, 0),
+    F(unassisted_duration_s, DOUBLE, 0, 3600, 0, 0.0, 1, 0.0),
+    F(output_tau_s, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
+    /* the first files measured the paper's distance, and ended a trial only on the waist's height */
+    { "distance_of", offsetof(nb_trial_config, distance_of), NB__FIELD_ENUM, NB_DISTANCE_FOOT_AND_COM,
+      NB_DISTANCE_HINDMOST_FOOT, 0, NB_DISTANCE_FOOT_AND_COM, NB_DISTANCE_FOOT_AND_COM, 1, NB_DISTANCE_HINDMOST_FOOT,
+      distance_of_name },
+    F(fall_on_touch, BOOL, 0, 1, 0, 1, 1, 0),
+};
+#define NUM_TRIAL_FIELDS ((int)(sizeof trial_fields / sizeof trial_fields[0]))
+
 void nb_trial_config_default(nb_trial_config *cfg)
 {
     if (!cfg) return;
     memset(cfg, 0, sizeof *cfg);
-    cfg->duration_s = 15.0;
-    cfg->control_period_s = 0.07;
-    cfg->k_d = 1.0;
-    cfg->epsilon = 0.001;
-    cfg->fall_fraction = 0.5;
-    cfg->harness_gens = 150;
-    cfg->distance_of = NB_DISTANCE_FOOT_AND_COM;
-    cfg->fall_on_touch = 1;
+    nb__fields_default(trial_fields, NUM_TRIAL_FIELDS, cfg, 0);
     nb_biped_config_default(&cfg->biped);
 }
 
@@ -37,70 +59,24 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
 {
     int n;
     if (!cfg) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: NULL");
-#define NB_CHECK(cond, field, val) \
-    if (!(cond)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field '%s' out of range: %g", field, (double)(val))
-    NB_CHECK(isfinite(cfg->duration_s) && cfg->duration_s > 0 && cfg->duration_s <= 3600, "duration_s", cfg->duration_s);
-    NB_CHECK(isfinite(cfg->control_period_s) && cfg->control_period_s > 0 && cfg->control_period_s <= 1,
-             "control_period_s", cfg->control_period_s);
-    NB_CHECK(isfinite(cfg->k_d) && cfg->k_d > 0, "k_d", cfg->k_d);
-    NB_CHECK(isfinite(cfg->epsilon) && cfg->epsilon > 0 && cfg->epsilon < 1, "epsilon", cfg->epsilon);
-    NB_CHECK(isfinite(cfg->fall_fraction) && cfg->fall_fraction > 0 && cfg->fall_fraction < 1, "fall_fraction",
-             cfg->fall_fraction);
-    NB_CHECK(cfg->harness_gens >= 0 && cfg->harness_gens <= 1000000, "harness_gens", cfg->harness_gens);
-    NB_CHECK(nb_distance_of_str(cfg->distance_of) != NULL, "distance_of", cfg->distance_of);
-    NB_CHECK(cfg->fall_on_touch == 0 || cfg->fall_on_touch == 1, "fall_on_touch", cfg->fall_on_touch);
-    NB_CHECK(isfinite(cfg->unassisted_duration_s) && cfg->unassisted_duration_s >= 0 && cfg->unassisted_duration_s <= 3600,
-             "unassisted_duration_s", cfg->unassisted_duration_s);
-    NB_CHECK(isfinite(cfg->output_tau_s) && cfg->output_tau_s >= 0 && cfg->output_tau_s <= 10, "output_tau_s",
-             cfg->output_tau_s);
-    if (nb_biped_config_validate(&cfg->biped, msg, msg_size) != NB_OK) return NB_ERR_INVALID_ARG;
-    NB_CHECK(cfg->control_period_s / cfg->biped.dt <= 1e6, "control_period_s", cfg->control_period_s);
+    if (nb__fields_validate(trial_fields, NUM_TRIAL_FIELDS, cfg, "trial config: field ", msg, msg_size) != NB_OK ||
+        nb__fields_validate(nb__biped_fields, nb__biped_num_fields, &cfg->biped, "trial config: field biped.", msg,
+                            msg_size) != NB_OK)
+        return NB_ERR_INVALID_ARG;
     n = steps_per_tick(cfg);
-    NB_CHECK(n >= 1, "control_period_s", cfg->control_period_s);
+    if (cfg->control_period_s / cfg->biped.dt > 1e6 || n < 1)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field control_period_s = %.17g out of range: "
+                       "%.17g physics steps of %g s", cfg->control_period_s, cfg->control_period_s / cfg->biped.dt,
+                       cfg->biped.dt);
     /* the controller runs every n physics steps: the period must be a whole number of steps */
     if (fabs(n * cfg->biped.dt - cfg->control_period_s) > 1e-9 * cfg->control_period_s)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
                        "trial config: control_period_s %g is not a whole number of physics steps of %g s",
                        cfg->control_period_s, cfg->biped.dt);
-#undef NB_CHECK
     return NB_OK;
 }
 
-/* --------------------------------------------------------------- JSON */
-
-typedef struct { const char *name; double *d; int *i; } nb_field;
-
-/* The numeric fields f of obj; any other member is an error unless its name is in others (a
- * NULL-terminated list of the members the caller reads itself). */
-static nb_status read_fields(const cJSON *obj, const char *where, nb_field *f, size_t nf, const char *const *others,
-                             char *msg, size_t msg_size)
-{
-    const cJSON *it;
-    size_t k;
-    if (!cJSON_IsObject(obj))
-        return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "%s: expected an object", where);
-    cJSON_ArrayForEach(it, obj) {
-        int found = 0;
-        for (k = 0; k < nf; k++) {
-            if (strcmp(it->string, f[k].name) != 0) continue;
-            found = 1;
-            if (!cJSON_IsNumber(it) || !isfinite(it->valuedouble))
-                return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "%s: field '%s' must be a finite number", where, it->string);
-            if (f[k].d) *f[k].d = it->valuedouble;
-            else {
-                if (it->valuedouble != floor(it->valuedouble) || fabs(it->valuedouble) > 2e9)
-                    return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "%s: field '%s' must be an integer, got %g", where,
-                                   it->string, it->valuedouble);
-                *f[k].i = (int)it->valuedouble;
-            }
-        }
-        for (k = 0; !found && others && others[k]; k++)
-            found = strcmp(it->string, others[k]) == 0;
-        if (!found)
-            return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "%s: unknown field '%s'", where, it->string);
-    }
-    return NB_OK;
-}
+/* --------------------------------------------------------------- JSON (on lib/common's toolkit) */
 
 static int nb__strcaseeq(const char *a, const char *b)
 {
@@ -111,189 +87,98 @@ static int nb__strcaseeq(const char *a, const char *b)
     return *a == *b;
 }
 
-/* The whole text must be one JSON object (nothing after it); a parse error gives its line and column. */
-static nb_status parse_doc(const char *json, cJSON **out, char *msg, size_t msg_size)
+/* The whole text must be one JSON object (nothing after it); its "trial" member, if any, in *tr. */
+static nb_status parse_doc(const nb__jctx *c, const char *json, cJSON **out, const cJSON **tr)
 {
-    const char *end = NULL;
-    cJSON *doc = cJSON_ParseWithOpts(json, &end, 1);
-    *out = NULL;
-    if (!doc) {
-        long line = 1, col = 1;
-        const char *p;
-        for (p = json; end && p < end && *p; p++) {
-            if (*p == '\n') { line++; col = 1; }
-            else col++;
-        }
-        return nb_fail(msg, msg_size, NB_ERR_PARSE, "trial config: malformed JSON at line %ld column %ld", line, col);
+    const cJSON *it;
+    nb_status s = nb__jparse(c, json, out);
+    *tr = NULL;
+    if (s != NB_OK) return s;
+    if (!cJSON_IsObject(*out))
+        s = nb__jfail(c, NB_ERR_SCHEMA, "", "the document must be a JSON object");
+    /* other members belong to other readers, but a misspelt "Trial" would pass silently */
+    cJSON_ArrayForEach(it, *out)
+        if (s == NB_OK && it->string && strcmp(it->string, "trial") != 0 && nb__strcaseeq(it->string, "trial"))
+            s = nb__jfail(c, NB_ERR_SCHEMA, "", "member '%s' (the section is \"trial\")", it->string);
+    *tr = cJSON_GetObjectItemCaseSensitive(*out, "trial");
+    if (s == NB_OK && *tr && !cJSON_IsObject(*tr)) s = nb__jfail(c, NB_ERR_SCHEMA, "", "\"trial\" must be an object");
+    if (s != NB_OK) {
+        cJSON_Delete(*out);
+        *out = NULL;
     }
-    if (!cJSON_IsObject(doc)) {
-        cJSON_Delete(doc);
-        return nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial config: the document must be a JSON object");
-    }
-    {   /* two members of one name: cJSON would take the first, Python the last */
-        char where[256] = "";
-        const char *name = NULL;
-        int r = nb__json_duplicate_member(doc, where, sizeof where, &name);
-        if (r != 0) {
-            nb_status s = r < 0 ? nb_fail(msg, msg_size, NB_ERR_NOMEM, "trial config: out of memory")
-                                : nb_fail(msg, msg_size, NB_ERR_PARSE, "trial config: %s%sduplicate member \"%.60s\"", where,
-                                          where[0] ? ": " : "", name);
-            cJSON_Delete(doc);
-            return s;
-        }
-    }
-    *out = doc;
-    return NB_OK;
+    return s;
 }
 
-nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size)
+/* The members of tr (a "trial" object) into cfg, its "biped" object too. */
+static nb_status read_trial(const nb__jctx *c, const cJSON *tr, nb_trial_config *cfg)
+{
+    static const char *const biped[] = {"biped", NULL};
+    const cJSON *bp = cJSON_GetObjectItemCaseSensitive(tr, "biped");
+    nb_status s = nb__fields_read(c, tr, "trial", trial_fields, NUM_TRIAL_FIELDS, cfg, biped);
+    if (s == NB_OK && bp) s = nb__fields_read(c, bp, "trial.biped", nb__biped_fields, nb__biped_num_fields, &cfg->biped, NULL);
+    return s;
+}
+
+static nb_status from_json(const nb__jctx *c, const char *json, nb_trial_config *cfg)
 {
     cJSON *doc;
-    const cJSON *tr, *bp;
-    nb_trial_config tmp;
-    nb_status s = NB_OK;
-    if (!json || !cfg) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_from_json: NULL argument");
-    if ((s = parse_doc(json, &doc, msg, msg_size)) != NB_OK) return s;
-    tmp = *cfg;
-    tr = cJSON_GetObjectItemCaseSensitive(doc, "trial");
-    {   /* other members belong to other readers, but a misspelt "Trial" would pass silently */
-        const cJSON *it;
-        cJSON_ArrayForEach(it, doc)
-            if (it->string && strcmp(it->string, "trial") != 0 && nb__strcaseeq(it->string, "trial"))
-                s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial config: member '%s' (the section is \"trial\")", it->string);
-    }
-    if (s == NB_OK && tr && !cJSON_IsObject(tr))
-        s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial config: \"trial\" must be an object");
-    if (s == NB_OK && tr) {
-        nb_field f[] = {
-            {"duration_s", &tmp.duration_s, NULL}, {"control_period_s", &tmp.control_period_s, NULL},
-            {"k_d", &tmp.k_d, NULL}, {"epsilon", &tmp.epsilon, NULL}, {"fall_fraction", &tmp.fall_fraction, NULL},
-            {"harness_gens", NULL, &tmp.harness_gens},
-            {"unassisted_duration_s", &tmp.unassisted_duration_s, NULL}, {"output_tau_s", &tmp.output_tau_s, NULL},
-        };
-        const cJSON *dof = cJSON_GetObjectItemCaseSensitive(tr, "distance_of");
-        const cJSON *fot = cJSON_GetObjectItemCaseSensitive(tr, "fall_on_touch");
-        static const char *const others[] = {"biped", "distance_of", "fall_on_touch", NULL};
-        s = read_fields(tr, "trial", f, sizeof f / sizeof f[0], others, msg, msg_size);
-        if (s == NB_OK && dof) {
-            if (cJSON_IsString(dof) && strcmp(dof->valuestring, "hindmost_foot_and_com") == 0)
-                tmp.distance_of = NB_DISTANCE_FOOT_AND_COM;
-            else if (cJSON_IsString(dof) && strcmp(dof->valuestring, "hindmost_foot") == 0)
-                tmp.distance_of = NB_DISTANCE_HINDMOST_FOOT;
-            else
-                s = nb_fail(msg, msg_size, NB_ERR_SCHEMA,
-                            "trial: field 'distance_of' must be \"hindmost_foot_and_com\" or \"hindmost_foot\"");
-        }
-        if (s == NB_OK && fot) {
-            if (cJSON_IsBool(fot)) tmp.fall_on_touch = cJSON_IsTrue(fot) ? 1 : 0;
-            else s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial: field 'fall_on_touch' must be true or false");
-        }
-        bp = cJSON_GetObjectItemCaseSensitive(tr, "biped");
-        if (s == NB_OK && bp) {
-            nb_field g[] = {
-                {"dt", &tmp.biped.dt, NULL}, {"solver_iterations", NULL, &tmp.biped.solver_iterations},
-                {"friction", &tmp.biped.friction, NULL}, {"pd_gain", &tmp.biped.pd_gain, NULL},
-                {"harness_lateral", &tmp.biped.harness_lateral, NULL},
-                {"harness_vertical", &tmp.biped.harness_vertical, NULL},
-                {"harness_torsional", &tmp.biped.harness_torsional, NULL},
-                {"harness_weight_support", &tmp.biped.harness_weight_support, NULL},
-                {"torque_scale", &tmp.biped.torque_scale, NULL},
-                {"linear_damping", &tmp.biped.linear_damping, NULL},
-                {"angular_damping", &tmp.biped.angular_damping, NULL},
-                {"max_servo_speed", &tmp.biped.max_servo_speed, NULL},
-                {"limit_erp", &tmp.biped.limit_erp, NULL},
-                {"joint_erp", &tmp.biped.joint_erp, NULL},
-                {"split_impulse", NULL, &tmp.biped.split_impulse},
-                {"warmstart", &tmp.biped.warmstart, NULL},
-                {"contact_multipoint", NULL, &tmp.biped.contact_multipoint},
-            };
-            s = read_fields(bp, "trial.biped", g, sizeof g / sizeof g[0], NULL, msg, msg_size);
-        }
-    }
+    const cJSON *tr;
+    nb_trial_config tmp = *cfg;
+    nb_status s = parse_doc(c, json, &doc, &tr);
+    if (s == NB_OK && tr) s = read_trial(c, tr, &tmp);
     cJSON_Delete(doc);
-    if (s == NB_OK && nb_trial_config_validate(&tmp, msg, msg_size) != NB_OK)
+    if (s == NB_OK && nb_trial_config_validate(&tmp, c->msg, c->msg_size) != NB_OK)
         s = NB_ERR_SCHEMA;   /* a document's field out of range */
     if (s == NB_OK) *cfg = tmp;
     return s;
 }
 
-/* Fields added after the first recorded files, and what those files ran with. */
-static int later_field(const char *name, nb_trial_config *ran_with)
+nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size)
 {
-    if (strcmp(name, "distance_of") == 0) { ran_with->distance_of = NB_DISTANCE_HINDMOST_FOOT; return 1; }
-    if (strcmp(name, "fall_on_touch") == 0) { ran_with->fall_on_touch = 0; return 1; }
-    /* before it, the vertical support was uncapped; 10 body weights is the most the field takes */
-    if (strcmp(name, "biped.harness_weight_support") == 0) { ran_with->biped.harness_weight_support = 10.0; return 1; }
-    if (strcmp(name, "unassisted_duration_s") == 0) { ran_with->unassisted_duration_s = 0.0; return 1; }
-    if (strcmp(name, "output_tau_s") == 0) { ran_with->output_tau_s = 0.0; return 1; }
-    /* physics v1 (nb_biped_config_default_v1): dt and solver_iterations are in every recorded file */
-    if (strcmp(name, "biped.joint_erp") == 0) { ran_with->biped.joint_erp = 0.2; return 1; }
-    if (strcmp(name, "biped.split_impulse") == 0) { ran_with->biped.split_impulse = 1; return 1; }
-    if (strcmp(name, "biped.warmstart") == 0) { ran_with->biped.warmstart = 0.85; return 1; }
-    if (strcmp(name, "biped.contact_multipoint") == 0) { ran_with->biped.contact_multipoint = 0; return 1; }
-    return 0;
+    nb__jctx c = nb__jctx_make("trial config", msg, msg_size);
+    if (!json || !cfg) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_from_json: NULL argument");
+    return from_json(&c, json, cfg);
+}
+
+/* The fields of table f missing from o: each later one set to what the first files ran with, any
+ * other an error (recorded settings never fall back on today's defaults). */
+static nb_status recorded_missing(const nb__jctx *c, const cJSON *o, const char *prefix, const nb__field *f, int n,
+                                  void *base)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        if (cJSON_GetObjectItemCaseSensitive(o, f[i].name)) continue;
+        if (!f[i].later)
+            return nb__jfail(c, NB_ERR_SCHEMA, "trial", "recorded settings lack field '%s%s'", prefix, f[i].name);
+        if (f[i].type == NB__FIELD_DOUBLE) *(double *)(void *)((char *)base + f[i].offset) = f[i].ran_with;
+        else *(int *)(void *)((char *)base + f[i].offset) = (int)f[i].ran_with;
+    }
+    return NB_OK;
 }
 
 nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size)
 {
+    nb__jctx c = nb__jctx_make("trial config", msg, msg_size);
     nb_trial_config tmp;
-    cJSON *doc, *ref = NULL;
-    const cJSON *tr, *it;
-    char *dj = NULL;
-    nb_status s = NB_OK;
+    cJSON *doc;
+    const cJSON *tr, *bp;
+    nb_status s;
     if (!json || !cfg)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_from_recorded_json: NULL argument");
     nb_trial_config_default(&tmp);
-    if ((s = parse_doc(json, &doc, msg, msg_size)) != NB_OK) return s;
-    tr = cJSON_GetObjectItemCaseSensitive(doc, "trial");
-    /* every field that nb_trial_config_to_json writes must be there: recorded settings never fall
-     * back on today's defaults, except for the fields that did not exist when they were written */
-    if (!cJSON_IsObject(tr)) s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial: recorded settings missing");
-    if (s == NB_OK && (nb_trial_config_to_json(&tmp, &dj, msg, msg_size) != NB_OK || !(ref = cJSON_Parse(dj))))
-        s = nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_config_from_recorded_json: out of memory");
-    if (s == NB_OK) {
-        cJSON_ArrayForEach(it, ref) {
-            const cJSON *mine = cJSON_GetObjectItemCaseSensitive(tr, it->string), *sub;
-            if (!mine && later_field(it->string, &tmp)) continue;
-            if (!mine) {
-                s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial: recorded settings lack field '%s'", it->string);
-                break;
-            }
-            if (cJSON_IsObject(it))
-                cJSON_ArrayForEach(sub, it) {
-                    char full[96];
-                    snprintf(full, sizeof full, "%s.%s", it->string, sub->string);
-                    if (s == NB_OK && !cJSON_GetObjectItemCaseSensitive(mine, sub->string) && !later_field(full, &tmp))
-                        s = nb_fail(msg, msg_size, NB_ERR_SCHEMA, "trial: recorded settings lack field '%s'", full);
-                }
-            if (s != NB_OK) break;
-        }
-    }
-    nb_free(dj);
-    cJSON_Delete(ref);
+    if ((s = parse_doc(&c, json, &doc, &tr)) != NB_OK) return s;
+    /* every field that nb_trial_config_to_json writes must be there, except for the fields that did
+     * not exist when the first files were written */
+    if (!tr) s = nb__jfail(&c, NB_ERR_SCHEMA, "trial", "recorded settings missing");
+    if (s == NB_OK) s = recorded_missing(&c, tr, "", trial_fields, NUM_TRIAL_FIELDS, &tmp);
+    if (s == NB_OK && !(bp = cJSON_GetObjectItemCaseSensitive(tr, "biped")))
+        s = nb__jfail(&c, NB_ERR_SCHEMA, "trial", "recorded settings lack field 'biped'");
+    if (s == NB_OK && cJSON_IsObject(bp))
+        s = recorded_missing(&c, bp, "biped.", nb__biped_fields, nb__biped_num_fields, &tmp.biped);
     cJSON_Delete(doc);
-    if (s == NB_OK) s = nb_trial_config_from_json(json, &tmp, msg, msg_size);
+    if (s == NB_OK) s = from_json(&c, json, &tmp);
     if (s == NB_OK) *cfg = tmp;
     return s;
-}
-
-/* A double as a raw JSON number that reads back to the same bits: %.17g, with '.' as the decimal
- * point whatever the host's locale. */
-static int add_num(cJSON *o, const char *name, double v)
-{
-    char buf[40], *q;
-    cJSON *x;
-    if (!isfinite(v)) return -1;   /* JSON has no NaN or infinity */
-    snprintf(buf, sizeof buf, "%.17g", v);
-    for (q = buf; *q; q++)
-        if (!((*q >= '0' && *q <= '9') || *q == '-' || *q == '+' || *q == 'e' || *q == 'E'))
-            *q = '.';
-    x = cJSON_CreateRaw(buf);
-    if (!x || !cJSON_AddItemToObject(o, name, x)) {
-        cJSON_Delete(x);
-        return -1;
-    }
-    return 0;
 }
 
 nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char *msg, size_t msg_size)
@@ -304,26 +189,8 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
     *json = NULL;
     o = cJSON_CreateObject();
     b = cJSON_CreateObject();
-    bad = !o || !b;
-    bad = bad || add_num(o, "duration_s", cfg->duration_s) || add_num(o, "control_period_s", cfg->control_period_s) ||
-          add_num(o, "k_d", cfg->k_d) || add_num(o, "epsilon", cfg->epsilon) ||
-          add_num(o, "fall_fraction", cfg->fall_fraction) || add_num(o, "harness_gens", cfg->harness_gens) ||
-          add_num(o, "unassisted_duration_s", cfg->unassisted_duration_s) || add_num(o, "output_tau_s", cfg->output_tau_s);
-    bad = bad || !nb_distance_of_str(cfg->distance_of) ||
-          !cJSON_AddStringToObject(o, "distance_of", nb_distance_of_str(cfg->distance_of)) ||
-          !cJSON_AddBoolToObject(o, "fall_on_touch", cfg->fall_on_touch != 0);
-    bad = bad || add_num(b, "dt", cfg->biped.dt) || add_num(b, "solver_iterations", cfg->biped.solver_iterations) ||
-          add_num(b, "friction", cfg->biped.friction) || add_num(b, "pd_gain", cfg->biped.pd_gain) ||
-          add_num(b, "harness_lateral", cfg->biped.harness_lateral) ||
-          add_num(b, "harness_vertical", cfg->biped.harness_vertical) ||
-          add_num(b, "harness_torsional", cfg->biped.harness_torsional) ||
-          add_num(b, "harness_weight_support", cfg->biped.harness_weight_support) ||
-          add_num(b, "torque_scale", cfg->biped.torque_scale) ||
-          add_num(b, "linear_damping", cfg->biped.linear_damping) ||
-          add_num(b, "angular_damping", cfg->biped.angular_damping) ||
-          add_num(b, "max_servo_speed", cfg->biped.max_servo_speed) || add_num(b, "limit_erp", cfg->biped.limit_erp) ||
-          add_num(b, "joint_erp", cfg->biped.joint_erp) || add_num(b, "split_impulse", cfg->biped.split_impulse) ||
-          add_num(b, "warmstart", cfg->biped.warmstart) || add_num(b, "contact_multipoint", cfg->biped.contact_multipoint);
+    bad = !o || !b || nb__fields_write(o, trial_fields, NUM_TRIAL_FIELDS, cfg) ||
+          nb__fields_write(b, nb__biped_fields, nb__biped_num_fields, &cfg->biped);
     if (!bad && cJSON_AddItemToObject(o, "biped", b)) b = NULL;
     else bad = 1;
     if (!bad) *json = nb__json_print(o);

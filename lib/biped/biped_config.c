@@ -1,0 +1,68 @@
+/* The physics settings (nb_biped_config): one table gives each field's JSON name, range, default
+ * (physics v2), physics v1's value, and what files written before the field existed ran with; the
+ * defaults, nb_biped_config_validate and the trial settings' JSON (lib/trial/trial.c) all read it.
+ *
+ * Physics v2 (the default since 2026-12): 10 steps of 7 ms per 0.07 s control tick and 8 solver
+ * iterations, with the joints' locked axes corrected at ERP 0.8 instead of Bullet's 0.2, which keeps
+ * the pivots as close as v1's 17 steps did (measured: standing, the largest pivot gap after the
+ * first second is 0.9-1.3 mm in both). 1.8x fewer instructions per simulated second than v1
+ * (callgrind, a harness-phase trial); 10 steps with 6 iterations, or 8 steps with 8, are cheaper
+ * still but the median and tall women fall over while standing. See bench/README.md.
+ *
+ * The harness at h_s = 1 (see apply_harness in biped.cpp):
+ *  lateral:  F_y = -M (kl y_w + 2 sqrt(kl) vy_w) on the waist, kl in 1/s^2
+ *  vertical: F_z = min(ws M g, max(0, M (kv (z_w0 - z_w) - 2 sqrt(kv) vz_w))) on the waist (only pushes
+ *            up, carries at most ws = harness_weight_support of the body weight)
+ *  torsional: tau = -k q - c w on trunk and waist (q = rotation vector from upright, facing +x),
+ *             k = kt M g l shared by mass, c = 2 sqrt(k I_max): kt is dimensionless
+ *  forward:  F_x = M (v_d - v_CoM,x), spread over the segments by mass. All scaled by h_s. */
+#include "neatbiped/biped.h"
+#include "biped_fields.h"
+
+#include <float.h>
+#include <stddef.h>
+
+#define LO NB__LO_OPEN
+#define HI NB__HI_OPEN
+/* name, type, lo, hi, open ends, default (v2), v1, later (1: absent from the first files), ran with */
+#define F(name, type, lo, hi, open, def, v1, later, ran_with) \
+    { #name, offsetof(nb_biped_config, name), NB__FIELD_##type, lo, hi, open, def, v1, later, ran_with, NULL }
+NB_HIDDEN const nb__field nb__biped_fields[] = {
+    F(dt, DOUBLE, 1e-5, 0.02, LO, 0.07 / 10.0, 0.07 / 17.0, 0, 0),   /* s; every recorded file has it */
+    F(solver_iterations, INT, 1, 1000, 0, 8, 10, 0, 0),
+    F(friction, DOUBLE, 0, 10, 0, 1.0, 1.0, 0, 0),
+    F(pd_gain, DOUBLE, 0, 1000, LO, 20.0, 20.0, 0, 0),            /* 1/s: servo target velocity per rad of error */
+    F(harness_lateral, DOUBLE, 0, DBL_MAX, 0, 25.0, 25.0, 0, 0),
+    F(harness_vertical, DOUBLE, 0, DBL_MAX, 0, 400.0, 400.0, 0, 0),
+    F(harness_torsional, DOUBLE, 0, DBL_MAX, 0, 1.0, 1.0, 0, 0),
+    /* at most half the body weight at h_s = 1; before the field, the vertical support was uncapped
+     * (10 body weights is the most the field takes) */
+    F(harness_weight_support, DOUBLE, 0, 10, 0, 0.5, 0.5, 1, 10.0),
+    F(torque_scale, DOUBLE, 0, 100, 0, 1.0, 1.0, 0, 0),
+    F(linear_damping, DOUBLE, 0, 1, 0, 0.0, 0.0, 0, 0),
+    F(angular_damping, DOUBLE, 0, 1, 0, 0.05, 0.05, 0, 0),
+    F(max_servo_speed, DOUBLE, 0, 1000, LO, 10.0, 10.0, 0, 0),
+    F(limit_erp, DOUBLE, 0, 1, LO, 0.8, 0.8, 0, 0),
+    /* the v2 fields: files without them ran physics v1 */
+    F(joint_erp, DOUBLE, 0, 1, LO, 0.8, 0.2, 1, 0.2),
+    F(split_impulse, INT, 0, 1, 0, 1, 1, 1, 1),
+    F(warmstart, DOUBLE, 0, 1, 0, 0.85, 0.85, 1, 0.85),
+    F(contact_multipoint, INT, 0, 1, 0, 0, 0, 1, 0),
+};
+NB_HIDDEN const int nb__biped_num_fields = (int)(sizeof nb__biped_fields / sizeof nb__biped_fields[0]);
+
+void nb_biped_config_default(nb_biped_config *cfg)
+{
+    if (cfg) nb__fields_default(nb__biped_fields, nb__biped_num_fields, cfg, 0);
+}
+
+void nb_biped_config_default_v1(nb_biped_config *cfg)
+{
+    if (cfg) nb__fields_default(nb__biped_fields, nb__biped_num_fields, cfg, 1);
+}
+
+nb_status nb_biped_config_validate(const nb_biped_config *cfg, char *msg, size_t msg_size)
+{
+    if (!cfg) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "biped config: NULL");
+    return nb__fields_validate(nb__biped_fields, nb__biped_num_fields, cfg, "biped config: field ", msg, msg_size);
+}
