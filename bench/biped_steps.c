@@ -58,14 +58,14 @@ int main(int argc, char **argv)
         double t0, t1;
         if (nb_biped_create(&m, &cfg, &b, msg, sizeof msg) != NB_OK) { fprintf(stderr, "biped_steps: %s\n", msg); return 1; }
         n = (long)(secs / nb_biped_dt(b) + 0.5);
-        nb_biped_sensors_get(b, &s);
+        nb_biped_sensors_get(b, &s, NULL, 0);
         z0 = s.waist_height;
         t0 = now();
         for (i = 0; i < n; i++) {
             if (nb_biped_step(b, msg, sizeof msg) != NB_OK) { fprintf(stderr, "biped_steps: %s\n", msg); return 1; }
         }
         t1 = now();
-        nb_biped_sensors_get(b, &s);
+        nb_biped_sensors_get(b, &s, NULL, 0);
         if (s.waist_height < zmin) zmin = s.waist_height;
         if (s.waist_height > zmax) zmax = s.waist_height;
         rates[r] = (double)n / (t1 - t0);

@@ -118,7 +118,7 @@ int main(int argc, char **argv)
                 cur[ncur].hash = h;
                 cur[ncur++].fitness = f;
             }
-            nb_pop_set_fitness(pop, i, f);
+            nb_pop_set_fitness(pop, i, f, NULL, 0);
         }
         printf("gen %d harness %g: %d genomes, %d copies of the previous generation, %d duplicates within it, saved %d of %d "
                "trials (%.1f %%), checked %d reused fitnesses: %s\n",

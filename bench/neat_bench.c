@@ -33,7 +33,7 @@ static double fitness_of(const nb_genome *g)
     int i;
     for (i = 0; i < nb_genome_num_conns(g); i++) {
         nb_conn_info c;
-        nb_genome_conn(g, i, &c);
+        nb_genome_conn(g, i, &c, NULL, 0);
         f += 1.0 / (1.0 + exp(-c.weight));
     }
     return f;
@@ -43,7 +43,7 @@ static void set_all(nb_pop *p)
 {
     int i;
     for (i = 0; i < nb_pop_size(p); i++)
-        nb_pop_set_fitness(p, i, fitness_of(nb_pop_genome(p, i)));
+        nb_pop_set_fitness(p, i, fitness_of(nb_pop_genome(p, i)), NULL, 0);
 }
 
 static int bench_advance(void)
@@ -70,7 +70,7 @@ static int bench_advance(void)
         nb_pop_stats st;
         set_all(p);
         nb_pop_advance(p, NULL, 0);
-        nb_pop_stats_get(p, &st);
+        nb_pop_stats_get(p, &st, NULL, 0);
         if (st.mean_nodes >= 39.0)
             break;
     }
@@ -90,7 +90,7 @@ static int bench_advance(void)
         }
         {
             nb_pop_stats st;
-            nb_pop_stats_get(p, &st);
+            nb_pop_stats_get(p, &st, NULL, 0);
             fprintf(stderr, "advance %d: %.3f ms, species %d\n", i, t[i] * 1e3, st.num_species);
         }
     }
@@ -140,7 +140,7 @@ static int bench_step(const char *dump)
         }
     }
     if (nb_genome_from_json(j, &g, msg, sizeof msg) != NB_OK || nb_net_compile(g, &net, msg, sizeof msg) != NB_OK ||
-        nb_net_state_create(net, &st) != NB_OK) {
+        nb_net_state_create(net, &st, NULL, 0) != NB_OK) {
         fprintf(stderr, "%s\n", msg);
         return 1;
     }

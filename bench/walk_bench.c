@@ -83,11 +83,11 @@ int main(int argc, char **argv)
         if (r == 0 && targets && !(tf = fopen(targets, "w"))) { fprintf(stderr, "walk_bench: cannot write %s\n", targets); return 1; }
         t0 = now();
         while (!done) {
-            if (nb_trial_tick(t, &done) != NB_OK) break;
+            if (nb_trial_tick(t, &done, NULL, 0) != NB_OK) break;
             if (tf) {
                 double d[NB_DOF_COUNT];
                 int k;
-                nb_biped_dof_targets(nb_trial_biped(t), d);
+                nb_biped_dof_targets(nb_trial_biped(t), d, NULL, 0);
                 for (k = 0; k < NB_DOF_COUNT; k++) fprintf(tf, k ? " %.6f" : "%.6f", d[k]);
                 fprintf(tf, "\n");
             }

@@ -39,24 +39,24 @@ static double g_targets[NB_CTRL_COUNT];  /* last targets sent */
 /* One control tick: sensors in, controller step, targets out. No allocation, no I/O. */
 static nb_status control_tick(nb_biped *robot)
 {
-    nb_status s = nb_biped_sensors_get(robot, &g_sensors);
-    if (s == NB_OK) s = nb_controller_step(g_ctrl, &g_sensors, g_targets);
-    if (s == NB_OK) s = nb_biped_set_targets(robot, g_targets);
+    nb_status s = nb_biped_sensors_get(robot, &g_sensors, NULL, 0);
+    if (s == NB_OK) s = nb_controller_step(g_ctrl, &g_sensors, g_targets, NULL, 0);
+    if (s == NB_OK) s = nb_biped_set_targets(robot, g_targets, NULL, 0);
     return s;
 }
 
 static double hindmost_foot_x(const nb_biped *b)
 {
     double r[3], l[3], q[4];
-    nb_biped_segment_pose(b, NB_SEG_FOOT_R, r, q);
-    nb_biped_segment_pose(b, NB_SEG_FOOT_L, l, q);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_R, r, q, NULL, 0);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_L, l, q, NULL, 0);
     return r[0] < l[0] ? r[0] : l[0];
 }
 
 static double com_x(const nb_biped *b)
 {
     double p[3];
-    nb_biped_com(b, p, NULL);
+    nb_biped_com(b, p, NULL, NULL, 0);
     return p[0];
 }
 
@@ -168,7 +168,7 @@ int main(int argc, char **argv)
     start_com = com_x(robot);
     {
         double pos[3], q[4];
-        nb_biped_segment_pose(robot, NB_SEG_WAIST, pos, q);
+        nb_biped_segment_pose(robot, NB_SEG_WAIST, pos, q, NULL, 0);
         waist0 = pos[2];
     }
     printf("embed_loop: %s on %s: %d neurons, %d connections, state %lu of %lu static bytes, tick every %ld steps of %.5f s\n",
@@ -188,7 +188,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "embed_loop: physics at t=%.2f s: %s\n", nb_biped_time(robot), msg);
             goto out;
         }
-        nb_biped_segment_pose(robot, NB_SEG_WAIST, pos, q);
+        nb_biped_segment_pose(robot, NB_SEG_WAIST, pos, q, NULL, 0);
         if (pos[2] < 0.5 * waist0) {
             printf("fell at t=%.2f s\n", nb_biped_time(robot));
             break;

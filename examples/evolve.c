@@ -514,7 +514,7 @@ int main(int argc, char **argv)
             { rc = 1; goto out; }
         }
         for (i = 0; i < n; i++) {
-            if (nb_pop_set_fitness(pop, i, res[i].fitness) != NB_OK) {
+            if (nb_pop_set_fitness(pop, i, res[i].fitness, NULL, 0) != NB_OK) {
                 fprintf(stderr, "evolve: generation %d: individual %d: fitness %g refused\n", gen, i, res[i].fitness);
                 { rc = 1; goto out; }
             }
@@ -550,9 +550,9 @@ int main(int argc, char **argv)
         }
         /* A fading harness changes the fitness function every generation: scores are not comparable
          * with earlier generations', so they must not count as stagnation. */
-        if (gen > 0 && hs != nb_harness_strength(gen - 1, tcfg.harness_gens)) nb_pop_reset_stagnation(pop);
+        if (gen > 0 && hs != nb_harness_strength(gen - 1, tcfg.harness_gens)) nb_pop_reset_stagnation(pop, NULL, 0);
         if (nb_pop_advance(pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: advance: %s\n", msg); { rc = 1; goto out; } }
-        if (nb_pop_stats_get(pop, &st) != NB_OK) memset(&st, 0, sizeof st);
+        if (nb_pop_stats_get(pop, &st, NULL, 0) != NB_OK) memset(&st, 0, sizeof st);
         t2 = now_s();
         gsec = t2 - t0;
         eps = n / (t1 - t0 > 1e-9 ? t1 - t0 : 1e-9);

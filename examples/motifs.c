@@ -62,7 +62,7 @@ static int list_classes(void)
         for (id = 0; id < nb_motif_num_classes(size); id++) {
             nb_motif_class c;
             const char *sep = "";
-            nb_motif_class_info(size, id, &c);
+            nb_motif_class_info(size, id, &c, NULL, 0);
             printf("%d\t%d\t%u\t%d\t%d\t%d\t", size, id, (unsigned)c.code, c.igraph_isoclass, c.num_edges, c.num_mutual);
             for (i = 0; i < size; i++)
                 for (j = 0; j < size; j++)
@@ -170,8 +170,8 @@ static int draw(const char *dir, const char *tag, const nb_motif_stat *s, int nu
     caption(s->p, num_random, cap, sizeof cap);
     for (kind = 0; kind < 2; kind++) {
         FILE *f;
-        nb_status st = kind ? nb_motif_class_dot(s->size, s->id, cap, buf, sizeof buf, NULL)
-                            : nb_motif_class_svg(s->size, s->id, cap, buf, sizeof buf, NULL);
+        nb_status st = kind ? nb_motif_class_dot(s->size, s->id, cap, buf, sizeof buf, NULL, NULL, 0)
+                            : nb_motif_class_svg(s->size, s->id, cap, buf, sizeof buf, NULL, NULL, 0);
         if (st != NB_OK) {
             fprintf(stderr, "motifs: drawing %d-node class %d: %s\n", s->size, s->id, nb_status_str(st));
             return 0;
@@ -227,8 +227,8 @@ static int report(const nb_motif_result *r, const char *title, const char *tag, 
         nb_motif_stat s;
         nb_motif_class c;
         int sig;
-        nb_motif_result_get(r, i, &s);
-        nb_motif_class_info(s.size, s.id, &c);
+        nb_motif_result_get(r, i, &s, NULL, 0);
+        nb_motif_class_info(s.size, s.id, &c, NULL, 0);
         sig = s.p < SIGNIFICANCE;
         if (json) {
             printf("%s\n      {\"size\": %d, \"class\": %d, \"code\": %u, \"igraph_isoclass\": %d, \"real\": ", i ? "," : "",

@@ -118,7 +118,7 @@ static long balance(const nb_genome *g, const nb_net_options *opt, int poles, lo
     double in[6];
     if (nb_net_compile_with(g, opt, &net, NULL, 0) != NB_OK)
         return 0;
-    if (nb_net_state_size(net) > mem_size || nb_net_state_init(net, mem, mem_size, &st) != NB_OK) {
+    if (nb_net_state_size(net) > mem_size || nb_net_state_init(net, mem, mem_size, &st, NULL, 0) != NB_OK) {
         nb_net_destroy(net);
         return 0;
     }
@@ -262,7 +262,7 @@ int main(int argc, char **argv)
         for (i = 0; i < nb_pop_size(P); i++) {
             long steps = solved_idx >= 0 ? 0 : balance(nb_pop_genome(P, i), &opt, poles, max_steps, mem, sizeof mem);
             evals++;
-            nb_pop_set_fitness(P, i, (double)steps);
+            nb_pop_set_fitness(P, i, (double)steps, NULL, 0);
             if (steps > best)
                 best = steps;
             if (steps >= max_steps && solved_idx < 0)
@@ -288,7 +288,7 @@ int main(int argc, char **argv)
         }
         if (!json) {
             nb_pop_stats s;
-            nb_pop_stats_get(P, &s);
+            nb_pop_stats_get(P, &s, NULL, 0);
             printf("gen %3d best %6ld mean %9.1f species %2d threshold %.4f nodes %.2f conns %.2f\n", s.generation, best,
                    s.mean_fitness, s.num_species, s.compat_threshold, s.mean_nodes, s.mean_conns);
         }

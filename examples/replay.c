@@ -56,17 +56,17 @@ static void csv_row(FILE *f, const nb_trial *t)
     const nb_biped *b = nb_trial_biped(t);
     double a[NB_DOF_COUNT], tg[NB_CTRL_COUNT], p[3], q[4], v[3];
     int i, c[2];
-    nb_biped_joint_angles(b, a);
+    nb_biped_joint_angles(b, a, NULL, 0);
     nb_trial_targets(t, tg);
     fprintf(f, "%.4f", nb_biped_time(b));
     for (i = 0; i < NB_DOF_COUNT; i++) fprintf(f, ",%.5f", a[i]);
     for (i = 0; i < NB_CTRL_COUNT; i++) fprintf(f, ",%.5f", tg[i]);
     for (i = 0; i < NB_SEG_COUNT; i++) {
-        nb_biped_segment_pose(b, (nb_segment)i, p, q);
+        nb_biped_segment_pose(b, (nb_segment)i, p, q, NULL, 0);
         fprintf(f, ",%.5f,%.5f,%.5f", p[0], p[1], p[2]);
     }
-    nb_biped_com(b, p, v);
-    nb_biped_contacts(b, c);   /* 1 = the foot touches the ground (the sensor reads -1 then) */
+    nb_biped_com(b, p, v, NULL, 0);
+    nb_biped_contacts(b, c, NULL, 0);   /* 1 = the foot touches the ground (the sensor reads -1 then) */
     fprintf(f, ",%.5f,%.5f,%.5f,%d,%d\n", p[0], p[1], p[2], c[0], c[1]);
 }
 
@@ -167,7 +167,7 @@ int main(int argc, char **argv)
             { rc = 1; goto out; }
         }
         nb_trial_targets(t, tg);
-        nb_gait_add(gait, nb_trial_biped(t), tg);
+        nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0);
     }
     if (html && ((s = nb_replay_create(path, &morph, &tcfg, harness, &rec, msg, sizeof msg)) != NB_OK ||
                  (s = nb_replay_record(rec, t, msg, sizeof msg)) != NB_OK)) {
@@ -181,12 +181,12 @@ int main(int argc, char **argv)
         csv_row(cf, t);
     }
     while (!done) {
-        if ((s = nb_trial_tick(t, &done)) != NB_OK) { fprintf(stderr, "replay: %s\n", nb_status_str(s)); { rc = 1; goto out; } }
+        if ((s = nb_trial_tick(t, &done, NULL, 0)) != NB_OK) { fprintf(stderr, "replay: %s\n", nb_status_str(s)); { rc = 1; goto out; } }
         if (cf) csv_row(cf, t);
         {
             double tg[NB_CTRL_COUNT];
             nb_trial_targets(t, tg);
-            nb_gait_add(gait, nb_trial_biped(t), tg);
+            nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0);
         }
         if (rec && (s = nb_replay_record(rec, t, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); { rc = 1; goto out; } }
     }

@@ -45,15 +45,15 @@ int main(int argc, char **argv)
     nb_biped_config_default(&cfg);
     cfg.torque_scale = ts;
     if (nb_biped_create(&m, &cfg, &b, msg, sizeof msg) != NB_OK) { fprintf(stderr, "stand: %s\n", msg); return 1; }
-    if (nb_biped_set_harness(b, hs) != NB_OK) { fprintf(stderr, "stand: bad h_s\n"); return 1; }
-    nb_biped_sensors_get(b, &s);
+    if (nb_biped_set_harness(b, hs, NULL, 0) != NB_OK) { fprintf(stderr, "stand: bad h_s\n"); return 1; }
+    nb_biped_sensors_get(b, &s, NULL, 0);
     z0 = s.waist_height;
     n = (long)(secs / nb_biped_dt(b) + 0.5);
     clock_gettime(CLOCK_MONOTONIC, &t0);
     for (i = 0; i < n; i++) {
         if (nb_biped_step(b, msg, sizeof msg) != NB_OK) { fprintf(stderr, "stand: step %ld: %s\n", i, msg); break; }
         if ((i + 1) % (long)(1.0 / nb_biped_dt(b)) == 0) {
-            nb_biped_sensors_get(b, &s);
+            nb_biped_sensors_get(b, &s, NULL, 0);
             printf("t=%5.2f waist=%.4f (%.1f%%) contact=%+.0f/%+.0f com_v=(%+.3f,%+.3f) gap=%.4f\n", nb_biped_time(b),
                    s.waist_height, 100 * s.waist_height / z0, s.contact[0], s.contact[1], s.com_vel[0], s.com_vel[1],
                    nb_biped_joint_gap(b));

@@ -66,7 +66,7 @@ static double evaluate(const nb_genome *g, const nb_net_options *opt, void *mem,
     int p, k, ok = 1;
     if (nb_net_compile_with(g, opt, &net, NULL, 0) != NB_OK)
         return 0.0;
-    if (nb_net_state_size(net) > mem_size || nb_net_state_init(net, mem, mem_size, &st) != NB_OK) {
+    if (nb_net_state_size(net) > mem_size || nb_net_state_init(net, mem, mem_size, &st, NULL, 0) != NB_OK) {
         nb_net_destroy(net);
         return 0.0;
     }
@@ -141,7 +141,7 @@ int main(int argc, char **argv)
             int solved = 0;
             double f = evaluate(nb_pop_genome(P, i), &opt, mem, sizeof mem, &solved);
             evals++;
-            nb_pop_set_fitness(P, i, f);
+            nb_pop_set_fitness(P, i, f, NULL, 0);
             if (f > best)
                 best = f;
             if (solved && solved_idx < 0)
@@ -167,7 +167,7 @@ int main(int argc, char **argv)
         }
         if (!json) {
             nb_pop_stats s;
-            nb_pop_stats_get(P, &s);
+            nb_pop_stats_get(P, &s, NULL, 0);
             printf("gen %3d best %.4f mean %.4f species %2d threshold %.4f nodes %.2f conns %.2f\n", s.generation,
                    s.best_fitness, s.mean_fitness, s.num_species, s.compat_threshold, s.mean_nodes, s.mean_conns);
         }

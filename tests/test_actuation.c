@@ -64,8 +64,8 @@ static void drive(nb_genome *g, double tau, double secs, response *r)
     r->n = 0;
     while (!done && r->n < 400) {
         double a[NB_DOF_COUNT], tg[NB_CTRL_COUNT];
-        ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
-        nb_biped_joint_angles(nb_trial_biped(t), a);
+        ck_assert_int_eq(nb_trial_tick(t, &done, NULL, 0), NB_OK);
+        nb_biped_joint_angles(nb_trial_biped(t), a, NULL, 0);
         nb_trial_targets(t, tg);
         r->t[r->n] = nb_biped_time(nb_trial_biped(t));
         r->angle[r->n] = a[NB_DOF_HIP_R_SAGITTAL];
@@ -189,15 +189,15 @@ START_TEST(test_filter_settings)
     ck_assert_double_eq_tol(a, 1.0 - exp(-0.7), 1e-15);
     /* off: the first tick's hip target is sigma(6), not a step from the pose */
     ck_assert_int_eq(nb_controller_state_set_filter(st, 0, 0.07, msg, sizeof msg), NB_OK);
-    ck_assert_int_eq(nb_controller_step(st, &s, t1), NB_OK);
+    ck_assert_int_eq(nb_controller_step(st, &s, t1, NULL, 0), NB_OK);
     ck_assert_double_eq(t1[NB_CTRL_HIP_R_SAGITTAL], 1 / (1 + exp(-6.0)));
     /* reset puts the filter back at the pose */
     ck_assert_int_eq(nb_controller_state_set_filter(st, 0.1, 0.07, msg, sizeof msg), NB_OK);
-    ck_assert_int_eq(nb_controller_step(st, &s, t1), NB_OK);
+    ck_assert_int_eq(nb_controller_step(st, &s, t1, NULL, 0), NB_OK);
     ck_assert_double_eq(t1[NB_CTRL_HIP_R_SAGITTAL], 0.5 + a * (1 / (1 + exp(-6.0)) - 0.5));
-    nb_controller_step(st, &s, t1);
+    nb_controller_step(st, &s, t1, NULL, 0);
     nb_controller_state_reset(st);
-    ck_assert_int_eq(nb_controller_step(st, &s, t1), NB_OK);
+    ck_assert_int_eq(nb_controller_step(st, &s, t1, NULL, 0), NB_OK);
     ck_assert_double_eq(t1[NB_CTRL_HIP_R_SAGITTAL], 0.5 + a * (1 / (1 + exp(-6.0)) - 0.5));
     /* the trial config refuses a bad tau, naming it */
     {
@@ -241,11 +241,11 @@ START_TEST(test_gait_of_a_shuffler)
     ck_assert_int_eq(nb_gait_create(900, &gait, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_gait_metrics_get(gait, &gm, msg, sizeof msg), NB_ERR_STATE);
     nb_trial_targets(t, tg);
-    ck_assert_int_eq(nb_gait_add(gait, nb_trial_biped(t), tg), NB_OK);
+    ck_assert_int_eq(nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0), NB_OK);
     while (!done) {
-        ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+        ck_assert_int_eq(nb_trial_tick(t, &done, NULL, 0), NB_OK);
         nb_trial_targets(t, tg);
-        ck_assert_int_eq(nb_gait_add(gait, nb_trial_biped(t), tg), NB_OK);
+        ck_assert_int_eq(nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0), NB_OK);
     }
     ck_assert_int_eq(nb_gait_metrics_get(gait, &gm, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_gait_metrics_to_json(&gm, &json, msg, sizeof msg), NB_OK);
@@ -267,10 +267,10 @@ START_TEST(test_gait_of_a_shuffler)
     ck_assert_int_gt(gm.strikes[0], 50);
     /* full: a sample more is refused, and a NaN target always */
     tg[0] = NAN;
-    ck_assert_int_eq(nb_gait_add(gait, nb_trial_biped(t), tg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0), NB_ERR_INVALID_ARG);
     tg[0] = 0.5;
-    while (nb_gait_samples(gait) < 900) ck_assert_int_eq(nb_gait_add(gait, nb_trial_biped(t), tg), NB_OK);
-    ck_assert_int_eq(nb_gait_add(gait, nb_trial_biped(t), tg), NB_ERR_BUFFER);
+    while (nb_gait_samples(gait) < 900) ck_assert_int_eq(nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0), NB_ERR_BUFFER);
     nb_gait_clear(gait);
     ck_assert_int_eq(nb_gait_samples(gait), 0);
     nb_gait_destroy(gait);
@@ -303,7 +303,7 @@ START_TEST(test_walk_joint_separation)
     ck_assert_int_eq(nb_morph_from_name(names[_i], &m, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
     while (!done) {
-        ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+        ck_assert_int_eq(nb_trial_tick(t, &done, NULL, 0), NB_OK);
         if (nb_biped_joint_gap(nb_trial_biped(t)) > gap) gap = nb_biped_joint_gap(nb_trial_biped(t));
     }
     printf("%s: largest joint separation in a 10 s walk %.2f mm\n", path, 1e3 * gap);

@@ -57,7 +57,7 @@ START_TEST(config_default)
     b = make("male-p50", &c);
     ck_assert_double_eq(nb_biped_dt(b), c.dt);
     ck_assert_double_eq(nb_biped_time(b), 0.0);
-    ck_assert_int_eq(nb_biped_spec(b, &sp), NB_OK);
+    ck_assert_int_eq(nb_biped_spec(b, &sp, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
     {
         nb_body_spec sp2;
@@ -76,25 +76,25 @@ START_TEST(standing_geometry)
     nb_body_spec sp;
     double p[3], q[4], com[3], vel[3], a[NB_DOF_COUNT], sum = 0, sumz = 0;
     int s, d;
-    nb_biped_spec(b, &sp);
+    nb_biped_spec(b, &sp, NULL, 0);
     for (s = 0; s < NB_SEG_COUNT; s++) {
-        ck_assert_int_eq(nb_biped_segment_pose(b, (nb_segment)s, p, q), NB_OK);
+        ck_assert_int_eq(nb_biped_segment_pose(b, (nb_segment)s, p, q, NULL, 0), NB_OK);
         ck_assert_double_eq_tol(q[3], 1.0, 1e-12);
         sum += sp.seg_mass[s];
         sumz += sp.seg_mass[s] * p[2];
     }
-    nb_biped_segment_pose(b, NB_SEG_TRUNK, p, q);
+    nb_biped_segment_pose(b, NB_SEG_TRUNK, p, q, NULL, 0);
     ck_assert_double_eq_tol(p[2] + sp.seg_size[NB_SEG_TRUNK][2] / 2, 0.001 + sp.stature, 1e-9);
-    nb_biped_segment_pose(b, NB_SEG_FOOT_L, p, q);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_L, p, q, NULL, 0);
     ck_assert_double_eq_tol(p[2], 0.001 + sp.seg_size[NB_SEG_FOOT_L][2] / 2, 1e-12);
     ck_assert_double_eq_tol(p[1], sp.hip_offset, 1e-12);
-    nb_biped_segment_pose(b, NB_SEG_THIGH_R, p, q);
+    nb_biped_segment_pose(b, NB_SEG_THIGH_R, p, q, NULL, 0);
     ck_assert_double_eq_tol(p[1], -sp.hip_offset, 1e-12);
     ck_assert_double_eq_tol(sum, sp.total_mass, 1e-12);
-    ck_assert_int_eq(nb_biped_com(b, com, vel), NB_OK);
+    ck_assert_int_eq(nb_biped_com(b, com, vel, NULL, 0), NB_OK);
     ck_assert_double_eq_tol(com[2], sumz / sum, 1e-12);
     ck_assert_double_eq_tol(vel[0], 0, 1e-15);
-    ck_assert_int_eq(nb_biped_joint_angles(b, a), NB_OK);
+    ck_assert_int_eq(nb_biped_joint_angles(b, a, NULL, 0), NB_OK);
     for (d = 0; d < NB_DOF_COUNT; d++) ck_assert_double_eq_tol(a[d], 0, 1e-12);
     nb_biped_destroy(b);
 }
@@ -106,11 +106,11 @@ static void stand_for(const char *name, double secs)
     nb_biped_sensors s;
     double z0, zmin = 1e9, zmax = -1e9, gapmax = 0;
     long i, n = steps_for(b, secs);
-    nb_biped_sensors_get(b, &s);
+    nb_biped_sensors_get(b, &s, NULL, 0);
     z0 = s.waist_height;
     for (i = 0; i < n; i++) {
         step_ok(b);
-        nb_biped_sensors_get(b, &s);
+        nb_biped_sensors_get(b, &s, NULL, 0);
         if (s.waist_height < zmin) zmin = s.waist_height;
         if (s.waist_height > zmax) zmax = s.waist_height;
         if (nb_biped_joint_gap(b) > gapmax) gapmax = nb_biped_joint_gap(b);
@@ -140,12 +140,12 @@ START_TEST(falls_without_torque)
     nb_biped_config_default(&c);
     c.torque_scale = 0;
     b = make("male-p50", &c);
-    nb_biped_sensors_get(b, &s);
+    nb_biped_sensors_get(b, &s, NULL, 0);
     z0 = s.waist_height;
     n = steps_for(b, 5.0);
     for (i = 0; i < n && fell < 0; i++) {
         step_ok(b);
-        nb_biped_sensors_get(b, &s);
+        nb_biped_sensors_get(b, &s, NULL, 0);
         if (s.waist_height < 0.5 * z0) fell = i;
     }
     ck_assert_msg(fell > 0, "a limp biped did not fall in 5 s (waist %.3f of %.3f)", s.waist_height, z0);
@@ -170,22 +170,22 @@ START_TEST(joint_limits_hold)
     if (_i == 0) nb_biped_config_default_v1(&c);
     else nb_biped_config_default(&c);
     b = make("male-p50", &c);
-    nb_biped_spec(b, &sp);
-    ck_assert_int_eq(nb_biped_set_harness(b, 1.0), NB_OK);
+    nb_biped_spec(b, &sp, NULL, 0);
+    ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
     for (phase = 0; phase < 4; phase++) {
         double u[NB_CTRL_COUNT];
         for (d = 0; d < NB_CTRL_COUNT; d++) u[d] = (phase & 1) ? 1.0 : 0.0;
-        ck_assert_int_eq(nb_biped_set_targets(b, u), NB_OK);
+        ck_assert_int_eq(nb_biped_set_targets(b, u, NULL, 0), NB_OK);
         for (d = 0; d < NB_DOF_COUNT; d++) {
             if (d == NB_DOF_HIP_R_CORONAL || d == NB_DOF_HIP_R_SAGITTAL || d == NB_DOF_KNEE_R || d == NB_DOF_SPINE_TRANSVERSE ||
                 d == NB_DOF_HIP_L_CORONAL || d == NB_DOF_HIP_L_SAGITTAL || d == NB_DOF_KNEE_L)
                 continue;
             /* beyond the range: the target is clamped to it */
-            ck_assert_int_eq(nb_biped_set_dof_target(b, (nb_dof)d, (phase & 2) ? 10.0 : -10.0), NB_OK);
+            ck_assert_int_eq(nb_biped_set_dof_target(b, (nb_dof)d, (phase & 2) ? 10.0 : -10.0, NULL, 0), NB_OK);
         }
         for (i = 0; i < steps_for(b, 1.5); i++) {
             step_ok(b);
-            nb_biped_joint_angles(b, a);
+            nb_biped_joint_angles(b, a, NULL, 0);
             for (d = 0; d < NB_DOF_COUNT; d++) {
                 double o = a[d] < sp.dof_range[d][0] ? sp.dof_range[d][0] - a[d]
                          : a[d] > sp.dof_range[d][1] ? a[d] - sp.dof_range[d][1] : 0;
@@ -208,11 +208,11 @@ START_TEST(targets_map)
     double t[NB_DOF_COUNT];
     double u[NB_CTRL_COUNT] = {0.1, 0.9, 0.5, 0.0, 1.0, 0.3, 0.7};
     double bad[NB_CTRL_COUNT] = {0.5, 0.5, NAN, 0.5, 0.5, 0.5, 0.5};
-    nb_biped_spec(b, &sp);
-    ck_assert_int_eq(nb_biped_dof_targets(b, t), NB_OK);
+    nb_biped_spec(b, &sp, NULL, 0);
+    ck_assert_int_eq(nb_biped_dof_targets(b, t, NULL, 0), NB_OK);
     ck_assert_double_eq(t[NB_DOF_KNEE_R], 0.0);
-    ck_assert_int_eq(nb_biped_set_targets(b, u), NB_OK);
-    ck_assert_int_eq(nb_biped_dof_targets(b, t), NB_OK);
+    ck_assert_int_eq(nb_biped_set_targets(b, u, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_biped_dof_targets(b, t, NULL, 0), NB_OK);
     ck_assert_double_eq_tol(t[NB_DOF_SPINE_TRANSVERSE], sp.dof_range[NB_DOF_SPINE_TRANSVERSE][0], 1e-12);
     ck_assert_double_eq_tol(t[NB_DOF_HIP_R_CORONAL], sp.dof_range[NB_DOF_HIP_R_CORONAL][1], 1e-12);
     ck_assert_double_eq_tol(t[NB_DOF_HIP_R_SAGITTAL], 0.0, 1e-12);
@@ -221,20 +221,20 @@ START_TEST(targets_map)
     ck_assert_double_eq_tol(t[NB_DOF_HIP_L_SAGITTAL], -3.14159265358979323846 / 16 * 0.5, 1e-12);
     ck_assert_double_eq_tol(t[NB_DOF_KNEE_L], 0.75 * 3 * 3.14159265358979323846 / 4, 1e-12);
     /* NaN refused, nothing changed */
-    ck_assert_int_eq(nb_biped_set_targets(b, bad), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_targets(b, bad, NULL, 0), NB_ERR_INVALID_ARG);
     {
         double t2[NB_DOF_COUNT];
-        nb_biped_dof_targets(b, t2);
+        nb_biped_dof_targets(b, t2, NULL, 0);
         ck_assert_int_eq(memcmp(t, t2, sizeof t), 0);
     }
-    ck_assert_int_eq(nb_biped_set_targets(b, NULL), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_biped_set_targets(NULL, u), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_KNEE_R, NAN), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_biped_set_dof_target(b, (nb_dof)15, 0), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_biped_set_harness(b, -0.01), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_biped_set_harness(b, 1.01), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_biped_set_harness(b, NAN), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_biped_set_harness(b, 0.5), NB_OK);
+    ck_assert_int_eq(nb_biped_set_targets(b, NULL, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_targets(NULL, u, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_KNEE_R, NAN, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, (nb_dof)15, 0, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_harness(b, -0.01, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_harness(b, 1.01, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_harness(b, NAN, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_set_harness(b, 0.5, NULL, 0), NB_OK);
     nb_biped_destroy(b);
 }
 END_TEST
@@ -252,19 +252,19 @@ START_TEST(sensors_in_range)
                                                NB_DOF_KNEE_L};
     double ang[NB_DOF_COUNT];
     nb_body_spec spec;
-    ck_assert_int_eq(nb_biped_spec(b, &spec), NB_OK);
+    ck_assert_int_eq(nb_biped_spec(b, &spec, NULL, 0), NB_OK);
     nb_rng_seed(&r, 42 + (uint64_t)_i, 0);
     for (i = 0; i < n; i++) {
         if (i % 17 == 0) {
             double u[NB_CTRL_COUNT];
             for (k = 0; k < NB_CTRL_COUNT; k++) u[k] = nb_rng_uniform(&r);
-            ck_assert_int_eq(nb_biped_set_targets(b, u), NB_OK);
+            ck_assert_int_eq(nb_biped_set_targets(b, u, NULL, 0), NB_OK);
         }
         step_ok(b);
-        ck_assert_int_eq(nb_biped_sensors_get(b, &s), NB_OK);
+        ck_assert_int_eq(nb_biped_sensors_get(b, &s, NULL, 0), NB_OK);
         /* each joint sensor is its measured angle scaled over its range (clamped), and the
          * angle itself never strays far past the range (the limits hold) */
-        ck_assert_int_eq(nb_biped_joint_angles(b, ang), NB_OK);
+        ck_assert_int_eq(nb_biped_joint_angles(b, ang, NULL, 0), NB_OK);
         for (k = 0; k < NB_CTRL_COUNT; k++) {
             const double *rg = spec.dof_range[kDof[k]];
             double a = ang[kDof[k]], v = 2 * (a - rg[0]) / (rg[1] - rg[0]) - 1;
@@ -297,15 +297,15 @@ START_TEST(contact_sensor)
     nb_biped_sensors s;
     int c[2];
     long i;
-    nb_biped_set_harness(b, 1.0);
+    nb_biped_set_harness(b, 1.0, NULL, 0);
     for (i = 0; i < 50; i++) step_ok(b);
-    nb_biped_sensors_get(b, &s);
+    nb_biped_sensors_get(b, &s, NULL, 0);
     ck_assert_double_eq(s.contact[0], -1.0);
     ck_assert_double_eq(s.contact[1], -1.0);
-    nb_biped_set_dof_target(b, NB_DOF_KNEE_R, 1.2);
+    nb_biped_set_dof_target(b, NB_DOF_KNEE_R, 1.2, NULL, 0);
     for (i = 0; i < steps_for(b, 0.6); i++) step_ok(b);
-    nb_biped_sensors_get(b, &s);
-    nb_biped_contacts(b, c);
+    nb_biped_sensors_get(b, &s, NULL, 0);
+    nb_biped_contacts(b, c, NULL, 0);
     ck_assert_double_eq(s.contact[0], 1.0);
     ck_assert_double_eq(s.contact[1], -1.0);
     ck_assert_int_eq(c[0], 0);
@@ -333,19 +333,19 @@ START_TEST(harness_supports)
     c.torque_scale = 0;
     c.harness_weight_support = 1.5;
     b = make("male-p50", &c);
-    nb_biped_sensors_get(b, &s);
+    nb_biped_sensors_get(b, &s, NULL, 0);
     z0 = s.waist_height;
-    ck_assert_int_eq(nb_biped_set_harness(b, 1.0), NB_OK);
+    ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
     for (i = 0; i < steps_for(b, 3.0); i++) step_ok(b);
-    nb_biped_sensors_get(b, &s);
+    nb_biped_sensors_get(b, &s, NULL, 0);
     ck_assert_msg(s.waist_height > 0.8 * z0, "harnessed limp body sank to %.3f of %.3f", s.waist_height, z0);
     ck_assert_double_gt(s.com_vel[0], 0.05);
     nb_biped_destroy(b);
     c.harness_weight_support = 0.5;   /* the default: half the weight at most */
     b = make("male-p50", &c);
-    ck_assert_int_eq(nb_biped_set_harness(b, 1.0), NB_OK);
+    ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
     for (i = 0; i < steps_for(b, 3.0); i++) step_ok(b);
-    nb_biped_sensors_get(b, &s);
+    nb_biped_sensors_get(b, &s, NULL, 0);
     ck_assert_msg(s.waist_height < 0.7 * z0, "a limp body hung in partial support at %.3f of %.3f", s.waist_height, z0);
     nb_biped_destroy(b);
     c.harness_weight_support = -1;
@@ -360,13 +360,13 @@ static uint64_t random_run(const char *name, uint64_t seed, double secs, double 
     long i, n = steps_for(b, secs);
     uint64_t h;
     nb_rng_seed(&r, seed, 1);
-    nb_biped_set_harness(b, hs);
+    nb_biped_set_harness(b, hs, NULL, 0);
     for (i = 0; i < n; i++) {
         if (i % 17 == 0) {
             double u[NB_CTRL_COUNT];
             int k;
             for (k = 0; k < NB_CTRL_COUNT; k++) u[k] = nb_rng_uniform(&r);
-            nb_biped_set_targets(b, u);
+            nb_biped_set_targets(b, u, NULL, 0);
         }
         if (nb_biped_step(b, NULL, 0) != NB_OK) break;
     }
@@ -423,23 +423,23 @@ START_TEST(step_no_alloc)
     nb_biped_test_count_bullet_allocs();
     b = make("male-p50", NULL);
     nb_rng_seed(&r, 3, 0);
-    nb_biped_set_harness(b, 0.8);
+    nb_biped_set_harness(b, 0.8, NULL, 0);
     for (i = 0; i < 17; i++) step_ok(b);
     a0 = nb_test_alloc_count();
     b0 = nb_biped_test_bullet_allocs();
     /* no ck_assert inside the loop: Check's own bookkeeping allocates */
     for (i = 0; i < 2000 && bad == NB_OK; i++) {
         nb_biped_sensors s;
-        if (i == 1000) nb_biped_set_harness(b, 0.0);
+        if (i == 1000) nb_biped_set_harness(b, 0.0, NULL, 0);
         if (i % 17 == 0) {
             double u[NB_CTRL_COUNT];
             int k;
             for (k = 0; k < NB_CTRL_COUNT; k++)
                 u[k] = i < 1000 ? 0.3 + 0.4 * nb_rng_uniform(&r) : nb_rng_uniform(&r);
-            nb_biped_set_targets(b, u);
+            nb_biped_set_targets(b, u, NULL, 0);
         }
         bad = nb_biped_step(b, NULL, 0);
-        nb_biped_sensors_get(b, &s);
+        nb_biped_sensors_get(b, &s, NULL, 0);
         (void)nb_biped_state_hash(b);
     }
     a0 = nb_test_alloc_count() - a0;
@@ -478,8 +478,8 @@ START_TEST(bad_input)
     ck_assert_int_eq(nb_biped_create(&m, NULL, &b, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_biped_create(NULL, NULL, &b, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_biped_step(NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_biped_sensors_get(NULL, NULL), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_biped_segment_pose(NULL, NB_SEG_TRUNK, NULL, NULL), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_sensors_get(NULL, NULL, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_segment_pose(NULL, NB_SEG_TRUNK, NULL, NULL, NULL, 0), NB_ERR_INVALID_ARG);
     ck_assert_uint_eq(nb_biped_state_hash(NULL), 0);
 }
 END_TEST
@@ -520,7 +520,7 @@ START_TEST(instability_reported)
         double u[NB_CTRL_COUNT];
         int k;
         for (k = 0; k < NB_CTRL_COUNT; k++) u[k] = (i / 3) % 2 ? 1.0 : 0.0;
-        nb_biped_set_targets(b, u);
+        nb_biped_set_targets(b, u, NULL, 0);
         st = nb_biped_step(b, msg, sizeof msg);
     }
     ck_assert_int_eq(st, NB_ERR_UNSTABLE);
@@ -532,7 +532,7 @@ START_TEST(instability_reported)
         ck_assert_int_eq(nb_biped_step(b, msg, sizeof msg), NB_ERR_STATE);
         ck_assert_msg(strstr(msg, "destroy") != NULL, "message: %s", msg);
         ck_assert_double_eq(nb_biped_time(b), t);
-        ck_assert_int_eq(nb_biped_sensors_get(b, &sn), NB_OK);
+        ck_assert_int_eq(nb_biped_sensors_get(b, &sn, NULL, 0), NB_OK);
     }
     nb_biped_destroy(b);
 }
@@ -563,10 +563,10 @@ START_TEST(pendulum_conserves_energy)
     physics_of(_i, &c);
     c.angular_damping = 0;
     b = make("male-p50", &c);
-    nb_biped_spec(b, &sp);
+    nb_biped_spec(b, &sp, NULL, 0);
     nb_biped_test_lift(b, 0.05);
     nb_biped_test_pin(b, NB_SEG_WAIST);
-    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_SAGITTAL, 0.10), NB_OK);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_SAGITTAL, 0.10, NULL, 0), NB_OK);
     for (i = 0; i < steps_for(b, 1.0); i++) step_ok(b);
     nb_biped_test_free_dof(b, NB_DOF_HIP_R_SAGITTAL);
     e0 = emin = emax = nb_biped_test_energy(b, leg);
@@ -577,7 +577,7 @@ START_TEST(pendulum_conserves_energy)
         e = nb_biped_test_energy(b, leg);
         if (e < emin) emin = e;
         if (e > emax) emax = e;
-        nb_biped_joint_angles(b, a);
+        nb_biped_joint_angles(b, a, NULL, 0);
         if (a[NB_DOF_HIP_R_SAGITTAL] < amin) amin = a[NB_DOF_HIP_R_SAGITTAL];
         if (a[NB_DOF_HIP_R_SAGITTAL] > amax) amax = a[NB_DOF_HIP_R_SAGITTAL];
     }
@@ -609,8 +609,8 @@ START_TEST(drop_lands_on_feet)
     long i, n;
     physics_of(_i, &c);
     b = make("female-p50", &c);
-    nb_biped_spec(b, &sp);
-    nb_biped_sensors_get(b, &s);
+    nb_biped_spec(b, &sp, NULL, 0);
+    nb_biped_sensors_get(b, &s, NULL, 0);
     z0 = s.waist_height;
     nb_biped_test_lift(b, 0.05);
     n = steps_for(b, 3.0);
@@ -618,13 +618,13 @@ START_TEST(drop_lands_on_feet)
         step_ok(b);
         for (side = 0; side < 2; side++) {
             double half = 0.5 * sp.seg_size[NB_SEG_FOOT_R][2];
-            nb_biped_segment_pose(b, side ? NB_SEG_FOOT_L : NB_SEG_FOOT_R, p, NULL);
+            nb_biped_segment_pose(b, side ? NB_SEG_FOOT_L : NB_SEG_FOOT_R, p, NULL, NULL, 0);
             if (half - p[2] > sink) sink = half - p[2];
             if (i >= n - steps_for(b, 1.0) && half - p[2] > rest_sink) rest_sink = half - p[2];
         }
     }
-    nb_biped_sensors_get(b, &s);
-    nb_biped_contacts(b, contacts);
+    nb_biped_sensors_get(b, &s, NULL, 0);
+    nb_biped_contacts(b, contacts, NULL, 0);
     printf("drop (physics v%d%s): rest waist %.4f m (standing %.4f), soles at most %.2f mm into the ground at rest, "
            "%.2f mm at impact\n", _i ? 2 : 1, _i == 2 ? " + contact_multipoint" : "", s.waist_height, z0, 1e3 * rest_sink,
            1e3 * sink);

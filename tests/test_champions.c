@@ -41,11 +41,11 @@ static void check_walk(const char *path, const nb_genome *g, const nb_morph *m, 
     ck_assert_int_eq(nb_trial_create(g, m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_gait_create((int)(kWalk.seconds / tc.control_period_s) + 3, &gait, msg, sizeof msg), NB_OK);
     nb_trial_targets(t, tg);
-    nb_gait_add(gait, nb_trial_biped(t), tg);
+    nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0);
     while (!done) {
-        ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+        ck_assert_int_eq(nb_trial_tick(t, &done, NULL, 0), NB_OK);
         nb_trial_targets(t, tg);
-        nb_gait_add(gait, nb_trial_biped(t), tg);
+        nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0);
     }
     nb_trial_result_get(t, &r);
     ck_assert_int_eq(nb_gait_metrics_get(gait, &gm, msg, sizeof msg), NB_OK);
@@ -125,7 +125,7 @@ static void check_one(const char *path, int walker)
         ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
         while (!done) {
             unsigned mask;
-            ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+            ck_assert_int_eq(nb_trial_tick(t, &done, NULL, 0), NB_OK);
             mask = nb_biped_ground_mask(nb_trial_biped(t));
             air[0] += !(mask & (1u << NB_SEG_FOOT_R));
             air[1] += !(mask & (1u << NB_SEG_FOOT_L));

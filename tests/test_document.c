@@ -299,7 +299,7 @@ START_TEST(test_checkpoint_from_parts)
     ck_assert_int_eq(nb_pop_create(&nc, 4, &p, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_checkpoint_create(p, &tc, "male-p5", &ck, msg, sizeof msg), NB_OK);
     ck_assert_ptr_eq(nb_checkpoint_pop(ck), p);   /* taken over, not copied */
-    for (i = 0; i < 6; i++) ck_assert_int_eq(nb_pop_set_fitness(p, i, 1.0 + i), NB_OK);
+    for (i = 0; i < 6; i++) ck_assert_int_eq(nb_pop_set_fitness(p, i, 1.0 + i, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_pop_advance(p, msg, sizeof msg), NB_OK);
     nb_run_state_default(&rs);
     ck_assert_int_eq(rs.champion_generation, -1);

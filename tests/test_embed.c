@@ -104,9 +104,9 @@ START_TEST(test_control_loop_does_not_allocate)
     before = nb_test_alloc_count();
     bt_before = nb_biped_test_bullet_allocs();
     for (t = 0; t < 40; t++) {
-        bad += nb_biped_sensors_get(b, &s) != NB_OK;
-        bad += nb_controller_step(st, &s, tg) != NB_OK;
-        bad += nb_biped_set_targets(b, tg) != NB_OK;
+        bad += nb_biped_sensors_get(b, &s, NULL, 0) != NB_OK;
+        bad += nb_controller_step(st, &s, tg, NULL, 0) != NB_OK;
+        bad += nb_biped_set_targets(b, tg, NULL, 0) != NB_OK;
         for (k = 0; k < 17; k++)
             if (nb_biped_step(b, NULL, 0) != NB_OK) break;
         if (k < 17) break;
@@ -147,9 +147,9 @@ START_TEST(test_states_are_independent_and_reentrant)
     ck_assert_int_eq(nb_controller_state_init(c, &sc, ms, sz, &solo, NULL, 0), NB_OK);
     for (t = 0; t < 300; t++) {
         nb_biped_sensors s = some_sensors(t), s2 = some_sensors(t + 17);
-        ck_assert_int_eq(nb_controller_step(a, &s, ta), NB_OK);
-        ck_assert_int_eq(nb_controller_step(b, &s2, tb), NB_OK);
-        ck_assert_int_eq(nb_controller_step(solo, &s, ts), NB_OK);
+        ck_assert_int_eq(nb_controller_step(a, &s, ta, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_controller_step(b, &s2, tb, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_controller_step(solo, &s, ts, NULL, 0), NB_OK);
         ck_assert_mem_eq(ta, ts, sizeof ta);
         for (j = 0; j < NB_CTRL_COUNT; j++) ck_assert(ta[j] >= 0 && ta[j] <= 1 && tb[j] >= 0 && tb[j] <= 1);
         if (t == 0) memcpy(first, ta, sizeof first);
@@ -157,7 +157,7 @@ START_TEST(test_states_are_independent_and_reentrant)
     nb_controller_state_reset(a);
     {
         nb_biped_sensors s = some_sensors(0);
-        ck_assert_int_eq(nb_controller_step(a, &s, ta), NB_OK);
+        ck_assert_int_eq(nb_controller_step(a, &s, ta, NULL, 0), NB_OK);
         ck_assert_mem_eq(ta, first, sizeof ta);
     }
     free(ma);
@@ -201,8 +201,8 @@ START_TEST(test_embed_bad_input)
     ck_assert_int_eq(nb_controller_state_init(c, &sc, mem2, sizeof mem2, &ref, msg, sizeof msg), NB_OK);
     for (i = 0; i < 10; i++) {
         s = some_sensors(i);
-        ck_assert_int_eq(nb_controller_step(st, &s, t1), NB_OK);
-        ck_assert_int_eq(nb_controller_step(ref, &s, t2), NB_OK);
+        ck_assert_int_eq(nb_controller_step(st, &s, t1, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_controller_step(ref, &s, t2, NULL, 0), NB_OK);
         ck_assert_mem_eq(t1, t2, sizeof t1); /* two states, one controller: the same targets */
     }
     /* a NaN or an infinity anywhere: refused, targets and state untouched */
@@ -210,14 +210,14 @@ START_TEST(test_embed_bad_input)
     for (i = 0; i < (int)(sizeof s / sizeof(double)); i++) {
         nb_biped_sensors bad = some_sensors(10);
         ((double *)&bad)[i] = i % 2 ? NAN : -INFINITY;
-        ck_assert_int_eq(nb_controller_step(st, &bad, t1), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_step(st, &bad, t1, NULL, 0), NB_ERR_INVALID_ARG);
         ck_assert_mem_eq(t1, keep, sizeof keep);
     }
-    ck_assert_int_eq(nb_controller_step(st, NULL, t1), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_controller_step(NULL, &s, t1), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_step(st, NULL, t1, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_step(NULL, &s, t1, NULL, 0), NB_ERR_INVALID_ARG);
     s = some_sensors(10);
-    ck_assert_int_eq(nb_controller_step(st, &s, t1), NB_OK);
-    ck_assert_int_eq(nb_controller_step(ref, &s, t2), NB_OK);
+    ck_assert_int_eq(nb_controller_step(st, &s, t1, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_controller_step(ref, &s, t2, NULL, 0), NB_OK);
     ck_assert_mem_eq(t1, t2, sizeof t1);
     nb_controller_destroy(c);
     nb_controller_destroy(NULL);

@@ -44,7 +44,7 @@ static int is_recurrent_with_hidden(const nb_genome *g)
     int i, rec = 0, hid = nb_genome_num_nodes(g) > 2 + NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_OUTPUTS;
     nb_conn_info c;
     for (i = 0; i < nb_genome_num_conns(g); i++) {
-        nb_genome_conn(g, i, &c);
+        nb_genome_conn(g, i, &c, NULL, 0);
         if (c.to <= c.from) rec = 1;
     }
     return hid && rec;
@@ -103,9 +103,9 @@ static double *biped_sequence(const nb_genome *g, int n, int *n_out, nb_controll
     spt = (int)floor(0.07 / nb_biped_dt(b) + 0.5);
     for (t = 0; t < n; t++) {
         nb_biped_sensors s;
-        ck_assert_int_eq(nb_biped_sensors_get(b, &s), NB_OK);
+        ck_assert_int_eq(nb_biped_sensors_get(b, &s, NULL, 0), NB_OK);
         memcpy(v + (size_t)t * NS, &s, sizeof s);
-        if (nb_controller_step(st, &s, tg) != NB_OK || nb_biped_set_targets(b, tg) != NB_OK) break;
+        if (nb_controller_step(st, &s, tg, NULL, 0) != NB_OK || nb_biped_set_targets(b, tg, NULL, 0) != NB_OK) break;
         for (k = 0; k < spt; k++)
             if (nb_biped_step(b, NULL, 0) != NB_OK) break;
         if (k < spt) { t++; break; }
@@ -141,7 +141,7 @@ static double *library_run(const nb_genome *g, const nb_controller_scales *sc, c
         nb_biped_sensors s;
         if (t == reset_at) nb_controller_state_reset(st);
         memcpy(&s, seq + (size_t)t * NS, sizeof s);
-        out[8 * t] = nb_controller_step(st, &s, tg) == NB_OK ? 0.0 : 1.0;
+        out[8 * t] = nb_controller_step(st, &s, tg, NULL, 0) == NB_OK ? 0.0 : 1.0;
         memcpy(out + 8 * t + 1, tg, sizeof tg);
     }
     free(mem);
@@ -525,7 +525,7 @@ START_TEST(test_step_does_not_allocate)
     for (t = 0; t < 500; t++) {
         nb_biped_sensors s;
         memcpy(&s, seq + (size_t)t * NS, sizeof s);
-        bad += nb_controller_step(st, &s, tg) != NB_OK; /* no ck_assert here: Check itself allocates */
+        bad += nb_controller_step(st, &s, tg, NULL, 0) != NB_OK; /* no ck_assert here: Check itself allocates */
         if (t == 250) nb_controller_state_reset(st);
     }
     nb_test_alloc_fail_after(0);

@@ -268,7 +268,7 @@ START_TEST(test_large_genome_loads_in_n_log_n)
     }
     for (i = 0; i < g->num_conns; i += 101) {
         nb_conn_info c;
-        ck_assert_int_eq(nb_genome_conn(g, i, &c), NB_OK);
+        ck_assert_int_eq(nb_genome_conn(g, i, &c, NULL, 0), NB_OK);
         ck_assert_int_eq(c.from, scan_node(g, g->conns[i].from));
         ck_assert_int_eq(c.to, scan_node(g, g->conns[i].to));
     }

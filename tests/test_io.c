@@ -46,7 +46,7 @@ static double fit(const nb_genome *g)
     int i;
     for (i = 0; i < nb_genome_num_conns(g); i++) {
         nb_conn_info c;
-        nb_genome_conn(g, i, &c);
+        nb_genome_conn(g, i, &c, NULL, 0);
         f += 1.0 / (1.0 + exp(-c.weight));
     }
     return f;
@@ -56,7 +56,7 @@ static void evaluate(nb_pop *p)
 {
     int i;
     for (i = 0; i < nb_pop_size(p); i++)
-        ck_assert_int_eq(nb_pop_set_fitness(p, i, fit(nb_pop_genome(p, i))), NB_OK);
+        ck_assert_int_eq(nb_pop_set_fitness(p, i, fit(nb_pop_genome(p, i)), NULL, 0), NB_OK);
 }
 
 static void gens(nb_pop *p, int n)
@@ -88,7 +88,7 @@ static nb_genome *evolved_genome(void)
     nb_genome *g = NULL;
     ck_assert_int_eq(nb_pop_create(&c, 77, &p, NULL, 0), NB_OK);
     gens(p, 8);
-    ck_assert_int_eq(nb_genome_clone(nb_pop_best(p, NULL), &g), NB_OK);
+    ck_assert_int_eq(nb_genome_clone(nb_pop_best(p, NULL), &g, NULL, 0), NB_OK);
     nb_pop_destroy(p);
     return g;
 }
@@ -108,8 +108,8 @@ START_TEST(test_genome_round_trip_exact)
     ck_assert_int_eq(nb_genome_num_conns(g), nb_genome_num_conns(h));
     for (i = 0; i < nb_genome_num_conns(g); i++) {
         nb_conn_info x, y;
-        nb_genome_conn(g, i, &x);
-        nb_genome_conn(h, i, &y);
+        nb_genome_conn(g, i, &x, NULL, 0);
+        nb_genome_conn(h, i, &y, NULL, 0);
         ck_assert(memcmp(&x.weight, &y.weight, sizeof x.weight) == 0); /* bit for bit */
         ck_assert_uint_eq(x.marker, y.marker);
         ck_assert_int_eq(x.from, y.from);
@@ -141,7 +141,7 @@ START_TEST(test_tricky_doubles_round_trip)
         ck_assert_int_eq(nb_genome_from_json(j, &g, NULL, 0), NB_OK);
         s = genome_text(g);
         ck_assert_int_eq(nb_genome_from_json(s, &h, NULL, 0), NB_OK);
-        nb_genome_conn(h, 0, &c);
+        nb_genome_conn(h, 0, &c, NULL, 0);
         ck_assert_msg(memcmp(&c.weight, &w[i], sizeof c.weight) == 0, "weight %.17g came back as %.17g", w[i], c.weight);
         nb_free(s);
         nb_genome_destroy(g);
@@ -376,10 +376,10 @@ START_TEST(test_checkpoint_resume_bit_identical_and_save_does_not_perturb)
     /* a saves (between generations and in the middle of an evaluation); b never saves */
     ck_assert_int_eq(nb_pop_save(a, tpath("ck1.json"), msg, sizeof msg), NB_OK);
     for (i = 0; i < 30; i++)
-        nb_pop_set_fitness(a, i, fit(nb_pop_genome(a, i)));
+        nb_pop_set_fitness(a, i, fit(nb_pop_genome(a, i)), NULL, 0);
     ck_assert_int_eq(nb_pop_save(a, tpath("ck2.json"), msg, sizeof msg), NB_OK);
     for (i = 30; i < 60; i++)
-        nb_pop_set_fitness(a, i, fit(nb_pop_genome(a, i)));
+        nb_pop_set_fitness(a, i, fit(nb_pop_genome(a, i)), NULL, 0);
     ck_assert_int_eq(nb_pop_advance(a, NULL, 0), NB_OK);
     gens(a, 9);
     gens(b, 10);
@@ -398,7 +398,7 @@ START_TEST(test_checkpoint_resume_bit_identical_and_save_does_not_perturb)
     ck_assert_int_eq(nb_pop_load(tpath("ck2.json"), &r, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_pop_advance(r, msg, sizeof msg), NB_ERR_STATE);
     for (i = 30; i < 60; i++)
-        nb_pop_set_fitness(r, i, fit(nb_pop_genome(r, i)));
+        nb_pop_set_fitness(r, i, fit(nb_pop_genome(r, i)), NULL, 0);
     ck_assert_int_eq(nb_pop_advance(r, NULL, 0), NB_OK);
     gens(r, 9);
     jr = pop_text(r);
@@ -406,8 +406,8 @@ START_TEST(test_checkpoint_resume_bit_identical_and_save_does_not_perturb)
     {
         nb_pop_stats s1, s2;
         double f1, f2;
-        ck_assert_int_eq(nb_pop_stats_get(a, &s1), NB_OK);
-        ck_assert_int_eq(nb_pop_stats_get(r, &s2), NB_OK);
+        ck_assert_int_eq(nb_pop_stats_get(a, &s1, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_pop_stats_get(r, &s2, NULL, 0), NB_OK);
         ck_assert(memcmp(&s1, &s2, sizeof s1) == 0);
         ck_assert_ptr_nonnull(nb_pop_best(r, &f2));
         nb_pop_best(a, &f1);

@@ -61,13 +61,13 @@ START_TEST(test_class_counts_and_codes)
     ck_assert_int_eq(nb_motif_num_classes(5), 0);
     ck_assert_int_eq(nb_motif_num_motifs(0), 212);
     for (id = 0; id < 13; id++) {
-        ck_assert_int_eq(nb_motif_class_info(3, id, &c), NB_OK);
+        ck_assert_int_eq(nb_motif_class_info(3, id, &c, NULL, 0), NB_OK);
         ck_assert_uint_eq(c.code, mfinder3[id]);
     }
     for (k = 3; k <= 4; k++) {
         uint32_t prev = 0;
         for (id = 0; id < nb_motif_num_classes(k); id++) {
-            ck_assert_int_eq(nb_motif_class_info(k, id, &c), NB_OK);
+            ck_assert_int_eq(nb_motif_class_info(k, id, &c, NULL, 0), NB_OK);
             ck_assert_int_eq(c.size, k);
             ck_assert_int_eq(c.id, id);
             ck_assert_uint_gt(c.code, prev); /* ids in increasing code order */
@@ -77,9 +77,9 @@ START_TEST(test_class_counts_and_codes)
         }
     }
     /* 4-node: smallest code is the out-star 0->1,0->2,0->3 = 2+4+8; largest the complete graph */
-    nb_motif_class_info(4, 0, &c);
+    nb_motif_class_info(4, 0, &c, NULL, 0);
     ck_assert_uint_eq(c.code, 14);
-    nb_motif_class_info(4, 198, &c);
+    nb_motif_class_info(4, 198, &c, NULL, 0);
     ck_assert_uint_eq(c.code, 0xFFFFu & ~(1u | 1u << 5 | 1u << 10 | 1u << 15));
     ck_assert_int_eq(c.num_edges, 12);
     ck_assert_int_eq(c.num_mutual, 6);
@@ -89,9 +89,9 @@ START_TEST(test_class_counts_and_codes)
         ck_assert_int_eq(cls_of(3, 3, ffl), 4);
         ck_assert_int_eq(cls_of(3, 3, cyc), 8);
         ck_assert_int_eq(cls_of(3, 2, chain), 1);
-        nb_motif_class_info(3, 4, &c);
+        nb_motif_class_info(3, 4, &c, NULL, 0);
         ck_assert_int_eq(c.igraph_isoclass, 7);  /* igraph: FFL */
-        nb_motif_class_info(3, 8, &c);
+        nb_motif_class_info(3, 8, &c, NULL, 0);
         ck_assert_int_eq(c.igraph_isoclass, 11); /* igraph: 3-cycle */
     }
     /* disconnected, diagonal, out of range */
@@ -100,8 +100,8 @@ START_TEST(test_class_counts_and_codes)
     ck_assert_int_eq(nb_motif_class_of_code(3, 1u << 9), -1);
     ck_assert_int_eq(nb_motif_class_of_code(5, 6), -1);
     ck_assert_int_eq(nb_motif_class_of_igraph(3, 0), -1);         /* empty graph */
-    ck_assert_int_eq(nb_motif_class_info(3, 13, &c), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_motif_class_info(4, -1, &c), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_motif_class_info(3, 13, &c, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_motif_class_info(4, -1, &c, NULL, 0), NB_ERR_INVALID_ARG);
 }
 END_TEST
 
@@ -112,10 +112,10 @@ START_TEST(test_containment)
     nb_motif_class ca, cb;
     for (k = 3; k <= 4; k++)
         for (a = 0; a < nb_motif_num_classes(k); a++) {
-            nb_motif_class_info(k, a, &ca);
+            nb_motif_class_info(k, a, &ca, NULL, 0);
             ck_assert_uint_eq(nb_motif_containment(k, a, a), 1);
             for (b = 0; b < nb_motif_num_classes(k); b++) {
-                nb_motif_class_info(k, b, &cb);
+                nb_motif_class_info(k, b, &cb, NULL, 0);
                 if (cb.num_edges > ca.num_edges || (cb.num_edges == ca.num_edges && a != b))
                     ck_assert_uint_eq(nb_motif_containment(k, a, b), 0);
             }
@@ -376,7 +376,7 @@ static int same_edges(const nb_digraph *a, const nb_digraph *b)
     int i, f, t;
     if (nb_digraph_num_edges(a) != nb_digraph_num_edges(b)) return 0;
     for (i = 0; i < nb_digraph_num_edges(a); i++) {
-        nb_digraph_edge(a, i, &f, &t);
+        nb_digraph_edge(a, i, &f, &t, NULL, 0);
         if (!nb_digraph_has_edge(b, f, t)) return 0;
     }
     return 1;
@@ -419,7 +419,7 @@ START_TEST(test_null_models)
         ck_assert_int_gt(acc, nb_digraph_num_edges(g));
         ck_assert_int_le(acc, (long)(cfg.switches_per_edge * nb_digraph_num_edges(g)));
         for (i = 0; i < nb_digraph_num_edges(g); i++) {
-            nb_digraph_edge(g, i, &f, &t);
+            nb_digraph_edge(g, i, &f, &t, NULL, 0);
             kept += nb_digraph_has_edge(r, f, t);
         }
         ck_assert_int_lt(kept, nb_digraph_num_edges(g) / 2); /* well mixed */
@@ -516,7 +516,7 @@ START_TEST(test_analyze_deterministic_and_consistent)
         nb_motif_stat s;
         double mean = 0, ss = 0, real = (double)nb_motif_result_real_counts(r1)[i];
         int ge = 0;
-        ck_assert_int_eq(nb_motif_result_get(r1, i, &s), NB_OK);
+        ck_assert_int_eq(nb_motif_result_get(r1, i, &s, NULL, 0), NB_OK);
         ck_assert_int_eq(s.size, i < 13 ? 3 : 4);
         ck_assert_int_eq(s.id, i < 13 ? i : i - 13);
         for (k = 0; k < N; k++) { mean += (double)rc[k * M + i]; ge += (double)rc[k * M + i] >= real; }
@@ -536,7 +536,7 @@ START_TEST(test_analyze_deterministic_and_consistent)
                          sizeof(uint64_t) * N * M) != 0);
         nb_motif_result_destroy(r4);
     }
-    ck_assert_int_eq(nb_motif_result_get(r1, M, &(nb_motif_stat){0}), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_motif_result_get(r1, M, &(nb_motif_stat){0}, NULL, 0), NB_ERR_INVALID_ARG);
     nb_motif_result_destroy(r1);
     nb_motif_result_destroy(r2);
     nb_motif_result_destroy(r3);
@@ -559,13 +559,13 @@ START_TEST(test_analyze_significance_hand)
     cfg.num_random = 200;
     ck_assert_int_eq(nb_motif_analyze(g, &cfg, &r, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_motif_result_num_motifs(r), 13);
-    ck_assert_int_eq(nb_motif_result_get(r, 8, &s), NB_OK);
+    ck_assert_int_eq(nb_motif_result_get(r, 8, &s, NULL, 0), NB_OK);
     ck_assert_int_eq(s.size, 3);
     ck_assert_double_eq(s.real, 2);
     ck_assert_double_lt(s.mean, 1.0);
     ck_assert_double_lt(s.p, 0.05);
     ck_assert_double_gt(s.z, 2.0);
-    ck_assert_int_eq(nb_motif_result_get(r, 12, &s), NB_OK); /* complete triad: never present */
+    ck_assert_int_eq(nb_motif_result_get(r, 12, &s, NULL, 0), NB_OK); /* complete triad: never present */
     ck_assert_double_eq(s.real, 0);
     ck_assert_double_eq(s.mean, 0);
     ck_assert_double_eq(s.z, 0);
@@ -606,7 +606,7 @@ START_TEST(test_pool)
             ck_assert_uint_eq(nb_motif_result_random_counts(p)[k * M + i], x);
             ge += x >= real;
         }
-        nb_motif_result_get(p, i, &s);
+        nb_motif_result_get(p, i, &s, NULL, 0);
         ck_assert_double_eq(s.p, (double)ge / N);
     }
     nb_motif_result_destroy(p);
@@ -726,7 +726,7 @@ START_TEST(test_errors)
     ck_assert_int_eq(nb_digraph_add_edge(g, 0, 3, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_digraph_add_edge(NULL, 0, 1, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_digraph_num_edges(g), 1);
-    ck_assert_int_eq(nb_digraph_edge(g, 1, NULL, NULL), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_digraph_edge(g, 1, NULL, NULL, NULL, 0), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_digraph_has_edge(g, 0, 7), 0);
     ck_assert_int_eq(nb_digraph_out_degree(g, -1), 0);
     {
@@ -783,35 +783,35 @@ START_TEST(test_drawings)
 {
     char buf[4096], tiny[16];
     size_t need = 0, need2 = 0;
-    ck_assert_int_eq(nb_motif_class_dot(3, 4, "p = 0.003", buf, sizeof buf, &need), NB_OK);
+    ck_assert_int_eq(nb_motif_class_dot(3, 4, "p = 0.003", buf, sizeof buf, &need, NULL, 0), NB_OK);
     ck_assert_uint_eq(need, strlen(buf));
     ck_assert_int_eq(occurrences(buf, " -> "), 3);
     ck_assert_ptr_nonnull(strstr(buf, "n0 -> n1;"));
     ck_assert_ptr_nonnull(strstr(buf, "n0 -> n2;"));
     ck_assert_ptr_nonnull(strstr(buf, "n1 -> n2;"));
     ck_assert_ptr_nonnull(strstr(buf, "label=\"p = 0.003\""));
-    ck_assert_int_eq(nb_motif_class_dot(3, 4, "p = 0.003", tiny, sizeof tiny, &need2), NB_ERR_BUFFER);
+    ck_assert_int_eq(nb_motif_class_dot(3, 4, "p = 0.003", tiny, sizeof tiny, &need2, NULL, 0), NB_ERR_BUFFER);
     ck_assert_uint_eq(need2, need);
     ck_assert_uint_eq(strlen(tiny), sizeof tiny - 1);
-    ck_assert_int_eq(nb_motif_class_dot(3, 4, NULL, NULL, 0, &need2), NB_ERR_BUFFER);
+    ck_assert_int_eq(nb_motif_class_dot(3, 4, NULL, NULL, 0, &need2, NULL, 0), NB_ERR_BUFFER);
     ck_assert_uint_lt(need2, need);
-    ck_assert_int_eq(nb_motif_class_svg(4, 198, "a<b & \"c\"", buf, sizeof buf, &need), NB_OK);
+    ck_assert_int_eq(nb_motif_class_svg(4, 198, "a<b & \"c\"", buf, sizeof buf, &need, NULL, 0), NB_OK);
     ck_assert_uint_eq(need, strlen(buf));
     ck_assert_int_eq(occurrences(buf, "<line "), 12);
     ck_assert_int_eq(occurrences(buf, "<circle "), 4);
     ck_assert_ptr_nonnull(strstr(buf, "a&lt;b &amp; &quot;c&quot;"));
     ck_assert_ptr_nonnull(strstr(buf, "</svg>"));
-    ck_assert_int_eq(nb_motif_class_svg(3, 8, NULL, buf, sizeof buf, NULL), NB_OK);
+    ck_assert_int_eq(nb_motif_class_svg(3, 8, NULL, buf, sizeof buf, NULL, NULL, 0), NB_OK);
     ck_assert_int_eq(occurrences(buf, "<line "), 3);
     ck_assert_ptr_nonnull(strchr(buf, '.'));
     if (nb_test_decimal_comma("SVG in a decimal-comma locale")) {
         char buf2[4096];
-        ck_assert_int_eq(nb_motif_class_svg(3, 8, NULL, buf2, sizeof buf2, NULL), NB_OK);
+        ck_assert_int_eq(nb_motif_class_svg(3, 8, NULL, buf2, sizeof buf2, NULL, NULL, 0), NB_OK);
         nb_test_c_numeric();
         ck_assert_str_eq(buf2, buf);
     }
-    ck_assert_int_eq(nb_motif_class_svg(3, 13, NULL, buf, sizeof buf, NULL), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_motif_class_dot(2, 0, NULL, buf, sizeof buf, NULL), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_motif_class_svg(3, 13, NULL, buf, sizeof buf, NULL, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_motif_class_dot(2, 0, NULL, buf, sizeof buf, NULL, NULL, 0), NB_ERR_INVALID_ARG);
 }
 END_TEST
 

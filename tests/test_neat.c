@@ -28,7 +28,7 @@ static double synth_fitness(const nb_genome *g)
     int i;
     for (i = 0; i < nb_genome_num_conns(g); i++) {
         nb_conn_info c;
-        nb_genome_conn(g, i, &c);
+        nb_genome_conn(g, i, &c, NULL, 0);
         f += 1.0 / (1.0 + exp(-c.weight));
     }
     return f;
@@ -95,25 +95,25 @@ START_TEST(test_minimal_genome)
     ck_assert_int_eq(nb_genome_num_inputs(g), 3);
     ck_assert_int_eq(nb_genome_num_outputs(g), 2);
     for (i = 0; i < 7; i++) {
-        ck_assert_int_eq(nb_genome_node(g, i, &n), NB_OK);
+        ck_assert_int_eq(nb_genome_node(g, i, &n, NULL, 0), NB_OK);
         ck_assert_uint_eq(n.marker, (unsigned)i);
         ck_assert_int_eq(n.kind, i < 2 ? NB_NODE_BIAS : i < 5 ? NB_NODE_INPUT : NB_NODE_OUTPUT);
     }
     for (i = 0; i < 10; i++) {
-        ck_assert_int_eq(nb_genome_conn(g, i, &ci), NB_OK);
+        ck_assert_int_eq(nb_genome_conn(g, i, &ci, NULL, 0), NB_OK);
         ck_assert_uint_eq(ci.marker, (unsigned)i);
         ck_assert_int_eq(ci.from, i % 5);
         ck_assert_int_eq(ci.to, 5 + i / 5);
         ck_assert(fabs(ci.weight) <= 0.5);
         ck_assert_int_eq(ci.born, 0);
     }
-    ck_assert_int_eq(nb_genome_node(g, 7, &n), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_genome_conn(g, -1, &ci), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_genome_node(g, 7, &n, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_genome_conn(g, -1, &ci, NULL, 0), NB_ERR_INVALID_ARG);
     /* same seed, same weights; clone is equal */
     ck_assert_int_eq(nb_genome_create_minimal(&c, 7, &h, NULL, 0), NB_OK);
     ck_assert(nb_genome_distance(g, h, &c) == 0.0);
     nb_genome_destroy(h);
-    ck_assert_int_eq(nb_genome_clone(g, &h), NB_OK);
+    ck_assert_int_eq(nb_genome_clone(g, &h, NULL, 0), NB_OK);
     ck_assert(nb_genome_distance(g, h, &c) == 0.0);
     nb_genome_destroy(h);
     nb_genome_destroy(g);
@@ -171,7 +171,7 @@ START_TEST(test_add_node_same_markers_same_generation)
     int i;
     nb_conn_info ci;
     ck_assert_int_eq(nb_genome_create_minimal(&c, 1, &g, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_genome_clone(g, &h), NB_OK);
+    ck_assert_int_eq(nb_genome_clone(g, &h, NULL, 0), NB_OK);
     memset(&t, 0, sizeof t);
     t.next_node = 4;
     t.next_conn = 3;
@@ -185,7 +185,7 @@ START_TEST(test_add_node_same_markers_same_generation)
     ck_assert_uint_eq(t.next_node, 5);
     ck_assert_uint_eq(t.next_conn, 5);
     ck_assert(nb_genome_distance(g, h, &c) == 0.0);
-    ck_assert_int_eq(nb_genome_conn(g, 2, &ci), NB_OK);
+    ck_assert_int_eq(nb_genome_conn(g, 2, &ci, NULL, 0), NB_OK);
     ck_assert_uint_eq(ci.marker, 3);
     ck_assert(ci.weight == 1.0); /* in-weight 1 */
     ck_assert_int_eq(ci.to, 4);
@@ -195,16 +195,16 @@ START_TEST(test_add_node_same_markers_same_generation)
     ck_assert_int_eq(nb_genome_create_minimal(&c, 1, &k, NULL, 0), NB_OK);
     nb_rng_seed(&r1, 5, 0);
     ck_assert_int_eq(nb__mutate_add_node(k, &r1, &t, 2), 0);
-    ck_assert_int_eq(nb_genome_node(k, 4, &(nb_node_info){0}), NB_OK);
+    ck_assert_int_eq(nb_genome_node(k, 4, &(nb_node_info){0}, NULL, 0), NB_OK);
     {
         nb_node_info ni;
-        nb_genome_node(k, 4, &ni);
+        nb_genome_node(k, 4, &ni, NULL, 0);
         ck_assert_uint_eq(ni.marker, 5);
         ck_assert_int_eq(ni.kind, NB_NODE_HIDDEN);
         ck_assert_int_eq(ni.born, 2);
     }
     for (i = 0; i < nb_genome_num_conns(k); i++) {
-        nb_genome_conn(k, i, &ci);
+        nb_genome_conn(k, i, &ci, NULL, 0);
         ck_assert(ci.marker != 3 && ci.marker != 4);
     }
     /* the old weight moved to the out-connection */
@@ -229,7 +229,7 @@ START_TEST(test_add_conn_same_pair_same_marker)
     t.next_conn = 3;
     nb_rng_seed(&r, 9, 0);
     ck_assert_int_eq(nb__mutate_add_node(g, &r, &t, 1), 0);
-    ck_assert_int_eq(nb_genome_clone(g, &h), NB_OK);
+    ck_assert_int_eq(nb_genome_clone(g, &h, NULL, 0), NB_OK);
     /* the minimal genome + one node: add connections until one succeeds, twice from the same state */
     for (i = 0; i < 50 && !added; i++) {
         int before = nb_genome_num_conns(g);
@@ -242,8 +242,8 @@ START_TEST(test_add_conn_same_pair_same_marker)
     ck_assert_int_eq(nb_genome_num_conns(g), nb_genome_num_conns(h));
     for (i = 0; i < nb_genome_num_conns(g); i++) {
         nb_conn_info a, b;
-        nb_genome_conn(g, i, &a);
-        nb_genome_conn(h, i, &b);
+        nb_genome_conn(g, i, &a, NULL, 0);
+        nb_genome_conn(h, i, &b, NULL, 0);
         ck_assert_uint_eq(a.marker, b.marker);
         ck_assert_int_eq(a.from, b.from);
         ck_assert_int_eq(a.to, b.to);
@@ -269,7 +269,7 @@ START_TEST(test_remove_conn_prunes_orphans)
     nb_rng_seed(&r, 3, 0);
     while (nb_genome_num_nodes(g) == 5 && tries++ < 100) {
         nb_genome *h = NULL;
-        ck_assert_int_eq(nb_genome_clone(g, &h), NB_OK);
+        ck_assert_int_eq(nb_genome_clone(g, &h, NULL, 0), NB_OK);
         nb__mutate_remove_conn(h, &r);
         if (nb_genome_num_conns(h) == 2 && nb__genome_find_conn(h, 0) >= 0) {
             /* one of h's edges went: h still has one connection, stays */
@@ -321,11 +321,11 @@ START_TEST(test_crossover_by_markers)
         ck_assert_int_eq(nb_genome_num_conns(c), 3);
         ck_assert_int_eq(nb_genome_num_nodes(c), 4);
         for (k = 0; k < 2; k++) {
-            nb_genome_conn(c, k, &ci);
+            nb_genome_conn(c, k, &ci, NULL, 0);
             ck_assert(ci.weight == (k + 1) * 1.0 || ci.weight == (k + 1) * 10.0);
             from_b[k] += ci.weight > 5;
         }
-        nb_genome_conn(c, 2, &ci);
+        nb_genome_conn(c, 2, &ci, NULL, 0);
         ck_assert(ci.weight == 3.0);
         nb_genome_destroy(c);
     }
@@ -392,7 +392,7 @@ static void run_gens(nb_pop *p, int gens, int reverse)
     for (gi = 0; gi < gens; gi++) {
         for (i = 0; i < n; i++) {
             int k = reverse ? n - 1 - i : i;
-            ck_assert_int_eq(nb_pop_set_fitness(p, k, synth_fitness(nb_pop_genome(p, k))), NB_OK);
+            ck_assert_int_eq(nb_pop_set_fitness(p, k, synth_fitness(nb_pop_genome(p, k)), NULL, 0), NB_OK);
         }
         ck_assert_int_eq(nb_pop_advance(p, NULL, 0), NB_OK);
     }
@@ -410,21 +410,21 @@ START_TEST(test_pop_basic)
     ck_assert_int_eq(nb_pop_size(p), 64);
     ck_assert_int_eq(nb_pop_generation(p), 0);
     ck_assert_ptr_null(nb_pop_best(p, &bf));
-    ck_assert_int_eq(nb_pop_stats_get(p, &st), NB_ERR_STATE);
+    ck_assert_int_eq(nb_pop_stats_get(p, &st, NULL, 0), NB_ERR_STATE);
     ck_assert_ptr_null(nb_pop_genome(p, 64));
     for (i = 0; i < 64; i++)
         ck_assert_int_ge(nb_pop_species_of(p, i), 0);
     ck_assert_int_eq(nb_pop_species_of(p, 64), -1);
     /* advancing before every fitness is in is refused and changes nothing */
-    ck_assert_int_eq(nb_pop_set_fitness(p, 0, 1.0), NB_OK);
+    ck_assert_int_eq(nb_pop_set_fitness(p, 0, 1.0, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_pop_advance(p, msg, sizeof msg), NB_ERR_STATE);
     ck_assert_ptr_nonnull(strstr(msg, "individual 1"));
-    ck_assert_int_eq(nb_pop_set_fitness(p, 1, -1.0), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_pop_set_fitness(p, 1, NAN), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_pop_set_fitness(p, 64, 1.0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_pop_set_fitness(p, 1, -1.0, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_pop_set_fitness(p, 1, NAN, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_pop_set_fitness(p, 64, 1.0, NULL, 0), NB_ERR_INVALID_ARG);
     run_gens(p, 3, 0);
     ck_assert_int_eq(nb_pop_generation(p), 3);
-    ck_assert_int_eq(nb_pop_stats_get(p, &st), NB_OK);
+    ck_assert_int_eq(nb_pop_stats_get(p, &st, NULL, 0), NB_OK);
     ck_assert_int_eq(st.generation, 2);
     ck_assert_ptr_nonnull(nb_pop_best(p, &bf));
     ck_assert(bf >= st.best_fitness);
@@ -484,7 +484,7 @@ START_TEST(test_species_converge_to_target)
     for (g = 0; g <= 60; g++) {
         nb_pop_stats st;
         run_gens(p, 1, 0);
-        ck_assert_int_eq(nb_pop_stats_get(p, &st), NB_OK);
+        ck_assert_int_eq(nb_pop_stats_get(p, &st, NULL, 0), NB_OK);
         if (g >= 20) {
             total++;
             in += st.num_species >= 7 && st.num_species <= 13;
@@ -511,7 +511,7 @@ START_TEST(test_new_species_bonus_and_stagnation_fields)
         const nb_genome *g = nb_pop_genome(p, i);
         for (k = 0; k < nb_genome_num_nodes(g); k++) {
             nb_node_info n;
-            nb_genome_node(g, k, &n);
+            nb_genome_node(g, k, &n, NULL, 0);
             if (n.kind == NB_NODE_HIDDEN) {
                 ck_assert_int_ge(n.born, 1);
                 ck_assert_int_le(n.born, 4);
@@ -580,9 +580,9 @@ static int old_species_alive(int reset)
     for (g = 0; g < 40; g++) {
         double scale = 1.0 - 0.02 * g;   /* every generation scores lower than the one before */
         for (i = 0; i < n; i++)
-            ck_assert_int_eq(nb_pop_set_fitness(p, i, scale * synth_fitness(nb_pop_genome(p, i))), NB_OK);
+            ck_assert_int_eq(nb_pop_set_fitness(p, i, scale * synth_fitness(nb_pop_genome(p, i)), NULL, 0), NB_OK);
         if (reset)
-            ck_assert_int_eq(nb_pop_reset_stagnation(p), NB_OK);
+            ck_assert_int_eq(nb_pop_reset_stagnation(p, NULL, 0), NB_OK);
         ck_assert_int_eq(nb_pop_advance(p, NULL, 0), NB_OK);
         if (g == 3) {
             for (i = 0; i < n && nearly < 64; i++) {
@@ -607,7 +607,7 @@ START_TEST(test_reset_stagnation_for_changing_fitness)
     printf("early species alive at generation 40: %d with reset, %d without\n", with, without);
     ck_assert_msg(with >= 3 && with > without, "early species alive at generation 40: %d with reset, %d without",
                   with, without);
-    ck_assert_int_eq(nb_pop_reset_stagnation(NULL), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_pop_reset_stagnation(NULL, NULL, 0), NB_ERR_INVALID_ARG);
 }
 END_TEST
 
@@ -622,7 +622,7 @@ START_TEST(test_oom_genome_clone_and_pop_create)
     for (n = 1; n < 10 && !ok; n++) {
         nb_status s;
         nb_test_alloc_fail_after(n);
-        s = nb_genome_clone(g, &h);
+        s = nb_genome_clone(g, &h, NULL, 0);
         nb_test_alloc_fail_after(0);
         if (s == NB_OK)
             ok = 1;
@@ -668,7 +668,7 @@ START_TEST(test_oom_advance_loses_nothing)
     run_gens(p, 2, 0);
     run_gens(q, 3, 0);
     for (i = 0; i < 30; i++)
-        nb_pop_set_fitness(p, i, synth_fitness(nb_pop_genome(p, i)));
+        nb_pop_set_fitness(p, i, synth_fitness(nb_pop_genome(p, i)), NULL, 0);
     before = pop_json(p);
     for (n = 1; n < 5000 && !ok; n++) {
         nb_status s;

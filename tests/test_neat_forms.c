@@ -37,7 +37,7 @@ static double fp_fitness(const nb_genome *g)
     int i;
     for (i = 0; i < nb_genome_num_conns(g); i++) {
         nb_conn_info c;
-        nb_genome_conn(g, i, &c);
+        nb_genome_conn(g, i, &c, NULL, 0);
         f += 1.0 / (1.0 + exp(-c.weight)) + 0.01 * c.to;
     }
     return f;
@@ -54,17 +54,17 @@ static uint64_t fp_pop(const nb_pop *p)
         h = fp_word(h, (uint64_t)nb_pop_species_of(p, i));
         for (k = 0; k < nb_genome_num_nodes(g); k++) {
             nb_node_info n;
-            nb_genome_node(g, k, &n);
+            nb_genome_node(g, k, &n, NULL, 0);
             h = fp_word(h, n.marker * 16u + (uint64_t)n.kind + ((uint64_t)n.born << 40));
         }
         for (k = 0; k < nb_genome_num_conns(g); k++) {
             nb_conn_info c;
-            nb_genome_conn(g, k, &c);
+            nb_genome_conn(g, k, &c, NULL, 0);
             h = fp_word(h, c.marker + ((uint64_t)c.from << 32) + ((uint64_t)c.to << 48) + ((uint64_t)c.born << 20));
             h = fp_double(h, c.weight);
         }
     }
-    if (nb_pop_stats_get(p, &st) == NB_OK) {
+    if (nb_pop_stats_get(p, &st, NULL, 0) == NB_OK) {
         h = fp_word(h, (uint64_t)st.num_species);
         h = fp_double(h, st.compat_threshold);
         h = fp_double(h, st.best_fitness);
@@ -91,7 +91,7 @@ static uint64_t fp_run(uint64_t seed, int pop, int gens, double *net_out)
     ck_assert_int_eq(nb_pop_create(&c, seed, &p, NULL, 0), NB_OK);
     for (g = 0; g < gens; g++) {
         for (i = 0; i < nb_pop_size(p); i++)
-            nb_pop_set_fitness(p, i, fp_fitness(nb_pop_genome(p, i)));
+            nb_pop_set_fitness(p, i, fp_fitness(nb_pop_genome(p, i)), NULL, 0);
         ck_assert_int_eq(nb_pop_advance(p, NULL, 0), NB_OK);
     }
     if (net_out) {
@@ -100,7 +100,7 @@ static uint64_t fp_run(uint64_t seed, int pop, int gens, double *net_out)
         double in[6] = {0.3, -0.2, 0.9, 0.1, -0.7, 0.5}, acc = 0.0;
         int k;
         ck_assert_int_eq(nb_net_compile(nb_pop_genome(p, 0), &net, NULL, 0), NB_OK);
-        ck_assert_int_eq(nb_net_state_create(net, &s), NB_OK);
+        ck_assert_int_eq(nb_net_state_create(net, &s, NULL, 0), NB_OK);
         for (k = 0; k < 20; k++) {
             nb_net_step(s, in);
             acc = acc * 1.0000001 + nb_net_outputs(s)[0] + nb_net_outputs(s)[1] * 3.0 + nb_net_outputs(s)[2] * 7.0;
@@ -303,7 +303,7 @@ static int has_loop(const nb_genome *g)
     int *indeg = calloc((size_t)n, sizeof *indeg), *queue = malloc((size_t)n * sizeof *queue), qh = 0, qt = 0;
     nb_conn_info c;
     for (k = 0; k < m; k++) {
-        nb_genome_conn(g, k, &c);
+        nb_genome_conn(g, k, &c, NULL, 0);
         indeg[c.to]++;
     }
     for (i = 0; i < n; i++)
@@ -313,7 +313,7 @@ static int has_loop(const nb_genome *g)
         int u = queue[qh++];
         done++;
         for (k = 0; k < m; k++) {
-            nb_genome_conn(g, k, &c);
+            nb_genome_conn(g, k, &c, NULL, 0);
             if (c.from == u && --indeg[c.to] == 0)
                 queue[qt++] = c.to;
         }
@@ -330,7 +330,7 @@ static nb_pop *grow(nb_neat_config *c, uint64_t seed, int gens)
     ck_assert_int_eq(nb_pop_create(c, seed, &p, NULL, 0), NB_OK);
     for (g = 0; g < gens; g++) {
         for (i = 0; i < nb_pop_size(p); i++)
-            ck_assert_int_eq(nb_pop_set_fitness(p, i, fp_fitness(nb_pop_genome(p, i))), NB_OK);
+            ck_assert_int_eq(nb_pop_set_fitness(p, i, fp_fitness(nb_pop_genome(p, i)), NULL, 0), NB_OK);
         ck_assert_int_eq(nb_pop_advance(p, NULL, 0), NB_OK);
     }
     return p;
@@ -384,7 +384,7 @@ START_TEST(test_side_bias_off)
     ck_assert_int_eq(nb_genome_create_minimal(&c, 5, &g, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_genome_num_conns(g), 8); /* (1 bias + 3 inputs) x 2 outputs */
     for (k = 0; k < 8; k++) {
-        ck_assert_int_eq(nb_genome_conn(g, k, &ci), NB_OK);
+        ck_assert_int_eq(nb_genome_conn(g, k, &ci, NULL, 0), NB_OK);
         ck_assert_int_ne(ci.from, 1);
         /* the other markers keep their numbers: o * (2 + ni) + s */
         ck_assert_uint_eq(ci.marker, (uint32_t)((ci.to - 5) * 5 + ci.from));
@@ -394,7 +394,7 @@ START_TEST(test_side_bias_off)
     p = grow(&c, 5, 15);
     for (i = 0; i < nb_pop_size(p); i++)
         for (k = 0; k < nb_genome_num_conns(nb_pop_genome(p, i)); k++) {
-            nb_genome_conn(nb_pop_genome(p, i), k, &ci);
+            nb_genome_conn(nb_pop_genome(p, i), k, &ci, NULL, 0);
             ck_assert_int_ne(ci.from, 1);
             ck_assert_uint_ge(ci.marker, 0);
         }
@@ -429,9 +429,9 @@ START_TEST(test_fixed_threshold)
         for (g = 0; g < 12; g++) {
             int j;
             for (j = 0; j < nb_pop_size(p); j++)
-                nb_pop_set_fitness(p, j, fp_fitness(nb_pop_genome(p, j)));
+                nb_pop_set_fitness(p, j, fp_fitness(nb_pop_genome(p, j)), NULL, 0);
             ck_assert_int_eq(nb_pop_advance(p, NULL, 0), NB_OK);
-            ck_assert_int_eq(nb_pop_stats_get(p, &st), NB_OK);
+            ck_assert_int_eq(nb_pop_stats_get(p, &st, NULL, 0), NB_OK);
             if (i == 1)
                 ck_assert(st.compat_threshold == 0.7);
             else
@@ -464,7 +464,7 @@ START_TEST(test_mutate_exclusive)
     ck_assert_int_eq(nb_genome_create_minimal(&c, 2, &g, NULL, 0), NB_OK);
     for (trial = 0; trial < 2; trial++) {
         c.mutate_exclusive = trial;
-        ck_assert_int_eq(nb_genome_clone(g, &h), NB_OK);
+        ck_assert_int_eq(nb_genome_clone(g, &h, NULL, 0), NB_OK);
         ck_assert_int_eq(nb__genome_mutate(h, &c, &r, &t, 1), 0);
         ck_assert_int_eq(nb_genome_num_nodes(h), 8);
         same = 0;
@@ -484,12 +484,12 @@ START_TEST(test_mutate_exclusive)
     c.add_node_split_bias = 0;
     for (trial = 0; trial < 50; trial++) {
         nb_node_info ni;
-        ck_assert_int_eq(nb_genome_clone(g, &h), NB_OK);
+        ck_assert_int_eq(nb_genome_clone(g, &h, NULL, 0), NB_OK);
         ck_assert_int_eq(nb__genome_mutate(h, &c, &r, &t, 1), 0);
         ck_assert_int_eq(nb_genome_num_nodes(h), 8);
         for (k = 0; k < nb_genome_num_conns(h); k++)
             if (h->conns[k].to == h->nodes[7].marker) {
-                nb_genome_node(h, 7, &ni);
+                nb_genome_node(h, 7, &ni, NULL, 0);
                 ck_assert_uint_gt(h->conns[k].from, 1); /* the new node's input is not a bias */
             }
         nb_genome_destroy(h);
@@ -500,7 +500,7 @@ START_TEST(test_mutate_exclusive)
         int old2 = 0, new7 = 0, i;
         c.add_node_prefer_old = 1 - trial;
         for (i = 0; i < 2000; i++) {
-            ck_assert_int_eq(nb_genome_clone(g, &h), NB_OK);
+            ck_assert_int_eq(nb_genome_clone(g, &h, NULL, 0), NB_OK);
             nb__innov_clear(&t);
             ck_assert_int_eq(nb__genome_mutate(h, &c, &r, &t, 1), 0);
             old2 += nb__genome_find_conn(h, 2) < 0;
@@ -531,14 +531,14 @@ START_TEST(test_genome_hash)
     ck_assert_int_eq(nb_genome_create_minimal(&c, 1, &g, NULL, 0), NB_OK);
     /* the same value in every build and process (recorded) */
     ck_assert_msg(nb_genome_hash(g) == 0xa5d76d5208eda9eeULL, "hash 0x%016" PRIx64, nb_genome_hash(g));
-    ck_assert_int_eq(nb_genome_clone(g, &h), NB_OK);
+    ck_assert_int_eq(nb_genome_clone(g, &h, NULL, 0), NB_OK);
     ck_assert_uint_eq(nb_genome_hash(g), nb_genome_hash(h));
     h->conns[1].born = 7; /* not part of the network */
     ck_assert_uint_eq(nb_genome_hash(g), nb_genome_hash(h));
     h->conns[1].weight = nextafter(h->conns[1].weight, 2.0); /* one ulp */
     ck_assert_uint_ne(nb_genome_hash(g), nb_genome_hash(h));
     nb_genome_destroy(h);
-    ck_assert_int_eq(nb_genome_clone(g, &h), NB_OK);
+    ck_assert_int_eq(nb_genome_clone(g, &h, NULL, 0), NB_OK);
     h->conns[2].marker = 9;
     ck_assert_uint_ne(nb_genome_hash(g), nb_genome_hash(h));
     nb_genome_destroy(h);
@@ -552,7 +552,7 @@ START_TEST(test_genome_hash)
     for (i = 0; i < 200; i++)
         prev[i] = nb_genome_hash(nb_pop_genome(p, i));
     for (i = 0; i < 200; i++)
-        nb_pop_set_fitness(p, i, fp_fitness(nb_pop_genome(p, i)));
+        nb_pop_set_fitness(p, i, fp_fitness(nb_pop_genome(p, i)), NULL, 0);
     {
         /* the champions of species of >= elitism_min_size members are elites */
         int ids[200], cnt[200], best[200], ns = 0, s;
@@ -605,20 +605,20 @@ START_TEST(test_stats_champion)
     c.pop_size = 30;
     ck_assert_int_eq(nb_pop_create(&c, 1, &p, NULL, 0), NB_OK);
     for (i = 0; i < 30; i++)
-        nb_pop_set_fitness(p, i, i == 17 || i == 23 ? 5.0 : 1.0); /* a tie: the lower index */
+        nb_pop_set_fitness(p, i, i == 17 || i == 23 ? 5.0 : 1.0, NULL, 0); /* a tie: the lower index */
     ck_assert_int_eq(nb_pop_advance(p, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_pop_stats_get(p, &st), NB_OK);
+    ck_assert_int_eq(nb_pop_stats_get(p, &st, NULL, 0), NB_OK);
     ck_assert_int_eq(st.champion, 17);
     for (i = 0; i < 30; i++)
-        nb_pop_set_fitness(p, i, i == 4 ? 9.0 : 1.0);
+        nb_pop_set_fitness(p, i, i == 4 ? 9.0 : 1.0, NULL, 0);
     ck_assert_int_eq(nb_pop_advance(p, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_pop_stats_get(p, &st), NB_OK);
+    ck_assert_int_eq(nb_pop_stats_get(p, &st, NULL, 0), NB_OK);
     ck_assert_int_eq(st.champion, 4);
     ck_assert_int_eq(st.generation, 1);
     /* kept by a checkpoint; -1 from one written before the field */
     ck_assert_int_eq(nb_pop_to_json(p, &s, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_pop_from_json(s, &q, msg, sizeof msg), NB_OK);
-    ck_assert_int_eq(nb_pop_stats_get(q, &st), NB_OK);
+    ck_assert_int_eq(nb_pop_stats_get(q, &st, NULL, 0), NB_OK);
     ck_assert_int_eq(st.champion, 4);
     nb_pop_destroy(q);
     {
@@ -626,7 +626,7 @@ START_TEST(test_stats_champion)
         ck_assert_ptr_nonnull(at);
         memmove(at, at + strlen(",\"champion\":4"), strlen(at + strlen(",\"champion\":4")) + 1);
         ck_assert_int_eq(nb_pop_from_json(s, &q, msg, sizeof msg), NB_OK);
-        ck_assert_int_eq(nb_pop_stats_get(q, &st), NB_OK);
+        ck_assert_int_eq(nb_pop_stats_get(q, &st, NULL, 0), NB_OK);
         ck_assert_int_eq(st.champion, -1);
         nb_pop_destroy(q);
     }
@@ -659,8 +659,8 @@ START_TEST(test_net_options)
     /* the defaults are nb_net_compile's network, bit for bit */
     ck_assert_int_eq(nb_net_compile(g, &a, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_net_compile_with(g, &o, &b, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(a, &sa), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(b, &sb), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(a, &sa, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(b, &sb, NULL, 0), NB_OK);
     for (i = 0; i < 10; i++) {
         nb_net_step(sa, in);
         nb_net_step(sb, in);
@@ -671,13 +671,13 @@ START_TEST(test_net_options)
     /* steepness 4.9: each output is 1 / (1 + e^(-4.9 z)) of its weighted sum */
     o.steepness = 4.9;
     ck_assert_int_eq(nb_net_compile_with(g, &o, &b, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(b, &sb), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(b, &sb, NULL, 0), NB_OK);
     nb_net_step(sb, in);
     for (j = 0; j < 2; j++) {
         double z = 0.0;
         nb_conn_info ci;
         for (i = 0; i < nb_genome_num_conns(g); i++) {
-            nb_genome_conn(g, i, &ci);
+            nb_genome_conn(g, i, &ci, NULL, 0);
             if (ci.to == 5 + j)
                 z += ci.weight * (ci.from == 0 ? 1.0 : ci.from == 1 ? 1.0 : in[ci.from - 2]);
         }
@@ -690,8 +690,8 @@ START_TEST(test_net_options)
     o.cycles = 3;
     ck_assert_int_eq(nb_net_compile_with(g, &o, &k3, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_net_compile_into_with(g, &o, mem, sizeof mem, &m, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(k3, &s3), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(m, &sm), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(k3, &s3, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(m, &sm, NULL, 0), NB_OK);
     nb_net_state_reset(sa);
     for (i = 0; i < 4; i++) {
         nb_net_step(s3, in);
@@ -749,9 +749,9 @@ static int species_run(int pop, uint64_t seed, int *jumps, int *maxs)
         nb_pop_stats st;
         int i, now;
         for (i = 0; i < nb_pop_size(p); i++)
-            nb_pop_set_fitness(p, i, fp_fitness(nb_pop_genome(p, i)));
+            nb_pop_set_fitness(p, i, fp_fitness(nb_pop_genome(p, i)), NULL, 0);
         ck_assert_int_eq(nb_pop_advance(p, NULL, 0), NB_OK);
-        ck_assert_int_eq(nb_pop_stats_get(p, &st), NB_OK);
+        ck_assert_int_eq(nb_pop_stats_get(p, &st, NULL, 0), NB_OK);
         if (g < 20)
             continue;
         now = st.num_species > 12 ? 1 : st.num_species < 8 ? -1 : 0;

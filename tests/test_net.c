@@ -54,7 +54,7 @@ START_TEST(test_compile_and_exact_steps)
     ck_assert_int_eq(nb_net_num_outputs(net), 1);
     ck_assert_int_eq(nb_net_num_neurons(net), 6);
     ck_assert_int_eq(nb_net_num_conns(net), 6);
-    ck_assert_int_eq(nb_net_state_create(net, &st), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &st, NULL, 0), NB_OK);
     /* after reset: zeros, biases 1 and +1 */
     ck_assert(nb_net_activations(st)[0] == 1.0 && nb_net_activations(st)[1] == 1.0);
     ck_assert(nb_net_outputs(st)[0] == 0.0);
@@ -110,7 +110,7 @@ START_TEST(test_unconnected_neuron_is_half)
     char msg[256];
     ck_assert_msg(nb_genome_from_json(j, &g, msg, sizeof msg) == NB_OK, "%s", msg);
     ck_assert_int_eq(nb_net_compile(g, &net, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(net, &st), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &st, NULL, 0), NB_OK);
     nb_net_step(st, in);
     ck_assert(nb_net_outputs(st)[1] == 0.5);
     ck_assert(nb_net_outputs(st)[0] == nb__net_sigmoid(0.75 * 1.0 + -2.0 * 0.25 + 3.0 * 0.0));
@@ -169,7 +169,7 @@ START_TEST(test_vector_and_scalar_paths_agree)
     sprintf(j + at, "]}");
     g = from_json(j);
     ck_assert_int_eq(nb_net_compile(g, &net, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(net, &st), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &st, NULL, 0), NB_OK);
     nb_net_step(st, in);
     a = nb_net_activations(st);
     for (i = 3; i < 12; i++)
@@ -232,7 +232,7 @@ static void reference_step(const nb_genome *g, double *y, double side, const dou
         y[2 + i] = in[i];
     for (k = 0; k < nb_genome_num_conns(g); k++) {
         nb_conn_info c;
-        nb_genome_conn(g, k, &c);
+        nb_genome_conn(g, k, &c, NULL, 0);
         s[c.to] += c.weight * y[c.from];
     }
     for (i = 2 + ni; i < n; i++)
@@ -260,9 +260,9 @@ START_TEST(test_every_path_bit_identical)
             int n = nb_genome_num_nodes(g), ni = nb_genome_num_inputs(g);
             double *y = calloc((size_t)n, sizeof *y), in[16];
             ck_assert_int_eq(nb_net_compile(g, &net, NULL, 0), NB_OK);
-            ck_assert_int_eq(nb_net_state_create(net, &ref), NB_OK);
+            ck_assert_int_eq(nb_net_state_create(net, &ref, NULL, 0), NB_OK);
             for (path = 0; path < 4; path++)
-                ck_assert_int_eq(nb_net_state_create(net, &st[path]), NB_OK);
+                ck_assert_int_eq(nb_net_state_create(net, &st[path], NULL, 0), NB_OK);
             nb_net_state_set_side_bias(ref, -1.0);
             for (path = 0; path < 4; path++)
                 nb_net_state_set_side_bias(st[path], -1.0);
@@ -317,7 +317,7 @@ START_TEST(test_sigmoid_clamp_values)
     nb_net_state *st = NULL;
     int i, k;
     ck_assert_int_eq(nb_net_compile(g, &net, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(net, &st), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &st, NULL, 0), NB_OK);
     for (i = 0; i < (int)(sizeof xs / sizeof xs[0]); i++) {
         double x = xs[i], want[4] = {nb__net_sigmoid(x), nb__net_sigmoid(-x), nb__net_sigmoid(0.5 * x),
                                      nb__net_sigmoid(-0.5 * x)};
@@ -345,13 +345,13 @@ START_TEST(test_compile_into_caller_memory)
     size_t need = 0, need2 = 0;
     double in[6] = {0.1, 0.2, -0.3, 0.4, 0.5, -0.6};
     int off, t;
-    ck_assert_int_eq(nb_net_compiled_size(g, &need), NB_OK);
+    ck_assert_int_eq(nb_net_compiled_size(g, &need, NULL, 0), NB_OK);
     ck_assert_uint_gt(need, 0);
     ck_assert_uint_le(need + 8, sizeof buf);
-    ck_assert_int_eq(nb_net_compiled_size(g, &need2), NB_OK);
+    ck_assert_int_eq(nb_net_compiled_size(g, &need2, NULL, 0), NB_OK);
     ck_assert_uint_eq(need, need2);
     ck_assert_int_eq(nb_net_compile(g, &a, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(a, &sa), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(a, &sa, NULL, 0), NB_OK);
     for (off = 0; off < 8; off++) {
         long before, after;
         nb_status s;
@@ -379,7 +379,7 @@ START_TEST(test_compile_into_caller_memory)
         ck_assert_int_eq(nb_net_num_inputs(b), 6);
         ck_assert_int_eq(nb_net_num_outputs(b), 4);
         ck_assert_uint_eq(nb_net_state_size(b), nb_net_state_size(a));
-        ck_assert_int_eq(nb_net_state_create(b, &sb), NB_OK);
+        ck_assert_int_eq(nb_net_state_create(b, &sb, NULL, 0), NB_OK);
         nb_net_state_reset(sa);
         for (t = 0; t < 50; t++) {
             in[0] = sin(t * 0.3);
@@ -393,8 +393,8 @@ START_TEST(test_compile_into_caller_memory)
         ck_assert_int_eq(nb_net_num_conns(b), nb_net_num_conns(a));
     }
     /* bad arguments */
-    ck_assert_int_eq(nb_net_compiled_size(NULL, &need2), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_net_compiled_size(g, NULL), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_net_compiled_size(NULL, &need2, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_net_compiled_size(g, NULL, NULL, 0), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_net_compile_into(NULL, mem, need, &b, NULL, 0), NB_ERR_INVALID_ARG);
     ck_assert_ptr_null(b);
     ck_assert_int_eq(nb_net_compile_into(g, NULL, need, &b, NULL, 0), NB_ERR_INVALID_ARG);
@@ -419,15 +419,15 @@ START_TEST(test_compile_into_tiny_nets)
     c.num_inputs = 0;
     c.num_outputs = 1;
     ck_assert_int_eq(nb_genome_create_minimal(&c, 3, &g, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_net_compiled_size(g, &need), NB_OK);
+    ck_assert_int_eq(nb_net_compiled_size(g, &need, NULL, 0), NB_OK);
     ck_assert_uint_le(need, sizeof mem);
     ck_assert_int_eq(nb_net_compile_into(g, mem, sizeof mem, &net, NULL, 0), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(net, &st), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &st, NULL, 0), NB_OK);
     nb_net_step(st, NULL);
     {
         nb_conn_info a, b;
-        nb_genome_conn(g, 0, &a);
-        nb_genome_conn(g, 1, &b);
+        nb_genome_conn(g, 0, &a, NULL, 0);
+        nb_genome_conn(g, 1, &b, NULL, 0);
         ck_assert(nb_net_outputs(st)[0] == nb__net_sigmoid(a.weight * 1.0 + b.weight * 1.0));
     }
     nb_net_state_destroy(st);
@@ -448,16 +448,16 @@ START_TEST(test_state_in_host_memory_no_alloc)
     need = nb_net_state_size(net);
     ck_assert_uint_ge(need, 2 * 6 * sizeof(double));
     ck_assert_uint_le(need, sizeof mem);
-    ck_assert_int_eq(nb_net_state_init(net, mem, need - 1, &st), NB_ERR_BUFFER);
+    ck_assert_int_eq(nb_net_state_init(net, mem, need - 1, &st, NULL, 0), NB_ERR_BUFFER);
     ck_assert_ptr_null(st);
-    ck_assert_int_eq(nb_net_state_init(net, (char *)mem + 1, need, &st), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_net_state_init(NULL, mem, need, &st), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_net_state_init(net, (char *)mem + 1, need, &st, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_net_state_init(NULL, mem, need, &st, NULL, 0), NB_ERR_INVALID_ARG);
     {
         /* no ck_assert inside the window: Check itself may allocate when it records a mark point */
         nb_status s;
         long after;
         before = nb_test_alloc_count();
-        s = nb_net_state_init(net, mem, need, &st);
+        s = nb_net_state_init(net, mem, need, &st, NULL, 0);
         for (i = 0; i < 10000; i++)
             nb_net_step(st, in);
         nb_net_state_reset(st);
@@ -469,7 +469,7 @@ START_TEST(test_state_in_host_memory_no_alloc)
         ck_assert_ptr_eq(st, (void *)mem);
     }
     /* a second state of the same (shared, immutable) net is independent */
-    ck_assert_int_eq(nb_net_state_create(net, &st2), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &st2, NULL, 0), NB_OK);
     nb_net_step(st2, in);
     nb_net_state_reset(st);
     nb_net_state_set_side_bias(st, 1.0);

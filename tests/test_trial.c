@@ -70,18 +70,18 @@ START_TEST(test_inputs_mirrored)
     m.foot_offset[1][0] = s.foot_offset[0][0]; m.foot_offset[1][1] = -s.foot_offset[0][1];
     m.foot_offset[0][0] = s.foot_offset[1][0]; m.foot_offset[0][1] = -s.foot_offset[1][1];
     m.com_vel[1] = -s.com_vel[1];
-    ck_assert_int_eq(nb_controller_inputs(&sc, &s, 0, inR), NB_OK);
-    ck_assert_int_eq(nb_controller_inputs(&sc, &m, 1, inL), NB_OK);
+    ck_assert_int_eq(nb_controller_inputs(&sc, &s, 0, inR, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_controller_inputs(&sc, &m, 1, inL, NULL, 0), NB_OK);
     for (i = 0; i < NB_CONTROLLER_NUM_INPUTS; i++) ck_assert_double_eq(inR[i], inL[i]);
     /* a side other than 0/1, or a NULL argument: refused, inputs untouched */
     {
         double keep[NB_CONTROLLER_NUM_INPUTS];
         memcpy(keep, inL, sizeof keep);
-        ck_assert_int_eq(nb_controller_inputs(&sc, &s, 2, inL), NB_ERR_INVALID_ARG);
-        ck_assert_int_eq(nb_controller_inputs(&sc, &s, -1, inL), NB_ERR_INVALID_ARG);
-        ck_assert_int_eq(nb_controller_inputs(NULL, &s, 0, inL), NB_ERR_INVALID_ARG);
-        ck_assert_int_eq(nb_controller_inputs(&sc, NULL, 0, inL), NB_ERR_INVALID_ARG);
-        ck_assert_int_eq(nb_controller_inputs(&sc, &s, 0, NULL), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(&sc, &s, 2, inL, NULL, 0), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(&sc, &s, -1, inL, NULL, 0), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(NULL, &s, 0, inL, NULL, 0), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(&sc, NULL, 0, inL, NULL, 0), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(&sc, &s, 0, NULL, NULL, 0), NB_ERR_INVALID_ARG);
         ck_assert_int_eq(memcmp(keep, inL, sizeof keep), 0);
     }
     /* and the scaling is what the header says */
@@ -112,8 +112,8 @@ START_TEST(test_controller_matches_two_networks)
     mem = malloc(nb_controller_state_size(c));
     ck_assert_int_eq(nb_controller_state_init(c, &sc, mem, nb_controller_state_size(c), &st, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_net_compile(g, &net, msg, sizeof msg), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(net, &nR), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(net, &nL), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &nR, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &nL, NULL, 0), NB_OK);
     nb_net_state_set_side_bias(nR, 1.0);
     nb_net_state_set_side_bias(nL, -1.0);
     for (k = 0; k < 5; k++) {
@@ -123,12 +123,12 @@ START_TEST(test_controller_matches_two_networks)
         s.com_vel[0] += 0.1;
         /* no Check assertion between the two counts: Check itself allocates when it records one */
         before = nb_test_alloc_count();
-        rc = nb_controller_step(st, &s, t);
+        rc = nb_controller_step(st, &s, t, NULL, 0);
         after = nb_test_alloc_count();
         ck_assert_int_eq(rc, NB_OK);
         ck_assert_int_eq(after, before);   /* a tick never allocates */
-        nb_controller_inputs(&sc, &s, 0, inR);
-        nb_controller_inputs(&sc, &s, 1, inL);
+        nb_controller_inputs(&sc, &s, 0, inR, NULL, 0);
+        nb_controller_inputs(&sc, &s, 1, inL, NULL, 0);
         nb_net_step(nR, inR);
         nb_net_step(nL, inL);
         oR = nb_net_outputs(nR);
@@ -167,7 +167,7 @@ START_TEST(test_controller_in_caller_memory)
     nb_status rc;
     int k;
     char msg[256] = "";
-    ck_assert_int_eq(nb_controller_compiled_size(g, &need), NB_OK);
+    ck_assert_int_eq(nb_controller_compiled_size(g, &need, NULL, 0), NB_OK);
     ck_assert(need > 0 && need < sizeof cmem.b);
     ck_assert_int_eq(nb_controller_create_into(g, cmem.b + 3, need - 1, &into, msg, sizeof msg), NB_ERR_BUFFER);
     ck_assert_ptr_null(into);
@@ -182,8 +182,8 @@ START_TEST(test_controller_in_caller_memory)
     ck_assert_int_eq(nb_controller_state_init(into, &sc, smem2.b, sizeof smem2.b, &s2, msg, sizeof msg), NB_OK);
     for (k = 0; k < 20; k++) {
         s.com_vel[0] = 0.05 * k;
-        ck_assert_int_eq(nb_controller_step(s1, &s, t1), NB_OK);
-        ck_assert_int_eq(nb_controller_step(s2, &s, t2), NB_OK);
+        ck_assert_int_eq(nb_controller_step(s1, &s, t1, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_controller_step(s2, &s, t2, NULL, 0), NB_OK);
         ck_assert_int_eq(memcmp(t1, t2, sizeof t1), 0);
     }
     nb_controller_destroy(into);   /* a no-op: the memory is the host's */
@@ -218,11 +218,11 @@ START_TEST(test_controller_bad_input)
     ck_assert_int_eq(nb_controller_state_init(c, &sc, mem, nb_controller_state_size(c), &st, small, sizeof small), NB_OK);
     /* NaN sensors are refused and leave the state as it was */
     s.waist_height = NAN;
-    ck_assert_int_eq(nb_controller_step(st, &s, t), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_step(st, &s, t, NULL, 0), NB_ERR_INVALID_ARG);
     s = some_sensors();
-    ck_assert_int_eq(nb_controller_step(st, &s, t), NB_OK);
+    ck_assert_int_eq(nb_controller_step(st, &s, t, NULL, 0), NB_OK);
     nb_controller_state_reset(st);
-    ck_assert_int_eq(nb_controller_step(st, &s, t2), NB_OK);
+    ck_assert_int_eq(nb_controller_step(st, &s, t2, NULL, 0), NB_OK);
     ck_assert_int_eq(memcmp(t, t2, sizeof t), 0);
     free(mem);
     nb_controller_destroy(c);
@@ -314,32 +314,32 @@ START_TEST(test_trial_fall_keeps_previous_fitness)
     ck_assert_int_eq(nb_controller_create(g, &c, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_controller_scales_for(&m, &sc, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_controller_state_init(c, &sc, mem.b, sizeof mem.b, &st, msg, sizeof msg), NB_OK);
-    nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q);
-    nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q, NULL, 0);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q, NULL, 0);
     start_x = fr[0] < fl[0] ? fr[0] : fl[0];
-    nb_biped_com(b, pos, NULL);
+    nb_biped_com(b, pos, NULL, NULL, 0);
     start_com = pos[0];
-    nb_biped_segment_pose(b, NB_SEG_WAIST, pos, q);
+    nb_biped_segment_pose(b, NB_SEG_WAIST, pos, q, NULL, 0);
     waist0 = pos[2];
     last_fit = tc.k_d * tc.epsilon;
     while (!fell && nb_biped_time(b) < tc.duration_s) {
         nb_biped_sensors sen;
         double tg[NB_CTRL_COUNT];
-        nb_biped_sensors_get(b, &sen);
-        ck_assert_int_eq(nb_controller_step(st, &sen, tg), NB_OK);
-        ck_assert_int_eq(nb_biped_set_targets(b, tg), NB_OK);
+        nb_biped_sensors_get(b, &sen, NULL, 0);
+        ck_assert_int_eq(nb_controller_step(st, &sen, tg, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_targets(b, tg, NULL, 0), NB_OK);
         for (k = 0; k < 17 && !fell; k++) {
             ck_assert_int_eq(nb_biped_step(b, NULL, 0), NB_OK);
-            nb_biped_segment_pose(b, NB_SEG_WAIST, pos, q);
+            nb_biped_segment_pose(b, NB_SEG_WAIST, pos, q, NULL, 0);
             if (pos[2] < tc.fall_fraction * waist0) {
                 fell = 1;
                 t_fall = nb_biped_time(b);
                 break;
             }
-            nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q);
-            nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q);
+            nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q, NULL, 0);
+            nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q, NULL, 0);
             last_d = (fr[0] < fl[0] ? fr[0] : fl[0]) - start_x;
-            nb_biped_com(b, pos, NULL);
+            nb_biped_com(b, pos, NULL, NULL, 0);
             if (_i == 0 && pos[0] - start_com < last_d) last_d = pos[0] - start_com;
             last_fit = tc.k_d * (last_d > tc.epsilon ? last_d : tc.epsilon);
         }
@@ -407,7 +407,7 @@ START_TEST(test_trial_fall_on_touch)
     ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
     while (!done) {
         ck_assert_uint_eq(nb_biped_ground_mask(nb_trial_biped(t)) & ~feet, 0);
-        ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+        ck_assert_int_eq(nb_trial_tick(t, &done, NULL, 0), NB_OK);
     }
     mask = nb_biped_ground_mask(nb_trial_biped(t));
     ck_assert_uint_ne(mask & ~feet, 0);

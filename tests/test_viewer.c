@@ -122,35 +122,35 @@ START_TEST(test_frames_are_the_trial)
     int i = 0, done = 0, k, s;
     ck_assert_msg(nb_replay_run(g, "grown", &m, &c, 0.5, &r, &res, msg, sizeof msg) == NB_OK, "%s", msg);
     ck_assert_int_eq(nb_replay_num_frames(r), res.ticks + 1);
-    ck_assert_int_eq(nb_replay_result(r, &rr), NB_OK);
+    ck_assert_int_eq(nb_replay_result(r, &rr, NULL, 0), NB_OK);
     ck_assert(rr.fitness == res.fitness && rr.ticks == res.ticks && rr.termination == res.termination);
-    ck_assert_int_eq(nb_replay_frame_get(r, -1, &f), NB_ERR_INVALID_ARG);
-    ck_assert_int_eq(nb_replay_frame_get(r, res.ticks + 1, &f), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_replay_frame_get(r, -1, &f, NULL, 0), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_replay_frame_get(r, res.ticks + 1, &f, NULL, 0), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_trial_create(g, &m, &c, 0.5, &t, msg, sizeof msg), NB_OK);
     for (;;) {
         const nb_biped *b = nb_trial_biped(t);
         double p[3], q[4], a[NB_DOF_COUNT], tg[NB_CTRL_COUNT];
         int cc[2];
-        ck_assert_int_eq(nb_replay_frame_get(r, i, &f), NB_OK);
+        ck_assert_int_eq(nb_replay_frame_get(r, i, &f, NULL, 0), NB_OK);
         ck_assert(f.time_s == nb_biped_time(b));
         if (!i) ck_assert(f.time_s == 0);
         else if (!done) ck_assert(fabs(f.time_s - i * c.control_period_s) < 1e-9);
         else ck_assert(f.time_s > (i - 1) * c.control_period_s && f.time_s <= i * c.control_period_s + 1e-9); /* a fall ends it early */
         for (s = 0; s < NB_SEG_COUNT; s++) {
-            nb_biped_segment_pose(b, (nb_segment)s, p, q);
+            nb_biped_segment_pose(b, (nb_segment)s, p, q, NULL, 0);
             for (k = 0; k < 3; k++) ck_assert(f.seg_pos[s][k] == p[k]);
             for (k = 0; k < 4; k++) ck_assert(f.seg_quat[s][k] == q[k]);
         }
-        nb_biped_joint_angles(b, a);
+        nb_biped_joint_angles(b, a, NULL, 0);
         ck_assert(f.angle[1] == a[NB_DOF_HIP_R_CORONAL] && f.angle[5] == a[NB_DOF_HIP_L_SAGITTAL]);
         ck_assert(f.angle[3] == a[NB_DOF_KNEE_R] && f.angle[0] == a[NB_DOF_SPINE_TRANSVERSE]);
         nb_trial_targets(t, tg);
         for (k = 0; k < NB_CTRL_COUNT; k++) ck_assert(f.target01[k] == tg[k]);
-        nb_biped_contacts(b, cc);
+        nb_biped_contacts(b, cc, NULL, 0);
         ck_assert(f.contact[0] == cc[0] && f.contact[1] == cc[1]);
         ck_assert(f.ground_mask == nb_biped_ground_mask(b));
         if (done) break;
-        ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+        ck_assert_int_eq(nb_trial_tick(t, &done, NULL, 0), NB_OK);
         i++;
     }
     ck_assert_int_eq(i, res.ticks);
@@ -171,7 +171,7 @@ START_TEST(test_record_errors)
     char msg[256];
     int done = 0;
     ck_assert_int_eq(nb_replay_create(NULL, &m, &c, 0, &r, msg, sizeof msg), NB_OK);
-    ck_assert_int_eq(nb_replay_result(r, &res), NB_ERR_STATE);
+    ck_assert_int_eq(nb_replay_result(r, &res, NULL, 0), NB_ERR_STATE);
     ck_assert_int_eq(nb_replay_record(r, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_replay_record(NULL, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_trial_create(g, &m, &c, 0, &t, msg, sizeof msg), NB_OK);
@@ -179,13 +179,13 @@ START_TEST(test_record_errors)
     /* the same time twice */
     ck_assert_int_eq(nb_replay_record(r, t, msg, sizeof msg), NB_ERR_STATE);
     ck_assert_msg(strstr(msg, "frame 1 at t = 0.0000 s is not after"), "%s", msg);
-    ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+    ck_assert_int_eq(nb_trial_tick(t, &done, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_replay_record(r, t, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_replay_num_frames(r), 2);
     /* another body */
     ck_assert_int_eq(nb_trial_create(g, &other, &c, 0, &u, msg, sizeof msg), NB_OK);
-    ck_assert_int_eq(nb_trial_tick(u, &done), NB_OK);
-    ck_assert_int_eq(nb_trial_tick(u, &done), NB_OK);
+    ck_assert_int_eq(nb_trial_tick(u, &done, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_trial_tick(u, &done, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_replay_record(r, u, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_msg(strstr(msg, "not the replay's (female-p50)"), "%s", msg);
     nb_trial_destroy(u);
@@ -193,8 +193,8 @@ START_TEST(test_record_errors)
     /* another physics step */
     c2.biped.dt = c.biped.dt / 2;
     ck_assert_int_eq(nb_trial_create(g, &m, &c2, 0, &u, msg, sizeof msg), NB_OK);
-    ck_assert_int_eq(nb_trial_tick(u, &done), NB_OK);
-    ck_assert_int_eq(nb_trial_tick(u, &done), NB_OK);
+    ck_assert_int_eq(nb_trial_tick(u, &done, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_trial_tick(u, &done, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_replay_record(r, u, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_msg(strstr(msg, "physics step"), "%s", msg);
     ck_assert_int_eq(nb_replay_num_frames(r), 2);

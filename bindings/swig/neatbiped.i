@@ -267,8 +267,8 @@ static char *nbs_class_text(int dot, int size, int id, const char *caption)
 {
     size_t need = 0;
     char *buf;
-    nb_status s = dot ? nb_motif_class_dot(size, id, caption, NULL, 0, &need)
-                      : nb_motif_class_svg(size, id, caption, NULL, 0, &need);
+    nb_status s = dot ? nb_motif_class_dot(size, id, caption, NULL, 0, &need, NBS_MSG)
+                      : nb_motif_class_svg(size, id, caption, NULL, 0, &need, NBS_MSG);
     if (s != NB_OK && s != NB_ERR_BUFFER) {
         nbs_fail(s, "motif_class_%s: no %d-node class %d (sizes 3 and 4; ids 0..%d and 0..%d)", dot ? "dot" : "svg",
                  size, id, NB_MOTIF_NUM_CLASSES3 - 1, NB_MOTIF_NUM_CLASSES4 - 1);
@@ -276,8 +276,8 @@ static char *nbs_class_text(int dot, int size, int id, const char *caption)
     }
     buf = (char *)malloc(need + 1);
     if (!buf) { nbs_fail(NB_ERR_NOMEM, "out of memory for a %lu-byte drawing", (unsigned long)need); return NULL; }
-    s = dot ? nb_motif_class_dot(size, id, caption, buf, need + 1, NULL)
-            : nb_motif_class_svg(size, id, caption, buf, need + 1, NULL);
+    s = dot ? nb_motif_class_dot(size, id, caption, buf, need + 1, NULL, NBS_MSG)
+            : nb_motif_class_svg(size, id, caption, buf, need + 1, NULL, NBS_MSG);
     if (nbs_check(s)) { free(buf); return NULL; }
     return buf;
 }
@@ -674,7 +674,7 @@ struct nb_champion {};
     /// An owned copy of the genome.
     nb_swig_genome *x_genome() {
         nb_genome *g = NULL;
-        if (nbs_check(nb_genome_clone(nb_champion_genome($self), &g))) return NULL;
+        if (nbs_check(nb_genome_clone(nb_champion_genome($self), &g, NBS_MSG))) return NULL;
         return nbs_genome_wrap(g);
     }
     /// The recorded morphology's name, or None.
@@ -755,7 +755,7 @@ struct nb_swig_genome {};
         const nb_genome *g = nbs_genome_acquire($self, "Genome.clone");
         nb_status s;
         if (!g) return NULL;
-        s = nb_genome_clone(g, &c);
+        s = nb_genome_clone(g, &c, NBS_MSG);
         nbs_genome_release($self);
         if (nbs_check(s)) return NULL;
         return nbs_genome_wrap(c);
@@ -828,7 +828,7 @@ struct nb_swig_genome {};
         if (!g) return NULL;
         n = (nb_node_info *)calloc(1, sizeof *n);
         if (!n) { nbs_genome_release($self); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
-        s = nb_genome_node(g, i, n);
+        s = nb_genome_node(g, i, n, NBS_MSG);
         if (s != NB_OK) nbs_fail(s, "Genome.node: index %d outside [0, %d)", i, nb_genome_num_nodes(g));
         nbs_genome_release($self);
         if (s != NB_OK) { free(n); return NULL; }
@@ -843,7 +843,7 @@ struct nb_swig_genome {};
         if (!g) return NULL;
         c = (nb_conn_info *)calloc(1, sizeof *c);
         if (!c) { nbs_genome_release($self); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
-        s = nb_genome_conn(g, i, c);
+        s = nb_genome_conn(g, i, c, NBS_MSG);
         if (s != NB_OK) nbs_fail(s, "Genome.conn: index %d outside [0, %d)", i, nb_genome_num_conns(g));
         nbs_genome_release($self);
         if (s != NB_OK) { free(c); return NULL; }
@@ -990,7 +990,7 @@ struct nb_swig_pop {};
     void set_fitness(int i, double fitness) {
         nb_status s;
         if (nbs_read_enter(&$self->guard, "Population")) return;
-        s = nb_pop_set_fitness($self->p, i, fitness);
+        s = nb_pop_set_fitness($self->p, i, fitness, NBS_MSG);
         if (s != NB_OK)
             nbs_fail(s, "Population.set_fitness: individual %d (of %d), fitness %g: must be a valid index and a "
                      "finite fitness >= 0", i, nb_pop_size($self->p), fitness);
@@ -1007,7 +1007,7 @@ struct nb_swig_pop {};
     /// forgets its record fitness and restarts its stagnation clock. Call before advance().
     void reset_stagnation() {
         if (nbs_write_enter(&$self->guard, "Population")) return;
-        nbs_check(nb_pop_reset_stagnation($self->p));
+        nbs_check(nb_pop_reset_stagnation($self->p, NBS_MSG));
         nbs_write_leave(&$self->guard);
     }
     /// Statistics of the generation last evaluated (after an advance).
@@ -1017,7 +1017,7 @@ struct nb_swig_pop {};
         if (nbs_read_enter(&$self->guard, "Population")) return NULL;
         st = (nb_pop_stats *)calloc(1, sizeof *st);
         if (!st) { nbs_read_leave(&$self->guard); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
-        s = nb_pop_stats_get($self->p, st);
+        s = nb_pop_stats_get($self->p, st, NBS_MSG);
         if (s != NB_OK) nbs_fail(s, "Population.stats: no statistics before the first advance()");
         nbs_read_leave(&$self->guard);
         if (s != NB_OK) { free(st); return NULL; }
@@ -1031,7 +1031,7 @@ struct nb_swig_pop {};
         double f = 0.0;
         if (nbs_read_enter(&$self->guard, "Population")) return NULL;
         b = nb_pop_best($self->p, &f);
-        if (b && nbs_check(nb_genome_clone(b, &c))) b = NULL;
+        if (b && nbs_check(nb_genome_clone(b, &c, NBS_MSG))) b = NULL;
         nbs_read_leave(&$self->guard);
         return b ? nbs_genome_wrap(c) : NULL;
     }
@@ -1110,7 +1110,7 @@ struct nb_swig_nstate {};
         nb_status s;
         const nb_genome *g = nbs_genome_acquire(genome, "Network.compiled_size");
         if (!g) return 0;
-        s = nb_net_compiled_size(g, &n);
+        s = nb_net_compiled_size(g, &n, NBS_MSG);
         nbs_genome_release(genome);
         if (s != NB_OK) nbs_fail(s, "Network.compiled_size: the genome has a connection with a bad endpoint");
         return n;
@@ -1122,7 +1122,7 @@ struct nb_swig_nstate {};
         nb_swig_nstate *w;
         nb_net_state *st = NULL;
         if (!net) { nbs_fail(NB_ERR_INVALID_ARG, "NetworkState: a Network is required"); return NULL; }
-        if (nbs_check(nb_net_state_create(net, &st))) return NULL;
+        if (nbs_check(nb_net_state_create(net, &st, NBS_MSG))) return NULL;
         w = (nb_swig_nstate *)calloc(1, sizeof *w);
         if (!w) { nb_net_state_destroy(st); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         w->st = st;
@@ -1222,7 +1222,7 @@ struct nb_swig_biped {};
         if ($self->trial) { nbs_fail(NB_ERR_STATE, "Biped.set_targets: this Biped belongs to a Trial and is read-only"); return; }
         if (nbs_need_len("Biped.set_targets", DIM1, NB_CTRL_COUNT)) return;
         if (nbs_write_enter(NBS_BGUARD($self), "Biped")) return;
-        if (nb_biped_set_targets($self->b, IN_ARRAY1) != NB_OK) {
+        if (nb_biped_set_targets($self->b, IN_ARRAY1, NBS_MSG) != NB_OK) {
             int i;
             for (i = 0; i < NB_CTRL_COUNT && IN_ARRAY1[i] == IN_ARRAY1[i]; i++) {}
             nbs_fail(NB_ERR_INVALID_ARG, "Biped.set_targets: target %d (%s) is %g: NaN is refused", i,
@@ -1235,7 +1235,7 @@ struct nb_swig_biped {};
         nb_status s;
         if ($self->trial) { nbs_fail(NB_ERR_STATE, "Biped.set_dof_target: this Biped belongs to a Trial and is read-only"); return; }
         if (nbs_write_enter(NBS_BGUARD($self), "Biped")) return;
-        s = nb_biped_set_dof_target($self->b, (nb_dof)dof, rad);
+        s = nb_biped_set_dof_target($self->b, (nb_dof)dof, rad, NBS_MSG);
         if (s != NB_OK) nbs_fail(s, "Biped.set_dof_target: dof %d, %g rad: dof must be in [0, %d) and the angle finite", dof, rad, NB_DOF_COUNT);
         nbs_write_leave(NBS_BGUARD($self));
     }
@@ -1244,7 +1244,7 @@ struct nb_swig_biped {};
         nb_status s;
         if ($self->trial) { nbs_fail(NB_ERR_STATE, "Biped.set_harness: this Biped belongs to a Trial and is read-only"); return; }
         if (nbs_write_enter(NBS_BGUARD($self), "Biped")) return;
-        s = nb_biped_set_harness($self->b, hs);
+        s = nb_biped_set_harness($self->b, hs, NBS_MSG);
         if (s != NB_OK) nbs_fail(s, "Biped.set_harness: h_s = %g outside [0, 1]", hs);
         nbs_write_leave(NBS_BGUARD($self));
     }
@@ -1252,40 +1252,40 @@ struct nb_swig_biped {};
     void sensors(double ARGOUT_ARRAY1[NB_SENSOR_COUNT]) {
         nb_biped_sensors s;
         if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
-        if (!nbs_check(nb_biped_sensors_get($self->b, &s))) nbs_sensors_to_array(&s, ARGOUT_ARRAY1);
+        if (!nbs_check(nb_biped_sensors_get($self->b, &s, NBS_MSG))) nbs_sensors_to_array(&s, ARGOUT_ARRAY1);
         nbs_read_leave(NBS_BGUARD($self));
     }
     /// The 15 servo targets in force (nb_dof order), rad.
     void dof_targets(double ARGOUT_ARRAY1[NB_DOF_COUNT]) {
         if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
-        nbs_check(nb_biped_dof_targets($self->b, ARGOUT_ARRAY1));
+        nbs_check(nb_biped_dof_targets($self->b, ARGOUT_ARRAY1, NBS_MSG));
         nbs_read_leave(NBS_BGUARD($self));
     }
     /// The 15 joint angles (nb_dof order), rad, mirrored per side.
     void joint_angles(double ARGOUT_ARRAY1[NB_DOF_COUNT]) {
         if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
-        nbs_check(nb_biped_joint_angles($self->b, ARGOUT_ARRAY1));
+        nbs_check(nb_biped_joint_angles($self->b, ARGOUT_ARRAY1, NBS_MSG));
         nbs_read_leave(NBS_BGUARD($self));
     }
     /// World CoM position (3) and orientation quaternion x, y, z, w (4) of a segment.
     void segment_pose(int segment, double pos[3], double quat[4]) {
         nb_status s;
         if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
-        s = nb_biped_segment_pose($self->b, (nb_segment)segment, pos, quat);
+        s = nb_biped_segment_pose($self->b, (nb_segment)segment, pos, quat, NBS_MSG);
         if (s != NB_OK) nbs_fail(s, "Biped.segment_pose: segment %d outside [0, %d)", segment, NB_SEG_COUNT);
         nbs_read_leave(NBS_BGUARD($self));
     }
     /// Body CoM position (3) and velocity (3), world frame.
     void com(double pos[3], double vel[3]) {
         if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
-        nbs_check(nb_biped_com($self->b, pos, vel));
+        nbs_check(nb_biped_com($self->b, pos, vel, NBS_MSG));
         nbs_read_leave(NBS_BGUARD($self));
     }
     /// Foot contacts of the last step: (right, left), 1 if touching.
     void contacts(int *right, int *left) {
         int c[2] = {0, 0};
         if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
-        nbs_check(nb_biped_contacts($self->b, c));
+        nbs_check(nb_biped_contacts($self->b, c, NBS_MSG));
         nbs_read_leave(NBS_BGUARD($self));
         *right = c[0];
         *left = c[1];
@@ -1312,7 +1312,7 @@ struct nb_swig_biped {};
         nb_body_spec *b = (nb_body_spec *)calloc(1, sizeof *b);
         if (!b) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         if (nbs_read_enter(NBS_BGUARD($self), "Biped")) { free(b); return NULL; }
-        nbs_check(nb_biped_spec($self->b, b));
+        nbs_check(nb_biped_spec($self->b, b, NBS_MSG));
         nbs_read_leave(NBS_BGUARD($self));
         if (nbs_failed()) { free(b); return NULL; }
         return b;
@@ -1380,7 +1380,7 @@ struct nb_swig_cstate {};
     void step(const double *IN_ARRAY1, int DIM1, double ARGOUT_ARRAY1[NB_CTRL_COUNT]) {
         nb_biped_sensors s;
         if (nbs_sensors_from_array(IN_ARRAY1, DIM1, &s)) return;
-        if (nb_controller_step($self->st, &s, ARGOUT_ARRAY1) != NB_OK)
+        if (nb_controller_step($self->st, &s, ARGOUT_ARRAY1, NBS_MSG) != NB_OK)
             nbs_fail(NB_ERR_INVALID_ARG, "ControllerState.step: non-finite sensor value (state unchanged)");
     }
 }
@@ -1393,7 +1393,7 @@ void controller_inputs(const nb_controller_scales *scales, const double *IN_ARRA
     if (!scales) { nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs: ControllerScales required"); return; }
     if (side != 0 && side != 1) { nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs: side %d must be 0 (right) or 1 (left)", side); return; }
     if (nbs_sensors_from_array(IN_ARRAY1, DIM1, &s)) return;
-    nb_controller_inputs(scales, &s, side, ARGOUT_ARRAY1);
+    nb_controller_inputs(scales, &s, side, ARGOUT_ARRAY1, NBS_MSG);
 }
 %}
 
@@ -1418,7 +1418,7 @@ struct nb_swig_gait {};
         nb_status s;
         if (!biped) { nbs_fail(NB_ERR_INVALID_ARG, "Gait.add: a Biped is required"); return; }
         if (nbs_read_enter(NBS_BGUARD(biped), "Biped")) return;
-        s = nb_gait_add($self->g, biped->b, IN_ARRAY1);
+        s = nb_gait_add($self->g, biped->b, IN_ARRAY1, NBS_MSG);
         nbs_read_leave(NBS_BGUARD(biped));
         if (s == NB_ERR_BUFFER) nbs_fail(s, "Gait.add: all %d samples are used", nb_gait_samples($self->g));
         else if (s != NB_OK) nbs_fail(s, "Gait.add: non-finite target, or a biped of another body than the earlier samples'");
@@ -1430,7 +1430,7 @@ struct nb_swig_gait {};
         if (!trial) { nbs_fail(NB_ERR_INVALID_ARG, "Gait.add_trial: a Trial is required"); return; }
         if (nbs_read_enter((int *)&trial->guard, "Trial")) return;
         nb_trial_targets(trial->t, tg);
-        s = nb_gait_add($self->g, nb_trial_biped(trial->t), tg);
+        s = nb_gait_add($self->g, nb_trial_biped(trial->t), tg, NBS_MSG);
         nbs_read_leave((int *)&trial->guard);
         if (s == NB_ERR_BUFFER) nbs_fail(s, "Gait.add_trial: all %d samples are used", nb_gait_samples($self->g));
         else if (s != NB_OK) nbs_fail(s, "Gait.add_trial: a biped of another body than the earlier samples'");
@@ -1484,7 +1484,7 @@ struct nb_swig_trial {};
     int tick() {
         int done = 0;
         if (nbs_write_enter(&$self->guard, "Trial")) return 0;
-        nbs_check(nb_trial_tick($self->t, &done));
+        nbs_check(nb_trial_tick($self->t, &done, NBS_MSG));
         nbs_write_leave(&$self->guard);
         return done;
     }
@@ -1496,7 +1496,7 @@ struct nb_swig_trial {};
         if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         if (nbs_write_enter(&$self->guard, "Trial")) { free(r); return NULL; }
         while (!done && (max_ticks < 0 || k < max_ticks)) {
-            if (nbs_check(nb_trial_tick($self->t, &done))) break;
+            if (nbs_check(nb_trial_tick($self->t, &done, NBS_MSG))) break;
             k++;
         }
         nb_trial_result_get($self->t, r);
@@ -1513,6 +1513,14 @@ struct nb_swig_trial {};
         nb_trial_result_get($self->t, r);
         nbs_read_leave(&$self->guard);
         return r;
+    }
+    /// Why the trial ended as unstable ("" for any other ending or while it runs; nb_trial_message).
+    const char *message() {
+        const char *m;
+        if (nbs_read_enter(&$self->guard, "Trial")) return NULL;
+        m = nb_trial_message($self->t);
+        nbs_read_leave(&$self->guard);
+        return m;
     }
     /// The last 7 targets sent to the biped.
     void targets(double ARGOUT_ARRAY1[NB_CTRL_COUNT]) {
@@ -1581,7 +1589,7 @@ nb_motif_class *motif_class(int size, int id)
     if (nbs_need_size("motif_class", size, 0)) return NULL;
     c = (nb_motif_class *)calloc(1, sizeof *c);
     if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
-    if (nb_motif_class_info(size, id, c) != NB_OK) {
+    if (nb_motif_class_info(size, id, c, NBS_MSG) != NB_OK) {
         free(c);
         nbs_fail(NB_ERR_INVALID_ARG, "motif_class: class id %d outside [0, %d) for size %d", id, nb_motif_num_classes(size), size);
         return NULL;
@@ -1713,7 +1721,7 @@ struct nb_swig_digraph {};
     void edges_into(int *ARGOUT_IARRAY1, int DIM1) {
         int i, n = nb_digraph_num_edges($self->g);
         if (nbs_need_len("Digraph.edges", DIM1, 2 * n)) return;
-        for (i = 0; i < n; i++) nb_digraph_edge($self->g, i, &ARGOUT_IARRAY1[2 * i], &ARGOUT_IARRAY1[2 * i + 1]);
+        for (i = 0; i < n; i++) nb_digraph_edge($self->g, i, &ARGOUT_IARRAY1[2 * i], &ARGOUT_IARRAY1[2 * i + 1], NBS_MSG);
     }
     /// Census (pass motif_num_motifs(size)): induced != 0 counts induced subgraphs, else non-induced (MAVisto F1).
     void census_into(int size, int induced, uint64_t *ARGOUT_U64ARRAY1, int DIM1) {
@@ -1754,7 +1762,7 @@ struct nb_motif_result {};
     nb_motif_stat *x_get(int i) {
         nb_motif_stat *st = (nb_motif_stat *)calloc(1, sizeof *st);
         if (!st) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
-        if (nb_motif_result_get($self, i, st) != NB_OK) {
+        if (nb_motif_result_get($self, i, st, NBS_MSG) != NB_OK) {
             free(st);
             nbs_fail(NB_ERR_INVALID_ARG, "MotifResult.get: index %d outside [0, %d)", i, nb_motif_result_num_motifs($self));
             return NULL;
@@ -1767,7 +1775,7 @@ struct nb_motif_result {};
         if (nbs_need_len("MotifResult.stats", DIM1, 5 * n)) return;
         for (i = 0; i < n; i++) {
             nb_motif_stat st;
-            nb_motif_result_get($self, i, &st);
+            nb_motif_result_get($self, i, &st, NBS_MSG);
             ARGOUT_ARRAY1[5 * i] = st.real; ARGOUT_ARRAY1[5 * i + 1] = st.mean; ARGOUT_ARRAY1[5 * i + 2] = st.sd;
             ARGOUT_ARRAY1[5 * i + 3] = st.z; ARGOUT_ARRAY1[5 * i + 4] = st.p;
         }
@@ -1876,7 +1884,7 @@ struct nb_replay {};
     nb_trial_result *x_result() {
         nb_trial_result *r = (nb_trial_result *)calloc(1, sizeof *r);
         if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
-        if (nb_replay_result($self, r) != NB_OK) {
+        if (nb_replay_result($self, r, NBS_MSG) != NB_OK) {
             free(r);
             nbs_fail(NB_ERR_STATE, "Replay.result: no frame recorded yet");
             return NULL;

@@ -138,15 +138,15 @@ NB_API void nb_biped_destroy(nb_biped *b);
 
 /// Controller outputs in [0, 1] for the 7 controlled joints (nb_ctrl order): the central 0.8
 /// maps linearly onto the joint's range, the outer 0.1 at each end clamps. NaN is refused.
-NB_API nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT]);
+NB_API nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT], char *msg, size_t msg_size);
 /// Sets one joint's servo target directly, rad in nb_dof's mirrored convention; clamped to its range.
 /// Overrides the standing pose (or the controller's target, until the next nb_biped_set_targets).
-NB_API nb_status nb_biped_set_dof_target(nb_biped *b, nb_dof d, double rad);
+NB_API nb_status nb_biped_set_dof_target(nb_biped *b, nb_dof d, double rad, char *msg, size_t msg_size);
 /// The 15 servo targets now in force (nb_dof order), rad.
-NB_API nb_status nb_biped_dof_targets(const nb_biped *b, double out[NB_DOF_COUNT]);
+NB_API nb_status nb_biped_dof_targets(const nb_biped *b, double out[NB_DOF_COUNT], char *msg, size_t msg_size);
 /// Harness strength h_s in [0, 1] (0 = off, the default): lateral, vertical and torsional support
 /// plus the forward force h_s * m * (v_d - v_CoM,x), v_d = sqrt(g * leg_length / 4).
-NB_API nb_status nb_biped_set_harness(nb_biped *b, double hs);
+NB_API nb_status nb_biped_set_harness(nb_biped *b, double hs, char *msg, size_t msg_size);
 /// Advances one physics step of cfg.dt. Returns NB_ERR_UNSTABLE (with a message) when the
 /// simulation diverged (NaN, runaway speeds, joints pulled apart or far outside their ranges);
 /// after that (or NB_ERR_NOMEM / NB_ERR_INTERNAL from a step) every further step returns
@@ -164,24 +164,24 @@ typedef struct nb_biped_sensors {
     double com_vel[2];               ///< body CoM velocity on the ground plane (x, y), m/s
 } nb_biped_sensors;
 /// The sensors after the last step (at t = 0: the standing pose). No allocation.
-NB_API nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out);
+NB_API nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out, char *msg, size_t msg_size);
 
 NB_API double nb_biped_time(const nb_biped *b);          ///< simulated seconds since creation
 NB_API double nb_biped_dt(const nb_biped *b);            ///< the physics step
 /// The body this biped was built from (nb_body_spec_from_morph of its morphology).
-NB_API nb_status nb_biped_spec(const nb_biped *b, nb_body_spec *out);
+NB_API nb_status nb_biped_spec(const nb_biped *b, nb_body_spec *out, char *msg, size_t msg_size);
 /// All 15 joint angles (nb_dof order), rad, mirrored per side as described above.
-NB_API nb_status nb_biped_joint_angles(const nb_biped *b, double out[NB_DOF_COUNT]);
+NB_API nb_status nb_biped_joint_angles(const nb_biped *b, double out[NB_DOF_COUNT], char *msg, size_t msg_size);
 /// World position of a segment's CoM and its orientation quaternion (x, y, z, w); either output
 /// may be NULL when not wanted.
-NB_API nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], double quat[4]);
+NB_API nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], double quat[4], char *msg, size_t msg_size);
 /// Body CoM position and velocity, world frame; either output may be NULL when not wanted.
-NB_API nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3]);
+NB_API nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3], char *msg, size_t msg_size);
 /// Foot contact as seen by the last step: out[0] right, out[1] left, 1 if touching the ground.
 /// A new biped stands with its soles 1 mm above the ground (nothing starts interpenetrating) and
 /// settles onto it in the first two physics steps: until then, at t = 0 and after step 1, both feet
 /// read "not in contact". A trial's first control tick (t = 0) therefore sees both contacts at +1.
-NB_API nb_status nb_biped_contacts(const nb_biped *b, int out[2]);
+NB_API nb_status nb_biped_contacts(const nb_biped *b, int out[2], char *msg, size_t msg_size);
 /// Every segment touching the ground after the last step: bit s (1u << nb_segment) set if segment
 /// s does (the feet's bits are nb_biped_contacts). 0 before the first step, or if b is NULL.
 NB_API unsigned nb_biped_ground_mask(const nb_biped *b);

@@ -59,7 +59,7 @@ typedef struct nb_controller_state nb_controller_state;
 /// nb_controller_create_into for none); the control loop itself never allocates. Caller owns *out.
 NB_API nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size);
 /// Bytes nb_controller_create_into needs for g (any alignment of the memory). Does not allocate.
-NB_API nb_status nb_controller_compiled_size(const nb_genome *g, size_t *bytes);
+NB_API nb_status nb_controller_compiled_size(const nb_genome *g, size_t *bytes, char *msg, size_t msg_size);
 /// Compiles g into caller memory (at least nb_controller_compiled_size bytes, any alignment),
 /// never allocating: with nb_controller_state_init, a host needs no heap at all. *out points into
 /// mem and lives as long as mem; nb_controller_destroy on it is a no-op (call it, if at all,
@@ -95,11 +95,11 @@ NB_API nb_status nb_controller_filter_alpha(double tau_s, double period_s, doubl
 /// One control tick: sensors in, 7 joint targets in [0, 1] out (nb_ctrl order). Refuses non-finite
 /// sensors with NB_ERR_INVALID_ARG (state unchanged). No allocation, no I/O, reentrant.
 NB_API nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors,
-                                    double targets01[NB_CTRL_COUNT]);
+                                    double targets01[NB_CTRL_COUNT], char *msg, size_t msg_size);
 /// The 11 network inputs the given side (0 right, 1 left) would see for these sensors.
 /// NB_ERR_INVALID_ARG (inputs untouched) for a NULL argument or a side other than 0 or 1.
 NB_API nb_status nb_controller_inputs(const nb_controller_scales *scales, const nb_biped_sensors *s, int side,
-                                      double inputs[NB_CONTROLLER_NUM_INPUTS]);
+                                      double inputs[NB_CONTROLLER_NUM_INPUTS], char *msg, size_t msg_size);
 
 #ifdef __cplusplus
 }

@@ -70,7 +70,7 @@ NB_API void nb_gait_clear(nb_gait *g);
 /// [0, 1], nb_ctrl order). No allocation. NB_ERR_BUFFER once capacity samples are recorded (the
 /// sample is dropped), NB_ERR_INVALID_ARG for a NULL argument, a non-finite target, or a biped of
 /// another body than the earlier samples'.
-NB_API nb_status nb_gait_add(nb_gait *g, const nb_biped *b, const double targets01[NB_CTRL_COUNT]);
+NB_API nb_status nb_gait_add(nb_gait *g, const nb_biped *b, const double targets01[NB_CTRL_COUNT], char *msg, size_t msg_size);
 /// Samples recorded so far.
 NB_API int nb_gait_samples(const nb_gait *g);
 /// The metrics of the samples so far (at least 3 needed: NB_ERR_STATE otherwise). No allocation.

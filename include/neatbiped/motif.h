@@ -69,7 +69,7 @@ NB_API int nb_digraph_num_nodes(const nb_digraph *g);
 /// Number of directed edges (a mutual pair counts 2; 0 for NULL).
 NB_API int nb_digraph_num_edges(const nb_digraph *g);
 /// Edge i (0 <= i < num_edges), in insertion order; from/to may be NULL.
-NB_API nb_status nb_digraph_edge(const nb_digraph *g, int i, int *from, int *to);
+NB_API nb_status nb_digraph_edge(const nb_digraph *g, int i, int *from, int *to, char *msg, size_t msg_size);
 /// 1 if from -> to is an edge, 0 otherwise (also for out-of-range nodes).
 NB_API int nb_digraph_has_edge(const nb_digraph *g, int from, int to);
 /// Out-degree of node v (0 if out of range).
@@ -94,7 +94,7 @@ typedef struct nb_motif_class {
 /// Number of connected classes of a size: 13 for 3, 199 for 4, 0 for anything else.
 NB_API int nb_motif_num_classes(int size);
 /// Description of class id of a size. NB_ERR_INVALID_ARG if size or id is out of range.
-NB_API nb_status nb_motif_class_info(int size, int id, nb_motif_class *out);
+NB_API nb_status nb_motif_class_info(int size, int id, nb_motif_class *out, char *msg, size_t msg_size);
 /// Class id of any labelled adjacency code (bit i*size+j = edge i->j) of a size; -1 if the graph
 /// is not weakly connected, has a diagonal bit set, or size/code is out of range.
 NB_API int nb_motif_class_of_code(int size, uint32_t code);
@@ -109,11 +109,11 @@ NB_API uint32_t nb_motif_containment(int size, int a, int b);
 /// NULL) receives the full length without the NUL. NB_ERR_BUFFER if buf is too small (buf holds a
 /// truncated, NUL-terminated prefix when buf_size > 0).
 NB_API nb_status nb_motif_class_dot(int size, int id, const char *caption, char *buf, size_t buf_size,
-                                    size_t *needed);
+                                    size_t *needed, char *msg, size_t msg_size);
 /// Stand-alone SVG picture of class id (nodes on a triangle / square, arrows, mutual edges as two
 /// arrows, caption underneath). Same buffer contract as nb_motif_class_dot.
 NB_API nb_status nb_motif_class_svg(int size, int id, const char *caption, char *buf, size_t buf_size,
-                                    size_t *needed);
+                                    size_t *needed, char *msg, size_t msg_size);
 
 /* ---------------------------------------------------------------- census */
 
@@ -196,7 +196,7 @@ NB_API int nb_motif_result_num_motifs(const nb_motif_result *r);
 /// Number of random networks in r.
 NB_API int nb_motif_result_num_random(const nb_motif_result *r);
 /// Statistics of motif i (0 <= i < num_motifs).
-NB_API nb_status nb_motif_result_get(const nb_motif_result *r, int i, nb_motif_stat *out);
+NB_API nb_status nb_motif_result_get(const nb_motif_result *r, int i, nb_motif_stat *out, char *msg, size_t msg_size);
 /// Real counts [num_motifs], borrowed, valid until nb_motif_result_destroy.
 NB_API const uint64_t *nb_motif_result_real_counts(const nb_motif_result *r);
 /// Counts of the random networks [num_random][num_motifs] row-major, borrowed, valid until destroy.

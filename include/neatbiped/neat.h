@@ -115,7 +115,7 @@ typedef struct nb_conn_info {
 NB_API nb_status nb_genome_create_minimal(const nb_neat_config *cfg, uint64_t seed, nb_genome **out,
                                           char *msg, size_t msg_size);
 /// Deep copy; caller owns *out. NB_ERR_INVALID_ARG for NULL arguments, NB_ERR_NOMEM.
-NB_API nb_status nb_genome_clone(const nb_genome *g, nb_genome **out);
+NB_API nb_status nb_genome_clone(const nb_genome *g, nb_genome **out, char *msg, size_t msg_size);
 /// NULL-safe.
 NB_API void nb_genome_destroy(nb_genome *g);
 NB_API int nb_genome_num_inputs(const nb_genome *g);   ///< sensor inputs (biases excluded); 0 if g is NULL
@@ -123,9 +123,9 @@ NB_API int nb_genome_num_outputs(const nb_genome *g);  ///< output neurons; 0 if
 NB_API int nb_genome_num_nodes(const nb_genome *g);    ///< all neurons, biases included; 0 if g is NULL
 NB_API int nb_genome_num_conns(const nb_genome *g);    ///< connection genes; 0 if g is NULL
 /// Node i (0 <= i < num_nodes). Returns NB_ERR_INVALID_ARG out of range.
-NB_API nb_status nb_genome_node(const nb_genome *g, int i, nb_node_info *out);
+NB_API nb_status nb_genome_node(const nb_genome *g, int i, nb_node_info *out, char *msg, size_t msg_size);
 /// Connection i (0 <= i < num_conns), in marker order.
-NB_API nb_status nb_genome_conn(const nb_genome *g, int i, nb_conn_info *out);
+NB_API nb_status nb_genome_conn(const nb_genome *g, int i, nb_conn_info *out, char *msg, size_t msg_size);
 /// Compatibility distance under cfg: delta = G/N^k + c*W (compat_form 0) or c1*E/N^k + c2*D/N^k +
 /// c3*W (compat_form 1), over connection genes (G = E + D unmatched: E excess, D disjoint; W the
 /// mean |weight difference| of matching genes; N the larger genome's gene count, 1 below
@@ -153,7 +153,7 @@ NB_API int nb_pop_generation(const nb_pop *p);  ///< the current generation (0 f
 /// Borrowed pointer to individual i of the current generation; valid until nb_pop_advance/destroy.
 NB_API const nb_genome *nb_pop_genome(const nb_pop *p, int i);
 /// Reports the fitness (finite, >= 0) of individual i. May be called from any thread for distinct i.
-NB_API nb_status nb_pop_set_fitness(nb_pop *p, int i, double fitness);
+NB_API nb_status nb_pop_set_fitness(nb_pop *p, int i, double fitness, char *msg, size_t msg_size);
 /// Speciates, reproduces and makes the next generation. Every fitness must have been reported.
 NB_API nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size);
 /// Best genome ever seen (borrowed; NULL before the first advance) and its fitness.
@@ -170,7 +170,7 @@ typedef struct nb_pop_stats {
     int    champion;         ///< index (in that generation) of its best individual, the lowest on ties; -1 if unknown (a checkpoint written before this field)
 } nb_pop_stats;
 /// Fills out; NB_ERR_STATE before the first nb_pop_advance.
-NB_API nb_status nb_pop_stats_get(const nb_pop *p, nb_pop_stats *out);
+NB_API nb_status nb_pop_stats_get(const nb_pop *p, nb_pop_stats *out, char *msg, size_t msg_size);
 /// Species id of individual i in the current generation (after speciation), or -1.
 NB_API int nb_pop_species_of(const nb_pop *p, int i);
 /// Borrowed: the config the population runs with (valid while p lives); NULL if p is NULL.
@@ -180,7 +180,7 @@ NB_API const nb_neat_config *nb_pop_config(const nb_pop *p);
 /// are not comparable with earlier generations' do not count as stagnation. Call it before
 /// nb_pop_advance in each generation whose fitness function differs from the previous one's.
 /// Deterministic; its effect is part of the checkpoint.
-NB_API nb_status nb_pop_reset_stagnation(nb_pop *p);
+NB_API nb_status nb_pop_reset_stagnation(nb_pop *p, char *msg, size_t msg_size);
 
 #ifdef __cplusplus
 }

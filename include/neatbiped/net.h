@@ -41,7 +41,7 @@ NB_API nb_status nb_net_compile_with(const nb_genome *g, const nb_net_options *o
 /// Bytes nb_net_compile_into needs for g, whatever the alignment of the memory (*bytes = 0 on
 /// error). Does not allocate. NB_ERR_INVALID_ARG for NULL arguments or a connection with a bad
 /// endpoint.
-NB_API nb_status nb_net_compiled_size(const nb_genome *g, size_t *bytes);
+NB_API nb_status nb_net_compiled_size(const nb_genome *g, size_t *bytes, char *msg, size_t msg_size);
 /// Compiles g into caller memory (any alignment; at least nb_net_compiled_size bytes), never
 /// allocating: for a host without a heap. *out points into mem (aligned up inside it) and stays
 /// valid while mem does; it steps exactly like nb_net_compile's net (same bits). Do not free it:
@@ -66,9 +66,9 @@ NB_API int nb_net_num_conns(const nb_net *net);    ///< connections; 0 if net is
 NB_API size_t nb_net_state_size(const nb_net *net);
 /// Places a state in caller memory (mem aligned for double, at least nb_net_state_size bytes),
 /// reset to zero activations and side bias +1. Does not allocate. The state borrows net.
-NB_API nb_status nb_net_state_init(const nb_net *net, void *mem, size_t mem_size, nb_net_state **out);
+NB_API nb_status nb_net_state_init(const nb_net *net, void *mem, size_t mem_size, nb_net_state **out, char *msg, size_t msg_size);
 /// Allocating convenience: caller owns *out and frees it with nb_net_state_destroy.
-NB_API nb_status nb_net_state_create(const nb_net *net, nb_net_state **out);
+NB_API nb_status nb_net_state_create(const nb_net *net, nb_net_state **out, char *msg, size_t msg_size);
 /// NULL-safe; only for states from nb_net_state_create.
 NB_API void nb_net_state_destroy(nb_net_state *st);
 /// All activations to 0 (biases keep their values). NULL-safe.

@@ -112,10 +112,15 @@ NB_API nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb
 /// NULL-safe.
 NB_API void nb_trial_destroy(nb_trial *t);
 /// Runs one control period (controller tick, then the physics steps to the next tick).
-/// Sets *done once the trial has ended; further calls do nothing.
-NB_API nb_status nb_trial_tick(nb_trial *t, int *done);
+/// Sets *done once the trial has ended; further calls do nothing. A simulation that diverges is not
+/// an error (NB_OK, the result's termination NB_TERM_UNSTABLE): nb_trial_message says why.
+NB_API nb_status nb_trial_tick(nb_trial *t, int *done, char *msg, size_t msg_size);
 /// The result so far (final once done).
 NB_API void nb_trial_result_get(const nb_trial *t, nb_trial_result *out);
+/// Why the trial ended as NB_TERM_UNSTABLE (the physics' or the controller's message, e.g. "a sensor
+/// value is not finite"), kept on the trial until nb_trial_destroy; "" for any other ending or while
+/// it runs; NULL for a NULL trial.
+NB_API const char *nb_trial_message(const nb_trial *t);
 /// Borrowed biped of the trial (valid until nb_trial_destroy); read-only use.
 NB_API const nb_biped *nb_trial_biped(const nb_trial *t);
 /// The last targets sent to the biped (7 values in [0, 1]).

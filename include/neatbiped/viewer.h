@@ -68,9 +68,9 @@ NB_API nb_status nb_replay_run(const nb_genome *g, const char *label, const nb_m
 /// Number of frames recorded (0 for NULL).
 NB_API int nb_replay_num_frames(const nb_replay *r);
 /// Copy of frame i, 0 <= i < nb_replay_num_frames (NB_ERR_INVALID_ARG otherwise).
-NB_API nb_status nb_replay_frame_get(const nb_replay *r, int i, nb_replay_frame *out);
+NB_API nb_status nb_replay_frame_get(const nb_replay *r, int i, nb_replay_frame *out, char *msg, size_t msg_size);
 /// The trial's result as of the last frame (NB_ERR_STATE before the first frame).
-NB_API nb_status nb_replay_result(const nb_replay *r, nb_trial_result *out);
+NB_API nb_status nb_replay_result(const nb_replay *r, nb_trial_result *out, char *msg, size_t msg_size);
 /// The page of n >= 1 replays side by side (each with at least one frame), as NUL-terminated text
 /// (caller frees *html with nb_free; *len, if not NULL, receives its length). *html is NULL on error.
 NB_API nb_status nb_replay_to_html(const nb_replay *const *replays, int n, char **html, size_t *len, char *msg,

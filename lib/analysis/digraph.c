@@ -124,9 +124,10 @@ nb_status nb_digraph_clone(const nb_digraph *g, nb_digraph **out, char *msg, siz
 int nb_digraph_num_nodes(const nb_digraph *g) { return g ? g->n : 0; }
 int nb_digraph_num_edges(const nb_digraph *g) { return g ? g->num_edges : 0; }
 
-nb_status nb_digraph_edge(const nb_digraph *g, int i, int *from, int *to)
+nb_status nb_digraph_edge(const nb_digraph *g, int i, int *from, int *to, char *msg, size_t msg_size)
 {
-    if (!g || i < 0 || i >= g->num_edges) return NB_ERR_INVALID_ARG;
+    if (!g || i < 0 || i >= g->num_edges) return (!g) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_digraph_edge: graph is NULL")
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_digraph_edge: edge index out of range");
     if (from) *from = g->src[i];
     if (to) *to = g->dst[i];
     return NB_OK;

@@ -14,7 +14,7 @@ nb_status nb_digraph_from_genome(const nb_genome *genome, nb_digraph **out, char
     nc = nb_genome_num_conns(genome);
     for (i = 0; i < nc; i++) {
         nb_conn_info c;
-        st = nb_genome_conn(genome, i, &c);
+        st = nb_genome_conn(genome, i, &c, NULL, 0);
         if (st != NB_OK) {
             nb_digraph_destroy(g);
             return nb_fail(msg, msg_size, st, "nb_digraph_from_genome: connection %d of %d unreadable", i, nc);

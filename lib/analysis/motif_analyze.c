@@ -163,9 +163,10 @@ const uint64_t *nb_motif_result_real_counts(const nb_motif_result *r) { return r
 const uint64_t *nb_motif_result_random_counts(const nb_motif_result *r) { return r ? r->rnd : NULL; }
 const nb_motif_config *nb_motif_result_config(const nb_motif_result *r) { return r ? &r->cfg : NULL; }
 
-nb_status nb_motif_result_get(const nb_motif_result *r, int i, nb_motif_stat *out)
+nb_status nb_motif_result_get(const nb_motif_result *r, int i, nb_motif_stat *out, char *msg, size_t msg_size)
 {
-    if (!r || !out || i < 0 || i >= r->num_motifs) return NB_ERR_INVALID_ARG;
+    if (!r || !out || i < 0 || i >= r->num_motifs) return (!r || !out) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_motif_result_get: r or out is NULL")
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_motif_result_get: index %d outside [0, %d)", i, r->num_motifs);
     *out = r->stats[i];
     return NB_OK;
 }

@@ -192,12 +192,13 @@ int nb_motif_num_motifs(int size)
     return size == 0 ? NB_MOTIF_NUM_CLASSES3 + NB_MOTIF_NUM_CLASSES4 : nb_motif_num_classes(size);
 }
 
-nb_status nb_motif_class_info(int size, int id, nb_motif_class *out)
+nb_status nb_motif_class_info(int size, int id, nb_motif_class *out, char *msg, size_t msg_size)
 {
     const nb_motif_tables *t;
     int adj[4][4], i, j;
     uint32_t code;
-    if (!out || id < 0 || id >= nb_motif_num_classes(size)) return NB_ERR_INVALID_ARG;
+    if (!out || id < 0 || id >= nb_motif_num_classes(size)) return (!out) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_motif_class_info: out is NULL")
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_motif_class_info: no such class (size %d, id %d)", size, id);
     t = nb_motif_tables_get();
     code = size == 3 ? t->code3[id] : t->code4[id];
     out->size = size;
@@ -302,20 +303,21 @@ static int class_adj(int size, int id, int adj[4][4])
 {
     nb_motif_class info;
     int i, j;
-    if (nb_motif_class_info(size, id, &info) != NB_OK) return 0;
+    if (nb_motif_class_info(size, id, &info, NULL, 0) != NB_OK) return 0;
     for (i = 0; i < size; i++)
         for (j = 0; j < size; j++)
             adj[i][j] = (int)((info.code >> (i * size + j)) & 1u);
     return 1;
 }
 
-nb_status nb_motif_class_dot(int size, int id, const char *caption, char *buf, size_t buf_size, size_t *needed)
+nb_status nb_motif_class_dot(int size, int id, const char *caption, char *buf, size_t buf_size, size_t *needed, char *msg, size_t msg_size)
 {
     sbuf s;
     int adj[4][4], i, j;
     nb_motif_class info;
-    if (!class_adj(size, id, adj) || (!buf && buf_size > 0)) return NB_ERR_INVALID_ARG;
-    nb_motif_class_info(size, id, &info);
+    if (!class_adj(size, id, adj) || (!buf && buf_size > 0)) return (buf || !buf_size) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_motif_class_dot: no such class (size %d, id %d)", size, id)
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_motif_class_dot: buf is NULL with buf_size > 0");
+    nb_motif_class_info(size, id, &info, NULL, 0);
     s.buf = buf; s.size = buf_size; s.len = 0;
     sb_printf(&s, "digraph motif%d_%d {\n  // %d-node class id %d, code %u, igraph isoclass %d\n",
               size, id, size, id, (unsigned)info.code, info.igraph_isoclass);
@@ -328,10 +330,12 @@ nb_status nb_motif_class_dot(int size, int id, const char *caption, char *buf, s
         for (j = 0; j < size; j++)
             if (adj[i][j]) sb_printf(&s, "  n%d -> n%d;\n", i, j);
     sb_printf(&s, "}\n");
-    return sb_finish(&s, needed);
+    if (sb_finish(&s, needed) != NB_OK)
+        return nb_fail(msg, msg_size, NB_ERR_BUFFER, "nb_motif_class_dot: %zu bytes given, %zu needed", buf_size, s.len + 1);
+    return NB_OK;
 }
 
-nb_status nb_motif_class_svg(int size, int id, const char *caption, char *buf, size_t buf_size, size_t *needed)
+nb_status nb_motif_class_svg(int size, int id, const char *caption, char *buf, size_t buf_size, size_t *needed, char *msg, size_t msg_size)
 {
     static const double pos3[3][2] = {{80, 28}, {28, 118}, {132, 118}};
     static const double pos4[4][2] = {{32, 32}, {128, 32}, {128, 128}, {32, 128}};
@@ -340,8 +344,9 @@ nb_status nb_motif_class_svg(int size, int id, const char *caption, char *buf, s
     sbuf s;
     int adj[4][4], i, j;
     nb_motif_class info;
-    if (!class_adj(size, id, adj) || (!buf && buf_size > 0)) return NB_ERR_INVALID_ARG;
-    nb_motif_class_info(size, id, &info);
+    if (!class_adj(size, id, adj) || (!buf && buf_size > 0)) return (buf || !buf_size) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_motif_class_svg: no such class (size %d, id %d)", size, id)
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_motif_class_svg: buf is NULL with buf_size > 0");
+    nb_motif_class_info(size, id, &info, NULL, 0);
     s.buf = buf; s.size = buf_size; s.len = 0;
     sb_printf(&s, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
                   "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"160\" height=\"180\" viewBox=\"0 0 160 180\">\n"
@@ -375,5 +380,7 @@ nb_status nb_motif_class_svg(int size, int id, const char *caption, char *buf, s
         sb_printf(&s, "</text>\n");
     }
     sb_printf(&s, "</svg>\n");
-    return sb_finish(&s, needed);
+    if (sb_finish(&s, needed) != NB_OK)
+        return nb_fail(msg, msg_size, NB_ERR_BUFFER, "nb_motif_class_svg: %zu bytes given, %zu needed", buf_size, s.len + 1);
+    return NB_OK;
 }

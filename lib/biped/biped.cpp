@@ -494,11 +494,12 @@ void nb_biped_destroy(nb_biped *b)
     free(b);
 }
 
-nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT])
+nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT], char *msg, size_t msg_size)
 {
-    if (!b || !out01) return NB_ERR_INVALID_ARG;
+    if (!b || !out01) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_targets: b or out01 is NULL");
     for (int i = 0; i < NB_CTRL_COUNT; i++)
-        if (!std::isfinite(out01[i])) return NB_ERR_INVALID_ARG;
+        if (!std::isfinite(out01[i]))
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_targets: target %d (%s) is not finite", i, nb_ctrl_name((nb_ctrl)i));
     for (int i = 0; i < NB_CTRL_COUNT; i++) {
         int d = kCtrlDof[i];
         double t = (out01[i] - 0.1) / 0.8;
@@ -509,25 +510,27 @@ nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT])
     return NB_OK;
 }
 
-nb_status nb_biped_set_dof_target(nb_biped *b, nb_dof d, double rad)
+nb_status nb_biped_set_dof_target(nb_biped *b, nb_dof d, double rad, char *msg, size_t msg_size)
 {
-    if (!b || (int)d < 0 || d >= NB_DOF_COUNT || !std::isfinite(rad)) return NB_ERR_INVALID_ARG;
+    if (!b || (int)d < 0 || d >= NB_DOF_COUNT || !std::isfinite(rad)) return (!b) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_dof_target: b is NULL")
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_dof_target: dof %d or its target %g is invalid", (int)d, rad);
     if (rad < b->spec.dof_range[d][0]) rad = b->spec.dof_range[d][0];
     if (rad > b->spec.dof_range[d][1]) rad = b->spec.dof_range[d][1];
     b->target[d] = rad;
     return NB_OK;
 }
 
-nb_status nb_biped_dof_targets(const nb_biped *b, double out[NB_DOF_COUNT])
+nb_status nb_biped_dof_targets(const nb_biped *b, double out[NB_DOF_COUNT], char *msg, size_t msg_size)
 {
-    if (!b || !out) return NB_ERR_INVALID_ARG;
+    if (!b || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_dof_targets: b or out is NULL");
     memcpy(out, b->target, sizeof b->target);
     return NB_OK;
 }
 
-nb_status nb_biped_set_harness(nb_biped *b, double hs)
+nb_status nb_biped_set_harness(nb_biped *b, double hs, char *msg, size_t msg_size)
 {
-    if (!b || !std::isfinite(hs) || hs < 0 || hs > 1) return NB_ERR_INVALID_ARG;
+    if (!b || !std::isfinite(hs) || hs < 0 || hs > 1) return (!b) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_harness: b is NULL")
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_harness: strength %g outside [0, 1]", hs);
     b->hs = hs;
     return NB_OK;
 }
@@ -610,9 +613,9 @@ nb_status nb_biped_step(nb_biped *b, char *msg, size_t msg_size)
     return s;
 }
 
-nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out)
+nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out, char *msg, size_t msg_size)
 {
-    if (!b || !out) return NB_ERR_INVALID_ARG;
+    if (!b || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_sensors_get: b or out is NULL");
     for (int i = 0; i < NB_CTRL_COUNT; i++) {
         int d = kCtrlDof[i];
         double lo = b->spec.dof_range[d][0], hi = b->spec.dof_range[d][1];
@@ -638,23 +641,24 @@ double nb_biped_time(const nb_biped *b) { return b ? b->time : 0.0; }
 
 double nb_biped_dt(const nb_biped *b) { return b ? b->cfg.dt : 0.0; }
 
-nb_status nb_biped_spec(const nb_biped *b, nb_body_spec *out)
+nb_status nb_biped_spec(const nb_biped *b, nb_body_spec *out, char *msg, size_t msg_size)
 {
-    if (!b || !out) return NB_ERR_INVALID_ARG;
+    if (!b || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_spec: b or out is NULL");
     *out = b->spec;
     return NB_OK;
 }
 
-nb_status nb_biped_joint_angles(const nb_biped *b, double out[NB_DOF_COUNT])
+nb_status nb_biped_joint_angles(const nb_biped *b, double out[NB_DOF_COUNT], char *msg, size_t msg_size)
 {
-    if (!b || !out) return NB_ERR_INVALID_ARG;
+    if (!b || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_joint_angles: b or out is NULL");
     memcpy(out, b->angle, sizeof b->angle);
     return NB_OK;
 }
 
-nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], double quat[4])
+nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], double quat[4], char *msg, size_t msg_size)
 {
-    if (!b || (int)s < 0 || s >= NB_SEG_COUNT) return NB_ERR_INVALID_ARG;
+    if (!b || (int)s < 0 || s >= NB_SEG_COUNT) return (!b) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_segment_pose: b is NULL")
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_segment_pose: segment %d out of range", (int)s);
     const btTransform &t = b->body[s]->getCenterOfMassTransform();
     if (pos) { pos[0] = t.getOrigin().x(); pos[1] = t.getOrigin().y(); pos[2] = t.getOrigin().z(); }
     if (quat) {
@@ -664,9 +668,9 @@ nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], 
     return NB_OK;
 }
 
-nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3])
+nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3], char *msg, size_t msg_size)
 {
-    if (!b) return NB_ERR_INVALID_ARG;
+    if (!b) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_com: b is NULL");
     btVector3 cp, cv;
     com_of(b, cp, cv);
     if (pos) { pos[0] = cp.x(); pos[1] = cp.y(); pos[2] = cp.z(); }
@@ -676,9 +680,9 @@ nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3])
 
 unsigned nb_biped_ground_mask(const nb_biped *b) { return b ? b->ground_mask : 0u; }
 
-nb_status nb_biped_contacts(const nb_biped *b, int out[2])
+nb_status nb_biped_contacts(const nb_biped *b, int out[2], char *msg, size_t msg_size)
 {
-    if (!b || !out) return NB_ERR_INVALID_ARG;
+    if (!b || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_contacts: b or out is NULL");
     out[0] = b->contact[0];
     out[1] = b->contact[1];
     return NB_OK;

@@ -67,10 +67,10 @@ static nb_status probe_sigmoid(sig_kind *out, char *msg, size_t msg_size)
         g = NULL;
         if ((s = nb_genome_create_minimal(&cfg, seed, &g, msg, msg_size)) != NB_OK) return s;
         for (k = 0; k < nb_genome_num_conns(g); k++)
-            if (nb_genome_conn(g, k, &ci) == NB_OK && ci.from == 2) wx = ci.weight;
+            if (nb_genome_conn(g, k, &ci, NULL, 0) == NB_OK && ci.from == 2) wx = ci.weight;
     }
     if ((s = nb_net_compile(g, &net, msg, msg_size)) != NB_OK) goto done;
-    if ((s = nb_net_state_create(net, &st)) != NB_OK) {
+    if ((s = nb_net_state_create(net, &st, NULL, 0)) != NB_OK) {
         s = nb_fail(msg, msg_size, s, "export: %s", nb_status_str(s));
         goto done;
     }
@@ -81,7 +81,7 @@ static nb_status probe_sigmoid(sig_kind *out, char *msg, size_t msg_size)
         /* the sum as nb_net_step forms it: connection order, y = (1, +1, x) */
         sum0 = 0.0;
         for (k = 0; k < nb_genome_num_conns(g); k++) {
-            nb_genome_conn(g, k, &ci);
+            nb_genome_conn(g, k, &ci, NULL, 0);
             sum0 += ci.weight * (ci.from == 2 ? x : 1.0);
         }
         z = 1.0 / (1.0 + exp(-sum0));
@@ -189,7 +189,7 @@ static nb_status csr_build(const nb_genome *g, csr *c, char *msg, size_t msg_siz
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "export: out of memory");
     }
     for (i = 0; i < c->nc; i++) {
-        if (nb_genome_conn(g, i, &ci) != NB_OK || ci.to < FIRST || ci.to >= c->n || ci.from < 0 || ci.from >= c->n) {
+        if (nb_genome_conn(g, i, &ci, NULL, 0) != NB_OK || ci.to < FIRST || ci.to >= c->n || ci.from < 0 || ci.from >= c->n) {
             free(fill);
             csr_free(c);
             return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: connection %d (marker %lu) has a bad endpoint",
@@ -209,7 +209,7 @@ static nb_status csr_build(const nb_genome *g, csr *c, char *msg, size_t msg_siz
     c->hash = fnv(c->hash, &c->n, sizeof c->n);
     for (i = 0; i < c->nc; i++) {
         int at;
-        nb_genome_conn(g, i, &ci);
+        nb_genome_conn(g, i, &ci, NULL, 0);
         at = c->row[ci.to - FIRST] + fill[ci.to - FIRST]++;
         c->src[at] = ci.from;
         c->w[at] = ci.weight;

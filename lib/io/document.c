@@ -118,7 +118,7 @@ nb_status nb_champion_create(const nb_genome *g, nb_champion **out, char *msg, s
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_champion_create: genome or out is NULL");
     if (!(c = (nb_champion *)calloc(1, sizeof *c)))
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_champion_create: out of memory");
-    if (nb_genome_clone(g, &c->genome) != NB_OK) {
+    if (nb_genome_clone(g, &c->genome, NULL, 0) != NB_OK) {
         free(c);
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_champion_create: out of memory");
     }

@@ -61,16 +61,16 @@ void nb_genome_destroy(nb_genome *g)
     free(g);
 }
 
-nb_status nb_genome_clone(const nb_genome *g, nb_genome **out)
+nb_status nb_genome_clone(const nb_genome *g, nb_genome **out, char *msg, size_t msg_size)
 {
     nb_genome *c;
     if (!g || !out)
-        return NB_ERR_INVALID_ARG;
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_genome_clone: g or out is NULL");
     *out = NULL;
     /* a little headroom so the usual mutation does not reallocate */
     c = nb__genome_new(g->num_inputs, g->num_outputs, g->num_nodes + 2, g->num_conns + 4);
     if (!c)
-        return NB_ERR_NOMEM;
+        return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_genome_clone: out of memory");
     memcpy(c->nodes, g->nodes, (size_t)g->num_nodes * sizeof *c->nodes);
     memcpy(c->conns, g->conns, (size_t)g->num_conns * sizeof *c->conns);
     c->num_nodes = g->num_nodes;
@@ -224,21 +224,23 @@ int nb__genome_has_edge(const nb_genome *g, uint32_t from, uint32_t to)
     return 0;
 }
 
-nb_status nb_genome_node(const nb_genome *g, int i, nb_node_info *out)
+nb_status nb_genome_node(const nb_genome *g, int i, nb_node_info *out, char *msg, size_t msg_size)
 {
     if (!g || !out || i < 0 || i >= g->num_nodes)
-        return NB_ERR_INVALID_ARG;
+        return (!g || !out) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_genome_node: g or out is NULL")
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_genome_node: index %d outside [0, %d)", i, g->num_nodes);
     out->marker = g->nodes[i].marker;
     out->kind = (nb_node_kind)g->nodes[i].kind;
     out->born = g->nodes[i].born;
     return NB_OK;
 }
 
-nb_status nb_genome_conn(const nb_genome *g, int i, nb_conn_info *out)
+nb_status nb_genome_conn(const nb_genome *g, int i, nb_conn_info *out, char *msg, size_t msg_size)
 {
     const nb_conn_gene *c;
     if (!g || !out || i < 0 || i >= g->num_conns)
-        return NB_ERR_INVALID_ARG;
+        return (!g || !out) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_genome_conn: g or out is NULL")
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_genome_conn: index %d outside [0, %d)", i, g->num_conns);
     c = &g->conns[i];
     out->marker = c->marker;
     out->from = nb__genome_find_node(g, c->from);
@@ -817,7 +819,7 @@ nb_genome *nb__crossover_avg(const nb_genome *fit, const nb_genome *other, int a
 {
     nb_genome *c;
     int i, j = 0;
-    if (nb_genome_clone(fit, &c) != NB_OK)
+    if (nb_genome_clone(fit, &c, NULL, 0) != NB_OK)
         return NULL;
     for (i = 0; i < c->num_conns; i++) {
         uint32_t m = c->conns[i].marker;

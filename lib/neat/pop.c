@@ -150,7 +150,7 @@ static int speciate(const nb_neat_config *cfg, nb_genome *const *genomes, int n,
         }
         for (i = 0; i < n; i++) {
             int slot = remap[sp_of[i]];
-            if (!s[slot].rep && nb_genome_clone(genomes[i], &s[slot].rep) != NB_OK) {
+            if (!s[slot].rep && nb_genome_clone(genomes[i], &s[slot].rep, NULL, 0) != NB_OK) {
                 free(remap);
                 for (j = 0; j < k; j++)
                     nb_genome_destroy(s[j].rep);
@@ -271,7 +271,7 @@ nb_status nb_pop_create(const nb_neat_config *cfg, uint64_t seed, nb_pop **out, 
     /* generation 0: copies of the minimal genome with fresh random weights U(-r, r) */
     for (i = 0; i < p->size; i++) {
         int k;
-        if (nb_genome_clone(proto, &p->genomes[i]) != NB_OK)
+        if (nb_genome_clone(proto, &p->genomes[i], NULL, 0) != NB_OK)
             goto nomem;
         for (k = 0; k < proto->num_conns; k++)
             p->genomes[i]->conns[k].weight = (2.0 * nb_rng_uniform(&p->rng) - 1.0) * cfg->init_weight_range;
@@ -295,11 +295,11 @@ int nb_pop_size(const nb_pop *p) { return p ? p->size : 0; }
 int nb_pop_generation(const nb_pop *p) { return p ? p->generation : 0; }
 const nb_neat_config *nb_pop_config(const nb_pop *p) { return p ? &p->cfg : NULL; }
 
-nb_status nb_pop_reset_stagnation(nb_pop *p)
+nb_status nb_pop_reset_stagnation(nb_pop *p, char *msg, size_t msg_size)
 {
     int s;
     if (!p)
-        return NB_ERR_INVALID_ARG;
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_reset_stagnation: p is NULL");
     for (s = 0; s < p->num_species; s++) {
         p->species[s].best_fitness = -1.0;
         p->species[s].last_improved = p->generation;
@@ -314,10 +314,11 @@ const nb_genome *nb_pop_genome(const nb_pop *p, int i)
     return p->genomes[i];
 }
 
-nb_status nb_pop_set_fitness(nb_pop *p, int i, double fitness)
+nb_status nb_pop_set_fitness(nb_pop *p, int i, double fitness, char *msg, size_t msg_size)
 {
     if (!p || i < 0 || i >= p->size || !isfinite(fitness) || fitness < 0.0)
-        return NB_ERR_INVALID_ARG;
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_set_fitness: %s", !p ? "p is NULL"
+                       : i < 0 || i >= p->size ? "index outside the population" : "fitness must be finite and >= 0");
     p->fitness[i] = fitness;
     p->fit_set[i] = 1;
     return NB_OK;
@@ -332,12 +333,12 @@ const nb_genome *nb_pop_best(const nb_pop *p, double *fitness)
     return p->best;
 }
 
-nb_status nb_pop_stats_get(const nb_pop *p, nb_pop_stats *out)
+nb_status nb_pop_stats_get(const nb_pop *p, nb_pop_stats *out, char *msg, size_t msg_size)
 {
     if (!p || !out)
-        return NB_ERR_INVALID_ARG;
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_stats_get: p or out is NULL");
     if (!p->has_stats)
-        return NB_ERR_STATE;
+        return nb_fail(msg, msg_size, NB_ERR_STATE, "nb_pop_stats_get: no statistics before the first nb_pop_advance");
     *out = p->stats;
     return NB_OK;
 }
@@ -499,7 +500,7 @@ nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size)
     for (s = 0; s < ns; s++)
         sort_members(members + start[s], cnt[s], p->fitness, key);
     if (!p->best || p->fitness[gbest] > p->best_fitness)
-        if (nb_genome_clone(p->genomes[gbest], &newbest) != NB_OK)
+        if (nb_genome_clone(p->genomes[gbest], &newbest, NULL, 0) != NB_OK)
             goto fail;
 
     /* 2-3. shares and offspring counts */
@@ -530,7 +531,7 @@ nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size)
         for (j = 0; j < kids[s]; j++, k++) {
             int a;
             if (j < elites) {
-                if (nb_genome_clone(p->genomes[m[j]], &next[k]) != NB_OK)
+                if (nb_genome_clone(p->genomes[m[j]], &next[k], NULL, 0) != NB_OK)
                     goto fail;
                 continue;
             }
@@ -559,7 +560,7 @@ nb_status nb_pop_advance(nb_pop *p, char *msg, size_t msg_size)
                 /* Stanley: some children of crossover are not mutated (no draw at the default 1) */
                 if (cfg->crossover_mutate_prob < 1.0 && nb_rng_uniform(&rng) >= cfg->crossover_mutate_prob)
                     continue;
-            } else if (nb_genome_clone(p->genomes[a], &next[k]) != NB_OK)
+            } else if (nb_genome_clone(p->genomes[a], &next[k], NULL, 0) != NB_OK)
                 goto fail;
             if (nb__genome_mutate(next[k], cfg, &rng, &t, gen) != 0)
                 goto fail;

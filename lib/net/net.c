@@ -136,7 +136,7 @@ static size_t layout(size_t nent, int nblk, size_t *off_ent, size_t *off_blen, s
     return at;
 }
 
-nb_status nb_net_compiled_size(const nb_genome *g, size_t *bytes)
+nb_status nb_net_compiled_size(const nb_genome *g, size_t *bytes, char *msg, size_t msg_size)
 {
     size_t nent, a, b, c;
     int nblk;
@@ -144,8 +144,8 @@ nb_status nb_net_compiled_size(const nb_genome *g, size_t *bytes)
     if (bytes)
         *bytes = 0;
     if (!g || !bytes)
-        return NB_ERR_INVALID_ARG;
-    if ((s = plan(g, &nent, &nblk, NULL, 0)) != NB_OK)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_compiled_size: g or bytes is NULL");
+    if ((s = plan(g, &nent, &nblk, msg, msg_size)) != NB_OK)
         return s;
     *bytes = layout(nent, nblk, &a, &b, &c) + NB_NET_ALIGN - 1;
     return NB_OK;
@@ -354,29 +354,29 @@ static nb_net_state *place(const nb_net *net, void *mem)
     return st;
 }
 
-nb_status nb_net_state_init(const nb_net *net, void *mem, size_t mem_size, nb_net_state **out)
+nb_status nb_net_state_init(const nb_net *net, void *mem, size_t mem_size, nb_net_state **out, char *msg, size_t msg_size)
 {
     if (out)
         *out = NULL;
     if (!net || !mem || !out)
-        return NB_ERR_INVALID_ARG;
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_state_init: net, mem or out is NULL");
     if ((uintptr_t)mem % sizeof(double) != 0)
-        return NB_ERR_INVALID_ARG;
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_state_init: mem is not aligned for doubles");
     if (mem_size < nb_net_state_size(net))
-        return NB_ERR_BUFFER;
+        return nb_fail(msg, msg_size, NB_ERR_BUFFER, "nb_net_state_init: %zu bytes given, %zu needed", mem_size, nb_net_state_size(net));
     *out = place(net, mem);
     return NB_OK;
 }
 
-nb_status nb_net_state_create(const nb_net *net, nb_net_state **out)
+nb_status nb_net_state_create(const nb_net *net, nb_net_state **out, char *msg, size_t msg_size)
 {
     void *mem;
     if (out)
         *out = NULL;
     if (!net || !out)
-        return NB_ERR_INVALID_ARG;
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_state_create: net or out is NULL");
     if (!(mem = malloc(nb_net_state_size(net))))
-        return NB_ERR_NOMEM;
+        return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_net_state_create: out of memory");
     *out = place(net, mem);
     (*out)->owned = 1;
     return NB_OK;

@@ -70,15 +70,16 @@ nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *ms
 }
 
 /* Layout in caller memory: the nb_controller (aligned up to 16 inside mem), then the network. */
-nb_status nb_controller_compiled_size(const nb_genome *g, size_t *bytes)
+nb_status nb_controller_compiled_size(const nb_genome *g, size_t *bytes, char *msg, size_t msg_size)
 {
     size_t nb = 0;
     nb_status s;
     if (bytes) *bytes = 0;
-    if (!g || !bytes) return NB_ERR_INVALID_ARG;
+    if (!g || !bytes) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_compiled_size: g or bytes is NULL");
     if (nb_genome_num_inputs(g) != NB_CONTROLLER_NUM_INPUTS || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
-        return NB_ERR_INVALID_ARG;
-    if ((s = nb_net_compiled_size(g, &nb)) != NB_OK) return s;
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_compiled_size: the genome has %d inputs and %d outputs, a controller %d and %d",
+                       nb_genome_num_inputs(g), nb_genome_num_outputs(g), NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS);
+    if ((s = nb_net_compiled_size(g, &nb, msg, msg_size)) != NB_OK) return s;
     *bytes = 15 + NB_ALIGN16(sizeof(nb_controller)) + nb;
     return NB_OK;
 }
@@ -92,7 +93,7 @@ nb_status nb_controller_create_into(const nb_genome *g, void *mem, size_t size, 
     if (out) *out = NULL;
     if (!g || !mem || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_create_into: NULL argument");
     if ((s = check_genome(g, msg, msg_size)) != NB_OK) return s;
-    if ((s = nb_controller_compiled_size(g, &need)) != NB_OK)
+    if ((s = nb_controller_compiled_size(g, &need, NULL, 0)) != NB_OK)
         return nb_fail(msg, msg_size, s, "nb_controller_create_into: invalid genome");
     if (size < need)
         return nb_fail(msg, msg_size, NB_ERR_BUFFER, "nb_controller_create_into: %zu bytes given, %zu needed", size, need);
@@ -149,7 +150,7 @@ nb_status nb_controller_state_init(const nb_controller *c, const nb_controller_s
     st->ctrl = c;
     st->scales = *scales;
     for (i = 0; i < 2; i++) {
-        s = nb_net_state_init(c->net, base + head + (size_t)i * c->net_state_bytes, c->net_state_bytes, &st->side[i]);
+        s = nb_net_state_init(c->net, base + head + (size_t)i * c->net_state_bytes, c->net_state_bytes, &st->side[i], NULL, 0);
         if (s != NB_OK) return nb_fail(msg, msg_size, s, "nb_controller_state_init: network state: %s", nb_status_str(s));
     }
     nb_net_state_set_side_bias(st->side[0], 1.0);
@@ -214,10 +215,10 @@ static void inputs_of(const nb_controller_scales *sc, const nb_biped_sensors *s,
 }
 
 nb_status nb_controller_inputs(const nb_controller_scales *sc, const nb_biped_sensors *s, int side,
-                               double in[NB_CONTROLLER_NUM_INPUTS])
+                               double in[NB_CONTROLLER_NUM_INPUTS], char *msg, size_t msg_size)
 {
-    if (!sc || !s || !in) return NB_ERR_INVALID_ARG;
-    if (side != 0 && side != 1) return NB_ERR_INVALID_ARG;
+    if (!sc || !s || !in) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_inputs: scales, s or inputs is NULL");
+    if (side != 0 && side != 1) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_inputs: side %d (0 right, 1 left)", side);
     inputs_of(sc, s, side, in);
     return NB_OK;
 }
@@ -231,12 +232,12 @@ static int sensors_finite(const nb_biped_sensors *s)
     return 1;
 }
 
-nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors, double t[NB_CTRL_COUNT])
+nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors, double t[NB_CTRL_COUNT], char *msg, size_t msg_size)
 {
     double in[NB_CONTROLLER_NUM_INPUTS];
     const double *oR, *oL;
-    if (!st || !sensors || !t) return NB_ERR_INVALID_ARG;
-    if (!sensors_finite(sensors)) return NB_ERR_INVALID_ARG;
+    if (!st || !sensors || !t) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_step: st, sensors or targets is NULL");
+    if (!sensors_finite(sensors)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_step: a sensor value is not finite");
     inputs_of(&st->scales, sensors, 0, in);
     nb_net_step(st->side[0], in);
     inputs_of(&st->scales, sensors, 1, in);

@@ -63,37 +63,38 @@ static double yaw_of(const double q[4])
     return atan2(2.0 * (q[3] * q[2] + q[0] * q[1]), 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]));
 }
 
-nb_status nb_gait_add(nb_gait *g, const nb_biped *b, const double targets01[NB_CTRL_COUNT])
+nb_status nb_gait_add(nb_gait *g, const nb_biped *b, const double targets01[NB_CTRL_COUNT], char *msg, size_t msg_size)
 {
     nb_body_spec sp;
     sample *x;
     double p[3], q[4], a[NB_DOF_COUNT];
     int c[2], i;
-    if (!g || !b || !targets01) return NB_ERR_INVALID_ARG;
+    if (!g || !b || !targets01) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_gait_add: g, b or targets01 is NULL");
     for (i = 0; i < NB_CTRL_COUNT; i++)
-        if (!isfinite(targets01[i])) return NB_ERR_INVALID_ARG;
-    if (g->n >= g->cap) return NB_ERR_BUFFER;
-    if (nb_biped_spec(b, &sp) != NB_OK) return NB_ERR_INVALID_ARG;
+        if (!isfinite(targets01[i])) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_gait_add: target %d is not finite", i);
+    if (g->n >= g->cap) return nb_fail(msg, msg_size, NB_ERR_BUFFER, "nb_gait_add: the recorder is full (%d ticks)", g->cap);
+    if (nb_biped_spec(b, &sp, msg, msg_size) != NB_OK) return NB_ERR_INVALID_ARG;
     if (g->n == 0) g->mass = sp.total_mass;
-    else if (sp.total_mass != g->mass) return NB_ERR_INVALID_ARG;
+    else if (sp.total_mass != g->mass)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_gait_add: a body of %g kg, the recorder began with %g kg", sp.total_mass, g->mass);
     x = &g->s[g->n];
     x->t = nb_biped_time(b);
-    nb_biped_com(b, p, NULL);
+    nb_biped_com(b, p, NULL, NULL, 0);
     x->cx = p[0];
     x->cy = p[1];
-    nb_biped_segment_pose(b, NB_SEG_WAIST, p, q);
+    nb_biped_segment_pose(b, NB_SEG_WAIST, p, q, NULL, 0);
     x->yaw = yaw_of(q);
     x->work = nb_biped_work(b);
-    nb_biped_segment_pose(b, NB_SEG_FOOT_R, p, q);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_R, p, q, NULL, 0);
     x->fx[0] = p[0];
     x->fz[0] = p[2];
-    nb_biped_segment_pose(b, NB_SEG_FOOT_L, p, q);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_L, p, q, NULL, 0);
     x->fx[1] = p[0];
     x->fz[1] = p[2];
-    nb_biped_joint_angles(b, a);
+    nb_biped_joint_angles(b, a, NULL, 0);
     x->knee[0] = a[NB_DOF_KNEE_R];
     x->knee[1] = a[NB_DOF_KNEE_L];
-    nb_biped_contacts(b, c);
+    nb_biped_contacts(b, c, NULL, 0);
     x->contact[0] = (unsigned char)(c[0] != 0);
     x->contact[1] = (unsigned char)(c[1] != 0);
     memcpy(x->u, targets01, sizeof x->u);

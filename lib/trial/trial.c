@@ -244,6 +244,7 @@ struct nb_trial {
     double waist0;         /* waist CoM height at the start */
     double targets[NB_CTRL_COUNT];
     nb_trial_result res;
+    char why[256];         /* why it ended as NB_TERM_UNSTABLE ("" otherwise): nb_trial_message */
 };
 
 static const unsigned kFeet = (1u << NB_SEG_FOOT_R) | (1u << NB_SEG_FOOT_L);
@@ -251,8 +252,8 @@ static const unsigned kFeet = (1u << NB_SEG_FOOT_R) | (1u << NB_SEG_FOOT_L);
 static double hindmost_foot_x(const nb_biped *b)
 {
     double pr[3], pl[3], q[4];
-    nb_biped_segment_pose(b, NB_SEG_FOOT_R, pr, q);
-    nb_biped_segment_pose(b, NB_SEG_FOOT_L, pl, q);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_R, pr, q, NULL, 0);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_L, pl, q, NULL, 0);
     return pr[0] < pl[0] ? pr[0] : pl[0];
 }
 
@@ -294,11 +295,11 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
     if ((s = nb_controller_state_set_filter(t->cst, cfg->output_tau_s, cfg->control_period_s, msg, msg_size)) != NB_OK)
         goto fail;
     if ((s = nb_biped_create(m, &cfg->biped, &t->biped, msg, msg_size)) != NB_OK) goto fail;
-    if ((s = nb_biped_set_harness(t->biped, harness)) != NB_OK) { nb_fail(msg, msg_size, s, "nb_trial_create: harness refused"); goto fail; }
+    if ((s = nb_biped_set_harness(t->biped, harness, NULL, 0)) != NB_OK) { nb_fail(msg, msg_size, s, "nb_trial_create: harness refused"); goto fail; }
     t->start_x = hindmost_foot_x(t->biped);
-    nb_biped_com(t->biped, pos, NULL);
+    nb_biped_com(t->biped, pos, NULL, NULL, 0);
     t->start_com_x = pos[0];
-    nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q);
+    nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q, NULL, 0);
     t->waist0 = pos[2];
     for (i = 0; i < NB_CTRL_COUNT; i++) t->targets[i] = 0.5;
     t->res.fitness = cfg->k_d * cfg->epsilon;
@@ -310,16 +311,16 @@ fail:
     return s;
 }
 
-nb_status nb_trial_tick(nb_trial *t, int *done)
+nb_status nb_trial_tick(nb_trial *t, int *done, char *msg, size_t msg_size)
 {
     nb_biped_sensors sen;
     nb_status s;
     int k;
-    if (!t) return NB_ERR_INVALID_ARG;
+    if (!t) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_tick: t is NULL");
     if (t->res.termination != NB_TERM_RUNNING) { if (done) *done = 1; return NB_OK; }
-    nb_biped_sensors_get(t->biped, &sen);
-    s = nb_controller_step(t->cst, &sen, t->targets);
-    if (s == NB_OK) s = nb_biped_set_targets(t->biped, t->targets);
+    nb_biped_sensors_get(t->biped, &sen, NULL, 0);
+    s = nb_controller_step(t->cst, &sen, t->targets, t->why, sizeof t->why);
+    if (s == NB_OK) s = nb_biped_set_targets(t->biped, t->targets, t->why, sizeof t->why);
     if (s != NB_OK) {
         /* Non-finite sensors: the simulation has diverged. */
         t->res.termination = NB_TERM_UNSTABLE;
@@ -333,14 +334,14 @@ nb_status nb_trial_tick(nb_trial *t, int *done)
     for (k = 0; k < t->steps_per_tick; k++) {
         double pos[3], q[4], d;
         int low;
-        if (nb_biped_step(t->biped, NULL, 0) != NB_OK) {
+        if (nb_biped_step(t->biped, t->why, sizeof t->why) != NB_OK) {
             t->res.termination = NB_TERM_UNSTABLE;
             t->res.fitness = t->cfg.k_d * t->cfg.epsilon;
             t->res.distance_m = 0.0;   /* a diverged simulation walked nowhere */
             t->res.duration_s = nb_biped_time(t->biped);
             break;
         }
-        nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q);
+        nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q, NULL, 0);
         low = pos[2] < t->cfg.fall_fraction * t->waist0;
         if (low || (t->cfg.fall_on_touch && (nb_biped_ground_mask(t->biped) & ~kFeet) != 0)) {
             /* Fell: keep the fitness of the previous step (already in res). */
@@ -351,7 +352,7 @@ nb_status nb_trial_tick(nb_trial *t, int *done)
         d = hindmost_foot_x(t->biped) - t->start_x;
         if (t->cfg.distance_of == NB_DISTANCE_FOOT_AND_COM) {
             double c;
-            nb_biped_com(t->biped, pos, NULL);
+            nb_biped_com(t->biped, pos, NULL, NULL, 0);
             c = pos[0] - t->start_com_x;
             if (c < d) d = c;
         }
@@ -374,6 +375,11 @@ void nb_trial_result_get(const nb_trial *t, nb_trial_result *out)
 
 const nb_biped *nb_trial_biped(const nb_trial *t) { return t ? t->biped : NULL; }
 
+const char *nb_trial_message(const nb_trial *t)
+{
+    return t && t->res.termination == NB_TERM_UNSTABLE ? t->why : t ? "" : NULL;
+}
+
 void nb_trial_targets(const nb_trial *t, double targets01[NB_CTRL_COUNT])
 {
     if (t && targets01) memcpy(targets01, t->targets, sizeof t->targets);
@@ -386,7 +392,7 @@ nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_con
     int done = 0;
     nb_status s = nb_trial_create(g, m, cfg, harness, &t, msg, msg_size);
     if (s != NB_OK) return s;
-    while (!done && (s = nb_trial_tick(t, &done)) == NB_OK) {}
+    while (!done && (s = nb_trial_tick(t, &done, msg, msg_size)) == NB_OK) {}
     if (out) nb_trial_result_get(t, out);
     nb_trial_destroy(t);
     return s;

@@ -85,7 +85,7 @@ nb_status nb_replay_record(nb_replay *r, const nb_trial *t, char *msg, size_t ms
     int i, k;
     if (!r || !t) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_replay_record: %s is NULL", r ? "trial" : "replay");
     b = nb_trial_biped(t);
-    if (!b || nb_biped_spec(b, &sp) != NB_OK)
+    if (!b || nb_biped_spec(b, &sp, NULL, 0) != NB_OK)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_replay_record: the trial has no biped");
     for (i = 0; i < NB_SEG_COUNT; i++)
         for (k = 0; k < 3; k++)
@@ -102,16 +102,16 @@ nb_status nb_replay_record(nb_replay *r, const nb_trial *t, char *msg, size_t ms
     if (r->num_frames > 0 && !(f.time_s > r->frames[r->num_frames - 1].time_s))
         return nb_fail(msg, msg_size, NB_ERR_STATE, "nb_replay_record: frame %d at t = %.4f s is not after the last one (t = %.4f s)",
                        r->num_frames, f.time_s, r->frames[r->num_frames - 1].time_s);
-    for (i = 0; i < NB_SEG_COUNT; i++) nb_biped_segment_pose(b, (nb_segment)i, f.seg_pos[i], f.seg_quat[i]);
-    nb_biped_com(b, f.com, NULL);
-    nb_biped_joint_angles(b, a);
-    nb_biped_dof_targets(b, tg);
+    for (i = 0; i < NB_SEG_COUNT; i++) nb_biped_segment_pose(b, (nb_segment)i, f.seg_pos[i], f.seg_quat[i], NULL, 0);
+    nb_biped_com(b, f.com, NULL, NULL, 0);
+    nb_biped_joint_angles(b, a, NULL, 0);
+    nb_biped_dof_targets(b, tg, NULL, 0);
     for (i = 0; i < NB_CTRL_COUNT; i++) {
         f.angle[i] = a[ctrl_dof[i]];
         f.target[i] = tg[ctrl_dof[i]];
     }
     nb_trial_targets(t, f.target01);
-    nb_biped_contacts(b, f.contact);
+    nb_biped_contacts(b, f.contact, NULL, 0);
     f.ground_mask = nb_biped_ground_mask(b);
     if (r->num_frames == r->cap) {
         int nc = r->cap ? (r->cap < INT_MAX / 2 ? r->cap * 2 : INT_MAX) : 256;
@@ -141,7 +141,7 @@ nb_status nb_replay_run(const nb_genome *g, const char *label, const nb_morph *m
     s = nb_trial_create(g, m, &r->cfg, harness, &t, msg, msg_size);
     if (s == NB_OK) s = nb_replay_record(r, t, msg, msg_size);
     while (s == NB_OK && !done) {
-        if ((s = nb_trial_tick(t, &done)) != NB_OK)
+        if ((s = nb_trial_tick(t, &done, NULL, 0)) != NB_OK)
             s = nb_fail(msg, msg_size, s, "nb_replay_run: tick %d: %s", r->num_frames, nb_status_str(s));
         else
             s = nb_replay_record(r, t, msg, msg_size);
@@ -158,18 +158,19 @@ nb_status nb_replay_run(const nb_genome *g, const char *label, const nb_morph *m
 
 int nb_replay_num_frames(const nb_replay *r) { return r ? r->num_frames : 0; }
 
-nb_status nb_replay_frame_get(const nb_replay *r, int i, nb_replay_frame *out)
+nb_status nb_replay_frame_get(const nb_replay *r, int i, nb_replay_frame *out, char *msg, size_t msg_size)
 {
-    if (!r || !out) return NB_ERR_INVALID_ARG;
-    if (i < 0 || i >= r->num_frames) return NB_ERR_INVALID_ARG;
+    if (!r || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_replay_frame_get: r or out is NULL");
+    if (i < 0 || i >= r->num_frames)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_replay_frame_get: frame %d outside [0, %d)", i, r->num_frames);
     *out = r->frames[i];
     return NB_OK;
 }
 
-nb_status nb_replay_result(const nb_replay *r, nb_trial_result *out)
+nb_status nb_replay_result(const nb_replay *r, nb_trial_result *out, char *msg, size_t msg_size)
 {
-    if (!r || !out) return NB_ERR_INVALID_ARG;
-    if (r->num_frames == 0) return NB_ERR_STATE;
+    if (!r || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_replay_result: r or out is NULL");
+    if (r->num_frames == 0) return nb_fail(msg, msg_size, NB_ERR_STATE, "nb_replay_result: nothing recorded");
     *out = r->result;
     return NB_OK;
 }

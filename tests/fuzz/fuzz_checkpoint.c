@@ -18,7 +18,7 @@ static void one_generation(nb_pop *p)
     NB_FUZZ_ASSERT(nb_pop_to_json(q, &b, msg, sizeof msg) == NB_OK);
     NB_FUZZ_ASSERT(strcmp(a, b) == 0);
     if (nb_pop_size(p) <= 64) {   /* a generation of a large population costs too much per input */
-        for (i = 0; i < nb_pop_size(p); i++) NB_FUZZ_ASSERT(nb_pop_set_fitness(p, i, 1.0 + (i % 3)) == NB_OK);
+        for (i = 0; i < nb_pop_size(p); i++) NB_FUZZ_ASSERT(nb_pop_set_fitness(p, i, 1.0 + (i % 3), NULL, 0) == NB_OK);
         (void)nb_pop_advance(p, msg, sizeof msg);
     }
     nb_pop_destroy(q);

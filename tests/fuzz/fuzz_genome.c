@@ -20,7 +20,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         NB_FUZZ_ASSERT(strcmp(a, b) == 0);
         if (nb_net_compile(g, &net, msg, sizeof msg) == NB_OK) {
             nb_net_state *st = NULL;
-            if (nb_net_state_create(net, &st) == NB_OK) {
+            if (nb_net_state_create(net, &st, NULL, 0) == NB_OK) {
                 double in[64] = {0};
                 int k;
                 if (nb_net_num_inputs(net) <= 64)

@@ -58,7 +58,7 @@ nb_pop *nb_test_grown_pop(uint64_t seed, int gens)
     for (g = 0; g < gens; g++) {
         for (i = 0; i < nb_pop_size(p); i++) {
             const nb_genome *ge = nb_pop_genome(p, i);
-            ck_assert_int_eq(nb_pop_set_fitness(p, i, nb_genome_num_nodes(ge) + 0.1 * nb_genome_num_conns(ge)), NB_OK);
+            ck_assert_int_eq(nb_pop_set_fitness(p, i, nb_genome_num_nodes(ge) + 0.1 * nb_genome_num_conns(ge), NULL, 0), NB_OK);
         }
         ck_assert_msg(nb_pop_advance(p, msg, sizeof msg) == NB_OK, "%s", msg);
     }
@@ -80,7 +80,7 @@ nb_genome *nb_test_grown_genome(uint64_t seed, int gens)
     p = nb_test_grown_pop(seed, gens);
     for (i = 1; i < nb_pop_size(p); i++)
         if (nb_genome_num_conns(nb_pop_genome(p, i)) > nb_genome_num_conns(nb_pop_genome(p, best))) best = i;
-    ck_assert_int_eq(nb_genome_clone(nb_pop_genome(p, best), &out), NB_OK);
+    ck_assert_int_eq(nb_genome_clone(nb_pop_genome(p, best), &out, NULL, 0), NB_OK);
     nb_pop_destroy(p);
     return out;
 }

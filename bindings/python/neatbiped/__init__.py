@@ -412,6 +412,7 @@ Trial.run = lambda self, max_ticks=-1: self.run_to_end(max_ticks)
 Trial.run.__doc__ = "Ticks to the end (GIL released) and returns the TrialResult."
 _prop(Trial, "result", doc="the TrialResult so far (final once tick() returned True), a copy")
 _prop(Trial, "targets", doc="the last 7 targets sent to the biped (TARGET_NAMES order)")
+_prop(Trial, "message", doc="why the trial ended as unstable (\"\" for any other ending or while it runs)")
 _prop(Trial, "biped", doc="read-only view of the trial's biped (keeps the Trial alive)")
 TrialResult.termination_str = property(lambda self: self.termination_name(),
                                        doc='"running", "time", "fell", "unstable" or "touched"')
