@@ -109,6 +109,18 @@ static void check_one(const char *path, int walker)
                   r.distance_m, recorded);
     ck_assert_msg(r.distance_m >= 2.0, "%s: walks only %.2f m", path, r.distance_m);
     ck_assert_int_ne(r.termination, NB_TERM_UNSTABLE);
+    {   /* the one-call replay of the document (nb_champion_run): the same trial, the same bits */
+        nb_champion *c = NULL;
+        nb_trial_result once;
+        ck_assert_msg(nb_champion_load(path, &c, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_msg(nb_champion_run(c, 0.0, &once, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_int_eq(memcmp(&once, &r, sizeof r), 0);
+        ck_assert_int_eq(nb_champion_run(c, 1.5, &once, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_champion_set_morph(c, NULL, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_champion_run(c, 0.0, &once, msg, sizeof msg), NB_ERR_NOT_FOUND);
+        ck_assert_ptr_nonnull(strstr(msg, "no morphology"));
+        nb_champion_destroy(c);
+    }
     /* "walked upright": whatever it was evolved with, the body went along, not only the feet, and
      * nothing but the feet touched the ground */
     if (tc.distance_of != NB_DISTANCE_FOOT_AND_COM || !tc.fall_on_touch) {

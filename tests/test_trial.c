@@ -559,6 +559,53 @@ START_TEST(test_trial_config_table)
 }
 END_TEST
 
+/* A simulation that diverges ends the trial as NB_TERM_UNSTABLE, and the trial keeps why
+ * (nb_trial_message): the physics' message, with the time. Any other ending leaves it empty. */
+START_TEST(test_trial_unstable_says_why)
+{
+    nb_champion *c = NULL;
+    nb_trial_config tc;
+    nb_morph m;
+    nb_trial *t = NULL;
+    nb_trial_result r;
+    int done = 0;
+    char msg[256];
+    ck_assert_msg(nb_champion_load("data/champions/v6/male-p50.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
+    nb_trial_config_default(&tc);
+    tc.duration_s = 2;
+    ck_assert_int_eq(nb_trial_create(nb_champion_genome(c), &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
+    ck_assert_str_eq(nb_trial_message(t), "");
+    while (!done) ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+    nb_trial_result_get(t, &r);
+    ck_assert_int_ne(r.termination, NB_TERM_UNSTABLE);
+    ck_assert_str_eq(nb_trial_message(t), "");
+    nb_trial_destroy(t);
+    /* coarse, stiff physics: the joints fly apart */
+    tc.biped.dt = 0.02;
+    tc.control_period_s = 0.06;
+    tc.biped.pd_gain = 1000;
+    tc.biped.torque_scale = 100;
+    tc.biped.max_servo_speed = 1000;
+    tc.biped.solver_iterations = 1;
+    tc.biped.joint_erp = 1;
+    tc.biped.limit_erp = 1;
+    tc.fall_on_touch = 0;
+    tc.fall_fraction = 0.001;
+    ck_assert_int_eq(nb_trial_create(nb_champion_genome(c), &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
+    done = 0;
+    while (!done) ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+    nb_trial_result_get(t, &r);
+    ck_assert_int_eq(r.termination, NB_TERM_UNSTABLE);
+    ck_assert_msg(strstr(nb_trial_message(t), "t=") && strstr(nb_trial_message(t), "pulled apart"), "'%s'", nb_trial_message(t));
+    nb_trial_destroy(t);
+    ck_assert_ptr_null(nb_trial_message(NULL));
+    ck_assert_int_eq(nb_trial_tick(NULL, &done, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "nb_trial_tick"));
+    nb_champion_destroy(c);
+}
+END_TEST
+
 START_TEST(test_trial_config_json)
 {
     nb_trial_config c;
@@ -675,6 +722,7 @@ static Suite *suite(void)
     tcase_add_test(t, test_trial_threads_identical);
     tcase_add_test(t, test_trial_config_json);
     tcase_add_test(t, test_trial_config_table);
+    tcase_add_test(t, test_trial_unstable_says_why);
     tcase_add_test(t, test_trial_bad_args);
     tcase_set_timeout(t, 300);
     suite_add_tcase(s, c);

@@ -606,6 +606,16 @@ NBS_VALUE_COPY(nb_motif_stat)
         nb_trial_config tmp = *$self;
         if (!nbs_check(nb_trial_config_from_recorded_json(json, &tmp, NBS_MSG))) *$self = tmp;
     }
+    /// Sets distance_of by its name ("hindmost_foot_and_com" or "hindmost_foot", nb_distance_of_from_name).
+    void set_distance_of_name(const char *name) {
+        nb_distance_of d;
+        char m[512];
+        if (nb_distance_of_from_name(name, &d, m, sizeof m) != NB_OK) {
+            nbs_fail(NB_ERR_INVALID_ARG, "TrialConfig.distance_of: '%.60s': %s", name ? name : "(null)", m);
+            return;
+        }
+        $self->distance_of = d;
+    }
     %newobject x_to_json;
     /// The "trial" member as a JSON object.
     char *x_to_json() {
@@ -661,6 +671,15 @@ struct nb_champion {};
         return c;
     }
     ~nb_champion() { NBS_LIVE_DEC(); nb_champion_destroy($self); }
+    %newobject x_run;
+    /// Runs the genome once on its recorded body with its recorded trial settings (the defaults when
+    /// none are recorded) at harness strength harness (nb_champion_run): the measured trial repeated.
+    nb_trial_result *x_run(double harness = 0.0) {
+        nb_trial_result *r = (nb_trial_result *)calloc(1, sizeof *r);
+        if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_check(nb_champion_run($self, harness, r, NBS_MSG))) { free(r); return NULL; }
+        return r;
+    }
     %newobject x_to_json;
     /// The champion document's text.
     char *x_to_json() {

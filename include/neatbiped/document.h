@@ -71,6 +71,11 @@ NB_API const nb_trial_config *nb_champion_trial(const nb_champion *c);
 NB_API const nb_provenance *nb_champion_provenance(const nb_champion *c);
 /// The result recorded (borrowed, valid until c changes), or NULL if none.
 NB_API const nb_champion_result *nb_champion_result_get(const nb_champion *c);
+/// Runs the champion's genome once, in one call: on its recorded body (nb_morph_from_name of
+/// nb_champion_morph) with its recorded trial settings (the defaults when none are recorded), at
+/// harness strength harness in [0, 1] (0: how its result was measured). NB_ERR_NOT_FOUND when no
+/// morphology is recorded. The same numbers as nb_trial_run with those arguments.
+NB_API nb_status nb_champion_run(const nb_champion *c, double harness, nb_trial_result *out, char *msg, size_t msg_size);
 /// Records a morphology name (at most NB_DOCUMENT_MORPH_MAX bytes; NULL removes it). Not looked up:
 /// nb_morph_from_name says whether the library knows it.
 NB_API nb_status nb_champion_set_morph(nb_champion *c, const char *morph, char *msg, size_t msg_size);

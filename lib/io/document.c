@@ -143,6 +143,21 @@ const nb_trial_config *nb_champion_trial(const nb_champion *c) { return c && c->
 const nb_provenance *nb_champion_provenance(const nb_champion *c) { return c && c->has_prov ? &c->prov : NULL; }
 const nb_champion_result *nb_champion_result_get(const nb_champion *c) { return c && c->has_result ? &c->result : NULL; }
 
+nb_status nb_champion_run(const nb_champion *c, double harness, nb_trial_result *out, char *msg, size_t msg_size)
+{
+    nb_trial_config def;
+    nb_morph m;
+    char inner[MSG_MAX];
+    if (!c || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_champion_run: c or out is NULL");
+    if (!c->morph)
+        return nb_fail(msg, msg_size, NB_ERR_NOT_FOUND, "nb_champion_run: the champion records no morphology (run it with "
+                       "nb_trial_run on a body of your choice)");
+    if (nb_morph_from_name(c->morph, &m, inner, sizeof inner) != NB_OK)
+        return nb_fail(msg, msg_size, NB_ERR_NOT_FOUND, "nb_champion_run: %s", inner);
+    if (!c->has_trial) nb_trial_config_default(&def);
+    return nb_trial_run(c->genome, &m, c->has_trial ? &c->trial : &def, harness, out, msg, msg_size);
+}
+
 nb_status nb_champion_set_morph(nb_champion *c, const char *morph, char *msg, size_t msg_size)
 {
     char *m = NULL;

@@ -130,28 +130,7 @@ def _trial_biped_get(self):
 TrialConfig.biped = property(_trial_biped_get, _trial_biped.fset, doc="physics settings (a view into this config)")
 
 
-def _refuse_duplicates(pairs):
-    seen = set()
-    for k, _ in pairs:
-        if k in seen:
-            raise ParseError('duplicate member "%s" (a name may appear once in an object)' % k)
-        seen.add(k)
-    return dict(pairs)
-
-
-def _loads(text, source):
-    """json.loads that refuses an object with two members of one name, as the C library does (JSON
-    leaves their meaning open: Python's json takes the last, cJSON the first)."""
-    try:
-        return _json.loads(text, object_pairs_hook=_refuse_duplicates)
-    except ParseError as e:
-        raise ParseError("%s: %s" % (source, e)) from None
-    except ValueError as e:
-        raise ParseError("%s: malformed JSON (%s)" % (source, e)) from None
-
-
 def _trial_from_json(cls, text):
-    _loads(text, "trial config")   # duplicate members: the C reader of trial settings does not refuse them yet
     c = cls()
     c.update_json(text)
     return c
@@ -164,7 +143,6 @@ def _trial_from_recorded(cls, text):
     """The trial settings a champion or checkpoint document recorded (its "trial" member): every field
     comes from the document, never from today's defaults (fields added after the file was written
     read as what it ran with), so a replay repeats the measured trial."""
-    _loads(text, "trial config")
     c = cls()
     c.update_recorded_json(text)
     return c
@@ -172,16 +150,14 @@ def _trial_from_recorded(cls, text):
 
 TrialConfig.from_recorded = classmethod(_trial_from_recorded)
 
-_DISTANCE_OF = {"hindmost_foot_and_com": _core.NB_DISTANCE_FOOT_AND_COM, "hindmost_foot": _core.NB_DISTANCE_HINDMOST_FOOT}
 _dof_prop = TrialConfig.distance_of
 
 
 def _dof_set(self, v):
     if isinstance(v, str):
-        if v not in _DISTANCE_OF:
-            raise InvalidArgError("TrialConfig.distance_of: %r (expected %s)" % (v, " or ".join(map(repr, _DISTANCE_OF))))
-        v = _DISTANCE_OF[v]
-    _dof_prop.fset(self, v)
+        self.set_distance_of_name(v)   # the C names (nb_distance_of_from_name)
+    else:
+        _dof_prop.fset(self, v)
 
 
 TrialConfig.distance_of = property(_dof_prop.fget, _dof_set,

@@ -80,6 +80,9 @@ def test_load_champion_repeats_the_recorded_trial(root, replay_bin):
         assert c.trial is not None
         r = nb.run_trial(c.genome, c.morph, c.trial, harness=0.0)
         assert r.distance_m == c.result["distance_m"], p
+        # one call in C (nb_champion_run), as Java or Lua would make it: the same trial, the same bits
+        once = nb.ChampionDocument.load(p).run()
+        assert (once.distance_m, once.duration_s, once.ticks) == (r.distance_m, r.duration_s, r.ticks), p
         # the C program, from the same file, agrees
         out = json.loads(subprocess.run([replay_bin, p, "--json"], check=True, capture_output=True, text=True).stdout)
         assert abs(out["distance_m"] - r.distance_m) < 5e-5
@@ -97,6 +100,25 @@ def test_load_champion_plain_genome_and_bad_file(tmp_path, biped_config):
         nb.load_champion(str(bad))
     with pytest.raises(nb.IOFailedError):
         nb.load_champion(str(tmp_path / "missing.json"))
+    with pytest.raises(nb.NotFoundError, match="no morphology"):
+        nb.ChampionDocument.load(str(p)).run()     # a plain genome: no body to run it on
+
+
+def test_trial_message():
+    cfg = nb.TrialConfig()
+    cfg.duration_s = 0.21
+    c = nb.load_champion(os.path.join(os.path.dirname(__file__), "..", "..", "..", "data", "champions", "v6", "male-p50.json"))
+    t = nb.Trial(c.genome, c.morph, cfg)
+    assert t.message == ""            # while it runs
+    t.run()
+    assert t.result.termination_str == "time" and t.message == ""   # only an unstable ending says why
+    b = cfg.biped                     # coarse, stiff physics: the joints fly apart
+    b.dt, b.pd_gain, b.torque_scale, b.max_servo_speed, b.solver_iterations, b.joint_erp, b.limit_erp = (
+        0.02, 1000, 100, 1000, 1, 1, 1)
+    cfg.control_period_s, cfg.fall_on_touch, cfg.fall_fraction, cfg.duration_s = 0.06, 0, 0.001, 2
+    t = nb.Trial(c.genome, c.morph, cfg)
+    t.run()
+    assert t.result.termination_str == "unstable" and "pulled apart" in t.message
 
 
 def test_trial_from_recorded_refuses_incomplete_settings():
