@@ -1,6 +1,10 @@
 /* make install PREFIX=... gives headers, both libraries and neatbiped.pc, and a program outside the
- * tree builds with `cc app.c $(pkg-config --cflags --libs neatbiped)` and runs. */
+ * tree builds with `cc app.c $(pkg-config --cflags --libs neatbiped)` and runs; a host program in a
+ * folder of its own (tests/install/host_app.c, copied out), built with pkg-config only against the
+ * installed copy, replays a shipped champion to its recorded distance and resumes a run from its
+ * checkpoint for one generation exactly as evolve does, with public calls only. */
 #include <check.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -58,6 +62,50 @@ START_TEST(test_install_and_pkg_config)
 }
 END_TEST
 
+static int sh(const char *fmt, ...)
+{
+    char cmd[4096];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(cmd, sizeof cmd, fmt, ap);
+    va_end(ap);
+    return system(cmd);
+}
+
+START_TEST(test_host_program_outside_the_tree)
+{
+    const char *bin = getenv("NB_BIN"), *data = getenv("NB_DATA");
+    char build[256], cwd[1024], tmp[] = "/tmp/nb-host-XXXXXX", prefix[1400];
+    const char *san;
+    snprintf(build, sizeof build, "%s", bin ? bin : "build/bin");
+    if (strrchr(build, '/')) *strrchr(build, '/') = 0;
+    if (!data) data = "data";
+    san = strstr(build, "asan") ? "-fsanitize=address,undefined" : "";
+    ck_assert_ptr_nonnull(getcwd(cwd, sizeof cwd));
+    ck_assert_ptr_nonnull(mkdtemp(tmp));
+    snprintf(prefix, sizeof prefix, "%s/%s/test-install-host", cwd, build);
+    ck_assert_int_eq(sh("rm -rf %s && make --no-print-directory -s install BUILD=%s%s PREFIX=%s >/dev/null", prefix, build,
+                        *san ? " SAN=1" : "", prefix), 0);
+    /* a small run of 2 generations, its checkpoint, and the same run resumed for a third by evolve */
+    ck_assert_int_eq(sh("%s/evolve --pop 24 --trial-seconds 2 --harness-gens 3 --seed 7 --gens 2 --threads 1 --quiet --out %s/run",
+                        bin ? bin : "build/bin", tmp), 0);
+    ck_assert_int_eq(sh("cp %s/run/checkpoint.json %s/gen2.json && cp %s/champions/v6/female-p50.json %s/champion.json && "
+                        "cp tests/install/host_app.c %s/", tmp, tmp, data, tmp, tmp), 0);
+    ck_assert_int_eq(sh("%s/evolve --resume --gens 3 --threads 1 --quiet --out %s/run && cp %s/run/checkpoint.json %s/gen3.json",
+                        bin ? bin : "build/bin", tmp, tmp, tmp), 0);
+    /* built in its own folder with pkg-config alone: no -I or -L into this tree */
+    ck_assert_int_eq(sh("cd %s && export PKG_CONFIG_PATH=%s/lib/pkgconfig && "
+                        "cc -std=c99 -Wall -Werror %s host_app.c $(pkg-config --cflags --libs neatbiped) -o host_app && "
+                        "env -u LD_LIBRARY_PATH ./host_app champion.json gen2.json gen3.json > host_app.out 2>&1",
+                        tmp, prefix, san), 0);
+    ck_assert_int_eq(sh("grep -q '^champion female-p50: replayed to its recorded distance' %s/host_app.out && "
+                        "grep -q '^resumed generation 2 -> 3: the population evolve wrote, bit for bit' %s/host_app.out", tmp, tmp), 0);
+    /* and it fails when the resumed run differs (the check can fail): gen2 is not gen3 */
+    ck_assert_int_ne(sh("cd %s && env -u LD_LIBRARY_PATH ./host_app champion.json gen2.json gen2.json > /dev/null 2>&1", tmp), 0);
+    ck_assert_int_eq(sh("rm -rf %s %s", tmp, prefix), 0);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("install");
@@ -65,6 +113,7 @@ int main(void)
     SRunner *r;
     int failed;
     tcase_add_test(t, test_install_and_pkg_config);
+    tcase_add_test(t, test_host_program_outside_the_tree);
     tcase_set_timeout(t, 600);
     suite_add_tcase(s, t);
     r = srunner_create(s);
