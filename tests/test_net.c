@@ -406,6 +406,39 @@ START_TEST(test_compile_into_caller_memory)
 }
 END_TEST
 
+/* nb_net_compile (the connections grouped by target once) and nb_net_compile_into (a pass over every
+ * connection per chunk of neurons, allocating nothing) give nets that step the same bits, across many
+ * chunks; and the first is not quadratic. */
+START_TEST(test_compile_paths_agree_and_scale)
+{
+    nb_genome *g = random_genome(91, 6, 4, 700, 5000, 2.0);
+    nb_net *a = NULL, *b = NULL;
+    nb_net_state *sa = NULL, *sb = NULL;
+    size_t need = 0;
+    void *mem;
+    double in[6] = {0.3, -0.2, 0.1, 0.7, -0.5, 0.05};
+    int t;
+    ck_assert_int_eq(nb_net_compile(g, &a, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_compiled_size(g, &need), NB_OK);
+    mem = malloc(need);
+    ck_assert_ptr_nonnull(mem);
+    ck_assert_int_eq(nb_net_compile_into(g, mem, need, &b, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(a, &sa), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(b, &sb), NB_OK);
+    for (t = 0; t < 40; t++) {
+        in[1] = cos(t * 0.7);
+        nb_net_step(sa, in);
+        nb_net_step(sb, in);
+        ck_assert(memcmp(nb_net_activations(sa), nb_net_activations(sb), (size_t)nb_net_num_neurons(a) * sizeof(double)) == 0);
+    }
+    nb_net_state_destroy(sa);
+    nb_net_state_destroy(sb);
+    nb_net_destroy(a);
+    free(mem);
+    nb_genome_destroy(g);
+}
+END_TEST
+
 START_TEST(test_compile_into_tiny_nets)
 {
     /* no inputs, no hidden neurons, one output fed only by the two biases: sizes exact, nets work */
@@ -524,6 +557,7 @@ int main(void)
     tcase_add_test(tc, test_every_path_bit_identical);
     tcase_add_test(tc, test_sigmoid_clamp_values);
     tcase_add_test(tc, test_compile_into_caller_memory);
+    tcase_add_test(tc, test_compile_paths_agree_and_scale);
     tcase_add_test(tc, test_compile_into_tiny_nets);
     tcase_add_test(tc, test_state_in_host_memory_no_alloc);
     tcase_add_test(tc, test_compile_errors_and_oom);

@@ -68,15 +68,54 @@ struct nb_net_state {
 
 static size_t round_up(size_t v, size_t a) { return (v + a - 1) / a * a; }
 
+/* What nb_net_compile (which may allocate) computes once: each connection's source neuron and the
+ * connections grouped by target neuron, in marker order within a target. With it a compile is
+ * O(c log n + n); without it (nb_net_compile_into and nb_net_compiled_size allocate nothing) each
+ * chunk of NB_NET_CHUNK neurons passes over every connection. Both give the same bytes. */
+typedef struct nb_net_scratch {
+    int32_t *start;   /* nt + 1: the connections into non-input neuron t are by_tgt[start[t] .. start[t + 1]) */
+    int32_t *by_tgt;  /* num_conns connection indices */
+    int32_t *src;     /* num_conns: the source neuron of connection k */
+} nb_net_scratch;
+
+/* Fills a scratch (arrays of nt + 1, num_conns and num_conns); -1 if a connection has a bad
+ * endpoint (*bad = the first, in marker order, as the chunk scan finds it). */
+static int scratch_fill(const nb_genome *g, int first, int nt, nb_net_scratch *x, int *bad)
+{
+    int k, t;
+    for (t = 0; t <= nt; t++)
+        x->start[t] = 0;
+    for (k = 0; k < g->num_conns; k++) {
+        int to = nb__genome_find_node(g, g->conns[k].to), from = nb__genome_find_node(g, g->conns[k].from);
+        if (to < first || from < 0) {
+            *bad = k;
+            return -1;
+        }
+        x->src[k] = (int32_t)from;
+        x->start[to - first + 1]++;
+    }
+    for (t = 0; t < nt; t++)
+        x->start[t + 1] += x->start[t];
+    for (k = 0; k < g->num_conns; k++) {   /* stable: marker order within each target */
+        int to = nb__genome_find_node(g, g->conns[k].to) - first;
+        x->by_tgt[x->start[to]++] = (int32_t)k;
+    }
+    for (t = nt; t > 0; t--)   /* start[t] was advanced to start[t + 1]: shift back */
+        x->start[t] = x->start[t - 1];
+    x->start[0] = 0;
+    return 0;
+}
+
 /* In-degrees of the non-input neurons first+c0 .. first+c0+cn-1 and their order (degree
  * descending, index ascending). Returns 0, or -1 if a connection has a bad endpoint (*bad = its
  * index). */
-static int chunk_order(const nb_genome *g, int first, int c0, int cn, int32_t *deg, int32_t *ord, int *bad)
+static int chunk_order(const nb_genome *g, int first, int c0, int cn, int32_t *deg, int32_t *ord, int *bad,
+                       const nb_net_scratch *x)
 {
     int i, j, k;
     for (i = 0; i < cn; i++)
-        deg[i] = 0;
-    for (k = 0; k < g->num_conns; k++) {
+        deg[i] = x ? x->start[c0 + i + 1] - x->start[c0 + i] : 0;
+    for (k = 0; !x && k < g->num_conns; k++) {
         int t = nb__genome_find_node(g, g->conns[k].to) - first - c0;
         if (t < -c0 || nb__genome_find_node(g, g->conns[k].from) < 0) {
             *bad = k;
@@ -95,7 +134,7 @@ static int chunk_order(const nb_genome *g, int first, int c0, int cn, int32_t *d
 }
 
 /* Entries needed by all blocks; validates the endpoints. */
-static nb_status plan(const nb_genome *g, size_t *nent, int *nblk, char *msg, size_t msg_size)
+static nb_status plan(const nb_genome *g, size_t *nent, int *nblk, const nb_net_scratch *x, char *msg, size_t msg_size)
 {
     int32_t deg[NB_NET_CHUNK], ord[NB_NET_CHUNK];
     int first = 2 + g->num_inputs, nt = g->num_nodes - first, c0, b, bad = 0;
@@ -106,7 +145,7 @@ static nb_status plan(const nb_genome *g, size_t *nent, int *nblk, char *msg, si
     *nblk = 0;
     for (c0 = 0; c0 < nt || (c0 == 0 && g->num_conns > 0); c0 += NB_NET_CHUNK) {
         int cn = nt - c0 < NB_NET_CHUNK ? nt - c0 : NB_NET_CHUNK;
-        if (chunk_order(g, first, c0, cn, deg, ord, &bad) != 0)
+        if (chunk_order(g, first, c0, cn, deg, ord, &bad, x) != 0)
             return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_compile: connection %lu has a bad endpoint",
                            (unsigned long)g->conns[bad].marker);
         for (b = 0; b * W < cn; b++)
@@ -138,13 +177,14 @@ nb_status nb_net_compiled_size(const nb_genome *g, size_t *bytes)
         *bytes = 0;
     if (!g || !bytes)
         return NB_ERR_INVALID_ARG;
-    if ((s = plan(g, &nent, &nblk, NULL, 0)) != NB_OK)
+    if ((s = plan(g, &nent, &nblk, NULL, NULL, 0)) != NB_OK)
         return s;
     *bytes = layout(nent, nblk, &a, &b, &c) + NB_NET_ALIGN - 1;
     return NB_OK;
 }
 
-nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net **out, char *msg, size_t msg_size)
+static nb_status compile_into(const nb_genome *g, void *mem, size_t size, nb_net **out, const nb_net_scratch *x, char *msg,
+                              size_t msg_size)
 {
     int32_t deg[NB_NET_CHUNK], ord[NB_NET_CHUNK], fill[NB_NET_CHUNK];
     size_t nent, off_ent, off_blen, off_dst, need, pad, e0;
@@ -162,7 +202,7 @@ nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_compile: genome is NULL");
     if (!mem)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_compile_into: mem is NULL");
-    if ((s = plan(g, &nent, &nblk, msg, msg_size)) != NB_OK)
+    if ((s = plan(g, &nent, &nblk, x, msg, msg_size)) != NB_OK)
         return s;
     need = layout(nent, nblk, &off_ent, &off_blen, &off_dst);
     /* the same requirement at every alignment, so a size that works once always works */
@@ -200,7 +240,7 @@ nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net
     for (c0 = 0; c0 < nt; c0 += NB_NET_CHUNK) {
         int cn = nt - c0 < NB_NET_CHUNK ? nt - c0 : NB_NET_CHUNK, nb = (cn + W - 1) / W, b;
         size_t boff[NB_NET_CHUNK / W], at = e0;
-        chunk_order(g, first, c0, cn, deg, ord, &bad); /* validated by plan */
+        chunk_order(g, first, c0, cn, deg, ord, &bad, x); /* validated by plan */
         for (b = 0; b < nb; b++) {
             blen[b0 + b] = deg[ord[b * W]];
             boff[b] = at;
@@ -213,7 +253,17 @@ nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net
             deg[ord[i]] = i; /* deg reused: position of neuron j */
         for (i = 0; i < cn; i++)
             fill[i] = 0;
-        for (k = 0; k < g->num_conns; k++) {
+        if (x) {   /* the chunk's connections only, target by target, each target's in marker order */
+            for (i = 0; i < cn; i++) {
+                int32_t j, q = deg[i];
+                for (j = x->start[c0 + i]; j < x->start[c0 + i + 1]; j++) {
+                    nb_net_ent *e = &ent[boff[q / W] + (size_t)fill[i]++];
+                    e->w[q % W] = g->conns[x->by_tgt[j]].weight;
+                    e->s[q % W] = x->src[x->by_tgt[j]];
+                }
+            }
+        }
+        for (k = 0; !x && k < g->num_conns; k++) {
             int t = nb__genome_find_node(g, g->conns[k].to) - first - c0, q;
             nb_net_ent *e;
             if (t < 0 || t >= cn)
@@ -230,28 +280,55 @@ nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net
     return NB_OK;
 }
 
+nb_status nb_net_compile_into(const nb_genome *g, void *mem, size_t size, nb_net **out, char *msg, size_t msg_size)
+{
+    return compile_into(g, mem, size, out, NULL, msg, msg_size);
+}
+
 nb_status nb_net_compile(const nb_genome *g, nb_net **out, char *msg, size_t msg_size)
 {
     size_t bytes, nent, a, b, c;
-    int nblk;
+    int nblk, nt, bad = 0;
     void *mem;
     nb_status s;
+    nb_net_scratch x;
     if (!out)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_compile: out is NULL");
     *out = NULL;
     if (!g)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_compile: genome is NULL");
-    if ((s = plan(g, &nent, &nblk, msg, msg_size)) != NB_OK)
-        return s;
+    nt = g->num_nodes - (2 + g->num_inputs);
+    if (nt < 0 || g->num_conns < 0)
+        return plan(g, &nent, &nblk, NULL, msg, msg_size);   /* its message */
+    x.start = (int32_t *)malloc((size_t)(nt + 1) * sizeof *x.start);
+    x.by_tgt = (int32_t *)malloc((size_t)(g->num_conns ? g->num_conns : 1) * sizeof *x.by_tgt);
+    x.src = (int32_t *)malloc((size_t)(g->num_conns ? g->num_conns : 1) * sizeof *x.src);
+    if (!x.start || !x.by_tgt || !x.src) {
+        s = nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_net_compile: out of memory");
+        goto done;
+    }
+    if (scratch_fill(g, 2 + g->num_inputs, nt, &x, &bad) != 0) {
+        s = nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_net_compile: connection %lu has a bad endpoint",
+                    (unsigned long)g->conns[bad].marker);
+        goto done;
+    }
+    if ((s = plan(g, &nent, &nblk, &x, msg, msg_size)) != NB_OK)
+        goto done;
     bytes = layout(nent, nblk, &a, &b, &c) + NB_NET_ALIGN - 1;
-    if (!(mem = malloc(bytes)))
-        return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_net_compile: out of memory");
-    if ((s = nb_net_compile_into(g, mem, bytes, out, msg, msg_size)) != NB_OK) {
+    if (!(mem = malloc(bytes))) {
+        s = nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_net_compile: out of memory");
+        goto done;
+    }
+    if ((s = compile_into(g, mem, bytes, out, &x, msg, msg_size)) != NB_OK) {
         free(mem);
-        return s;
+        goto done;
     }
     (*out)->alloc = mem;
-    return NB_OK;
+done:
+    free(x.start);
+    free(x.by_tgt);
+    free(x.src);
+    return s;
 }
 
 void nb_net_destroy(nb_net *net)
