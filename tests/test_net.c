@@ -406,23 +406,22 @@ START_TEST(test_compile_into_caller_memory)
 }
 END_TEST
 
-/* nb_net_compile (the connections grouped by target once) and nb_net_compile_into (a pass over every
- * connection per chunk of neurons, allocating nothing) give nets that step the same bits, across many
- * chunks; and the first is not quadratic. */
-START_TEST(test_compile_paths_agree_and_scale)
+/* nb_net_compile_with (the connections grouped by target once) and nb_net_compile_into_with (a pass
+ * over every connection per chunk of neurons, allocating nothing) under options o (NULL: the
+ * defaults) give nets that step the same bits. */
+static void compile_paths_agree(const nb_genome *g, const nb_net_options *o)
 {
-    nb_genome *g = random_genome(91, 6, 4, 700, 5000, 2.0);
     nb_net *a = NULL, *b = NULL;
     nb_net_state *sa = NULL, *sb = NULL;
     size_t need = 0;
     void *mem;
     double in[6] = {0.3, -0.2, 0.1, 0.7, -0.5, 0.05};
     int t;
-    ck_assert_int_eq(nb_net_compile(g, &a, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_compile_with(g, o, &a, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_net_compiled_size(g, &need, NULL, 0), NB_OK);
     mem = malloc(need);
     ck_assert_ptr_nonnull(mem);
-    ck_assert_int_eq(nb_net_compile_into(g, mem, need, &b, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_compile_into_with(g, o, mem, need, &b, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_net_state_create(a, &sa, NULL, 0), NB_OK);
     ck_assert_int_eq(nb_net_state_create(b, &sb, NULL, 0), NB_OK);
     for (t = 0; t < 40; t++) {
@@ -435,28 +434,19 @@ START_TEST(test_compile_paths_agree_and_scale)
     nb_net_state_destroy(sb);
     nb_net_destroy(a);
     free(mem);
-    {   /* with net options (steepness folded into the weights, two cycles a step): the same on both paths */
-        nb_net_options o;
-        nb_net_options_default(&o);
-        o.steepness = 2.5;
-        o.cycles = 2;
-        ck_assert_int_eq(nb_net_compile_with(g, &o, &a, NULL, 0), NB_OK);
-        mem = malloc(need);
-        ck_assert_ptr_nonnull(mem);
-        ck_assert_int_eq(nb_net_compile_into_with(g, &o, mem, need, &b, NULL, 0), NB_OK);
-        ck_assert_int_eq(nb_net_state_create(a, &sa, NULL, 0), NB_OK);
-        ck_assert_int_eq(nb_net_state_create(b, &sb, NULL, 0), NB_OK);
-        for (t = 0; t < 40; t++) {
-            in[1] = cos(t * 0.7);
-            nb_net_step(sa, in);
-            nb_net_step(sb, in);
-            ck_assert(memcmp(nb_net_activations(sa), nb_net_activations(sb), (size_t)nb_net_num_neurons(a) * sizeof(double)) == 0);
-        }
-        nb_net_state_destroy(sa);
-        nb_net_state_destroy(sb);
-        nb_net_destroy(a);
-        free(mem);
-    }
+}
+
+/* Across many chunks, with the defaults and with options (steepness folded into the weights, two
+ * cycles a step). */
+START_TEST(test_compile_paths_agree_and_scale)
+{
+    nb_genome *g = random_genome(91, 6, 4, 700, 5000, 2.0);
+    nb_net_options o;
+    compile_paths_agree(g, NULL);
+    nb_net_options_default(&o);
+    o.steepness = 2.5;
+    o.cycles = 2;
+    compile_paths_agree(g, &o);
     nb_genome_destroy(g);
 }
 END_TEST
