@@ -14,7 +14,6 @@
 
 #include <errno.h>
 #include <math.h>
-#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,18 +26,6 @@
 
 #define MSG 512
 
-typedef struct {
-    const nb_pop *pop;
-    const nb_morph *morph;
-    const nb_trial_config *tcfg;
-    double harness;
-    int n;
-    int next;                 /* next index to evaluate (under lock) */
-    pthread_mutex_t lock;
-    nb_trial_result *res;
-    nb_status err;
-    char errmsg[MSG + 128];
-} eval_job;
 
 static volatile sig_atomic_t g_stop;   /* the signal that asked to stop, or 0 */
 static void on_signal(int sig) { g_stop = sig; }
@@ -86,45 +73,6 @@ static double now_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static void *eval_worker(void *arg)
-{
-    eval_job *j = (eval_job *)arg;
-    for (;;) {
-        int i;
-        nb_status s;
-        char msg[MSG] = "";
-        pthread_mutex_lock(&j->lock);
-        i = j->next++;
-        pthread_mutex_unlock(&j->lock);
-        if (i >= j->n) break;
-        s = nb_trial_run(nb_pop_genome(j->pop, i), j->morph, j->tcfg, j->harness, &j->res[i], msg, sizeof msg);
-        if (s != NB_OK) {
-            pthread_mutex_lock(&j->lock);
-            if (j->err == NB_OK) { j->err = s; snprintf(j->errmsg, sizeof j->errmsg, "individual %d: %s", i, msg); }
-            pthread_mutex_unlock(&j->lock);
-        }
-    }
-    return NULL;
-}
-
-static nb_status evaluate(const nb_pop *pop, const nb_morph *m, const nb_trial_config *tc, double hs, int threads,
-                          nb_trial_result *res, char *msg, size_t msg_size)
-{
-    eval_job j;
-    pthread_t th[64];
-    int t, nt = threads < 1 ? 1 : (threads > 64 ? 64 : threads);
-    memset(&j, 0, sizeof j);
-    j.pop = pop; j.morph = m; j.tcfg = tc; j.harness = hs; j.n = nb_pop_size(pop); j.res = res;
-    pthread_mutex_init(&j.lock, NULL);
-    for (t = 1; t < nt; t++)
-        if (pthread_create(&th[t], NULL, eval_worker, &j) != 0) { nt = t; break; }
-    eval_worker(&j);
-    for (t = 1; t < nt; t++) pthread_join(th[t], NULL);
-    pthread_mutex_destroy(&j.lock);
-    if (j.err != NB_OK) snprintf(msg, msg_size, "%.400s", j.errmsg);
-    return j.err;
 }
 
 /* ------------------------------------------------------------------ files */
@@ -509,7 +457,7 @@ int main(int argc, char **argv)
         int n = nb_pop_size(pop), best = 0;
         nb_trial_result ua;
         nb_pop_stats st;
-        if (evaluate(pop, &morph, &tcfg, hs, threads, res, msg, sizeof msg) != NB_OK) {
+        if (nb_pop_run_trials(pop, &morph, &tcfg, hs, threads, res, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: generation %d: %s\n", gen, msg);
             { rc = 1; goto out; }
         }

@@ -606,6 +606,44 @@ START_TEST(test_trial_unstable_says_why)
 }
 END_TEST
 
+/* A generation's trials in one call (nb_pop_run_trials): the results of nb_trial_run one by one, the
+ * same bits on 1, 3 and 64 threads; an error names the individual. */
+START_TEST(test_pop_run_trials)
+{
+    nb_neat_config cfg;
+    nb_pop *pop = NULL;
+    nb_morph m;
+    nb_trial_config tc = short_trial(1.5);
+    nb_trial_result serial[12], par[12];
+    char msg[512];
+    int i, k;
+    static const int threads[] = {1, 3, 64};
+    nb_neat_config_default(&cfg);
+    cfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
+    cfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+    cfg.pop_size = 12;
+    cfg.add_node_prob = 0.5;
+    ck_assert_int_eq(nb_pop_create(&cfg, 8, &pop, msg, sizeof msg), NB_OK);
+    for (i = 0; i < 12; i++) ck_assert_int_eq(nb_pop_set_fitness(pop, i, 1.0 + i, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_pop_advance(pop, msg, sizeof msg), NB_OK);   /* varied genomes */
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    for (i = 0; i < 12; i++)
+        ck_assert_int_eq(nb_trial_run(nb_pop_genome(pop, i), &m, &tc, 0.5, &serial[i], msg, sizeof msg), NB_OK);
+    for (k = 0; k < 3; k++) {
+        memset(par, 0xab, sizeof par);
+        ck_assert_msg(nb_pop_run_trials(pop, &m, &tc, 0.5, threads[k], par, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_int_eq(memcmp(par, serial, sizeof serial), 0);
+    }
+    ck_assert_int_eq(nb_pop_run_trials(pop, &m, &tc, 1.5, 2, par, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "individual 0") && strstr(msg, "harness"), "%s", msg);
+    tc.duration_s = -1;
+    ck_assert_int_eq(nb_pop_run_trials(pop, &m, &tc, 0.5, 2, par, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "duration_s"));
+    ck_assert_int_eq(nb_pop_run_trials(NULL, &m, &tc, 0.5, 2, par, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    nb_pop_destroy(pop);
+}
+END_TEST
+
 START_TEST(test_trial_config_json)
 {
     nb_trial_config c;
@@ -723,6 +761,7 @@ static Suite *suite(void)
     tcase_add_test(t, test_trial_config_json);
     tcase_add_test(t, test_trial_config_table);
     tcase_add_test(t, test_trial_unstable_says_why);
+    tcase_add_test(t, test_pop_run_trials);
     tcase_add_test(t, test_trial_bad_args);
     tcase_set_timeout(t, 300);
     suite_add_tcase(s, c);

@@ -46,6 +46,7 @@ static void nbs_py_raise(void);
 %enddef
 NBS_NOGIL(nb_swig_pop::nb_swig_pop)
 NBS_NOGIL(nb_swig_pop::advance)
+NBS_NOGIL(nb_swig_pop::run_trials_into)
 NBS_NOGIL(nb_swig_pop::load)
 NBS_NOGIL(nb_swig_pop::save)
 NBS_NOGIL(nb_swig_pop::to_json)

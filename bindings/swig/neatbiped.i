@@ -1015,6 +1015,24 @@ struct nb_swig_pop {};
                      "finite fitness >= 0", i, nb_pop_size($self->p), fitness);
         nbs_read_leave(&$self->guard);
     }
+    /// Every individual's trial on morph with cfg at harness strength harness, on up to threads
+    /// threads (nb_pop_run_trials: the same bits on any number), each fitness reported
+    /// (nb_pop_set_fitness); the fitnesses out (pass pop_size). A generation evaluated in one call.
+    void run_trials_into(const nb_morph *morph, const nb_trial_config *cfg, double harness, int threads,
+                         double *ARGOUT_ARRAY1, int DIM1) {
+        nb_trial_result *r;
+        int i, n = nb_pop_size($self->p);
+        if (nbs_need_len("Population.run_trials", DIM1, n)) return;
+        if (!morph || !cfg) { nbs_fail(NB_ERR_INVALID_ARG, "Population.run_trials: a Morphology and a TrialConfig are required"); return; }
+        r = (nb_trial_result *)malloc((size_t)n * sizeof *r);
+        if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return; }
+        if (nbs_write_enter(&$self->guard, "Population")) { free(r); return; }
+        if (!nbs_check(nb_pop_run_trials($self->p, morph, cfg, harness, threads, r, NBS_MSG)))
+            for (i = 0; i < n && !nbs_check(nb_pop_set_fitness($self->p, i, r[i].fitness, NBS_MSG)); i++)
+                ARGOUT_ARRAY1[i] = r[i].fitness;
+        nbs_write_leave(&$self->guard);
+        free(r);
+    }
     /// Speciates, reproduces and makes the next generation (every fitness reported first).
     void advance() {
         if (nbs_write_enter(&$self->guard, "Population")) return;

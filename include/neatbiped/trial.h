@@ -128,6 +128,14 @@ NB_API void nb_trial_targets(const nb_trial *t, double targets01[NB_CTRL_COUNT])
 /// Convenience: create, tick to the end, destroy.
 NB_API nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_config *cfg, double harness,
                               nb_trial_result *out, char *msg, size_t msg_size);
+/// A generation's trials in one call: nb_trial_run of every individual i of pop's current generation
+/// on body m with settings cfg at harness strength harness, into results[i] (nb_pop_size(pop)
+/// of them), on up to threads threads (1 or less: the calling thread only; at most 64). The results
+/// are the same bits on any number of threads. Fitness is not set: nb_pop_set_fitness with
+/// results[i].fitness is what evolve does. On an error the message names the first individual that
+/// failed; the other results are then undefined.
+NB_API nb_status nb_pop_run_trials(const nb_pop *pop, const nb_morph *m, const nb_trial_config *cfg, double harness,
+                                   int threads, nb_trial_result *results, char *msg, size_t msg_size);
 
 #ifdef __cplusplus
 }

@@ -302,6 +302,16 @@ def _pop_evaluate(self, fitness, workers=1):
         return list(ex.map(one, range(n)))
 
 
+def _pop_run_trials(self, morph, trial=None, harness=0.0, threads=1):
+    """Runs every individual's trial on morph with trial (a TrialConfig; None = the defaults) at
+    harness strength harness, on up to threads threads with the GIL released (nb_pop_run_trials in C:
+    the same bits on any number of threads), and reports each fitness. Returns the fitnesses (a float64
+    array, individual order). What evolve does for a generation before advance()."""
+    return self.run_trials_into(morph, trial if trial is not None else TrialConfig(), float(harness), int(threads),
+                                self.size)
+
+
+Population.run_trials = _pop_run_trials
 Population.__len__ = lambda self: self.size
 Population.__getitem__ = _pop_getitem
 Population.__iter__ = lambda self: (self.genome(i) for i in range(self.size))

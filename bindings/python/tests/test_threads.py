@@ -6,6 +6,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+import pytest
 
 import neatbiped as nb
 
@@ -77,6 +78,37 @@ def test_population_evaluated_from_threads_follows_serial_run(biped_config):
         return pop.to_json()
 
     assert run(2) == run(1)
+
+
+def test_population_run_trials_in_c_follows_serial_run(biped_config):
+    """Population.run_trials (nb_pop_run_trials, C threads): the fitnesses of run_trial, and the same
+    generations as the Python evaluation, on any number of threads."""
+    m = nb.Morphology.from_name("female-p50")
+    tc = nb.TrialConfig()
+    tc.duration_s = 1.5
+
+    def run(threads):
+        pop = small_pop(biped_config, 4, size=10)
+        fits = []
+        for _ in range(2):
+            want = [nb.run_trial(g, m, tc, 0.5).fitness for g in pop]
+            f = pop.run_trials(m, tc, 0.5, threads=threads)
+            assert list(f) == want
+            fits.append(list(f))
+            pop.advance()
+        return pop.to_json(), fits
+
+    def run_py():
+        pop = small_pop(biped_config, 4, size=10)
+        for _ in range(2):
+            pop.evaluate(lambda g: nb.run_trial(g, m, tc, 0.5).fitness)
+            pop.advance()
+        return pop.to_json()
+
+    one, three = run(1), run(3)
+    assert one == three and one[0] == run_py()
+    with pytest.raises(nb.InvalidArgError, match="harness"):
+        small_pop(biped_config, 4).run_trials(m, tc, 1.5)
 
 
 def test_busy_objects_refuse_other_threads(biped_config):
