@@ -191,6 +191,14 @@ static void com_of(const nb_biped *b, btVector3 &pos, btVector3 &vel)
     vel /= b->spec.total_mass;
 }
 
+/* The compliant ankle (ankle_stiffness > 0): the ankles' sagittal axes are spring-dampers about the
+ * standing pose (Bullet's 6-DoF spring, not stiffness-limited; damping limited to what keeps it
+ * stable), their servo off. */
+static bool is_spring_dof(const nb_biped_config *cfg, int d)
+{
+    return cfg->ankle_stiffness > 0 && (d == NB_DOF_ANKLE_R_SAGITTAL || d == NB_DOF_ANKLE_L_SAGITTAL);
+}
+
 /* Sets every motor's target velocity from the current angles: the servo law above. */
 static void drive(nb_biped *b)
 {
@@ -199,6 +207,7 @@ static void drive(nb_biped *b)
     for (int d = 0; d < NB_DOF_COUNT; d++) {
         const DofMap &m = kDof[d];
         if (b->free_mask >> d & 1u) continue;
+        if (is_spring_dof(&b->cfg, d)) continue;
         double w = gain * (b->target[d] - b->angle[d]);
         if (w > vmax) w = vmax;
         if (w < -vmax) w = -vmax;
@@ -431,7 +440,12 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
             btGeneric6DofSpring2Constraint *c = static_cast<btGeneric6DofSpring2Constraint *>(b->joint[m.joint]);
             c->setLimit(3 + m.axis, lo, hi);
             c->setParam(BT_CONSTRAINT_STOP_ERP, cfg.limit_erp, 3 + m.axis);
-            if (tmax > 0) {
+            if (is_spring_dof(&cfg, d)) {
+                c->enableSpring(3 + m.axis, true);
+                c->setStiffness(3 + m.axis, cfg.ankle_stiffness * sp.total_mass, false);
+                c->setDamping(3 + m.axis, cfg.ankle_damping * sp.total_mass, true);
+                c->setEquilibriumPoint(3 + m.axis, 0);
+            } else if (tmax > 0) {
                 c->enableMotor(3 + m.axis, true);
                 c->setMaxMotorForce(3 + m.axis, tmax);
                 c->setTargetVelocity(3 + m.axis, 0);

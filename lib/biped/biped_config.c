@@ -48,6 +48,10 @@ NB_HIDDEN const nb__field nb__biped_fields[] = {
     F(split_impulse, INT, 0, 1, 0, 1, 1, 1, 1),
     F(warmstart, DOUBLE, 0, 1, 0, 0.85, 0.85, 1, 0.85),
     F(contact_multipoint, INT, 0, 1, 0, 0, 0, 1, 0),
+    /* the compliant ankle (issue 13): N m/rad and N m s/rad per kg; 0, held ankles as in the paper, is
+     * the default and what files without the fields ran with */
+    F(ankle_stiffness, DOUBLE, 0, 100, 0, 0.0, 0.0, 1, 0.0),
+    F(ankle_damping, DOUBLE, 0, 10, 0, 0.0, 0.0, 1, 0.0),
 };
 NB_HIDDEN const int nb__biped_num_fields = (int)(sizeof nb__biped_fields / sizeof nb__biped_fields[0]);
 
