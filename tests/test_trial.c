@@ -70,18 +70,18 @@ START_TEST(test_inputs_mirrored)
     m.foot_offset[1][0] = s.foot_offset[0][0]; m.foot_offset[1][1] = -s.foot_offset[0][1];
     m.foot_offset[0][0] = s.foot_offset[1][0]; m.foot_offset[0][1] = -s.foot_offset[1][1];
     m.com_vel[1] = -s.com_vel[1];
-    ck_assert_int_eq(nb_controller_inputs(&sc, &s, 0, inR), NB_OK);
-    ck_assert_int_eq(nb_controller_inputs(&sc, &m, 1, inL), NB_OK);
+    ck_assert_int_eq(nb_controller_inputs(&sc, &s, 0, inR, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_controller_inputs(&sc, &m, 1, inL, NULL, 0), NB_OK);
     for (i = 0; i < NB_CONTROLLER_NUM_INPUTS; i++) ck_assert_double_eq(inR[i], inL[i]);
     /* a side other than 0/1, or a NULL argument: refused, inputs untouched */
     {
         double keep[NB_CONTROLLER_NUM_INPUTS];
         memcpy(keep, inL, sizeof keep);
-        ck_assert_int_eq(nb_controller_inputs(&sc, &s, 2, inL), NB_ERR_INVALID_ARG);
-        ck_assert_int_eq(nb_controller_inputs(&sc, &s, -1, inL), NB_ERR_INVALID_ARG);
-        ck_assert_int_eq(nb_controller_inputs(NULL, &s, 0, inL), NB_ERR_INVALID_ARG);
-        ck_assert_int_eq(nb_controller_inputs(&sc, NULL, 0, inL), NB_ERR_INVALID_ARG);
-        ck_assert_int_eq(nb_controller_inputs(&sc, &s, 0, NULL), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(&sc, &s, 2, inL, NULL, 0), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(&sc, &s, -1, inL, NULL, 0), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(NULL, &s, 0, inL, NULL, 0), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(&sc, NULL, 0, inL, NULL, 0), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_controller_inputs(&sc, &s, 0, NULL, NULL, 0), NB_ERR_INVALID_ARG);
         ck_assert_int_eq(memcmp(keep, inL, sizeof keep), 0);
     }
     /* and the scaling is what the header says */
@@ -112,8 +112,8 @@ START_TEST(test_controller_matches_two_networks)
     mem = malloc(nb_controller_state_size(c));
     ck_assert_int_eq(nb_controller_state_init(c, &sc, mem, nb_controller_state_size(c), &st, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_net_compile(g, &net, msg, sizeof msg), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(net, &nR), NB_OK);
-    ck_assert_int_eq(nb_net_state_create(net, &nL), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &nR, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_net_state_create(net, &nL, NULL, 0), NB_OK);
     nb_net_state_set_side_bias(nR, 1.0);
     nb_net_state_set_side_bias(nL, -1.0);
     for (k = 0; k < 5; k++) {
@@ -123,12 +123,12 @@ START_TEST(test_controller_matches_two_networks)
         s.com_vel[0] += 0.1;
         /* no Check assertion between the two counts: Check itself allocates when it records one */
         before = nb_test_alloc_count();
-        rc = nb_controller_step(st, &s, t);
+        rc = nb_controller_step(st, &s, t, NULL, 0);
         after = nb_test_alloc_count();
         ck_assert_int_eq(rc, NB_OK);
         ck_assert_int_eq(after, before);   /* a tick never allocates */
-        nb_controller_inputs(&sc, &s, 0, inR);
-        nb_controller_inputs(&sc, &s, 1, inL);
+        nb_controller_inputs(&sc, &s, 0, inR, NULL, 0);
+        nb_controller_inputs(&sc, &s, 1, inL, NULL, 0);
         nb_net_step(nR, inR);
         nb_net_step(nL, inL);
         oR = nb_net_outputs(nR);
@@ -167,7 +167,7 @@ START_TEST(test_controller_in_caller_memory)
     nb_status rc;
     int k;
     char msg[256] = "";
-    ck_assert_int_eq(nb_controller_compiled_size(g, &need), NB_OK);
+    ck_assert_int_eq(nb_controller_compiled_size(g, &need, NULL, 0), NB_OK);
     ck_assert(need > 0 && need < sizeof cmem.b);
     ck_assert_int_eq(nb_controller_create_into(g, cmem.b + 3, need - 1, &into, msg, sizeof msg), NB_ERR_BUFFER);
     ck_assert_ptr_null(into);
@@ -182,8 +182,8 @@ START_TEST(test_controller_in_caller_memory)
     ck_assert_int_eq(nb_controller_state_init(into, &sc, smem2.b, sizeof smem2.b, &s2, msg, sizeof msg), NB_OK);
     for (k = 0; k < 20; k++) {
         s.com_vel[0] = 0.05 * k;
-        ck_assert_int_eq(nb_controller_step(s1, &s, t1), NB_OK);
-        ck_assert_int_eq(nb_controller_step(s2, &s, t2), NB_OK);
+        ck_assert_int_eq(nb_controller_step(s1, &s, t1, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_controller_step(s2, &s, t2, NULL, 0), NB_OK);
         ck_assert_int_eq(memcmp(t1, t2, sizeof t1), 0);
     }
     nb_controller_destroy(into);   /* a no-op: the memory is the host's */
@@ -218,11 +218,11 @@ START_TEST(test_controller_bad_input)
     ck_assert_int_eq(nb_controller_state_init(c, &sc, mem, nb_controller_state_size(c), &st, small, sizeof small), NB_OK);
     /* NaN sensors are refused and leave the state as it was */
     s.waist_height = NAN;
-    ck_assert_int_eq(nb_controller_step(st, &s, t), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_controller_step(st, &s, t, NULL, 0), NB_ERR_INVALID_ARG);
     s = some_sensors();
-    ck_assert_int_eq(nb_controller_step(st, &s, t), NB_OK);
+    ck_assert_int_eq(nb_controller_step(st, &s, t, NULL, 0), NB_OK);
     nb_controller_state_reset(st);
-    ck_assert_int_eq(nb_controller_step(st, &s, t2), NB_OK);
+    ck_assert_int_eq(nb_controller_step(st, &s, t2, NULL, 0), NB_OK);
     ck_assert_int_eq(memcmp(t, t2, sizeof t), 0);
     free(mem);
     nb_controller_destroy(c);
@@ -314,32 +314,32 @@ START_TEST(test_trial_fall_keeps_previous_fitness)
     ck_assert_int_eq(nb_controller_create(g, &c, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_controller_scales_for(&m, &sc, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_controller_state_init(c, &sc, mem.b, sizeof mem.b, &st, msg, sizeof msg), NB_OK);
-    nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q);
-    nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q, NULL, 0);
+    nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q, NULL, 0);
     start_x = fr[0] < fl[0] ? fr[0] : fl[0];
-    nb_biped_com(b, pos, NULL);
+    nb_biped_com(b, pos, NULL, NULL, 0);
     start_com = pos[0];
-    nb_biped_segment_pose(b, NB_SEG_WAIST, pos, q);
+    nb_biped_segment_pose(b, NB_SEG_WAIST, pos, q, NULL, 0);
     waist0 = pos[2];
     last_fit = tc.k_d * tc.epsilon;
     while (!fell && nb_biped_time(b) < tc.duration_s) {
         nb_biped_sensors sen;
         double tg[NB_CTRL_COUNT];
-        nb_biped_sensors_get(b, &sen);
-        ck_assert_int_eq(nb_controller_step(st, &sen, tg), NB_OK);
-        ck_assert_int_eq(nb_biped_set_targets(b, tg), NB_OK);
+        nb_biped_sensors_get(b, &sen, NULL, 0);
+        ck_assert_int_eq(nb_controller_step(st, &sen, tg, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_targets(b, tg, NULL, 0), NB_OK);
         for (k = 0; k < 17 && !fell; k++) {
             ck_assert_int_eq(nb_biped_step(b, NULL, 0), NB_OK);
-            nb_biped_segment_pose(b, NB_SEG_WAIST, pos, q);
+            nb_biped_segment_pose(b, NB_SEG_WAIST, pos, q, NULL, 0);
             if (pos[2] < tc.fall_fraction * waist0) {
                 fell = 1;
                 t_fall = nb_biped_time(b);
                 break;
             }
-            nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q);
-            nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q);
+            nb_biped_segment_pose(b, NB_SEG_FOOT_R, fr, q, NULL, 0);
+            nb_biped_segment_pose(b, NB_SEG_FOOT_L, fl, q, NULL, 0);
             last_d = (fr[0] < fl[0] ? fr[0] : fl[0]) - start_x;
-            nb_biped_com(b, pos, NULL);
+            nb_biped_com(b, pos, NULL, NULL, 0);
             if (_i == 0 && pos[0] - start_com < last_d) last_d = pos[0] - start_com;
             last_fit = tc.k_d * (last_d > tc.epsilon ? last_d : tc.epsilon);
         }
@@ -407,7 +407,7 @@ START_TEST(test_trial_fall_on_touch)
     ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
     while (!done) {
         ck_assert_uint_eq(nb_biped_ground_mask(nb_trial_biped(t)) & ~feet, 0);
-        ck_assert_int_eq(nb_trial_tick(t, &done), NB_OK);
+        ck_assert_int_eq(nb_trial_tick(t, &done, NULL, 0), NB_OK);
     }
     mask = nb_biped_ground_mask(nb_trial_biped(t));
     ck_assert_uint_ne(mask & ~feet, 0);
@@ -506,6 +506,141 @@ START_TEST(test_trial_threads_identical)
     for (i = 0; i < 2; i++) pthread_join(th[i], NULL);
     for (i = 0; i < 2; i++) ck_assert_int_eq(memcmp(&j[i].r, &serial, sizeof serial), 0);
     nb_genome_destroy(g);
+}
+END_TEST
+
+/* The one table of trial and physics fields (lib/trial/trial.c, lib/biped/biped_config.c) drives the
+ * writer, the reader and the checks: every numeric member the writer emits is read back to the same
+ * bits, and -1 (below every field's range) is refused in a document and by the validator, naming
+ * the field and the value. */
+START_TEST(test_trial_config_table)
+{
+    nb_trial_config c, back;
+    char msg[512], *js = NULL, doc[1024];
+    cJSON *o, *b, *it;
+    int numeric = 0, pass;
+    nb_trial_config_default(&c);
+    c.duration_s = 12.345678901234567;
+    c.biped.friction = 0.1 + 0.2;   /* 0.30000000000000004: needs 17 digits */
+    ck_assert_int_eq(nb_trial_config_to_json(&c, &js, msg, sizeof msg), NB_OK);
+    snprintf(doc, sizeof doc, "{\"trial\":%s}", js);
+    nb_trial_config_default(&back);
+    ck_assert_msg(nb_trial_config_from_json(doc, &back, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(memcmp(&c, &back, sizeof c), 0);
+    ck_assert_msg(nb_trial_config_from_recorded_json(doc, &back, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(memcmp(&c, &back, sizeof c), 0);
+    o = cJSON_Parse(js);
+    nb_free(js);
+    b = cJSON_GetObjectItemCaseSensitive(o, "biped");
+    ck_assert_ptr_nonnull(b);
+    for (pass = 0; pass < 2; pass++)
+        cJSON_ArrayForEach(it, (pass ? b : o)) {
+            char one[256];
+            nb_trial_config v = c;
+            if (!cJSON_IsNumber(it)) continue;
+            numeric++;
+            snprintf(one, sizeof one, pass ? "{\"trial\":{\"biped\":{\"%s\":-1}}}" : "{\"trial\":{\"%s\":-1}}", it->string);
+            ck_assert_int_eq(nb_trial_config_from_json(one, &v, msg, sizeof msg), NB_ERR_SCHEMA);
+            ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
+            ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
+        }
+    ck_assert_int_eq(numeric, 8 + 19);   /* every numeric field of nb_trial_config and nb_biped_config */
+    cJSON_Delete(o);
+    /* the validator's messages: the field (biped ones by their path) and the value */
+    c.biped.pd_gain = -1;
+    ck_assert_int_eq(nb_trial_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "biped.pd_gain") && strstr(msg, "-1"), "%s", msg);
+    ck_assert_int_eq(nb_biped_config_validate(&c.biped, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "pd_gain = -1 out of range (0, 1000]"), "%s", msg);
+    c.biped.pd_gain = 20;
+    c.epsilon = 1;   /* an open end */
+    ck_assert_int_eq(nb_trial_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "epsilon = 1 out of range (0, 1)"), "%s", msg);
+}
+END_TEST
+
+/* A simulation that diverges ends the trial as NB_TERM_UNSTABLE, and the trial keeps why
+ * (nb_trial_message): the physics' message, with the time. Any other ending leaves it empty. */
+START_TEST(test_trial_unstable_says_why)
+{
+    nb_champion *c = NULL;
+    nb_trial_config tc;
+    nb_morph m;
+    nb_trial *t = NULL;
+    nb_trial_result r;
+    int done = 0;
+    char msg[256];
+    ck_assert_msg(nb_champion_load("data/champions/v6/male-p50.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
+    nb_trial_config_default(&tc);
+    tc.duration_s = 2;
+    ck_assert_int_eq(nb_trial_create(nb_champion_genome(c), &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
+    ck_assert_str_eq(nb_trial_message(t), "");
+    while (!done) ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+    nb_trial_result_get(t, &r);
+    ck_assert_int_ne(r.termination, NB_TERM_UNSTABLE);
+    ck_assert_str_eq(nb_trial_message(t), "");
+    nb_trial_destroy(t);
+    /* coarse, stiff physics: the joints fly apart */
+    tc.biped.dt = 0.02;
+    tc.control_period_s = 0.06;
+    tc.biped.pd_gain = 1000;
+    tc.biped.torque_scale = 100;
+    tc.biped.max_servo_speed = 1000;
+    tc.biped.solver_iterations = 1;
+    tc.biped.joint_erp = 1;
+    tc.biped.limit_erp = 1;
+    tc.fall_on_touch = 0;
+    tc.fall_fraction = 0.001;
+    ck_assert_int_eq(nb_trial_create(nb_champion_genome(c), &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
+    done = 0;
+    while (!done) ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+    nb_trial_result_get(t, &r);
+    ck_assert_int_eq(r.termination, NB_TERM_UNSTABLE);
+    ck_assert_msg(strstr(nb_trial_message(t), "t=") && strstr(nb_trial_message(t), "pulled apart"), "'%s'", nb_trial_message(t));
+    nb_trial_destroy(t);
+    ck_assert_ptr_null(nb_trial_message(NULL));
+    ck_assert_int_eq(nb_trial_tick(NULL, &done, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "nb_trial_tick"));
+    nb_champion_destroy(c);
+}
+END_TEST
+
+/* A generation's trials in one call (nb_pop_run_trials): the results of nb_trial_run one by one, the
+ * same bits on 1, 3 and 64 threads; an error names the individual. */
+START_TEST(test_pop_run_trials)
+{
+    nb_neat_config cfg;
+    nb_pop *pop = NULL;
+    nb_morph m;
+    nb_trial_config tc = short_trial(1.5);
+    nb_trial_result serial[12], par[12];
+    char msg[512];
+    int i, k;
+    static const int threads[] = {1, 3, 64};
+    nb_neat_config_default(&cfg);
+    cfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
+    cfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+    cfg.pop_size = 12;
+    cfg.add_node_prob = 0.5;
+    ck_assert_int_eq(nb_pop_create(&cfg, 8, &pop, msg, sizeof msg), NB_OK);
+    for (i = 0; i < 12; i++) ck_assert_int_eq(nb_pop_set_fitness(pop, i, 1.0 + i, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_pop_advance(pop, msg, sizeof msg), NB_OK);   /* varied genomes */
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    for (i = 0; i < 12; i++)
+        ck_assert_int_eq(nb_trial_run(nb_pop_genome(pop, i), &m, &tc, 0.5, &serial[i], msg, sizeof msg), NB_OK);
+    for (k = 0; k < 3; k++) {
+        memset(par, 0xab, sizeof par);
+        ck_assert_msg(nb_pop_run_trials(pop, &m, &tc, 0.5, threads[k], par, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_int_eq(memcmp(par, serial, sizeof serial), 0);
+    }
+    ck_assert_int_eq(nb_pop_run_trials(pop, &m, &tc, 1.5, 2, par, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "individual 0") && strstr(msg, "harness"), "%s", msg);
+    tc.duration_s = -1;
+    ck_assert_int_eq(nb_pop_run_trials(pop, &m, &tc, 0.5, 2, par, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "duration_s"));
+    ck_assert_int_eq(nb_pop_run_trials(NULL, &m, &tc, 0.5, 2, par, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    nb_pop_destroy(pop);
 }
 END_TEST
 
@@ -624,6 +759,9 @@ static Suite *suite(void)
     tcase_add_test(t, test_trial_config_recorded);
     tcase_add_test(t, test_trial_threads_identical);
     tcase_add_test(t, test_trial_config_json);
+    tcase_add_test(t, test_trial_config_table);
+    tcase_add_test(t, test_trial_unstable_says_why);
+    tcase_add_test(t, test_pop_run_trials);
     tcase_add_test(t, test_trial_bad_args);
     tcase_set_timeout(t, 300);
     suite_add_tcase(s, c);

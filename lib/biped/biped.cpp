@@ -292,40 +292,6 @@ static void world_free(nb_biped *b)
     delete b->ccfg;
 }
 
-static nb_status check_config(const nb_biped_config *c, char *msg, size_t msg_size)
-{
-    if (!c) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "biped config: NULL");
-#define NB_CK(cond, field) \
-    if (!(cond)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "config." #field " = %g is out of range", (double)c->field)
-    NB_CK(std::isfinite(c->dt) && c->dt > 1e-5 && c->dt <= 0.02, dt);
-    NB_CK(c->solver_iterations >= 1 && c->solver_iterations <= 1000, solver_iterations);
-    NB_CK(std::isfinite(c->friction) && c->friction >= 0 && c->friction <= 10, friction);
-    NB_CK(std::isfinite(c->pd_gain) && c->pd_gain > 0 && c->pd_gain <= 1000, pd_gain);
-    NB_CK(std::isfinite(c->harness_lateral) && c->harness_lateral >= 0, harness_lateral);
-    NB_CK(std::isfinite(c->harness_vertical) && c->harness_vertical >= 0, harness_vertical);
-    NB_CK(std::isfinite(c->harness_torsional) && c->harness_torsional >= 0, harness_torsional);
-    NB_CK(std::isfinite(c->harness_weight_support) && c->harness_weight_support >= 0 && c->harness_weight_support <= 10,
-          harness_weight_support);
-    NB_CK(std::isfinite(c->torque_scale) && c->torque_scale >= 0 && c->torque_scale <= 100, torque_scale);
-    NB_CK(std::isfinite(c->linear_damping) && c->linear_damping >= 0 && c->linear_damping <= 1, linear_damping);
-    NB_CK(std::isfinite(c->angular_damping) && c->angular_damping >= 0 && c->angular_damping <= 1, angular_damping);
-    NB_CK(std::isfinite(c->limit_erp) && c->limit_erp > 0 && c->limit_erp <= 1, limit_erp);
-    NB_CK(std::isfinite(c->max_servo_speed) && c->max_servo_speed > 0 && c->max_servo_speed <= 1000, max_servo_speed);
-    NB_CK(std::isfinite(c->joint_erp) && c->joint_erp > 0 && c->joint_erp <= 1, joint_erp);
-    NB_CK(std::isfinite(c->warmstart) && c->warmstart >= 0 && c->warmstart <= 1, warmstart);
-    NB_CK(c->split_impulse == 0 || c->split_impulse == 1, split_impulse);
-    NB_CK(c->contact_multipoint == 0 || c->contact_multipoint == 1, contact_multipoint);
-    NB_CK(std::isfinite(c->ankle_stiffness) && c->ankle_stiffness >= 0 && c->ankle_stiffness <= 100, ankle_stiffness);
-    NB_CK(std::isfinite(c->ankle_damping) && c->ankle_damping >= 0 && c->ankle_damping <= 10, ankle_damping);
-#undef NB_CK
-    return NB_OK;
-}
-
-nb_status nb_biped_config_validate(const nb_biped_config *cfg, char *msg, size_t msg_size)
-{
-    return check_config(cfg, msg, msg_size);
-}
-
 struct NoIsland : public btSimulationIslandManager::IslandCallback {
     void processIsland(btCollisionObject **, int, btPersistentManifold **, int, int) {}
 };
@@ -506,53 +472,6 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
 
 extern "C" {
 
-/* Physics v2 (the default since 2026-12): 10 steps of 7 ms per 0.07 s control tick and 8 solver
- * iterations, with the joints' locked axes corrected at ERP 0.8 instead of Bullet's 0.2, which keeps
- * the pivots as close as v1's 17 steps did (measured: standing, the largest pivot gap after the
- * first second is 0.9-1.3 mm in both). 1.8x fewer instructions per simulated second than v1
- * (callgrind, a harness-phase trial); 10 steps with 6 iterations, or 8 steps with 8, are cheaper
- * still but the median and tall women fall over while standing. See bench/README.md. */
-void nb_biped_config_default(nb_biped_config *cfg)
-{
-    if (!cfg) return;
-    nb_biped_config_default_v1(cfg);
-    cfg->dt = 0.07 / 10.0;
-    cfg->solver_iterations = 8;
-    cfg->joint_erp = 0.8;
-}
-
-/* Physics v1: the settings of every file written before the v2 fields existed. */
-void nb_biped_config_default_v1(nb_biped_config *cfg)
-{
-    if (!cfg) return;
-    cfg->dt = 0.07 / 17.0;
-    cfg->solver_iterations = 10;
-    cfg->friction = 1.0;
-    cfg->pd_gain = 20.0;           /* 1/s: servo target velocity per rad of error */
-    /* harness at h_s = 1 (see apply_harness):
-     *  lateral:  F_y = -M (kl y_w + 2 sqrt(kl) vy_w) on the waist, kl in 1/s^2
-     *  vertical: F_z = min(ws M g, max(0, M (kv (z_w0 - z_w) - 2 sqrt(kv) vz_w))) on the waist (only pushes
- *            up, carries at most ws = harness_weight_support of the body weight)
-     *  torsional: tau = -k q - c w on trunk and waist (q = rotation vector from upright, facing +x),
-     *             k = kt M g l shared by mass, c = 2 sqrt(k I_max): kt is dimensionless
-     *  forward:  F_x = M (v_d - v_CoM,x), spread over the segments by mass. All scaled by h_s. */
-    cfg->harness_lateral = 25.0;
-    cfg->harness_vertical = 400.0;
-    cfg->harness_torsional = 1.0;
-    cfg->harness_weight_support = 0.5;   /* at most half the body weight at h_s = 1 */
-    cfg->torque_scale = 1.0;
-    cfg->linear_damping = 0.0;
-    cfg->angular_damping = 0.05;
-    cfg->max_servo_speed = 10.0;
-    cfg->limit_erp = 0.8;
-    cfg->joint_erp = 0.2;
-    cfg->split_impulse = 1;
-    cfg->warmstart = 0.85;
-    cfg->contact_multipoint = 0;
-    cfg->ankle_stiffness = 0.0;   /* held ankles, as the paper */
-    cfg->ankle_damping = 0.0;
-}
-
 nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_biped **out, char *msg, size_t msg_size)
 {
     nb_biped_config def;
@@ -561,7 +480,7 @@ nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_bipe
     *out = NULL;
     if (!m) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "morphology is NULL");
     if (!cfg) { nb_biped_config_default(&def); cfg = &def; }
-    if ((st = check_config(cfg, msg, msg_size)) != NB_OK) return st;
+    if ((st = nb_biped_config_validate(cfg, msg, msg_size)) != NB_OK) return st;
     nb_biped *b = static_cast<nb_biped *>(calloc(1, sizeof *b));
     if (!b) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_biped_create: out of memory");
     if ((st = nb_body_spec_from_morph(m, &b->spec, msg, msg_size)) != NB_OK) { free(b); return st; }
@@ -589,11 +508,12 @@ void nb_biped_destroy(nb_biped *b)
     free(b);
 }
 
-nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT])
+nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT], char *msg, size_t msg_size)
 {
-    if (!b || !out01) return NB_ERR_INVALID_ARG;
+    if (!b || !out01) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_targets: b or out01 is NULL");
     for (int i = 0; i < NB_CTRL_COUNT; i++)
-        if (!std::isfinite(out01[i])) return NB_ERR_INVALID_ARG;
+        if (!std::isfinite(out01[i]))
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_targets: target %d (%s) is not finite", i, nb_ctrl_name((nb_ctrl)i));
     for (int i = 0; i < NB_CTRL_COUNT; i++) {
         int d = kCtrlDof[i];
         double t = (out01[i] - 0.1) / 0.8;
@@ -604,25 +524,27 @@ nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT])
     return NB_OK;
 }
 
-nb_status nb_biped_set_dof_target(nb_biped *b, nb_dof d, double rad)
+nb_status nb_biped_set_dof_target(nb_biped *b, nb_dof d, double rad, char *msg, size_t msg_size)
 {
-    if (!b || (int)d < 0 || d >= NB_DOF_COUNT || !std::isfinite(rad)) return NB_ERR_INVALID_ARG;
+    if (!b || (int)d < 0 || d >= NB_DOF_COUNT || !std::isfinite(rad)) return (!b) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_dof_target: b is NULL")
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_dof_target: dof %d or its target %g is invalid", (int)d, rad);
     if (rad < b->spec.dof_range[d][0]) rad = b->spec.dof_range[d][0];
     if (rad > b->spec.dof_range[d][1]) rad = b->spec.dof_range[d][1];
     b->target[d] = rad;
     return NB_OK;
 }
 
-nb_status nb_biped_dof_targets(const nb_biped *b, double out[NB_DOF_COUNT])
+nb_status nb_biped_dof_targets(const nb_biped *b, double out[NB_DOF_COUNT], char *msg, size_t msg_size)
 {
-    if (!b || !out) return NB_ERR_INVALID_ARG;
+    if (!b || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_dof_targets: b or out is NULL");
     memcpy(out, b->target, sizeof b->target);
     return NB_OK;
 }
 
-nb_status nb_biped_set_harness(nb_biped *b, double hs)
+nb_status nb_biped_set_harness(nb_biped *b, double hs, char *msg, size_t msg_size)
 {
-    if (!b || !std::isfinite(hs) || hs < 0 || hs > 1) return NB_ERR_INVALID_ARG;
+    if (!b || !std::isfinite(hs) || hs < 0 || hs > 1) return (!b) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_harness: b is NULL")
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_harness: strength %g outside [0, 1]", hs);
     b->hs = hs;
     return NB_OK;
 }
@@ -705,9 +627,9 @@ nb_status nb_biped_step(nb_biped *b, char *msg, size_t msg_size)
     return s;
 }
 
-nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out)
+nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out, char *msg, size_t msg_size)
 {
-    if (!b || !out) return NB_ERR_INVALID_ARG;
+    if (!b || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_sensors_get: b or out is NULL");
     for (int i = 0; i < NB_CTRL_COUNT; i++) {
         int d = kCtrlDof[i];
         double lo = b->spec.dof_range[d][0], hi = b->spec.dof_range[d][1];
@@ -733,23 +655,24 @@ double nb_biped_time(const nb_biped *b) { return b ? b->time : 0.0; }
 
 double nb_biped_dt(const nb_biped *b) { return b ? b->cfg.dt : 0.0; }
 
-nb_status nb_biped_spec(const nb_biped *b, nb_body_spec *out)
+nb_status nb_biped_spec(const nb_biped *b, nb_body_spec *out, char *msg, size_t msg_size)
 {
-    if (!b || !out) return NB_ERR_INVALID_ARG;
+    if (!b || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_spec: b or out is NULL");
     *out = b->spec;
     return NB_OK;
 }
 
-nb_status nb_biped_joint_angles(const nb_biped *b, double out[NB_DOF_COUNT])
+nb_status nb_biped_joint_angles(const nb_biped *b, double out[NB_DOF_COUNT], char *msg, size_t msg_size)
 {
-    if (!b || !out) return NB_ERR_INVALID_ARG;
+    if (!b || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_joint_angles: b or out is NULL");
     memcpy(out, b->angle, sizeof b->angle);
     return NB_OK;
 }
 
-nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], double quat[4])
+nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], double quat[4], char *msg, size_t msg_size)
 {
-    if (!b || (int)s < 0 || s >= NB_SEG_COUNT) return NB_ERR_INVALID_ARG;
+    if (!b || (int)s < 0 || s >= NB_SEG_COUNT) return (!b) ? nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_segment_pose: b is NULL")
+                     : nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_segment_pose: segment %d out of range", (int)s);
     const btTransform &t = b->body[s]->getCenterOfMassTransform();
     if (pos) { pos[0] = t.getOrigin().x(); pos[1] = t.getOrigin().y(); pos[2] = t.getOrigin().z(); }
     if (quat) {
@@ -759,9 +682,9 @@ nb_status nb_biped_segment_pose(const nb_biped *b, nb_segment s, double pos[3], 
     return NB_OK;
 }
 
-nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3])
+nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3], char *msg, size_t msg_size)
 {
-    if (!b) return NB_ERR_INVALID_ARG;
+    if (!b) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_com: b is NULL");
     btVector3 cp, cv;
     com_of(b, cp, cv);
     if (pos) { pos[0] = cp.x(); pos[1] = cp.y(); pos[2] = cp.z(); }
@@ -771,9 +694,9 @@ nb_status nb_biped_com(const nb_biped *b, double pos[3], double vel[3])
 
 unsigned nb_biped_ground_mask(const nb_biped *b) { return b ? b->ground_mask : 0u; }
 
-nb_status nb_biped_contacts(const nb_biped *b, int out[2])
+nb_status nb_biped_contacts(const nb_biped *b, int out[2], char *msg, size_t msg_size)
 {
-    if (!b || !out) return NB_ERR_INVALID_ARG;
+    if (!b || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_contacts: b or out is NULL");
     out[0] = b->contact[0];
     out[1] = b->contact[1];
     return NB_OK;

@@ -62,20 +62,6 @@ static char *print_doc(const cJSON *doc, int formatted)
     return copy;
 }
 
-/* The text of a file (a NUL byte inside is refused: the reader would stop there). */
-static nb_status read_text(const char *path, char **text, char *msg, size_t msg_size)
-{
-    size_t len = 0;
-    nb_status s = nb_file_read(path, text, &len, msg, msg_size);
-    if (s == NB_OK && strlen(*text) != len) {
-        s = nb__json_fail(path, "", NB_ERR_PARSE, msg, msg_size, "a NUL byte at offset %lu: not a JSON text",
-                          (unsigned long)strlen(*text));
-        nb_free(*text);
-        *text = NULL;
-    }
-    return s;
-}
-
 static nb_status check_morph(const char *src, const char *where, const char *m, char *msg, size_t msg_size)
 {
     if (strlen(m) > NB_DOCUMENT_MORPH_MAX)
@@ -132,7 +118,7 @@ nb_status nb_champion_create(const nb_genome *g, nb_champion **out, char *msg, s
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_champion_create: genome or out is NULL");
     if (!(c = (nb_champion *)calloc(1, sizeof *c)))
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_champion_create: out of memory");
-    if (nb_genome_clone(g, &c->genome) != NB_OK) {
+    if (nb_genome_clone(g, &c->genome, NULL, 0) != NB_OK) {
         free(c);
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_champion_create: out of memory");
     }
@@ -156,6 +142,21 @@ const char *nb_champion_morph(const nb_champion *c) { return c ? c->morph : NULL
 const nb_trial_config *nb_champion_trial(const nb_champion *c) { return c && c->has_trial ? &c->trial : NULL; }
 const nb_provenance *nb_champion_provenance(const nb_champion *c) { return c && c->has_prov ? &c->prov : NULL; }
 const nb_champion_result *nb_champion_result_get(const nb_champion *c) { return c && c->has_result ? &c->result : NULL; }
+
+nb_status nb_champion_run(const nb_champion *c, double harness, nb_trial_result *out, char *msg, size_t msg_size)
+{
+    nb_trial_config def;
+    nb_morph m;
+    char inner[MSG_MAX];
+    if (!c || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_champion_run: c or out is NULL");
+    if (!c->morph)
+        return nb_fail(msg, msg_size, NB_ERR_NOT_FOUND, "nb_champion_run: the champion records no morphology (run it with "
+                       "nb_trial_run on a body of your choice)");
+    if (nb_morph_from_name(c->morph, &m, inner, sizeof inner) != NB_OK)
+        return nb_fail(msg, msg_size, NB_ERR_NOT_FOUND, "nb_champion_run: %s", inner);
+    if (!c->has_trial) nb_trial_config_default(&def);
+    return nb_trial_run(c->genome, &m, c->has_trial ? &c->trial : &def, harness, out, msg, msg_size);
+}
 
 nb_status nb_champion_set_morph(nb_champion *c, const char *morph, char *msg, size_t msg_size)
 {
@@ -387,7 +388,7 @@ nb_status nb_champion_load(const char *path, nb_champion **out, char *msg, size_
         *out = NULL;
     if (!path)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_champion_load: path is NULL");
-    if ((s = read_text(path, &text, msg, msg_size)) != NB_OK)
+    if ((s = nb__json_read_file(path, &text, msg, msg_size)) != NB_OK)
         return s;
     s = champion_from_text(path, text, out, msg, msg_size);
     nb_free(text);
@@ -683,7 +684,7 @@ nb_status nb_checkpoint_load(const char *path, nb_checkpoint **out, char *msg, s
         *out = NULL;
     if (!path)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_checkpoint_load: path is NULL");
-    if ((s = read_text(path, &text, msg, msg_size)) != NB_OK)
+    if ((s = nb__json_read_file(path, &text, msg, msg_size)) != NB_OK)
         return s;
     s = checkpoint_from_text(path, text, out, msg, msg_size);
     nb_free(text);

@@ -130,28 +130,7 @@ def _trial_biped_get(self):
 TrialConfig.biped = property(_trial_biped_get, _trial_biped.fset, doc="physics settings (a view into this config)")
 
 
-def _refuse_duplicates(pairs):
-    seen = set()
-    for k, _ in pairs:
-        if k in seen:
-            raise ParseError('duplicate member "%s" (a name may appear once in an object)' % k)
-        seen.add(k)
-    return dict(pairs)
-
-
-def _loads(text, source):
-    """json.loads that refuses an object with two members of one name, as the C library does (JSON
-    leaves their meaning open: Python's json takes the last, cJSON the first)."""
-    try:
-        return _json.loads(text, object_pairs_hook=_refuse_duplicates)
-    except ParseError as e:
-        raise ParseError("%s: %s" % (source, e)) from None
-    except ValueError as e:
-        raise ParseError("%s: malformed JSON (%s)" % (source, e)) from None
-
-
 def _trial_from_json(cls, text):
-    _loads(text, "trial config")   # duplicate members: the C reader of trial settings does not refuse them yet
     c = cls()
     c.update_json(text)
     return c
@@ -164,7 +143,6 @@ def _trial_from_recorded(cls, text):
     """The trial settings a champion or checkpoint document recorded (its "trial" member): every field
     comes from the document, never from today's defaults (fields added after the file was written
     read as what it ran with), so a replay repeats the measured trial."""
-    _loads(text, "trial config")
     c = cls()
     c.update_recorded_json(text)
     return c
@@ -172,16 +150,14 @@ def _trial_from_recorded(cls, text):
 
 TrialConfig.from_recorded = classmethod(_trial_from_recorded)
 
-_DISTANCE_OF = {"hindmost_foot_and_com": _core.NB_DISTANCE_FOOT_AND_COM, "hindmost_foot": _core.NB_DISTANCE_HINDMOST_FOOT}
 _dof_prop = TrialConfig.distance_of
 
 
 def _dof_set(self, v):
     if isinstance(v, str):
-        if v not in _DISTANCE_OF:
-            raise InvalidArgError("TrialConfig.distance_of: %r (expected %s)" % (v, " or ".join(map(repr, _DISTANCE_OF))))
-        v = _DISTANCE_OF[v]
-    _dof_prop.fset(self, v)
+        self.set_distance_of_name(v)   # the C names (nb_distance_of_from_name)
+    else:
+        _dof_prop.fset(self, v)
 
 
 TrialConfig.distance_of = property(_dof_prop.fget, _dof_set,
@@ -326,6 +302,16 @@ def _pop_evaluate(self, fitness, workers=1):
         return list(ex.map(one, range(n)))
 
 
+def _pop_run_trials(self, morph, trial=None, harness=0.0, threads=1):
+    """Runs every individual's trial on morph with trial (a TrialConfig; None = the defaults) at
+    harness strength harness, on up to threads threads with the GIL released (nb_pop_run_trials in C:
+    the same bits on any number of threads), and reports each fitness. Returns the fitnesses (a float64
+    array, individual order). What evolve does for a generation before advance()."""
+    return self.run_trials_into(morph, trial if trial is not None else TrialConfig(), float(harness), int(threads),
+                                self.size)
+
+
+Population.run_trials = _pop_run_trials
 Population.__len__ = lambda self: self.size
 Population.__getitem__ = _pop_getitem
 Population.__iter__ = lambda self: (self.genome(i) for i in range(self.size))
@@ -412,6 +398,7 @@ Trial.run = lambda self, max_ticks=-1: self.run_to_end(max_ticks)
 Trial.run.__doc__ = "Ticks to the end (GIL released) and returns the TrialResult."
 _prop(Trial, "result", doc="the TrialResult so far (final once tick() returned True), a copy")
 _prop(Trial, "targets", doc="the last 7 targets sent to the biped (TARGET_NAMES order)")
+_prop(Trial, "message", doc="why the trial ended as unstable (\"\" for any other ending or while it runs)")
 _prop(Trial, "biped", doc="read-only view of the trial's biped (keeps the Trial alive)")
 TrialResult.termination_str = property(lambda self: self.termination_name(),
                                        doc='"running", "time", "fell", "unstable" or "touched"')
