@@ -19,6 +19,13 @@ BULLET_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(BULLET_PC))
 DEP_LIBS := $(shell $(PKG_CONFIG) --libs $(BULLET_PC) libcjson) -lstdc++ -lm -pthread
 CHECK_CFLAGS := $(shell $(PKG_CONFIG) --cflags check)
 CHECK_LIBS := $(shell $(PKG_CONFIG) --libs check)
+# OpenMPI (optional): evolve --mpi and sweep --mpi are built when pkg-config finds it (make deps
+# installs it); without it they build and run as before, and refuse --mpi. Not in sanitizer builds
+# (MPI_Init's own allocations would read as leaks).
+MPI_PC ?= ompi-c
+HAVE_MPI := $(if $(SAN),,$(shell $(PKG_CONFIG) --exists $(MPI_PC) 2>/dev/null && echo 1))
+MPI_CFLAGS := $(if $(HAVE_MPI),$(shell $(PKG_CONFIG) --cflags $(MPI_PC)) -DNB_WITH_MPI)
+MPI_LIBS := $(if $(HAVE_MPI),$(shell $(PKG_CONFIG) --libs $(MPI_PC)))
 
 OPT ?= -O2
 ifeq ($(SAN),fuzz)
@@ -66,7 +73,8 @@ SHARED := $(BUILD)/lib/libneatbiped.so.$(VERSION)
 # python3-pytest, -numpy, -matplotlib: the Python suite's venv uses them instead of PyPI's.
 CLANG_RT ?= libclang-rt-14-dev
 DEB_PACKAGES := build-essential pkg-config libbullet-dev libcjson-dev check libsubunit-dev swig python3-dev python3-venv locales \
-                clang $(CLANG_RT) python3-pytest python3-numpy python3-matplotlib python3-setuptools python3-wheel chromium
+                clang $(CLANG_RT) python3-pytest python3-numpy python3-matplotlib python3-setuptools python3-wheel chromium \
+                libopenmpi-dev openmpi-bin
 
 .PHONY: deps all lib programs test check-test py-test python asan-test bench demo install uninstall clean FORCE \
         fuzz fuzz-smoke fuzz-bins fuzz-replay fuzz-build-all
@@ -128,6 +136,12 @@ $(SHARED): $(LIB_OBJ)
 $(BUILD)/bin/%: examples/%.c examples/cli.h $(STATIC)
 	@mkdir -p $(dir $@)
 	$(CC) $(PROG_CFLAGS) $< -o $@ $(STATIC) $(DEP_LIBS) $(LDFLAGS)
+
+# The programs with an MPI mode (evolve --mpi, sweep --mpi), linked with OpenMPI when it is there.
+MPI_PROG_BINS := $(BUILD)/bin/evolve $(BUILD)/bin/sweep
+$(MPI_PROG_BINS): $(BUILD)/bin/%: examples/%.c examples/cli.h examples/evolve_mpi.h $(STATIC)
+	@mkdir -p $(dir $@)
+	$(CC) $(PROG_CFLAGS) $(MPI_CFLAGS) $< -o $@ $(STATIC) $(DEP_LIBS) $(MPI_LIBS) $(LDFLAGS)
 
 $(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT) $(STATIC)
 	@mkdir -p $(dir $@)

@@ -27,6 +27,11 @@
 
 #define MSG 512
 
+#ifdef NB_WITH_MPI
+#include "evolve_mpi.h"
+#endif
+static int g_mpi;   /* --mpi: this is rank 0 of an MPI job, the trials run on the other ranks */
+
 typedef struct {
     const nb_pop *pop;
     const nb_morph *morph;
@@ -42,6 +47,7 @@ typedef struct {
 
 static volatile sig_atomic_t g_stop;   /* the signal that asked to stop, or 0 */
 static void on_signal(int sig) { g_stop = sig; }
+static void on_usr1(int sig) { if (!g_stop) g_stop = sig; }   /* --mpi: mpirun forwards SIGUSR1 to every rank */
 
 /* One evolve per output folder: a POSIX record lock on DIR/.lock, held while the process lives.
  * Returns the descriptor, or -1 if the file cannot be created, -2 if another process holds the
@@ -299,22 +305,34 @@ static void usage(FILE *f)
     fprintf(f, "usage: evolve [--config FILE] [--morph NAME] [--pop N] [--gens G] [--seed S] [--threads T]\n"
                "              [--out DIR] [--resume] [--trial-seconds X] [--harness-gens H]\n"
                "              [--checkpoint-every K] [--overwrite] [--quiet]\n"
+               "       mpirun -n N evolve --mpi [--mpi-timeout S] [...the same options]\n"
                "defaults: --config DATA/configs/paper.json --morph female-p50 --gens 500 --seed 1\n"
                "          --threads 0 (all cores) --out runs/<morph>-s<seed> --checkpoint-every 1\n"
                "DATA is $NB_DATA, else ./data when it exists, else the data/ folder of the tree this\n"
                "program was built in.\n"
                "A folder that holds a checkpoint is continued with --resume (its settings, and its --gens\n"
                "unless given again) or replaced with --overwrite; evolve refuses to touch it otherwise.\n"
-               "Exit status: 0 done, 1 error, 2 bad usage, 128+N stopped by signal N (checkpoint written).\n");
+               "--mpi: rank 0 keeps the population and the folder, ranks 1..N-1 run the trials (the same\n"
+               "files, bit for bit, as --threads 1); a rank silent for --mpi-timeout S (default 300) while\n"
+               "it holds a trial is dropped and its trials go to the others. SIGTERM to rank 0, or SIGUSR1\n"
+               "to mpirun, stops the run after the generation (checkpoint written).%s\n"
+               "Exit status: 0 done, 1 error, 2 bad usage, 128+N stopped by signal N (checkpoint written).\n",
+#ifdef NB_WITH_MPI
+            ""
+#else
+            "\n(This evolve was built without OpenMPI: --mpi is refused.)"
+#endif
+            );
 }
 
-int main(int argc, char **argv)
+static int evolve_main(int argc, char **argv)
 {
     const char *config = NULL, *morph_name = "female-p50", *out = NULL;
     int pop_size = 0, gens = 500, threads = (int)sysconf(_SC_NPROCESSORS_ONLN), resume = 0, quiet = 0;
     int ckpt_every = 1, harness_gens = -1, i, gen, gens_run = 0;
     int set_config = 0, set_morph = 0, set_seed = 0, set_gens = 0, set_ckpt = 0;   /* given on the command line */
-    int overwrite = 0, ckpt_failed = 0;
+    int overwrite = 0, ckpt_failed = 0, mpi_prefetch = 2, mpi_schedule_index = 0;
+    double mpi_timeout = 300;
     double trial_seconds = 0, t_run0 = now_s(), gen_time_sum = 0;
     uint64_t seed = 1;
     char msg[MSG] = "", outbuf[512], line[512], cmd_raw[2048], cmd[2048], datadir[4096], defconfig[4200];
@@ -360,12 +378,41 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--harness-gens")) { NEEDV; if (cli_long(a, v, 0, 1000000, &lv)) return 2; harness_gens = (int)lv; }
         else if (!strcmp(a, "--checkpoint-every")) { NEEDV; if (cli_long(a, v, 1, 1000000, &lv)) return 2; ckpt_every = (int)lv; set_ckpt = 1; }
         else if (!strcmp(a, "--overwrite")) overwrite = 1;
+        else if (!strcmp(a, "--mpi")) g_mpi = 1;
+        else if (!strcmp(a, "--mpi-timeout")) { NEEDV; if (cli_double(a, v, 0, 1e7, &dv)) return 2; mpi_timeout = dv; }
+        else if (!strcmp(a, "--mpi-prefetch")) { NEEDV; if (cli_long(a, v, 1, 8, &lv)) return 2; mpi_prefetch = (int)lv; }
+        else if (!strcmp(a, "--mpi-schedule")) {
+            NEEDV;
+            if (strcmp(v, "longest") && strcmp(v, "index")) {
+                fprintf(stderr, "evolve: --mpi-schedule expects 'longest' or 'index', not '%s'\n", v);
+                return 2;
+            }
+            mpi_schedule_index = !strcmp(v, "index");
+        }
         else if (!strcmp(a, "--resume")) resume = 1;
         else if (!strcmp(a, "--quiet")) quiet = 1;
         else if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); return 0; }
         else { fprintf(stderr, "evolve: unknown option '%s'\n", a); usage(stderr); return 2; }
 #undef NEEDV
     }
+#ifdef NB_WITH_MPI
+    if (g_mpi) {
+        if (g_mf.size < 2) {
+            fprintf(stderr, "evolve: --mpi needs at least 2 ranks (mpirun -n N, N >= 2): rank 0 keeps the population, "
+                            "the others run the trials\n");
+            return 2;
+        }
+        if (mf_init_master(mpi_prefetch, mpi_timeout, mpi_schedule_index) != 0) { fprintf(stderr, "evolve: out of memory\n"); return 1; }
+        threads = g_mf.size - 1;
+    }
+#else
+    if (g_mpi) {
+        fprintf(stderr, "evolve: --mpi: this evolve was built without OpenMPI (install libopenmpi-dev, or run make deps, "
+                        "and rebuild)\n");
+        return 2;
+    }
+    (void)mpi_prefetch; (void)mpi_timeout; (void)mpi_schedule_index;
+#endif
     if (resume && overwrite) { fprintf(stderr, "evolve: --resume and --overwrite exclude each other\n"); return 2; }
     if (!config) {
         snprintf(defconfig, sizeof defconfig, "%s/configs/paper.json", cli_data_dir(datadir, sizeof datadir));
@@ -498,18 +545,27 @@ int main(int argc, char **argv)
         sigemptyset(&sa.sa_mask);
         sigaction(SIGINT, &sa, NULL);
         sigaction(SIGTERM, &sa, NULL);
+        if (g_mpi) {   /* no reset: mpirun forwards it, and a Slurm job may send it to every process */
+            sa.sa_handler = on_usr1;
+            sa.sa_flags = 0;
+            sigaction(SIGUSR1, &sa, NULL);
+        }
     }
     if (!quiet)
-        printf("evolve: morph %s (%.3f m, %.1f kg), population %d, seed %llu, %d thread%s, trial %.1f s, harness over %d gens, out %s\n",
-               morph_name, morph.height_m, morph.mass_kg, nb_pop_size(pop), (unsigned long long)seed, threads, threads == 1 ? "" : "s",
-               tcfg.duration_s, tcfg.harness_gens, out);
+        printf("evolve: morph %s (%.3f m, %.1f kg), population %d, seed %llu, %d %s%s, trial %.1f s, harness over %d gens, out %s\n",
+               morph_name, morph.height_m, morph.mass_kg, nb_pop_size(pop), (unsigned long long)seed, threads,
+               g_mpi ? "worker rank" : "thread", threads == 1 ? "" : "s", tcfg.duration_s, tcfg.harness_gens, out);
 
     for (gen = nb_pop_generation(pop); gen < gens && !g_stop; gen = nb_pop_generation(pop)) {
         double t0 = now_s(), t1, t2, hs = nb_harness_strength(gen, tcfg.harness_gens), sum = 0, gsec, eps;
         int n = nb_pop_size(pop), best = 0;
         nb_trial_result ua;
         nb_pop_stats st;
-        if (evaluate(pop, &morph, &tcfg, hs, threads, res, msg, sizeof msg) != NB_OK) {
+        if ((
+#ifdef NB_WITH_MPI
+            g_mpi ? mpi_evaluate(pop, morph_name, &tcfg, hs, gen, NULL, 0, res, &g_stop, msg, sizeof msg) :
+#endif
+            evaluate(pop, &morph, &tcfg, hs, threads, res, msg, sizeof msg)) != NB_OK) {
             fprintf(stderr, "evolve: generation %d: %s\n", gen, msg);
             { rc = 1; goto out; }
         }
@@ -524,7 +580,11 @@ int main(int argc, char **argv)
         rs.evaluations += n;
         /* The champion is judged without the harness: re-run this generation's best unassisted. */
         if (hs > 0) {
-            if (nb_trial_run(nb_pop_genome(pop, best), &morph, &tcfg, 0.0, &ua, msg, sizeof msg) != NB_OK) {
+            if ((
+#ifdef NB_WITH_MPI
+                g_mpi ? mpi_evaluate(pop, morph_name, &tcfg, 0.0, gen, &best, 1, &ua, &g_stop, msg, sizeof msg) :
+#endif
+                nb_trial_run(nb_pop_genome(pop, best), &morph, &tcfg, 0.0, &ua, msg, sizeof msg)) != NB_OK) {
                 fprintf(stderr, "evolve: %s\n", msg);
                 { rc = 1; goto out; }
             }
@@ -578,6 +638,13 @@ int main(int argc, char **argv)
     }
     if (!quiet) printf("evolve: stopped at generation %d; champion %.2f m unassisted (generation %d) in %s\n",
                        nb_pop_generation(pop), rs.champ_distance, rs.champ_gen, champ_path);
+#ifdef NB_WITH_MPI
+    if (g_mpi && !quiet && gens_run > 0)   /* the master's own cost: all but the time it waited for results */
+        printf("evolve: mpi: %d generations on %d worker ranks, %ld trials sent; rank 0 busy %.2f ms per generation "
+               "(%.2f ms of it packing and sending genomes), waiting %.3f s per generation\n", gens_run, g_mf.size - 1,
+               g_mf.jobs_sent, 1e3 * (gen_time_sum - g_mf.wait_s) / gens_run, 1e3 * g_mf.pack_s / gens_run,
+               g_mf.wait_s / gens_run);
+#endif
     if (ckpt_failed) { fprintf(stderr, "evolve: the last checkpoint could not be written\n"); rc = 1; }
     else rc = g_stop ? 128 + (int)g_stop : 0;
 out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer-clean error paths) */
@@ -589,4 +656,39 @@ out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer
     free(ckpt_path); free(csv_path); free(champ_path); free(bestgen_path);
     nb_free(text);
     return rc;
+}
+
+/* --mpi: every rank starts here; rank 0 runs evolve, the others run trials until it says stop. */
+int main(int argc, char **argv)
+{
+#ifdef NB_WITH_MPI
+    int i, rc;
+    for (i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--mpi")) break;
+    if (i < argc) {
+        MPI_Init(&argc, &argv);
+        MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);   /* report, do not abort, on an MPI error */
+        MPI_Comm_rank(MPI_COMM_WORLD, &g_mf.rank);
+        MPI_Comm_size(MPI_COMM_WORLD, &g_mf.size);
+        if (g_mf.rank > 0) {
+            rc = mpi_worker();
+            MPI_Finalize();
+            return rc;
+        }
+        rc = evolve_main(argc, argv);
+        fflush(stdout);
+        fflush(stderr);
+        mf_stop_workers();
+        if (g_mf.lost) {   /* a lost rank may never reach MPI_Finalize: end the job from here */
+            fprintf(stderr, "evolve: %d rank%s lost during the run; ending the MPI job (exit status %d)\n", g_mf.lost,
+                    g_mf.lost == 1 ? "" : "s", rc);
+            fflush(stderr);
+            MPI_Abort(MPI_COMM_WORLD, rc);
+        }
+        mf_free();
+        MPI_Finalize();
+        return rc;
+    }
+#endif
+    return evolve_main(argc, argv);
 }

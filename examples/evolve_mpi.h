@@ -1,0 +1,445 @@
+/* evolve --mpi: one run over MPI ranks (included by evolve.c when built with OpenMPI, NB_WITH_MPI).
+ *
+ * Rank 0 runs evolve as usual (it owns the population, the run folder, the checkpoint and every
+ * file); each generation it hands out trials to the other ranks, which only evaluate: a worker gets
+ * the morphology's name and the trial settings once (the recorded-settings JSON), then jobs (the
+ * genome as the library's JSON, which reads back to the same bits, its index and the harness), and
+ * sends back the whole trial record (nb_trial_result). The results land by index and are reported
+ * in index order after the last one arrived, as the threaded evolve does, so a run is bit-identical
+ * to --threads 1 whatever order the trials finish in, and the folder is a threaded run's folder.
+ *
+ * Scheduling is dynamic: each worker holds at most `prefetch` jobs (2: it never waits for the next
+ * one), and the jobs go out longest-expected-first: a genome's simulated trial length in the last
+ * generation when it is an elite copied unchanged (same nb_genome_hash), else the mean of its
+ * species there, else the longest. A straggler then starts first instead of last.
+ *
+ * Faults: a worker that sends nothing for `timeout_s` while it holds a job is reported (rank,
+ * genome, generation) and dropped, and its jobs go to the others (trials are deterministic, so
+ * the result is the same); with no worker left the run stops with its last checkpoint intact.
+ * A worker that dies makes OpenMPI end the whole job unless mpirun runs with --enable-recovery:
+ * then it is a silent worker and the above applies; without it rank 0 gets SIGTERM, prints the
+ * trials in flight by rank and genome, and the last checkpoint (written atomically) stays intact.
+ * Rank 0 waits by polling with short sleeps, so a waiting rank takes no core from the workers. */
+#ifndef NB_EXAMPLES_EVOLVE_MPI_H
+#define NB_EXAMPLES_EVOLVE_MPI_H
+
+#include <mpi.h>
+
+#include "neatbiped/neatbiped.h"
+
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+enum { MF_TAG_SETUP = 11, MF_TAG_JOB = 12, MF_TAG_RESULT = 13, MF_TAG_STOP = 14 };
+#define MF_MAX_PREFETCH 8
+#define MF_ERR 400
+
+typedef struct {
+    int job, index;           /* job id (unique over the run), position in the batch */
+    char *buf;                /* the packed job, sent with MPI_Isend: a genome is larger than the eager */
+    MPI_Request req;          /* limit, and a blocking send would wait for a busy worker to receive it */
+} mf_slot;
+
+typedef struct {
+    int rank, size;
+    int prefetch;             /* jobs in flight per worker */
+    double timeout_s;         /* a worker silent this long while holding a job is lost */
+    int schedule_index;       /* 1: hand out in index order (for measurement), 0: longest expected first */
+    int set_up;               /* the workers have the morphology and the trial settings */
+    int next_job;
+    int *alive;               /* per rank */
+    int lost;                 /* ranks lost so far */
+    double *heard;            /* per rank: when it last sent a result (or was given its first job) */
+    mf_slot (*inflight)[MF_MAX_PREFETCH];
+    int *ninflight;
+    /* longest-expected-first: the last main batch's genome hashes, species and simulated lengths */
+    uint64_t *prev_hash;
+    int *prev_species;
+    double *prev_dur;
+    int prev_n;
+    /* measurements (bench): seconds rank 0 spent packing and sending, and in total per batch */
+    double pack_s, batch_s, wait_s;
+    long batches, jobs_sent;
+    const int *cur_only;      /* the batch's individuals (NULL: all) */
+} mpi_farm;
+
+static mpi_farm g_mf;
+
+static double mf_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void mf_nap(double s)
+{
+    struct timespec ts;
+    ts.tv_sec = (time_t)s;
+    ts.tv_nsec = (long)((s - (double)ts.tv_sec) * 1e9);
+    nanosleep(&ts, NULL);
+}
+
+/* Waits for a message from src (MPI_ANY_SOURCE) with tag (MPI_ANY_TAG) by polling with sleeps that
+ * grow from 20 us to 2 ms (a blocking MPI_Recv spins on a core in OpenMPI). Returns 1 with *st
+ * filled when one is there, 0 if `until` (absolute, mf_now) passed first (until <= 0: never). */
+static int mf_wait(int src, int tag, MPI_Status *st, double until, volatile sig_atomic_t *stop, int *stop_seen)
+{
+    double nap = 20e-6;
+    for (;;) {
+        int flag = 0;
+        MPI_Iprobe(src, tag, MPI_COMM_WORLD, &flag, st);
+        if (flag) return 1;
+        if (stop && *stop && stop_seen && !*stop_seen) { *stop_seen = 1; return 0; }
+        if (until > 0 && mf_now() >= until) return 0;
+        mf_nap(nap);
+        if (nap < 2e-3) nap *= 1.5;
+    }
+}
+
+/* --------------------------------------------------------------------------------- worker ranks */
+
+/* Fault injection for the tests: NB_EVOLVE_FAULT="kill:RANK:GEN" (the worker of that rank kills
+ * itself with SIGKILL on its first job of generation GEN) or "hang:RANK:GEN" (it stops answering). */
+static int mf_fault(int rank, int gen)
+{
+    const char *f = getenv("NB_EVOLVE_FAULT");
+    int r, g;
+    char what[8];
+    if (!f || sscanf(f, "%7[a-z]:%d:%d", what, &r, &g) != 3 || r != rank || g != gen) return 0;
+    if (!strcmp(what, "kill")) raise(SIGKILL);
+    if (!strcmp(what, "hang")) for (;;) pause();
+    return 0;
+}
+
+static int mpi_worker(void)
+{
+    nb_morph morph;
+    nb_trial_config tc;
+    int have_setup = 0, cap = 0, rank = g_mf.rank;
+    char *buf = NULL, msg[MF_ERR] = "";
+    signal(SIGUSR1, SIG_IGN);   /* mpirun forwards SIGUSR1 to every rank: it is rank 0's stop request */
+    signal(SIGUSR2, SIG_IGN);
+    for (;;) {
+        MPI_Status st;
+        int len = 0;
+        mf_wait(0, MPI_ANY_TAG, &st, 0, NULL, NULL);
+        MPI_Get_count(&st, MPI_BYTE, &len);
+        if (len + 1 > cap) {
+            char *nb = realloc(buf, (size_t)len + 1);
+            if (!nb) { fprintf(stderr, "evolve: rank %d: out of memory\n", rank); MPI_Abort(MPI_COMM_WORLD, 1); }
+            buf = nb;
+            cap = len + 1;
+        }
+        MPI_Recv(buf, len, MPI_BYTE, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        buf[len] = 0;
+        if (st.MPI_TAG == MF_TAG_STOP) break;
+        if (st.MPI_TAG == MF_TAG_SETUP) {
+            /* "morph-name\n{\"trial\": {...}}" */
+            char *nl = strchr(buf, '\n');
+            nb_status s = NB_ERR_PARSE;
+            if (nl) {
+                *nl = 0;
+                s = nb_morph_from_name(buf, &morph, msg, sizeof msg);
+                if (s == NB_OK) s = nb_trial_config_from_recorded_json(nl + 1, &tc, msg, sizeof msg);
+            }
+            if (s != NB_OK) {
+                fprintf(stderr, "evolve: rank %d: setup refused: %s\n", rank, msg);
+                MPI_Abort(MPI_COMM_WORLD, 1);
+            }
+            have_setup = 1;
+        } else if (st.MPI_TAG == MF_TAG_JOB) {
+            int pos = 0, job = 0, index = 0, gen = 0, jlen = 0, outpos = 0, ist[3];
+            double harness = 0, d[4], t0 = mf_now();
+            char out[MF_ERR + 64];
+            nb_genome *g = NULL;
+            nb_trial_result r;
+            nb_status s;
+            MPI_Unpack(buf, len, &pos, &job, 1, MPI_INT, MPI_COMM_WORLD);
+            MPI_Unpack(buf, len, &pos, &index, 1, MPI_INT, MPI_COMM_WORLD);
+            MPI_Unpack(buf, len, &pos, &gen, 1, MPI_INT, MPI_COMM_WORLD);
+            MPI_Unpack(buf, len, &pos, &harness, 1, MPI_DOUBLE, MPI_COMM_WORLD);
+            MPI_Unpack(buf, len, &pos, &jlen, 1, MPI_INT, MPI_COMM_WORLD);
+            mf_fault(rank, gen);
+            memset(&r, 0, sizeof r);
+            msg[0] = 0;
+            if (!have_setup) s = NB_ERR_STATE, snprintf(msg, sizeof msg, "a job before the setup");
+            else if ((s = nb_genome_from_json(buf + pos, &g, msg, sizeof msg)) == NB_OK)
+                s = nb_trial_run(g, &morph, &tc, harness, &r, msg, sizeof msg);
+            nb_genome_destroy(g);
+            d[0] = r.fitness; d[1] = r.distance_m; d[2] = r.duration_s; d[3] = mf_now() - t0;
+            ist[0] = (int)r.termination; ist[1] = r.ticks; ist[2] = (int)s;
+            MPI_Pack(&job, 1, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
+            MPI_Pack(&index, 1, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
+            MPI_Pack(d, 4, MPI_DOUBLE, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
+            MPI_Pack(ist, 3, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
+            MPI_Pack(msg, MF_ERR, MPI_CHAR, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
+            MPI_Send(out, outpos, MPI_PACKED, 0, MF_TAG_RESULT, MPI_COMM_WORLD);
+        }
+    }
+    free(buf);
+    return 0;
+}
+
+/* ------------------------------------------------------------------------------------- rank 0 */
+
+static int mf_init_master(int prefetch, double timeout_s, int schedule_index)
+{
+    int n = g_mf.size;
+    g_mf.prefetch = prefetch < 1 ? 1 : (prefetch > MF_MAX_PREFETCH ? MF_MAX_PREFETCH : prefetch);
+    g_mf.timeout_s = timeout_s;
+    g_mf.schedule_index = schedule_index;
+    g_mf.alive = calloc((size_t)n, sizeof *g_mf.alive);
+    g_mf.heard = calloc((size_t)n, sizeof *g_mf.heard);
+    g_mf.inflight = calloc((size_t)n, sizeof *g_mf.inflight);
+    g_mf.ninflight = calloc((size_t)n, sizeof *g_mf.ninflight);
+    if (!g_mf.alive || !g_mf.heard || !g_mf.inflight || !g_mf.ninflight) return -1;
+    for (n = 1; n < g_mf.size; n++) g_mf.alive[n] = 1;
+    return 0;
+}
+
+/* Tells every live worker to stop. */
+static void mf_stop_workers(void)
+{
+    int r;
+    char z = 0;
+    for (r = 1; r < g_mf.size; r++)
+        if (!g_mf.alive || g_mf.alive[r]) MPI_Send(&z, 0, MPI_BYTE, r, MF_TAG_STOP, MPI_COMM_WORLD);
+}
+
+static void mf_free(void)
+{
+    free(g_mf.alive); free(g_mf.heard); free(g_mf.inflight); free(g_mf.ninflight);
+    free(g_mf.prev_hash); free(g_mf.prev_species); free(g_mf.prev_dur);
+    g_mf.alive = NULL; g_mf.heard = NULL; g_mf.inflight = NULL; g_mf.ninflight = NULL;
+    g_mf.prev_hash = NULL; g_mf.prev_species = NULL; g_mf.prev_dur = NULL;
+}
+
+static nb_status mf_setup(const char *morph_name, const nb_trial_config *tc, char *msg, size_t msg_size)
+{
+    char *tj = NULL, *buf;
+    size_t n;
+    int r;
+    nb_status s = nb_trial_config_to_json(tc, &tj, msg, msg_size);
+    if (s != NB_OK) return s;
+    n = strlen(morph_name) + strlen(tj) + 16;
+    if (!(buf = malloc(n))) { nb_free(tj); return NB_ERR_NOMEM; }
+    snprintf(buf, n, "%s\n{\"trial\": %s}", morph_name, tj);
+    for (r = 1; r < g_mf.size; r++)
+        if (g_mf.alive[r]) MPI_Send(buf, (int)strlen(buf), MPI_BYTE, r, MF_TAG_SETUP, MPI_COMM_WORLD);
+    free(buf);
+    nb_free(tj);
+    g_mf.set_up = 1;
+    return NB_OK;
+}
+
+/* Expected simulated length of individual i, for longest-expected-first. */
+static double mf_expected(const nb_pop *pop, int i, double longest)
+{
+    uint64_t h = nb_genome_hash(nb_pop_genome(pop, i));
+    int k, sp = nb_pop_species_of(pop, i), cnt = 0;
+    double sum = 0;
+    if (!g_mf.prev_n) return longest;
+    for (k = 0; k < g_mf.prev_n; k++)
+        if (g_mf.prev_hash[k] == h) return g_mf.prev_dur[k];
+    for (k = 0; k < g_mf.prev_n; k++)
+        if (sp >= 0 && g_mf.prev_species[k] == sp) { sum += g_mf.prev_dur[k]; cnt++; }
+    return cnt ? sum / cnt : longest;
+}
+
+static const double *mf_sort_key;
+static int mf_cmp_desc(const void *a, const void *b)
+{
+    int x = *(const int *)a, y = *(const int *)b;
+    if (mf_sort_key[x] != mf_sort_key[y]) return mf_sort_key[x] > mf_sort_key[y] ? -1 : 1;
+    return x < y ? -1 : (x > y);
+}
+
+/* Reports the trials in flight (rank 0 asked to stop, or about to stop, mid-generation). */
+static void mf_report_inflight(int gen, const char *why)
+{
+    int r, k, any = 0;
+    double t = mf_now();
+    for (r = 1; r < g_mf.size; r++)
+        for (k = 0; k < g_mf.ninflight[r]; k++) {
+            if (!any) fprintf(stderr, "evolve: %s during generation %d; trials in flight:", why, gen);
+            fprintf(stderr, "%s rank %d genome %d (rank silent for %.1f s)", any ? "," : "", r,
+                    g_mf.cur_only ? g_mf.cur_only[g_mf.inflight[r][k].index] : g_mf.inflight[r][k].index, t - g_mf.heard[r]);
+            any = 1;
+        }
+    if (any)
+        fprintf(stderr, ". If mpirun is ending the job, a rank has died (mpirun names it): the checkpoint of "
+                        "generation %d is intact; continue with --resume\n", gen);
+    fflush(stderr);
+}
+
+/* Evaluates individuals only[0..n_only-1] of pop (only NULL: all of them, the main batch) over the
+ * worker ranks with harness hs; the result for only[k] (or individual k) lands in res[k]. A stop
+ * request (*stop) does not end the batch: it is reported once with the trials in flight. */
+static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const nb_trial_config *tc, double hs, int gen,
+                              const int *only, int n_only, nb_trial_result *res, volatile sig_atomic_t *stop,
+                              char *msg, size_t msg_size)
+{
+    int n = only ? n_only : nb_pop_size(pop), next = 0, done = 0, r, k, *order = NULL, *got = NULL, nrq = 0, *requeue = NULL;
+    int first_job = g_mf.next_job, stop_seen = 0;
+    double *key = NULL, t_batch = mf_now(), longest = tc->duration_s > tc->unassisted_duration_s ? tc->duration_s : tc->unassisted_duration_s;
+    nb_status s = NB_OK;
+    if (!g_mf.set_up && (s = mf_setup(morph_name, tc, msg, msg_size)) != NB_OK) return s;
+    g_mf.cur_only = only;
+    order = malloc((size_t)n * sizeof *order);
+    got = calloc((size_t)n, sizeof *got);
+    key = malloc((size_t)n * sizeof *key);
+    requeue = malloc((size_t)n * sizeof *requeue);
+    if (!order || !got || !key || !requeue) { s = NB_ERR_NOMEM; snprintf(msg, msg_size, "out of memory"); goto done; }
+    for (k = 0; k < n; k++) {
+        int i = only ? only[k] : k;
+        order[k] = k;
+        key[k] = g_mf.schedule_index ? 0 : mf_expected(pop, i, longest);
+    }
+    mf_sort_key = key;
+    if (!g_mf.schedule_index) qsort(order, (size_t)n, sizeof *order, mf_cmp_desc);
+    for (r = 1; r < g_mf.size; r++) { g_mf.ninflight[r] = 0; g_mf.heard[r] = mf_now(); }
+    while (done < n) {
+        MPI_Status st;
+        int live = 0;
+        /* hand out: fill every live worker up to prefetch, requeued jobs first */
+        for (r = 1; r < g_mf.size; r++) {
+            if (!g_mf.alive[r]) continue;
+            live++;
+            while (g_mf.ninflight[r] < g_mf.prefetch && (nrq > 0 || next < n)) {
+                int slot = nrq > 0 ? requeue[--nrq] : order[next++], i = only ? only[slot] : slot, pos = 0, jlen, need, job;
+                char *js = NULL, *pb;
+                double tp = mf_now();
+                mf_slot *sl;
+                if (got[slot]) continue;
+                if ((s = nb_genome_to_json(nb_pop_genome(pop, i), &js, msg, msg_size)) != NB_OK) goto done;
+                jlen = (int)strlen(js) + 1;
+                need = jlen + 64;
+                if (!(pb = malloc((size_t)need))) { nb_free(js); s = NB_ERR_NOMEM; snprintf(msg, msg_size, "out of memory"); goto done; }
+                job = g_mf.next_job++;
+                MPI_Pack(&job, 1, MPI_INT, pb, need, &pos, MPI_COMM_WORLD);
+                MPI_Pack(&i, 1, MPI_INT, pb, need, &pos, MPI_COMM_WORLD);
+                MPI_Pack(&gen, 1, MPI_INT, pb, need, &pos, MPI_COMM_WORLD);
+                MPI_Pack(&hs, 1, MPI_DOUBLE, pb, need, &pos, MPI_COMM_WORLD);
+                MPI_Pack(&jlen, 1, MPI_INT, pb, need, &pos, MPI_COMM_WORLD);
+                memcpy(pb + pos, js, (size_t)jlen);   /* the text as bytes, after the packed header */
+                pos += jlen;
+                nb_free(js);
+                if (g_mf.ninflight[r] == 0) g_mf.heard[r] = mf_now();   /* its clock starts with its first job */
+                sl = &g_mf.inflight[r][g_mf.ninflight[r]];
+                sl->job = job;
+                sl->index = slot;
+                sl->buf = pb;
+                MPI_Isend(pb, pos, MPI_PACKED, r, MF_TAG_JOB, MPI_COMM_WORLD, &sl->req);
+                g_mf.ninflight[r]++;
+                g_mf.jobs_sent++;
+                g_mf.pack_s += mf_now() - tp;
+            }
+        }
+        if (!live) {
+            s = NB_ERR_STATE;
+            snprintf(msg, msg_size, "no worker rank is left (%d lost): the run stops at its last checkpoint", g_mf.lost);
+            goto done;
+        }
+        {
+            double tw = mf_now(), until = 0;
+            if (g_mf.timeout_s > 0) {   /* wake up when the first worker holding a job would time out */
+                for (r = 1; r < g_mf.size; r++)
+                    if (g_mf.alive[r] && g_mf.ninflight[r] && (until == 0 || g_mf.heard[r] + g_mf.timeout_s < until))
+                        until = g_mf.heard[r] + g_mf.timeout_s;
+            }
+            if (mf_wait(MPI_ANY_SOURCE, MF_TAG_RESULT, &st, until, stop, &stop_seen)) {
+                char in[MF_ERR + 128], emsg[MF_ERR];
+                int pos = 0, job, index, ist[3], src = st.MPI_SOURCE, len;
+                double d[4];
+                g_mf.wait_s += mf_now() - tw;
+                MPI_Get_count(&st, MPI_PACKED, &len);
+                MPI_Recv(in, (int)sizeof in, MPI_PACKED, src, MF_TAG_RESULT, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+                MPI_Unpack(in, len, &pos, &job, 1, MPI_INT, MPI_COMM_WORLD);
+                MPI_Unpack(in, len, &pos, &index, 1, MPI_INT, MPI_COMM_WORLD);
+                MPI_Unpack(in, len, &pos, d, 4, MPI_DOUBLE, MPI_COMM_WORLD);
+                MPI_Unpack(in, len, &pos, ist, 3, MPI_INT, MPI_COMM_WORLD);
+                MPI_Unpack(in, len, &pos, emsg, MF_ERR, MPI_CHAR, MPI_COMM_WORLD);
+                emsg[MF_ERR - 1] = 0;
+                if (!g_mf.alive[src]) continue;   /* a lost rank came back late: its work was given away */
+                g_mf.heard[src] = mf_now();
+                for (k = 0; k < g_mf.ninflight[src]; k++)
+                    if (g_mf.inflight[src][k].job == job) {
+                        int slot = g_mf.inflight[src][k].index;
+                        MPI_Wait(&g_mf.inflight[src][k].req, MPI_STATUS_IGNORE);   /* it was received: done */
+                        free(g_mf.inflight[src][k].buf);
+                        memmove(&g_mf.inflight[src][k], &g_mf.inflight[src][k + 1],
+                                (size_t)(g_mf.ninflight[src] - k - 1) * sizeof g_mf.inflight[src][0]);
+                        g_mf.ninflight[src]--;
+                        if (job < first_job || got[slot]) break;   /* an old or duplicate answer */
+                        if (ist[2] != NB_OK) {
+                            s = (nb_status)ist[2];
+                            snprintf(msg, msg_size, "rank %d, individual %d: %s", src, only ? only[slot] : slot, emsg);
+                            goto done;
+                        }
+                        {
+                            nb_trial_result *o = &res[slot];
+                            o->fitness = d[0]; o->distance_m = d[1]; o->duration_s = d[2];
+                            o->termination = (nb_termination)ist[0]; o->ticks = ist[1];
+                        }
+                        got[slot] = 1;
+                        done++;
+                        break;
+                    }
+                continue;
+            }
+            g_mf.wait_s += mf_now() - tw;
+            if (stop_seen == 1) {   /* once: say what is in flight, in case the stop is mpirun ending the job */
+                mf_report_inflight(gen, "stop requested");
+                stop_seen = 2;
+            }
+            /* timeouts: a worker that holds jobs and has been silent too long is lost; its jobs go back */
+            if (g_mf.timeout_s > 0)
+                for (r = 1; r < g_mf.size; r++) {
+                    double t = mf_now();
+                    if (!g_mf.alive[r] || !g_mf.ninflight[r] || t - g_mf.heard[r] < g_mf.timeout_s) continue;
+                    fprintf(stderr, "evolve: rank %d lost: no result for %.1f s (--mpi-timeout %g) while running genome %d "
+                                    "of generation %d; its %d trial%s go%s to the other ranks\n", r, t - g_mf.heard[r],
+                            g_mf.timeout_s, only ? only[g_mf.inflight[r][0].index] : g_mf.inflight[r][0].index, gen,
+                            g_mf.ninflight[r], g_mf.ninflight[r] == 1 ? "" : "s", g_mf.ninflight[r] == 1 ? "es" : "");
+                    fflush(stderr);
+                    for (k = g_mf.ninflight[r] - 1; k >= 0; k--) {
+                        requeue[nrq++] = g_mf.inflight[r][k].index;
+                        /* the send may never complete: cancel it; its buffer is left to the process's end */
+                        MPI_Cancel(&g_mf.inflight[r][k].req);
+                        MPI_Request_free(&g_mf.inflight[r][k].req);
+                    }
+                    g_mf.ninflight[r] = 0;
+                    g_mf.alive[r] = 0;
+                    g_mf.lost++;
+                }
+        }
+    }
+    if (!only) {   /* remember this generation's lengths for the next one's order */
+        free(g_mf.prev_hash); free(g_mf.prev_species); free(g_mf.prev_dur);
+        g_mf.prev_hash = malloc((size_t)n * sizeof *g_mf.prev_hash);
+        g_mf.prev_species = malloc((size_t)n * sizeof *g_mf.prev_species);
+        g_mf.prev_dur = malloc((size_t)n * sizeof *g_mf.prev_dur);
+        g_mf.prev_n = 0;
+        if (g_mf.prev_hash && g_mf.prev_species && g_mf.prev_dur) {
+            for (k = 0; k < n; k++) {
+                g_mf.prev_hash[k] = nb_genome_hash(nb_pop_genome(pop, k));
+                g_mf.prev_species[k] = nb_pop_species_of(pop, k);
+                g_mf.prev_dur[k] = res[k].duration_s;
+            }
+            g_mf.prev_n = n;
+        }
+    }
+done:
+    g_mf.batch_s += mf_now() - t_batch;
+    g_mf.batches++;
+    free(order); free(got); free(key); free(requeue);
+    return s;
+}
+
+#endif
