@@ -267,14 +267,14 @@ static void mf_report_inflight(int gen, const char *why)
     double t = mf_now();
     for (r = 1; r < g_mf.size; r++)
         for (k = 0; k < g_mf.ninflight[r]; k++) {
-            if (!any) fprintf(stderr, "evolve: %s during generation %d; trials in flight:", why, gen);
+            if (!any) fprintf(stderr, "evolve: %s during generation %d (finishing it); trials in flight:", why, gen);
             fprintf(stderr, "%s rank %d genome %d (rank silent for %.1f s)", any ? "," : "", r,
                     g_mf.cur_only ? g_mf.cur_only[g_mf.inflight[r][k].index] : g_mf.inflight[r][k].index, t - g_mf.heard[r]);
             any = 1;
         }
     if (any)
-        fprintf(stderr, ". If mpirun is ending the job, a rank has died (mpirun names it): the checkpoint of "
-                        "generation %d is intact; continue with --resume\n", gen);
+        fprintf(stderr, ". If mpirun is ending the job because a rank died (mpirun names it), the checkpoint of "
+                        "generation %d is intact: continue with --resume\n", gen);
     fflush(stderr);
 }
 

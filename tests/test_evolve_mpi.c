@@ -1,0 +1,263 @@
+/* evolve --mpi, run as a user runs it (mpirun --oversubscribe -n 3 build/bin/evolve --mpi ...): the run
+ * folder is bit-identical to a --threads 1 run's (stats less the timing columns, champion, best_gen,
+ * checkpoint less the command line and the wall time), a run resumes across modes (MPI -> threads ->
+ * MPI) identically, a worker killed mid-generation is reported by rank and genome and the run
+ * resumes exactly from its last checkpoint, a hung worker is dropped and its trials reassigned, and
+ * SIGTERM to rank 0 finishes the generation and exits 143. Skipped, saying so, where mpirun is absent
+ * or evolve was built without OpenMPI. */
+#include <check.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+
+#include "neatbiped/neatbiped.h"
+
+#define DIR "build/test-evolve-mpi"
+#define ARGS "--pop 24 --trial-seconds 2 --harness-gens 2 --seed 5 --quiet"
+#define MPIRUN "mpirun --oversubscribe -n 3 "
+
+static const char *bin(void)
+{
+    const char *b = getenv("NB_BIN");
+    return b ? b : "build/bin";
+}
+
+/* cmd with every "@" replaced by the programs' folder; returns system()'s status */
+static int sh(const char *fmt)
+{
+    char cmd[4096];
+    size_t n = 0;
+    const char *p;
+    for (p = fmt; *p && n + 512 < sizeof cmd; p++) {
+        if (*p == '@') n += (size_t)snprintf(cmd + n, sizeof cmd - n, "%s", bin());
+        else cmd[n++] = *p;
+    }
+    cmd[n] = 0;
+    return system(cmd);
+}
+
+static int exit_status(int rc) { return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc); }
+
+static char *slurp(const char *path)
+{
+    char *t = NULL;
+    ck_assert_msg(nb_file_read(path, &t, NULL, NULL, 0) == NB_OK, "cannot read %s", path);
+    return t;
+}
+
+/* stats.csv without its two timing columns (evals/s, s/gen) */
+static char *stats_no_timing(const char *dir)
+{
+    char path[512], *t, *out, *line, *save = NULL;
+    size_t n = 0;
+    snprintf(path, sizeof path, "%s/stats.csv", dir);
+    t = slurp(path);
+    out = calloc(strlen(t) + 1, 1);
+    for (line = strtok_r(t, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        int commas = 0;
+        char *p;
+        for (p = line; *p; p++)
+            if (*p == ',' && ++commas == 10) { *p = 0; break; }
+        n += (size_t)sprintf(out + n, "%s\n", line);
+    }
+    nb_free(t);
+    return out;
+}
+
+static char *genome_json(const char *dir, const char *file)
+{
+    nb_genome *g = NULL;
+    char *js = NULL, msg[256], path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, file);
+    ck_assert_msg(nb_genome_load(path, &g, msg, sizeof msg) == NB_OK, "%s: %s", path, msg);
+    ck_assert_int_eq(nb_genome_to_json(g, &js, msg, sizeof msg), NB_OK);
+    nb_genome_destroy(g);
+    return js;
+}
+
+/* The checkpoint as text, less what differs between any two runs: the command line and the wall time. */
+static char *checkpoint_core(const char *dir)
+{
+    nb_checkpoint *ck = NULL;
+    nb_run_state st;
+    char *js = NULL, msg[256], path[512];
+    snprintf(path, sizeof path, "%s/checkpoint.json", dir);
+    ck_assert_msg(nb_checkpoint_load(path, &ck, msg, sizeof msg) == NB_OK, "%s: %s", path, msg);
+    st = *nb_checkpoint_run_state(ck);
+    st.wall_time_s = 0;
+    ck_assert_int_eq(nb_checkpoint_set_run_state(ck, &st, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_checkpoint_set_command(ck, "", msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_checkpoint_to_json(ck, &js, msg, sizeof msg), NB_OK);
+    nb_checkpoint_destroy(ck);
+    return js;
+}
+
+static int checkpoint_generation(const char *dir)
+{
+    nb_checkpoint *ck = NULL;
+    char msg[256], path[512];
+    int g;
+    snprintf(path, sizeof path, "%s/checkpoint.json", dir);
+    ck_assert_msg(nb_checkpoint_load(path, &ck, msg, sizeof msg) == NB_OK, "%s: %s", path, msg);
+    g = nb_pop_generation(nb_checkpoint_pop(ck));
+    nb_checkpoint_destroy(ck);
+    return g;
+}
+
+/* dir's run equals the reference (DIR/t1): stats less timing, champion, best_gen, checkpoint core */
+static void same_as_reference(const char *dir)
+{
+    char *a = stats_no_timing(DIR "/t1"), *b = stats_no_timing(dir);
+    ck_assert_msg(strcmp(a, b) == 0, "%s/stats.csv differs from the --threads 1 run's:\n%s\nvs\n%s", dir, b, a);
+    free(a); free(b);
+    a = genome_json(DIR "/t1", "champion.json"); b = genome_json(dir, "champion.json");
+    ck_assert_msg(strcmp(a, b) == 0, "%s/champion.json: another genome", dir);
+    nb_free(a); nb_free(b);
+    a = genome_json(DIR "/t1", "best_gen.json"); b = genome_json(dir, "best_gen.json");
+    ck_assert_msg(strcmp(a, b) == 0, "%s/best_gen.json: another genome", dir);
+    nb_free(a); nb_free(b);
+    a = checkpoint_core(DIR "/t1"); b = checkpoint_core(dir);
+    ck_assert_msg(strcmp(a, b) == 0, "%s/checkpoint.json differs from the --threads 1 run's", dir);
+    nb_free(a); nb_free(b);
+}
+
+static void reference(void)
+{
+    static int made;
+    if (made) return;
+    ck_assert_int_eq(sh("rm -rf " DIR " && mkdir -p " DIR), 0);
+    ck_assert_int_eq(sh("@/evolve " ARGS " --gens 4 --threads 1 --out " DIR "/t1"), 0);
+    made = 1;
+}
+
+START_TEST(test_mpi_identical_to_one_thread)
+{
+    reference();
+    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/m3"), 0);
+    same_as_reference(DIR "/m3");
+    /* index order instead of longest-first, one job in flight: the same run */
+    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --mpi-schedule index --mpi-prefetch 1 " ARGS " --gens 4 --out " DIR "/mi"), 0);
+    same_as_reference(DIR "/mi");
+    /* the test can fail: another seed gives another run */
+    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --pop 24 --trial-seconds 2 --harness-gens 2 --seed 6 --quiet --gens 4 --out " DIR "/s6"), 0);
+    {
+        char *a = checkpoint_core(DIR "/t1"), *b = checkpoint_core(DIR "/s6");
+        ck_assert_str_ne(a, b);
+        nb_free(a); nb_free(b);
+    }
+}
+END_TEST
+
+START_TEST(test_resume_across_modes)
+{
+    reference();
+    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi " ARGS " --gens 2 --out " DIR "/x"), 0);
+    ck_assert_int_eq(checkpoint_generation(DIR "/x"), 2);
+    ck_assert_int_eq(sh("@/evolve --resume --gens 3 --threads 2 --quiet --out " DIR "/x"), 0);
+    ck_assert_int_eq(checkpoint_generation(DIR "/x"), 3);
+    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --gens 4 --quiet --out " DIR "/x"), 0);
+    same_as_reference(DIR "/x");
+}
+END_TEST
+
+/* A worker killed mid-generation (NB_EVOLVE_FAULT makes rank 1 SIGKILL itself on its first trial of
+ * generation 2): OpenMPI ends the job; rank 0 names the rank and the genomes it held; the
+ * checkpoint of generation 2 is intact and --resume continues exactly. */
+START_TEST(test_worker_killed)
+{
+    char *e;
+    int rc;
+    reference();
+    rc = sh("NB_EVOLVE_FAULT=kill:1:2 " MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/k > " DIR "/k.out 2>&1");
+    ck_assert_int_ne(exit_status(rc), 0);
+    e = slurp(DIR "/k.out");
+    ck_assert_msg(strstr(e, "during generation 2 (finishing it); trials in flight: rank 1 genome ") != NULL, "message: %s", e);
+    ck_assert_msg(strstr(e, "checkpoint of generation 2 is intact") != NULL, "message: %s", e);
+    nb_free(e);
+    ck_assert_int_eq(checkpoint_generation(DIR "/k"), 2);
+    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/k"), 0);
+    same_as_reference(DIR "/k");
+}
+END_TEST
+
+/* A hung worker (rank 2 stops answering in generation 1) is dropped after --mpi-timeout, named with
+ * its genome, and its trials go to rank 1: the run completes, identical. */
+START_TEST(test_worker_hung)
+{
+    char *e;
+    int rc;
+    reference();
+    rc = sh("NB_EVOLVE_FAULT=hang:2:1 " MPIRUN "@/evolve --mpi --mpi-timeout 2 " ARGS " --gens 4 --out " DIR "/h > " DIR
+            "/h.out 2>&1");
+    e = slurp(DIR "/h.out");
+    ck_assert_msg(exit_status(rc) == 0, "exit status %d: %s", exit_status(rc), e);
+    ck_assert_msg(strstr(e, "rank 2 lost: no result for ") != NULL && strstr(e, "of generation 1;") != NULL, "message: %s", e);
+    nb_free(e);
+    same_as_reference(DIR "/h");
+}
+END_TEST
+
+/* SIGTERM to rank 0 (the process whose OMPI_COMM_WORLD_RANK is 0): it finishes the generation,
+ * checkpoints and exits 143; the resumed run equals the uninterrupted one. */
+START_TEST(test_rank0_sigterm)
+{
+    char *a, *b;
+    int rc, rows;
+    ck_assert_int_eq(sh("rm -rf " DIR "/u " DIR "/s && mkdir -p " DIR), 0);
+    ck_assert_int_eq(sh("@/evolve " ARGS " --gens 30 --threads 1 --out " DIR "/u"), 0);
+    rc = sh("(" MPIRUN "@/evolve --mpi " ARGS " --gens 30 --out " DIR "/s & mp=$!; "
+            "i=0; while [ \"$(cat " DIR "/s/stats.csv 2>/dev/null | wc -l)\" -lt 3 ] && [ $i -lt 1500 ]; do sleep 0.02; i=$((i+1)); done; "
+            "for p in $(cat /proc/$mp/task/*/children 2>/dev/null); do "
+            "  tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=0 && kill -TERM $p; done; "
+            "wait $mp; echo $? > " DIR "/s.rc)");
+    ck_assert_int_eq(rc, 0);
+    a = slurp(DIR "/s.rc");
+    ck_assert_msg(atoi(a) == 143, "mpirun's exit status %s", a);
+    nb_free(a);
+    rows = checkpoint_generation(DIR "/s");
+    ck_assert_msg(rows >= 2 && rows < 30, "stopped at generation %d", rows);
+    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/s"), 0);
+    a = stats_no_timing(DIR "/u");
+    b = stats_no_timing(DIR "/s");
+    ck_assert_str_eq(a, b);
+    free(a); free(b);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s;
+    TCase *t;
+    SRunner *r;
+    int failed;
+    char cmd[1024];
+    /* CI runs as root; containers often forbid the single-copy transfer OpenMPI tries first */
+    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0);
+    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
+    setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 0);
+    if (system("command -v mpirun > /dev/null 2>&1") != 0) {
+        printf("test_evolve_mpi: SKIPPED: no mpirun on PATH (make deps installs openmpi-bin)\n");
+        return 0;
+    }
+    snprintf(cmd, sizeof cmd, "%s/evolve --help | grep -q 'built without OpenMPI'", bin());
+    if (system(cmd) == 0) {
+        printf("test_evolve_mpi: SKIPPED: %s/evolve was built without OpenMPI (libopenmpi-dev absent, or a sanitizer build)\n", bin());
+        return 0;
+    }
+    s = suite_create("evolve_mpi");
+    t = tcase_create("mpirun");
+    tcase_add_test(t, test_mpi_identical_to_one_thread);
+    tcase_add_test(t, test_resume_across_modes);
+    tcase_add_test(t, test_worker_killed);
+    tcase_add_test(t, test_worker_hung);
+    tcase_add_test(t, test_rank0_sigterm);
+    tcase_set_timeout(t, 600);
+    suite_add_tcase(s, t);
+    r = srunner_create(s);
+    srunner_set_fork_status(r, CK_NOFORK);   /* the reference run is made once, shared by the tests */
+    srunner_run_all(r, CK_NORMAL);
+    failed = srunner_ntests_failed(r);
+    srunner_free(r);
+    return failed ? 1 : 0;
+}
