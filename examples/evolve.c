@@ -333,7 +333,7 @@ static int evolve_main(int argc, char **argv)
     int set_config = 0, set_morph = 0, set_seed = 0, set_gens = 0, set_ckpt = 0;   /* given on the command line */
     int overwrite = 0, ckpt_failed = 0, mpi_prefetch = 2, mpi_schedule_index = 0;
     double mpi_timeout = 300;
-    double trial_seconds = 0, t_run0 = now_s(), gen_time_sum = 0;
+    double trial_seconds = 0, t_run0 = now_s(), gen_time_sum = 0, cpu0 = 0, loop0 = 0;
     uint64_t seed = 1;
     char msg[MSG] = "", outbuf[512], line[512], cmd_raw[2048], cmd[2048], datadir[4096], defconfig[4200];
     nb_neat_config ncfg;
@@ -556,6 +556,12 @@ static int evolve_main(int argc, char **argv)
                morph_name, morph.height_m, morph.mass_kg, nb_pop_size(pop), (unsigned long long)seed, threads,
                g_mpi ? "worker rank" : "thread", threads == 1 ? "" : "s", tcfg.duration_s, tcfg.harness_gens, out);
 
+    {
+        struct timespec ts;
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+        cpu0 = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+        loop0 = now_s();
+    }
     for (gen = nb_pop_generation(pop); gen < gens && !g_stop; gen = nb_pop_generation(pop)) {
         double t0 = now_s(), t1, t2, hs = nb_harness_strength(gen, tcfg.harness_gens), sum = 0, gsec, eps;
         int n = nb_pop_size(pop), best = 0;
@@ -610,8 +616,15 @@ static int evolve_main(int argc, char **argv)
         }
         /* A fading harness changes the fitness function every generation: scores are not comparable
          * with earlier generations', so they must not count as stagnation. */
-        if (gen > 0 && hs != nb_harness_strength(gen - 1, tcfg.harness_gens)) nb_pop_reset_stagnation(pop);
-        if (nb_pop_advance(pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: advance: %s\n", msg); { rc = 1; goto out; } }
+        {
+            int reset = gen > 0 && hs != nb_harness_strength(gen - 1, tcfg.harness_gens);
+            if (reset) nb_pop_reset_stagnation(pop);
+            if (nb_pop_advance(pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: advance: %s\n", msg); { rc = 1; goto out; } }
+#ifdef NB_WITH_MPI
+            /* the workers' replicas make the same step (they check each job's genome hash) */
+            if (g_mpi && mf_advance(res, n, reset, gen, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 1; goto out; } }
+#endif
+        }
         if (nb_pop_stats_get(pop, &st) != NB_OK) memset(&st, 0, sizeof st);
         t2 = now_s();
         gsec = t2 - t0;
@@ -639,11 +652,18 @@ static int evolve_main(int argc, char **argv)
     if (!quiet) printf("evolve: stopped at generation %d; champion %.2f m unassisted (generation %d) in %s\n",
                        nb_pop_generation(pop), rs.champ_distance, rs.champ_gen, champ_path);
 #ifdef NB_WITH_MPI
-    if (g_mpi && !quiet && gens_run > 0)   /* the master's own cost: all but the time it waited for results */
+    if (g_mpi && !quiet && gens_run > 0) {   /* the master's own cost: all but the time it waited for results */
+        struct timespec ts;
+        double cpu;
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+        cpu = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec - cpu0;
+        /* busy: the loop's wall time less the waits for results and the one-off setup (files included) */
         printf("evolve: mpi: %d generations on %d worker ranks, %ld trials sent; rank 0 busy %.2f ms per generation "
-               "(%.2f ms of it packing and sending genomes), waiting %.3f s per generation\n", gens_run, g_mf.size - 1,
-               g_mf.jobs_sent, 1e3 * (gen_time_sum - g_mf.wait_s) / gens_run, 1e3 * g_mf.pack_s / gens_run,
-               g_mf.wait_s / gens_run);
+               "(%.2f ms of it sending jobs and fitnesses; CPU time %.2f ms, polling included), waiting %.3f s per "
+               "generation; setup %.1f ms once\n", gens_run, g_mf.size - 1, g_mf.jobs_sent,
+               1e3 * (now_s() - loop0 - g_mf.wait_s - g_mf.setup_s) / gens_run, 1e3 * g_mf.pack_s / gens_run,
+               1e3 * (cpu - g_mf.setup_s) / gens_run, g_mf.wait_s / gens_run, 1e3 * g_mf.setup_s);
+    }
 #endif
     if (ckpt_failed) { fprintf(stderr, "evolve: the last checkpoint could not be written\n"); rc = 1; }
     else rc = g_stop ? 128 + (int)g_stop : 0;

@@ -1,12 +1,18 @@
 /* evolve --mpi: one run over MPI ranks (included by evolve.c when built with OpenMPI, NB_WITH_MPI).
  *
  * Rank 0 runs evolve as usual (it owns the population, the run folder, the checkpoint and every
- * file); each generation it hands out trials to the other ranks, which only evaluate: a worker gets
- * the morphology's name and the trial settings once (the recorded-settings JSON), then jobs (the
- * genome as the library's JSON, which reads back to the same bits, its index and the harness), and
- * sends back the whole trial record (nb_trial_result). The results land by index and are reported
- * in index order after the last one arrived, as the threaded evolve does, so a run is bit-identical
- * to --threads 1 whatever order the trials finish in, and the folder is a threaded run's folder.
+ * file); each generation it hands out trials to the other ranks, which only evaluate. A worker gets
+ * the morphology's name, the trial settings (the recorded-settings JSON) and the population (the
+ * checkpoint's JSON, which reads back bit for bit) once; after that it keeps a replica: each
+ * generation rank 0 sends it the fitnesses it reported (and whether it reset stagnation), and the
+ * worker makes the same nb_pop_advance calls, which are deterministic. A job is then an index, the
+ * generation, the harness and the genome's nb_genome_hash, which the worker checks against its
+ * replica (a mismatch stops the run with a message; it cannot go unnoticed). Rank 0 thus never
+ * serialises a genome per trial (115 us each here, the bulk of its time at population 512). The
+ * worker sends back the whole trial record (nb_trial_result). The results land by index and are
+ * reported in index order after the last one arrived, as the threaded evolve does, so a run is
+ * bit-identical to --threads 1 whatever order the trials finish in, and the folder is a threaded
+ * run's folder.
  *
  * Scheduling is dynamic: each worker holds at most `prefetch` jobs (2: it never waits for the next
  * one), and the jobs go out longest-expected-first: a genome's simulated trial length in the last
@@ -35,7 +41,7 @@
 #include <time.h>
 #include <unistd.h>
 
-enum { MF_TAG_SETUP = 11, MF_TAG_JOB = 12, MF_TAG_RESULT = 13, MF_TAG_STOP = 14 };
+enum { MF_TAG_SETUP = 11, MF_TAG_JOB = 12, MF_TAG_RESULT = 13, MF_TAG_STOP = 14, MF_TAG_ADVANCE = 15 };
 #define MF_MAX_PREFETCH 8
 #define MF_ERR 400
 
@@ -63,7 +69,7 @@ typedef struct {
     double *prev_dur;
     int prev_n;
     /* measurements (bench): seconds rank 0 spent packing and sending, and in total per batch */
-    double pack_s, batch_s, wait_s;
+    double pack_s, batch_s, wait_s, setup_s;
     long batches, jobs_sent;
     const int *cur_only;      /* the batch's individuals (NULL: all) */
 } mpi_farm;
@@ -117,12 +123,27 @@ static int mf_fault(int rank, int gen)
     return 0;
 }
 
+/* Reads three NUL-terminated strings after three packed lengths (the setup message). */
+static int mf_unpack_strings(char *buf, int len, char **part)
+{
+    int pos = 0, l[3], k, off;
+    MPI_Unpack(buf, len, &pos, l, 3, MPI_INT, MPI_COMM_WORLD);
+    off = pos;
+    for (k = 0; k < 3; k++) {
+        if (l[k] < 0 || off + l[k] >= len + 1 || buf[off + l[k]] != 0) return -1;
+        part[k] = buf + off;
+        off += l[k] + 1;
+    }
+    return 0;
+}
+
 static int mpi_worker(void)
 {
     nb_morph morph;
     nb_trial_config tc;
-    int have_setup = 0, cap = 0, rank = g_mf.rank;
-    char *buf = NULL, msg[MF_ERR] = "";
+    nb_pop *rep = NULL;          /* the replica of rank 0's population */
+    int cap = 0, rank = g_mf.rank, rc = 0;
+    char *buf = NULL, msg[MF_ERR] = "", failed[MF_ERR] = "";   /* failed: why the replica is unusable */
     signal(SIGUSR1, SIG_IGN);   /* mpirun forwards SIGUSR1 to every rank: it is rank 0's stop request */
     signal(SIGUSR2, SIG_IGN);
     for (;;) {
@@ -139,51 +160,66 @@ static int mpi_worker(void)
         MPI_Recv(buf, len, MPI_BYTE, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         buf[len] = 0;
         if (st.MPI_TAG == MF_TAG_STOP) break;
-        if (st.MPI_TAG == MF_TAG_SETUP) {
-            /* "morph-name\n{\"trial\": {...}}" */
-            char *nl = strchr(buf, '\n');
+        if (st.MPI_TAG == MF_TAG_SETUP) {   /* morphology name, {"trial": ...}, the population */
+            char *part[3];
             nb_status s = NB_ERR_PARSE;
-            if (nl) {
-                *nl = 0;
-                s = nb_morph_from_name(buf, &morph, msg, sizeof msg);
-                if (s == NB_OK) s = nb_trial_config_from_recorded_json(nl + 1, &tc, msg, sizeof msg);
+            snprintf(msg, sizeof msg, "malformed setup message");
+            nb_pop_destroy(rep);
+            rep = NULL;
+            if (mf_unpack_strings(buf, len, part) == 0 && (s = nb_morph_from_name(part[0], &morph, msg, sizeof msg)) == NB_OK &&
+                (s = nb_trial_config_from_recorded_json(part[1], &tc, msg, sizeof msg)) == NB_OK)
+                s = nb_pop_from_json(part[2], &rep, msg, sizeof msg);
+            if (s != NB_OK) snprintf(failed, sizeof failed, "setup refused: %s", msg);
+            else failed[0] = 0;
+        } else if (st.MPI_TAG == MF_TAG_ADVANCE) {   /* the generation's fitnesses: advance the replica */
+            int pos = 0, hd[3], i;
+            double *fit;
+            MPI_Unpack(buf, len, &pos, hd, 3, MPI_INT, MPI_COMM_WORLD);   /* reset, n, generation */
+            if (failed[0] || !rep) continue;
+            if (hd[1] != nb_pop_size(rep) || hd[2] != nb_pop_generation(rep) || !(fit = malloc((size_t)hd[1] * sizeof *fit))) {
+                snprintf(failed, sizeof failed, "replica at generation %d, population %d: cannot take the fitnesses of "
+                         "generation %d, population %d", nb_pop_generation(rep), nb_pop_size(rep), hd[2], hd[1]);
+                continue;
             }
-            if (s != NB_OK) {
-                fprintf(stderr, "evolve: rank %d: setup refused: %s\n", rank, msg);
-                MPI_Abort(MPI_COMM_WORLD, 1);
-            }
-            have_setup = 1;
+            MPI_Unpack(buf, len, &pos, fit, hd[1], MPI_DOUBLE, MPI_COMM_WORLD);
+            for (i = 0; i < hd[1] && !failed[0]; i++)
+                if (nb_pop_set_fitness(rep, i, fit[i]) != NB_OK) snprintf(failed, sizeof failed, "fitness %d refused", i);
+            free(fit);
+            if (!failed[0] && hd[0] && nb_pop_reset_stagnation(rep) != NB_OK) snprintf(failed, sizeof failed, "reset refused");
+            if (!failed[0] && nb_pop_advance(rep, msg, sizeof msg) != NB_OK) snprintf(failed, sizeof failed, "advance: %s", msg);
         } else if (st.MPI_TAG == MF_TAG_JOB) {
-            int pos = 0, job = 0, index = 0, gen = 0, jlen = 0, outpos = 0, ist[3];
+            int pos = 0, hd[3], outpos = 0, ist[3];   /* job, index, generation */
+            unsigned long long hash = 0;
             double harness = 0, d[4], t0 = mf_now();
             char out[MF_ERR + 64];
-            nb_genome *g = NULL;
+            const nb_genome *g = NULL;
             nb_trial_result r;
-            nb_status s;
-            MPI_Unpack(buf, len, &pos, &job, 1, MPI_INT, MPI_COMM_WORLD);
-            MPI_Unpack(buf, len, &pos, &index, 1, MPI_INT, MPI_COMM_WORLD);
-            MPI_Unpack(buf, len, &pos, &gen, 1, MPI_INT, MPI_COMM_WORLD);
+            nb_status s = NB_ERR_STATE;
+            MPI_Unpack(buf, len, &pos, hd, 3, MPI_INT, MPI_COMM_WORLD);
             MPI_Unpack(buf, len, &pos, &harness, 1, MPI_DOUBLE, MPI_COMM_WORLD);
-            MPI_Unpack(buf, len, &pos, &jlen, 1, MPI_INT, MPI_COMM_WORLD);
-            mf_fault(rank, gen);
+            MPI_Unpack(buf, len, &pos, &hash, 1, MPI_UNSIGNED_LONG_LONG, MPI_COMM_WORLD);
+            mf_fault(rank, hd[2]);
             memset(&r, 0, sizeof r);
             msg[0] = 0;
-            if (!have_setup) s = NB_ERR_STATE, snprintf(msg, sizeof msg, "a job before the setup");
-            else if ((s = nb_genome_from_json(buf + pos, &g, msg, sizeof msg)) == NB_OK)
+            if (failed[0] || !rep) snprintf(msg, sizeof msg, "rank %d: %s", rank, failed[0] ? failed : "a job before the setup");
+            else if (nb_pop_generation(rep) != hd[2] || !(g = nb_pop_genome(rep, hd[1])) || nb_genome_hash(g) != (uint64_t)hash)
+                snprintf(msg, sizeof msg, "rank %d: its population replica (generation %d) does not hold genome %d of "
+                         "generation %d with hash %016llx: the replicas diverged", rank, nb_pop_generation(rep), hd[1], hd[2], hash);
+            else
                 s = nb_trial_run(g, &morph, &tc, harness, &r, msg, sizeof msg);
-            nb_genome_destroy(g);
             d[0] = r.fitness; d[1] = r.distance_m; d[2] = r.duration_s; d[3] = mf_now() - t0;
             ist[0] = (int)r.termination; ist[1] = r.ticks; ist[2] = (int)s;
-            MPI_Pack(&job, 1, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
-            MPI_Pack(&index, 1, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
+            MPI_Pack(&hd[0], 1, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
+            MPI_Pack(&hd[1], 1, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
             MPI_Pack(d, 4, MPI_DOUBLE, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
             MPI_Pack(ist, 3, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
             MPI_Pack(msg, MF_ERR, MPI_CHAR, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
             MPI_Send(out, outpos, MPI_PACKED, 0, MF_TAG_RESULT, MPI_COMM_WORLD);
         }
     }
+    nb_pop_destroy(rep);
     free(buf);
-    return 0;
+    return rc;
 }
 
 /* ------------------------------------------------------------------------------------- rank 0 */
@@ -220,21 +256,74 @@ static void mf_free(void)
     g_mf.prev_hash = NULL; g_mf.prev_species = NULL; g_mf.prev_dur = NULL;
 }
 
-static nb_status mf_setup(const char *morph_name, const nb_trial_config *tc, char *msg, size_t msg_size)
+/* The setup every worker gets once: the morphology's name, the trial settings and the population. */
+static nb_status mf_setup(const char *morph_name, const nb_trial_config *tc, const nb_pop *pop, char *msg, size_t msg_size)
 {
-    char *tj = NULL, *buf;
-    size_t n;
-    int r;
+    char *tj = NULL, *pj = NULL, *buf, *tdoc;
+    int l[3], pos = 0, cap, r;
+    MPI_Request *req;
+    double t0 = mf_now();
     nb_status s = nb_trial_config_to_json(tc, &tj, msg, msg_size);
-    if (s != NB_OK) return s;
-    n = strlen(morph_name) + strlen(tj) + 16;
-    if (!(buf = malloc(n))) { nb_free(tj); return NB_ERR_NOMEM; }
-    snprintf(buf, n, "%s\n{\"trial\": %s}", morph_name, tj);
-    for (r = 1; r < g_mf.size; r++)
-        if (g_mf.alive[r]) MPI_Send(buf, (int)strlen(buf), MPI_BYTE, r, MF_TAG_SETUP, MPI_COMM_WORLD);
-    free(buf);
-    nb_free(tj);
+    if (s == NB_OK) s = nb_pop_to_json(pop, &pj, msg, msg_size);
+    if (s != NB_OK) { nb_free(tj); return s; }
+    tdoc = malloc(strlen(tj) + 16);
+    req = calloc((size_t)g_mf.size, sizeof *req);
+    if (tdoc) snprintf(tdoc, strlen(tj) + 16, "{\"trial\": %s}", tj);
+    l[0] = (int)strlen(morph_name); l[1] = tdoc ? (int)strlen(tdoc) : 0; l[2] = (int)strlen(pj);
+    cap = l[0] + l[1] + l[2] + 64;
+    if (!tdoc || !req || !(buf = malloc((size_t)cap))) {
+        free(tdoc); free(req); nb_free(tj); nb_free(pj);
+        snprintf(msg, msg_size, "out of memory");
+        return NB_ERR_NOMEM;
+    }
+    MPI_Pack(l, 3, MPI_INT, buf, cap, &pos, MPI_COMM_WORLD);
+    memcpy(buf + pos, morph_name, (size_t)l[0] + 1); pos += l[0] + 1;
+    memcpy(buf + pos, tdoc, (size_t)l[1] + 1); pos += l[1] + 1;
+    memcpy(buf + pos, pj, (size_t)l[2] + 1); pos += l[2] + 1;
+    for (r = 1; r < g_mf.size; r++) {   /* all at once: each worker takes its copy when it is ready */
+        req[r] = MPI_REQUEST_NULL;
+        if (g_mf.alive[r]) MPI_Isend(buf, pos, MPI_BYTE, r, MF_TAG_SETUP, MPI_COMM_WORLD, &req[r]);
+    }
+    MPI_Waitall(g_mf.size - 1, req + 1, MPI_STATUSES_IGNORE);
+    free(buf); free(req); free(tdoc); nb_free(tj); nb_free(pj);
     g_mf.set_up = 1;
+    g_mf.setup_s = mf_now() - t0;
+    return NB_OK;
+}
+
+/* After rank 0's nb_pop_advance: the fitnesses it reported and whether it reset stagnation first,
+ * so every worker's replica makes the same step. gen is the generation just evaluated. */
+static nb_status mf_advance(const nb_trial_result *res, int n, int reset, int gen, char *msg, size_t msg_size)
+{
+    int hd[3], pos = 0, cap = n * 8 + 64, r, i;
+    char *buf = malloc((size_t)cap);
+    double *fit = malloc((size_t)n * sizeof *fit);
+    MPI_Request *req = calloc((size_t)g_mf.size, sizeof *req);
+    double t0 = mf_now();
+    if (!buf || !fit || !req) { free(buf); free(fit); free(req); snprintf(msg, msg_size, "out of memory"); return NB_ERR_NOMEM; }
+    hd[0] = reset; hd[1] = n; hd[2] = gen;
+    for (i = 0; i < n; i++) fit[i] = res[i].fitness;
+    MPI_Pack(hd, 3, MPI_INT, buf, cap, &pos, MPI_COMM_WORLD);
+    MPI_Pack(fit, n, MPI_DOUBLE, buf, cap, &pos, MPI_COMM_WORLD);
+    for (r = 1; r < g_mf.size; r++) {
+        req[r] = MPI_REQUEST_NULL;
+        if (g_mf.alive[r]) MPI_Isend(buf, pos, MPI_BYTE, r, MF_TAG_ADVANCE, MPI_COMM_WORLD, &req[r]);
+    }
+    /* a hung worker never takes it: wait for the others with a deadline, then let it go */
+    for (;;) {
+        int flag = 0;
+        MPI_Testall(g_mf.size - 1, req + 1, &flag, MPI_STATUSES_IGNORE);
+        if (flag) break;
+        if (g_mf.timeout_s > 0 && mf_now() - t0 > g_mf.timeout_s) {
+            for (r = 1; r < g_mf.size; r++)
+                if (req[r] != MPI_REQUEST_NULL) { MPI_Cancel(&req[r]); MPI_Request_free(&req[r]); }
+            buf = NULL;   /* a cancelled send may still read it: left to the process's end */
+            break;
+        }
+        mf_nap(20e-6);
+    }
+    g_mf.pack_s += mf_now() - t0;
+    free(buf); free(fit); free(req);
     return NB_OK;
 }
 
@@ -289,7 +378,7 @@ static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const n
     int first_job = g_mf.next_job, stop_seen = 0;
     double *key = NULL, t_batch = mf_now(), longest = tc->duration_s > tc->unassisted_duration_s ? tc->duration_s : tc->unassisted_duration_s;
     nb_status s = NB_OK;
-    if (!g_mf.set_up && (s = mf_setup(morph_name, tc, msg, msg_size)) != NB_OK) return s;
+    if (!g_mf.set_up && (s = mf_setup(morph_name, tc, pop, msg, msg_size)) != NB_OK) return s;
     g_mf.cur_only = only;
     order = malloc((size_t)n * sizeof *order);
     got = calloc((size_t)n, sizeof *got);
@@ -312,27 +401,21 @@ static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const n
             if (!g_mf.alive[r]) continue;
             live++;
             while (g_mf.ninflight[r] < g_mf.prefetch && (nrq > 0 || next < n)) {
-                int slot = nrq > 0 ? requeue[--nrq] : order[next++], i = only ? only[slot] : slot, pos = 0, jlen, need, job;
-                char *js = NULL, *pb;
+                int slot = nrq > 0 ? requeue[--nrq] : order[next++], i = only ? only[slot] : slot, pos = 0, need = 64, hd[3];
+                unsigned long long hash;
+                char *pb;
                 double tp = mf_now();
                 mf_slot *sl;
                 if (got[slot]) continue;
-                if ((s = nb_genome_to_json(nb_pop_genome(pop, i), &js, msg, msg_size)) != NB_OK) goto done;
-                jlen = (int)strlen(js) + 1;
-                need = jlen + 64;
-                if (!(pb = malloc((size_t)need))) { nb_free(js); s = NB_ERR_NOMEM; snprintf(msg, msg_size, "out of memory"); goto done; }
-                job = g_mf.next_job++;
-                MPI_Pack(&job, 1, MPI_INT, pb, need, &pos, MPI_COMM_WORLD);
-                MPI_Pack(&i, 1, MPI_INT, pb, need, &pos, MPI_COMM_WORLD);
-                MPI_Pack(&gen, 1, MPI_INT, pb, need, &pos, MPI_COMM_WORLD);
+                if (!(pb = malloc((size_t)need))) { s = NB_ERR_NOMEM; snprintf(msg, msg_size, "out of memory"); goto done; }
+                hd[0] = g_mf.next_job++; hd[1] = i; hd[2] = gen;
+                hash = (unsigned long long)nb_genome_hash(nb_pop_genome(pop, i));
+                MPI_Pack(hd, 3, MPI_INT, pb, need, &pos, MPI_COMM_WORLD);
                 MPI_Pack(&hs, 1, MPI_DOUBLE, pb, need, &pos, MPI_COMM_WORLD);
-                MPI_Pack(&jlen, 1, MPI_INT, pb, need, &pos, MPI_COMM_WORLD);
-                memcpy(pb + pos, js, (size_t)jlen);   /* the text as bytes, after the packed header */
-                pos += jlen;
-                nb_free(js);
+                MPI_Pack(&hash, 1, MPI_UNSIGNED_LONG_LONG, pb, need, &pos, MPI_COMM_WORLD);
                 if (g_mf.ninflight[r] == 0) g_mf.heard[r] = mf_now();   /* its clock starts with its first job */
                 sl = &g_mf.inflight[r][g_mf.ninflight[r]];
-                sl->job = job;
+                sl->job = hd[0];
                 sl->index = slot;
                 sl->buf = pb;
                 MPI_Isend(pb, pos, MPI_PACKED, r, MF_TAG_JOB, MPI_COMM_WORLD, &sl->req);
