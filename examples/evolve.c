@@ -305,7 +305,8 @@ static void usage(FILE *f)
     fprintf(f, "usage: evolve [--config FILE] [--morph NAME] [--pop N] [--gens G] [--seed S] [--threads T]\n"
                "              [--out DIR] [--resume] [--trial-seconds X] [--harness-gens H]\n"
                "              [--checkpoint-every K] [--overwrite] [--quiet]\n"
-               "       mpirun -n N evolve --mpi [--mpi-timeout S] [...the same options]\n"
+               "       mpirun -n N evolve --mpi [--mpi-timeout S] [--mpi-schedule auto|longest|index]\n"
+               "              [--mpi-prefetch K] [...the same options]\n"
                "defaults: --config DATA/configs/paper.json --morph female-p50 --gens 500 --seed 1\n"
                "          --threads 0 (all cores) --out runs/<morph>-s<seed> --checkpoint-every 1\n"
                "DATA is $NB_DATA, else ./data when it exists, else the data/ folder of the tree this\n"
@@ -331,7 +332,7 @@ static int evolve_main(int argc, char **argv)
     int pop_size = 0, gens = 500, threads = (int)sysconf(_SC_NPROCESSORS_ONLN), resume = 0, quiet = 0;
     int ckpt_every = 1, harness_gens = -1, i, gen, gens_run = 0;
     int set_config = 0, set_morph = 0, set_seed = 0, set_gens = 0, set_ckpt = 0;   /* given on the command line */
-    int overwrite = 0, ckpt_failed = 0, mpi_prefetch = 2, mpi_schedule_index = 0;
+    int overwrite = 0, ckpt_failed = 0, mpi_prefetch = 2, mpi_schedule = 0;
     double mpi_timeout = 300;
     double trial_seconds = 0, t_run0 = now_s(), gen_time_sum = 0, cpu0 = 0, loop0 = 0;
     uint64_t seed = 1;
@@ -383,11 +384,11 @@ static int evolve_main(int argc, char **argv)
         else if (!strcmp(a, "--mpi-prefetch")) { NEEDV; if (cli_long(a, v, 1, 8, &lv)) return 2; mpi_prefetch = (int)lv; }
         else if (!strcmp(a, "--mpi-schedule")) {
             NEEDV;
-            if (strcmp(v, "longest") && strcmp(v, "index")) {
-                fprintf(stderr, "evolve: --mpi-schedule expects 'longest' or 'index', not '%s'\n", v);
+            if (strcmp(v, "auto") && strcmp(v, "longest") && strcmp(v, "index")) {
+                fprintf(stderr, "evolve: --mpi-schedule expects 'auto', 'longest' or 'index', not '%s'\n", v);
                 return 2;
             }
-            mpi_schedule_index = !strcmp(v, "index");
+            mpi_schedule = !strcmp(v, "longest") ? 1 : !strcmp(v, "index") ? 2 : 0;
         }
         else if (!strcmp(a, "--resume")) resume = 1;
         else if (!strcmp(a, "--quiet")) quiet = 1;
@@ -402,7 +403,7 @@ static int evolve_main(int argc, char **argv)
                             "the others run the trials\n");
             return 2;
         }
-        if (mf_init_master(mpi_prefetch, mpi_timeout, mpi_schedule_index) != 0) { fprintf(stderr, "evolve: out of memory\n"); return 1; }
+        if (mf_init_master(mpi_prefetch, mpi_timeout, mpi_schedule) != 0) { fprintf(stderr, "evolve: out of memory\n"); return 1; }
         threads = g_mf.size - 1;
     }
 #else
@@ -411,7 +412,7 @@ static int evolve_main(int argc, char **argv)
                         "and rebuild)\n");
         return 2;
     }
-    (void)mpi_prefetch; (void)mpi_timeout; (void)mpi_schedule_index;
+    (void)mpi_prefetch; (void)mpi_timeout; (void)mpi_schedule;
 #endif
     if (resume && overwrite) { fprintf(stderr, "evolve: --resume and --overwrite exclude each other\n"); return 2; }
     if (!config) {

@@ -15,9 +15,11 @@
  * run's folder.
  *
  * Scheduling is dynamic: each worker holds at most `prefetch` jobs (2: it never waits for the next
- * one), and the jobs go out longest-expected-first: a genome's simulated trial length in the last
- * generation when it is an elite copied unchanged (same nb_genome_hash), else the mean of its
- * species there, else the longest. A straggler then starts first instead of last.
+ * one) and gets the next as it returns one. When each worker gets fewer than 16 trials, they go out
+ * longest-expected-first: a genome's simulated trial length in the last generation when it is an
+ * elite copied unchanged (same nb_genome_hash), else the mean of its species there, else the
+ * longest, so that a straggler starts first instead of last. With more per worker, index order
+ * did better (the prediction is weak: correlation 0.1-0.7 with the true length; bench/sched_sim.py).
  *
  * Faults: a worker that sends nothing for `timeout_s` while it holds a job is reported (rank,
  * genome, generation) and dropped, and its jobs go to the others (trials are deterministic, so
@@ -55,7 +57,7 @@ typedef struct {
     int rank, size;
     int prefetch;             /* jobs in flight per worker */
     double timeout_s;         /* a worker silent this long while holding a job is lost */
-    int schedule_index;       /* 1: hand out in index order (for measurement), 0: longest expected first */
+    int schedule;             /* 0 auto, 1 longest expected first, 2 index order */
     int set_up;               /* the workers have the morphology and the trial settings */
     int next_job;
     int *alive;               /* per rank */
@@ -72,6 +74,7 @@ typedef struct {
     double pack_s, batch_s, wait_s, setup_s;
     long batches, jobs_sent;
     const int *cur_only;      /* the batch's individuals (NULL: all) */
+    FILE *trial_log;          /* $NB_EVOLVE_TRIAL_LOG: one line per trial of a main batch (bench/sched_sim.py) */
 } mpi_farm;
 
 static mpi_farm g_mf;
@@ -224,18 +227,19 @@ static int mpi_worker(void)
 
 /* ------------------------------------------------------------------------------------- rank 0 */
 
-static int mf_init_master(int prefetch, double timeout_s, int schedule_index)
+static int mf_init_master(int prefetch, double timeout_s, int schedule)
 {
     int n = g_mf.size;
     g_mf.prefetch = prefetch < 1 ? 1 : (prefetch > MF_MAX_PREFETCH ? MF_MAX_PREFETCH : prefetch);
     g_mf.timeout_s = timeout_s;
-    g_mf.schedule_index = schedule_index;
+    g_mf.schedule = schedule;
     g_mf.alive = calloc((size_t)n, sizeof *g_mf.alive);
     g_mf.heard = calloc((size_t)n, sizeof *g_mf.heard);
     g_mf.inflight = calloc((size_t)n, sizeof *g_mf.inflight);
     g_mf.ninflight = calloc((size_t)n, sizeof *g_mf.ninflight);
     if (!g_mf.alive || !g_mf.heard || !g_mf.inflight || !g_mf.ninflight) return -1;
     for (n = 1; n < g_mf.size; n++) g_mf.alive[n] = 1;
+    if (getenv("NB_EVOLVE_TRIAL_LOG")) g_mf.trial_log = fopen(getenv("NB_EVOLVE_TRIAL_LOG"), "a");
     return 0;
 }
 
@@ -250,6 +254,8 @@ static void mf_stop_workers(void)
 
 static void mf_free(void)
 {
+    if (g_mf.trial_log) fclose(g_mf.trial_log);
+    g_mf.trial_log = NULL;
     free(g_mf.alive); free(g_mf.heard); free(g_mf.inflight); free(g_mf.ninflight);
     free(g_mf.prev_hash); free(g_mf.prev_species); free(g_mf.prev_dur);
     g_mf.alive = NULL; g_mf.heard = NULL; g_mf.inflight = NULL; g_mf.ninflight = NULL;
@@ -315,8 +321,18 @@ static nb_status mf_advance(const nb_trial_result *res, int n, int reset, int ge
         MPI_Testall(g_mf.size - 1, req + 1, &flag, MPI_STATUSES_IGNORE);
         if (flag) break;
         if (g_mf.timeout_s > 0 && mf_now() - t0 > g_mf.timeout_s) {
-            for (r = 1; r < g_mf.size; r++)
-                if (req[r] != MPI_REQUEST_NULL) { MPI_Cancel(&req[r]); MPI_Request_free(&req[r]); }
+            for (r = 1; r < g_mf.size; r++) {
+                int done_r = 0;
+                if (req[r] == MPI_REQUEST_NULL) continue;
+                MPI_Test(&req[r], &done_r, MPI_STATUS_IGNORE);
+                if (done_r) continue;
+                fprintf(stderr, "evolve: rank %d lost: it did not take generation %d's fitnesses in %.1f s (--mpi-timeout %g); "
+                                "the other ranks carry on\n", r, gen, mf_now() - t0, g_mf.timeout_s);
+                g_mf.alive[r] = 0;
+                g_mf.lost++;
+                MPI_Cancel(&req[r]);
+                MPI_Request_free(&req[r]);
+            }
             buf = NULL;   /* a cancelled send may still read it: left to the process's end */
             break;
         }
@@ -388,10 +404,13 @@ static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const n
     for (k = 0; k < n; k++) {
         int i = only ? only[k] : k;
         order[k] = k;
-        key[k] = g_mf.schedule_index ? 0 : mf_expected(pop, i, longest);
+        key[k] = mf_expected(pop, i, longest);
     }
     mf_sort_key = key;
-    if (!g_mf.schedule_index) qsort(order, (size_t)n, sizeof *order, mf_cmp_desc);
+    /* auto: longest-expected-first only when each worker gets few trials (fewer than 16): with many,
+     * index order came out better, the prediction being weak (bench/README.md, "scheduling") */
+    if (g_mf.schedule == 1 || (g_mf.schedule == 0 && n < 16 * (g_mf.size - 1 - g_mf.lost)))
+        qsort(order, (size_t)n, sizeof *order, mf_cmp_desc);
     for (r = 1; r < g_mf.size; r++) { g_mf.ninflight[r] = 0; g_mf.heard[r] = mf_now(); }
     while (done < n) {
         MPI_Status st;
@@ -472,6 +491,9 @@ static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const n
                         }
                         got[slot] = 1;
                         done++;
+                        if (g_mf.trial_log && !only)   /* generation, individual, expected, worker seconds, simulated s, species */
+                            fprintf(g_mf.trial_log, "%d %d %.17g %.17g %.17g %d\n", gen, slot, key[slot], d[3], d[2],
+                                    nb_pop_species_of(pop, slot));
                         break;
                     }
                 continue;

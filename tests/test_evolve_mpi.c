@@ -162,8 +162,11 @@ START_TEST(test_resume_across_modes)
 END_TEST
 
 /* A worker killed mid-generation (NB_EVOLVE_FAULT makes rank 1 SIGKILL itself on its first trial of
- * generation 2): OpenMPI ends the job; rank 0 names the rank and the genomes it held; the
- * checkpoint of generation 2 is intact and --resume continues exactly. */
+ * generation 2). By default OpenMPI ends the job: mpirun names the rank, rank 0 names the trials
+ * in flight when it gets the chance before mpirun's SIGKILL (not asserted: on a loaded machine it
+ * may not), the checkpoint of generation 2 is intact and --resume continues exactly. Under
+ * mpirun --enable-recovery the dead rank is a silent one: named with its genome after
+ * --mpi-timeout, dropped, its trials reassigned, and the run completes, identical. */
 START_TEST(test_worker_killed)
 {
     char *e;
@@ -172,12 +175,23 @@ START_TEST(test_worker_killed)
     rc = sh("NB_EVOLVE_FAULT=kill:1:2 " MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/k > " DIR "/k.out 2>&1");
     ck_assert_int_ne(exit_status(rc), 0);
     e = slurp(DIR "/k.out");
-    ck_assert_msg(strstr(e, "during generation 2 (finishing it); trials in flight: rank 1 genome ") != NULL, "message: %s", e);
-    ck_assert_msg(strstr(e, "checkpoint of generation 2 is intact") != NULL, "message: %s", e);
+    ck_assert_msg(strstr(e, "process rank 1 ") != NULL, "message: %s", e);
+    if (strstr(e, "trials in flight"))
+        ck_assert_msg(strstr(e, "during generation 2 (finishing it); trials in flight: rank ") &&
+                      strstr(e, "checkpoint of generation 2 is intact"), "message: %s", e);
     nb_free(e);
     ck_assert_int_eq(checkpoint_generation(DIR "/k"), 2);
     ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/k"), 0);
     same_as_reference(DIR "/k");
+
+    rc = sh("NB_EVOLVE_FAULT=kill:1:2 mpirun --enable-recovery --oversubscribe -n 3 @/evolve --mpi --mpi-timeout 2 " ARGS
+            " --gens 4 --out " DIR "/kr > " DIR "/kr.out 2>&1");
+    e = slurp(DIR "/kr.out");
+    ck_assert_msg(exit_status(rc) == 0, "exit status %d: %s", exit_status(rc), e);
+    ck_assert_msg(strstr(e, "rank 1 lost: no result for ") && strstr(e, " while running genome ") &&
+                  strstr(e, "of generation 2;"), "message: %s", e);
+    nb_free(e);
+    same_as_reference(DIR "/kr");
 }
 END_TEST
 
