@@ -19,21 +19,31 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 GENS=${NB_MPI_GENS:-5}
 POP=${NB_MPI_POP:-64}
-RUN=(--pop "$POP" --gens "$GENS" --harness-gens 100000 --seed 1 --quiet)
+RUN=(--pop "$POP" --gens "$GENS" --harness-gens 100000 --seed 1)
 # median of stats.csv column $1 (11: evals/s, 12: s/generation) over the folders that follow
 median() { c=$1; shift; for d in "$@"; do awk -F, -v c="$c" 'NR > 1 { print $c }' "$d/stats.csv"; done | sort -g |
   awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 echo "# load before measuring: $(cut -d' ' -f1-3 /proc/loadavg) (1/5/15 min), $(nproc) cores"
 for rep in 1 2; do   # interleaved, so that a change of load falls on both
-  mpirun --oversubscribe -n 2 "$EV" --mpi "${RUN[@]}" --out "$tmp/w1-$rep"
-  mpirun --oversubscribe -n 3 "$EV" --mpi "${RUN[@]}" --out "$tmp/w2-$rep"
-  "$EV" --threads 2 "${RUN[@]}" --out "$tmp/t2-$rep"
+  mpirun --oversubscribe -n 2 "$EV" --mpi "${RUN[@]}" --out "$tmp/w1-$rep" > "$tmp/w1-$rep.out"
+  mpirun --oversubscribe -n 3 "$EV" --mpi "${RUN[@]}" --out "$tmp/w2-$rep" > "$tmp/w2-$rep.out"
+  "$EV" --threads 2 "${RUN[@]}" --out "$tmp/t2-$rep" > /dev/null
 done
 e1=$(median 11 "$tmp"/w1-*); e2=$(median 11 "$tmp"/w2-*); et=$(median 11 "$tmp"/t2-*)
 echo "bench mpi_evals_per_s_1worker $e1 evals/s"
 echo "bench mpi_evals_per_s_2workers $e2 evals/s"
 awk -v a="$e2" -v b="$e1" 'BEGIN { printf "vs 1_worker %.2fx\n", a / b }'
 awk -v a="$e2" -v b="$et" 'BEGIN { printf "vs threads_2 %.2fx\n", a / b }'
+# the workers' own account (their clocks): the share of their time in trials, the rest waiting for
+# work (the generation's tail, the unassisted re-run, rank 0's serial part) or advancing replicas.
+# On a loaded machine the wall-clock ratio above is the cores' availability; this is the design's:
+# 2 x busy(2) / busy(1) is the ratio that 2 free cores would give.
+busy() { sed -n 's/.*workers spent \([0-9.]*\) % of their time in trials.*/\1/p' "$@" | sort -g |
+  awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+b1=$(busy "$tmp"/w1-*.out); b2=$(busy "$tmp"/w2-*.out)
+echo "bench mpi_worker_busy_1worker $b1 %"
+echo "bench mpi_worker_busy_2workers $b2 %"
+awk -v a="$b2" -v b="$b1" 'BEGIN { printf "bench mpi_free_core_ratio_2workers %.2f x\n", 2 * a / b }'
 
 # rank 0's cost at population 512: short trials (0.2 s) so that the run is quick, since the cost
 # is per genome and per generation, not per simulated second (no genome is serialised per trial:

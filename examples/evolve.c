@@ -664,6 +664,14 @@ static int evolve_main(int argc, char **argv)
                "generation; setup %.1f ms once\n", gens_run, g_mf.size - 1, g_mf.jobs_sent,
                1e3 * (now_s() - loop0 - g_mf.wait_s - g_mf.setup_s) / gens_run, 1e3 * g_mf.pack_s / gens_run,
                1e3 * (cpu - g_mf.setup_s) / gens_run, g_mf.wait_s / gens_run, 1e3 * g_mf.setup_s);
+        {   /* how the workers spent their time (their own clocks): in trials, waiting for work, advancing */
+            double wt[3], sum;
+            mf_worker_time(wt);
+            sum = wt[0] + wt[1] + wt[2];
+            if (sum > 0)
+                printf("evolve: mpi: workers spent %.1f %% of their time in trials, %.1f %% waiting for work, %.1f %% "
+                       "advancing their population replicas\n", 100 * wt[0] / sum, 100 * wt[1] / sum, 100 * wt[2] / sum);
+        }
     }
 #endif
     if (ckpt_failed) { fprintf(stderr, "evolve: the last checkpoint could not be written\n"); rc = 1; }

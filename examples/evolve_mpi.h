@@ -74,6 +74,7 @@ typedef struct {
     double pack_s, batch_s, wait_s, setup_s;
     long batches, jobs_sent;
     const int *cur_only;      /* the batch's individuals (NULL: all) */
+    double (*acct)[3];        /* per rank: its seconds in trials, waiting, advancing its replica (cumulative) */
     FILE *trial_log;          /* $NB_EVOLVE_TRIAL_LOG: one line per trial of a main batch (bench/sched_sim.py) */
 } mpi_farm;
 
@@ -147,12 +148,15 @@ static int mpi_worker(void)
     nb_pop *rep = NULL;          /* the replica of rank 0's population */
     int cap = 0, rank = g_mf.rank, rc = 0;
     char *buf = NULL, msg[MF_ERR] = "", failed[MF_ERR] = "";   /* failed: why the replica is unusable */
+    double acct[3] = {0, 0, 0};   /* seconds in trials, waiting for a message, advancing the replica */
     signal(SIGUSR1, SIG_IGN);   /* mpirun forwards SIGUSR1 to every rank: it is rank 0's stop request */
     signal(SIGUSR2, SIG_IGN);
     for (;;) {
         MPI_Status st;
         int len = 0;
+        double tw = mf_now();
         mf_wait(0, MPI_ANY_TAG, &st, 0, NULL, NULL);
+        acct[1] += mf_now() - tw;
         MPI_Get_count(&st, MPI_BYTE, &len);
         if (len + 1 > cap) {
             char *nb = realloc(buf, (size_t)len + 1);
@@ -176,7 +180,7 @@ static int mpi_worker(void)
             else failed[0] = 0;
         } else if (st.MPI_TAG == MF_TAG_ADVANCE) {   /* the generation's fitnesses: advance the replica */
             int pos = 0, hd[3], i;
-            double *fit;
+            double *fit, ta = mf_now();
             MPI_Unpack(buf, len, &pos, hd, 3, MPI_INT, MPI_COMM_WORLD);   /* reset, n, generation */
             if (failed[0] || !rep) continue;
             if (hd[1] != nb_pop_size(rep) || hd[2] != nb_pop_generation(rep) || !(fit = malloc((size_t)hd[1] * sizeof *fit))) {
@@ -190,10 +194,11 @@ static int mpi_worker(void)
             free(fit);
             if (!failed[0] && hd[0] && nb_pop_reset_stagnation(rep) != NB_OK) snprintf(failed, sizeof failed, "reset refused");
             if (!failed[0] && nb_pop_advance(rep, msg, sizeof msg) != NB_OK) snprintf(failed, sizeof failed, "advance: %s", msg);
+            acct[2] += mf_now() - ta;
         } else if (st.MPI_TAG == MF_TAG_JOB) {
             int pos = 0, hd[3], outpos = 0, ist[3];   /* job, index, generation */
             unsigned long long hash = 0;
-            double harness = 0, d[4], t0 = mf_now();
+            double harness = 0, d[7], t0 = mf_now();
             char out[MF_ERR + 64];
             const nb_genome *g = NULL;
             nb_trial_result r;
@@ -211,10 +216,12 @@ static int mpi_worker(void)
             else
                 s = nb_trial_run(g, &morph, &tc, harness, &r, msg, sizeof msg);
             d[0] = r.fitness; d[1] = r.distance_m; d[2] = r.duration_s; d[3] = mf_now() - t0;
+            acct[0] += d[3];
+            d[4] = acct[0]; d[5] = acct[1]; d[6] = acct[2];
             ist[0] = (int)r.termination; ist[1] = r.ticks; ist[2] = (int)s;
             MPI_Pack(&hd[0], 1, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
             MPI_Pack(&hd[1], 1, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
-            MPI_Pack(d, 4, MPI_DOUBLE, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
+            MPI_Pack(d, 7, MPI_DOUBLE, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
             MPI_Pack(ist, 3, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
             MPI_Pack(msg, MF_ERR, MPI_CHAR, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
             MPI_Send(out, outpos, MPI_PACKED, 0, MF_TAG_RESULT, MPI_COMM_WORLD);
@@ -237,7 +244,8 @@ static int mf_init_master(int prefetch, double timeout_s, int schedule)
     g_mf.heard = calloc((size_t)n, sizeof *g_mf.heard);
     g_mf.inflight = calloc((size_t)n, sizeof *g_mf.inflight);
     g_mf.ninflight = calloc((size_t)n, sizeof *g_mf.ninflight);
-    if (!g_mf.alive || !g_mf.heard || !g_mf.inflight || !g_mf.ninflight) return -1;
+    g_mf.acct = calloc((size_t)n, sizeof *g_mf.acct);
+    if (!g_mf.alive || !g_mf.heard || !g_mf.inflight || !g_mf.ninflight || !g_mf.acct) return -1;
     for (n = 1; n < g_mf.size; n++) g_mf.alive[n] = 1;
     if (getenv("NB_EVOLVE_TRIAL_LOG")) g_mf.trial_log = fopen(getenv("NB_EVOLVE_TRIAL_LOG"), "a");
     return 0;
@@ -256,7 +264,8 @@ static void mf_free(void)
 {
     if (g_mf.trial_log) fclose(g_mf.trial_log);
     g_mf.trial_log = NULL;
-    free(g_mf.alive); free(g_mf.heard); free(g_mf.inflight); free(g_mf.ninflight);
+    free(g_mf.alive); free(g_mf.heard); free(g_mf.inflight); free(g_mf.ninflight); free(g_mf.acct);
+    g_mf.acct = NULL;
     free(g_mf.prev_hash); free(g_mf.prev_species); free(g_mf.prev_dur);
     g_mf.alive = NULL; g_mf.heard = NULL; g_mf.inflight = NULL; g_mf.ninflight = NULL;
     g_mf.prev_hash = NULL; g_mf.prev_species = NULL; g_mf.prev_dur = NULL;
@@ -365,6 +374,15 @@ static int mf_cmp_desc(const void *a, const void *b)
     return x < y ? -1 : (x > y);
 }
 
+/* The workers' time, summed over the ranks: in trials, waiting for work, advancing replicas. */
+static void mf_worker_time(double out[3])
+{
+    int r, k;
+    out[0] = out[1] = out[2] = 0;
+    for (r = 1; r < g_mf.size; r++)
+        for (k = 0; k < 3; k++) out[k] += g_mf.acct[r][k];
+}
+
 /* Reports the trials in flight (rank 0 asked to stop, or about to stop, mid-generation). */
 static void mf_report_inflight(int gen, const char *why)
 {
@@ -458,17 +476,18 @@ static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const n
             if (mf_wait(MPI_ANY_SOURCE, MF_TAG_RESULT, &st, until, stop, &stop_seen)) {
                 char in[MF_ERR + 128], emsg[MF_ERR];
                 int pos = 0, job, index, ist[3], src = st.MPI_SOURCE, len;
-                double d[4];
+                double d[7];
                 g_mf.wait_s += mf_now() - tw;
                 MPI_Get_count(&st, MPI_PACKED, &len);
                 MPI_Recv(in, (int)sizeof in, MPI_PACKED, src, MF_TAG_RESULT, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
                 MPI_Unpack(in, len, &pos, &job, 1, MPI_INT, MPI_COMM_WORLD);
                 MPI_Unpack(in, len, &pos, &index, 1, MPI_INT, MPI_COMM_WORLD);
-                MPI_Unpack(in, len, &pos, d, 4, MPI_DOUBLE, MPI_COMM_WORLD);
+                MPI_Unpack(in, len, &pos, d, 7, MPI_DOUBLE, MPI_COMM_WORLD);
                 MPI_Unpack(in, len, &pos, ist, 3, MPI_INT, MPI_COMM_WORLD);
                 MPI_Unpack(in, len, &pos, emsg, MF_ERR, MPI_CHAR, MPI_COMM_WORLD);
                 emsg[MF_ERR - 1] = 0;
                 if (!g_mf.alive[src]) continue;   /* a lost rank came back late: its work was given away */
+                memcpy(g_mf.acct[src], d + 4, sizeof g_mf.acct[src]);
                 g_mf.heard[src] = mf_now();
                 for (k = 0; k < g_mf.ninflight[src]; k++)
                     if (g_mf.inflight[src][k].job == job) {
