@@ -29,7 +29,7 @@ for rep in 1 2; do   # interleaved, so that a change of load falls on both
   mpirun --oversubscribe -n 3 "$EV" --mpi "${RUN[@]}" --out "$tmp/w2-$rep" > "$tmp/w2-$rep.out"
   "$EV" --threads 2 "${RUN[@]}" --out "$tmp/t2-$rep" > /dev/null
 done
-e1=$(median 11 "$tmp"/w1-*); e2=$(median 11 "$tmp"/w2-*); et=$(median 11 "$tmp"/t2-*)
+e1=$(median 11 "$tmp"/w1-?); e2=$(median 11 "$tmp"/w2-?); et=$(median 11 "$tmp"/t2-?)
 echo "bench mpi_evals_per_s_1worker $e1 evals/s"
 echo "bench mpi_evals_per_s_2workers $e2 evals/s"
 awk -v a="$e2" -v b="$e1" 'BEGIN { printf "vs 1_worker %.2fx\n", a / b }'
