@@ -91,6 +91,16 @@ static void setup_once(void)
     made = 1;
 }
 
+/* the run in folder dir of sweep out was resumed (its checkpoint's command records it), or not */
+static void check_resumed(const char *out, const char *run, int resumed)
+{
+    char path[512], *t;
+    snprintf(path, sizeof path, "%s/%s/checkpoint.json", out, run);
+    t = slurp(path);
+    ck_assert_msg((strstr(t, " ; resumed: ") != NULL) == resumed, "%s: %s", path, resumed ? "not resumed" : "resumed");
+    nb_free(t);
+}
+
 /* every run of sweep folder out equals its direct run, and the summary says so */
 static void check_sweep(const char *out)
 {
@@ -147,6 +157,8 @@ START_TEST(test_local_interrupted_and_resumed)
     nb_free(t);
     ck_assert_int_eq(sh("@/sweep --list " DIR "/list.json --out " DIR "/loc --jobs 2" OPTS), 0);
     check_sweep(DIR "/loc");
+    check_resumed(DIR "/loc", "female-p50-s1", 1);           /* continued, not started again */
+    check_resumed(DIR "/loc", "female-h27.5-w95-b95-s3", 0); /* it had not started */
     /* a finished sweep run again has nothing to do and says every run is done */
     ck_assert_int_eq(sh("@/sweep --list " DIR "/list.json --out " DIR "/loc --jobs 2" OPTS), 0);
     check_sweep(DIR "/loc");
@@ -172,6 +184,7 @@ START_TEST(test_mpi_interrupted_and_resumed)
     nb_free(t);
     ck_assert_int_eq(sh("mpirun --oversubscribe -n 3 @/sweep --mpi --list " DIR "/list.json --out " DIR "/mpi" OPTS), 0);
     check_sweep(DIR "/mpi");
+    check_resumed(DIR "/mpi", "female-p50-s1", 1);
 }
 END_TEST
 
