@@ -115,7 +115,15 @@ static int mf_wait(int src, int tag, MPI_Status *st, double until, volatile sig_
 /* --------------------------------------------------------------------------------- worker ranks */
 
 /* Fault injection for the tests: NB_EVOLVE_FAULT="kill:RANK:GEN" (the worker of that rank kills
- * itself with SIGKILL on its first job of generation GEN) or "hang:RANK:GEN" (it stops answering). */
+ * itself with SIGKILL on its first job of generation GEN), "hang:RANK:GEN" (it stops answering) or
+ * "diverge:RANK:GEN" (its replica takes a wrong fitness for individual 0 of generation GEN). */
+static int mf_fault_diverge(int rank, int gen)
+{
+    const char *f = getenv("NB_EVOLVE_FAULT");
+    int r, g;
+    return f && sscanf(f, "diverge:%d:%d", &r, &g) == 2 && r == rank && g == gen;
+}
+
 static int mf_fault(int rank, int gen)
 {
     const char *f = getenv("NB_EVOLVE_FAULT");
@@ -189,6 +197,7 @@ static int mpi_worker(void)
                 continue;
             }
             MPI_Unpack(buf, len, &pos, fit, hd[1], MPI_DOUBLE, MPI_COMM_WORLD);
+            if (mf_fault_diverge(rank, hd[2])) fit[0] += 1;
             for (i = 0; i < hd[1] && !failed[0]; i++)
                 if (nb_pop_set_fitness(rep, i, fit[i]) != NB_OK) snprintf(failed, sizeof failed, "fitness %d refused", i);
             free(fit);
@@ -199,7 +208,7 @@ static int mpi_worker(void)
             int pos = 0, hd[3], outpos = 0, ist[3];   /* job, index, generation */
             unsigned long long hash = 0;
             double harness = 0, d[7], t0 = mf_now();
-            char out[MF_ERR + 64];
+            char out[MF_ERR + 256];   /* 5 ints, 7 doubles and the message, packed */
             const nb_genome *g = NULL;
             nb_trial_result r;
             nb_status s = NB_ERR_STATE;
@@ -474,7 +483,7 @@ static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const n
                         until = g_mf.heard[r] + g_mf.timeout_s;
             }
             if (mf_wait(MPI_ANY_SOURCE, MF_TAG_RESULT, &st, until, stop, &stop_seen)) {
-                char in[MF_ERR + 128], emsg[MF_ERR];
+                char in[MF_ERR + 256], emsg[MF_ERR];
                 int pos = 0, job, index, ist[3], src = st.MPI_SOURCE, len;
                 double d[7];
                 g_mf.wait_s += mf_now() - tw;

@@ -2,7 +2,8 @@
  * folder is bit-identical to a --threads 1 run's (stats less the timing columns, champion, best_gen,
  * checkpoint less the command line and the wall time), a run resumes across modes (MPI -> threads ->
  * MPI) identically, a worker killed mid-generation is reported by rank and genome and the run
- * resumes exactly from its last checkpoint, a hung worker is dropped and its trials reassigned, and
+ * resumes exactly from its last checkpoint, a hung worker is dropped and its trials reassigned, a
+ * worker's diverged population replica is caught, and
  * SIGTERM to rank 0 finishes the generation and exits 143. Skipped, saying so, where mpirun is absent
  * or evolve was built without OpenMPI. */
 #include <check.h>
@@ -212,6 +213,25 @@ START_TEST(test_worker_hung)
 }
 END_TEST
 
+/* A worker whose population replica went wrong (NB_EVOLVE_FAULT makes rank 1 take a wrong fitness
+ * in generation 1) is caught by the genome hash of its next job: the run stops with a message at
+ * generation 2, its checkpoint intact, and resumes to the reference run. */
+START_TEST(test_replica_divergence_caught)
+{
+    char *e;
+    int rc;
+    reference();
+    rc = sh("NB_EVOLVE_FAULT=diverge:1:1 " MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/d > " DIR "/d.out 2>&1");
+    e = slurp(DIR "/d.out");
+    ck_assert_msg(exit_status(rc) == 1, "exit status %d: %s", exit_status(rc), e);
+    ck_assert_msg(strstr(e, "evolve: generation 2: rank 1, individual ") && strstr(e, "the replicas diverged"), "message: %s", e);
+    nb_free(e);
+    ck_assert_int_eq(checkpoint_generation(DIR "/d"), 2);
+    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/d"), 0);
+    same_as_reference(DIR "/d");
+}
+END_TEST
+
 /* SIGTERM to rank 0 (the process whose OMPI_COMM_WORLD_RANK is 0): it finishes the generation,
  * checkpoints and exits 143; the resumed run equals the uninterrupted one. */
 START_TEST(test_rank0_sigterm)
@@ -265,6 +285,7 @@ int main(void)
     tcase_add_test(t, test_resume_across_modes);
     tcase_add_test(t, test_worker_killed);
     tcase_add_test(t, test_worker_hung);
+    tcase_add_test(t, test_replica_divergence_caught);
     tcase_add_test(t, test_rank0_sigterm);
     tcase_set_timeout(t, 600);
     suite_add_tcase(s, t);
