@@ -227,6 +227,37 @@ static nb_status save_checkpoint(const char *path, nb_checkpoint *ck, const run_
     return nb_checkpoint_save(ck, path, msg, msg_size);
 }
 
+/* --mpi: a periodic checkpoint is written by a thread while the next generation's trials run on
+ * the workers (rank 0 only waits then), and joined before that generation's fitnesses are set, so
+ * it holds exactly what a synchronous save would. The last one, and one after a stop, is synchronous. */
+typedef struct {
+    pthread_t th;
+    int active;
+    const char *path;
+    nb_checkpoint *ck;
+    run_state rs;             /* a copy: the main thread goes on updating its own */
+    nb_status s;
+    char msg[MSG];
+} bg_checkpoint;
+
+static void *bg_checkpoint_main(void *arg)
+{
+    bg_checkpoint *b = (bg_checkpoint *)arg;
+    b->s = save_checkpoint(b->path, b->ck, &b->rs, b->msg, sizeof b->msg);
+    return NULL;
+}
+
+/* Waits for a checkpoint being written; 1 if it failed (after a warning), else 0. */
+static int bg_checkpoint_join(bg_checkpoint *b)
+{
+    if (!b->active) return 0;
+    pthread_join(b->th, NULL);
+    b->active = 0;
+    if (b->s == NB_OK) return 0;
+    fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", b->msg);
+    return 1;
+}
+
 /* Loads a checkpoint file (read once; every field checked by the library, errors naming the file
  * and the field): the population (owned by *ck), evolve's state into rs and the trial settings. */
 static nb_status load_checkpoint(const char *path, nb_checkpoint **ck, run_state *rs, nb_trial_config *tc, char *msg,
@@ -345,11 +376,13 @@ static int evolve_main(int argc, char **argv)
     nb_trial_result *res = NULL;
     run_state rs;
     csv_rows csv = {0};
+    bg_checkpoint bg;
     char *ckpt_path = NULL, *csv_path = NULL, *champ_path = NULL, *bestgen_path = NULL, *text = NULL;
     size_t cl = 0;
     int rc = 0;
 
     memset(&rs, 0, sizeof rs);
+    memset(&bg, 0, sizeof bg);
     rs.champ_gen = -1;
     cli_prog = "evolve";
     for (i = 0; i < argc; i++) {
@@ -576,6 +609,8 @@ static int evolve_main(int argc, char **argv)
             fprintf(stderr, "evolve: generation %d: %s\n", gen, msg);
             { rc = 1; goto out; }
         }
+        if (bg_checkpoint_join(&bg)) ckpt_failed = 1;   /* before the population changes */
+        else if (bg.path) ckpt_failed = 0;
         for (i = 0; i < n; i++) {
             if (nb_pop_set_fitness(pop, i, res[i].fitness) != NB_OK) {
                 fprintf(stderr, "evolve: generation %d: individual %d: fitness %g refused\n", gen, i, res[i].fitness);
@@ -646,10 +681,21 @@ static int evolve_main(int argc, char **argv)
         if ((nb_pop_generation(pop) % ckpt_every) == 0 || nb_pop_generation(pop) >= gens || g_stop) {
             rs.wall_s += now_s() - t_run0;
             t_run0 = now_s();
-            ckpt_failed = save_checkpoint(ckpt_path, ck, &rs, msg, sizeof msg) != NB_OK;
-            if (ckpt_failed) fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", msg);
+            bg.path = NULL;
+            if (g_mpi && nb_pop_generation(pop) < gens && !g_stop) {
+                bg.path = ckpt_path;
+                bg.ck = ck;
+                bg.rs = rs;
+                bg.active = pthread_create(&bg.th, NULL, bg_checkpoint_main, &bg) == 0;
+            }
+            if (!bg.active) {
+                bg.path = NULL;
+                ckpt_failed = save_checkpoint(ckpt_path, ck, &rs, msg, sizeof msg) != NB_OK;
+                if (ckpt_failed) fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", msg);
+            }
         }
     }
+    if (bg_checkpoint_join(&bg)) ckpt_failed = 1;   /* a stop between a periodic checkpoint and the next generation */
     if (!quiet) printf("evolve: stopped at generation %d; champion %.2f m unassisted (generation %d) in %s\n",
                        nb_pop_generation(pop), rs.champ_distance, rs.champ_gen, champ_path);
 #ifdef NB_WITH_MPI
@@ -677,6 +723,7 @@ static int evolve_main(int argc, char **argv)
     if (ckpt_failed) { fprintf(stderr, "evolve: the last checkpoint could not be written\n"); rc = 1; }
     else rc = g_stop ? 128 + (int)g_stop : 0;
 out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer-clean error paths) */
+    bg_checkpoint_join(&bg);
     for (i = 0; i < csv.n; i++) free(csv.rows[i]);
     free(csv.rows);
     free(res);

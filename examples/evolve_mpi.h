@@ -405,8 +405,8 @@ static void mf_report_inflight(int gen, const char *why)
             any = 1;
         }
     if (any)
-        fprintf(stderr, ". If mpirun is ending the job because a rank died (mpirun names it), the checkpoint of "
-                        "generation %d is intact: continue with --resume\n", gen);
+        fprintf(stderr, ". If mpirun is ending the job because a rank died (mpirun names it), the last checkpoint "
+                        "(generation %d, or %d if its writing is cut short) is intact: continue with --resume\n", gen, gen - 1);
     fflush(stderr);
 }
 

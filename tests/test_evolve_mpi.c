@@ -40,6 +40,14 @@ static int sh(const char *fmt)
 
 static int exit_status(int rc) { return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc); }
 
+/* After a rank is lost, rank 0 ends the job with MPI_Abort(0) once the run is complete; mpirun then
+ * exits 0, but OpenMPI 4.1.4's mpirun has been seen to crash in its own teardown afterwards
+ * (PMIx_server_finalize): that counts as a clean end when rank 0 asked for code 0. */
+static int ended_cleanly(int rc, const char *out)
+{
+    return exit_status(rc) == 0 || (strstr(out, "ending the MPI job (exit status 0)") && strstr(out, "with errorcode 0."));
+}
+
 static char *slurp(const char *path)
 {
     char *t = NULL;
@@ -165,7 +173,7 @@ END_TEST
 /* A worker killed mid-generation (NB_EVOLVE_FAULT makes rank 1 SIGKILL itself on its first trial of
  * generation 2). By default OpenMPI ends the job: mpirun names the rank, rank 0 names the trials
  * in flight when it gets the chance before mpirun's SIGKILL (not asserted: on a loaded machine it
- * may not), the checkpoint of generation 2 is intact and --resume continues exactly. Under
+ * may not), the last checkpoint is intact and --resume continues exactly. Under
  * mpirun --enable-recovery the dead rank is a silent one: named with its genome after
  * --mpi-timeout, dropped, its trials reassigned, and the run completes, identical. */
 START_TEST(test_worker_killed)
@@ -179,16 +187,18 @@ START_TEST(test_worker_killed)
     ck_assert_msg(strstr(e, "process rank 1 ") != NULL, "message: %s", e);
     if (strstr(e, "trials in flight"))
         ck_assert_msg(strstr(e, "during generation 2 (finishing it); trials in flight: rank ") &&
-                      strstr(e, "checkpoint of generation 2 is intact"), "message: %s", e);
+                      strstr(e, "the last checkpoint (generation 2, or 1 if its writing is cut short) is intact"), "message: %s", e);
     nb_free(e);
-    ck_assert_int_eq(checkpoint_generation(DIR "/k"), 2);
+    /* generation 2's checkpoint is written while generation 2 runs: the kill may cut it short */
+    rc = checkpoint_generation(DIR "/k");
+    ck_assert_msg(rc == 1 || rc == 2, "checkpoint of generation %d", rc);
     ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/k"), 0);
     same_as_reference(DIR "/k");
 
     rc = sh("NB_EVOLVE_FAULT=kill:1:2 mpirun --enable-recovery --oversubscribe -n 3 @/evolve --mpi --mpi-timeout 2 " ARGS
             " --gens 4 --out " DIR "/kr > " DIR "/kr.out 2>&1");
     e = slurp(DIR "/kr.out");
-    ck_assert_msg(exit_status(rc) == 0, "exit status %d: %s", exit_status(rc), e);
+    ck_assert_msg(ended_cleanly(rc, e), "exit status %d: %s", exit_status(rc), e);
     ck_assert_msg(strstr(e, "rank 1 lost: no result for ") && strstr(e, " while running genome ") &&
                   strstr(e, "of generation 2;"), "message: %s", e);
     nb_free(e);
@@ -206,7 +216,7 @@ START_TEST(test_worker_hung)
     rc = sh("NB_EVOLVE_FAULT=hang:2:1 " MPIRUN "@/evolve --mpi --mpi-timeout 2 " ARGS " --gens 4 --out " DIR "/h > " DIR
             "/h.out 2>&1");
     e = slurp(DIR "/h.out");
-    ck_assert_msg(exit_status(rc) == 0, "exit status %d: %s", exit_status(rc), e);
+    ck_assert_msg(ended_cleanly(rc, e), "exit status %d: %s", exit_status(rc), e);
     ck_assert_msg(strstr(e, "rank 2 lost: no result for ") != NULL && strstr(e, "of generation 1;") != NULL, "message: %s", e);
     nb_free(e);
     same_as_reference(DIR "/h");
