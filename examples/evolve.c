@@ -14,6 +14,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,9 +27,14 @@
 
 #define MSG 512
 
+#ifdef NB_WITH_MPI
+#include "evolve_mpi.h"
+#endif
+static int g_mpi;   /* --mpi: this is rank 0 of an MPI job, the trials run on the other ranks */
 
 static volatile sig_atomic_t g_stop;   /* the signal that asked to stop, or 0 */
 static void on_signal(int sig) { g_stop = sig; }
+static void on_usr1(int sig) { if (!g_stop) g_stop = sig; }   /* --mpi: mpirun forwards SIGUSR1 to every rank */
 
 /* One evolve per output folder: a POSIX record lock on DIR/.lock, held while the process lives.
  * Returns the descriptor, or -1 if the file cannot be created, -2 if another process holds the
@@ -169,6 +175,37 @@ static nb_status save_checkpoint(const char *path, nb_checkpoint *ck, const run_
     return nb_checkpoint_save(ck, path, msg, msg_size);
 }
 
+/* --mpi: a periodic checkpoint is written by a thread while the next generation's trials run on
+ * the workers (rank 0 only waits then), and joined before that generation's fitnesses are set, so
+ * it holds exactly what a synchronous save would. The last one, and one after a stop, is synchronous. */
+typedef struct {
+    pthread_t th;
+    int active;
+    const char *path;
+    nb_checkpoint *ck;
+    run_state rs;             /* a copy: the main thread goes on updating its own */
+    nb_status s;
+    char msg[MSG];
+} bg_checkpoint;
+
+static void *bg_checkpoint_main(void *arg)
+{
+    bg_checkpoint *b = (bg_checkpoint *)arg;
+    b->s = save_checkpoint(b->path, b->ck, &b->rs, b->msg, sizeof b->msg);
+    return NULL;
+}
+
+/* Waits for a checkpoint being written; 1 if it failed (after a warning), else 0. */
+static int bg_checkpoint_join(bg_checkpoint *b)
+{
+    if (!b->active) return 0;
+    pthread_join(b->th, NULL);
+    b->active = 0;
+    if (b->s == NB_OK) return 0;
+    fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", b->msg);
+    return 1;
+}
+
 /* Loads a checkpoint file (read once; every field checked by the library, errors naming the file
  * and the field): the population (owned by *ck), evolve's state into rs and the trial settings. */
 static nb_status load_checkpoint(const char *path, nb_checkpoint **ck, run_state *rs, nb_trial_config *tc, char *msg,
@@ -247,23 +284,36 @@ static void usage(FILE *f)
     fprintf(f, "usage: evolve [--config FILE] [--morph NAME] [--pop N] [--gens G] [--seed S] [--threads T]\n"
                "              [--out DIR] [--resume] [--trial-seconds X] [--harness-gens H]\n"
                "              [--checkpoint-every K] [--overwrite] [--quiet]\n"
+               "       mpirun -n N evolve --mpi [--mpi-timeout S] [--mpi-schedule auto|longest|index]\n"
+               "              [--mpi-prefetch K] [...the same options]\n"
                "defaults: --config DATA/configs/paper.json --morph female-p50 --gens 500 --seed 1\n"
                "          --threads 0 (all cores) --out runs/<morph>-s<seed> --checkpoint-every 1\n"
                "DATA is $NB_DATA, else ./data when it exists, else the data/ folder of the tree this\n"
                "program was built in.\n"
                "A folder that holds a checkpoint is continued with --resume (its settings, and its --gens\n"
                "unless given again) or replaced with --overwrite; evolve refuses to touch it otherwise.\n"
-               "Exit status: 0 done, 1 error, 2 bad usage, 128+N stopped by signal N (checkpoint written).\n");
+               "--mpi: rank 0 keeps the population and the folder, ranks 1..N-1 run the trials (the same\n"
+               "files, bit for bit, as --threads 1); a rank silent for --mpi-timeout S (default 300) while\n"
+               "it holds a trial is dropped and its trials go to the others. SIGTERM to rank 0, or SIGUSR1\n"
+               "to mpirun, stops the run after the generation (checkpoint written).%s\n"
+               "Exit status: 0 done, 1 error, 2 bad usage, 128+N stopped by signal N (checkpoint written).\n",
+#ifdef NB_WITH_MPI
+            ""
+#else
+            "\n(This evolve was built without OpenMPI: --mpi is refused.)"
+#endif
+            );
 }
 
-int main(int argc, char **argv)
+static int evolve_main(int argc, char **argv)
 {
     const char *config = NULL, *morph_name = "female-p50", *out = NULL;
     int pop_size = 0, gens = 500, threads = (int)sysconf(_SC_NPROCESSORS_ONLN), resume = 0, quiet = 0;
     int ckpt_every = 1, harness_gens = -1, i, gen, gens_run = 0;
     int set_config = 0, set_morph = 0, set_seed = 0, set_gens = 0, set_ckpt = 0;   /* given on the command line */
-    int overwrite = 0, ckpt_failed = 0;
-    double trial_seconds = 0, t_run0 = now_s(), gen_time_sum = 0;
+    int overwrite = 0, ckpt_failed = 0, mpi_prefetch = 2, mpi_schedule = 0;
+    double mpi_timeout = 300;
+    double trial_seconds = 0, t_run0 = now_s(), gen_time_sum = 0, cpu0 = 0, loop0 = 0;
     uint64_t seed = 1;
     char msg[MSG] = "", outbuf[512], line[512], cmd_raw[2048], cmd[2048], datadir[4096], defconfig[4200];
     nb_neat_config ncfg;
@@ -274,11 +324,13 @@ int main(int argc, char **argv)
     nb_trial_result *res = NULL;
     run_state rs;
     csv_rows csv = {0};
+    bg_checkpoint bg;
     char *ckpt_path = NULL, *csv_path = NULL, *champ_path = NULL, *bestgen_path = NULL, *text = NULL;
     size_t cl = 0;
     int rc = 0;
 
     memset(&rs, 0, sizeof rs);
+    memset(&bg, 0, sizeof bg);
     rs.champ_gen = -1;
     cli_prog = "evolve";
     for (i = 0; i < argc; i++) {
@@ -308,12 +360,41 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--harness-gens")) { NEEDV; if (cli_long(a, v, 0, 1000000, &lv)) return 2; harness_gens = (int)lv; }
         else if (!strcmp(a, "--checkpoint-every")) { NEEDV; if (cli_long(a, v, 1, 1000000, &lv)) return 2; ckpt_every = (int)lv; set_ckpt = 1; }
         else if (!strcmp(a, "--overwrite")) overwrite = 1;
+        else if (!strcmp(a, "--mpi")) g_mpi = 1;
+        else if (!strcmp(a, "--mpi-timeout")) { NEEDV; if (cli_double(a, v, 0, 1e7, &dv)) return 2; mpi_timeout = dv; }
+        else if (!strcmp(a, "--mpi-prefetch")) { NEEDV; if (cli_long(a, v, 1, 8, &lv)) return 2; mpi_prefetch = (int)lv; }
+        else if (!strcmp(a, "--mpi-schedule")) {
+            NEEDV;
+            if (strcmp(v, "auto") && strcmp(v, "longest") && strcmp(v, "index")) {
+                fprintf(stderr, "evolve: --mpi-schedule expects 'auto', 'longest' or 'index', not '%s'\n", v);
+                return 2;
+            }
+            mpi_schedule = !strcmp(v, "longest") ? 1 : !strcmp(v, "index") ? 2 : 0;
+        }
         else if (!strcmp(a, "--resume")) resume = 1;
         else if (!strcmp(a, "--quiet")) quiet = 1;
         else if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); return 0; }
         else { fprintf(stderr, "evolve: unknown option '%s'\n", a); usage(stderr); return 2; }
 #undef NEEDV
     }
+#ifdef NB_WITH_MPI
+    if (g_mpi) {
+        if (g_mf.size < 2) {
+            fprintf(stderr, "evolve: --mpi needs at least 2 ranks (mpirun -n N, N >= 2): rank 0 keeps the population, "
+                            "the others run the trials\n");
+            return 2;
+        }
+        if (mf_init_master(mpi_prefetch, mpi_timeout, mpi_schedule) != 0) { fprintf(stderr, "evolve: out of memory\n"); return 1; }
+        threads = g_mf.size - 1;
+    }
+#else
+    if (g_mpi) {
+        fprintf(stderr, "evolve: --mpi: this evolve was built without OpenMPI (install libopenmpi-dev, or run make deps, "
+                        "and rebuild)\n");
+        return 2;
+    }
+    (void)mpi_prefetch; (void)mpi_timeout; (void)mpi_schedule;
+#endif
     if (resume && overwrite) { fprintf(stderr, "evolve: --resume and --overwrite exclude each other\n"); return 2; }
     if (!config) {
         snprintf(defconfig, sizeof defconfig, "%s/configs/paper.json", cli_data_dir(datadir, sizeof datadir));
@@ -446,21 +527,38 @@ int main(int argc, char **argv)
         sigemptyset(&sa.sa_mask);
         sigaction(SIGINT, &sa, NULL);
         sigaction(SIGTERM, &sa, NULL);
+        if (g_mpi) {   /* no reset: mpirun forwards it, and a Slurm job may send it to every process */
+            sa.sa_handler = on_usr1;
+            sa.sa_flags = 0;
+            sigaction(SIGUSR1, &sa, NULL);
+        }
     }
     if (!quiet)
-        printf("evolve: morph %s (%.3f m, %.1f kg), population %d, seed %llu, %d thread%s, trial %.1f s, harness over %d gens, out %s\n",
-               morph_name, morph.height_m, morph.mass_kg, nb_pop_size(pop), (unsigned long long)seed, threads, threads == 1 ? "" : "s",
-               tcfg.duration_s, tcfg.harness_gens, out);
+        printf("evolve: morph %s (%.3f m, %.1f kg), population %d, seed %llu, %d %s%s, trial %.1f s, harness over %d gens, out %s\n",
+               morph_name, morph.height_m, morph.mass_kg, nb_pop_size(pop), (unsigned long long)seed, threads,
+               g_mpi ? "worker rank" : "thread", threads == 1 ? "" : "s", tcfg.duration_s, tcfg.harness_gens, out);
 
+    {
+        struct timespec ts;
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+        cpu0 = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+        loop0 = now_s();
+    }
     for (gen = nb_pop_generation(pop); gen < gens && !g_stop; gen = nb_pop_generation(pop)) {
         double t0 = now_s(), t1, t2, hs = nb_harness_strength(gen, tcfg.harness_gens), sum = 0, gsec, eps;
         int n = nb_pop_size(pop), best = 0;
         nb_trial_result ua;
         nb_pop_stats st;
-        if (nb_pop_run_trials(pop, &morph, &tcfg, hs, threads, res, msg, sizeof msg) != NB_OK) {
+        if ((
+#ifdef NB_WITH_MPI
+            g_mpi ? mpi_evaluate(pop, morph_name, &tcfg, hs, gen, NULL, 0, res, &g_stop, msg, sizeof msg) :
+#endif
+            nb_pop_run_trials(pop, &morph, &tcfg, hs, threads, res, msg, sizeof msg)) != NB_OK) {
             fprintf(stderr, "evolve: generation %d: %s\n", gen, msg);
             { rc = 1; goto out; }
         }
+        if (bg_checkpoint_join(&bg)) ckpt_failed = 1;   /* before the population changes */
+        else if (bg.path) ckpt_failed = 0;
         for (i = 0; i < n; i++) {
             if (nb_pop_set_fitness(pop, i, res[i].fitness, NULL, 0) != NB_OK) {
                 fprintf(stderr, "evolve: generation %d: individual %d: fitness %g refused\n", gen, i, res[i].fitness);
@@ -472,7 +570,11 @@ int main(int argc, char **argv)
         rs.evaluations += n;
         /* The champion is judged without the harness: re-run this generation's best unassisted. */
         if (hs > 0) {
-            if (nb_trial_run(nb_pop_genome(pop, best), &morph, &tcfg, 0.0, &ua, msg, sizeof msg) != NB_OK) {
+            if ((
+#ifdef NB_WITH_MPI
+                g_mpi ? mpi_evaluate(pop, morph_name, &tcfg, 0.0, gen, &best, 1, &ua, &g_stop, msg, sizeof msg) :
+#endif
+                nb_trial_run(nb_pop_genome(pop, best), &morph, &tcfg, 0.0, &ua, msg, sizeof msg)) != NB_OK) {
                 fprintf(stderr, "evolve: %s\n", msg);
                 { rc = 1; goto out; }
             }
@@ -498,8 +600,15 @@ int main(int argc, char **argv)
         }
         /* A fading harness changes the fitness function every generation: scores are not comparable
          * with earlier generations', so they must not count as stagnation. */
-        if (gen > 0 && hs != nb_harness_strength(gen - 1, tcfg.harness_gens)) nb_pop_reset_stagnation(pop, NULL, 0);
-        if (nb_pop_advance(pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: advance: %s\n", msg); { rc = 1; goto out; } }
+        {
+            int reset = gen > 0 && hs != nb_harness_strength(gen - 1, tcfg.harness_gens);
+            if (reset) nb_pop_reset_stagnation(pop, NULL, 0);
+            if (nb_pop_advance(pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: advance: %s\n", msg); { rc = 1; goto out; } }
+#ifdef NB_WITH_MPI
+            /* the workers' replicas make the same step (they check each job's genome hash) */
+            if (g_mpi && mf_advance(res, n, reset, gen, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 1; goto out; } }
+#endif
+        }
         if (nb_pop_stats_get(pop, &st, NULL, 0) != NB_OK) memset(&st, 0, sizeof st);
         t2 = now_s();
         gsec = t2 - t0;
@@ -520,15 +629,49 @@ int main(int argc, char **argv)
         if ((nb_pop_generation(pop) % ckpt_every) == 0 || nb_pop_generation(pop) >= gens || g_stop) {
             rs.wall_s += now_s() - t_run0;
             t_run0 = now_s();
-            ckpt_failed = save_checkpoint(ckpt_path, ck, &rs, msg, sizeof msg) != NB_OK;
-            if (ckpt_failed) fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", msg);
+            bg.path = NULL;
+            if (g_mpi && nb_pop_generation(pop) < gens && !g_stop) {
+                bg.path = ckpt_path;
+                bg.ck = ck;
+                bg.rs = rs;
+                bg.active = pthread_create(&bg.th, NULL, bg_checkpoint_main, &bg) == 0;
+            }
+            if (!bg.active) {
+                bg.path = NULL;
+                ckpt_failed = save_checkpoint(ckpt_path, ck, &rs, msg, sizeof msg) != NB_OK;
+                if (ckpt_failed) fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", msg);
+            }
         }
     }
+    if (bg_checkpoint_join(&bg)) ckpt_failed = 1;   /* a stop between a periodic checkpoint and the next generation */
     if (!quiet) printf("evolve: stopped at generation %d; champion %.2f m unassisted (generation %d) in %s\n",
                        nb_pop_generation(pop), rs.champ_distance, rs.champ_gen, champ_path);
+#ifdef NB_WITH_MPI
+    if (g_mpi && !quiet && gens_run > 0) {   /* the master's own cost: all but the time it waited for results */
+        struct timespec ts;
+        double cpu;
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+        cpu = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec - cpu0;
+        /* busy: the loop's wall time less the waits for results and the one-off setup (files included) */
+        printf("evolve: mpi: %d generations on %d worker ranks, %ld trials sent; rank 0 busy %.2f ms per generation "
+               "(%.2f ms of it sending jobs and fitnesses; CPU time %.2f ms, polling included), waiting %.3f s per "
+               "generation; setup %.1f ms once\n", gens_run, g_mf.size - 1, g_mf.jobs_sent,
+               1e3 * (now_s() - loop0 - g_mf.wait_s - g_mf.setup_s) / gens_run, 1e3 * g_mf.pack_s / gens_run,
+               1e3 * (cpu - g_mf.setup_s) / gens_run, g_mf.wait_s / gens_run, 1e3 * g_mf.setup_s);
+        {   /* how the workers spent their time (their own clocks): in trials, waiting for work, advancing */
+            double wt[3], sum;
+            mf_worker_time(wt);
+            sum = wt[0] + wt[1] + wt[2];
+            if (sum > 0)
+                printf("evolve: mpi: workers spent %.1f %% of their time in trials, %.1f %% waiting for work, %.1f %% "
+                       "advancing their population replicas\n", 100 * wt[0] / sum, 100 * wt[1] / sum, 100 * wt[2] / sum);
+        }
+    }
+#endif
     if (ckpt_failed) { fprintf(stderr, "evolve: the last checkpoint could not be written\n"); rc = 1; }
     else rc = g_stop ? 128 + (int)g_stop : 0;
 out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer-clean error paths) */
+    bg_checkpoint_join(&bg);
     for (i = 0; i < csv.n; i++) free(csv.rows[i]);
     free(csv.rows);
     free(res);
@@ -537,4 +680,39 @@ out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer
     free(ckpt_path); free(csv_path); free(champ_path); free(bestgen_path);
     nb_free(text);
     return rc;
+}
+
+/* --mpi: every rank starts here; rank 0 runs evolve, the others run trials until it says stop. */
+int main(int argc, char **argv)
+{
+#ifdef NB_WITH_MPI
+    int i, rc;
+    for (i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--mpi")) break;
+    if (i < argc) {
+        MPI_Init(&argc, &argv);
+        MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);   /* report, do not abort, on an MPI error */
+        MPI_Comm_rank(MPI_COMM_WORLD, &g_mf.rank);
+        MPI_Comm_size(MPI_COMM_WORLD, &g_mf.size);
+        if (g_mf.rank > 0) {
+            rc = mpi_worker();
+            MPI_Finalize();
+            return rc;
+        }
+        rc = evolve_main(argc, argv);
+        fflush(stdout);
+        fflush(stderr);
+        mf_stop_workers();
+        if (g_mf.lost) {   /* a lost rank may never reach MPI_Finalize: end the job from here */
+            fprintf(stderr, "evolve: %d rank%s lost during the run; ending the MPI job (exit status %d)\n", g_mf.lost,
+                    g_mf.lost == 1 ? "" : "s", rc);
+            fflush(stderr);
+            MPI_Abort(MPI_COMM_WORLD, rc);
+        }
+        mf_free();
+        MPI_Finalize();
+        return rc;
+    }
+#endif
+    return evolve_main(argc, argv);
 }
