@@ -191,6 +191,7 @@ NBS_JHANDLES(nb_replay, Replay, IN_REPLAYS, NUM_REPLAYS)
 
 /* Children keep their parents' C objects alive (and are closed before them). */
 %typemap(javaout) nb_swig_genome *nb_swig_pop::genome { return adopt(new Genome($jnicall, true)); }
+%typemap(javaout) nb_swig_pop *nb_swig_ckpt::population { return adopt(new Population($jnicall, true)); }
 %typemap(javaout) nb_swig_biped *nb_swig_trial::biped { return adopt(new Biped($jnicall, true)); }
 %typemap(javaout) const nb_net *nb_controller::x_net {
     long cPtr = $jnicall;

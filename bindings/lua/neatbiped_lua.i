@@ -144,6 +144,7 @@ NBS_LUA_HANDLES(nb_replay, IN_REPLAYS, NUM_REPLAYS)
 
 /* ------------------------------------------------------------------ children keep their parents */
 %typemap(out) nb_swig_genome *nb_swig_pop::genome { SWIG_NewPointerObj(L, $1, $1_descriptor, 1); SWIG_arg++; nbs_lua_adopt(L, 1, -1); }
+%typemap(out) nb_swig_pop *nb_swig_ckpt::population { SWIG_NewPointerObj(L, $1, $1_descriptor, 1); SWIG_arg++; nbs_lua_adopt(L, 1, -1); }
 %typemap(out) nb_swig_biped *nb_swig_trial::biped { SWIG_NewPointerObj(L, $1, $1_descriptor, 1); SWIG_arg++; nbs_lua_adopt(L, 1, -1); }
 %typemap(out) const nb_net *nb_controller::x_net { SWIG_NewPointerObj(L, (void *)$1, $1_descriptor, 0); SWIG_arg++; nbs_lua_adopt(L, 1, -1); }
 %typemap(out) nb_biped_config *biped { SWIG_NewPointerObj(L, $1, $1_descriptor, 0); SWIG_arg++; nbs_lua_adopt(L, 1, -1); }

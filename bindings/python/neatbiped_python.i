@@ -51,6 +51,10 @@ NBS_NOGIL(nb_swig_pop::load)
 NBS_NOGIL(nb_swig_pop::save)
 NBS_NOGIL(nb_swig_pop::to_json)
 NBS_NOGIL(nb_swig_pop::from_json)
+NBS_NOGIL(nb_swig_ckpt::load)
+NBS_NOGIL(nb_swig_ckpt::from_json)
+NBS_NOGIL(nb_swig_ckpt::save)
+NBS_NOGIL(nb_swig_ckpt::to_json)
 NBS_NOGIL(nb_swig_biped::nb_swig_biped)
 NBS_NOGIL(nb_swig_biped::step)
 NBS_NOGIL(nb_swig_trial::nb_swig_trial)
@@ -65,6 +69,9 @@ NBS_NOGIL(nb_swig_digraph::randomize)
 NBS_NOGIL(nb_replay::x_run)
 
 /* ------------------------------------------------------------------ keep-alive of borrowing objects */
+%pythonappend nb_swig_ckpt::population %{
+    val._parent = self
+%}
 %pythonappend nb_swig_pop::genome %{
     val._parent = self
 %}

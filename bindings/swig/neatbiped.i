@@ -21,8 +21,10 @@
  *   - objects that borrow from a parent (marked "borrows" below) must keep the parent alive.
  *
  * Handles become classes: Genome, Network, NetworkState, Population, Biped, Controller,
- * ControllerState, Trial; plain C structs become value classes: NeatConfig, PopStats, NodeInfo,
- * ConnInfo, Morphology, BipedConfig, TrialConfig, TrialResult, ControllerScales, BodySpec.
+ * ControllerState, Trial, ChampionDocument, Checkpoint (a run checkpoint; its population() is a
+ * view that borrows it); plain C structs become value classes: NeatConfig, PopStats, NodeInfo,
+ * ConnInfo, Morphology, BipedConfig, TrialConfig, TrialResult, ControllerScales, BodySpec,
+ * ChampionResult, RunState.
  * Motif analysis (motif.h): Digraph (handle, guarded), MotifResult (immutable handle), and the
  * value classes MotifConfig, MotifClass, MotifStatC. Replay viewer (viewer.h): Replay (handle).
  *
@@ -134,7 +136,11 @@ static long nbs_live;
 #define NBS_LIVE_DEC() ((void)NBS_ADD(&nbs_live, -1))
 
 /* ------------------------------------------------------------------ wrapper structs */
-struct nb_swig_pop { nb_pop *p; int guard; };
+/* A Population owns its nb_pop, or (ck != NULL) is the view of a Checkpoint's, which it then
+ * borrows (the language keeps the Checkpoint alive) and whose guard it shares: gp is the guard in
+ * use, &guard or &ck->guard. */
+struct nb_swig_ckpt { nb_checkpoint *ck; int guard; };
+struct nb_swig_pop { nb_pop *p; int guard; int *gp; struct nb_swig_ckpt *ck; };
 
 /* A Genome either owns its nb_genome or is a view of individual `index` of a Population in
  * generation `generation`; a view turns stale (NB_ERR_STATE) once the Population advances. */
@@ -155,6 +161,7 @@ struct nb_swig_gait { nb_gait *g; };
  * add_edge needs it alone (write guard). */
 struct nb_swig_digraph { nb_digraph *g; int guard; };
 
+typedef struct nb_swig_ckpt nb_swig_ckpt;
 typedef struct nb_swig_pop nb_swig_pop;
 typedef struct nb_swig_genome nb_swig_genome;
 typedef struct nb_swig_biped nb_swig_biped;
@@ -178,6 +185,33 @@ static nb_swig_genome *nbs_genome_wrap(nb_genome *g)
     return w;
 }
 
+/* A Population wrapper of p: its owner (ck == NULL; p is destroyed on failure), or the view of
+ * checkpoint ck's population. */
+static nb_swig_pop *nbs_pop_wrap(nb_pop *p, nb_swig_ckpt *ck)
+{
+    nb_swig_pop *w;
+    if (!p) return NULL;
+    w = (nb_swig_pop *)calloc(1, sizeof *w);
+    if (!w) { if (!ck) nb_pop_destroy(p); nbs_fail(NB_ERR_NOMEM, "out of memory wrapping a population"); return NULL; }
+    w->p = p;
+    w->ck = ck;
+    w->gp = ck ? &ck->guard : &w->guard;
+    NBS_LIVE_INC();
+    return w;
+}
+
+/* A Checkpoint wrapper of ck (destroyed on failure). */
+static nb_swig_ckpt *nbs_ckpt_wrap(nb_checkpoint *ck)
+{
+    nb_swig_ckpt *w;
+    if (!ck) return NULL;
+    w = (nb_swig_ckpt *)calloc(1, sizeof *w);
+    if (!w) { nb_checkpoint_destroy(ck); nbs_fail(NB_ERR_NOMEM, "out of memory wrapping a checkpoint"); return NULL; }
+    w->ck = ck;
+    NBS_LIVE_INC();
+    return w;
+}
+
 /* Resolves a Genome for reading; a view also takes a read guard on its Population, released by
  * nbs_genome_release. NULL (error recorded) if g is None, stale or the Population is busy. */
 static const nb_genome *nbs_genome_acquire(const nb_swig_genome *g, const char *arg)
@@ -185,24 +219,24 @@ static const nb_genome *nbs_genome_acquire(const nb_swig_genome *g, const char *
     const nb_genome *r;
     if (!g) { nbs_fail(NB_ERR_INVALID_ARG, "%s: a Genome is required, got None", arg); return NULL; }
     if (g->own) return g->own;
-    if (nbs_read_enter(&g->pop->guard, "the Population of this genome view")) return NULL;
+    if (nbs_read_enter(g->pop->gp, "the Population of this genome view")) return NULL;
     if (nb_pop_generation(g->pop->p) != g->generation) {
         nbs_fail(NB_ERR_STATE, "%s: stale genome view: individual %d of generation %d, but the Population is now at "
                  "generation %d (clone() a genome to keep it across advance())",
                  arg, g->index, g->generation, nb_pop_generation(g->pop->p));
-        nbs_read_leave(&g->pop->guard);
+        nbs_read_leave(g->pop->gp);
         return NULL;
     }
     r = nb_pop_genome(g->pop->p, g->index);
     if (!r) {
         nbs_fail(NB_ERR_INTERNAL, "%s: the Population has no individual %d", arg, g->index);
-        nbs_read_leave(&g->pop->guard);
+        nbs_read_leave(g->pop->gp);
     }
     return r;
 }
 static void nbs_genome_release(const nb_swig_genome *g)
 {
-    if (g && !g->own) nbs_read_leave(&g->pop->guard);
+    if (g && !g->own) nbs_read_leave(g->pop->gp);
 }
 
 /* 16 sensor values: joint[0..6], contact right, left, foot_offset right x, y, left x, y,
@@ -332,9 +366,11 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 %rename(ChampionResult) nb_champion_result;
 /* the provenance's strings are borrowed from the champion: read through ChampionDocument's getters */
 %ignore nb_provenance;
-/* run checkpoints (nb_checkpoint) are wrapped when a binding needs them; evolve is the C program */
+/* a run checkpoint: the opaque nb_checkpoint is wrapped as nb_swig_ckpt (the guard its population
+ * view shares); its run state is a value class */
 %ignore nb_checkpoint;
-%ignore nb_run_state;
+%rename(Checkpoint) nb_swig_ckpt;
+%rename(RunState) nb_run_state;
 /* A frame's arrays are read through the page or the C API; the bindings give counts and results. */
 %ignore nb_replay_frame;
 
@@ -464,6 +500,7 @@ NBS_VALUE_COPY(nb_trial_config)
 NBS_VALUE_COPY(nb_controller_scales)
 NBS_VALUE_COPY(nb_trial_result)
 NBS_VALUE_COPY(nb_champion_result)
+NBS_VALUE_COPY(nb_run_state)
 NBS_VALUE_COPY(nb_motif_class)
 NBS_VALUE_COPY(nb_motif_stat)
 
@@ -808,7 +845,7 @@ struct nb_swig_genome {};
     int is_valid() {
         const nb_genome *g;
         if ($self->own) return 1;
-        if (NBS_LOAD(&$self->pop->guard) < 0) return 0;
+        if (NBS_LOAD($self->pop->gp) < 0) return 0;
         g = nbs_genome_acquire($self, "Genome.is_valid");
         if (!g) { nbs_clear(); return 0; }
         nbs_genome_release($self);
@@ -936,42 +973,27 @@ struct nb_swig_pop {};
 %extend nb_swig_pop {
     /// Generation 0 of a run; same cfg and seed give the same run bit for bit.
     nb_swig_pop(const nb_neat_config *cfg, uint64_t seed) {
-        nb_swig_pop *w;
         nb_pop *p = NULL;
         if (nbs_check(nb_pop_create(cfg, seed, &p, NBS_MSG))) return NULL;
-        w = (nb_swig_pop *)calloc(1, sizeof *w);
-        if (!w) { nb_pop_destroy(p); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
-        w->p = p;
-        NBS_LIVE_INC();
-        return w;
+        return nbs_pop_wrap(p, NULL);
     }
     %newobject load;
     /// Population from a checkpoint file.
     static nb_swig_pop *load(const char *path) {
-        nb_swig_pop *w;
         nb_pop *p = NULL;
         if (nbs_check(nb_pop_load(path, &p, NBS_MSG))) return NULL;
-        w = (nb_swig_pop *)calloc(1, sizeof *w);
-        if (!w) { nb_pop_destroy(p); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
-        w->p = p;
-        NBS_LIVE_INC();
-        return w;
+        return nbs_pop_wrap(p, NULL);
     }
     %newobject from_json;
     /// Population from checkpoint JSON text.
     static nb_swig_pop *from_json(const char *json) {
-        nb_swig_pop *w;
         nb_pop *p = NULL;
         if (nbs_check(nb_pop_from_json(json, &p, NBS_MSG))) return NULL;
-        w = (nb_swig_pop *)calloc(1, sizeof *w);
-        if (!w) { nb_pop_destroy(p); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
-        w->p = p;
-        NBS_LIVE_INC();
-        return w;
+        return nbs_pop_wrap(p, NULL);
     }
     ~nb_swig_pop() {
         NBS_LIVE_DEC();
-        nb_pop_destroy($self->p);
+        if (!$self->ck) nb_pop_destroy($self->p);   /* a Checkpoint's population goes with it */
         free($self);
     }
     /// Individuals per generation.
@@ -979,9 +1001,9 @@ struct nb_swig_pop {};
     /// Current generation number.
     int generation() {
         int r;
-        if (nbs_read_enter(&$self->guard, "Population")) return 0;
+        if (nbs_read_enter($self->gp, "Population")) return 0;
         r = nb_pop_generation($self->p);
-        nbs_read_leave(&$self->guard);
+        nbs_read_leave($self->gp);
         return r;
     }
     %newobject genome;
@@ -989,14 +1011,14 @@ struct nb_swig_pop {};
     nb_swig_genome *genome(int i) {
         nb_swig_genome *w;
         int gen;
-        if (nbs_read_enter(&$self->guard, "Population")) return NULL;
+        if (nbs_read_enter($self->gp, "Population")) return NULL;
         if (i < 0 || i >= nb_pop_size($self->p)) {
             nbs_fail(NB_ERR_INVALID_ARG, "Population.genome: index %d outside [0, %d)", i, nb_pop_size($self->p));
-            nbs_read_leave(&$self->guard);
+            nbs_read_leave($self->gp);
             return NULL;
         }
         gen = nb_pop_generation($self->p);
-        nbs_read_leave(&$self->guard);
+        nbs_read_leave($self->gp);
         w = (nb_swig_genome *)calloc(1, sizeof *w);
         if (!w) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         w->pop = $self;
@@ -1008,12 +1030,12 @@ struct nb_swig_pop {};
     /// Reports the fitness (finite, >= 0) of individual i; callable from many threads for distinct i.
     void set_fitness(int i, double fitness) {
         nb_status s;
-        if (nbs_read_enter(&$self->guard, "Population")) return;
+        if (nbs_read_enter($self->gp, "Population")) return;
         s = nb_pop_set_fitness($self->p, i, fitness, NBS_MSG);
         if (s != NB_OK)
             nbs_fail(s, "Population.set_fitness: individual %d (of %d), fitness %g: must be a valid index and a "
                      "finite fitness >= 0", i, nb_pop_size($self->p), fitness);
-        nbs_read_leave(&$self->guard);
+        nbs_read_leave($self->gp);
     }
     /// Every individual's trial on morph with cfg at harness strength harness, on up to threads
     /// threads (nb_pop_run_trials: the same bits on any number), each fitness reported
@@ -1026,37 +1048,37 @@ struct nb_swig_pop {};
         if (!morph || !cfg) { nbs_fail(NB_ERR_INVALID_ARG, "Population.run_trials: a Morphology and a TrialConfig are required"); return; }
         r = (nb_trial_result *)malloc((size_t)n * sizeof *r);
         if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return; }
-        if (nbs_write_enter(&$self->guard, "Population")) { free(r); return; }
+        if (nbs_write_enter($self->gp, "Population")) { free(r); return; }
         if (!nbs_check(nb_pop_run_trials($self->p, morph, cfg, harness, threads, r, NBS_MSG)))
             for (i = 0; i < n && !nbs_check(nb_pop_set_fitness($self->p, i, r[i].fitness, NBS_MSG)); i++)
                 ARGOUT_ARRAY1[i] = r[i].fitness;
-        nbs_write_leave(&$self->guard);
+        nbs_write_leave($self->gp);
         free(r);
     }
     /// Speciates, reproduces and makes the next generation (every fitness reported first).
     void advance() {
-        if (nbs_write_enter(&$self->guard, "Population")) return;
+        if (nbs_write_enter($self->gp, "Population")) return;
         nbs_check(nb_pop_advance($self->p, NBS_MSG));
-        nbs_write_leave(&$self->guard);
+        nbs_write_leave($self->gp);
     }
     %newobject stats;
     /// Tells the Population its fitness function changed (e.g. a fading harness): every species
     /// forgets its record fitness and restarts its stagnation clock. Call before advance().
     void reset_stagnation() {
-        if (nbs_write_enter(&$self->guard, "Population")) return;
+        if (nbs_write_enter($self->gp, "Population")) return;
         nbs_check(nb_pop_reset_stagnation($self->p, NBS_MSG));
-        nbs_write_leave(&$self->guard);
+        nbs_write_leave($self->gp);
     }
     /// Statistics of the generation last evaluated (after an advance).
     nb_pop_stats *stats() {
         nb_pop_stats *st;
         nb_status s;
-        if (nbs_read_enter(&$self->guard, "Population")) return NULL;
+        if (nbs_read_enter($self->gp, "Population")) return NULL;
         st = (nb_pop_stats *)calloc(1, sizeof *st);
-        if (!st) { nbs_read_leave(&$self->guard); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (!st) { nbs_read_leave($self->gp); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         s = nb_pop_stats_get($self->p, st, NBS_MSG);
         if (s != NB_OK) nbs_fail(s, "Population.stats: no statistics before the first advance()");
-        nbs_read_leave(&$self->guard);
+        nbs_read_leave($self->gp);
         if (s != NB_OK) { free(st); return NULL; }
         return st;
     }
@@ -1066,26 +1088,26 @@ struct nb_swig_pop {};
         const nb_genome *b;
         nb_genome *c = NULL;
         double f = 0.0;
-        if (nbs_read_enter(&$self->guard, "Population")) return NULL;
+        if (nbs_read_enter($self->gp, "Population")) return NULL;
         b = nb_pop_best($self->p, &f);
         if (b && nbs_check(nb_genome_clone(b, &c, NBS_MSG))) b = NULL;
-        nbs_read_leave(&$self->guard);
+        nbs_read_leave($self->gp);
         return b ? nbs_genome_wrap(c) : NULL;
     }
     /// Fitness of the best genome ever seen (0 before the first advance).
     double best_fitness() {
         double f = 0.0;
-        if (nbs_read_enter(&$self->guard, "Population")) return 0.0;
+        if (nbs_read_enter($self->gp, "Population")) return 0.0;
         nb_pop_best($self->p, &f);
-        nbs_read_leave(&$self->guard);
+        nbs_read_leave($self->gp);
         return f;
     }
     /// Species id of individual i in the current generation, or -1.
     int species_of(int i) {
         int r;
-        if (nbs_read_enter(&$self->guard, "Population")) return -1;
+        if (nbs_read_enter($self->gp, "Population")) return -1;
         r = nb_pop_species_of($self->p, i);
-        nbs_read_leave(&$self->guard);
+        nbs_read_leave($self->gp);
         return r;
     }
     %newobject config;
@@ -1098,20 +1120,124 @@ struct nb_swig_pop {};
     }
     /// Checkpoint to a file (resuming continues bit-identically).
     void save(const char *path) {
-        if (nbs_read_enter(&$self->guard, "Population")) return;
+        if (nbs_read_enter($self->gp, "Population")) return;
         nbs_check(nb_pop_save($self->p, path, NBS_MSG));
-        nbs_read_leave(&$self->guard);
+        nbs_read_leave($self->gp);
     }
     %newobject to_json;
     /// Checkpoint as JSON text.
     char *to_json() {
         char *j = NULL;
         nb_status s;
-        if (nbs_read_enter(&$self->guard, "Population")) return NULL;
+        if (nbs_read_enter($self->gp, "Population")) return NULL;
         s = nb_pop_to_json($self->p, &j, NBS_MSG);
+        nbs_read_leave($self->gp);
+        if (nbs_check(s)) return NULL;
+        return nbs_take_string(j);
+    }
+}
+
+/* ------------------------------------------------------------------ Checkpoint */
+/// A run checkpoint (document.h): a population, owned by the checkpoint, with the trial settings,
+/// the morphology's name, the run's command line and its state (RunState): what evolve writes to
+/// DIR/checkpoint.json and resumes from bit for bit. population() is a view that borrows the
+/// Checkpoint (and keeps it alive); advancing it advances the checkpoint's population.
+%extend nb_run_state {
+    /// A fresh run state (nb_run_state_default: seed 0, gens 500, checkpoint_every 1, no champion).
+    nb_run_state() {
+        nb_run_state *r = (nb_run_state *)calloc(1, sizeof *r);
+        if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        nb_run_state_default(r);
+        return r;
+    }
+    ~nb_run_state() { free($self); }
+    /// The champion's termination: "running", "time", "fell", "unstable" or "touched".
+    const char *champion_termination_name() { return nb_termination_str($self->champion_termination); }
+}
+%nodefaultctor nb_swig_ckpt;
+struct nb_swig_ckpt {};
+%extend nb_swig_ckpt {
+    %newobject load;
+    /// A run checkpoint file (evolve's DIR/checkpoint.json); errors name the file, the field and the value.
+    static nb_swig_ckpt *load(const char *path) {
+        nb_checkpoint *ck = NULL;
+        if (nbs_check(nb_checkpoint_load(path, &ck, NBS_MSG))) return NULL;
+        return nbs_ckpt_wrap(ck);
+    }
+    %newobject from_json;
+    /// A run checkpoint from its JSON text (errors name "checkpoint JSON" and the field).
+    static nb_swig_ckpt *from_json(const char *json) {
+        nb_checkpoint *ck = NULL;
+        if (nbs_check(nb_checkpoint_from_json(json, &ck, NBS_MSG))) return NULL;
+        return nbs_ckpt_wrap(ck);
+    }
+    ~nb_swig_ckpt() {
+        NBS_LIVE_DEC();
+        nb_checkpoint_destroy($self->ck);   /* and its population */
+        free($self);
+    }
+    %newobject population;
+    /// The checkpoint's population (a view: it keeps the Checkpoint alive; run its trials and
+    /// advance it as any Population, and the checkpoint saves the advanced population).
+    nb_swig_pop *population() { return nbs_pop_wrap(nb_checkpoint_pop($self->ck), $self); }
+    %newobject trial;
+    /// A copy of the trial settings the run uses.
+    nb_trial_config *trial() {
+        nb_trial_config *c = (nb_trial_config *)malloc(sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        *c = *nb_checkpoint_trial($self->ck);
+        return c;
+    }
+    /// The morphology's name ("female-p50").
+    const char *morph_name() { return nb_checkpoint_morph($self->ck); }
+    %newobject morphology;
+    /// The run's body: Morphology.from_name(morph_name()).
+    nb_morph *morphology() {
+        nb_morph *m = (nb_morph *)calloc(1, sizeof *m);
+        if (!m) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_check(nb_morph_from_name(nb_checkpoint_morph($self->ck), m, NBS_MSG))) { free(m); return NULL; }
+        return m;
+    }
+    /// The run's command line, then " ; resumed: ..." per resume ("" if none recorded).
+    const char *command() { return nb_checkpoint_command($self->ck); }
+    /// Replaces the command line.
+    void set_command(const char *command) {
+        if (!command) { nbs_fail(NB_ERR_INVALID_ARG, "Checkpoint.set_command: command is None"); return; }
+        if (nbs_write_enter(&$self->guard, "Checkpoint")) return;
+        nbs_check(nb_checkpoint_set_command($self->ck, command, NBS_MSG));
+        nbs_write_leave(&$self->guard);
+    }
+    %newobject run_state;
+    /// A copy of the run's state (seed, wall time, evaluations, gens, checkpoint period, champion).
+    nb_run_state *run_state() {
+        nb_run_state *r = (nb_run_state *)malloc(sizeof *r);
+        if (!r) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        *r = *nb_checkpoint_run_state($self->ck);
+        return r;
+    }
+    /// Replaces the run state (every field checked; raises naming the field).
+    void set_run_state(const nb_run_state *state) {
+        if (!state) { nbs_fail(NB_ERR_INVALID_ARG, "Checkpoint.set_run_state: a RunState is required"); return; }
+        if (nbs_write_enter(&$self->guard, "Checkpoint")) return;
+        nbs_check(nb_checkpoint_set_run_state($self->ck, state, NBS_MSG));
+        nbs_write_leave(&$self->guard);
+    }
+    %newobject to_json;
+    /// The checkpoint document's text (one line; what save writes).
+    char *to_json() {
+        char *j = NULL;
+        nb_status s;
+        if (nbs_read_enter(&$self->guard, "Checkpoint")) return NULL;
+        s = nb_checkpoint_to_json($self->ck, &j, NBS_MSG);
         nbs_read_leave(&$self->guard);
         if (nbs_check(s)) return NULL;
         return nbs_take_string(j);
+    }
+    /// Writes the checkpoint document to path atomically (a failed save leaves the old file).
+    void save(const char *path) {
+        if (nbs_read_enter(&$self->guard, "Checkpoint")) return;
+        nbs_check(nb_checkpoint_save($self->ck, path, NBS_MSG));
+        nbs_read_leave(&$self->guard);
     }
 }
 

@@ -42,6 +42,7 @@ from . import core as _core
 from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedConfig, ControllerScales, TrialConfig,
                    TrialResult, Genome, Population, Network, NetworkState, Biped, Controller, ControllerState, Trial, Gait,
                    BodySpec, Digraph, MotifConfig, MotifClass, MotifResult, Replay, ChampionDocument, ChampionResult,
+                   Checkpoint, RunState,
                    status_str, version, build_id, harness_strength, termination_str, distance_of_str, dof_name, segment_name, sensor_name, live_objects,
                    raise_status, run_trial, controller_inputs, read_file, write_file_atomic,
                    motif_num_classes, motif_num_motifs, motif_class_of_code, motif_class_of_igraph, motif_containment,
@@ -85,7 +86,8 @@ def _struct_repr(self):
                                                      if not isinstance(getattr(self, k), BipedConfig)))
 
 
-for _cls in (NeatConfig, NodeInfo, ConnInfo, PopStats, BipedConfig, ControllerScales, TrialConfig, TrialResult):
+for _cls in (NeatConfig, NodeInfo, ConnInfo, PopStats, BipedConfig, ControllerScales, TrialConfig, TrialResult,
+             RunState):
     _cls.__repr__ = _struct_repr
     _cls.as_dict = lambda self: {k: getattr(self, k) for k in _fields(self)}
 del _cls
@@ -826,7 +828,7 @@ del _cls
 # copy.copy / copy.deepcopy give independent objects (a plain copy of the wrapper shared the C
 # struct: changing the copy changed the original); pickling for the configs and bodies.
 for _cls in (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BodySpec, BipedConfig, ControllerScales,
-             TrialConfig, TrialResult, MotifConfig, MotifClass, _core.MotifStatC):
+             TrialConfig, TrialResult, MotifConfig, MotifClass, _core.MotifStatC, RunState):
     _cls.__copy__ = lambda self: self.copy()
     _cls.__deepcopy__ = lambda self, memo: self.copy()
 del _cls
@@ -928,6 +930,7 @@ __all__ = [
     "motif_pool", "motif_class", "motif_classes", "motif_class_dot", "motif_class_svg", "motif_num_classes",
     "motif_num_motifs", "motif_class_of_code", "motif_class_of_igraph", "motif_containment",
     "Replay", "replay_html", "replays_to_html", "write_replays_html", "ChampionDocument", "ChampionResult",
+    "Checkpoint", "RunState",
     "status_str", "version", "build_id", "harness_strength", "termination_str", "distance_of_str", "dof_name", "segment_name",
     "sensor_name", "live_objects", "raise_status", "read_file", "Champion", "load_champion", "write_file_atomic", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",
