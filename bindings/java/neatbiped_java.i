@@ -204,6 +204,50 @@ NBS_JHANDLES(nb_replay, Replay, IN_REPLAYS, NUM_REPLAYS)
 %typemap(javaconstruct) struct nb_swig_nstate { this($imcall, true); parent(net); }
 %typemap(javaconstruct) struct nb_swig_cstate { this($imcall, true); parent(controller); }
 
+/* ------------------------------------------------------------------ Java names */
+/* Methods and fields in lowerCamelCase (runTrial, setFitness, getDistanceM), classes in
+ * UpperCamelCase (the enums' classes too: Status, Termination, ...). Only here: Python and Lua keep
+ * the neutral interface's names. The neutral file strips the x_ prefix of some %extend members
+ * after these generic rules, and a later rule wins, so those of two or more words are named here
+ * (an explicit name beats every pattern). */
+%rename("%(lowercamelcase)s", %$isfunction) "";
+%rename("%(lowercamelcase)s", %$isvariable) "";
+%rename(compiledSize) x_compiled_size;
+%rename(exportMjcf) x_export_mjcf;
+%rename(fromJson) x_from_json;
+%rename(fromMeasures) x_from_measures;
+%rename(fromName) x_from_name;
+%rename(fromPercentiles) x_from_percentiles;
+%rename(hasEdge) x_has_edge;
+%rename(inDegree) x_in_degree;
+%rename(morphName) x_morph_name;
+%rename(numConns) x_num_conns;
+%rename(numEdges) x_num_edges;
+%rename(numFrames) x_num_frames;
+%rename(numInputs) x_num_inputs;
+%rename(numMotifs) x_num_motifs;
+%rename(numMutual) x_num_mutual;
+%rename(numNeurons) x_num_neurons;
+%rename(numNodes) x_num_nodes;
+%rename(numOutputs) x_num_outputs;
+%rename(numRandom) x_num_random;
+%rename(outDegree) x_out_degree;
+%rename(stateSize) x_state_size;
+%rename(toHtml) x_to_html;
+%rename(toJson) x_to_json;
+%rename(writeHtml) x_write_html;
+%rename(Sex) nb_sex;
+%rename(Segment) nb_segment;
+%rename(Dof) nb_dof;
+%rename(Ctrl) nb_ctrl;
+%rename(Status) nb_status;
+%rename(ExportPrecision) nb_export_precision;
+%rename(MotifNull) nb_motif_null;
+%rename(NodeKind) nb_node_kind;
+%rename(DistanceOf) nb_distance_of;
+%rename(Termination) nb_termination;
+%rename(NetOptions) nb_net_options;
+
 %include "neatbiped.i"
 
 %{

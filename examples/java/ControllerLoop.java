@@ -30,12 +30,12 @@ public final class ControllerLoop {
     public static long run(String champion, long ticks, long seed, double[] last) {
         try (ChampionDocument doc = ChampionDocument.load(champion);
              Genome g = doc.genome();
-             Morphology body = Morphology.from_name(doc.morph_name());
+             Morphology body = Morphology.fromName(doc.morphName());
              TrialConfig tc = doc.trial();
-             ControllerScales scales = ControllerScales.for_morph(body);
+             ControllerScales scales = ControllerScales.forMorph(body);
              Controller ctrl = new Controller(g);
              ControllerState st = new ControllerState(ctrl, scales)) {
-            st.set_filter(tc.getOutput_tau_s(), tc.getControl_period_s());
+            st.setFilter(tc.getOutputTauS(), tc.getControlPeriodS());
             double[] s = new double[16];
             long[] x = {seed};
             long h = 1469598103934665603L;

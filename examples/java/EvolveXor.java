@@ -20,7 +20,7 @@ public final class EvolveXor {
         try (Network net = new Network(g); NetworkState st = new NetworkState(net)) {
             for (int p = 0; p < 4; p++) {
                 st.reset();
-                st.run_into(X[p], 6, out);
+                st.runInto(X[p], 6, out);
                 err += Math.abs(out[0] - Y[p]);
                 ok &= (out[0] > 0.5) == (Y[p] > 0.5);
             }
@@ -32,15 +32,15 @@ public final class EvolveXor {
     /** {generations to the first solver, its nodes, its conns}, or null if unsolved in maxGens. */
     public static int[] evolve(String configPath, long seed, int maxGens) {
         try (NeatConfig cfg = new NeatConfig(2, 1)) {
-            cfg.update_file(configPath);
+            cfg.updateFile(configPath);
             try (Population pop = new Population(cfg, seed)) {
                 boolean[] solved = new boolean[1];
                 for (int gen = 0; gen < maxGens; gen++) {
                     int[] winner = null;
                     for (int i = 0; i < pop.size(); i++) {
                         try (Genome g = pop.genome(i)) {
-                            pop.set_fitness(i, fitness(g, solved));
-                            if (solved[0] && winner == null) winner = new int[] {gen + 1, g.num_nodes(), g.num_conns()};
+                            pop.setFitness(i, fitness(g, solved));
+                            if (solved[0] && winner == null) winner = new int[] {gen + 1, g.numNodes(), g.numConns()};
                         }
                     }
                     if (winner != null) return winner;

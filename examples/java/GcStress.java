@@ -31,15 +31,15 @@ public final class GcStress {
 
     /** Collects until the live handle count is back to base (or 10 s pass); returns the count left. */
     public static int settle(int base) throws InterruptedException {
-        for (int k = 0; k < 200 && NeatBiped.live_objects() > base; k++) { System.gc(); Thread.sleep(50); }
-        return NeatBiped.live_objects();
+        for (int k = 0; k < 200 && NeatBiped.liveObjects() > base; k++) { System.gc(); Thread.sleep(50); }
+        return NeatBiped.liveObjects();
     }
 
     public static void main(String[] args) throws InterruptedException {
         int n = args.length > 0 ? Integer.parseInt(args[0]) : 10000;
         try (NeatConfig cfg = new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
-             Morphology m = Morphology.from_name("female-p50"); ControllerScales sc = ControllerScales.for_morph(m)) {
-            int base = NeatBiped.live_objects();
+             Morphology m = Morphology.fromName("female-p50"); ControllerScales sc = ControllerScales.forMorph(m)) {
+            int base = NeatBiped.liveObjects();
             for (int r = 0; r < 4; r++) {
                 round(n, r % 2 == 0, cfg, sc);
                 System.out.printf("round %d (%s): live handles %d, rss %d kB%n", r, r % 2 == 0 ? "closed" : "dropped", settle(base) - base, rssKb());

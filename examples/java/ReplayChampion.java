@@ -11,16 +11,16 @@ public final class ReplayChampion {
     public static TrialResult replay(String path) {
         try (ChampionDocument doc = ChampionDocument.load(path);
              Genome genome = doc.genome();
-             Morphology body = Morphology.from_name(doc.morph_name() != null ? doc.morph_name() : "female-p50");
+             Morphology body = Morphology.fromName(doc.morphName() != null ? doc.morphName() : "female-p50");
              TrialConfig trial = doc.trial() != null ? doc.trial() : new TrialConfig()) {
-            return NeatBiped.run_trial(genome, body, trial, 0.0);
+            return NeatBiped.runTrial(genome, body, trial, 0.0);
         }
     }
 
     public static void main(String[] args) {
         try (TrialResult r = replay(args.length > 0 ? args[0] : "data/champions/v6/male-p50.json")) {
-            System.out.printf("distance_m %.17g fitness %.17g ticks %d termination %s%n", r.getDistance_m(), r.getFitness(),
-                              r.getTicks(), r.termination_name());
+            System.out.printf("distance_m %.17g fitness %.17g ticks %d termination %s%n", r.getDistanceM(), r.getFitness(),
+                              r.getTicks(), r.terminationName());
         }
     }
 }

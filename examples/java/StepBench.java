@@ -8,10 +8,10 @@ public final class StepBench {
 
     public static void main(String[] args) {
         try (ChampionDocument doc = ChampionDocument.load(args[0]); Genome g = doc.genome();
-             Morphology body = Morphology.from_name(doc.morph_name()); TrialConfig tc = doc.trial();
-             ControllerScales sc = ControllerScales.for_morph(body); Controller c = new Controller(g);
+             Morphology body = Morphology.fromName(doc.morphName()); TrialConfig tc = doc.trial();
+             ControllerScales sc = ControllerScales.forMorph(body); Controller c = new Controller(g);
              ControllerState st = new ControllerState(c, sc)) {
-            st.set_filter(tc.getOutput_tau_s(), tc.getControl_period_s());
+            st.setFilter(tc.getOutputTauS(), tc.getControlPeriodS());
             double[] s = new double[16], out = new double[7];
             ControllerLoop.sensors(new long[] {1}, s);
             int n = 200000;

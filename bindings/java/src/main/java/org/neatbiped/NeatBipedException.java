@@ -1,7 +1,7 @@
 package org.neatbiped;
 
 /**
- * A C status other than NB_OK: {@link #status()} is the nb_status code, {@link #statusName()}
+ * A C status other than NB_OK: {@link #status()} is the status code (a Status constant), {@link #statusName()}
  * its name ("NB_ERR_PARSE") and the message the C library's (it names the file, field and value).
  */
 public class NeatBipedException extends RuntimeException {
@@ -15,7 +15,7 @@ public class NeatBipedException extends RuntimeException {
         this.statusName = statusName;
     }
 
-    /** The nb_status code (neatbiped.NB_ERR_PARSE, ...). */
+    /** The status code (Status.NB_ERR_PARSE, ...). */
     public int status() { return status; }
 
     /** The status name, e.g. "NB_ERR_SCHEMA". */

@@ -32,10 +32,10 @@ class CheckpointTest {
     /** What evolve does for a generation: trials at the schedule's harness, stagnation reset while it changes, advance. */
     static void oneGeneration(Population pop, Morphology morph, TrialConfig trial) {
         int gen = pop.generation();
-        double h = NeatBiped.harness_strength(gen, trial.getHarness_gens());
+        double h = NeatBiped.harnessStrength(gen, trial.getHarnessGens());
         double[] fit = new double[pop.size()];
-        pop.run_trials_into(morph, trial, h, 1, fit);
-        if (gen > 0 && h != NeatBiped.harness_strength(gen - 1, trial.getHarness_gens())) pop.reset_stagnation();
+        pop.runTrialsInto(morph, trial, h, 1, fit);
+        if (gen > 0 && h != NeatBiped.harnessStrength(gen - 1, trial.getHarnessGens())) pop.resetStagnation();
         pop.advance();
     }
 
@@ -44,17 +44,17 @@ class CheckpointTest {
         try (Checkpoint ck = Checkpoint.load(ckpt(run)); Population pop = ck.population();
              Morphology morph = ck.morphology(); TrialConfig trial = ck.trial();
              Checkpoint ref = Checkpoint.load(ckpt(run2)); Population rpop = ref.population()) {
-            assertEquals("female-p50", ck.morph_name());
+            assertEquals("female-p50", ck.morphName());
             assertEquals(2, pop.generation());
             oneGeneration(pop, morph, trial);
             assertEquals(3, rpop.generation());
             assertEquals(rpop.generation(), pop.generation());
-            assertTrue(rpop.to_json().equals(pop.to_json()), "the population differs from evolve's (bit for bit)");
-            assertEquals(Double.doubleToRawLongBits(rpop.best_fitness()), Double.doubleToRawLongBits(pop.best_fitness()));
+            assertTrue(rpop.toJson().equals(pop.toJson()), "the population differs from evolve's (bit for bit)");
+            assertEquals(Double.doubleToRawLongBits(rpop.bestFitness()), Double.doubleToRawLongBits(pop.bestFitness()));
             Path mine = dir.resolve("mine.json");
             ck.save(mine.toString());
             try (Checkpoint back = Checkpoint.load(mine.toString()); Population bpop = back.population()) {
-                assertTrue(rpop.to_json().equals(bpop.to_json()), "what the checkpoint saved differs");
+                assertTrue(rpop.toJson().equals(bpop.toJson()), "what the checkpoint saved differs");
             }
         }
     }
@@ -62,18 +62,18 @@ class CheckpointTest {
     @Test
     void readsTheRunStateAndRoundTripsTheBytes(@TempDir Path dir) throws Exception {
         String text = Files.readString(Path.of(ckpt(run)));
-        try (Checkpoint ck = Checkpoint.load(ckpt(run)); RunState rs = ck.run_state(); TrialConfig t = ck.trial()) {
+        try (Checkpoint ck = Checkpoint.load(ckpt(run)); RunState rs = ck.runState(); TrialConfig t = ck.trial()) {
             assertEquals(1L, rs.getSeed());
             assertEquals(2, rs.getGens());
-            assertEquals(1, rs.getCheckpoint_every());
+            assertEquals(1, rs.getCheckpointEvery());
             assertEquals(34L, rs.getEvaluations());
-            assertEquals(15.0, t.getDuration_s());
+            assertEquals(15.0, t.getDurationS());
             assertTrue(ck.command().contains("--pop 16 --gens 2"), ck.command());
-            assertTrue(text.strip().equals(ck.to_json().strip()), "to_json differs from the file");
+            assertTrue(text.strip().equals(ck.toJson().strip()), "to_json differs from the file");
             ck.save(dir.resolve("again.json").toString());
             assertTrue(text.equals(Files.readString(dir.resolve("again.json"))), "saving changed the bytes");
             rs.setGens(0);
-            NeatBipedException e = assertThrows(NeatBipedException.class, () -> ck.set_run_state(rs));
+            NeatBipedException e = assertThrows(NeatBipedException.class, () -> ck.setRunState(rs));
             assertEquals("NB_ERR_INVALID_ARG", e.statusName());
             assertTrue(e.getMessage().contains("gens"), e.getMessage());
         }
@@ -85,15 +85,15 @@ class CheckpointTest {
         Checkpoint ck = Checkpoint.load(ckpt(run));
         Population pop = ck.population();
         Genome g = pop.genome(5);
-        String json = pop.to_json();
+        String json = pop.toJson();
         ck.close();                                      // the C checkpoint stays for its population view
-        assertThrows(IllegalStateException.class, ck::morph_name);
-        assertTrue(json.equals(pop.to_json()));
+        assertThrows(IllegalStateException.class, ck::morphName);
+        assertTrue(json.equals(pop.toJson()));
         pop.close();                                     // and for the genome view of that view
-        assertTrue(g.num_nodes() > 0);
-        assertEquals(base0 + 3, NeatBiped.live_objects());
+        assertTrue(g.numNodes() > 0);
+        assertEquals(base0 + 3, NeatBiped.liveObjects());
         g.close();                                       // the last child: all three go
-        assertEquals(base0, NeatBiped.live_objects());
+        assertEquals(base0, NeatBiped.liveObjects());
     }
 
     @Test

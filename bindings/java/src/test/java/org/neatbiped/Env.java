@@ -18,7 +18,7 @@ final class Env {
         for (int k = 0; k < 100; k++) {
             System.gc();
             Thread.sleep(30);
-            int n = NeatBiped.live_objects();
+            int n = NeatBiped.liveObjects();
             if (n == prev) return n;
             prev = n;
         }

@@ -23,12 +23,12 @@ class HandlesTest {
         int base = Env.quiesce();
         NeatConfig cfg = bipedConfig();
         Genome g = Genome.minimal(cfg, 1);
-        assertEquals(base + 1, NeatBiped.live_objects());
+        assertEquals(base + 1, NeatBiped.liveObjects());
         g.close();
         g.close();
         assertTrue(g.isClosed());
-        assertEquals(base, NeatBiped.live_objects());
-        IllegalStateException e = assertThrows(IllegalStateException.class, g::num_nodes);
+        assertEquals(base, NeatBiped.liveObjects());
+        IllegalStateException e = assertThrows(IllegalStateException.class, g::numNodes);
         assertTrue(e.getMessage().contains("closed"), e.getMessage());
         assertThrows(IllegalStateException.class, () -> new Controller(g));   // as an argument too
         cfg.close();
@@ -38,52 +38,52 @@ class HandlesTest {
     void aChildKeepsItsParentAlive() throws InterruptedException {
         int base = Env.quiesce();
         NeatConfig cfg = bipedConfig();
-        cfg.setPop_size(10);
+        cfg.setPopSize(10);
         Population pop = new Population(cfg, 1);
         Genome view = pop.genome(3);
-        int nodes = view.num_nodes();
+        int nodes = view.numNodes();
         pop.close();                                   // the C population stays for its view
         assertThrows(IllegalStateException.class, pop::size);
-        assertEquals(nodes, view.num_nodes());
-        assertEquals(base + 2, NeatBiped.live_objects());
+        assertEquals(nodes, view.numNodes());
+        assertEquals(base + 2, NeatBiped.liveObjects());
         view.close();                                  // the last child: both go
-        assertEquals(base, NeatBiped.live_objects());
+        assertEquals(base, NeatBiped.liveObjects());
 
         Genome g = Genome.minimal(cfg, 2);
         Controller c = new Controller(g);
         g.close();                                     // the controller keeps what it needs
         Network net = c.net();
         ControllerState st;
-        try (Morphology m = Morphology.from_name("female-p50"); ControllerScales sc = ControllerScales.for_morph(m)) {
+        try (Morphology m = Morphology.fromName("female-p50"); ControllerScales sc = ControllerScales.forMorph(m)) {
             st = new ControllerState(c, sc);
         }
         c.close();
-        assertEquals(NeatBiped.NB_CONTROLLER_NUM_INPUTS, net.num_inputs());
+        assertEquals(NeatBiped.NB_CONTROLLER_NUM_INPUTS, net.numInputs());
         double[] out = new double[7];
         st.step(new double[16], out);
         st.close();
         net.close();
-        assertEquals(base, NeatBiped.live_objects());
+        assertEquals(base, NeatBiped.liveObjects());
 
         TrialConfig tc = new TrialConfig();
         BipedConfig bc = tc.getBiped();
         tc.close();
-        bc.setPd_gain(21);                             // still the trial config's memory, still alive
-        assertEquals(21, bc.getPd_gain());
+        bc.setPdGain(21);                             // still the trial config's memory, still alive
+        assertEquals(21, bc.getPdGain());
         bc.close();
         cfg.close();
     }
 
     @Test
     void statusesBecomeExceptionsWithNameAndMessage() {
-        for (int s = nb_status.NB_ERR_INVALID_ARG; s <= nb_status.NB_ERR_INTERNAL; s++) {
+        for (int s = Status.NB_ERR_INVALID_ARG; s <= Status.NB_ERR_INTERNAL; s++) {
             final int st = s;
-            NeatBipedException e = assertThrows(NeatBipedException.class, () -> NeatBiped.raise_status(st, "boom " + st));
+            NeatBipedException e = assertThrows(NeatBipedException.class, () -> NeatBiped.raiseStatus(st, "boom " + st));
             assertEquals(st, e.status());
             assertTrue(e.statusName().startsWith("NB_ERR_"), e.statusName());
             assertEquals("boom " + st, e.detail());
         }
-        NeatBipedException e = assertThrows(NeatBipedException.class, () -> Morphology.from_name("femail-p50"));
+        NeatBipedException e = assertThrows(NeatBipedException.class, () -> Morphology.fromName("femail-p50"));
         assertEquals("NB_ERR_NOT_FOUND", e.statusName());
         assertTrue(e.getMessage().contains("femail-p50"), e.getMessage());
     }
@@ -91,7 +91,7 @@ class HandlesTest {
     @Test
     void arraysAreCheckedAndTheStepAllocatesNothing() {
         try (NeatConfig cfg = bipedConfig(); Genome g = Genome.minimal(cfg, 1); Controller c = new Controller(g);
-             Morphology m = Morphology.from_name("female-p50"); ControllerScales sc = ControllerScales.for_morph(m);
+             Morphology m = Morphology.fromName("female-p50"); ControllerScales sc = ControllerScales.forMorph(m);
              ControllerState st = new ControllerState(c, sc)) {
             double[] s = new double[16], out = new double[7];
             NeatBipedException e = assertThrows(NeatBipedException.class, () -> st.step(new double[15], out));
@@ -115,32 +115,32 @@ class HandlesTest {
 
     @Test
     void arraysOfHandlesAndCounts() {
-        try (NeatConfig cfg = bipedConfig(); Genome g = Genome.minimal(cfg, 1); Digraph d = Digraph.from_genome(g);
+        try (NeatConfig cfg = bipedConfig(); Genome g = Genome.minimal(cfg, 1); Digraph d = Digraph.fromGenome(g);
              MotifConfig mc = new MotifConfig()) {
             mc.setSize(3);
-            mc.setNum_random(4);
-            try (MotifResult a = NeatBiped.motif_analyze(d, mc); MotifResult pool = NeatBiped.motif_pool(new MotifResult[] {a, a})) {
-                assertEquals(4, pool.num_random());     // random network r of the pool: the sum of each one's r
-                long[] real = new long[a.num_motifs()];
-                pool.real_counts_into(real);
-                long[] one = new long[a.num_motifs()];
-                a.real_counts_into(one);
+            mc.setNumRandom(4);
+            try (MotifResult a = NeatBiped.motifAnalyze(d, mc); MotifResult pool = NeatBiped.motifPool(new MotifResult[] {a, a})) {
+                assertEquals(4, pool.numRandom());     // random network r of the pool: the sum of each one's r
+                long[] real = new long[a.numMotifs()];
+                pool.realCountsInto(real);
+                long[] one = new long[a.numMotifs()];
+                a.realCountsInto(one);
                 for (int i = 0; i < real.length; i++) assertEquals(2 * one[i], real[i]);
-                assertThrows(NeatBipedException.class, () -> NeatBiped.motif_pool(new MotifResult[] {a, null}));
-                MotifResult closed = NeatBiped.motif_analyze(d, mc);
+                assertThrows(NeatBipedException.class, () -> NeatBiped.motifPool(new MotifResult[] {a, null}));
+                MotifResult closed = NeatBiped.motifAnalyze(d, mc);
                 closed.close();
-                assertThrows(IllegalStateException.class, () -> NeatBiped.motif_pool(new MotifResult[] {a, closed}));
+                assertThrows(IllegalStateException.class, () -> NeatBiped.motifPool(new MotifResult[] {a, closed}));
             }
-            int[] edges = new int[2 * d.num_edges()];
-            d.edges_into(edges);
-            try (Digraph e = new Digraph(d.num_nodes(), edges)) { assertEquals(d.num_edges(), e.num_edges()); }
+            int[] edges = new int[2 * d.numEdges()];
+            d.edgesInto(edges);
+            try (Digraph e = new Digraph(d.numNodes(), edges)) { assertEquals(d.numEdges(), e.numEdges()); }
         }
-        try (NeatConfig cfg = bipedConfig(); Genome g = Genome.minimal(cfg, 2); Morphology m = Morphology.from_name("female-p50");
+        try (NeatConfig cfg = bipedConfig(); Genome g = Genome.minimal(cfg, 2); Morphology m = Morphology.fromName("female-p50");
              TrialConfig tc = new TrialConfig()) {
-            tc.setDuration_s(0.5);
+            tc.setDurationS(0.5);
             try (Replay r = Replay.run(g, m, tc, 0.0, "minimal")) {
-                assertTrue(r.num_frames() > 2);
-                assertTrue(NeatBiped.replays_to_html(new Replay[] {r, r}).contains("minimal"));
+                assertTrue(r.numFrames() > 2);
+                assertTrue(NeatBiped.replaysToHtml(new Replay[] {r, r}).contains("minimal"));
             }
         }
     }

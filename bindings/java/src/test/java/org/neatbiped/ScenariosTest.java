@@ -20,17 +20,17 @@ class ScenariosTest {
         String path = Env.data("champions/v6/" + name + ".json");
         try (TrialResult r = ReplayChampion.replay(path)) {
             String[] ref = Env.run("nbref", "replay", path).split(" ");
-            assertEquals(Double.doubleToRawLongBits(Double.parseDouble(ref[0])), Double.doubleToRawLongBits(r.getDistance_m()),
-                         "distance " + r.getDistance_m() + " vs C " + ref[0]);
+            assertEquals(Double.doubleToRawLongBits(Double.parseDouble(ref[0])), Double.doubleToRawLongBits(r.getDistanceM()),
+                         "distance " + r.getDistanceM() + " vs C " + ref[0]);
             assertEquals(Double.parseDouble(ref[1]), r.getFitness());
             assertEquals(Integer.parseInt(ref[2]), r.getTicks());
             try (ChampionDocument doc = ChampionDocument.load(path); ChampionResult rec = doc.result()) {
-                assertEquals(rec.getDistance_m(), r.getDistance_m(), 0.0, "the distance the file records");
+                assertEquals(rec.getDistanceM(), r.getDistanceM(), 0.0, "the distance the file records");
             }
             // and build/bin/replay --json's figure (printed to 4 significant digits)
             Matcher m = Pattern.compile("\"distance_m\":([-0-9.e+]+)").matcher(Env.run("replay", path, "--json"));
             assertTrue(m.find());
-            assertEquals(m.group(1), String.format("%.4g", r.getDistance_m()).replaceAll("\\.?0+$", ""));
+            assertEquals(m.group(1), String.format("%.4g", r.getDistanceM()).replaceAll("\\.?0+$", ""));
         }
     }
 
@@ -53,7 +53,7 @@ class ScenariosTest {
         NeatBipedException e = BadFile.loadError(trunc.toString());
         assertNotNull(e);
         assertEquals("NB_ERR_PARSE", e.statusName());
-        assertEquals(nb_status.NB_ERR_PARSE, e.status());
+        assertEquals(Status.NB_ERR_PARSE, e.status());
         assertTrue(e.getMessage().contains(trunc.toString()) && e.getMessage().contains("truncated"), e.getMessage());
 
         Path bad = dir.resolve("bad.json");
@@ -82,10 +82,10 @@ class ScenariosTest {
     @Test
     void tenThousandObjectsClosedOrDroppedLeaveMemoryFlat() throws Exception {
         try (NeatConfig cfg = new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
-             Morphology m = Morphology.from_name("female-p50"); ControllerScales sc = ControllerScales.for_morph(m)) {
+             Morphology m = Morphology.fromName("female-p50"); ControllerScales sc = ControllerScales.forMorph(m)) {
             int base = Env.quiesce();
             GcStress.round(10000, true, cfg, sc);                     // closed: freed at once
-            assertEquals(base, NeatBiped.live_objects());
+            assertEquals(base, NeatBiped.liveObjects());
             GcStress.round(10000, false, cfg, sc);                    // dropped: the Cleaner frees them
             assertEquals(base, GcStress.settle(base), "handles the Cleaner did not free");
             GcStress.round(10000, false, cfg, sc);                    // the C heap's high-water mark of a dropped round
@@ -93,7 +93,7 @@ class ScenariosTest {
             long rss1 = GcStress.rssKb();
             for (int r = 0; r < 4; r++) { GcStress.round(10000, r % 2 == 0, cfg, sc); GcStress.settle(base); }
             long rss2 = GcStress.rssKb();
-            assertEquals(base, NeatBiped.live_objects());
+            assertEquals(base, NeatBiped.liveObjects());
             if (System.getenv("NB_SANITIZED") == null)    // ASan's quarantine keeps freed memory resident
                 assertTrue(rss2 - rss1 < 32 * 1024, "resident memory grew by " + (rss2 - rss1) + " kB over 40,000 more rounds");
         }

@@ -16,21 +16,21 @@ class ThreadsTest {
     @Test
     void viewsEvaluatedInParallelMatchTheSerialRun() throws Exception {
         try (NeatConfig cfg = new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
-             Morphology body = Morphology.from_name("female-p50"); TrialConfig tc = new TrialConfig()) {
-            cfg.setPop_size(8);
-            tc.setDuration_s(0.7);
+             Morphology body = Morphology.fromName("female-p50"); TrialConfig tc = new TrialConfig()) {
+            cfg.setPopSize(8);
+            tc.setDurationS(0.7);
             try (Population pop = new Population(cfg, 4)) {
                 double[] serial = new double[pop.size()];
                 for (int i = 0; i < pop.size(); i++)
-                    try (Genome g = pop.genome(i); TrialResult r = NeatBiped.run_trial(g, body, tc, 0.5)) { serial[i] = r.getFitness(); }
+                    try (Genome g = pop.genome(i); TrialResult r = NeatBiped.runTrial(g, body, tc, 0.5)) { serial[i] = r.getFitness(); }
                 ExecutorService ex = Executors.newFixedThreadPool(2);
                 try {
                     List<Future<Double>> fs = new ArrayList<>();
                     for (int i = 0; i < pop.size(); i++) {
                         final int k = i;
                         fs.add(ex.submit(() -> {
-                            try (Genome g = pop.genome(k); TrialResult r = NeatBiped.run_trial(g, body, tc, 0.5)) {
-                                pop.set_fitness(k, r.getFitness());
+                            try (Genome g = pop.genome(k); TrialResult r = NeatBiped.runTrial(g, body, tc, 0.5)) {
+                                pop.setFitness(k, r.getFitness());
                                 return r.getFitness();
                             }
                         }));
@@ -41,7 +41,7 @@ class ThreadsTest {
                 }
                 Genome view = pop.genome(0);
                 pop.advance();
-                NeatBipedException e = assertThrows(NeatBipedException.class, view::num_nodes);   // stale after advance
+                NeatBipedException e = assertThrows(NeatBipedException.class, view::numNodes);   // stale after advance
                 assertEquals("NB_ERR_STATE", e.statusName());
                 view.close();
             }
