@@ -12,6 +12,30 @@ class HandlesTest {
         return new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
     }
 
+    /** Java names (the overlay's %rename): no public method of the jar's classes has an underscore,
+     *  and no class is named in C style (nb_status -> Status). */
+    @Test
+    void namesAreJavaStyle() throws Exception {
+        java.util.List<String> bad = new java.util.ArrayList<>();
+        int classes = 0;
+        try (java.util.jar.JarFile jar = new java.util.jar.JarFile(
+                 java.nio.file.Path.of(NeatBiped.class.getProtectionDomain().getCodeSource().getLocation().toURI()).toFile())) {
+            for (java.util.jar.JarEntry e : java.util.Collections.list(jar.entries())) {
+                String n = e.getName();
+                if (!n.startsWith("org/neatbiped/") || !n.endsWith(".class") || n.contains("$") || n.indexOf('/', 14) >= 0) continue;
+                String cn = n.substring(0, n.length() - 6).replace('/', '.');
+                if (cn.endsWith(".NeatBipedJNI")) continue;                  // SWIG's native declarations
+                Class<?> c = Class.forName(cn);
+                classes++;
+                if (!Character.isUpperCase(c.getSimpleName().charAt(0)) || c.getSimpleName().contains("_")) bad.add(cn);
+                for (java.lang.reflect.Method m : c.getDeclaredMethods())
+                    if (java.lang.reflect.Modifier.isPublic(m.getModifiers()) && m.getName().contains("_")) bad.add(cn + "." + m.getName());
+            }
+        }
+        assertTrue(classes > 30, "only " + classes + " classes found");
+        assertTrue(bad.isEmpty(), "not Java-style: " + bad);
+    }
+
     @Test
     void loadedFromTheJar() {
         assertEquals("jar", NativeLoader.source(), "the suite runs without java.library.path");
