@@ -6,7 +6,7 @@
 #   vs c <ratio>x                          the binding's speed relative to C's (C's time / the binding's)
 #   bench controller_step_java <ns> ns     ControllerState.step(double[], double[]) into the caller's array (JIT warm)
 #   vs c <ratio>x
-#   bench controller_step_lua <ns> ns      ControllerState:step(table) -> a new table (lua5.4)
+#   bench controller_step_lua <ns> ns      ControllerState:step(sensors, out) into the caller's table (lua5.4)
 #   vs c <ratio>x
 # Wall time per call on both sides; a binding whose toolchain is missing prints why and is skipped.
 set -euo pipefail

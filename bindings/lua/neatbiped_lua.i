@@ -150,6 +150,29 @@ NBS_LUA_HANDLES(nb_replay, IN_REPLAYS, NUM_REPLAYS)
 %typemap(out) nb_biped_config *biped { SWIG_NewPointerObj(L, $1, $1_descriptor, 0); SWIG_arg++; nbs_lua_adopt(L, 1, -1); }
 %typemap(out) nb_swig_nstate * { SWIG_NewPointerObj(L, $1, $1_descriptor, 1); SWIG_arg++; nbs_lua_adopt(L, 1, -1); }
 %typemap(out) nb_swig_cstate * { SWIG_NewPointerObj(L, $1, $1_descriptor, 1); SWIG_arg++; nbs_lua_adopt(L, 1, -1); }
+/* The constructors' result type is "struct nb_swig_cstate *" to SWIG (the typedef is C-only), which
+ * the lines above do not match: without these a ControllerState or NetworkState did not keep its
+ * Controller or Network, and used it after the collector had freed it. */
+%typemap(out) struct nb_swig_nstate * { SWIG_NewPointerObj(L, $1, $1_descriptor, 1); SWIG_arg++; nbs_lua_adopt(L, 1, -1); }
+%typemap(out) struct nb_swig_cstate * { SWIG_NewPointerObj(L, $1, $1_descriptor, 1); SWIG_arg++; nbs_lua_adopt(L, 1, -1); }
+
+/* ControllerState:step(sensors, out): the 7 targets written into the caller's table out (returned),
+ * with no allocation per call once out holds 7 values; step(sensors) still returns a new table. */
+%typemap(in, checkfn="lua_istable") double *NBS_LUA_TARGETS_OUT (double buf[NB_CTRL_COUNT]) { $1 = buf; }
+%typemap(argout) double *NBS_LUA_TARGETS_OUT {
+    if (!nbs_failed()) { nbs_lua_push_doubles(L, $input, $1, NB_CTRL_COUNT); SWIG_arg++; }
+}
+%typemap(typecheck) double *NBS_LUA_TARGETS_OUT "$1 = lua_istable(L, $input);"
+%typemap(typecheck) (const double *IN_ARRAY1, int DIM1) "$1 = lua_istable(L, $input);"
+%extend nb_swig_cstate {
+    /// One control tick into out (a table, filled with the 7 targets and returned).
+    void step(const double *IN_ARRAY1, int DIM1, double *NBS_LUA_TARGETS_OUT) {
+        nb_biped_sensors s;
+        if (nbs_sensors_from_array(IN_ARRAY1, DIM1, &s)) return;
+        if (nb_controller_step($self->st, &s, NBS_LUA_TARGETS_OUT, NBS_MSG) != NB_OK)
+            nbs_fail(NB_ERR_INVALID_ARG, "ControllerState.step: non-finite sensor value (state unchanged)");
+    }
+}
 
 %include "neatbiped.i"
 

@@ -33,10 +33,10 @@ function M.run(champion, ticks, seed)
   local ctrl <close> = nb.Controller(g)
   local st <close> = nb.ControllerState(ctrl, scales)
   st:set_filter(tc.output_tau_s, tc.control_period_s)
-  local s, x, h, out = {}, seed, 1469598103934665603, nil
+  local s, x, h, out = {}, seed, 1469598103934665603, {}
   for _ = 1, ticks do
     x = M.sensors(x, s)
-    out = st:step(s)
+    st:step(s, out)                                 -- into the caller's table: no allocation per tick
     for i = 1, 7 do h = (h ~ string.unpack("<i8", string.pack("<d", out[i]))) * 1099511628211 end
   end
   return h, out
