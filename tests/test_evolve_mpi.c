@@ -16,7 +16,11 @@
 
 #define DIR "build/test-evolve-mpi"
 #define ARGS "--pop 24 --trial-seconds 2 --harness-gens 2 --seed 5 --quiet"
-#define MPIRUN "mpirun --oversubscribe -n 3 "
+/* Every mpirun runs under timeout(1): OpenMPI 4.1.4's mpirun has been seen to hang in its own teardown
+ * after MPI_Abort (once in ~5 runs of test_worker_hung, every rank already gone), which would hold the
+ * suite until Check's 600 s timeout. */
+#define TIMEOUT "timeout -k 10 240 "
+#define MPIRUN TIMEOUT "mpirun --oversubscribe -n 3 "
 
 static const char *bin(void)
 {
@@ -45,7 +49,12 @@ static int exit_status(int rc) { return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + 
  * (PMIx_server_finalize): that counts as a clean end when rank 0 asked for code 0. */
 static int ended_cleanly(int rc, const char *out)
 {
-    return exit_status(rc) == 0 || (strstr(out, "ending the MPI job (exit status 0)") && strstr(out, "with errorcode 0."));
+    int st = exit_status(rc);
+    if (st == 0) return 1;
+    if (!strstr(out, "ending the MPI job (exit status 0)")) return 0;
+    /* rank 0 finished the run and asked for code 0; mpirun then crashed, or hung until timeout(1)
+     * ended it (124, or 137 after -k): the run's files are checked against the reference all the same */
+    return strstr(out, "with errorcode 0.") != NULL || st == 124 || st == 137;
 }
 
 static char *slurp(const char *path)
@@ -195,7 +204,7 @@ START_TEST(test_worker_killed)
     ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/k"), 0);
     same_as_reference(DIR "/k");
 
-    rc = sh("NB_EVOLVE_FAULT=kill:1:2 mpirun --enable-recovery --oversubscribe -n 3 @/evolve --mpi --mpi-timeout 2 " ARGS
+    rc = sh("NB_EVOLVE_FAULT=kill:1:2 " TIMEOUT "mpirun --enable-recovery --oversubscribe -n 3 @/evolve --mpi --mpi-timeout 2 " ARGS
             " --gens 4 --out " DIR "/kr > " DIR "/kr.out 2>&1");
     e = slurp(DIR "/kr.out");
     ck_assert_msg(ended_cleanly(rc, e), "exit status %d: %s", exit_status(rc), e);
@@ -250,7 +259,7 @@ START_TEST(test_rank0_sigterm)
     int rc, rows;
     ck_assert_int_eq(sh("rm -rf " DIR "/u " DIR "/s && mkdir -p " DIR), 0);
     ck_assert_int_eq(sh("@/evolve " ARGS " --gens 30 --threads 1 --out " DIR "/u"), 0);
-    rc = sh("(" MPIRUN "@/evolve --mpi " ARGS " --gens 30 --out " DIR "/s & mp=$!; "
+    rc = sh("(mpirun --oversubscribe -n 3 @/evolve --mpi " ARGS " --gens 30 --out " DIR "/s & mp=$!; "   /* $mp: mpirun itself */
             "i=0; while [ \"$(cat " DIR "/s/stats.csv 2>/dev/null | wc -l)\" -lt 3 ] && [ $i -lt 1500 ]; do sleep 0.02; i=$((i+1)); done; "
             "for p in $(cat /proc/$mp/task/*/children 2>/dev/null); do "
             "  tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=0 && kill -TERM $p; done; "
