@@ -637,6 +637,26 @@ START_TEST(drop_lands_on_feet)
 }
 END_TEST
 
+/* Standing still for 10 s with compliant ankles: the lowest waist height over its start. */
+static double lowest_waist(const char *body, int physics, double stiffness, double damping)
+{
+    nb_biped_config c;
+    nb_biped_sensors s;
+    physics_of(physics, &c);
+    c.ankle_stiffness = stiffness;
+    c.ankle_damping = damping;
+    nb_biped *b = make(body, &c);
+    nb_biped_sensors_get(b, &s, NULL, 0);
+    double z0 = s.waist_height, zmin = z0;
+    for (long i = 0; i < steps_for(b, 10.0); i++) {
+        step_ok(b);
+        nb_biped_sensors_get(b, &s, NULL, 0);
+        if (s.waist_height < zmin) zmin = s.waist_height;
+    }
+    nb_biped_destroy(b);
+    return zmin / z0;
+}
+
 /* The compliant ankle (issue 13: ankle_stiffness > 0): the ankles' sagittal axes are springs about the
  * standing pose, not held servos. (1) Hanging from a pinned shank, the foot's own weight (its centre ahead
  * of the ankle) turns it toes-down until the spring balances it: k delta = m_f g r (r the horizontal
@@ -689,37 +709,11 @@ START_TEST(compliant_ankle)
     {
         static const char *bodies[] = {"female-p50", "male-p50"};
         for (int j = 0; j < 2; j++) {
-            nb_biped_config c;
-            physics_of(physics, &c);
-            c.ankle_stiffness = 12;
-            c.ankle_damping = 0.2;
-            nb_biped *b = make(bodies[j], &c);
-            nb_biped_sensors s;
-            nb_biped_sensors_get(b, &s, NULL, 0);
-            double z0 = s.waist_height, zmin = z0;
-            for (long i = 0; i < steps_for(b, 10.0); i++) {
-                step_ok(b);
-                nb_biped_sensors_get(b, &s, NULL, 0);
-                if (s.waist_height < zmin) zmin = s.waist_height;
-            }
-            ck_assert_msg(zmin > 0.95 * z0, "%s, compliant ankle 12: waist fell to %.3f of %.3f", bodies[j], zmin, z0);
-            nb_biped_destroy(b);
+            double low = lowest_waist(bodies[j], physics, 12, 0.2);
+            ck_assert_msg(low > 0.95, "%s, compliant ankle 12: waist fell to %.3f of its start", bodies[j], low);
         }
-        nb_biped_config c;
-        physics_of(physics, &c);
-        c.ankle_stiffness = 2;
-        c.ankle_damping = 0.2;
-        nb_biped *b = make("male-p50", &c);
-        nb_biped_sensors s;
-        nb_biped_sensors_get(b, &s, NULL, 0);
-        double z0 = s.waist_height, zmin = z0;
-        for (long i = 0; i < steps_for(b, 10.0); i++) {
-            step_ok(b);
-            nb_biped_sensors_get(b, &s, NULL, 0);
-            if (s.waist_height < zmin) zmin = s.waist_height;
-        }
-        ck_assert_msg(zmin < 0.7 * z0, "a 2 N m/rad/kg ankle held the median man up (waist min %.3f of %.3f)", zmin, z0);
-        nb_biped_destroy(b);
+        double low = lowest_waist("male-p50", physics, 2, 0.2);
+        ck_assert_msg(low < 0.7, "a 2 N m/rad/kg ankle held the median man up (waist min %.3f of its start)", low);
     }
 }
 END_TEST

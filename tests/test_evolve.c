@@ -3,6 +3,7 @@
  * parallel runs identical to one-thread runs, resume identical to an uninterrupted run, a replay
  * that reproduces the champion's recorded distance, the CSV, and bad input. */
 #include <check.h>
+#include "support/fixtures.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,32 +22,6 @@ static int sh(const char *fmt, const char *a, const char *b)
     char cmd[2048];
     snprintf(cmd, sizeof cmd, fmt, bin(), a ? a : "", b ? b : "");
     return system(cmd);
-}
-
-static char *slurp(const char *path)
-{
-    char *t = NULL;
-    ck_assert_msg(nb_file_read(path, &t, NULL, NULL, 0) == NB_OK, "cannot read %s", path);
-    return t;
-}
-
-/* stats.csv without its two timing columns (evals/s, s/gen) */
-static char *stats_no_timing(const char *dir)
-{
-    char path[512], *t, *out, *line, *save = NULL;
-    size_t n = 0;
-    snprintf(path, sizeof path, "%s/stats.csv", dir);
-    t = slurp(path);
-    out = calloc(strlen(t) + 1, 1);
-    for (line = strtok_r(t, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
-        int commas = 0;
-        char *p;
-        for (p = line; *p; p++)
-            if (*p == ',' && ++commas == 10) { *p = 0; break; }
-        n += (size_t)sprintf(out + n, "%s\n", line);
-    }
-    nb_free(t);
-    return out;
 }
 
 static char *genome_json(const char *path)
@@ -73,9 +48,9 @@ START_TEST(test_threads_and_resume_identical)
     ck_assert_int_ne(sh("%s/evolve --gens 4 --resume --trial-seconds 3 --out build/test-evolve/r --quiet%s%s 2>/dev/null",
                         NULL, NULL), 0);
     ck_assert_int_eq(sh("%s/evolve --gens 4 --threads 2 --resume --out build/test-evolve/r --quiet%s%s", NULL, NULL), 0);
-    a = stats_no_timing("build/test-evolve/t1");
-    b = stats_no_timing("build/test-evolve/t2");
-    c = stats_no_timing("build/test-evolve/r");
+    a = nb_test_stats_no_timing("build/test-evolve/t1");
+    b = nb_test_stats_no_timing("build/test-evolve/t2");
+    c = nb_test_stats_no_timing("build/test-evolve/r");
     ck_assert_str_eq(a, b);
     ck_assert_str_eq(a, c);
     ck_assert_ptr_nonnull(strstr(a, "\n3,"));   /* four generations were written */
@@ -105,8 +80,8 @@ START_TEST(test_replay_reproduces_champion)
     ck_assert_int_eq(sh(EVOLVE "--gens 3 --out build/test-evolve/rp%s%s", NULL, NULL), 0);
     ck_assert_int_eq(sh("%s/replay build/test-evolve/rp/champion.json --json "
                         "--csv build/test-evolve/rp/replay.csv > build/test-evolve/rp/replay.json%s%s", NULL, NULL), 0);
-    champ = slurp("build/test-evolve/rp/champion.json");
-    out = slurp("build/test-evolve/rp/replay.json");
+    champ = nb_test_slurp("build/test-evolve/rp/champion.json");
+    out = nb_test_slurp("build/test-evolve/rp/replay.json");
     ck_assert_ptr_nonnull(strstr(champ, "\"command\""));
     ck_assert_ptr_nonnull(strstr(champ, "\"seed\":\t\"5\""));
     rec = json_num(strstr(champ, "\"result\""), "\"distance_m\"");
@@ -117,7 +92,7 @@ START_TEST(test_replay_reproduces_champion)
     ck_assert_ptr_nonnull(strstr(out, "\"termination\""));
     nb_free(champ);
     nb_free(out);
-    out = slurp("build/test-evolve/rp/replay.csv");
+    out = nb_test_slurp("build/test-evolve/rp/replay.csv");
     ck_assert_ptr_nonnull(strstr(out, "time_s,angle_spine_transverse"));
     ck_assert_ptr_nonnull(strstr(out, "\n0.0700,"));   /* a row per control tick */
     nb_free(out);
@@ -137,7 +112,7 @@ START_TEST(test_bad_input)
     ck_assert_int_eq(sh("%s/evolve --morph nobody --gens 1 --out build/test-evolve/x 2> build/test-evolve/err.txt%s%s; true",
                         NULL, NULL), 0);
     {
-        char *e = slurp("build/test-evolve/err.txt");
+        char *e = nb_test_slurp("build/test-evolve/err.txt");
         ck_assert_msg(strstr(e, "nobody") != NULL, "message: %s", e);
         nb_free(e);
     }
@@ -149,7 +124,7 @@ static int count_rows(const char *dir)
     char path[512], *t, *p;
     int n = 0;
     snprintf(path, sizeof path, "%s/stats.csv", dir);
-    t = slurp(path);
+    t = nb_test_slurp(path);
     for (p = t; *p; p++) n += *p == '\n';
     nb_free(t);
     return n - 1;   /* header */
@@ -178,7 +153,7 @@ START_TEST(test_folder_safety_and_signals)
                             "> build/test-evolve2/d/checkpoint.json"), 0);
     rc = sh("%s/evolve --resume --out build/test-evolve2/d --quiet%s%s 2> build/test-evolve2/d/err.txt", NULL, NULL);
     ck_assert(WIFEXITED(rc) && WEXITSTATUS(rc) == 1);
-    a = slurp("build/test-evolve2/d/err.txt");
+    a = nb_test_slurp("build/test-evolve2/d/err.txt");
     ck_assert_msg(strstr(a, "checkpoint") != NULL, "message: %s", a);
     nb_free(a);
     ck_assert_int_eq(system("printf '{\"schema\":\"neatbiped.evolve_checkpoint\",\"version\":1,\"evolve\":{},"
@@ -193,14 +168,14 @@ START_TEST(test_folder_safety_and_signals)
             "do sleep 0.02; i=$((i+1)); done; "
             "kill -TERM $pid; wait $pid; echo $? > build/test-evolve2/s.rc)%s%s", NULL, NULL);
     ck_assert_int_eq(rc, 0);
-    a = slurp("build/test-evolve2/s.rc");
+    a = nb_test_slurp("build/test-evolve2/s.rc");
     ck_assert_msg(atoi(a) == 143, "exit status %s", a);
     nb_free(a);
     rc = count_rows("build/test-evolve2/s");
     ck_assert_msg(rc >= 2 && rc < 30, "%d generations before the signal took effect", rc);
     ck_assert_int_eq(sh("%s/evolve --resume --out build/test-evolve2/s --quiet%s%s", NULL, NULL), 0);
-    a = stats_no_timing("build/test-evolve2/u");
-    b = stats_no_timing("build/test-evolve2/s");
+    a = nb_test_stats_no_timing("build/test-evolve2/u");
+    b = nb_test_stats_no_timing("build/test-evolve2/s");
     ck_assert_str_eq(a, b);
     free(a);
     free(b);

@@ -7,6 +7,7 @@
  * SIGTERM to rank 0 finishes the generation and exits 143. Skipped, saying so, where mpirun is absent
  * or evolve was built without OpenMPI. */
 #include <check.h>
+#include "support/fixtures.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -57,32 +58,6 @@ static int ended_cleanly(int rc, const char *out)
     return strstr(out, "with errorcode 0.") != NULL || st == 124 || st == 137;
 }
 
-static char *slurp(const char *path)
-{
-    char *t = NULL;
-    ck_assert_msg(nb_file_read(path, &t, NULL, NULL, 0) == NB_OK, "cannot read %s", path);
-    return t;
-}
-
-/* stats.csv without its two timing columns (evals/s, s/gen) */
-static char *stats_no_timing(const char *dir)
-{
-    char path[512], *t, *out, *line, *save = NULL;
-    size_t n = 0;
-    snprintf(path, sizeof path, "%s/stats.csv", dir);
-    t = slurp(path);
-    out = calloc(strlen(t) + 1, 1);
-    for (line = strtok_r(t, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
-        int commas = 0;
-        char *p;
-        for (p = line; *p; p++)
-            if (*p == ',' && ++commas == 10) { *p = 0; break; }
-        n += (size_t)sprintf(out + n, "%s\n", line);
-    }
-    nb_free(t);
-    return out;
-}
-
 static char *genome_json(const char *dir, const char *file)
 {
     nb_genome *g = NULL;
@@ -126,7 +101,7 @@ static int checkpoint_generation(const char *dir)
 /* dir's run equals the reference (DIR/t1): stats less timing, champion, best_gen, checkpoint core */
 static void same_as_reference(const char *dir)
 {
-    char *a = stats_no_timing(DIR "/t1"), *b = stats_no_timing(dir);
+    char *a = nb_test_stats_no_timing(DIR "/t1"), *b = nb_test_stats_no_timing(dir);
     ck_assert_msg(strcmp(a, b) == 0, "%s/stats.csv differs from the --threads 1 run's:\n%s\nvs\n%s", dir, b, a);
     free(a); free(b);
     a = genome_json(DIR "/t1", "champion.json"); b = genome_json(dir, "champion.json");
@@ -192,7 +167,7 @@ START_TEST(test_worker_killed)
     reference();
     rc = sh("NB_EVOLVE_FAULT=kill:1:2 " MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/k > " DIR "/k.out 2>&1");
     ck_assert_int_ne(exit_status(rc), 0);
-    e = slurp(DIR "/k.out");
+    e = nb_test_slurp(DIR "/k.out");
     ck_assert_msg(strstr(e, "process rank 1 ") != NULL, "message: %s", e);
     if (strstr(e, "trials in flight"))
         ck_assert_msg(strstr(e, "during generation 2 (finishing it); trials in flight: rank ") &&
@@ -206,7 +181,7 @@ START_TEST(test_worker_killed)
 
     rc = sh("NB_EVOLVE_FAULT=kill:1:2 " TIMEOUT "mpirun --enable-recovery --oversubscribe -n 3 @/evolve --mpi --mpi-timeout 2 " ARGS
             " --gens 4 --out " DIR "/kr > " DIR "/kr.out 2>&1");
-    e = slurp(DIR "/kr.out");
+    e = nb_test_slurp(DIR "/kr.out");
     ck_assert_msg(ended_cleanly(rc, e), "exit status %d: %s", exit_status(rc), e);
     ck_assert_msg(strstr(e, "rank 1 lost: no result for ") && strstr(e, " while running genome ") &&
                   strstr(e, "of generation 2;"), "message: %s", e);
@@ -224,7 +199,7 @@ START_TEST(test_worker_hung)
     reference();
     rc = sh("NB_EVOLVE_FAULT=hang:2:1 " MPIRUN "@/evolve --mpi --mpi-timeout 2 " ARGS " --gens 4 --out " DIR "/h > " DIR
             "/h.out 2>&1");
-    e = slurp(DIR "/h.out");
+    e = nb_test_slurp(DIR "/h.out");
     ck_assert_msg(ended_cleanly(rc, e), "exit status %d: %s", exit_status(rc), e);
     ck_assert_msg(strstr(e, "rank 2 lost: no result for ") != NULL && strstr(e, "of generation 1;") != NULL, "message: %s", e);
     nb_free(e);
@@ -241,7 +216,7 @@ START_TEST(test_replica_divergence_caught)
     int rc;
     reference();
     rc = sh("NB_EVOLVE_FAULT=diverge:1:1 " MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/d > " DIR "/d.out 2>&1");
-    e = slurp(DIR "/d.out");
+    e = nb_test_slurp(DIR "/d.out");
     ck_assert_msg(exit_status(rc) == 1, "exit status %d: %s", exit_status(rc), e);
     ck_assert_msg(strstr(e, "evolve: generation 2: rank 1, individual ") && strstr(e, "the replicas diverged"), "message: %s", e);
     nb_free(e);
@@ -265,14 +240,14 @@ START_TEST(test_rank0_sigterm)
             "  tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=0 && kill -TERM $p; done; "
             "wait $mp; echo $? > " DIR "/s.rc)");
     ck_assert_int_eq(rc, 0);
-    a = slurp(DIR "/s.rc");
+    a = nb_test_slurp(DIR "/s.rc");
     ck_assert_msg(atoi(a) == 143, "mpirun's exit status %s", a);
     nb_free(a);
     rows = checkpoint_generation(DIR "/s");
     ck_assert_msg(rows >= 2 && rows < 30, "stopped at generation %d", rows);
     ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/s"), 0);
-    a = stats_no_timing(DIR "/u");
-    b = stats_no_timing(DIR "/s");
+    a = nb_test_stats_no_timing(DIR "/u");
+    b = nb_test_stats_no_timing(DIR "/s");
     ck_assert_str_eq(a, b);
     free(a); free(b);
 }

@@ -5,6 +5,7 @@
  * give its body, generations, champion distance and first >= 2 m generation. Where mpirun and an
  * MPI build exist, the same over `mpirun -n 3 sweep --mpi`, stopped by SIGTERM to rank 0. */
 #include <check.h>
+#include "support/fixtures.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,31 +35,6 @@ static int sh(const char *fmt)
     }
     cmd[n] = 0;
     return system(cmd);
-}
-
-static char *slurp(const char *path)
-{
-    char *t = NULL;
-    ck_assert_msg(nb_file_read(path, &t, NULL, NULL, 0) == NB_OK, "cannot read %s", path);
-    return t;
-}
-
-static char *stats_no_timing(const char *dir)
-{
-    char path[512], *t, *out, *line, *save = NULL;
-    size_t n = 0;
-    snprintf(path, sizeof path, "%s/stats.csv", dir);
-    t = slurp(path);
-    out = calloc(strlen(t) + 1, 1);
-    for (line = strtok_r(t, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
-        int commas = 0;
-        char *p;
-        for (p = line; *p; p++)
-            if (*p == ',' && ++commas == 10) { *p = 0; break; }
-        n += (size_t)sprintf(out + n, "%s\n", line);
-    }
-    nb_free(t);
-    return out;
 }
 
 static char *genome_json(const char *dir)
@@ -96,7 +72,7 @@ static void check_resumed(const char *out, const char *run, int resumed)
 {
     char path[512], *t;
     snprintf(path, sizeof path, "%s/%s/checkpoint.json", out, run);
-    t = slurp(path);
+    t = nb_test_slurp(path);
     ck_assert_msg((strstr(t, " ; resumed: ") != NULL) == resumed, "%s: %s", path, resumed ? "not resumed" : "resumed");
     nb_free(t);
 }
@@ -107,15 +83,15 @@ static void check_sweep(const char *out)
     char a[512], b[512], *x, *y, *sum, line[256], *ref;
     int k;
     snprintf(a, sizeof a, "%s/summary.csv", out);
-    sum = slurp(a);
+    sum = nb_test_slurp(a);
     ck_assert_msg(strncmp(sum, "morph,seed,status,generations,best_unassisted_m,first_gen_2m,exit_status,folder\n", 80) == 0,
                   "%s", sum);
     for (k = 0; k < 3; k++) {
         const char *last;
         snprintf(a, sizeof a, DIR "/ref/%s-s%d", g_morph[k], k + 1);
         snprintf(b, sizeof b, "%s/%s-s%d", out, g_morph[k], k + 1);
-        x = stats_no_timing(a);
-        y = stats_no_timing(b);
+        x = nb_test_stats_no_timing(a);
+        y = nb_test_stats_no_timing(b);
         ck_assert_msg(strcmp(x, y) == 0, "%s differs from the direct run:\n%s\nvs\n%s", b, y, x);
         /* the summary row: body, seed, done, generations, the last row's champion distance */
         last = strrchr(x, '\n');
@@ -133,7 +109,7 @@ static void check_sweep(const char *out)
     }
     nb_free(sum);
     snprintf(a, sizeof a, "%s/summary.json", out);
-    sum = slurp(a);
+    sum = nb_test_slurp(a);
     ck_assert_msg(strstr(sum, "\"schema\":\t\"neatbiped.sweep_summary\"") && strstr(sum, "\"first_gen_2m\""), "%s", sum);
     nb_free(sum);
 }
@@ -148,10 +124,10 @@ START_TEST(test_local_interrupted_and_resumed)
             "while [ \"$(cat " DIR "/loc/female-p50-s1/stats.csv 2>/dev/null | wc -l)\" -lt 4 ] && [ $i -lt 1500 ]; do sleep 0.02; i=$((i+1)); done; "
             "kill -TERM $p; wait $p; echo $? > " DIR "/loc.rc)");
     ck_assert_int_eq(rc, 0);
-    t = slurp(DIR "/loc.rc");
+    t = nb_test_slurp(DIR "/loc.rc");
     ck_assert_msg(atoi(t) == 143, "exit status %s", t);
     nb_free(t);
-    t = slurp(DIR "/loc/summary.csv");
+    t = nb_test_slurp(DIR "/loc/summary.csv");
     ck_assert_msg(strstr(t, "female-p50,1,stopped,") && strstr(t, ",143,") && strstr(t, "female-h27.5-w95-b95,3,pending,0,"),
                   "summary after the stop:\n%s", t);
     nb_free(t);
@@ -176,10 +152,10 @@ START_TEST(test_mpi_interrupted_and_resumed)
             "  tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=0 && kill -TERM $p; done; "
             "wait $mp; echo $? > " DIR "/mpi.rc) > " DIR "/mpi.out 2>&1");
     ck_assert_int_eq(rc, 0);
-    t = slurp(DIR "/mpi.rc");
+    t = nb_test_slurp(DIR "/mpi.rc");
     ck_assert_msg(atoi(t) == 143, "mpirun's exit status %s", t);
     nb_free(t);
-    t = slurp(DIR "/mpi/summary.csv");
+    t = nb_test_slurp(DIR "/mpi/summary.csv");
     ck_assert_msg(strstr(t, "female-p50,1,stopped,") != NULL, "summary after the stop:\n%s", t);
     nb_free(t);
     ck_assert_int_eq(sh("mpirun --oversubscribe -n 3 @/sweep --mpi --list " DIR "/list.json --out " DIR "/mpi" OPTS), 0);

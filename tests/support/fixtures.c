@@ -122,3 +122,29 @@ int nb_test_capture(const char *cmd, char **out)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+
+char *nb_test_slurp(const char *path)
+{
+    char *t = NULL;
+    ck_assert_msg(nb_file_read(path, &t, NULL, NULL, 0) == NB_OK, "cannot read %s", path);
+    return t;
+}
+
+char *nb_test_stats_no_timing(const char *dir)
+{
+    char path[512], *t, *out, *line, *save = NULL;
+    size_t n = 0;
+    snprintf(path, sizeof path, "%s/stats.csv", dir);
+    t = nb_test_slurp(path);
+    out = calloc(strlen(t) + 1, 1);
+    ck_assert_ptr_nonnull(out);
+    for (line = strtok_r(t, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        int commas = 0;
+        char *p;
+        for (p = line; *p; p++)
+            if (*p == ',' && ++commas == 10) { *p = 0; break; }
+        n += (size_t)sprintf(out + n, "%s\n", line);
+    }
+    nb_free(t);
+    return out;
+}

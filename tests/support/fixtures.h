@@ -33,4 +33,9 @@ int nb_test_capture(const char *cmd, char **out);
 int nb_test_decimal_comma(const char *what);
 void nb_test_c_numeric(void);
 
+/* A file's whole text (nb_free it); fails the test if it cannot be read. */
+char *nb_test_slurp(const char *path);
+/* DIR/stats.csv without its two timing columns (evals/s, s/gen), for comparing runs (free it). */
+char *nb_test_stats_no_timing(const char *dir);
+
 #endif
