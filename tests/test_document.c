@@ -5,6 +5,7 @@
  * the uninterrupted run went; load -> save is byte-identical for documents this library wrote;
  * doubles are exact under a comma locale; bad documents are refused naming file, field and value. */
 #include <check.h>
+#include "support/fixtures.h"
 #include <cJSON.h>
 #include <dirent.h>
 #include <locale.h>
@@ -22,12 +23,6 @@ static char *slurp(const char *path)
     char *t = NULL, msg[512];
     ck_assert_msg(nb_file_read(path, &t, NULL, msg, sizeof msg) == NB_OK, "%s", msg);
     return t;
-}
-
-static const char *bin(void)
-{
-    const char *b = getenv("NB_BIN");
-    return b ? b : "build/bin";
 }
 
 static char *trial_json(const nb_trial_config *tc)
@@ -462,7 +457,7 @@ START_TEST(test_legacy_checkpoint_resumes_exactly)
     ck_assert_int_eq(system("rm -rf build/test-document/legacy && mkdir -p build/test-document/legacy && "
                             "cp " LEGACY "/checkpoint.json " LEGACY "/stats.csv " LEGACY "/champion.json build/test-document/legacy/"),
                      0);
-    snprintf(cmd, sizeof cmd, "%s/evolve --resume --gens 4 --threads 1 --quiet --out build/test-document/legacy", bin());
+    snprintf(cmd, sizeof cmd, "%s/evolve --resume --gens 4 --threads 1 --quiet --out build/test-document/legacy", nb_test_bin());
     ck_assert_int_eq(system(cmd), 0);
     a = stats_no_timing("build/test-document/legacy/stats.csv");
     b = stats_no_timing(LEGACY "/uninterrupted-4-gens.csv");

@@ -11,16 +11,10 @@
 
 #include "neatbiped/neatbiped.h"
 
-static const char *bin(void)
-{
-    const char *b = getenv("NB_BIN");
-    return b ? b : "build/bin";
-}
-
 static int sh(const char *fmt, const char *a, const char *b)
 {
     char cmd[2048];
-    snprintf(cmd, sizeof cmd, fmt, bin(), a ? a : "", b ? b : "");
+    snprintf(cmd, sizeof cmd, fmt, nb_test_bin(), a ? a : "", b ? b : "");
     return system(cmd);
 }
 

@@ -23,26 +23,6 @@
 #define TIMEOUT "timeout -k 10 240 "
 #define MPIRUN TIMEOUT "mpirun --oversubscribe -n 3 "
 
-static const char *bin(void)
-{
-    const char *b = getenv("NB_BIN");
-    return b ? b : "build/bin";
-}
-
-/* cmd with every "@" replaced by the programs' folder; returns system()'s status */
-static int sh(const char *fmt)
-{
-    char cmd[4096];
-    size_t n = 0;
-    const char *p;
-    for (p = fmt; *p && n + 512 < sizeof cmd; p++) {
-        if (*p == '@') n += (size_t)snprintf(cmd + n, sizeof cmd - n, "%s", bin());
-        else cmd[n++] = *p;
-    }
-    cmd[n] = 0;
-    return system(cmd);
-}
-
 static int exit_status(int rc) { return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc); }
 
 /* After a rank is lost, rank 0 ends the job with MPI_Abort(0) once the run is complete; mpirun then
@@ -119,21 +99,21 @@ static void reference(void)
 {
     static int made;
     if (made) return;
-    ck_assert_int_eq(sh("rm -rf " DIR " && mkdir -p " DIR), 0);
-    ck_assert_int_eq(sh("@/evolve " ARGS " --gens 4 --threads 1 --out " DIR "/t1"), 0);
+    ck_assert_int_eq(nb_test_sh("rm -rf " DIR " && mkdir -p " DIR), 0);
+    ck_assert_int_eq(nb_test_sh("@/evolve " ARGS " --gens 4 --threads 1 --out " DIR "/t1"), 0);
     made = 1;
 }
 
 START_TEST(test_mpi_identical_to_one_thread)
 {
     reference();
-    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/m3"), 0);
+    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/m3"), 0);
     same_as_reference(DIR "/m3");
     /* index order instead of longest-first, one job in flight: the same run */
-    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --mpi-schedule index --mpi-prefetch 1 " ARGS " --gens 4 --out " DIR "/mi"), 0);
+    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi --mpi-schedule index --mpi-prefetch 1 " ARGS " --gens 4 --out " DIR "/mi"), 0);
     same_as_reference(DIR "/mi");
     /* the test can fail: another seed gives another run */
-    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --pop 24 --trial-seconds 2 --harness-gens 2 --seed 6 --quiet --gens 4 --out " DIR "/s6"), 0);
+    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi --pop 24 --trial-seconds 2 --harness-gens 2 --seed 6 --quiet --gens 4 --out " DIR "/s6"), 0);
     {
         char *a = checkpoint_core(DIR "/t1"), *b = checkpoint_core(DIR "/s6");
         ck_assert_str_ne(a, b);
@@ -145,11 +125,11 @@ END_TEST
 START_TEST(test_resume_across_modes)
 {
     reference();
-    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi " ARGS " --gens 2 --out " DIR "/x"), 0);
+    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi " ARGS " --gens 2 --out " DIR "/x"), 0);
     ck_assert_int_eq(checkpoint_generation(DIR "/x"), 2);
-    ck_assert_int_eq(sh("@/evolve --resume --gens 3 --threads 2 --quiet --out " DIR "/x"), 0);
+    ck_assert_int_eq(nb_test_sh("@/evolve --resume --gens 3 --threads 2 --quiet --out " DIR "/x"), 0);
     ck_assert_int_eq(checkpoint_generation(DIR "/x"), 3);
-    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --gens 4 --quiet --out " DIR "/x"), 0);
+    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi --resume --gens 4 --quiet --out " DIR "/x"), 0);
     same_as_reference(DIR "/x");
 }
 END_TEST
@@ -165,7 +145,7 @@ START_TEST(test_worker_killed)
     char *e;
     int rc;
     reference();
-    rc = sh("NB_EVOLVE_FAULT=kill:1:2 " MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/k > " DIR "/k.out 2>&1");
+    rc = nb_test_sh("NB_EVOLVE_FAULT=kill:1:2 " MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/k > " DIR "/k.out 2>&1");
     ck_assert_int_ne(exit_status(rc), 0);
     e = nb_test_slurp(DIR "/k.out");
     ck_assert_msg(strstr(e, "process rank 1 ") != NULL, "message: %s", e);
@@ -176,10 +156,10 @@ START_TEST(test_worker_killed)
     /* generation 2's checkpoint is written while generation 2 runs: the kill may cut it short */
     rc = checkpoint_generation(DIR "/k");
     ck_assert_msg(rc == 1 || rc == 2, "checkpoint of generation %d", rc);
-    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/k"), 0);
+    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/k"), 0);
     same_as_reference(DIR "/k");
 
-    rc = sh("NB_EVOLVE_FAULT=kill:1:2 " TIMEOUT "mpirun --enable-recovery --oversubscribe -n 3 @/evolve --mpi --mpi-timeout 2 " ARGS
+    rc = nb_test_sh("NB_EVOLVE_FAULT=kill:1:2 " TIMEOUT "mpirun --enable-recovery --oversubscribe -n 3 @/evolve --mpi --mpi-timeout 2 " ARGS
             " --gens 4 --out " DIR "/kr > " DIR "/kr.out 2>&1");
     e = nb_test_slurp(DIR "/kr.out");
     ck_assert_msg(ended_cleanly(rc, e), "exit status %d: %s", exit_status(rc), e);
@@ -197,7 +177,7 @@ START_TEST(test_worker_hung)
     char *e;
     int rc;
     reference();
-    rc = sh("NB_EVOLVE_FAULT=hang:2:1 " MPIRUN "@/evolve --mpi --mpi-timeout 2 " ARGS " --gens 4 --out " DIR "/h > " DIR
+    rc = nb_test_sh("NB_EVOLVE_FAULT=hang:2:1 " MPIRUN "@/evolve --mpi --mpi-timeout 2 " ARGS " --gens 4 --out " DIR "/h > " DIR
             "/h.out 2>&1");
     e = nb_test_slurp(DIR "/h.out");
     ck_assert_msg(ended_cleanly(rc, e), "exit status %d: %s", exit_status(rc), e);
@@ -215,13 +195,13 @@ START_TEST(test_replica_divergence_caught)
     char *e;
     int rc;
     reference();
-    rc = sh("NB_EVOLVE_FAULT=diverge:1:1 " MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/d > " DIR "/d.out 2>&1");
+    rc = nb_test_sh("NB_EVOLVE_FAULT=diverge:1:1 " MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/d > " DIR "/d.out 2>&1");
     e = nb_test_slurp(DIR "/d.out");
     ck_assert_msg(exit_status(rc) == 1, "exit status %d: %s", exit_status(rc), e);
     ck_assert_msg(strstr(e, "evolve: generation 2: rank 1, individual ") && strstr(e, "the replicas diverged"), "message: %s", e);
     nb_free(e);
     ck_assert_int_eq(checkpoint_generation(DIR "/d"), 2);
-    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/d"), 0);
+    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/d"), 0);
     same_as_reference(DIR "/d");
 }
 END_TEST
@@ -232,9 +212,9 @@ START_TEST(test_rank0_sigterm)
 {
     char *a, *b;
     int rc, rows;
-    ck_assert_int_eq(sh("rm -rf " DIR "/u " DIR "/s && mkdir -p " DIR), 0);
-    ck_assert_int_eq(sh("@/evolve " ARGS " --gens 30 --threads 1 --out " DIR "/u"), 0);
-    rc = sh("(mpirun --oversubscribe -n 3 @/evolve --mpi " ARGS " --gens 30 --out " DIR "/s & mp=$!; "   /* $mp: mpirun itself */
+    ck_assert_int_eq(nb_test_sh("rm -rf " DIR "/u " DIR "/s && mkdir -p " DIR), 0);
+    ck_assert_int_eq(nb_test_sh("@/evolve " ARGS " --gens 30 --threads 1 --out " DIR "/u"), 0);
+    rc = nb_test_sh("(mpirun --oversubscribe -n 3 @/evolve --mpi " ARGS " --gens 30 --out " DIR "/s & mp=$!; "   /* $mp: mpirun itself */
             "i=0; while [ \"$(cat " DIR "/s/stats.csv 2>/dev/null | wc -l)\" -lt 3 ] && [ $i -lt 1500 ]; do sleep 0.02; i=$((i+1)); done; "
             "for p in $(cat /proc/$mp/task/*/children 2>/dev/null); do "
             "  tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=0 && kill -TERM $p; done; "
@@ -245,7 +225,7 @@ START_TEST(test_rank0_sigterm)
     nb_free(a);
     rows = checkpoint_generation(DIR "/s");
     ck_assert_msg(rows >= 2 && rows < 30, "stopped at generation %d", rows);
-    ck_assert_int_eq(sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/s"), 0);
+    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi --resume --quiet --out " DIR "/s"), 0);
     a = nb_test_stats_no_timing(DIR "/u");
     b = nb_test_stats_no_timing(DIR "/s");
     ck_assert_str_eq(a, b);
@@ -268,9 +248,9 @@ int main(void)
         printf("test_evolve_mpi: SKIPPED: no mpirun on PATH (make deps installs openmpi-bin)\n");
         return 0;
     }
-    snprintf(cmd, sizeof cmd, "%s/evolve --help | grep -q 'built without OpenMPI'", bin());
+    snprintf(cmd, sizeof cmd, "%s/evolve --help | grep -q 'built without OpenMPI'", nb_test_bin());
     if (system(cmd) == 0) {
-        printf("test_evolve_mpi: SKIPPED: %s/evolve was built without OpenMPI (libopenmpi-dev absent, or a sanitizer build)\n", bin());
+        printf("test_evolve_mpi: SKIPPED: %s/evolve was built without OpenMPI (libopenmpi-dev absent, or a sanitizer build)\n", nb_test_bin());
         return 0;
     }
     s = suite_create("evolve_mpi");

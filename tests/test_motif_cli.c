@@ -17,12 +17,6 @@
 
 static char g_dir[256];
 
-static const char *bin(void)
-{
-    const char *b = getenv("NB_BIN");
-    return b ? b : "build/bin";
-}
-
 /* Runs a command, returns its exit status; stdout into *out (caller frees). */
 static int run(const char *cmd, char **out) { return nb_test_capture(cmd, out); }
 
@@ -73,7 +67,7 @@ START_TEST(test_cli_json_draw_pool)
     write_cycles(a, 0);
     write_cycles(b, 3);
     snprintf(cmd, sizeof cmd, "%s/motifs --edges '%s' '%s' --size 3 --induced --random 200 --seed 4 --threads 2 --json --draw '%s/fig'",
-             bin(), a, b, g_dir);
+             nb_test_bin(), a, b, g_dir);
     ck_assert_int_eq(run(cmd, &out), 0);
     j = cJSON_Parse(out);
     ck_assert_msg(j != NULL, "not JSON: %.300s", out);
@@ -102,7 +96,7 @@ START_TEST(test_cli_json_draw_pool)
     ck_assert_int_ne(stat(path, &sb), 0);
 
     /* text output: the same motif listed per network and pooled; thread count does not matter */
-    snprintf(cmd, sizeof cmd, "%s/motifs --edges '%s' '%s' --size 3 --induced --random 200 --seed 4 --threads 1", bin(), a, b);
+    snprintf(cmd, sizeof cmd, "%s/motifs --edges '%s' '%s' --size 3 --induced --random 200 --seed 4 --threads 1", nb_test_bin(), a, b);
     ck_assert_int_eq(run(cmd, &out), 0);
     ck_assert_ptr_nonnull(strstr(out, "pooled over 2 networks"));
     ck_assert_ptr_nonnull(strstr(out, "     3     8    98     11           5"));
@@ -124,7 +118,7 @@ START_TEST(test_cli_genome_and_errors)
     ck_assert_int_eq(nb_genome_create_minimal(&cfg, 3, &g, NULL, 0), NB_OK);
     snprintf(gpath, sizeof gpath, "%s/g.json", g_dir);
     ck_assert_int_eq(nb_genome_save(g, gpath, NULL, 0), NB_OK);
-    snprintf(cmd, sizeof cmd, "%s/motifs '%s' --random 20 --json", bin(), gpath);
+    snprintf(cmd, sizeof cmd, "%s/motifs '%s' --random 20 --json", nb_test_bin(), gpath);
     ck_assert_int_eq(run(cmd, &out), 0);
     j = cJSON_Parse(out);
     ck_assert_ptr_nonnull(j);
@@ -137,19 +131,19 @@ START_TEST(test_cli_genome_and_errors)
     free(out);
     nb_genome_destroy(g);
 
-    snprintf(cmd, sizeof cmd, "%s/motifs '%s/missing.json' 2>&1", bin(), g_dir);
+    snprintf(cmd, sizeof cmd, "%s/motifs '%s/missing.json' 2>&1", nb_test_bin(), g_dir);
     ck_assert_int_eq(run(cmd, &out), 1);
     ck_assert_ptr_nonnull(strstr(out, "missing.json"));
     free(out);
-    snprintf(cmd, sizeof cmd, "%s/motifs '%s' --size 5 2>&1", bin(), gpath);
+    snprintf(cmd, sizeof cmd, "%s/motifs '%s' --size 5 2>&1", nb_test_bin(), gpath);
     ck_assert_int_eq(run(cmd, &out), 2);
     ck_assert_ptr_nonnull(strstr(out, "--size expects a whole number in [3, 4], not '5'"));
     free(out);
-    snprintf(cmd, sizeof cmd, "%s/motifs '%s' --bogus 2>&1", bin(), gpath);
+    snprintf(cmd, sizeof cmd, "%s/motifs '%s' --bogus 2>&1", nb_test_bin(), gpath);
     ck_assert_int_eq(run(cmd, &out), 2);
     ck_assert_ptr_nonnull(strstr(out, "unknown option '--bogus'"));
     free(out);
-    snprintf(cmd, sizeof cmd, "%s/motifs --edges '%s' 2>&1", bin(), gpath); /* a genome is not an edge list */
+    snprintf(cmd, sizeof cmd, "%s/motifs --edges '%s' 2>&1", nb_test_bin(), gpath); /* a genome is not an edge list */
     ck_assert_int_eq(run(cmd, &out), 1);
     ck_assert_ptr_nonnull(strstr(out, "node count"));
     free(out);
@@ -169,7 +163,7 @@ START_TEST(test_cli_classes_table)
     want = (char *)calloc((size_t)n + 1, 1);
     ck_assert_int_eq((long)fread(want, 1, (size_t)n, f), n);
     fclose(f);
-    snprintf(cmd, sizeof cmd, "%s/motifs --classes", bin());
+    snprintf(cmd, sizeof cmd, "%s/motifs --classes", nb_test_bin());
     ck_assert_int_eq(run(cmd, &out), 0);
     ck_assert_str_eq(out, want);
     ck_assert_ptr_nonnull(strstr(out, "\n3\t4\t38\t7\t3\t0\t0>1 0>2 1>2\n")); /* FFL */

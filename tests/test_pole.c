@@ -12,12 +12,6 @@
 #include "neatbiped/neat.h"
 #include "support/fixtures.h"
 
-static const char *bin(void)
-{
-    const char *b = getenv("NB_BIN");
-    return b ? b : "build/bin";
-}
-
 static const char *data(void)
 {
     const char *d = getenv("NB_DATA");
@@ -27,7 +21,7 @@ static const char *data(void)
 static int run(const char *args, char **out)
 {
     char cmd[1024];
-    snprintf(cmd, sizeof cmd, "%s/pole %s", bin(), args);
+    snprintf(cmd, sizeof cmd, "%s/pole %s", nb_test_bin(), args);
     return nb_test_capture(cmd, out);
 }
 

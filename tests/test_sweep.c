@@ -18,25 +18,6 @@
 #define OPTS " --pop 16 --trial-seconds 1 --harness-gens 2 --gens " GENS " --quiet"
 static const char *g_morph[3] = {"female-p50", "male-h95-w5-b5", "female-h27.5-w95-b95"};
 
-static const char *bin(void)
-{
-    const char *b = getenv("NB_BIN");
-    return b ? b : "build/bin";
-}
-
-static int sh(const char *fmt)
-{
-    char cmd[4096];
-    size_t n = 0;
-    const char *p;
-    for (p = fmt; *p && n + 512 < sizeof cmd; p++) {
-        if (*p == '@') n += (size_t)snprintf(cmd + n, sizeof cmd - n, "%s", bin());
-        else cmd[n++] = *p;
-    }
-    cmd[n] = 0;
-    return system(cmd);
-}
-
 static char *genome_json(const char *dir)
 {
     nb_genome *g = NULL;
@@ -55,14 +36,14 @@ static void setup_once(void)
     char cmd[1024];
     int k;
     if (made) return;
-    ck_assert_int_eq(sh("rm -rf " DIR " && mkdir -p " DIR), 0);
-    ck_assert_int_eq(sh("printf '%s' '{\"config\": \"../../data/configs/paper.json\", \"gens\": 500, \"runs\": ["
+    ck_assert_int_eq(nb_test_sh("rm -rf " DIR " && mkdir -p " DIR), 0);
+    ck_assert_int_eq(nb_test_sh("printf '%s' '{\"config\": \"../../data/configs/paper.json\", \"gens\": 500, \"runs\": ["
                         "{\"morph\": \"female-p50\", \"seed\": 1}, {\"morph\": \"male-h95-w5-b5\", \"seed\": 2}, "
                         "{\"morph\": \"female-h27.5-w95-b95\", \"seed\": 3}]}' > " DIR "/list.json"), 0);
     for (k = 0; k < 3; k++) {
         snprintf(cmd, sizeof cmd, "@/evolve --config data/configs/paper.json --morph %s --seed %d --threads 1" OPTS
                                   " --out " DIR "/ref/%s-s%d", g_morph[k], k + 1, g_morph[k], k + 1);
-        ck_assert_int_eq(sh(cmd), 0);
+        ck_assert_int_eq(nb_test_sh(cmd), 0);
     }
     made = 1;
 }
@@ -120,7 +101,7 @@ START_TEST(test_local_interrupted_and_resumed)
     int rc;
     setup_once();
     /* stop once the first run has 3 generations: the two running runs stop, the third never starts */
-    rc = sh("(@/sweep --list " DIR "/list.json --out " DIR "/loc --jobs 2" OPTS " & p=$!; i=0; "
+    rc = nb_test_sh("(@/sweep --list " DIR "/list.json --out " DIR "/loc --jobs 2" OPTS " & p=$!; i=0; "
             "while [ \"$(cat " DIR "/loc/female-p50-s1/stats.csv 2>/dev/null | wc -l)\" -lt 4 ] && [ $i -lt 1500 ]; do sleep 0.02; i=$((i+1)); done; "
             "kill -TERM $p; wait $p; echo $? > " DIR "/loc.rc)");
     ck_assert_int_eq(rc, 0);
@@ -131,12 +112,12 @@ START_TEST(test_local_interrupted_and_resumed)
     ck_assert_msg(strstr(t, "female-p50,1,stopped,") && strstr(t, ",143,") && strstr(t, "female-h27.5-w95-b95,3,pending,0,"),
                   "summary after the stop:\n%s", t);
     nb_free(t);
-    ck_assert_int_eq(sh("@/sweep --list " DIR "/list.json --out " DIR "/loc --jobs 2" OPTS), 0);
+    ck_assert_int_eq(nb_test_sh("@/sweep --list " DIR "/list.json --out " DIR "/loc --jobs 2" OPTS), 0);
     check_sweep(DIR "/loc");
     check_resumed(DIR "/loc", "female-p50-s1", 1);           /* continued, not started again */
     check_resumed(DIR "/loc", "female-h27.5-w95-b95-s3", 0); /* it had not started */
     /* a finished sweep run again has nothing to do and says every run is done */
-    ck_assert_int_eq(sh("@/sweep --list " DIR "/list.json --out " DIR "/loc --jobs 2" OPTS), 0);
+    ck_assert_int_eq(nb_test_sh("@/sweep --list " DIR "/list.json --out " DIR "/loc --jobs 2" OPTS), 0);
     check_sweep(DIR "/loc");
 }
 END_TEST
@@ -146,7 +127,7 @@ START_TEST(test_mpi_interrupted_and_resumed)
     char *t;
     int rc;
     setup_once();
-    rc = sh("(mpirun --oversubscribe -n 3 @/sweep --mpi --list " DIR "/list.json --out " DIR "/mpi" OPTS " & mp=$!; i=0; "
+    rc = nb_test_sh("(mpirun --oversubscribe -n 3 @/sweep --mpi --list " DIR "/list.json --out " DIR "/mpi" OPTS " & mp=$!; i=0; "
             "while [ \"$(cat " DIR "/mpi/female-p50-s1/stats.csv 2>/dev/null | wc -l)\" -lt 4 ] && [ $i -lt 1500 ]; do sleep 0.02; i=$((i+1)); done; "
             "for p in $(cat /proc/$mp/task/*/children 2>/dev/null); do "
             "  tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=0 && kill -TERM $p; done; "
@@ -158,7 +139,7 @@ START_TEST(test_mpi_interrupted_and_resumed)
     t = nb_test_slurp(DIR "/mpi/summary.csv");
     ck_assert_msg(strstr(t, "female-p50,1,stopped,") != NULL, "summary after the stop:\n%s", t);
     nb_free(t);
-    ck_assert_int_eq(sh("mpirun --oversubscribe -n 3 @/sweep --mpi --list " DIR "/list.json --out " DIR "/mpi" OPTS), 0);
+    ck_assert_int_eq(nb_test_sh("mpirun --oversubscribe -n 3 @/sweep --mpi --list " DIR "/list.json --out " DIR "/mpi" OPTS), 0);
     check_sweep(DIR "/mpi");
     check_resumed(DIR "/mpi", "female-p50-s1", 1);
 }
@@ -174,7 +155,7 @@ int main(void)
     setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0);
     setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
     setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 0);
-    snprintf(cmd, sizeof cmd, "command -v mpirun > /dev/null 2>&1 && ! %s/sweep --help | grep -q 'built without OpenMPI'", bin());
+    snprintf(cmd, sizeof cmd, "command -v mpirun > /dev/null 2>&1 && ! %s/sweep --help | grep -q 'built without OpenMPI'", nb_test_bin());
     mpi = system(cmd) == 0;
     tcase_add_test(t, test_local_interrupted_and_resumed);
     if (mpi) tcase_add_test(t, test_mpi_interrupted_and_resumed);

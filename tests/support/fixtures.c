@@ -148,3 +148,22 @@ char *nb_test_stats_no_timing(const char *dir)
     nb_free(t);
     return out;
 }
+
+const char *nb_test_bin(void)
+{
+    const char *b = getenv("NB_BIN");
+    return b ? b : "build/bin";
+}
+
+int nb_test_sh(const char *fmt)
+{
+    char cmd[4096];
+    size_t n = 0;
+    const char *p;
+    for (p = fmt; *p && n + 512 < sizeof cmd; p++) {
+        if (*p == '@') n += (size_t)snprintf(cmd + n, sizeof cmd - n, "%s", nb_test_bin());
+        else cmd[n++] = *p;
+    }
+    cmd[n] = 0;
+    return system(cmd);
+}

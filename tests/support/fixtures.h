@@ -38,4 +38,9 @@ char *nb_test_slurp(const char *path);
 /* DIR/stats.csv without its two timing columns (evals/s, s/gen), for comparing runs (free it). */
 char *nb_test_stats_no_timing(const char *dir);
 
+/* The folder of the programs under test: $NB_BIN, else build/bin. */
+const char *nb_test_bin(void);
+/* Runs cmd (sh -c) with every "@" replaced by nb_test_bin(); returns system()'s status. */
+int nb_test_sh(const char *cmd);
+
 #endif
