@@ -431,7 +431,7 @@ static int evolve_main(int argc, char **argv)
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 2; goto out; } }
         /* Config: the NEAT part and the trial part of one document, read once (a pipe works). */
         nb_neat_config_default(&ncfg);
-        ncfg.num_inputs = NB_CONTROLLER_NUM_INPUTS;
+        ncfg.num_inputs = 0;   /* not given: set from the trial's clock below */
         ncfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
         if (cli_read(config, &text, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: %s%s\n", msg, set_config ? "" : " (the default config: give --config FILE, or set NB_DATA)");
@@ -449,10 +449,15 @@ static int evolve_main(int argc, char **argv)
         if (pop_size > 0) ncfg.pop_size = pop_size;
         if (trial_seconds > 0) tcfg.duration_s = trial_seconds;
         if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
-        if (ncfg.num_inputs != NB_CONTROLLER_NUM_INPUTS || ncfg.num_outputs != NB_CONTROLLER_NUM_OUTPUTS) {
-            fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d and num_outputs %d\n", config,
-                    NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS);
-            { rc = 2; goto out; }
+        {
+            const int need = tcfg.clock_hz > 0 ? NB_CONTROLLER_MAX_INPUTS : NB_CONTROLLER_NUM_INPUTS;
+            if (ncfg.num_inputs == 0) ncfg.num_inputs = need;
+            if (ncfg.num_inputs != need || ncfg.num_outputs != NB_CONTROLLER_NUM_OUTPUTS) {
+                fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d (trial.clock_hz %g) and num_outputs %d, "
+                                "the config gives %d and %d\n", config ? config : "the config", need, tcfg.clock_hz,
+                        NB_CONTROLLER_NUM_OUTPUTS, ncfg.num_inputs, ncfg.num_outputs);
+                { rc = 2; goto out; }
+            }
         }
         if (nb_neat_config_validate(&ncfg, msg, sizeof msg) != NB_OK || nb_trial_config_validate(&tcfg, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: %s\n", msg);

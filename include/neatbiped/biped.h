@@ -122,6 +122,13 @@ typedef struct nb_biped_config {
     double ankle_stiffness;
     /// The compliant ankle's damping, N m s/rad per kg of body mass (used when ankle_stiffness > 0).
     double ankle_damping;
+    /// 1: the held ankles' sagittal set-point follows the leg so that the sole stays parallel to the
+    /// waist, dorsiflexion = knee flexion - hip flexion (clipped to the ankle's range), as in a
+    /// parallel-linkage (pantograph) leg: a knee bent in stance then no longer tips the foot onto its
+    /// heel or toe, and a knee bent in swing lifts the foot level. 0 (the default, the paper's held
+    /// ankle, and every file written before this field): the set-point is the standing pose, 0 rad.
+    /// Not with ankle_stiffness > 0 (refused).
+    int    ankle_parallel;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
 /// steps), 8 solver iterations, joint_erp 0.8 (see lib/biped/biped.cpp and bench/README.md).

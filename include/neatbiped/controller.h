@@ -20,6 +20,12 @@
 ///   7 own foot's forward offset from the CoM / leg length
 ///   8 own foot's lateral offset from the CoM / leg length (negated for the left side)
 ///   9 own foot contact (-1 / +1)    10 opposite foot contact (-1 / +1)
+/// With a clock (issue 13; nb_controller_state_set_clock), two inputs more (a 13-input genome):
+///  11 sin(phi)   12 cos(phi),   phi = 2 pi (f t mod 1) for the right side, phi + pi for the left,
+/// t = ticks since the reset x the control period: a rhythm at the stride frequency f that both
+/// networks share half a period apart, as the two legs of a walk are (a central pattern generator's
+/// output, which a 0.07 s discrete network cannot easily make itself: its natural rhythm is the
+/// period-2, 7 Hz flip).
 /// Network outputs (NB_CONTROLLER_NUM_OUTPUTS = 4): hip coronal, hip sagittal, knee, spine transverse.
 #ifndef NEATBIPED_CONTROLLER_H
 #define NEATBIPED_CONTROLLER_H
@@ -35,6 +41,10 @@ extern "C" {
 
 #define NB_CONTROLLER_NUM_INPUTS 11
 #define NB_CONTROLLER_NUM_OUTPUTS 4
+/// Inputs a genome with the clock has on top of NB_CONTROLLER_NUM_INPUTS (sin and cos of the phase).
+#define NB_CONTROLLER_NUM_CLOCK_INPUTS 2
+/// The most network inputs a controller genome has (with the clock).
+#define NB_CONTROLLER_MAX_INPUTS (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS)
 
 /// Body constants that scale the sensors (from nb_controller_scales_for, or the host's own robot).
 typedef struct nb_controller_scales {
@@ -55,7 +65,7 @@ typedef struct nb_controller nb_controller;
 /// nb_controller_state_init instead.
 typedef struct nb_controller_state nb_controller_state;
 
-/// Compiles a genome (11 inputs, 4 outputs) into a controller, allocating its memory (see
+/// Compiles a genome (11 inputs, or 13 with the clock; 4 outputs) into a controller, allocating its memory (see
 /// nb_controller_create_into for none); the control loop itself never allocates. Caller owns *out.
 NB_API nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size);
 /// Bytes nb_controller_create_into needs for g (any alignment of the memory). Does not allocate.
@@ -69,6 +79,9 @@ NB_API nb_status nb_controller_create_into(const nb_genome *g, void *mem, size_t
                                            char *msg, size_t msg_size);
 /// NULL-safe. Frees a controller from nb_controller_create; no-op for one from nb_controller_create_into.
 NB_API void nb_controller_destroy(nb_controller *c);
+/// Network inputs of c's genome: NB_CONTROLLER_NUM_INPUTS, or NB_CONTROLLER_MAX_INPUTS with the clock
+/// inputs (0 for NULL).
+NB_API int nb_controller_num_inputs(const nb_controller *c);
 /// Borrowed: the network both sides share (valid while c lives).
 NB_API const nb_net *nb_controller_net(const nb_controller *c);
 /// Bytes the host must supply for one run-time state (aligned for double).
@@ -77,7 +90,8 @@ NB_API size_t nb_controller_state_size(const nb_controller *c);
 NB_API nb_status nb_controller_state_init(const nb_controller *c, const nb_controller_scales *scales,
                                           void *mem, size_t mem_size, nb_controller_state **out,
                                           char *msg, size_t msg_size);
-/// Both networks back to zero activations, the output filter back to the standing pose. NULL-safe.
+/// Both networks back to zero activations, the output filter back to the standing pose, the clock
+/// back to tick 0. NULL-safe.
 NB_API void nb_controller_state_reset(nb_controller_state *st);
 /// The output filter: a first-order low-pass on each of the 7 targets, updated once per step,
 ///   y <- y + alpha * (target - y),   alpha = 1 - exp(-period_s / tau_s),
@@ -92,6 +106,14 @@ NB_API nb_status nb_controller_state_set_filter(nb_controller_state *st, double 
 /// The filter coefficient alpha of nb_controller_state_set_filter (1 when tau_s = 0), as the C
 /// export writes it. Same checks and errors.
 NB_API nb_status nb_controller_filter_alpha(double tau_s, double period_s, double *alpha, char *msg, size_t msg_size);
+/// The clock of a 13-input controller (see the inputs above): stride frequency hz (cycles per s) at
+/// a control period of period_s; the phase at tick k (from 0 after a reset) is
+///   phi = 2 pi fmod(k * hz * period_s, 1)   (right side; the left side's inputs are the negatives).
+/// Resets the tick count (the activations and the filter are left as they are); no allocation.
+/// hz = 0 holds phi at 0 (inputs 0 and 1). NB_ERR_INVALID_ARG (state unchanged) for hz outside
+/// [0, 10], period_s outside (0, 1], or hz > 0 on a controller without clock inputs (11 inputs).
+NB_API nb_status nb_controller_state_set_clock(nb_controller_state *st, double hz, double period_s,
+                                               char *msg, size_t msg_size);
 /// One control tick: sensors in, 7 joint targets in [0, 1] out (nb_ctrl order). Refuses non-finite
 /// sensors with NB_ERR_INVALID_ARG (state unchanged). No allocation, no I/O, reentrant.
 NB_API nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors,

@@ -208,7 +208,15 @@ static void drive(nb_biped *b)
         const DofMap &m = kDof[d];
         if (b->free_mask >> d & 1u) continue;
         if (is_spring_dof(&b->cfg, d)) continue;
-        double w = gain * (b->target[d] - b->angle[d]);
+        double tg = b->target[d];
+        if (b->cfg.ankle_parallel && (d == NB_DOF_ANKLE_R_SAGITTAL || d == NB_DOF_ANKLE_L_SAGITTAL)) {
+            /* the parallel-linkage ankle: the sole parallel to the waist (see nb_biped_config) */
+            const int r = d == NB_DOF_ANKLE_R_SAGITTAL;
+            tg = b->angle[r ? NB_DOF_KNEE_R : NB_DOF_KNEE_L] - b->angle[r ? NB_DOF_HIP_R_SAGITTAL : NB_DOF_HIP_L_SAGITTAL];
+            if (tg < b->spec.dof_range[d][0]) tg = b->spec.dof_range[d][0];
+            if (tg > b->spec.dof_range[d][1]) tg = b->spec.dof_range[d][1];
+        }
+        double w = gain * (tg - b->angle[d]);
         if (w > vmax) w = vmax;
         if (w < -vmax) w = -vmax;
         w *= bt_sign(d);

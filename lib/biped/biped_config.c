@@ -52,6 +52,8 @@ NB_HIDDEN const nb__field nb__biped_fields[] = {
      * the default and what files without the fields ran with */
     F(ankle_stiffness, DOUBLE, 0, 100, 0, 0.0, 0.0, 1, 0.0),
     F(ankle_damping, DOUBLE, 0, 10, 0, 0.0, 0.0, 1, 0.0),
+    /* the parallel-linkage ankle (issue 13): 0, the held ankle, for files without the field */
+    F(ankle_parallel, INT, 0, 1, 0, 0, 0, 1, 0),
 };
 NB_HIDDEN const int nb__biped_num_fields = (int)(sizeof nb__biped_fields / sizeof nb__biped_fields[0]);
 
@@ -68,5 +70,15 @@ void nb_biped_config_default_v1(nb_biped_config *cfg)
 nb_status nb_biped_config_validate(const nb_biped_config *cfg, char *msg, size_t msg_size)
 {
     if (!cfg) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "biped config: NULL");
-    return nb__fields_validate(nb__biped_fields, nb__biped_num_fields, cfg, "biped config: field ", msg, msg_size);
+    if (nb__fields_validate(nb__biped_fields, nb__biped_num_fields, cfg, "biped config: field ", msg, msg_size) != NB_OK)
+        return NB_ERR_INVALID_ARG;
+    return nb__biped_config_check_pairs(cfg, "biped config: field ", msg, msg_size);
+}
+
+nb_status nb__biped_config_check_pairs(const nb_biped_config *cfg, const char *prefix, char *msg, size_t msg_size)
+{
+    if (cfg->ankle_parallel && cfg->ankle_stiffness > 0)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "%sankle_parallel = 1 with ankle_stiffness = %g: the parallel "
+                       "set-point is for the held ankle; set one of the two", prefix, cfg->ankle_stiffness);
+    return NB_OK;
 }

@@ -6,10 +6,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 struct nb_controller {
     nb_net *net;
     size_t net_state_bytes;   /* rounded up to 16 */
     int owned;                /* 1: from nb_controller_create (free it); 0: in caller memory */
+    int num_inputs;           /* NB_CONTROLLER_NUM_INPUTS, or NB_CONTROLLER_MAX_INPUTS with the clock */
 };
 
 struct nb_controller_state {
@@ -18,6 +23,8 @@ struct nb_controller_state {
     nb_net_state *side[2];    /* 0 right, 1 left; both live in the host's memory after this header */
     double alpha;             /* output filter: 1 - exp(-period / tau); 1 = no filter */
     double filtered[NB_CTRL_COUNT];
+    double clock_cycles;      /* clock: hz * period, cycles per tick (0 = phase held at 0) */
+    double clock_tick;        /* ticks since the reset (an integer, exact in a double to 2^53) */
 };
 
 /* The standing pose in output units (nb_biped_set_targets): every controlled joint at 0 rad. The hip
@@ -42,12 +49,14 @@ nb_status nb_controller_scales_for(const nb_morph *m, nb_controller_scales *out,
     return NB_OK;
 }
 
+static int inputs_ok(int n) { return n == NB_CONTROLLER_NUM_INPUTS || n == NB_CONTROLLER_MAX_INPUTS; }
+
 static nb_status check_genome(const nb_genome *g, char *msg, size_t msg_size)
 {
-    if (nb_genome_num_inputs(g) != NB_CONTROLLER_NUM_INPUTS || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
+    if (!inputs_ok(nb_genome_num_inputs(g)) || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
-                       "controller genome must have %d inputs and %d outputs, this one has %d and %d",
-                       NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS,
+                       "controller genome must have %d inputs (%d with the clock) and %d outputs, this one has %d and %d",
+                       NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_MAX_INPUTS, NB_CONTROLLER_NUM_OUTPUTS,
                        nb_genome_num_inputs(g), nb_genome_num_outputs(g));
     return NB_OK;
 }
@@ -64,6 +73,7 @@ nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *ms
     s = nb_net_compile(g, &c->net, msg, msg_size);
     if (s != NB_OK) { free(c); return s; }
     c->net_state_bytes = NB_ALIGN16(nb_net_state_size(c->net));
+    c->num_inputs = nb_genome_num_inputs(g);
     c->owned = 1;
     *out = c;
     return NB_OK;
@@ -76,9 +86,10 @@ nb_status nb_controller_compiled_size(const nb_genome *g, size_t *bytes, char *m
     nb_status s;
     if (bytes) *bytes = 0;
     if (!g || !bytes) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_compiled_size: g or bytes is NULL");
-    if (nb_genome_num_inputs(g) != NB_CONTROLLER_NUM_INPUTS || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
-        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_compiled_size: the genome has %d inputs and %d outputs, a controller %d and %d",
-                       nb_genome_num_inputs(g), nb_genome_num_outputs(g), NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS);
+    if (!inputs_ok(nb_genome_num_inputs(g)) || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_compiled_size: the genome has %d inputs and %d outputs, a controller %d (%d with the clock) and %d",
+                       nb_genome_num_inputs(g), nb_genome_num_outputs(g), NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_MAX_INPUTS,
+                       NB_CONTROLLER_NUM_OUTPUTS);
     if ((s = nb_net_compiled_size(g, &nb, msg, msg_size)) != NB_OK) return s;
     *bytes = 15 + NB_ALIGN16(sizeof(nb_controller)) + nb;
     return NB_OK;
@@ -104,6 +115,7 @@ nb_status nb_controller_create_into(const nb_genome *g, void *mem, size_t size, 
                             &c->net, msg, msg_size);
     if (s != NB_OK) return s;
     c->net_state_bytes = NB_ALIGN16(nb_net_state_size(c->net));
+    c->num_inputs = nb_genome_num_inputs(g);
     c->owned = 0;
     *out = c;
     return NB_OK;
@@ -117,6 +129,8 @@ void nb_controller_destroy(nb_controller *c)
 }
 
 const nb_net *nb_controller_net(const nb_controller *c) { return c ? c->net : NULL; }
+
+int nb_controller_num_inputs(const nb_controller *c) { return c ? c->num_inputs : 0; }
 
 size_t nb_controller_state_size(const nb_controller *c)
 {
@@ -157,6 +171,8 @@ nb_status nb_controller_state_init(const nb_controller *c, const nb_controller_s
     nb_net_state_set_side_bias(st->side[1], -1.0);
     st->alpha = 1.0;
     memcpy(st->filtered, kPose01, sizeof st->filtered);
+    st->clock_cycles = 0.0;
+    st->clock_tick = 0.0;
     *out = st;
     return NB_OK;
 }
@@ -190,6 +206,22 @@ void nb_controller_state_reset(nb_controller_state *st)
     nb_net_state_reset(st->side[0]);
     nb_net_state_reset(st->side[1]);
     memcpy(st->filtered, kPose01, sizeof st->filtered);
+    st->clock_tick = 0.0;
+}
+
+nb_status nb_controller_state_set_clock(nb_controller_state *st, double hz, double period_s, char *msg, size_t msg_size)
+{
+    if (!st) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock: NULL state");
+    if (!isfinite(hz) || hz < 0 || hz > 10)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock: hz = %g is out of range [0, 10]", hz);
+    if (!isfinite(period_s) || period_s <= 0 || period_s > 1)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock: period_s = %g is out of range (0, 1]", period_s);
+    if (hz > 0 && st->ctrl->num_inputs != NB_CONTROLLER_MAX_INPUTS)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock: hz = %g, but the controller's genome has %d inputs, "
+                       "none for the clock (%d with it)", hz, st->ctrl->num_inputs, NB_CONTROLLER_MAX_INPUTS);
+    st->clock_cycles = hz * period_s;
+    st->clock_tick = 0.0;
+    return NB_OK;
 }
 
 static void inputs_of(const nb_controller_scales *sc, const nb_biped_sensors *s, int side,
@@ -234,13 +266,24 @@ static int sensors_finite(const nb_biped_sensors *s)
 
 nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors, double t[NB_CTRL_COUNT], char *msg, size_t msg_size)
 {
-    double in[NB_CONTROLLER_NUM_INPUTS];
+    double in[NB_CONTROLLER_MAX_INPUTS], sn = 0.0, cs = 1.0;
     const double *oR, *oL;
+    const int clock = st && st->ctrl->num_inputs == NB_CONTROLLER_MAX_INPUTS;
     if (!st || !sensors || !t) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_step: st, sensors or targets is NULL");
     if (!sensors_finite(sensors)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_step: a sensor value is not finite");
+    if (clock) {   /* the phase from the tick count: no drift, the same bits in the C export */
+        double phi = 2.0 * M_PI * fmod(st->clock_tick * st->clock_cycles, 1.0);
+        sn = sin(phi);
+        cs = cos(phi);
+        st->clock_tick += 1.0;
+    }
     inputs_of(&st->scales, sensors, 0, in);
+    in[NB_CONTROLLER_NUM_INPUTS] = sn;
+    in[NB_CONTROLLER_NUM_INPUTS + 1] = cs;
     nb_net_step(st->side[0], in);
     inputs_of(&st->scales, sensors, 1, in);
+    in[NB_CONTROLLER_NUM_INPUTS] = -sn;   /* the left leg half a period later */
+    in[NB_CONTROLLER_NUM_INPUTS + 1] = -cs;
     nb_net_step(st->side[1], in);
     oR = nb_net_outputs(st->side[0]);
     oL = nb_net_outputs(st->side[1]);

@@ -34,6 +34,7 @@ static const nb__field trial_fields[] = {
     F(harness_gens, INT, 0, 1000000, 0, 150, 0, 0),
     F(unassisted_duration_s, DOUBLE, 0, 3600, 0, 0.0, 1, 0.0),
     F(output_tau_s, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
+    F(clock_hz, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
     /* the first files measured the paper's distance, and ended a trial only on the waist's height */
     { "distance_of", offsetof(nb_trial_config, distance_of), NB__FIELD_ENUM, NB_DISTANCE_FOOT_AND_COM,
       NB_DISTANCE_HINDMOST_FOOT, 0, NB_DISTANCE_FOOT_AND_COM, NB_DISTANCE_FOOT_AND_COM, 1, NB_DISTANCE_HINDMOST_FOOT,
@@ -61,7 +62,8 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
     if (!cfg) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: NULL");
     if (nb__fields_validate(trial_fields, NUM_TRIAL_FIELDS, cfg, "trial config: field ", msg, msg_size) != NB_OK ||
         nb__fields_validate(nb__biped_fields, nb__biped_num_fields, &cfg->biped, "trial config: field biped.", msg,
-                            msg_size) != NB_OK)
+                            msg_size) != NB_OK ||
+        nb__biped_config_check_pairs(&cfg->biped, "trial config: field biped.", msg, msg_size) != NB_OK)
         return NB_ERR_INVALID_ARG;
     n = steps_per_tick(cfg);
     if (cfg->control_period_s / cfg->biped.dt > 1e6 || n < 1)
@@ -293,6 +295,14 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
     if (!t->cmem) { s = nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_create: out of memory"); goto fail; }
     if ((s = nb_controller_state_init(t->ctrl, &sc, t->cmem, sz, &t->cst, msg, msg_size)) != NB_OK) goto fail;
     if ((s = nb_controller_state_set_filter(t->cst, cfg->output_tau_s, cfg->control_period_s, msg, msg_size)) != NB_OK)
+        goto fail;
+    if ((cfg->clock_hz > 0) != (nb_controller_num_inputs(t->ctrl) == NB_CONTROLLER_MAX_INPUTS)) {
+        s = nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_create: the genome has %d inputs and the trial's clock_hz is %g "
+                    "(a clock needs %d inputs, none %d)", nb_controller_num_inputs(t->ctrl), cfg->clock_hz,
+                    NB_CONTROLLER_MAX_INPUTS, NB_CONTROLLER_NUM_INPUTS);
+        goto fail;
+    }
+    if ((s = nb_controller_state_set_clock(t->cst, cfg->clock_hz, cfg->control_period_s, msg, msg_size)) != NB_OK)
         goto fail;
     if ((s = nb_biped_create(m, &cfg->biped, &t->biped, msg, msg_size)) != NB_OK) goto fail;
     if ((s = nb_biped_set_harness(t->biped, harness, NULL, 0)) != NB_OK) { nb_fail(msg, msg_size, s, "nb_trial_create: harness refused"); goto fail; }
