@@ -9,6 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 /* A controller genome whose networks ignore the sensors: each output k is sigma(bias_w[k] + self_w[k] *
  * its own previous value). Output 1 (hip sagittal) with bias ln(7/3) is a step to 0.7 at the first
  * tick (0.098 rad, inside the range's linear part); with bias 6 and a self-loop of -12 it flips 0/1
@@ -219,6 +223,126 @@ END_TEST
 /* The gait metrics of a recorded shuffler (v6 male-p50, 60 s, its own settings): the figures issue 13
  * gives for it (falls at 33.2 s after 6.9 m, straight knees, 1-2 cm of foot lift, hips reversing at
  * most ticks, ~290 strikes a minute), and the cost of transport far above a walker's. */
+/* A 13-input genome whose right hip sagittal output is sigma(w * input 11), input 11 being the clock's
+ * sine; the other outputs hold the pose as in clock_genome. */
+static nb_genome *sine_genome(double w, int num_inputs)
+{
+    const double bias_w[4] = {-0.5466, 0.0, -6.0, 0.0};
+    char json[4096];
+    size_t n = 0;
+    int i, marker = 0, first_out = 2 + num_inputs;
+    nb_genome *g = NULL;
+    char msg[256];
+    n += (size_t)snprintf(json + n, sizeof json - n,
+                          "{\"schema\": \"neatbiped.genome\", \"version\": 1, \"num_inputs\": %d, \"num_outputs\": 4, \"nodes\": [",
+                          num_inputs);
+    for (i = 0; i < first_out + 4; i++)
+        n += (size_t)snprintf(json + n, sizeof json - n, "%s{\"marker\": %d, \"kind\": \"%s\", \"born\": 0}", i ? ", " : "", i,
+                              i < 2 ? "bias" : i < first_out ? "input" : "output");
+    n += (size_t)snprintf(json + n, sizeof json - n, "], \"conns\": [");
+    for (i = 0; i < 4; i++)
+        n += (size_t)snprintf(json + n, sizeof json - n, "%s{\"marker\": %d, \"from\": 0, \"to\": %d, \"weight\": %.17g, \"born\": 0}",
+                              i ? ", " : "", marker++, first_out + i, bias_w[i]);
+    n += (size_t)snprintf(json + n, sizeof json - n, ", {\"marker\": %d, \"from\": %d, \"to\": %d, \"weight\": %.17g, \"born\": 0}",
+                          marker++, 2 + NB_CONTROLLER_NUM_INPUTS, first_out + 1, w);
+    snprintf(json + n, sizeof json - n, "]}");
+    ck_assert_msg(nb_genome_from_json(json, &g, msg, sizeof msg) == NB_OK, "%s", msg);
+    return g;
+}
+
+static double sigma(double x) { return 1.0 / (1.0 + exp(-x)); }
+
+/* The clock (trial clock_hz, nb_controller_state_set_clock): the right network's input 11 is
+ * sin(2 pi fmod(k f T, 1)) at tick k, the left's its negative (the left leg half a period later);
+ * the pattern repeats every 1 / (f T) ticks; a reset starts it again; the refusals name the value. */
+START_TEST(test_clock_inputs)
+{
+    const double w = 3.0, hz = 1.0 / (20 * 0.07);   /* a 20-tick stride */
+    nb_genome *g = sine_genome(w, NB_CONTROLLER_MAX_INPUTS), *g11 = sine_genome(w, NB_CONTROLLER_NUM_INPUTS);
+    nb_controller *c = NULL, *c11 = NULL;
+    nb_controller_state *st = NULL, *st11 = NULL;
+    nb_controller_scales sc = {1.0, 1.0, 1.0};
+    nb_biped_sensors sen;
+    double mem[4096], mem11[4096], tg[NB_CTRL_COUNT], first[40][2];
+    char msg[256];
+    int k;
+    memset(&sen, 0, sizeof sen);
+    ck_assert_int_eq(nb_controller_create(g, &c, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_num_inputs(c), NB_CONTROLLER_MAX_INPUTS);
+    ck_assert_uint_le(nb_controller_state_size(c), sizeof mem);
+    ck_assert_int_eq(nb_controller_state_init(c, &sc, mem, sizeof mem, &st, msg, sizeof msg), NB_OK);
+    ck_assert_msg(nb_controller_state_set_clock(st, hz, 0.07, msg, sizeof msg) == NB_OK, "%s", msg);
+    for (k = 0; k < 100; k++) {
+        double sn = sin(2 * M_PI * fmod(k * (hz * 0.07), 1.0));
+        ck_assert_int_eq(nb_controller_step(st, &sen, tg, msg, sizeof msg), NB_OK);
+        ck_assert_double_eq_tol(tg[NB_CTRL_HIP_R_SAGITTAL], sigma(w * sn), 1e-14);   /* lib/net's own exp */
+        ck_assert_double_eq_tol(tg[NB_CTRL_HIP_L_SAGITTAL], sigma(-w * sn), 1e-14);
+        if (k < 40) { first[k][0] = tg[NB_CTRL_HIP_R_SAGITTAL]; first[k][1] = tg[NB_CTRL_HIP_L_SAGITTAL]; }
+        if (k >= 20 && k < 40) ck_assert_double_eq_tol(tg[NB_CTRL_HIP_R_SAGITTAL], first[k - 20][0], 1e-12);
+        if (k >= 10 && k < 30) ck_assert_double_eq_tol(tg[NB_CTRL_HIP_L_SAGITTAL], first[k - 10][0], 1e-12);
+    }
+    nb_controller_state_reset(st);
+    for (k = 0; k < 5; k++) {
+        ck_assert_int_eq(nb_controller_step(st, &sen, tg, msg, sizeof msg), NB_OK);
+        ck_assert_double_eq(tg[NB_CTRL_HIP_R_SAGITTAL], first[k][0]);
+    }
+    /* hz 0 holds the phase: sine 0 */
+    ck_assert_int_eq(nb_controller_state_set_clock(st, 0.0, 0.07, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_step(st, &sen, tg, msg, sizeof msg), NB_OK);
+    ck_assert_double_eq(tg[NB_CTRL_HIP_R_SAGITTAL], 0.5);
+    /* refusals, state unchanged */
+    ck_assert_int_eq(nb_controller_state_set_clock(st, 11.0, 0.07, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "hz = 11"), "%s", msg);
+    ck_assert_int_eq(nb_controller_state_set_clock(st, 1.0, 0.0, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "period_s = 0"), "%s", msg);
+    ck_assert_int_eq(nb_controller_create(g11, &c11, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_num_inputs(c11), NB_CONTROLLER_NUM_INPUTS);
+    ck_assert_int_eq(nb_controller_state_init(c11, &sc, mem11, sizeof mem11, &st11, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_state_set_clock(st11, 0.9, 0.07, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "11 inputs"), "%s", msg);
+    ck_assert_int_eq(nb_controller_state_set_clock(st11, 0.0, 0.07, msg, sizeof msg), NB_OK);
+    nb_controller_destroy(c);
+    nb_controller_destroy(c11);
+    nb_genome_destroy(g);
+    nb_genome_destroy(g11);
+}
+END_TEST
+
+/* A trial runs the clock of its config, and refuses a genome that does not match it (either way). */
+START_TEST(test_clock_trial)
+{
+    nb_genome *g = sine_genome(3.0, NB_CONTROLLER_MAX_INPUTS), *g11 = sine_genome(3.0, NB_CONTROLLER_NUM_INPUTS);
+    nb_morph m;
+    nb_trial_config tc;
+    nb_trial *t = NULL;
+    char msg[256];
+    int k, done = 0;
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    nb_trial_config_default(&tc);
+    tc.clock_hz = 0.9;
+    ck_assert_msg(nb_trial_create(g, &m, &tc, 1.0, &t, msg, sizeof msg) == NB_OK, "%s", msg);
+    for (k = 0; k < 30 && !done; k++) {
+        double tg[NB_CTRL_COUNT];
+        ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+        nb_trial_targets(t, tg);
+        ck_assert_double_eq_tol(tg[NB_CTRL_HIP_R_SAGITTAL], sigma(3.0 * sin(2 * M_PI * fmod(k * (0.9 * 0.07), 1.0))), 1e-14);
+    }
+    nb_trial_destroy(t);
+    t = NULL;
+    ck_assert_int_eq(nb_trial_create(g11, &m, &tc, 1.0, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "clock_hz is 0.9") && strstr(msg, "11 inputs"), "%s", msg);
+    ck_assert_ptr_null(t);
+    tc.clock_hz = 0;
+    ck_assert_int_eq(nb_trial_create(g, &m, &tc, 1.0, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "13 inputs"), "%s", msg);
+    tc.clock_hz = 10.5;
+    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "clock_hz") && strstr(msg, "10.5"), "%s", msg);
+    nb_genome_destroy(g);
+    nb_genome_destroy(g11);
+}
+END_TEST
+
 START_TEST(test_gait_of_a_shuffler)
 {
     nb_genome *g = NULL;
@@ -323,6 +447,8 @@ int main(void)
     tcase_add_test(tc, test_step_response);
     tcase_add_test(tc, test_square_wave_attenuated);
     tcase_add_test(tc, test_filter_settings);
+    tcase_add_test(tc, test_clock_inputs);
+    tcase_add_test(tc, test_clock_trial);
     tcase_add_test(tc, test_gait_of_a_shuffler);
     tcase_add_loop_test(tc, test_walk_joint_separation, 0, 4);
     suite_add_tcase(s, tc);

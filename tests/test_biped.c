@@ -657,6 +657,72 @@ static double lowest_waist(const char *body, int physics, double stiffness, doub
     return zmin / z0;
 }
 
+/* Crouched (both hips flexed h, both knees k) for 5 s: the time the body stood (5 when it did not fall:
+ * waist above half its start, nothing but the feet on the ground), and how far the right ankle ended from
+ * the parallel set-point (knee flexion - hip flexion), rad. */
+static double crouch_stands(const char *body, int physics, int parallel, double h, double k, double *ankle)
+{
+    nb_biped_config c;
+    nb_biped_sensors s;
+    double a[NB_DOF_COUNT];
+    const unsigned feet = (1u << NB_SEG_FOOT_R) | (1u << NB_SEG_FOOT_L);
+    long i, n;
+    physics_of(physics, &c);
+    c.ankle_parallel = parallel;
+    nb_biped *b = make(body, &c);
+    nb_biped_sensors_get(b, &s, NULL, 0);
+    double z0 = s.waist_height;
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_SAGITTAL, h, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_L_SAGITTAL, h, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_KNEE_R, k, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_KNEE_L, k, NULL, 0), NB_OK);
+    n = steps_for(b, 5.0);
+    for (i = 0; i < n; i++) {
+        step_ok(b);
+        nb_biped_sensors_get(b, &s, NULL, 0);
+        if (s.waist_height < 0.5 * z0 || (nb_biped_ground_mask(b) & ~feet)) break;
+    }
+    nb_biped_joint_angles(b, a, NULL, 0);
+    *ankle = a[NB_DOF_ANKLE_R_SAGITTAL] - (a[NB_DOF_KNEE_R] - a[NB_DOF_HIP_R_SAGITTAL]);   /* off its set-point */
+    double t = i == n ? 5.0 : nb_biped_time(b);
+    nb_biped_destroy(b);
+    return t;
+}
+
+/* The parallel-linkage ankle (issue 13: ankle_parallel = 1): the held ankle's set-point is knee flexion
+ * minus hip flexion, so the sole stays parallel to the waist. Measured (both physics, both median bodies):
+ * crouched with hips at 0.15 rad and knees at 0.3 rad, the held ankle tips the feet and the body falls
+ * within ~1.5 s; the parallel ankle stands the 5 s, within 0.12 rad of its set-point (measured 0.02 on v1,
+ * 0.09 on v2: the held servo lags a set-point that moves with the loaded knee). Refused with a compliant
+ * ankle (the field names both). */
+START_TEST(parallel_ankle)
+{
+    const int physics = _i;
+    const char *bodies[2] = {"female-p50", "male-p50"};
+    nb_biped_config c;
+    char msg[256];
+    for (int j = 0; j < 2; j++) {
+        double held_ankle, par_ankle;
+        double held = crouch_stands(bodies[j], physics, 0, 0.15, 0.3, &held_ankle);
+        double par = crouch_stands(bodies[j], physics, 1, 0.15, 0.3, &par_ankle);
+        printf("%s, physics v%d, crouched (hips 0.15, knees 0.3 rad): held ankle %.2f s, parallel ankle %.2f s "
+               "(ankle %.4f rad off its set-point)\n", bodies[j], physics + 1, held, par, par_ankle);
+        ck_assert_msg(held < 3.0, "%s: the held ankle stood crouched for %.2f s", bodies[j], held);
+        ck_assert_msg(par == 5.0, "%s: the parallel ankle fell crouched at %.2f s", bodies[j], par);
+        ck_assert_msg(fabs(par_ankle) < 0.12, "%s: parallel ankle %.3f rad off knee - hip", bodies[j], par_ankle);
+    }
+    nb_biped_config_default(&c);
+    c.ankle_parallel = 1;
+    c.ankle_stiffness = 12;
+    ck_assert_int_eq(nb_biped_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "ankle_parallel") && strstr(msg, "ankle_stiffness = 12"), "%s", msg);
+    c.ankle_stiffness = 0;
+    c.ankle_parallel = 2;
+    ck_assert_int_eq(nb_biped_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "ankle_parallel = 2"), "%s", msg);
+}
+END_TEST
+
 /* The compliant ankle (issue 13: ankle_stiffness > 0): the ankles' sagittal axes are springs about the
  * standing pose, not held servos. (1) Hanging from a pinned shank, the foot's own weight (its centre ahead
  * of the ankle) turns it toes-down until the spring balances it: k delta = m_f g r (r the horizontal
@@ -733,6 +799,7 @@ int main(void)
     tcase_add_loop_test(tc, pendulum_conserves_energy, 0, 2);
     tcase_add_loop_test(tc, drop_lands_on_feet, 0, 3);   /* v1, v2, v2 + contact_multipoint */
     tcase_add_loop_test(tc, compliant_ankle, 0, 2);
+    tcase_add_loop_test(tc, parallel_ankle, 0, 2);
     tcase_add_test(tc, targets_map);
     tcase_add_loop_test(tc, sensors_in_range, 0, 3);
     tcase_add_test(tc, contact_sensor);

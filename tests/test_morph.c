@@ -248,6 +248,10 @@ START_TEST(mjcf_written)
         nb_biped_config_default(&bad);
         bad.solver_iterations = -5;
         ck_assert_int_eq(nb_morph_export_mjcf(&m, &bad, path, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        nb_biped_config_default(&bad);
+        bad.ankle_parallel = 1;   /* valid for the biped, but not expressible in MJCF */
+        ck_assert_int_eq(nb_morph_export_mjcf(&m, &bad, path, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "ankle_parallel") != NULL, "%s", msg);
         snprintf(odd.name, sizeof odd.name, "a\"><evil/>");
         ck_assert_int_eq(nb_morph_export_mjcf(&odd, NULL, path, msg, sizeof msg), NB_ERR_INVALID_ARG);
         ck_assert_msg(strstr(msg, "cannot go into MJCF") != NULL, "%s", msg);

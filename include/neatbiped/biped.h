@@ -227,7 +227,8 @@ NB_API nb_status nb_ctrl_from_name(const char *name, nb_ctrl *out, char *msg, si
 NB_API uint64_t nb_biped_state_hash(const nb_biped *b);
 
 /// Writes the body as an MJCF (MuJoCo XML) model with the same segments, joints, ranges and
-/// position actuators; the file is written atomically.
+/// position actuators; the file is written atomically. NB_ERR_INVALID_ARG for ankle_parallel = 1,
+/// which the file cannot express (a set-point that follows two other joints).
 NB_API nb_status nb_morph_export_mjcf(const nb_morph *m, const nb_biped_config *cfg, const char *path,
                                       char *msg, size_t msg_size);
 

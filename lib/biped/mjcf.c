@@ -128,6 +128,9 @@ static nb_status export_mjcf_c_locale(const nb_morph *m, const nb_biped_config *
     if (!m) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "morphology is NULL");
     if (!cfg) { nb_biped_config_default(&def); cfg = &def; }
     if ((st = nb_biped_config_validate(cfg, msg, msg_size)) != NB_OK) return st;
+    if (cfg->ankle_parallel)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "MJCF export: ankle_parallel = 1 (the ankle's set-point "
+                       "follows knee and hip) has no MJCF form here; export with ankle_parallel = 0");
     /* the name goes into XML attributes and a comment as it is: letters, digits, '.', '_', '-' only,
      * and no "--" (which a comment cannot hold) */
     for (c = m->name; *c; c++)
