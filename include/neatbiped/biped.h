@@ -129,6 +129,11 @@ typedef struct nb_biped_config {
     /// ankle, and every file written before this field): the set-point is the standing pose, 0 rad.
     /// Not with ankle_stiffness > 0 (refused).
     int    ankle_parallel;
+    /// Scale of the harness's forward force h_s m (v_d - v_CoM,x) (the paper's tow): 1 (the default,
+    /// the paper, and every file written before this field); 0 = support without a tow, so that a
+    /// harnessed body's distance is its own (issue 13: with the tow the best harnessed trials are
+    /// towed at v_d and score v_d x the trial's length whatever their legs do).
+    double harness_forward;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
 /// steps), 8 solver iterations, joint_erp 0.8 (see lib/biped/biped.cpp and bench/README.md).

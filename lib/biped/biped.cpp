@@ -259,9 +259,9 @@ static void apply_harness(nb_biped *b)
      * tows it at v_d: full distance, no step (measured: 22.3 m in 15 s with no foot contact). */
     if (fz > b->cfg.harness_weight_support * M * kG) fz = b->cfg.harness_weight_support * M * kG;
     waist->applyCentralForce(btVector3(0, hs * fy, hs * fz));
-    /* forward force h_s m (v_d - v_CoM,x), spread over the segments by mass (no torque) */
+    /* forward force h_s m (v_d - v_CoM,x) x harness_forward, spread over the segments by mass (no torque) */
     double vd = std::sqrt(kG * b->spec.leg_length * 0.25);
-    double fx = hs * M * (vd - cv.x());
+    double fx = hs * M * (vd - cv.x()) * b->cfg.harness_forward;   /* x 1 (the default) is exact */
     for (int s = 0; s < NB_SEG_COUNT; s++)
         b->body[s]->applyCentralForce(btVector3(fx * b->spec.seg_mass[s] / M, 0, 0));
     /* torsional: trunk and waist toward upright and facing forward */
