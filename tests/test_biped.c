@@ -723,6 +723,31 @@ START_TEST(parallel_ankle)
 }
 END_TEST
 
+/* The harness's tow (harness_forward): a body held in the standing pose under the full harness for
+ * 3 s is pulled forward by the paper's force h_s m (v_d - v_x) (harness_forward 1, the default), and
+ * not at all with harness_forward 0, while the supports still hold it up in both. */
+START_TEST(harness_tow)
+{
+    double x[2];
+    for (int tow = 0; tow < 2; tow++) {
+        nb_biped_config c;
+        double p[3], v[3], p0[3];
+        nb_biped_config_default(&c);
+        c.harness_forward = tow;
+        nb_biped *b = make("female-p50", &c);
+        ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_com(b, p0, v, NULL, 0), NB_OK);
+        for (long i = 0; i < steps_for(b, 3.0); i++) step_ok(b);
+        ck_assert_int_eq(nb_biped_com(b, p, v, NULL, 0), NB_OK);
+        x[tow] = p[0] - p0[0];
+        nb_biped_destroy(b);
+    }
+    printf("harness 1, standing pose, 3 s: CoM forward %.3f m without the tow, %.3f m with it\n", x[0], x[1]);
+    ck_assert_msg(fabs(x[0]) < 0.1, "no tow, yet the CoM moved %.3f m", x[0]);
+    ck_assert_msg(x[1] > 0.3, "with the tow the CoM moved only %.3f m", x[1]);
+}
+END_TEST
+
 /* The compliant ankle (issue 13: ankle_stiffness > 0): the ankles' sagittal axes are springs about the
  * standing pose, not held servos. (1) Hanging from a pinned shank, the foot's own weight (its centre ahead
  * of the ankle) turns it toes-down until the spring balances it: k delta = m_f g r (r the horizontal
@@ -800,6 +825,7 @@ int main(void)
     tcase_add_loop_test(tc, drop_lands_on_feet, 0, 3);   /* v1, v2, v2 + contact_multipoint */
     tcase_add_loop_test(tc, compliant_ankle, 0, 2);
     tcase_add_loop_test(tc, parallel_ankle, 0, 2);
+    tcase_add_test(tc, harness_tow);
     tcase_add_test(tc, targets_map);
     tcase_add_loop_test(tc, sensors_in_range, 0, 3);
     tcase_add_test(tc, contact_sensor);
