@@ -2,7 +2,7 @@
  * that need only libm) for a microcontroller toolchain or any host program.
  *
  * usage: nbexport GENOME -o controller.c [--header controller.h] [--prefix nbc_] [--float] [--morph NAME]
- *   GENOME      a genome or champion JSON file (11 inputs, 4 outputs)
+ *   GENOME      a genome or champion JSON file (11 inputs, or 13 with the clock; 4 outputs)
  *   -o FILE     the source file to write
  *   --header F  the header (default: FILE with .c replaced by .h)
  *   --prefix P  prefix of every generated name (default nbc_)
@@ -10,7 +10,9 @@
  *   --morph N   also bake in the sensor scales of morphology N as <prefix>default_scales (default:
  *               the morphology a champion file records; a plain genome gets no default scales)
  *   --filter-tau S  the controller's output filter time constant, s (default: the output_tau_s and
- *               control period a champion file records; a plain genome: 0, none) */
+ *               control period a champion file records; a plain genome: 0, none)
+ *   --clock-hz HZ   the controller's clock, Hz (13-input genomes only; default: the clock_hz a
+ *               champion file records; a plain genome: 0, the phase held at 0) */
 #include "neatbiped/neatbiped.h"
 #include "neatbiped/export.h"
 #include "cli.h"
@@ -21,14 +23,18 @@
 static int usage(FILE *f)
 {
     fprintf(f, "usage: nbexport GENOME -o controller.c [--header controller.h] [--prefix nbc_] [--float] [--morph NAME]\n"
-               "Writes the controller of GENOME (11 inputs, 4 outputs) as standalone C99 needing only libm.\n"
+               "Writes the controller of GENOME (11 inputs, or 13 with the clock; 4 outputs) as standalone C99\n"
+               "needing only libm.\n"
                "  --header F  the header (default: the source name with .c replaced by .h)\n"
                "  --prefix P  prefix of every generated name (default nbc_)\n"
                "  --float     float32 arithmetic (default double: bit-identical to nb_controller_step)\n"
                "  --morph N   bake in morphology N's sensor scales as <prefix>default_scales (default: the\n"
                "              morphology a champion file records; a plain genome gets none)\n"
                "  --filter-tau S  output filter time constant, s, at a 0.07 s period (default: the output_tau_s and\n"
-               "              control_period_s a champion file records; a plain genome: 0, no filter)\n");
+               "              control_period_s a champion file records; a plain genome: 0, no filter)\n"
+               "  --clock-hz HZ   the controller's clock (sin and cos of its phase: inputs 11 and 12 of a 13-input\n"
+               "              genome), Hz in [0, 10] (default: the clock_hz a champion file records; a plain\n"
+               "              genome: 0, the phase held at 0)\n");
     return f == stdout ? 0 : 2;
 }
 
@@ -40,7 +46,7 @@ int main(int argc, char **argv)
     const nb_genome *g = NULL;
     nb_morph morph;
     char msg[512] = "", champ_morph[64];
-    double filter_tau = -1;
+    double filter_tau = -1, clock_hz = -1;
     nb_champion *champ = NULL;
     const nb_trial_config *rec;
     int i;
@@ -54,6 +60,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--prefix")) { NEEDV; opt.prefix = v; }
         else if (!strcmp(a, "--morph")) { NEEDV; morph_name = v; }
         else if (!strcmp(a, "--filter-tau")) { NEEDV; if (cli_double(a, v, 0, 10, &filter_tau)) return 2; }
+        else if (!strcmp(a, "--clock-hz")) { NEEDV; if (cli_double(a, v, 0, 10, &clock_hz)) return 2; }
         else if (!strcmp(a, "--float")) opt.precision = NB_EXPORT_FLOAT;
         else if (!strcmp(a, "--double")) opt.precision = NB_EXPORT_DOUBLE;
         else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(stdout);
@@ -76,6 +83,7 @@ int main(int argc, char **argv)
         morph_name = champ_morph;
     }
     opt.filter_tau_s = filter_tau >= 0 ? filter_tau : rec ? rec->output_tau_s : 0.0;
+    opt.clock_hz = clock_hz >= 0 ? clock_hz : rec ? rec->clock_hz : 0.0;
     opt.period_s = rec ? rec->control_period_s : 0.07;
     if (morph_name) {
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK ||
@@ -92,11 +100,13 @@ int main(int argc, char **argv)
         return 1;
     }
     {
-        char filt[64] = "no output filter";
+        char filt[64] = "no output filter", clk[64] = "";
         if (opt.filter_tau_s > 0) snprintf(filt, sizeof filt, "output filter tau %g s", opt.filter_tau_s);
-        printf("nbexport: %s -> %s (%d neurons, %d connections, %s, %s%s, %s)\n", genome, out, nb_genome_num_nodes(g),
+        if (nb_genome_num_inputs(g) == NB_CONTROLLER_MAX_INPUTS)
+            snprintf(clk, sizeof clk, opt.clock_hz > 0 ? ", clock %g Hz" : ", clock held at phase 0 (clock_hz 0)", opt.clock_hz);
+        printf("nbexport: %s -> %s (%d neurons, %d connections, %s, %s%s, %s%s)\n", genome, out, nb_genome_num_nodes(g),
                nb_genome_num_conns(g), opt.precision == NB_EXPORT_FLOAT ? "float32" : "double",
-               morph_name ? "default scales of " : "no default scales", morph_name ? morph_name : "", filt);
+               morph_name ? "default scales of " : "no default scales", morph_name ? morph_name : "", filt, clk);
     }
     nb_champion_destroy(champ);
     return 0;

@@ -41,7 +41,7 @@ static nb_genome *minimal_genome(int ni, int no, uint64_t seed)
  * neuron at or before its source in node order)? */
 static int is_recurrent_with_hidden(const nb_genome *g)
 {
-    int i, rec = 0, hid = nb_genome_num_nodes(g) > 2 + NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_OUTPUTS;
+    int i, rec = 0, hid = nb_genome_num_nodes(g) > 2 + nb_genome_num_inputs(g) + NB_CONTROLLER_NUM_OUTPUTS;
     nb_conn_info c;
     for (i = 0; i < nb_genome_num_conns(g); i++) {
         nb_genome_conn(g, i, &c, NULL, 0);
@@ -123,6 +123,7 @@ static double *biped_sequence(const nb_genome *g, int n, int *n_out, nb_controll
  * persists, so a refused tick repeats the previous targets). reset_at: tick before which the
  * state is reset (-1: never). */
 static double g_filter_tau = 0;   /* the output filter of library_run and build_exported (0 = none) */
+static double g_clock_hz = 0;     /* the clock of library_run and build_exported (0 = none) */
 
 static double *library_run(const nb_genome *g, const nb_controller_scales *sc, const double *seq, int n, int reset_at)
 {
@@ -137,6 +138,7 @@ static double *library_run(const nb_genome *g, const nb_controller_scales *sc, c
     ck_assert_msg(nb_controller_state_init(c, sc, mem, nb_controller_state_size(c), &st, msg, sizeof msg) == NB_OK,
                   "%s", msg);
     ck_assert_msg(nb_controller_state_set_filter(st, g_filter_tau, 0.07, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_controller_state_set_clock(st, g_clock_hz, 0.07, msg, sizeof msg) == NB_OK, "%s", msg);
     for (t = 0; t < n; t++) {
         nb_biped_sensors s;
         if (t == reset_at) nb_controller_state_reset(st);
@@ -219,6 +221,7 @@ static const char *build_exported(const nb_genome *g, const char *prefix, nb_exp
     o.prefix = prefix;
     o.precision = prec;
     o.filter_tau_s = g_filter_tau;
+    o.clock_hz = g_clock_hz;
     snprintf(hname, sizeof hname, "%s_ctl.h", tag);
     snprintf(cpath, sizeof cpath, "%s/%s_ctl.c", nb_test_dir(), tag);
     snprintf(hpath, sizeof hpath, "%s/%s", nb_test_dir(), hname);
@@ -413,6 +416,160 @@ START_TEST(test_float_close_to_double)
 }
 END_TEST
 
+/* Connections from node `node` (a clock input is node 2 + 11 or 2 + 12). */
+static int conns_from(const nb_genome *g, int node)
+{
+    int i, k = 0;
+    nb_conn_info c;
+    for (i = 0; i < nb_genome_num_conns(g); i++) {
+        nb_genome_conn(g, i, &c, NULL, 0);
+        k += c.from == node;
+    }
+    return k;
+}
+
+/* The clock (issue 13): 13-input genomes, connected from both clock inputs (grown ones also with
+ * hidden neurons and recurrent connections), exported with the output filter and the clock, run
+ * 3200 ticks against nb_controller_step with a refused (NaN) tick and a reset at 1700 (the driver
+ * resets by P_state_reset, P_reset and all-zero bytes): the same bits in double, within the float
+ * bound in float32. The clock is not idle: the targets differ from a phase held at 0. The last
+ * genome has clock_hz 0, which the library allows (the phase held at 0: sin 0, cos 1). */
+START_TEST(test_clock_exported)
+{
+    int k, n = 3200;
+    double *seq = synthetic_sequence(n, 11), worst = 0;
+    seq[(size_t)900 * NS + 5] = NAN;   /* refused: neither clock moves on */
+    g_filter_tau = 0.1;
+    for (k = 0; k < 4; k++) {
+        const double hz = k < 3 ? 0.9 : 0.0;
+        nb_genome *g = k < 2 ? nb_test_grown_genome_inputs(51 + (uint64_t)k, 25, NB_CONTROLLER_MAX_INPUTS)
+                             : minimal_genome(NB_CONTROLLER_MAX_INPUTS, 4, 5 + (uint64_t)k);
+        const char *bin;
+        double *ref, *got, d, mean = 0;
+        int t, j;
+        ck_assert_int_eq(nb_genome_num_inputs(g), NB_CONTROLLER_MAX_INPUTS);
+        ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS), 0);
+        ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS + 1), 0);
+        if (k < 2) ck_assert_msg(is_recurrent_with_hidden(g), "genome %d: no hidden neuron or no recurrent link", k);
+        g_clock_hz = hz;
+        bin = build_exported(g, "clk_", NB_EXPORT_DOUBLE, "cd");
+        ref = library_run(g, &k_scales, seq, n, 1700);
+        got = exported_run(bin, &k_scales, seq, n, 1700);
+        ck_assert_double_eq(ref[8 * 900], 1.0);
+        if (memcmp(ref, got, (size_t)n * 8 * sizeof(double))) first_diff(ref, got, n);
+        ck_assert_msg(memcmp(ref, got, (size_t)n * 8 * sizeof(double)) == 0,
+                      "genome %d (clock %g Hz): exported double controller differs (max %.3g)", k, hz, max_diff(ref, got, n));
+        free(got);
+        bin = build_exported(g, "clk_", NB_EXPORT_FLOAT, "cf");
+        got = exported_run(bin, &k_scales, seq, n, 1700);
+        d = max_diff(ref, got, n);
+        for (t = 0; t < n; t++)
+            for (j = 1; j < 8; j++) mean += fabs(ref[8 * t + j] - got[8 * t + j]);
+        mean /= 7.0 * n;
+        fprintf(stderr, "clocked float export, genome %d (%d neurons, %d conns, %g Hz): max %.3g, mean %.3g\n", k,
+                nb_genome_num_nodes(g), nb_genome_num_conns(g), hz, d, mean);
+        ck_assert_msg(d < 1e-5, "genome %d: clocked float export differs by %.3g", k, d);
+        ck_assert_msg(mean < 1e-6, "genome %d: clocked float export's mean error %.3g", k, mean);
+        if (d > worst) worst = d;
+        free(got);
+        if (hz > 0) {   /* the clock drives the targets: without it they differ */
+            double *held;
+            g_clock_hz = 0;
+            held = library_run(g, &k_scales, seq, n, 1700);
+            ck_assert_double_gt(max_diff(ref, held, n), 1e-3);
+            free(held);
+        }
+        free(ref);
+        nb_genome_destroy(g);
+    }
+    g_filter_tau = 0;
+    g_clock_hz = 0;
+    fprintf(stderr, "clocked float export: worst %.3g\n", worst);
+    free(seq);
+}
+END_TEST
+
+/* The layout follows the input count (13 inputs: first non-input neuron 15), the clock's constants
+ * are in the text, and the export refuses a clock exactly where nb_controller_state_set_clock does:
+ * the same status for every (inputs, clock_hz, period_s) of a grid of edge values. */
+START_TEST(test_clock_rules)
+{
+    static const double hzs[] = {0.0, -0.0, 0.9, 10.0, 10.000001, -0.1, NAN, INFINITY};
+    static const double periods[] = {0.07, 1.0, 1.0000001, 0.0, -0.07, NAN};
+    nb_genome *g11 = minimal_genome(NB_CONTROLLER_NUM_INPUTS, 4, 1), *g13 = minimal_genome(NB_CONTROLLER_MAX_INPUTS, 4, 1);
+    nb_export_options o;
+    char msg[256] = "", *c = NULL, *h = NULL, want[64];
+    size_t a, b;
+    int gi, refused = 0;
+    nb_export_options_default(&o);
+    ck_assert_double_eq(o.clock_hz, 0.0);
+    /* the layout and the constants */
+    o.clock_hz = 0.9;
+    ck_assert_msg(nb_controller_export_c_text(g13, &o, &c, &h, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_ptr_nonnull(strstr(h, "#define NBC_NUM_INPUTS 13 "));
+    snprintf(want, sizeof want, "#define NBC_NUM_NEURONS %d ", nb_genome_num_nodes(g13));
+    ck_assert_ptr_nonnull(strstr(h, want));
+    ck_assert_ptr_nonnull(strstr(h, "#define NBC_CLOCK_HZ 0.9\n"));
+    ck_assert_ptr_nonnull(strstr(h, "double clock_tick;"));
+    ck_assert_ptr_nonnull(strstr(c, "#define NBC_FIRST 15 "));
+    ck_assert_ptr_nonnull(strstr(c, "phi = 2.0 * NBC_PI * fmod(st->clock_tick * NBC_CLOCK_CYCLES, 1.0);"));
+    ck_assert_ptr_nonnull(strstr(c, "in[12] = -cs;"));
+    ck_assert_ptr_nonnull(strstr(c, "st->clock_tick = 0;"));
+    nb_export_text_free(c);
+    nb_export_text_free(h);
+    o.clock_hz = 0;
+    ck_assert_msg(nb_controller_export_c_text(g11, &o, &c, &h, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_ptr_nonnull(strstr(h, "#define NBC_NUM_INPUTS 11 "));
+    ck_assert_ptr_nonnull(strstr(c, "#define NBC_FIRST 13 "));
+    ck_assert_ptr_null(strstr(h, "clock"));
+    ck_assert_ptr_null(strstr(c, "clock"));
+    nb_export_text_free(c);
+    nb_export_text_free(h);
+    /* a clock on an 11-input genome: refused, naming the input counts, nothing written */
+    o.clock_hz = 0.9;
+    ck_assert_int_eq(nb_controller_export_c(g11, nb_test_in_dir("clk11.c"), NULL, &o, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "clock_hz = 0.9") && strstr(msg, "11 inputs") && strstr(msg, "13 with it"), "%s", msg);
+    ck_assert_int_eq(access(nb_test_in_dir("clk11.c"), F_OK), -1);
+    ck_assert_int_eq(access(nb_test_in_dir("clk11.h"), F_OK), -1);
+    ck_assert_int_eq(nb_controller_export_c_text(g11, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_null(c);
+    ck_assert_ptr_null(h);
+    /* the same rules as the library's */
+    for (gi = 0; gi < 2; gi++) {
+        nb_genome *g = gi ? g13 : g11;
+        nb_controller *ctl = NULL;
+        nb_controller_state *st = NULL;
+        void *mem;
+        ck_assert_int_eq(nb_controller_create(g, &ctl, msg, sizeof msg), NB_OK);
+        mem = malloc(nb_controller_state_size(ctl));
+        ck_assert_int_eq(nb_controller_state_init(ctl, &k_scales, mem, nb_controller_state_size(ctl), &st, msg, sizeof msg), NB_OK);
+        for (a = 0; a < sizeof hzs / sizeof hzs[0]; a++)
+            for (b = 0; b < sizeof periods / sizeof periods[0]; b++) {
+                nb_status sl = nb_controller_state_set_clock(st, hzs[a], periods[b], NULL, 0), se;
+                o.clock_hz = hzs[a];
+                o.period_s = periods[b];
+                se = nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg);
+                ck_assert_msg(se == sl, "%d inputs, clock_hz %g, period_s %g: library %d, export %d (%s)",
+                              nb_genome_num_inputs(g), hzs[a], periods[b], (int)sl, (int)se, msg);
+                if (se == NB_OK) ck_assert_ptr_nonnull(strstr(h, gi ? "clock_tick" : "NUM_INPUTS 11"));
+                else {
+                    ck_assert_msg(strstr(msg, "export: clock: ") != NULL, "%s", msg);
+                    ck_assert_ptr_null(c);
+                    refused++;
+                }
+                nb_export_text_free(c);
+                nb_export_text_free(h);
+                c = h = NULL;
+            }
+        free(mem);
+        nb_controller_destroy(ctl);
+    }
+    ck_assert_int_gt(refused, 40);
+    nb_genome_destroy(g11);
+    nb_genome_destroy(g13);
+}
+END_TEST
+
 START_TEST(test_generated_text_shape)
 {
     nb_genome *g = nb_test_grown_genome(11, 25);
@@ -469,7 +626,8 @@ END_TEST
  * (-Wconversion -Wdouble-promotion ...); the header compiles as C++ too (extern "C"). */
 START_TEST(test_two_prefixes_link_together)
 {
-    nb_genome *g1 = nb_test_grown_genome(11, 10), *g2 = minimal_genome(11, 4, 2);
+    nb_genome *g1 = nb_test_grown_genome(11, 10), *g2 = minimal_genome(11, 4, 2),
+              *g3 = nb_test_grown_genome_inputs(12, 10, NB_CONTROLLER_MAX_INPUTS);
     char msg[256], cmd[2048];
     const char *main_c =
         "#include \"a.h\"\n#include \"b.h\"\n"
@@ -494,16 +652,26 @@ START_TEST(test_two_prefixes_link_together)
     o.prefix = "b_";
     o.precision = NB_EXPORT_FLOAT;
     ck_assert_msg(nb_controller_export_c(g2, nb_test_in_dir("b.c"), nb_test_in_dir("b.h"), &o, msg, sizeof msg) == NB_OK, "%s", msg);
+    /* clocked 13-input controllers, float and double, with the filter: the same strict warnings */
+    o.prefix = "c_";
+    o.clock_hz = 0.9;
+    o.filter_tau_s = 0.1;
+    ck_assert_msg(nb_controller_export_c(g3, nb_test_in_dir("c.c"), NULL, &o, msg, sizeof msg) == NB_OK, "%s", msg);
+    o.prefix = "d_";
+    o.precision = NB_EXPORT_DOUBLE;
+    ck_assert_msg(nb_controller_export_c(g3, nb_test_in_dir("d.c"), NULL, &o, msg, sizeof msg) == NB_OK, "%s", msg);
     write_text(nb_test_in_dir("main.c"), main_c);
     snprintf(cmd, sizeof cmd,
              "cd '%s' && cc -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion "
-             "-Wmissing-prototypes -Wstrict-prototypes -Wcast-qual -c a.c b.c && "
+             "-Wmissing-prototypes -Wstrict-prototypes -Wcast-qual -c a.c b.c c.c d.c && "
              "cc -std=c99 -Wall -Wextra -Werror -pedantic main.c a.o b.o -o two -lm && ./two && "
-             "{ ! command -v c++ >/dev/null || c++ -Wall -Wextra -Werror -x c++ -fsyntax-only a.h; }",
+             "{ ! command -v c++ >/dev/null || { c++ -Wall -Wextra -Werror -x c++ -fsyntax-only a.h && "
+             "c++ -Wall -Wextra -Werror -x c++ -fsyntax-only c.h; }; }",
              nb_test_dir());
     ck_assert_int_eq(run(cmd), 0);
     nb_genome_destroy(g1);
     nb_genome_destroy(g2);
+    nb_genome_destroy(g3);
 }
 END_TEST
 
@@ -730,6 +898,54 @@ START_TEST(test_nbexport_program)
         ck_assert_msg(strstr(line, "g10.json") && strstr(line, "11 inputs"), "%s", line);
     }
     ck_assert_int_eq(access(nb_test_in_dir("bad.c"), F_OK), -1);
+    /* the clock: --clock-hz on a 13-input genome; refused on an 11-input one; by default the clock
+     * (and the filter) a champion records, which --clock-hz overrides */
+    {
+        nb_genome *g13 = nb_test_grown_genome_inputs(13, 10, NB_CONTROLLER_MAX_INPUTS);
+        nb_champion *ch = NULL;
+        nb_trial_config tc;
+        char *text = NULL, line[512] = "";
+        size_t len;
+        FILE *f;
+        ck_assert_msg(nb_genome_save(g13, nb_test_in_dir("g13.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+        snprintf(cmd, sizeof cmd,
+                 "cd '%s' && '%s' g13.json -o c13.c --clock-hz 0.9 --float >/dev/null"
+                 " && printf '#include \"c13.h\"\\nint main(void){nbc_real t[7]; nbc_sensors s = {{0}, {-1, -1}, {{0}}, 1, {0}};"
+                 " nbc_scales sc = {1, 1, 1}; return nbc_step(&s, &sc, t) || nbc_step(&s, &sc, t);}\\n' > m13.c"
+                 " && cc -std=c99 -Wall -Wextra -Werror m13.c c13.c -o m13 -lm && ./m13",
+                 nb_test_dir(), bin);
+        ck_assert_int_eq(run(cmd), 0);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("c13.h"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(strstr(text, "#define NBC_CLOCK_HZ 0.9\n") && strstr(text, "#define NBC_NUM_INPUTS 13 "), "%s", text);
+        nb_free(text);
+        snprintf(cmd, sizeof cmd, "'%s' '%s' --clock-hz 0.9 -o '%s' 2>'%s'", bin, nb_test_in_dir("g.json"),
+                 nb_test_in_dir("bad.c"), nb_test_in_dir("err.txt"));
+        ck_assert_int_ne(system(cmd), 0);
+        f = fopen(nb_test_in_dir("err.txt"), "r");
+        ck_assert_ptr_nonnull(f);
+        ck_assert_ptr_nonnull(fgets(line, sizeof line, f));
+        fclose(f);
+        ck_assert_msg(strstr(line, "g.json") && strstr(line, "11 inputs") && strstr(line, "clock"), "%s", line);
+        ck_assert_int_eq(access(nb_test_in_dir("bad.c"), F_OK), -1);
+        /* a champion's recorded trial settings */
+        ck_assert_int_eq(nb_champion_create(g13, &ch, msg, sizeof msg), NB_OK);
+        nb_trial_config_default(&tc);
+        tc.clock_hz = 0.85;
+        tc.output_tau_s = 0.1;
+        ck_assert_msg(nb_champion_set_trial(ch, &tc, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_msg(nb_champion_save(ch, nb_test_in_dir("ch13.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+        nb_champion_destroy(ch);
+        snprintf(cmd, sizeof cmd, "cd '%s' && '%s' ch13.json -o ch.c >/dev/null && '%s' ch13.json -o ch0.c --clock-hz 0 >/dev/null",
+                 nb_test_dir(), bin, bin);
+        ck_assert_int_eq(run(cmd), 0);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("ch.h"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(strstr(text, "#define NBC_CLOCK_HZ 0.85\n") && strstr(text, "NBC_FILTER_ALPHA"), "%s", text);
+        nb_free(text);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("ch0.h"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(strstr(text, "#define NBC_CLOCK_HZ 0\n") && strstr(text, "holds phi at 0"), "%s", text);
+        nb_free(text);
+        nb_genome_destroy(g13);
+    }
     nb_genome_destroy(g);
     nb_genome_destroy(g10);
 }
@@ -746,6 +962,8 @@ static Suite *suite(void)
     tcase_add_test(tc, test_double_bit_identical_biped);
     tcase_add_test(tc, test_filter_exported);
     tcase_add_test(tc, test_float_close_to_double);
+    tcase_add_test(tc, test_clock_exported);
+    tcase_add_test(tc, test_clock_rules);
     tcase_add_test(tc, test_generated_text_shape);
     tcase_add_test(tc, test_two_prefixes_link_together);
     tcase_add_test(tc, test_step_does_not_allocate);

@@ -11,10 +11,24 @@
 /// targets follow the library's within ~2e-6 at worst (measured: max 1.8e-6, mean 2e-8 over 3000-tick
 /// recurrent runs; 1e-6 is NOT guaranteed for every genome — see tests/test_export.c).
 ///
+/// The clock (issue 13; nb_controller_state_set_clock): a 13-input genome's inputs 11 and 12 are
+/// sin(phi) and cos(phi) (right side; the left side's are their negatives), phi = 2 pi fmod(k *
+/// clock_hz * period_s, 1) at the k-th step since the reset (k = 0 first; the export's clock_hz and
+/// period_s options). The generated state then also holds k. In double precision the step
+/// computes phi with the library's expression, 2.0 * M_PI * fmod(k * cycles, 1.0) with cycles =
+/// clock_hz * period_s rounded as the library rounds it and k a double, then libm's sin and cos:
+/// the same bits. In float precision k is an unsigned long long and the phase frac(k * cycles) is
+/// formed exactly in 64-bit fixed point (a float k * cycles would lose the phase within minutes),
+/// then 2 pi times its top 24 bits in float and sinf / cosf: the clock inputs within ~1e-6 of the
+/// library's at any k, the targets within the float bound above. clock_hz 0 on a 13-input genome
+/// holds phi at 0 (inputs 0 and 1), as the library does without set_clock.
+///
 /// Generated API (prefix P, upper-case PU; "nbc_" by default), all in the generated header:
-///   PU_NUM_SENSORS (16), PU_NUM_TARGETS (7), PU_NUM_NEURONS, PU_NUM_CONNS, typedef P_real;
+///   PU_NUM_SENSORS (16), PU_NUM_TARGETS (7), PU_NUM_INPUTS (11, or 13 with the clock),
+///   PU_NUM_NEURONS, PU_NUM_CONNS, typedef P_real;
 ///   P_sensors (the fields of nb_biped_sensors, same order), P_scales (as nb_controller_scales),
 ///   P_state (plain data; all-zero bytes = reset state); PU_FILTER_ALPHA (only with a filter);
+///   PU_CLOCK_HZ (only for a 13-input genome);
 ///   void P_state_reset(P_state *st);
 ///   int  P_state_step(P_state *st, const P_sensors *s, const P_scales *sc, P_real targets[7]);
 ///   int  P_state_step_array(P_state *st, const P_real s[16], const P_scales *sc, P_real targets[7]);
@@ -55,18 +69,27 @@ typedef struct nb_export_options {
     /// = none. With a filter the state also holds the 7 filtered targets (still: all-zero bytes =
     /// reset state, the filter then starting from the standing pose as the library's does).
     double filter_tau_s;
-    double period_s;                     ///< control period the filter assumes, s (default 0.07)
+    double period_s;                     ///< control period the filter and the clock assume, s (default 0.07)
+    /// The controller's clock (nb_controller_state_set_clock), stride frequency in Hz, [0, 10]; 0
+    /// (default) = none. Only for a 13-input genome (NB_CONTROLLER_MAX_INPUTS; refused with 11, as
+    /// the library refuses it); a 13-input genome with 0 gets its phase held at 0 (sin 0, cos 1), as
+    /// in the library. A champion records it as trial.clock_hz (nbexport uses that).
+    double clock_hz;
 } nb_export_options;
 
-/// Defaults: prefix "nbc_", double precision, header named after h_path, no default scales.
+/// Defaults: prefix "nbc_", double precision, header named after h_path, no default scales, no
+/// filter, no clock, period 0.07 s.
 NB_API void nb_export_options_default(nb_export_options *opt);
 
-/// Generates the source and header text for a controller genome (11 inputs, 4 outputs). Allocates;
+/// Generates the source and header text for a controller genome (11 inputs, or 13 with the clock;
+/// 4 outputs). The neuron layout (PU_NUM_NEURONS, the first non-input neuron 2 + inputs) follows
+/// the genome's input count. Allocates;
 /// not for a hot path. NB_ERR_INTERNAL if lib/net's sigmoid is not one it can reproduce. On success
 /// the caller owns *c_text and *h_text (NUL-terminated; free each with nb_export_text_free). opt may
 /// be NULL (defaults; the header is then included as "<prefix>controller.h"). On error nothing is
 /// returned (*c_text = *h_text = NULL) and msg names the problem (input count, bad prefix,
-/// non-finite weight with its connection marker, ...).
+/// non-finite weight with its connection marker, clock_hz out of [0, 10] or > 0 on an 11-input
+/// genome, period_s out of (0, 1], ...).
 NB_API nb_status nb_controller_export_c_text(const nb_genome *g, const nb_export_options *opt, char **c_text,
                                              char **h_text, char *msg, size_t msg_size);
 /// Frees text returned by nb_controller_export_c_text. NULL-safe.

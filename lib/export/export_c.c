@@ -27,7 +27,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#define FIRST (2 + NB_CONTROLLER_NUM_INPUTS) /* first non-input neuron */
+#ifndef M_PI
+#define M_PI 3.14159265358979323846   /* as lib/trial/controller.c */
+#endif
 
 /* ------------------------------------------------------------------ the library's sigmoid
  * The double export must use exactly the exponential lib/net uses. Two are known: libm's exp and
@@ -146,6 +148,7 @@ static void sb_printf(sbuf *b, const char *fmt, ...)
 
 typedef struct csr {
     int n, nc, nt;   /* neurons, connections, non-input neurons */
+    int ni, first;   /* network inputs (11, or 13 with the clock); first non-input neuron, 2 + ni */
     int *row;        /* nt + 1 */
     int *src;        /* nc */
     double *w;       /* nc */
@@ -175,10 +178,12 @@ static nb_status csr_build(const nb_genome *g, csr *c, char *msg, size_t msg_siz
     memset(c, 0, sizeof *c);
     c->n = nb_genome_num_nodes(g);
     c->nc = nb_genome_num_conns(g);
-    c->nt = c->n - FIRST;
+    c->ni = nb_genome_num_inputs(g);
+    c->first = 2 + c->ni;
+    c->nt = c->n - c->first;
     if (c->nt < NB_CONTROLLER_NUM_OUTPUTS || c->nc < 0)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: genome has %d neurons, at least %d needed",
-                       c->n, FIRST + NB_CONTROLLER_NUM_OUTPUTS);
+                       c->n, c->first + NB_CONTROLLER_NUM_OUTPUTS);
     c->row = (int *)calloc((size_t)c->nt + 1, sizeof *c->row);
     c->src = (int *)malloc(((size_t)c->nc + 1) * sizeof *c->src);
     c->w = (double *)malloc(((size_t)c->nc + 1) * sizeof *c->w);
@@ -189,7 +194,7 @@ static nb_status csr_build(const nb_genome *g, csr *c, char *msg, size_t msg_siz
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "export: out of memory");
     }
     for (i = 0; i < c->nc; i++) {
-        if (nb_genome_conn(g, i, &ci, NULL, 0) != NB_OK || ci.to < FIRST || ci.to >= c->n || ci.from < 0 || ci.from >= c->n) {
+        if (nb_genome_conn(g, i, &ci, NULL, 0) != NB_OK || ci.to < c->first || ci.to >= c->n || ci.from < 0 || ci.from >= c->n) {
             free(fill);
             csr_free(c);
             return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: connection %d (marker %lu) has a bad endpoint",
@@ -201,7 +206,7 @@ static nb_status csr_build(const nb_genome *g, csr *c, char *msg, size_t msg_siz
             return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: connection marker %lu has a non-finite weight %g",
                            (unsigned long)ci.marker, ci.weight);
         }
-        c->row[ci.to - FIRST + 1]++;
+        c->row[ci.to - c->first + 1]++;
     }
     for (i = 0; i < c->nt; i++) c->row[i + 1] += c->row[i];
     /* Same fill as nb_net_compile: within a target neuron, genome connection order. */
@@ -210,7 +215,7 @@ static nb_status csr_build(const nb_genome *g, csr *c, char *msg, size_t msg_siz
     for (i = 0; i < c->nc; i++) {
         int at;
         nb_genome_conn(g, i, &ci, NULL, 0);
-        at = c->row[ci.to - FIRST] + fill[ci.to - FIRST]++;
+        at = c->row[ci.to - c->first] + fill[ci.to - c->first]++;
         c->src[at] = ci.from;
         c->w[at] = ci.weight;
         c->hash = fnv(c->hash, &ci.from, sizeof ci.from);
@@ -232,6 +237,7 @@ void nb_export_options_default(nb_export_options *opt)
     opt->scales = NULL;
     opt->filter_tau_s = 0.0;
     opt->period_s = 0.07;
+    opt->clock_hz = 0.0;
 }
 
 static nb_status check_prefix(const char *p, char *msg, size_t msg_size)
@@ -266,6 +272,9 @@ typedef struct gen {
     const char *itype;  /* index type */
     sig_kind sig;       /* double mode: which exponential */
     double alpha;       /* output filter coefficient; 1 = none */
+    int clock;          /* 1: a 13-input genome, whose inputs 11 and 12 are the clock's sin and cos */
+    double cycles;      /* the clock's cycles per tick, hz * period_s, as nb_controller_state_set_clock */
+    unsigned long long cstep; /* float mode: frac(cycles) in units of 2^-64 cycle */
     char expname[MAX_PREFIX + 8];
 } gen;
 
@@ -302,6 +311,18 @@ static void put_real(sbuf *b, const gen *G, double v)
     else sb_printf(b, "%.16e", v);
 }
 
+/* v with the fewest digits that read back as v (for a value a reader compares with a config's) */
+static void put_shortest(sbuf *b, double v)
+{
+    char t[40];
+    int p;
+    for (p = 1; p < 17; p++) {
+        snprintf(t, sizeof t, "%.*g", p, v);
+        if (strtod(t, NULL) == v) break;
+    }
+    sb_printf(b, "%.*g", p, v);
+}
+
 static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_options *o)
 {
     const char *P = G->P, *U = G->U;
@@ -321,10 +342,12 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
     sb_printf(b,
         "#define %sNUM_SENSORS 16  /* values in %ssensors / the sensor array */\n"
         "#define %sNUM_TARGETS 7   /* joint targets written per step */\n"
-        "#define %sNUM_NEURONS %d  /* per network, both biases and the 11 inputs included */\n"
+        "#define %sNUM_INPUTS %d   /* network inputs per side: the 11 sensor inputs%s */\n"
+        "#define %sNUM_NEURONS %d  /* per network, both biases and the %d inputs included */\n"
         "#define %sNUM_CONNS %d\n"
         "#define %sGENOME_HASH 0x%016llxULL\n\n",
-        U, P, U, U, c->n, U, c->nc, U, (unsigned long long)c->hash);
+        U, P, U, U, c->ni, G->clock ? ", the clock's sin and cos" : "", U, c->n, c->ni, U, c->nc, U,
+        (unsigned long long)c->hash);
     sb_printf(b, "/* Arithmetic type of the controller. */\ntypedef %s %sreal;\n\n", G->flt ? "float" : "double", P);
     sb_printf(b,
         "/* Sensors, same fields and order as libneatbiped's nb_biped_sensors. The sensor array of\n"
@@ -354,25 +377,33 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
             "#define %sFILTER_ALPHA ", o->filter_tau_s, o->period_s, U);
         put_real(b, G, G->alpha);
         sb_printf(b, "\n\n");
+    }
+    if (G->clock)
         sb_printf(b,
-            "/* Run-time state: the activations of the right [0] and left [1] network and the filtered\n"
-            " * targets. Plain data; all-zero bytes (e.g. a static object) are a reset state. */\n"
-            "typedef struct %sstate {\n"
-            "    %sreal y[2][%sNUM_NEURONS];\n"
-            "    %sreal filtered[%sNUM_TARGETS];\n"
-            "    int filter_primed;   /* 0: the filter starts from the standing pose at the next step */\n"
-            "} %sstate;\n\n",
-            P, P, U, P, U, P);
-    } else
+            "/* Clock (libneatbiped's nb_controller_state_set_clock, %g Hz at a %g s period): network inputs 11\n"
+            " * and 12 are sin(phi) and cos(phi) for the right side, their negatives for the left (half a period\n"
+            " * later), phi = 2 pi frac(k * %g) at the k-th step since the reset (k = 0 first)%s. */\n"
+            "#define %sCLOCK_HZ ",
+            o->clock_hz, o->period_s, G->cycles, o->clock_hz > 0 ? "" : "; clock_hz 0 holds phi at 0: sin 0, cos 1", U);
+    if (G->clock) {
+        put_shortest(b, o->clock_hz);
+        sb_printf(b, "\n\n");
+    }
     sb_printf(b,
-        "/* Run-time state: the activations of the right [0] and left [1] network. Plain data;\n"
-        " * all-zero bytes (e.g. a static object) are a reset state. */\n"
+        "/* Run-time state (plain data; all-zero bytes, e.g. a static object, are a reset state): the\n"
+        " * activations of the right [0] and left [1] network%s%s. */\n"
         "typedef struct %sstate {\n"
-        "    %sreal y[2][%sNUM_NEURONS];\n"
-        "} %sstate;\n\n",
-        P, P, U, P);
+        "    %sreal y[2][%sNUM_NEURONS];\n",
+        G->alpha != 1.0 ? ", the filtered targets" : "", G->clock ? ",\n * the clock's step count" : "", P, P, U);
+    if (G->alpha != 1.0)
+        sb_printf(b,
+            "    %sreal filtered[%sNUM_TARGETS];\n"
+            "    int filter_primed;   /* 0: the filter starts from the standing pose at the next step */\n", P, U);
+    if (G->clock)
+        sb_printf(b, "    %s clock_tick;   /* steps since the reset */\n", G->flt ? "unsigned long long" : "double");
+    sb_printf(b, "} %sstate;\n\n", P);
     sb_printf(b,
-        "/* Zero activations (the state after start-up). */\n"
+        "/* Zero activations%s (the state after start-up). */\n"
         "void %sstate_reset(%sstate *st);\n"
         "/* One control tick: sensors in, targets[7] out (spine transverse, hip_r coronal, hip_r sagittal,\n"
         " * knee_r, hip_l coronal, hip_l sagittal, knee_l; each in [0, 1]). Returns 0; -1 for a NULL\n"
@@ -385,6 +416,8 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "void %sreset(void);\n"
         "int %sstep(const %ssensors *s, const %sscales *sc, %sreal targets[%sNUM_TARGETS]);\n"
         "int %sstep_array(const %sreal s[%sNUM_SENSORS], const %sscales *sc, %sreal targets[%sNUM_TARGETS]);\n",
+        G->alpha != 1.0 || G->clock ? (G->clock ? (G->alpha != 1.0 ? ", the filter at the standing pose,\n * the clock at step 0"
+                                                                   : ", the clock at step 0") : ", the filter at the standing pose") : "",
         P, P,
         P, P, P, P, P, U,
         P, P,
@@ -413,15 +446,17 @@ static void gen_array_int(sbuf *b, const gen *G, const char *name, const int *v,
 static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_options *o, const char *hname)
 {
     const char *P = G->P, *U = G->U, *L = G->lit;
+    char clock_decl[128] = "", clock_phase[512] = "";
     int i;
     sb_printf(b,
         "/* Generated by libneatbiped %s (nb_controller_export_c); do not edit. See %s.\n"
         " * %d neurons, %d connections, %s arithmetic; genome fingerprint %016llx.\n"
         " * Mirrors nb_controller_step: per side, the 11 inputs of nb_controller_inputs (lateral\n"
-        " * quantities negated for the left), the biases 1 and +1 (right) / -1 (left), then every\n"
+        " * quantities negated for the left)%s, the biases 1 and +1 (right) / -1 (left), then every\n"
         " * non-input neuron i >= %d at once from the previous activations:\n"
         " * y_i = 1 / (1 + exp(-sum_k w[k] * y[src[k]])), k over row[i-%d] .. row[i-%d+1]. */\n",
-        nb_version(), hname, c->n, c->nc, G->flt ? "float32" : "double", (unsigned long long)c->hash, FIRST, FIRST, FIRST);
+        nb_version(), hname, c->n, c->nc, G->flt ? "float32" : "double", (unsigned long long)c->hash,
+        G->clock ? " and the clock's sin and cos\n * (negated for the left)" : "", c->first, c->first, c->first);
     sb_printf(b, "#include \"%s\"\n\n#include <math.h>\n#include <stdint.h>\n%s\n", hname,
               !G->flt && G->sig == SIG_POLY ? "#include <string.h>\n" : "");
     sb_printf(b,
@@ -430,7 +465,22 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "#if defined(__clang__)\n#pragma STDC FP_CONTRACT OFF\n#elif defined(__GNUC__)\n"
         "#pragma GCC optimize (\"fp-contract=off\")\n#endif\n\n");
     sb_printf(b, "#define %sFIRST %d /* first non-input neuron */\n#define %sNT %d    /* non-input neurons */\n\n",
-              U, FIRST, U, c->nt);
+              U, c->first, U, c->nt);
+    if (G->clock && !G->flt) {
+        /* the clock, as nb_controller_step: phi = 2.0 * M_PI * fmod(tick * cycles, 1.0) */
+        sb_printf(b, "#define %sCLOCK_CYCLES ", U);
+        put_real(b, G, G->cycles);
+        sb_printf(b, " /* cycles per step: clock_hz * period_s */\n#define %sPI ", U);
+        put_real(b, G, M_PI);
+        sb_printf(b, "\n\n");
+    } else if (G->clock) {
+        /* float: the phase in fixed point, exact integer arithmetic (a float tick * cycles would lose
+         * it within minutes); then float sin and cos */
+        sb_printf(b, "#define %sCLOCK_STEP %lluULL /* frac(clock_hz * period_s) in 2^-64 cycle */\n#define %sTWO_PI ",
+                  U, G->cstep, U);
+        put_real(b, G, 2.0 * M_PI);
+        sb_printf(b, "\n\n");
+    }
     gen_array_int(b, G, "row", c->row, c->nt + 1, c->nt + 1);
     gen_array_int(b, G, "src", c->src, c->nc, c->nc > 0 ? c->nc : 1);
     sb_printf(b, "static const %sreal %sw[%d] = {", P, P, c->nc > 0 ? c->nc : 1);
@@ -457,8 +507,8 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "    int i;\n"
         "    if (!st) return;\n"
         "    for (i = 0; i < %sNUM_NEURONS; i++) st->y[0][i] = st->y[1][i] = 0;\n"
-        "%s"
-        "}\n\n", P, P, U, G->alpha != 1.0 ? "    st->filter_primed = 0;\n" : "");
+        "%s%s"
+        "}\n\n", P, P, U, G->alpha != 1.0 ? "    st->filter_primed = 0;\n" : "", G->clock ? "    st->clock_tick = 0;\n" : "");
     if (G->alpha != 1.0) {   /* the standing pose in output units, where the library's filter starts */
         const double *pose = nb__controller_pose01();
         sb_printf(b, "static const %sreal %spose[%sNUM_TARGETS] = {", P, P, U);
@@ -503,12 +553,12 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
     /* network step */
     sb_printf(b,
         "/* One synchronous cycle of one network (y: its %sNUM_NEURONS activations). */\n"
-        "static void %snet_step(%sreal *y, %sreal side_bias, const %sreal in[11])\n{\n"
+        "static void %snet_step(%sreal *y, %sreal side_bias, const %sreal in[%sNUM_INPUTS])\n{\n"
         "    %sreal z[%sNT];\n"
         "    int i, k;\n"
         "    y[0] = 1.0%s;\n"
         "    y[1] = side_bias;\n"
-        "    for (i = 0; i < 11; i++) y[2 + i] = in[i];\n"
+        "    for (i = 0; i < %sNUM_INPUTS; i++) y[2 + i] = in[i];\n"
         "    for (i = 0; i < %sNT; i++) {\n"
         "        %sreal sum = 0.0%s;\n"
         "        for (k = %srow[i]; k < %srow[i + 1]; k++) sum += %sw[k] * y[%ssrc[k]];\n"
@@ -516,18 +566,37 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "    }\n"
         "    for (i = 0; i < %sNT; i++) y[%sFIRST + i] = z[i];\n"
         "}\n\n",
-        U, P, P, P, P, P, U, L, U, P, L, P, P, P, P, L, L, G->expf_, U, U);
-    /* state step */
+        U, P, P, P, P, U, P, U, L, U, U, P, L, P, P, P, P, L, L, G->expf_, U, U);
+    /* state step; the clock exactly as nb_controller_step: the phase from the step count, then the count on */
+    if (G->clock && !G->flt) {
+        snprintf(clock_decl, sizeof clock_decl, "    double phi, sn, cs;\n");
+        snprintf(clock_phase, sizeof clock_phase,
+                 "    phi = 2.0 * %sPI * fmod(st->clock_tick * %sCLOCK_CYCLES, 1.0);\n"
+                 "    sn = sin(phi);\n"
+                 "    cs = cos(phi);\n"
+                 "    st->clock_tick += 1.0;\n", U, U);
+    } else if (G->clock) {
+        snprintf(clock_decl, sizeof clock_decl, "    unsigned long long ph;\n    float phi, sn, cs;\n");
+        snprintf(clock_phase, sizeof clock_phase,
+                 "    ph = st->clock_tick * %sCLOCK_STEP;   /* frac(tick * cycles), mod 2^64 */\n"
+                 "    phi = %sTWO_PI * ((float)(ph >> 40) * 5.9604644775390625e-08f);   /* 24 bits x 2^-24 */\n"
+                 "    sn = sinf(phi);\n"
+                 "    cs = cosf(phi);\n"
+                 "    st->clock_tick += 1u;\n", U, U);
+    }
     sb_printf(b,
         "int %sstate_step(%sstate *st, const %ssensors *s, const %sscales *sc, %sreal targets[%sNUM_TARGETS])\n{\n"
-        "    %sreal in[11];\n"
+        "    %sreal in[%sNUM_INPUTS];\n"
         "    const %sreal *oR, *oL;\n"
-        "%s"
+        "%s%s"
         "    if (!st || !s || !sc || !targets || !%ssensors_ok(s)) return -1;\n"
         "    if (!%sscales_ok(sc)) return -2;\n"
+        "%s"
         "    %sinputs(s, sc, 0, in);\n"
+        "%s"
         "    %snet_step(st->y[0], 1.0%s, in);\n"
         "    %sinputs(s, sc, 1, in);\n"
+        "%s"
         "    %snet_step(st->y[1], -1.0%s, in);\n"
         "    oR = st->y[0] + %sFIRST;\n"
         "    oL = st->y[1] + %sFIRST;\n"
@@ -538,7 +607,9 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "    targets[5] = oL[1];\n"
         "    targets[6] = oL[2];\n"
         "    targets[0] = 0.5%s * (oR[3] + oL[3]);\n",
-        P, P, P, P, P, U, P, P, G->alpha != 1.0 ? "    int i;\n" : "", P, P, P, P, L, P, P, L, U, U, L);
+        P, P, P, P, P, U, P, U, P, G->alpha != 1.0 ? "    int i;\n" : "", clock_decl, P, P, clock_phase, P,
+        G->clock ? "    in[11] = sn;\n    in[12] = cs;\n" : "", P, L, P,
+        G->clock ? "    in[11] = -sn;   /* the left leg half a period later */\n    in[12] = -cs;\n" : "", P, L, U, U, L);
     if (G->alpha != 1.0)   /* the output filter, as nb_controller_step: f = f + alpha * (t - f) */
         sb_printf(b,
             "    if (!st->filter_primed) {\n"
@@ -612,14 +683,25 @@ static nb_status export_text_c_locale(const nb_genome *g, const nb_export_option
     size_t i;
     sig_kind sig = SIG_LIBM;
     nb_status s;
+    int ni;
     if (opt) o = *opt;
     else nb_export_options_default(&o);
     if (!o.prefix) o.prefix = "nbc_";
-    if (nb_genome_num_inputs(g) != NB_CONTROLLER_NUM_INPUTS || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
+    ni = nb_genome_num_inputs(g);
+    if ((ni != NB_CONTROLLER_NUM_INPUTS && ni != NB_CONTROLLER_MAX_INPUTS) ||
+        nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
-                       "export: controller genome must have %d inputs and %d outputs, this one has %d and %d",
-                       NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_NUM_OUTPUTS, nb_genome_num_inputs(g),
+                       "export: controller genome must have %d inputs (%d with the clock) and %d outputs, this one has %d and %d",
+                       NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_MAX_INPUTS, NB_CONTROLLER_NUM_OUTPUTS, ni,
                        nb_genome_num_outputs(g));
+    /* the clock: nb_controller_state_set_clock's rules, in its order */
+    if (!isfinite(o.clock_hz) || o.clock_hz < 0 || o.clock_hz > 10)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock: clock_hz = %g is out of range [0, 10]", o.clock_hz);
+    if (!isfinite(o.period_s) || o.period_s <= 0 || o.period_s > 1)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock: period_s = %g is out of range (0, 1]", o.period_s);
+    if (o.clock_hz > 0 && ni != NB_CONTROLLER_MAX_INPUTS)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock: clock_hz = %g, but the controller's genome has %d "
+                       "inputs, none for the clock (%d with it)", o.clock_hz, ni, NB_CONTROLLER_MAX_INPUTS);
     if ((s = check_prefix(o.prefix, msg, msg_size)) != NB_OK) return s;
     if (o.precision != NB_EXPORT_DOUBLE && o.precision != NB_EXPORT_FLOAT)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: precision %d is neither double (0) nor float (1)",
@@ -651,6 +733,9 @@ static nb_status export_text_c_locale(const nb_genome *g, const nb_export_option
         G.expf_ = G.expname;
     }
     G.itype = (c.n <= 65535 && c.nc <= 65535) ? "uint16_t" : "int32_t";
+    G.clock = ni == NB_CONTROLLER_MAX_INPUTS;
+    G.cycles = o.clock_hz * o.period_s;   /* st->clock_cycles of nb_controller_state_set_clock */
+    G.cstep = (unsigned long long)ldexp(G.cycles - floor(G.cycles), 64);
     if ((s = nb_controller_filter_alpha(o.filter_tau_s, o.period_s, &G.alpha, msg, msg_size)) != NB_OK) {
         csr_free(&c);
         return s;

@@ -36,24 +36,24 @@ const char *nb_test_in_dir(const char *name)
     return buf[k];
 }
 
-static void grown_config(nb_neat_config *cfg)
+static void grown_config(nb_neat_config *cfg, int num_inputs)
 {
     nb_neat_config_default(cfg);
     cfg->pop_size = 32;
-    cfg->num_inputs = NB_CONTROLLER_NUM_INPUTS;
+    cfg->num_inputs = num_inputs;
     cfg->num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
     cfg->add_node_prob = 0.6;
     cfg->add_conn_prob = 0.9;
     cfg->target_species = 3;
 }
 
-nb_pop *nb_test_grown_pop(uint64_t seed, int gens)
+static nb_pop *grown_pop(uint64_t seed, int gens, int num_inputs)
 {
     nb_neat_config cfg;
     nb_pop *p = NULL;
     char msg[256];
     int g, i;
-    grown_config(&cfg);
+    grown_config(&cfg, num_inputs);
     ck_assert_msg(nb_pop_create(&cfg, seed, &p, msg, sizeof msg) == NB_OK, "%s", msg);
     for (g = 0; g < gens; g++) {
         for (i = 0; i < nb_pop_size(p); i++) {
@@ -65,7 +65,14 @@ nb_pop *nb_test_grown_pop(uint64_t seed, int gens)
     return p;
 }
 
+nb_pop *nb_test_grown_pop(uint64_t seed, int gens) { return grown_pop(seed, gens, NB_CONTROLLER_NUM_INPUTS); }
+
 nb_genome *nb_test_grown_genome(uint64_t seed, int gens)
+{
+    return nb_test_grown_genome_inputs(seed, gens, NB_CONTROLLER_NUM_INPUTS);
+}
+
+nb_genome *nb_test_grown_genome_inputs(uint64_t seed, int gens, int num_inputs)
 {
     nb_neat_config cfg;
     nb_genome *out = NULL;
@@ -73,11 +80,11 @@ nb_genome *nb_test_grown_genome(uint64_t seed, int gens)
     char msg[256];
     int i, best = 0;
     if (gens == 0) {
-        grown_config(&cfg);
+        grown_config(&cfg, num_inputs);
         ck_assert_msg(nb_genome_create_minimal(&cfg, seed, &out, msg, sizeof msg) == NB_OK, "%s", msg);
         return out;
     }
-    p = nb_test_grown_pop(seed, gens);
+    p = grown_pop(seed, gens, num_inputs);
     for (i = 1; i < nb_pop_size(p); i++)
         if (nb_genome_num_conns(nb_pop_genome(p, i)) > nb_genome_num_conns(nb_pop_genome(p, best))) best = i;
     ck_assert_int_eq(nb_genome_clone(nb_pop_genome(p, best), &out, NULL, 0), NB_OK);
