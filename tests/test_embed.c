@@ -293,6 +293,37 @@ START_TEST(test_embed_loop_matches_trial)
 }
 END_TEST
 
+/* A 13-input champion with a clock (and a filter) recorded in its trial settings: embed_loop sets
+ * both from them, so its walk is the trial's (which refuses a 13-input genome without its clock). */
+START_TEST(test_embed_loop_clock)
+{
+    char prog[800], cmd[2048], out[16384], want[128], msg[256];
+    nb_morph m;
+    nb_genome *g = nb_test_grown_genome_inputs(24, 10, NB_CONTROLLER_MAX_INPUTS);
+    nb_champion *ch = NULL;
+    nb_trial_config tc;
+    nb_trial_result r;
+    prog_path(prog, sizeof prog);
+    ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
+    nb_trial_config_default(&tc);
+    tc.duration_s = 4;
+    tc.clock_hz = 0.9;
+    tc.output_tau_s = 0.1;
+    ck_assert_int_eq(nb_champion_create(g, &ch, msg, sizeof msg), NB_OK);
+    ck_assert_msg(nb_champion_set_trial(ch, &tc, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_champion_set_morph(ch, "male-p50", msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_champion_save(ch, nb_test_in_dir("clock.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+    nb_champion_destroy(ch);
+    snprintf(cmd, sizeof cmd, "'%s' '%s' --seconds 4", prog, nb_test_in_dir("clock.json"));
+    ck_assert_msg(run_capture(cmd, out, sizeof out) == 0, "%s", out);
+    ck_assert_msg(nb_trial_run(g, &m, &tc, 0.0, &r, msg, sizeof msg) == NB_OK, "%s", msg);
+    snprintf(want, sizeof want, "end: t=%.4f s distance=%.6f m\n", r.duration_s, r.distance_m);
+    ck_assert_msg(strstr(out, want) != NULL, "want '%s' in:\n%s", want, out);
+    ck_assert_double_gt(r.duration_s, 0.5);   /* long enough for the clock to matter */
+    nb_genome_destroy(g);
+}
+END_TEST
+
 START_TEST(test_embed_loop_errors)
 {
     char prog[800], cmd[2048], out[4096], msg[256];
@@ -344,6 +375,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_states_are_independent_and_reentrant);
     tcase_add_test(tc, test_embed_bad_input);
     tcase_add_test(tc, test_embed_loop_matches_trial);
+    tcase_add_test(tc, test_embed_loop_clock);
     tcase_add_test(tc, test_embed_loop_errors);
     suite_add_tcase(s, tc);
     return s;
