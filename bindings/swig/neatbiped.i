@@ -1497,7 +1497,7 @@ struct nb_controller {};
 /// The run-time state of a Controller (both networks' activations and the sensor scales).
 struct nb_swig_cstate {};
 %extend nb_controller {
-    /// The bilateral controller of a genome with 11 inputs and 4 outputs.
+    /// The bilateral controller of a genome with 11 inputs (13 with the clock) and 4 outputs.
     nb_controller(const nb_swig_genome *genome) {
         nb_controller *c = NULL;
         const nb_genome *g = nbs_genome_acquire(genome, "Controller");
@@ -1514,6 +1514,8 @@ struct nb_swig_cstate {};
     const nb_net *x_net() { return nb_controller_net($self); }
     /// Bytes of one ControllerState (nb_controller_state_size), for a host that supplies the memory.
     size_t x_state_size() { return nb_controller_state_size($self); }
+    /// Network inputs of the genome: 11, or 13 with the clock's two (nb_controller_num_inputs).
+    int x_num_inputs() { return nb_controller_num_inputs($self); }
 }
 %extend nb_swig_cstate {
     /// Run-time state of a controller (borrows controller) with the body's sensor scales.
@@ -1533,11 +1535,17 @@ struct nb_swig_cstate {};
         return w;
     }
     ~nb_swig_cstate() { NBS_LIVE_DEC(); free($self->mem); free($self); }
-    /// Both networks back to zero activations (and the output filter back to the standing pose).
+    /// Both networks back to zero activations (the output filter back to the standing pose, the clock to tick 0).
     void reset() { nb_controller_state_reset($self->st); }
     /// The output filter: y <- y + alpha (target - y), alpha = 1 - exp(-period_s / tau_s); 0 = off.
     void set_filter(double tau_s, double period_s = 0.07) {
         nbs_check(nb_controller_state_set_filter($self->st, tau_s, period_s, NBS_MSG));
+    }
+    /// The clock of a 13-input controller: inputs 11, 12 = sin, cos of phi = 2 pi fmod(k hz period_s, 1)
+    /// at tick k since the reset (the left side's negated); resets the tick count. hz 0 holds phi at 0;
+    /// hz > 0 on an 11-input controller, hz outside [0, 10] or period_s outside (0, 1] raise (state unchanged).
+    void set_clock(double hz, double period_s = 0.07) {
+        nbs_check(nb_controller_state_set_clock($self->st, hz, period_s, NBS_MSG));
     }
     /// One control tick: 16 sensor values in, the 7 targets in [0, 1] out.
     void step(const double *IN_ARRAY1, int DIM1, double ARGOUT_ARRAY1[NB_CTRL_COUNT]) {

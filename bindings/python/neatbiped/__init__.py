@@ -395,6 +395,7 @@ Biped.__repr__ = lambda self: "<Biped%s at t = %.4f s>" % (" (trial view)" if se
 
 _prop(Controller, "net", doc="the network both sides share (keeps the Controller alive)")
 _prop(Controller, "state_size", doc="bytes of one ControllerState (nb_controller_state_size; for embedded hosts)")
+_prop(Controller, "num_inputs", doc="network inputs of the genome: 11, or 13 with the clock (sin, cos of its phase)")
 Controller.new_state = lambda self, scales: ControllerState(self, scales)
 Trial.run = lambda self, max_ticks=-1: self.run_to_end(max_ticks)
 Trial.run.__doc__ = "Ticks to the end (GIL released) and returns the TrialResult."

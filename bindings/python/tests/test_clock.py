@@ -1,0 +1,101 @@
+"""The controller's clock (issue 13) from Python: a 13-input genome's ControllerState, given the
+clock with set_clock, steps as nb_controller_step does inside a Trial whose TrialConfig has
+clock_hz (the same sensors, the same targets to the bit), reset() restarts the clock, and
+set_clock refuses an 11-input controller with a message naming its input count."""
+import numpy as np
+import pytest
+
+import neatbiped as nb
+
+HZ = 0.9
+
+
+@pytest.fixture(scope="module")
+def clocked_genome():
+    """A 13-input genome with hidden neurons and recurrent links (a few generations under an
+    arbitrary deterministic fitness, no physics), connected from both clock inputs."""
+    cfg = nb.NeatConfig(nb.NB_CONTROLLER_MAX_INPUTS, nb.NB_CONTROLLER_NUM_OUTPUTS)
+    cfg.pop_size = 40
+    cfg.add_node_prob = 0.5
+    cfg.add_conn_prob = 0.5
+    cfg.self_loop_fraction = 0.3
+    pop = nb.Population(cfg, 7)
+    for _ in range(6):
+        for i, g in enumerate(pop):
+            pop.set_fitness(i, float(g.num_nodes + 0.01 * (i % 7)))
+        pop.advance()
+    g = max((g.clone() for g in pop), key=lambda g: g.num_conns)
+    froms = [c.from_ for c in g.conns]
+    assert 2 + 11 in froms and 2 + 12 in froms   # connected from both clock inputs (nodes 13, 14)
+    assert any(c.to <= c.from_ for c in g.conns)  # and recurrent
+    assert g.num_inputs == 13 and g.num_nodes > 2 + 13 + 4
+    return g
+
+
+def test_constants():
+    assert nb.NB_CONTROLLER_MAX_INPUTS == nb.NB_CONTROLLER_NUM_INPUTS + nb.NB_CONTROLLER_NUM_CLOCK_INPUTS == 13
+
+
+def test_clocked_state_equals_trial(clocked_genome):
+    m = nb.Morphology.from_name("female-p50")
+    tc = nb.TrialConfig()
+    tc.duration_s = 20.0
+    tc.clock_hz = HZ
+    tc.output_tau_s = 0.1
+    t = nb.Trial(clocked_genome, m, tc, 1.0)   # the harness holds it up: the whole 20 s
+    view = t.biped
+    ctrl = nb.Controller(clocked_genome)
+    assert ctrl.num_inputs == 13
+    cs = ctrl.new_state(m.scales())
+    cs.set_filter(tc.output_tau_s, tc.control_period_s)
+    cs.set_clock(tc.clock_hz, tc.control_period_s)
+    held = ctrl.new_state(m.scales())           # the same, its phase held at 0
+    held.set_filter(tc.output_tau_s, tc.control_period_s)
+    held.set_clock(0.0, tc.control_period_s)
+    sensors, ours, differs = [], [], 0
+    while True:
+        s = view.sensors
+        targets = cs.step(s)
+        differs += held.step(s).tolist() != targets.tolist()
+        done = t.tick()
+        assert targets.tolist() == t.targets.tolist(), "tick %d" % len(ours)
+        sensors.append(s)
+        ours.append(targets)
+        if done:
+            break
+    assert len(ours) >= 280                      # 20 s at 0.07 s: 18 clock periods
+    assert differs > len(ours) // 2              # the clock drives the targets
+    # reset() restarts the clock (and the rest): the same sequence again, and a fresh state agrees
+    cs.reset()
+    fresh = ctrl.new_state(m.scales())
+    fresh.set_filter(tc.output_tau_s, tc.control_period_s)
+    fresh.set_clock(HZ, tc.control_period_s)
+    for s, want in zip(sensors, ours):
+        assert cs.step(s).tolist() == want.tolist()
+        assert fresh.step(s).tolist() == want.tolist()
+
+
+def test_set_clock_refused(clocked_genome):
+    m = nb.Morphology.from_name("female-p50")
+    g11 = nb.Genome.minimal(nb.NeatConfig(nb.NB_CONTROLLER_NUM_INPUTS, nb.NB_CONTROLLER_NUM_OUTPUTS), 1)
+    ctrl = nb.Controller(g11)
+    assert ctrl.num_inputs == 11
+    cs = ctrl.new_state(m.scales())
+    with pytest.raises(nb.InvalidArgError, match="11 inputs"):
+        cs.set_clock(HZ)
+    cs.set_clock(0.0)                            # no clock: allowed on any controller
+    c13 = nb.Controller(clocked_genome).new_state(m.scales())
+    with pytest.raises(nb.InvalidArgError, match="out of range"):
+        c13.set_clock(11.0)
+    with pytest.raises(nb.InvalidArgError, match="period_s"):
+        c13.set_clock(HZ, 0.0)
+    with pytest.raises(nb.InvalidArgError, match="clock_hz"):
+        nb.Trial(g11, m, _trial(HZ))             # the trial: the same rule
+    with pytest.raises(nb.InvalidArgError, match="13 inputs"):
+        nb.Trial(clocked_genome, m, _trial(0.0))
+
+
+def _trial(hz):
+    tc = nb.TrialConfig()
+    tc.clock_hz = hz
+    return tc
