@@ -10,6 +10,7 @@ local sc <close> = nb.ControllerScales.for_morph(body)
 local c <close> = nb.Controller(g)
 local st <close> = nb.ControllerState(c, sc)
 st:set_filter(tc.output_tau_s, tc.control_period_s)
+st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13-input genome's clock (0: none)
 local s, out = {}, {}
 loop.sensors(1, s)
 local n, best = 200000, math.huge

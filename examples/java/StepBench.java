@@ -12,6 +12,7 @@ public final class StepBench {
              ControllerScales sc = ControllerScales.forMorph(body); Controller c = new Controller(g);
              ControllerState st = new ControllerState(c, sc)) {
             st.setFilter(tc.getOutputTauS(), tc.getControlPeriodS());
+            st.setClock(tc.getClockHz(), tc.getControlPeriodS());   // a 13-input genome's clock (0: none)
             double[] s = new double[16], out = new double[7];
             ControllerLoop.sensors(new long[] {1}, s);
             int n = 200000;

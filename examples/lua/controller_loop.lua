@@ -33,6 +33,7 @@ function M.run(champion, ticks, seed)
   local ctrl <close> = nb.Controller(g)
   local st <close> = nb.ControllerState(ctrl, scales)
   st:set_filter(tc.output_tau_s, tc.control_period_s)
+  st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13-input genome's clock (0: none)
   local s, x, h, out = {}, seed, 1469598103934665603, {}
   for _ = 1, ticks do
     x = M.sensors(x, s)

@@ -14,6 +14,7 @@ local scales <close> = nb.ControllerScales.for_morph(body)
 local ctrl <close> = nb.Controller(g)
 local st <close> = nb.ControllerState(ctrl, scales)
 st:set_filter(tc.output_tau_s, tc.control_period_s)
+st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13-input genome's clock (0: none)
 
 local steps = math.floor(tc.control_period_s / biped:dt() + 0.5)   -- physics steps per control tick
 local next_report = 1.0

@@ -28,9 +28,17 @@ def reversals(x):
     return int(np.sum(np.diff(np.sign(np.diff(x))) != 0))
 
 
+def new_state(c):
+    """The champion's controller state with its recorded output filter and clock, as in its trial."""
+    state = nb.ControllerState(nb.Controller(c.genome), nb.ControllerScales.for_morph(c.morph))
+    state.set_filter(c.trial.output_tau_s, c.trial.control_period_s)
+    state.set_clock(c.trial.clock_hz, c.trial.control_period_s)
+    return state
+
+
 def loop(c, held, ticks):
     body = nb.Biped(c.morph, c.trial.biped)
-    state = nb.ControllerState(nb.Controller(c.genome), nb.ControllerScales.for_morph(c.morph))
+    state = new_state(c)
     rest = body.sensors
     idx = [nb.SENSOR_NAMES.index(n) for n in held]
     steps = int(round(c.trial.control_period_s / body.dt))
@@ -58,7 +66,7 @@ def main():
         ap.error("%s records no morphology or trial settings (a champion file written by evolve is needed)" % a.champion)
     r, l = nb.TARGET_NAMES.index("hip_r_sagittal"), nb.TARGET_NAMES.index("hip_l_sagittal")
 
-    state = nb.ControllerState(nb.Controller(c.genome), nb.ControllerScales.for_morph(c.morph))
+    state = new_state(c)
     rest = nb.Biped(c.morph, c.trial.biped).sensors
     frozen = np.array([state.step(rest) for _ in range(a.ticks)])
     tail = frozen[a.ticks // 2:]

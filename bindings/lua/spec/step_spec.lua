@@ -12,6 +12,7 @@ local function state(path)
   local ctrl = nb.Controller(doc:genome())
   local st = nb.ControllerState(ctrl, scales)
   st:set_filter(tc.output_tau_s, tc.control_period_s)
+  st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13-input genome's clock (0: none)
   return st
 end
 

@@ -1,0 +1,58 @@
+package org.neatbiped;
+
+import static org.junit.jupiter.api.Assertions.*;
+
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.neatbiped.examples.ControllerLoop;
+
+/** The controller's clock (issue 13) from Java: a 13-input champion's controller with its recorded
+ *  clock steps as C's (tests/bindings/nbref.c), and setClock refuses an 11-input controller. */
+class ClockTest {
+    @Test
+    void clockedControllerInAHostLoopMatchesC(@TempDir Path dir) throws Exception {
+        String path = dir.resolve("clock.json").toString();
+        Env.run("nbref", "clockchamp", path);           // 13 inputs, trial clock_hz 0.9, output_tau_s 0.1
+        try (ChampionDocument doc = ChampionDocument.load(path); Genome g = doc.genome(); Controller c = new Controller(g);
+             TrialConfig tc = doc.trial()) {
+            assertEquals(13, c.numInputs());
+            assertEquals(0.9, tc.getClockHz(), 0.0);
+        }
+        double[] last = new double[7];
+        long h = ControllerLoop.run(path, 10000, 7, last);
+        String[] ref = Env.run("nbref", "ctrl", path, "10000", "7").split(" ");
+        assertEquals(ref[0], Long.toUnsignedString(h), "hash of the 70,000 outputs");
+        for (int i = 0; i < 7; i++) assertEquals(Double.parseDouble(ref[i + 1]), last[i], 0.0, "target " + i);
+    }
+
+    @Test
+    void setClockRefusesAnElevenInputController() {
+        try (NeatConfig cfg = new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
+             Genome g = Genome.minimal(cfg, 1); Controller c = new Controller(g);
+             Morphology m = Morphology.fromName("female-p50"); ControllerScales sc = ControllerScales.forMorph(m);
+             ControllerState st = new ControllerState(c, sc)) {
+            assertEquals(11, c.numInputs());
+            NeatBipedException e = assertThrows(NeatBipedException.class, () -> st.setClock(0.9, 0.07));
+            assertEquals("NB_ERR_INVALID_ARG", e.statusName());
+            assertTrue(e.getMessage().contains("11 inputs"), e.getMessage());
+            st.setClock(0.0, 0.07);                           // no clock: allowed on any controller
+            st.step(new double[16], new double[7]);
+        }
+    }
+
+    @Test
+    void setClockChecksItsRanges() {
+        try (NeatConfig cfg = new NeatConfig(NeatBiped.NB_CONTROLLER_MAX_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
+             Genome g = Genome.minimal(cfg, 1); Controller c = new Controller(g);
+             Morphology m = Morphology.fromName("female-p50"); ControllerScales sc = ControllerScales.forMorph(m);
+             ControllerState st = new ControllerState(c, sc)) {
+            assertEquals(13, c.numInputs());
+            st.setClock(0.9, 0.07);
+            NeatBipedException e = assertThrows(NeatBipedException.class, () -> st.setClock(11.0, 0.07));
+            assertTrue(e.getMessage().contains("out of range"), e.getMessage());
+            e = assertThrows(NeatBipedException.class, () -> st.setClock(0.9, 0.0));
+            assertTrue(e.getMessage().contains("period_s"), e.getMessage());
+        }
+    }
+}
