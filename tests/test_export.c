@@ -553,7 +553,7 @@ START_TEST(test_clock_rules)
                               nb_genome_num_inputs(g), hzs[a], periods[b], (int)sl, (int)se, msg);
                 if (se == NB_OK) ck_assert_ptr_nonnull(strstr(h, gi ? "clock_tick" : "NUM_INPUTS 11"));
                 else {
-                    ck_assert_msg(strstr(msg, "export: clock: ") != NULL, "%s", msg);
+                    ck_assert_msg(strstr(msg, "export: clock: clock_hz") || strstr(msg, "export: period_s"), "%s", msg);
                     ck_assert_ptr_null(c);
                     refused++;
                 }

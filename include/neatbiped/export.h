@@ -18,10 +18,12 @@
 /// computes phi with the library's expression, 2.0 * M_PI * fmod(k * cycles, 1.0) with cycles =
 /// clock_hz * period_s rounded as the library rounds it and k a double, then libm's sin and cos:
 /// the same bits. In float precision k is an unsigned long long and the phase frac(k * cycles) is
-/// formed exactly in 64-bit fixed point (a float k * cycles would lose the phase within minutes),
-/// then 2 pi times its top 24 bits in float and sinf / cosf: the clock inputs within ~1e-6 of the
-/// library's at any k, the targets within the float bound above. clock_hz 0 on a 13-input genome
-/// holds phi at 0 (inputs 0 and 1), as the library does without set_clock.
+/// formed in 64-bit fixed point, exact to 2^-64 cycle per tick (a float k * cycles would be off by
+/// ~1e-3 rad after an hour at 0.07 s, and more after), then 2 pi times its top 24 bits in float and
+/// sinf / cosf: the clock inputs within 5e-7 of the library's (checked to 2e7 ticks, 16 days), the
+/// targets within the float bound above (test_export: 5.5e-7 at worst over 3200 ticks). clock_hz 0
+/// on a 13-input genome holds phi at 0 (clock inputs sin 0 = 0, cos 0 = 1), as the library does
+/// without set_clock.
 ///
 /// Generated API (prefix P, upper-case PU; "nbc_" by default), all in the generated header:
 ///   PU_NUM_SENSORS (16), PU_NUM_TARGETS (7), PU_NUM_INPUTS (11, or 13 with the clock),

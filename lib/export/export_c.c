@@ -378,14 +378,13 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         put_real(b, G, G->alpha);
         sb_printf(b, "\n\n");
     }
-    if (G->clock)
+    if (G->clock) {
         sb_printf(b,
             "/* Clock (libneatbiped's nb_controller_state_set_clock, %g Hz at a %g s period): network inputs 11\n"
             " * and 12 are sin(phi) and cos(phi) for the right side, their negatives for the left (half a period\n"
             " * later), phi = 2 pi frac(k * %g) at the k-th step since the reset (k = 0 first)%s. */\n"
             "#define %sCLOCK_HZ ",
             o->clock_hz, o->period_s, G->cycles, o->clock_hz > 0 ? "" : "; clock_hz 0 holds phi at 0: sin 0, cos 1", U);
-    if (G->clock) {
         put_shortest(b, o->clock_hz);
         sb_printf(b, "\n\n");
     }
@@ -474,8 +473,8 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         put_real(b, G, M_PI);
         sb_printf(b, "\n\n");
     } else if (G->clock) {
-        /* float: the phase in fixed point, exact integer arithmetic (a float tick * cycles would lose
-         * it within minutes); then float sin and cos */
+        /* float: the phase in 64-bit fixed point, integer arithmetic (a float tick * cycles would
+         * drift by ~1e-3 rad within an hour); then float sin and cos */
         sb_printf(b, "#define %sCLOCK_STEP %lluULL /* frac(clock_hz * period_s) in 2^-64 cycle */\n#define %sTWO_PI ",
                   U, G->cstep, U);
         put_real(b, G, 2.0 * M_PI);
@@ -698,7 +697,8 @@ static nb_status export_text_c_locale(const nb_genome *g, const nb_export_option
     if (!isfinite(o.clock_hz) || o.clock_hz < 0 || o.clock_hz > 10)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock: clock_hz = %g is out of range [0, 10]", o.clock_hz);
     if (!isfinite(o.period_s) || o.period_s <= 0 || o.period_s > 1)
-        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock: period_s = %g is out of range (0, 1]", o.period_s);
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: period_s = %g (the control period of the filter and the clock) "
+                       "is out of range (0, 1]", o.period_s);
     if (o.clock_hz > 0 && ni != NB_CONTROLLER_MAX_INPUTS)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock: clock_hz = %g, but the controller's genome has %d "
                        "inputs, none for the clock (%d with it)", o.clock_hz, ni, NB_CONTROLLER_MAX_INPUTS);
