@@ -134,6 +134,13 @@ typedef struct nb_biped_config {
     /// harnessed body's distance is its own (issue 13: with the tow the best harnessed trials are
     /// towed at v_d and score v_d x the trial's length whatever their legs do).
     double harness_forward;
+    /// Scale of the restoring (spring) part of the harness's lateral and torsional supports: 1 (the
+    /// default, the paper's springs, and every file written before this field); 0 = dampers only
+    /// (issue 13). A spring makes an unstable gait stable, and the gait falls once it fades (every
+    /// run so far collapsed at h_s 0.15-0.3); a damper only slows a fall (an inverted pendulum with
+    /// any damping still falls), so the controller must balance from the first generation, with
+    /// more time to react while the support is strong. The vertical support is unchanged.
+    double harness_restoring;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
 /// steps), 8 solver iterations, joint_erp 0.8 (see lib/biped/biped.cpp and bench/README.md).

@@ -250,7 +250,8 @@ static void apply_harness(nb_biped *b)
     btVector3 wp = waist->getCenterOfMassPosition(), wv = waist->getLinearVelocity();
     /* lateral and vertical spring-dampers on the waist, per unit body mass */
     double wl = std::sqrt(b->cfg.harness_lateral), wz = std::sqrt(b->cfg.harness_vertical);
-    double fy = -M * (b->cfg.harness_lateral * wp.y() + 2 * wl * wv.y());
+    const double rs = b->cfg.harness_restoring;   /* x 1 (the default) is exact */
+    double fy = -M * (b->cfg.harness_lateral * wp.y() * rs + 2 * wl * wv.y());
     double fz = M * (b->cfg.harness_vertical * (b->waist_z0 - wp.z()) - 2 * wz * wv.z());
     if (fz < 0) fz = 0;
     /* The vertical support is partial body-weight support: it never carries more than
@@ -275,7 +276,7 @@ static void apply_harness(nb_biped *b)
         const double *I = b->spec.seg_inertia[s];
         double imax = I[0] > I[1] ? (I[0] > I[2] ? I[0] : I[2]) : (I[1] > I[2] ? I[1] : I[2]);
         double c = 2 * std::sqrt(k * imax);
-        btVector3 tq = -k * rotvec(rb->getOrientation()) - c * rb->getAngularVelocity();
+        btVector3 tq = -(k * rs) * rotvec(rb->getOrientation()) - c * rb->getAngularVelocity();
         rb->applyTorque(hs * tq);
     }
 }
