@@ -748,6 +748,43 @@ START_TEST(harness_tow)
 }
 END_TEST
 
+/* The harness's springs (harness_restoring): a body crouched on held ankles (hips 0.15, knees 0.3 rad,
+ * which falls within 1.2 s unassisted: parallel_ankle) in the full harness for 3 s. With the springs
+ * (1, the default) the torsional support holds it up; with dampers only (0) they slow its fall but do
+ * not stop it. */
+START_TEST(harness_dampers)
+{
+    double z[2], z0 = 0;
+    for (int springs = 0; springs < 2; springs++) {
+        nb_biped_config c;
+        nb_biped_sensors s;
+        double lowest;
+        nb_biped_config_default(&c);
+        c.harness_restoring = springs;
+        nb_biped *b = make("female-p50", &c);
+        ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_SAGITTAL, 0.15, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_L_SAGITTAL, 0.15, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_KNEE_R, 0.3, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_KNEE_L, 0.3, NULL, 0), NB_OK);
+        nb_biped_sensors_get(b, &s, NULL, 0);
+        z0 = s.waist_height;
+        lowest = z0;
+        for (long i = 0; i < steps_for(b, 3.0); i++) {
+            step_ok(b);
+            nb_biped_sensors_get(b, &s, NULL, 0);
+            if (s.waist_height < lowest) lowest = s.waist_height;
+        }
+        z[springs] = lowest / z0;
+        nb_biped_destroy(b);
+    }
+    printf("crouched body in the full harness, 3 s: lowest waist %.3f of its start with dampers only, %.3f with springs\n",
+           z[0], z[1]);
+    ck_assert_msg(z[1] > 0.8, "with the springs the crouched body sank to %.3f", z[1]);
+    ck_assert_msg(z[0] < z[1] - 0.2, "dampers only: %.3f, springs %.3f", z[0], z[1]);
+}
+END_TEST
+
 /* The compliant ankle (issue 13: ankle_stiffness > 0): the ankles' sagittal axes are springs about the
  * standing pose, not held servos. (1) Hanging from a pinned shank, the foot's own weight (its centre ahead
  * of the ankle) turns it toes-down until the spring balances it: k delta = m_f g r (r the horizontal
@@ -826,6 +863,7 @@ int main(void)
     tcase_add_loop_test(tc, compliant_ankle, 0, 2);
     tcase_add_loop_test(tc, parallel_ankle, 0, 2);
     tcase_add_test(tc, harness_tow);
+    tcase_add_test(tc, harness_dampers);
     tcase_add_test(tc, targets_map);
     tcase_add_loop_test(tc, sensors_in_range, 0, 3);
     tcase_add_test(tc, contact_sensor);
