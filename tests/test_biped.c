@@ -785,6 +785,53 @@ START_TEST(harness_dampers)
 }
 END_TEST
 
+/* The sensors' frame (sensor_frame): two bodies driven alike (an open-loop turning step: the spine turned,
+ * one hip flexed, under a weak harness), one reporting in the world's frame, one in the waist's heading.
+ * The physics is the same bits (state hashes equal); the heading-frame foot offsets and CoM velocity are
+ * the world-frame ones rotated by minus the waist's yaw, to 1e-12, and the body does turn (> 0.1 rad). */
+START_TEST(sensor_frame)
+{
+    nb_biped *b[2];
+    double yaw = 0;
+    for (int f = 0; f < 2; f++) {
+        nb_biped_config c;
+        nb_biped_config_default(&c);
+        c.sensor_frame = f;
+        b[f] = make("male-p50", &c);
+        ck_assert_int_eq(nb_biped_set_harness(b[f], 0.3, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b[f], NB_DOF_SPINE_TRANSVERSE, 0.25, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b[f], NB_DOF_HIP_R_SAGITTAL, 0.19, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b[f], NB_DOF_KNEE_R, 0.6, NULL, 0), NB_OK);
+    }
+    for (long i = 0; i < steps_for(b[0], 2.0); i++) {
+        nb_biped_sensors w, h;
+        double p[3], q[4];
+        step_ok(b[0]);
+        step_ok(b[1]);
+        ck_assert_uint_eq(nb_biped_state_hash(b[0]), nb_biped_state_hash(b[1]));
+        nb_biped_sensors_get(b[0], &w, NULL, 0);
+        nb_biped_sensors_get(b[1], &h, NULL, 0);
+        nb_biped_segment_pose(b[0], NB_SEG_WAIST, p, q, NULL, 0);
+        /* the waist's forward axis from its quaternion (x, y, z, w) */
+        double fx = 1 - 2 * (q[1] * q[1] + q[2] * q[2]), fy = 2 * (q[0] * q[1] + q[2] * q[3]);
+        yaw = atan2(fy, fx);
+        double c = cos(yaw), sn = sin(yaw);
+        const double *wv[3] = {w.foot_offset[0], w.foot_offset[1], w.com_vel};
+        const double *hv[3] = {h.foot_offset[0], h.foot_offset[1], h.com_vel};
+        for (int k = 0; k < 3; k++) {
+            ck_assert_double_eq_tol(hv[k][0], c * wv[k][0] + sn * wv[k][1], 1e-12);
+            ck_assert_double_eq_tol(hv[k][1], -sn * wv[k][0] + c * wv[k][1], 1e-12);
+        }
+        ck_assert_double_eq(h.waist_height, w.waist_height);
+        for (int k = 0; k < NB_CTRL_COUNT; k++) ck_assert_double_eq(h.joint[k], w.joint[k]);
+    }
+    printf("sensor frames: the body turned %.3f rad in 2 s\n", yaw);
+    ck_assert_msg(fabs(yaw) > 0.1, "the body turned only %.3f rad: the test shows nothing", yaw);
+    nb_biped_destroy(b[0]);
+    nb_biped_destroy(b[1]);
+}
+END_TEST
+
 /* The compliant ankle (issue 13: ankle_stiffness > 0): the ankles' sagittal axes are springs about the
  * standing pose, not held servos. (1) Hanging from a pinned shank, the foot's own weight (its centre ahead
  * of the ankle) turns it toes-down until the spring balances it: k delta = m_f g r (r the horizontal
@@ -864,6 +911,7 @@ int main(void)
     tcase_add_loop_test(tc, parallel_ankle, 0, 2);
     tcase_add_test(tc, harness_tow);
     tcase_add_test(tc, harness_dampers);
+    tcase_add_test(tc, sensor_frame);
     tcase_add_test(tc, targets_map);
     tcase_add_loop_test(tc, sensors_in_range, 0, 3);
     tcase_add_test(tc, contact_sensor);

@@ -141,6 +141,12 @@ typedef struct nb_biped_config {
     /// any damping still falls), so the controller must balance from the first generation, with
     /// more time to react while the support is strong. The vertical support is unchanged.
     double harness_restoring;
+    /// The frame of the ground-plane sensors (foot_offset, com_vel of nb_biped_sensors): 0 (the
+    /// default, and every file written before this field) the world's x (the walking direction) and
+    /// y; 1 the waist's heading, x along its forward axis projected on the ground, y to its left
+    /// (issue 13): what a body-mounted sense reports, so the same lateral drift reads the same
+    /// whichever way the body has turned. Physics unchanged.
+    int    sensor_frame;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
 /// steps), 8 solver iterations, joint_erp 0.8 (see lib/biped/biped.cpp and bench/README.md).
@@ -186,9 +192,9 @@ NB_API nb_status nb_biped_step(nb_biped *b, char *msg, size_t msg_size);
 typedef struct nb_biped_sensors {
     double joint[NB_CTRL_COUNT];     ///< controlled joint angles scaled to [-1, 1] over their ranges
     double contact[2];               ///< [0] right, [1] left foot: -1 in contact, +1 not (see nb_biped_contacts)
-    double foot_offset[2][2];        ///< [side][x, y]: foot CoM minus body CoM on the ground plane, m
+    double foot_offset[2][2];        ///< [side][x, y]: foot CoM minus body CoM on the ground plane, m (sensor_frame)
     double waist_height;             ///< waist CoM height, m
-    double com_vel[2];               ///< body CoM velocity on the ground plane (x, y), m/s
+    double com_vel[2];               ///< body CoM velocity on the ground plane (x, y), m/s (sensor_frame)
 } nb_biped_sensors;
 /// The sensors after the last step (at t = 0: the standing pose). No allocation.
 NB_API nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out, char *msg, size_t msg_size);

@@ -657,6 +657,21 @@ nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out, char *m
     out->waist_height = b->body[NB_SEG_WAIST]->getCenterOfMassPosition().z();
     out->com_vel[0] = cv.x();
     out->com_vel[1] = cv.y();
+    if (b->cfg.sensor_frame == 1) {
+        /* the waist's heading: its forward axis projected on the ground (a waist pitched 90 degrees,
+         * never upright, keeps the world's frame) */
+        const btVector3 fwd = b->body[NB_SEG_WAIST]->getCenterOfMassTransform().getBasis().getColumn(0);
+        const double n = std::sqrt(fwd.x() * fwd.x() + fwd.y() * fwd.y());
+        if (n > 1e-9) {
+            const double c = fwd.x() / n, sn = fwd.y() / n;
+            double *v[3] = {out->foot_offset[0], out->foot_offset[1], out->com_vel};
+            for (int k = 0; k < 3; k++) {
+                const double x = v[k][0], y = v[k][1];
+                v[k][0] = c * x + sn * y;
+                v[k][1] = -sn * x + c * y;
+            }
+        }
+    }
     return NB_OK;
 }
 

@@ -58,6 +58,8 @@ NB_HIDDEN const nb__field nb__biped_fields[] = {
     F(harness_forward, DOUBLE, 0, 10, 0, 1.0, 1.0, 1, 1.0),
     /* the springs' share of the lateral and torsional supports (issue 13): 1 for files without it */
     F(harness_restoring, DOUBLE, 0, 1, 0, 1.0, 1.0, 1, 1.0),
+    /* the ground-plane sensors' frame (issue 13): 0, the world's, for files without it */
+    F(sensor_frame, INT, 0, 1, 0, 0, 0, 1, 0),
 };
 NB_HIDDEN const int nb__biped_num_fields = (int)(sizeof nb__biped_fields / sizeof nb__biped_fields[0]);
 
