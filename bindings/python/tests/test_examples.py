@@ -180,3 +180,17 @@ def test_make_demo_runs(tmp_path):
     assert out[-1].startswith("== to watch the walks, open "), out[-3:]
     assert (build / "demo-run" / "walker.html").stat().st_size > 50000
     assert (build / "demo-run" / "demo.html").stat().st_size > 10000
+
+
+def test_harness_ablation(tmp_path):
+    """harness_ablation.py on the recorded run n1's generation-54 best: with the full support it walks what
+    a trial at that strength walks, and each part taken away makes it fall (the figures of data/runs/README.md)."""
+    g = os.path.join(ROOT, "data", "runs", "n1-female-p50-s1", "best_gen54.json")
+    out = run([os.path.join(EX, "harness_ablation.py"), g, "--harness", "0.46"], tmp_path)
+    rows = {l[:30].strip(): l for l in out.splitlines()[1:]}
+    c = nb.load_champion(g)
+    r = nb.run_trial(c.genome, c.morph, c.trial, harness=0.46)
+    assert ("%.2f m" % r.distance_m) in rows["as recorded"] and r.distance_m > 10
+    for part in ("no lateral support", "no torsional support", "no vertical support", "no harness"):
+        assert "(fell)" in rows[part], out
+    assert "(time)" in rows["no forward tow"]   # n1 ran without the tow: nothing changes
