@@ -343,6 +343,66 @@ START_TEST(test_clock_trial)
 }
 END_TEST
 
+/* Phase resetting (trial clock_reset, nb_controller_state_set_clock_reset): a right-foot strike restarts
+ * the phase at 0, a left-foot strike at half a cycle; with it off the same contacts change nothing. */
+START_TEST(test_clock_reset)
+{
+    const double w = 3.0, hz = 1.0 / (20 * 0.07), cyc = hz * 0.07;
+    nb_genome *g = sine_genome(w, NB_CONTROLLER_MAX_INPUTS), *g11 = sine_genome(w, NB_CONTROLLER_NUM_INPUTS);
+    nb_controller *c = NULL, *c11 = NULL;
+    nb_controller_scales sc = {1.0, 1.0, 1.0};
+    double mem[2][4096], mem11[4096];
+    nb_controller_state *st[2], *st11 = NULL;
+    nb_biped_sensors sen;
+    nb_trial_config tc;
+    char msg[256];
+    int k, on;
+    memset(&sen, 0, sizeof sen);
+    ck_assert_int_eq(nb_controller_create(g, &c, msg, sizeof msg), NB_OK);
+    for (on = 0; on < 2; on++) {
+        ck_assert_int_eq(nb_controller_state_init(c, &sc, mem[on], sizeof mem[on], &st[on], msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_controller_state_set_clock(st[on], hz, 0.07, msg, sizeof msg), NB_OK);
+        ck_assert_msg(nb_controller_state_set_clock_reset(st[on], on, msg, sizeof msg) == NB_OK, "%s", msg);
+    }
+    for (k = 0; k < 30; k++) {
+        double tg[2][NB_CTRL_COUNT], free_phase = fmod(k * cyc, 1.0), phase;
+        /* both feet down, the right one up at ticks 5-7 (strike at 8), the left one up at 12-13 (strike at 14) */
+        sen.contact[0] = (k >= 5 && k < 8) ? 1.0 : -1.0;
+        sen.contact[1] = (k >= 12 && k < 14) ? 1.0 : -1.0;
+        for (on = 0; on < 2; on++) ck_assert_int_eq(nb_controller_step(st[on], &sen, tg[on], msg, sizeof msg), NB_OK);
+        phase = k < 8 ? free_phase : k < 14 ? fmod((k - 8) * cyc, 1.0) : fmod(0.5 + (k - 14) * cyc, 1.0);
+        ck_assert_double_eq_tol(tg[0][NB_CTRL_HIP_R_SAGITTAL], sigma(w * sin(2 * M_PI * free_phase)), 1e-14);
+        ck_assert_double_eq_tol(tg[1][NB_CTRL_HIP_R_SAGITTAL], sigma(w * sin(2 * M_PI * phase)), 1e-14);
+    }
+    /* a reset restores both feet down: a foot already down at the first step is no strike */
+    nb_controller_state_reset(st[1]);
+    {
+        double tg[NB_CTRL_COUNT];
+        sen.contact[0] = sen.contact[1] = -1.0;
+        for (k = 0; k < 3; k++) {
+            ck_assert_int_eq(nb_controller_step(st[1], &sen, tg, msg, sizeof msg), NB_OK);
+            ck_assert_double_eq_tol(tg[NB_CTRL_HIP_R_SAGITTAL], sigma(w * sin(2 * M_PI * fmod(k * cyc, 1.0))), 1e-14);
+        }
+    }
+    ck_assert_int_eq(nb_controller_state_set_clock_reset(st[1], 2, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "on = 2"), "%s", msg);
+    ck_assert_int_eq(nb_controller_create(g11, &c11, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_state_init(c11, &sc, mem11, sizeof mem11, &st11, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_controller_state_set_clock_reset(st11, 1, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "11 inputs"), "%s", msg);
+    nb_trial_config_default(&tc);
+    tc.clock_reset = 1;
+    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "clock_reset = 1") && strstr(msg, "clock_hz"), "%s", msg);
+    tc.clock_hz = 0.9;
+    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_OK);
+    nb_controller_destroy(c);
+    nb_controller_destroy(c11);
+    nb_genome_destroy(g);
+    nb_genome_destroy(g11);
+}
+END_TEST
+
 START_TEST(test_gait_of_a_shuffler)
 {
     nb_genome *g = NULL;
@@ -449,6 +509,7 @@ int main(void)
     tcase_add_test(tc, test_filter_settings);
     tcase_add_test(tc, test_clock_inputs);
     tcase_add_test(tc, test_clock_trial);
+    tcase_add_test(tc, test_clock_reset);
     tcase_add_test(tc, test_gait_of_a_shuffler);
     tcase_add_loop_test(tc, test_walk_joint_separation, 0, 4);
     suite_add_tcase(s, tc);

@@ -114,6 +114,13 @@ NB_API nb_status nb_controller_filter_alpha(double tau_s, double period_s, doubl
 /// [0, 10], period_s outside (0, 1], or hz > 0 on a controller without clock inputs (11 inputs).
 NB_API nb_status nb_controller_state_set_clock(nb_controller_state *st, double hz, double period_s,
                                                char *msg, size_t msg_size);
+/// Phase resetting (issue 13; Aoi & Tsuchiya 2005): with on = 1 a foot strike (its contact sensor
+/// turning from +1 to -1 since the last step) restarts the clock: the right foot's at phase 0, the
+/// left foot's at half a cycle (the right's wins when both strike in one tick), so the body's own
+/// steps set the rhythm. Applied in nb_controller_step before the phase is read; a reset restores the
+/// standing pose's contacts (both feet down). 0 (the default): the clock runs free. NB_ERR_INVALID_ARG
+/// (state unchanged) for on other than 0 or 1, or on = 1 on a controller without clock inputs.
+NB_API nb_status nb_controller_state_set_clock_reset(nb_controller_state *st, int on, char *msg, size_t msg_size);
 /// One control tick: sensors in, 7 joint targets in [0, 1] out (nb_ctrl order). Refuses non-finite
 /// sensors with NB_ERR_INVALID_ARG (state unchanged). No allocation, no I/O, reentrant.
 NB_API nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors,

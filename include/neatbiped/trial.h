@@ -59,6 +59,10 @@ typedef struct nb_trial_config {
     /// the genome has NB_CONTROLLER_MAX_INPUTS inputs. Human walking is ~0.9-1 Hz (100-120 steps/min).
     /// It belongs to the controller (exported with it).
     double clock_hz;
+    /// 1: foot strikes restart the clock's phase (nb_controller_state_set_clock_reset; needs clock_hz >
+    /// 0); 0 (the default, and every file written before this field): the clock runs free. JSON
+    /// "clock_reset" (0 or 1). It belongs to the controller.
+    int clock_reset;
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -74,7 +78,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s" and "clock_hz" 0;
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz" and "clock_reset" 0;
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);

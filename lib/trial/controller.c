@@ -25,6 +25,9 @@ struct nb_controller_state {
     double filtered[NB_CTRL_COUNT];
     double clock_cycles;      /* clock: hz * period, cycles per tick (0 = phase held at 0) */
     double clock_tick;        /* ticks since the reset (an integer, exact in a double to 2^53) */
+    double clock_offset;      /* phase at tick 0, cycles: 0, or 0.5 after the left foot's strike */
+    int clock_reset;          /* 1: a foot strike restarts the phase (nb_controller_state_set_clock_reset) */
+    double prev_contact[2];   /* the contact sensors of the previous step (-1 on the ground), for the strikes */
 };
 
 /* The standing pose in output units (nb_biped_set_targets): every controlled joint at 0 rad. The hip
@@ -173,6 +176,9 @@ nb_status nb_controller_state_init(const nb_controller *c, const nb_controller_s
     memcpy(st->filtered, kPose01, sizeof st->filtered);
     st->clock_cycles = 0.0;
     st->clock_tick = 0.0;
+    st->clock_offset = 0.0;
+    st->clock_reset = 0;
+    st->prev_contact[0] = st->prev_contact[1] = -1.0;   /* the standing pose: both feet down */
     *out = st;
     return NB_OK;
 }
@@ -207,6 +213,8 @@ void nb_controller_state_reset(nb_controller_state *st)
     nb_net_state_reset(st->side[1]);
     memcpy(st->filtered, kPose01, sizeof st->filtered);
     st->clock_tick = 0.0;
+    st->clock_offset = 0.0;
+    st->prev_contact[0] = st->prev_contact[1] = -1.0;
 }
 
 nb_status nb_controller_state_set_clock(nb_controller_state *st, double hz, double period_s, char *msg, size_t msg_size)
@@ -221,6 +229,18 @@ nb_status nb_controller_state_set_clock(nb_controller_state *st, double hz, doub
                        "none for the clock (%d with it)", hz, st->ctrl->num_inputs, NB_CONTROLLER_MAX_INPUTS);
     st->clock_cycles = hz * period_s;
     st->clock_tick = 0.0;
+    st->clock_offset = 0.0;
+    return NB_OK;
+}
+
+nb_status nb_controller_state_set_clock_reset(nb_controller_state *st, int on, char *msg, size_t msg_size)
+{
+    if (!st) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock reset: NULL state");
+    if (on != 0 && on != 1) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock reset: on = %d (0 or 1)", on);
+    if (on && st->ctrl->num_inputs != NB_CONTROLLER_MAX_INPUTS)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock reset: the controller's genome has %d inputs, none for "
+                       "the clock (%d with it)", st->ctrl->num_inputs, NB_CONTROLLER_MAX_INPUTS);
+    st->clock_reset = on;
     return NB_OK;
 }
 
@@ -272,7 +292,14 @@ nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *se
     if (!st || !sensors || !t) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_step: st, sensors or targets is NULL");
     if (!sensors_finite(sensors)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_step: a sensor value is not finite");
     if (clock) {   /* the phase from the tick count: no drift, the same bits in the C export */
-        double phi = 2.0 * M_PI * fmod(st->clock_tick * st->clock_cycles, 1.0);
+        double phi;
+        if (st->clock_reset) {   /* a strike restarts the phase: right at 0, left at half a cycle */
+            if (sensors->contact[0] < 0 && st->prev_contact[0] > 0) { st->clock_tick = 0.0; st->clock_offset = 0.0; }
+            else if (sensors->contact[1] < 0 && st->prev_contact[1] > 0) { st->clock_tick = 0.0; st->clock_offset = 0.5; }
+            st->prev_contact[0] = sensors->contact[0];
+            st->prev_contact[1] = sensors->contact[1];
+        }
+        phi = 2.0 * M_PI * fmod(st->clock_offset + st->clock_tick * st->clock_cycles, 1.0);   /* 0 + x = x */
         sn = sin(phi);
         cs = cos(phi);
         st->clock_tick += 1.0;

@@ -35,6 +35,7 @@ static const nb__field trial_fields[] = {
     F(unassisted_duration_s, DOUBLE, 0, 3600, 0, 0.0, 1, 0.0),
     F(output_tau_s, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
     F(clock_hz, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
+    F(clock_reset, INT, 0, 1, 0, 0, 1, 0),
     /* the first files measured the paper's distance, and ended a trial only on the waist's height */
     { "distance_of", offsetof(nb_trial_config, distance_of), NB__FIELD_ENUM, NB_DISTANCE_FOOT_AND_COM,
       NB_DISTANCE_HINDMOST_FOOT, 0, NB_DISTANCE_FOOT_AND_COM, NB_DISTANCE_FOOT_AND_COM, 1, NB_DISTANCE_HINDMOST_FOOT,
@@ -65,6 +66,9 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
                             msg_size) != NB_OK ||
         nb__biped_config_check_pairs(&cfg->biped, "trial config: field biped.", msg, msg_size) != NB_OK)
         return NB_ERR_INVALID_ARG;
+    if (cfg->clock_reset && !(cfg->clock_hz > 0))
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field clock_reset = 1 needs a clock (clock_hz > 0, "
+                       "it is %g)", cfg->clock_hz);
     n = steps_per_tick(cfg);
     if (cfg->control_period_s / cfg->biped.dt > 1e6 || n < 1)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field control_period_s = %.17g out of range: "
@@ -304,6 +308,7 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
     }
     if ((s = nb_controller_state_set_clock(t->cst, cfg->clock_hz, cfg->control_period_s, msg, msg_size)) != NB_OK)
         goto fail;
+    if ((s = nb_controller_state_set_clock_reset(t->cst, cfg->clock_reset, msg, msg_size)) != NB_OK) goto fail;
     if ((s = nb_biped_create(m, &cfg->biped, &t->biped, msg, msg_size)) != NB_OK) goto fail;
     if ((s = nb_biped_set_harness(t->biped, harness, NULL, 0)) != NB_OK) { nb_fail(msg, msg_size, s, "nb_trial_create: harness refused"); goto fail; }
     t->start_x = hindmost_foot_x(t->biped);
