@@ -12,7 +12,9 @@
  *   --filter-tau S  the controller's output filter time constant, s (default: the output_tau_s and
  *               control period a champion file records; a plain genome: 0, none)
  *   --clock-hz HZ   the controller's clock, Hz (13-input genomes only; default: the clock_hz a
- *               champion file records; a plain genome: 0, the phase held at 0) */
+ *               champion file records; a plain genome: 0, the phase held at 0)
+ *   --clock-reset 0|1  phase resetting: 1 = a foot strike restarts the clock (13-input genomes only;
+ *               default: the clock_reset a champion file records; a plain genome: 0, a free clock) */
 #include "neatbiped/neatbiped.h"
 #include "neatbiped/export.h"
 #include "cli.h"
@@ -34,7 +36,10 @@ static int usage(FILE *f)
                "              control_period_s a champion file records; a plain genome: 0, no filter)\n"
                "  --clock-hz HZ   the controller's clock (sin and cos of its phase: inputs 11 and 12 of a 13-input\n"
                "              genome), Hz in [0, 10] (default: the clock_hz a champion file records; a plain\n"
-               "              genome: 0, the phase held at 0)\n");
+               "              genome: 0, the phase held at 0)\n"
+               "  --clock-reset 0|1  phase resetting: 1 = a foot strike restarts the clock, the right foot's at phase\n"
+               "              0, the left's at half a cycle (13-input genomes; default: the clock_reset a champion\n"
+               "              file records; a plain genome: 0, a free clock)\n");
     return f == stdout ? 0 : 2;
 }
 
@@ -49,6 +54,7 @@ int main(int argc, char **argv)
     double filter_tau = -1, clock_hz = -1;
     nb_champion *champ = NULL;
     const nb_trial_config *rec;
+    long clock_reset = -1;
     int i;
 
     nb_export_options_default(&opt);
@@ -61,6 +67,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--morph")) { NEEDV; morph_name = v; }
         else if (!strcmp(a, "--filter-tau")) { NEEDV; if (cli_double(a, v, 0, 10, &filter_tau)) return 2; }
         else if (!strcmp(a, "--clock-hz")) { NEEDV; if (cli_double(a, v, 0, 10, &clock_hz)) return 2; }
+        else if (!strcmp(a, "--clock-reset")) { NEEDV; if (cli_long(a, v, 0, 1, &clock_reset)) return 2; }
         else if (!strcmp(a, "--float")) opt.precision = NB_EXPORT_FLOAT;
         else if (!strcmp(a, "--double")) opt.precision = NB_EXPORT_DOUBLE;
         else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(stdout);
@@ -84,6 +91,7 @@ int main(int argc, char **argv)
     }
     opt.filter_tau_s = filter_tau >= 0 ? filter_tau : rec ? rec->output_tau_s : 0.0;
     opt.clock_hz = clock_hz >= 0 ? clock_hz : rec ? rec->clock_hz : 0.0;
+    opt.clock_reset = clock_reset >= 0 ? (int)clock_reset : rec ? rec->clock_reset : 0;
     opt.period_s = rec ? rec->control_period_s : 0.07;
     if (morph_name) {
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK ||
@@ -100,10 +108,14 @@ int main(int argc, char **argv)
         return 1;
     }
     {
-        char filt[64] = "no output filter", clk[64] = "";
+        char filt[64] = "no output filter", clk[96] = "";
         if (opt.filter_tau_s > 0) snprintf(filt, sizeof filt, "output filter tau %g s", opt.filter_tau_s);
         if (nb_genome_num_inputs(g) == NB_CONTROLLER_MAX_INPUTS)
-            snprintf(clk, sizeof clk, opt.clock_hz > 0 ? ", clock %g Hz" : ", clock held at phase 0 (clock_hz 0)", opt.clock_hz);
+        {
+            if (opt.clock_hz > 0) snprintf(clk, sizeof clk, ", clock %g Hz", opt.clock_hz);
+            else snprintf(clk, sizeof clk, ", clock held at phase 0 (clock_hz 0)");
+            if (opt.clock_reset) snprintf(clk + strlen(clk), sizeof clk - strlen(clk), ", reset by foot strikes");
+        }
         printf("nbexport: %s -> %s (%d neurons, %d connections, %s, %s%s, %s%s)\n", genome, out, nb_genome_num_nodes(g),
                nb_genome_num_conns(g), opt.precision == NB_EXPORT_FLOAT ? "float32" : "double",
                morph_name ? "default scales of " : "no default scales", morph_name ? morph_name : "", filt, clk);

@@ -124,6 +124,7 @@ static double *biped_sequence(const nb_genome *g, int n, int *n_out, nb_controll
  * state is reset (-1: never). */
 static double g_filter_tau = 0;   /* the output filter of library_run and build_exported (0 = none) */
 static double g_clock_hz = 0;     /* the clock of library_run and build_exported (0 = none) */
+static int g_clock_reset = 0;     /* phase resetting in library_run and build_exported (0 = a free clock) */
 
 static double *library_run(const nb_genome *g, const nb_controller_scales *sc, const double *seq, int n, int reset_at)
 {
@@ -139,6 +140,7 @@ static double *library_run(const nb_genome *g, const nb_controller_scales *sc, c
                   "%s", msg);
     ck_assert_msg(nb_controller_state_set_filter(st, g_filter_tau, 0.07, msg, sizeof msg) == NB_OK, "%s", msg);
     ck_assert_msg(nb_controller_state_set_clock(st, g_clock_hz, 0.07, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_controller_state_set_clock_reset(st, g_clock_reset, msg, sizeof msg) == NB_OK, "%s", msg);
     for (t = 0; t < n; t++) {
         nb_biped_sensors s;
         if (t == reset_at) nb_controller_state_reset(st);
@@ -222,6 +224,7 @@ static const char *build_exported(const nb_genome *g, const char *prefix, nb_exp
     o.precision = prec;
     o.filter_tau_s = g_filter_tau;
     o.clock_hz = g_clock_hz;
+    o.clock_reset = g_clock_reset;
     snprintf(hname, sizeof hname, "%s_ctl.h", tag);
     snprintf(cpath, sizeof cpath, "%s/%s_ctl.c", nb_test_dir(), tag);
     snprintf(hpath, sizeof hpath, "%s/%s", nb_test_dir(), hname);
@@ -570,6 +573,184 @@ START_TEST(test_clock_rules)
 }
 END_TEST
 
+/* A stepping pattern for phase resetting: synthetic_sequence's values with contacts from a gait
+ * whose cadence drifts (a stride of 10 to 22 ticks, never a multiple of the clock's period), each
+ * foot lifted for part of each stride; every 301st tick both feet strike at once (the right's wins),
+ * every 173rd the right contact reads exactly 0 (no strike, and no "up" before one). Returns the
+ * sequence; *strikes_r / *strikes_l count the strikes each foot makes (as the library detects them). */
+static double *stepping_sequence(int n, uint64_t seed, int *strikes_r, int *strikes_l, int *both)
+{
+    double *v = synthetic_sequence(n, seed), p = 0, prev[2] = {-1, -1};
+    int t;
+    *strikes_r = *strikes_l = *both = 0;
+    for (t = 0; t < n; t++) {
+        double *s = v + (size_t)t * NS, f;
+        p += 1.0 / (16.0 + 6.0 * sin(t / 150.0));
+        f = p - floor(p);
+        s[7] = f >= 0.05 && f < 0.40 ? 1.0 : -1.0;
+        s[8] = f >= 0.55 && f < 0.90 ? 1.0 : -1.0;
+        if (t % 301 == 300) s[7] = s[8] = 1.0;         /* both up, then down together */
+        if (t % 301 == 0 && t > 0) s[7] = s[8] = -1.0;
+        if (t % 173 == 172) s[7] = 0.0;
+        if (t % 97 == 50) { s[7] *= 40.0; s[8] *= 40.0; }   /* saturating, as synthetic_sequence */
+        if (s[7] < 0 && prev[0] > 0) {
+            (*strikes_r)++;
+            if (s[8] < 0 && prev[1] > 0) (*both)++;
+        } else if (s[8] < 0 && prev[1] > 0) (*strikes_l)++;
+        prev[0] = s[7];
+        prev[1] = s[8];
+    }
+    return v;
+}
+
+/* Phase resetting (trial.clock_reset; nb_export_options.clock_reset): 13-input genomes with the filter
+ * and the clock, reset by foot strikes, on a stepping pattern of 3200 ticks with a refused (NaN) tick
+ * and a state reset at 1700 (by P_state_reset, P_reset and all-zero bytes): the same bits as
+ * nb_controller_step in double, within the float bound in float32; the reset is not idle (the
+ * targets differ from a free clock's). The last genome has clock_hz 0, which the library allows with
+ * the reset (the phase 0 or half a cycle). */
+START_TEST(test_clock_reset_exported)
+{
+    int k, n = 3200, sr, sl, both;
+    double *seq = stepping_sequence(n, 13, &sr, &sl, &both), worst = 0;
+    ck_assert_int_gt(sr, 100);
+    ck_assert_int_gt(sl, 100);
+    ck_assert_int_gt(both, 5);
+    seq[(size_t)900 * NS + 5] = NAN;   /* refused: neither the clock nor the contacts move on */
+    g_filter_tau = 0.1;
+    g_clock_reset = 1;
+    for (k = 0; k < 4; k++) {
+        const double hz = k < 3 ? 0.9 : 0.0;
+        nb_genome *g = k < 2 ? nb_test_grown_genome_inputs(61 + (uint64_t)k, 25, NB_CONTROLLER_MAX_INPUTS)
+                             : minimal_genome(NB_CONTROLLER_MAX_INPUTS, 4, 7 + (uint64_t)k);
+        const char *bin;
+        double *ref, *got, *free_run, d, mean = 0;
+        int t, j;
+        ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS), 0);
+        ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS + 1), 0);
+        if (k < 2) ck_assert_msg(is_recurrent_with_hidden(g), "genome %d: no hidden neuron or no recurrent link", k);
+        g_clock_hz = hz;
+        bin = build_exported(g, "rst_", NB_EXPORT_DOUBLE, "rd");
+        ref = library_run(g, &k_scales, seq, n, 1700);
+        got = exported_run(bin, &k_scales, seq, n, 1700);
+        ck_assert_double_eq(ref[8 * 900], 1.0);
+        if (memcmp(ref, got, (size_t)n * 8 * sizeof(double))) first_diff(ref, got, n);
+        ck_assert_msg(memcmp(ref, got, (size_t)n * 8 * sizeof(double)) == 0,
+                      "genome %d (clock %g Hz, reset): exported double controller differs (max %.3g)", k, hz,
+                      max_diff(ref, got, n));
+        free(got);
+        bin = build_exported(g, "rst_", NB_EXPORT_FLOAT, "rf");
+        got = exported_run(bin, &k_scales, seq, n, 1700);
+        d = max_diff(ref, got, n);
+        for (t = 0; t < n; t++)
+            for (j = 1; j < 8; j++) mean += fabs(ref[8 * t + j] - got[8 * t + j]);
+        mean /= 7.0 * n;
+        fprintf(stderr, "reset clock float export, genome %d (%d neurons, %d conns, %g Hz): max %.3g, mean %.3g\n", k,
+                nb_genome_num_nodes(g), nb_genome_num_conns(g), hz, d, mean);
+        ck_assert_msg(d < 1e-5, "genome %d: reset clock float export differs by %.3g", k, d);
+        ck_assert_msg(mean < 1e-6, "genome %d: reset clock float export's mean error %.3g", k, mean);
+        if (d > worst) worst = d;
+        free(got);
+        /* the strikes drive the phase: a free clock gives other targets */
+        g_clock_reset = 0;
+        free_run = library_run(g, &k_scales, seq, n, 1700);
+        g_clock_reset = 1;
+        ck_assert_double_gt(max_diff(ref, free_run, n), 1e-3);
+        free(free_run);
+        free(ref);
+        nb_genome_destroy(g);
+    }
+    g_filter_tau = 0;
+    g_clock_hz = 0;
+    g_clock_reset = 0;
+    fprintf(stderr, "reset clock float export: worst %.3g\n", worst);
+    free(seq);
+}
+END_TEST
+
+/* The export refuses clock_reset exactly where nb_controller_state_set_clock_reset does (the same
+ * status for 11- and 13-input genomes and on in {0, 1, 2, -1}), names the value and the input
+ * count, writes nothing; with clock_reset 0 the text has no reset code (free-clock and 11-input
+ * exports unchanged), with 1 it has the strike test and the state's offset and flags. */
+START_TEST(test_clock_reset_rules)
+{
+    static const int ons[] = {0, 1, 2, -1};
+    nb_genome *g11 = minimal_genome(NB_CONTROLLER_NUM_INPUTS, 4, 1), *g13 = minimal_genome(NB_CONTROLLER_MAX_INPUTS, 4, 1);
+    nb_export_options o;
+    char msg[256] = "", *c = NULL, *h = NULL;
+    size_t a;
+    int gi, prec, refused = 0;
+    nb_export_options_default(&o);
+    ck_assert_int_eq(o.clock_reset, 0);
+    for (gi = 0; gi < 2; gi++) {
+        nb_genome *g = gi ? g13 : g11;
+        nb_controller *ctl = NULL;
+        nb_controller_state *st = NULL;
+        void *mem;
+        ck_assert_int_eq(nb_controller_create(g, &ctl, msg, sizeof msg), NB_OK);
+        mem = malloc(nb_controller_state_size(ctl));
+        ck_assert_int_eq(nb_controller_state_init(ctl, &k_scales, mem, nb_controller_state_size(ctl), &st, msg, sizeof msg), NB_OK);
+        o.clock_hz = gi ? 0.9 : 0.0;
+        for (a = 0; a < sizeof ons / sizeof ons[0]; a++) {
+            nb_status sl = nb_controller_state_set_clock_reset(st, ons[a], NULL, 0), se;
+            o.clock_reset = ons[a];
+            se = nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg);
+            ck_assert_msg(se == sl, "%d inputs, clock_reset %d: library %d, export %d (%s)", nb_genome_num_inputs(g), ons[a],
+                          (int)sl, (int)se, msg);
+            if (se != NB_OK) {
+                char want[64];
+                snprintf(want, sizeof want, "clock_reset = %d", ons[a]);
+                ck_assert_msg(strstr(msg, "export: clock reset: ") && strstr(msg, want), "%s", msg);
+                if (ons[a] == 1) ck_assert_msg(strstr(msg, "11 inputs") && strstr(msg, "13 with it"), "%s", msg);
+                ck_assert_ptr_null(c);
+                ck_assert_ptr_null(h);
+                refused++;
+            }
+            nb_export_text_free(c);
+            nb_export_text_free(h);
+            c = h = NULL;
+        }
+        free(mem);
+        nb_controller_destroy(ctl);
+    }
+    ck_assert_int_eq(refused, 5);   /* 2 and -1 for both, 1 for the 11-input genome */
+    /* refused on an 11-input genome: nothing written */
+    o.clock_hz = 0;
+    o.clock_reset = 1;
+    ck_assert_int_eq(nb_controller_export_c(g11, nb_test_in_dir("rst11.c"), NULL, &o, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(access(nb_test_in_dir("rst11.c"), F_OK), -1);
+    ck_assert_int_eq(access(nb_test_in_dir("rst11.h"), F_OK), -1);
+    /* the text: reset code only with clock_reset 1, in both precisions */
+    o.clock_hz = 0.9;
+    for (prec = 0; prec < 2; prec++) {
+        o.precision = prec ? NB_EXPORT_FLOAT : NB_EXPORT_DOUBLE;
+        o.clock_reset = 0;
+        ck_assert_msg(nb_controller_export_c_text(g13, &o, &c, &h, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_ptr_null(strstr(c, "foot_up"));
+        ck_assert_ptr_null(strstr(c, "clock_offset"));
+        ck_assert_ptr_null(strstr(h, "foot_up"));
+        ck_assert_ptr_null(strstr(h, "CLOCK_RESET"));
+        ck_assert_ptr_null(strstr(h, "clock_offset"));
+        nb_export_text_free(c);
+        nb_export_text_free(h);
+        o.clock_reset = 1;
+        ck_assert_msg(nb_controller_export_c_text(g13, &o, &c, &h, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_ptr_nonnull(strstr(h, "#define NBC_CLOCK_RESET 1\n"));
+        ck_assert_ptr_nonnull(strstr(h, "int foot_up[2];"));
+        ck_assert_ptr_nonnull(strstr(h, prec ? "unsigned long long clock_offset;" : "double clock_offset;"));
+        ck_assert_ptr_nonnull(strstr(c, "if (s->contact[0] < 0 && st->foot_up[0])"));
+        ck_assert_ptr_nonnull(strstr(c, prec ? "st->clock_offset = 0x8000000000000000ULL;" : "st->clock_offset = 0.5;"));
+        ck_assert_ptr_nonnull(strstr(c, prec ? "ph = st->clock_offset + st->clock_tick * NBC_CLOCK_STEP;"
+                                             : "phi = 2.0 * NBC_PI * fmod(st->clock_offset + st->clock_tick * NBC_CLOCK_CYCLES, 1.0);"));
+        ck_assert_ptr_nonnull(strstr(c, "st->foot_up[0] = st->foot_up[1] = 0;"));
+        nb_export_text_free(c);
+        nb_export_text_free(h);
+    }
+    nb_genome_destroy(g11);
+    nb_genome_destroy(g13);
+}
+END_TEST
+
 START_TEST(test_generated_text_shape)
 {
     nb_genome *g = nb_test_grown_genome(11, 25);
@@ -660,13 +841,20 @@ START_TEST(test_two_prefixes_link_together)
     o.prefix = "d_";
     o.precision = NB_EXPORT_DOUBLE;
     ck_assert_msg(nb_controller_export_c(g3, nb_test_in_dir("d.c"), NULL, &o, msg, sizeof msg) == NB_OK, "%s", msg);
+    /* and with phase resetting, double and float */
+    o.prefix = "e_";
+    o.clock_reset = 1;
+    ck_assert_msg(nb_controller_export_c(g3, nb_test_in_dir("e.c"), NULL, &o, msg, sizeof msg) == NB_OK, "%s", msg);
+    o.prefix = "f_";
+    o.precision = NB_EXPORT_FLOAT;
+    ck_assert_msg(nb_controller_export_c(g3, nb_test_in_dir("f.c"), NULL, &o, msg, sizeof msg) == NB_OK, "%s", msg);
     write_text(nb_test_in_dir("main.c"), main_c);
     snprintf(cmd, sizeof cmd,
              "cd '%s' && cc -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion "
-             "-Wmissing-prototypes -Wstrict-prototypes -Wcast-qual -c a.c b.c c.c d.c && "
+             "-Wmissing-prototypes -Wstrict-prototypes -Wcast-qual -c a.c b.c c.c d.c e.c f.c && "
              "cc -std=c99 -Wall -Wextra -Werror -pedantic main.c a.o b.o -o two -lm && ./two && "
              "{ ! command -v c++ >/dev/null || { c++ -Wall -Wextra -Werror -x c++ -fsyntax-only a.h && "
-             "c++ -Wall -Wextra -Werror -x c++ -fsyntax-only c.h; }; }",
+             "c++ -Wall -Wextra -Werror -x c++ -fsyntax-only c.h && c++ -Wall -Wextra -Werror -x c++ -fsyntax-only f.h; }; }",
              nb_test_dir());
     ck_assert_int_eq(run(cmd), 0);
     nb_genome_destroy(g1);
@@ -944,6 +1132,49 @@ START_TEST(test_nbexport_program)
         ck_assert_int_eq(nb_file_read(nb_test_in_dir("ch0.h"), &text, &len, msg, sizeof msg), NB_OK);
         ck_assert_msg(strstr(text, "#define NBC_CLOCK_HZ 0\n") && strstr(text, "holds phi at 0"), "%s", text);
         nb_free(text);
+        /* phase resetting: the champion above records none, so none by default; one that records
+         * clock_reset 1 gets it by default, which --clock-reset 0 overrides; --clock-reset 1 on a plain
+         * 11-input genome is refused, naming the input count, and --clock-reset 2 by the parser */
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("ch.h"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(!strstr(text, "CLOCK_RESET") && !strstr(text, "foot_up"), "%s", text);
+        nb_free(text);
+        ck_assert_int_eq(nb_champion_create(g13, &ch, msg, sizeof msg), NB_OK);
+        tc.clock_reset = 1;
+        ck_assert_msg(nb_champion_set_trial(ch, &tc, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_msg(nb_champion_save(ch, nb_test_in_dir("chr.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+        nb_champion_destroy(ch);
+        snprintf(cmd, sizeof cmd, "cd '%s' && '%s' chr.json -o chr.c > chr.txt && '%s' chr.json -o chr0.c --clock-reset 0 >/dev/null"
+                 " && '%s' g13.json -o g13r.c --clock-reset 1 --float >/dev/null"
+                 " && cc -std=c99 -Wall -Wextra -Werror -pedantic -c chr.c g13r.c",
+                 nb_test_dir(), bin, bin, bin);
+        ck_assert_int_eq(run(cmd), 0);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("chr.h"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(strstr(text, "#define NBC_CLOCK_RESET 1\n") && strstr(text, "#define NBC_CLOCK_HZ 0.85\n") &&
+                      strstr(text, "int foot_up[2];"), "%s", text);
+        nb_free(text);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("chr.txt"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(strstr(text, "clock 0.85 Hz, reset by foot strikes"), "%s", text);
+        nb_free(text);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("chr0.h"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(!strstr(text, "CLOCK_RESET") && strstr(text, "#define NBC_CLOCK_HZ 0.85\n"), "%s", text);
+        nb_free(text);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("g13r.h"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(strstr(text, "#define NBC_CLOCK_RESET 1\n") && strstr(text, "unsigned long long clock_offset;"), "%s", text);
+        nb_free(text);
+        snprintf(cmd, sizeof cmd, "'%s' '%s' --clock-reset 1 -o '%s' 2>'%s'", bin, nb_test_in_dir("g.json"),
+                 nb_test_in_dir("bad.c"), nb_test_in_dir("err.txt"));
+        ck_assert_int_ne(system(cmd), 0);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("err.txt"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(strstr(text, "g.json") && strstr(text, "clock reset") && strstr(text, "11 inputs"), "%s", text);
+        nb_free(text);
+        ck_assert_int_eq(access(nb_test_in_dir("bad.c"), F_OK), -1);
+        snprintf(cmd, sizeof cmd, "'%s' '%s' --clock-reset 2 -o '%s' 2>'%s'", bin, nb_test_in_dir("g13.json"),
+                 nb_test_in_dir("bad.c"), nb_test_in_dir("err.txt"));
+        ck_assert_int_eq(system(cmd) != 0, 1);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("err.txt"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(strstr(text, "--clock-reset") && strstr(text, "'2'"), "%s", text);
+        nb_free(text);
+        ck_assert_int_eq(access(nb_test_in_dir("bad.c"), F_OK), -1);
         nb_genome_destroy(g13);
     }
     nb_genome_destroy(g);
@@ -964,6 +1195,8 @@ static Suite *suite(void)
     tcase_add_test(tc, test_float_close_to_double);
     tcase_add_test(tc, test_clock_exported);
     tcase_add_test(tc, test_clock_rules);
+    tcase_add_test(tc, test_clock_reset_exported);
+    tcase_add_test(tc, test_clock_reset_rules);
     tcase_add_test(tc, test_generated_text_shape);
     tcase_add_test(tc, test_two_prefixes_link_together);
     tcase_add_test(tc, test_step_does_not_allocate);

@@ -25,12 +25,22 @@
 /// on a 13-input genome holds phi at 0 (clock inputs sin 0 = 0, cos 0 = 1), as the library does
 /// without set_clock.
 ///
+/// Phase resetting (clock_reset = 1; nb_controller_state_set_clock_reset): before the phase is read,
+/// a right-foot strike (contact[0] < 0 now, > 0 at the previous step) sets k = 0 and the phase offset
+/// to 0, else a left-foot strike sets k = 0 and the offset to half a cycle; phi = 2 pi fmod(offset +
+/// k * cycles, 1). The generated state then also holds the offset and a "foot up" flag per foot
+/// (0 = down), so all-zero bytes are still the reset state: offset 0, both feet down, as
+/// nb_controller_state_reset leaves the library's. Double precision uses the library's expression,
+/// fmod(offset + k * cycles, 1.0): the same bits. Float precision adds the offset in the 64-bit
+/// fixed-point phase (half a cycle = 2^63, exact): the targets within the float bound above
+/// (test_export: test_clock_reset_exported). PU_CLOCK_RESET (1) is defined only with it.
+///
 /// Generated API (prefix P, upper-case PU; "nbc_" by default), all in the generated header:
 ///   PU_NUM_SENSORS (16), PU_NUM_TARGETS (7), PU_NUM_INPUTS (11, or 13 with the clock),
 ///   PU_NUM_NEURONS, PU_NUM_CONNS, typedef P_real;
 ///   P_sensors (the fields of nb_biped_sensors, same order), P_scales (as nb_controller_scales),
 ///   P_state (plain data; all-zero bytes = reset state); PU_FILTER_ALPHA (only with a filter);
-///   PU_CLOCK_HZ (only for a 13-input genome);
+///   PU_CLOCK_HZ (only for a 13-input genome); PU_CLOCK_RESET (only with clock_reset = 1);
 ///   void P_state_reset(P_state *st);
 ///   int  P_state_step(P_state *st, const P_sensors *s, const P_scales *sc, P_real targets[7]);
 ///   int  P_state_step_array(P_state *st, const P_real s[16], const P_scales *sc, P_real targets[7]);
@@ -77,10 +87,16 @@ typedef struct nb_export_options {
     /// the library refuses it); a 13-input genome with 0 gets its phase held at 0 (sin 0, cos 1), as
     /// in the library. A champion records it as trial.clock_hz (nbexport uses that).
     double clock_hz;
+    /// Phase resetting (nb_controller_state_set_clock_reset): 1 = a foot strike restarts the clock
+    /// (the right foot's at phase 0, the left foot's at half a cycle); 0 (default) = a free clock,
+    /// and the generated code has no reset code at all. Refused (as the library refuses it) for a
+    /// value other than 0 or 1, and for 1 on an 11-input genome. A champion records it as
+    /// trial.clock_reset (nbexport uses that).
+    int clock_reset;
 } nb_export_options;
 
 /// Defaults: prefix "nbc_", double precision, header named after h_path, no default scales, no
-/// filter, no clock, period 0.07 s.
+/// filter, no clock, no phase resetting, period 0.07 s.
 NB_API void nb_export_options_default(nb_export_options *opt);
 
 /// Generates the source and header text for a controller genome (11 inputs, or 13 with the clock;
@@ -91,7 +107,7 @@ NB_API void nb_export_options_default(nb_export_options *opt);
 /// be NULL (defaults; the header is then included as "<prefix>controller.h"). On error nothing is
 /// returned (*c_text = *h_text = NULL) and msg names the problem (input count, bad prefix,
 /// non-finite weight with its connection marker, clock_hz out of [0, 10] or > 0 on an 11-input
-/// genome, period_s out of (0, 1], ...).
+/// genome, clock_reset not 0 or 1 or 1 on an 11-input genome, period_s out of (0, 1], ...).
 NB_API nb_status nb_controller_export_c_text(const nb_genome *g, const nb_export_options *opt, char **c_text,
                                              char **h_text, char *msg, size_t msg_size);
 /// Frees text returned by nb_controller_export_c_text. NULL-safe.
