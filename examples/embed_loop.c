@@ -136,7 +136,8 @@ int main(int argc, char **argv)
     genome = nb_champion_genome(champ);
     if (!morph_name[0])
         snprintf(morph_name, sizeof morph_name, "%s", nb_champion_morph(champ) ? nb_champion_morph(champ) : "female-p50");
-    /* the physics, control period, output filter and clock the champion was evolved with (else the defaults) */
+    /* the physics, control period, output filter, clock and phase resetting the champion was evolved with
+     * (else the defaults) */
     if (nb_champion_trial(champ)) tcfg = *nb_champion_trial(champ);
     else nb_trial_config_default(&tcfg);
     if ((s = nb_controller_create(genome, &ctrl, msg, sizeof msg)) != NB_OK ||
@@ -155,7 +156,8 @@ int main(int argc, char **argv)
     if ((s = nb_controller_state_init(ctrl, &scales, g_state_mem.bytes, sizeof g_state_mem.bytes, &g_ctrl, msg,
                                       sizeof msg)) != NB_OK ||
         (s = nb_controller_state_set_filter(g_ctrl, tcfg.output_tau_s, tcfg.control_period_s, msg, sizeof msg)) != NB_OK ||
-        (s = nb_controller_state_set_clock(g_ctrl, tcfg.clock_hz, tcfg.control_period_s, msg, sizeof msg)) != NB_OK) {
+        (s = nb_controller_state_set_clock(g_ctrl, tcfg.clock_hz, tcfg.control_period_s, msg, sizeof msg)) != NB_OK ||
+        (s = nb_controller_state_set_clock_reset(g_ctrl, tcfg.clock_reset, msg, sizeof msg)) != NB_OK) {
         fprintf(stderr, "embed_loop: %s\n", msg);
         goto out;
     }

@@ -324,6 +324,42 @@ START_TEST(test_embed_loop_clock)
 }
 END_TEST
 
+/* A 13-input champion with phase resetting recorded (data/runs/hf-female-p50-s1's evolved clock
+ * walker, its trial given clock_reset 1): embed_loop sets the reset from it as it sets the clock, so
+ * its walk is the trial's; the reset matters (the free clock's trial ends elsewhere). */
+START_TEST(test_embed_loop_clock_reset)
+{
+    char prog[800], cmd[2048], out[16384], want[128], msg[256];
+    nb_morph m;
+    nb_champion *ch = NULL, *rc = NULL;
+    nb_trial_config tc;
+    nb_trial_result r, rf;
+    prog_path(prog, sizeof prog);
+    ck_assert_msg(nb_champion_load("data/runs/hf-female-p50-s1/champion.json", &ch, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_ptr_nonnull(nb_champion_trial(ch));
+    tc = *nb_champion_trial(ch);
+    ck_assert_double_gt(tc.clock_hz, 0);
+    ck_assert_int_eq(tc.clock_reset, 0);
+    tc.clock_reset = 1;
+    tc.duration_s = tc.unassisted_duration_s = 8;
+    ck_assert_int_eq(nb_morph_from_name(nb_champion_morph(ch), &m, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_champion_create(nb_champion_genome(ch), &rc, msg, sizeof msg), NB_OK);
+    ck_assert_msg(nb_champion_set_trial(rc, &tc, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_champion_set_morph(rc, nb_champion_morph(ch), msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_champion_save(rc, nb_test_in_dir("reset.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+    snprintf(cmd, sizeof cmd, "'%s' '%s' --seconds 8", prog, nb_test_in_dir("reset.json"));
+    ck_assert_msg(run_capture(cmd, out, sizeof out) == 0, "%s", out);
+    ck_assert_msg(nb_trial_run(nb_champion_genome(ch), &m, &tc, 0.0, &r, msg, sizeof msg) == NB_OK, "%s", msg);
+    snprintf(want, sizeof want, "end: t=%.4f s distance=%.6f m\n", r.duration_s, r.distance_m);
+    ck_assert_msg(strstr(out, want) != NULL, "want '%s' in:\n%s", want, out);
+    tc.clock_reset = 0;
+    ck_assert_msg(nb_trial_run(nb_champion_genome(ch), &m, &tc, 0.0, &rf, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(rf.duration_s != r.duration_s || rf.distance_m != r.distance_m, "the reset changes nothing");
+    nb_champion_destroy(rc);
+    nb_champion_destroy(ch);
+}
+END_TEST
+
 START_TEST(test_embed_loop_errors)
 {
     char prog[800], cmd[2048], out[4096], msg[256];
@@ -376,6 +412,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_embed_bad_input);
     tcase_add_test(tc, test_embed_loop_matches_trial);
     tcase_add_test(tc, test_embed_loop_clock);
+    tcase_add_test(tc, test_embed_loop_clock_reset);
     tcase_add_test(tc, test_embed_loop_errors);
     suite_add_tcase(s, tc);
     return s;
