@@ -1535,7 +1535,8 @@ struct nb_swig_cstate {};
         return w;
     }
     ~nb_swig_cstate() { NBS_LIVE_DEC(); free($self->mem); free($self); }
-    /// Both networks back to zero activations (the output filter back to the standing pose, the clock to tick 0).
+    /// Both networks back to zero activations (the output filter back to the standing pose, the clock to tick 0,
+    /// phase resetting's feet both down).
     void reset() { nb_controller_state_reset($self->st); }
     /// The output filter: y <- y + alpha (target - y), alpha = 1 - exp(-period_s / tau_s); 0 = off.
     void set_filter(double tau_s, double period_s = 0.07) {
@@ -1546,6 +1547,13 @@ struct nb_swig_cstate {};
     /// hz > 0 on an 11-input controller, hz outside [0, 10] or period_s outside (0, 1] raise (state unchanged).
     void set_clock(double hz, double period_s = 0.07) {
         nbs_check(nb_controller_state_set_clock($self->st, hz, period_s, NBS_MSG));
+    }
+    /// Phase resetting (nb_controller_state_set_clock_reset; a champion records it as trial.clock_reset):
+    /// on = 1: a foot strike (its contact sensor from > 0 to < 0) restarts the clock, the right foot's at
+    /// phase 0, the left foot's at half a cycle; 0: the clock runs free. on other than 0 or 1, or 1 on an
+    /// 11-input controller, raise (state unchanged).
+    void set_clock_reset(int on) {
+        nbs_check(nb_controller_state_set_clock_reset($self->st, on, NBS_MSG));
     }
     /// One control tick: 16 sensor values in, the 7 targets in [0, 1] out.
     void step(const double *IN_ARRAY1, int DIM1, double ARGOUT_ARRAY1[NB_CTRL_COUNT]) {

@@ -1,7 +1,10 @@
 """The controller's clock (issue 13) from Python: a 13-input genome's ControllerState, given the
 clock with set_clock, steps as nb_controller_step does inside a Trial whose TrialConfig has
 clock_hz (the same sensors, the same targets to the bit), reset() restarts the clock, and
-set_clock refuses an 11-input controller with a message naming its input count."""
+set_clock refuses an 11-input controller with a message naming its input count; with
+set_clock_reset(1) (trial.clock_reset) foot strikes restart the clock, again as the trial steps it."""
+import os
+
 import numpy as np
 import pytest
 
@@ -99,3 +102,74 @@ def _trial(hz):
     tc = nb.TrialConfig()
     tc.clock_hz = hz
     return tc
+
+
+def _strikes(sensors):
+    """Foot strikes as nb_controller_step detects them (contact from > 0 to < 0 since the last
+    step, from both feet down at the reset): (right, left)."""
+    prev, r, l = (-1.0, -1.0), 0, 0
+    for s in sensors:
+        if s[7] < 0 and prev[0] > 0:
+            r += 1
+        elif s[8] < 0 and prev[1] > 0:
+            l += 1
+        prev = (s[7], s[8])
+    return r, l
+
+
+def test_clock_reset_state_equals_trial(root):
+    """Phase resetting (trial.clock_reset): a clocked 13-input state given set_clock_reset(1) steps
+    as the trial's own nb_controller_step over a harnessed trial whose feet strike the ground (an
+    evolved clock champion's, data/runs/hf-female-p50-s1, held up by the full harness for 20 s), to
+    the bit; a free clock on the same sensors gives other targets; reset() restarts it."""
+    c = nb.load_champion(os.path.join(root, "data", "runs", "hf-female-p50-s1", "champion.json"))
+    g, m, tc = c.genome, c.morph, c.trial
+    assert g.num_inputs == 13 and tc.clock_hz > 0 and tc.clock_reset == 0
+    tc.clock_reset = 1
+    tc.duration_s = 20.0
+    tc.unassisted_duration_s = 0.0
+    t = nb.Trial(g, m, tc, 1.0)
+    view = t.biped
+    ctrl = nb.Controller(g)
+    cs = ctrl.new_state(m.scales())
+    cs.set_filter(tc.output_tau_s, tc.control_period_s)
+    cs.set_clock(tc.clock_hz, tc.control_period_s)
+    cs.set_clock_reset(tc.clock_reset)
+    free = ctrl.new_state(m.scales())            # the same clock, running free
+    free.set_filter(tc.output_tau_s, tc.control_period_s)
+    free.set_clock(tc.clock_hz, tc.control_period_s)
+    sensors, ours, differs = [], [], 0
+    while True:
+        s = view.sensors
+        targets = cs.step(s)
+        differs += free.step(s).tolist() != targets.tolist()
+        done = t.tick()
+        assert targets.tolist() == t.targets.tolist(), "tick %d" % len(ours)
+        sensors.append(s)
+        ours.append(targets)
+        if done:
+            break
+    r, l = _strikes(sensors)
+    assert len(ours) >= 280                      # the whole 20 s
+    assert r >= 10 and l >= 10, "strikes: right %d, left %d" % (r, l)   # the reset is exercised
+    assert differs > len(ours) // 2              # and changes the targets
+    cs.reset()                                   # both feet down, tick 0, offset 0
+    for s, want in zip(sensors, ours):
+        assert cs.step(s).tolist() == want.tolist()
+
+
+def test_set_clock_reset_refused(clocked_genome):
+    m = nb.Morphology.from_name("female-p50")
+    g11 = nb.Genome.minimal(nb.NeatConfig(nb.NB_CONTROLLER_NUM_INPUTS, nb.NB_CONTROLLER_NUM_OUTPUTS), 1)
+    cs = nb.Controller(g11).new_state(m.scales())
+    with pytest.raises(nb.InvalidArgError, match="11 inputs"):
+        cs.set_clock_reset(1)
+    cs.set_clock_reset(0)                        # a free clock: allowed on any controller
+    c13 = nb.Controller(clocked_genome).new_state(m.scales())
+    with pytest.raises(nb.InvalidArgError, match="on = 2"):
+        c13.set_clock_reset(2)
+    c13.set_clock_reset(1)
+    tc = _trial(0.0)
+    tc.clock_reset = 1
+    with pytest.raises(nb.InvalidArgError, match="clock_reset"):
+        nb.Trial(clocked_genome, m, tc)          # the trial: a reset needs a clock
