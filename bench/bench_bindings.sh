@@ -26,6 +26,7 @@ c = nb.load_champion(sys.argv[1])
 st = nb.Controller(c.genome).new_state(nb.ControllerScales.for_morph(c.morph))
 st.set_filter(c.trial.output_tau_s, c.trial.control_period_s)
 st.set_clock(c.trial.clock_hz, c.trial.control_period_s)
+st.set_clock_reset(c.trial.clock_reset)
 s = np.linspace(-0.9, 0.9, 16); s[7] = s[8] = -1.0
 n, best = 50000, float("inf")
 for _ in range(n): st.step(s)

@@ -11,6 +11,7 @@ local c <close> = nb.Controller(g)
 local st <close> = nb.ControllerState(c, sc)
 st:set_filter(tc.output_tau_s, tc.control_period_s)
 st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13-input genome's clock (0: none)
+st:set_clock_reset(tc.clock_reset)               -- foot strikes restart it (0: a free clock)
 local s, out = {}, {}
 loop.sensors(1, s)
 local n, best = 200000, math.huge

@@ -26,7 +26,7 @@ public final class ControllerLoop {
         s[8] = s[8] > 0 ? -1.0 : 1.0;
     }
 
-    /** Steps the champion's controller (its recorded output filter and clock) ticks times; returns the hash of every output (nbref's), last gets the last targets. */
+    /** Steps the champion's controller (its recorded output filter, clock and phase resetting) ticks times; returns the hash of every output (nbref's), last gets the last targets. */
     public static long run(String champion, long ticks, long seed, double[] last) {
         try (ChampionDocument doc = ChampionDocument.load(champion);
              Genome g = doc.genome();
@@ -37,6 +37,7 @@ public final class ControllerLoop {
              ControllerState st = new ControllerState(ctrl, scales)) {
             st.setFilter(tc.getOutputTauS(), tc.getControlPeriodS());
             st.setClock(tc.getClockHz(), tc.getControlPeriodS());   // a 13-input genome's clock (0: none)
+            st.setClockReset(tc.getClockReset());                   // foot strikes restart it (0: a free clock)
             double[] s = new double[16];
             long[] x = {seed};
             long h = 1469598103934665603L;

@@ -13,6 +13,7 @@ public final class StepBench {
              ControllerState st = new ControllerState(c, sc)) {
             st.setFilter(tc.getOutputTauS(), tc.getControlPeriodS());
             st.setClock(tc.getClockHz(), tc.getControlPeriodS());   // a 13-input genome's clock (0: none)
+            st.setClockReset(tc.getClockReset());                   // foot strikes restart it (0: a free clock)
             double[] s = new double[16], out = new double[7];
             ControllerLoop.sensors(new long[] {1}, s);
             int n = 200000;

@@ -34,6 +34,7 @@ function M.run(champion, ticks, seed)
   local st <close> = nb.ControllerState(ctrl, scales)
   st:set_filter(tc.output_tau_s, tc.control_period_s)
   st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13-input genome's clock (0: none)
+  st:set_clock_reset(tc.clock_reset)               -- foot strikes restart it (0: a free clock)
   local s, x, h, out = {}, seed, 1469598103934665603, {}
   for _ = 1, ticks do
     x = M.sensors(x, s)

@@ -15,6 +15,7 @@ local ctrl <close> = nb.Controller(g)
 local st <close> = nb.ControllerState(ctrl, scales)
 st:set_filter(tc.output_tau_s, tc.control_period_s)
 st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13-input genome's clock (0: none)
+st:set_clock_reset(tc.clock_reset)               -- foot strikes restart it (0: a free clock)
 
 local steps = math.floor(tc.control_period_s / biped:dt() + 0.5)   -- physics steps per control tick
 local next_report = 1.0

@@ -29,10 +29,11 @@ def reversals(x):
 
 
 def new_state(c):
-    """The champion's controller state with its recorded output filter and clock, as in its trial."""
+    """The champion's controller state with its recorded output filter, clock and phase resetting, as in its trial."""
     state = nb.ControllerState(nb.Controller(c.genome), nb.ControllerScales.for_morph(c.morph))
     state.set_filter(c.trial.output_tau_s, c.trial.control_period_s)
     state.set_clock(c.trial.clock_hz, c.trial.control_period_s)
+    state.set_clock_reset(c.trial.clock_reset)
     return state
 
 

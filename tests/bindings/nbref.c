@@ -2,16 +2,17 @@
  *
  *   nbref replay FILE            a champion's trial as build/bin/replay runs it (its morphology and
  *                                trial settings, harness 0): "distance_m fitness ticks" with %.17g
- *   nbref ctrl FILE TICKS SEED   its controller (scales of its body, its output filter and clock) stepped
+ *   nbref ctrl FILE TICKS SEED   its controller (scales of its body, its output filter, clock and phase resetting) stepped
  *                                TICKS times on pseudo-random sensors (nbref_sensors below, which
  *                                the suites repeat): "hash last0 ... last6" (hash: FNV-1a style
  *                                over the bits of every output, last: %.17g)
  *   nbref step FILE TICKS        the cost of one nb_controller_step, ns (make bench)
- *   nbref clockchamp OUT         writes a champion with a clock: a 13-input genome grown 10
+ *   nbref clockchamp OUT [RESET] writes a champion with a clock: a 13-input genome grown 10
  *                                generations (32 genomes, fitness = its structure's size, the one
  *                                with the most connections; hidden neurons, recurrent links, links
  *                                from the clock inputs), on female-p50, trial clock_hz 0.9 and
- *                                output_tau_s 0.1; deterministic
+ *                                output_tau_s 0.1, trial clock_reset RESET (0 or 1, default 0);
+ *                                deterministic (the same genome either way)
  *
  * The sensors: x <- xorshift64*(x); value = (x >> 11) * 2^-53 * 2 - 1 for the 16 values of a
  * tick, in the order of the bindings' sensor vector; contacts (7, 8) are -1 (touching) when value > 0, else +1. */
@@ -56,7 +57,7 @@ static void sensors(uint64_t *x, nb_biped_sensors *s)
 
 static int fail(const char *msg) { fprintf(stderr, "nbref: %s\n", msg); return 1; }
 
-static int clock_champion(const char *out)
+static int clock_champion(const char *out, int reset)
 {
     nb_neat_config cfg;
     nb_trial_config tc;
@@ -84,6 +85,7 @@ static int clock_champion(const char *out)
     nb_trial_config_default(&tc);
     tc.clock_hz = 0.9;
     tc.output_tau_s = 0.1;
+    tc.clock_reset = reset;
     if (nb_champion_create(nb_pop_genome(p, best), &c, msg, sizeof msg) || nb_champion_set_morph(c, "female-p50", msg, sizeof msg) ||
         nb_champion_set_trial(c, &tc, msg, sizeof msg) || nb_champion_save(c, out, msg, sizeof msg))
         return fail(msg);
@@ -99,8 +101,8 @@ int main(int argc, char **argv)
     nb_trial_config tc;
     nb_morph m;
     const char *morph;
-    if (argc < 3) { fprintf(stderr, "usage: nbref replay FILE | ctrl FILE TICKS SEED | step FILE TICKS | clockchamp OUT\n"); return 2; }
-    if (!strcmp(argv[1], "clockchamp")) return clock_champion(argv[2]);
+    if (argc < 3) { fprintf(stderr, "usage: nbref replay FILE | ctrl FILE TICKS SEED | step FILE TICKS | clockchamp OUT [0|1]\n"); return 2; }
+    if (!strcmp(argv[1], "clockchamp")) return clock_champion(argv[2], argc > 3 && !strcmp(argv[3], "1"));
     if (nb_champion_load(argv[2], &c, msg, sizeof msg)) return fail(msg);
     if (nb_champion_trial(c)) tc = *nb_champion_trial(c);
     else nb_trial_config_default(&tc);
@@ -132,7 +134,8 @@ int main(int argc, char **argv)
         mem = malloc(nb_controller_state_size(ctl));
         if (!mem || nb_controller_state_init(ctl, &sc, mem, nb_controller_state_size(ctl), &st, msg, sizeof msg) ||
             nb_controller_state_set_filter(st, tc.output_tau_s, tc.control_period_s, msg, sizeof msg) ||
-            nb_controller_state_set_clock(st, tc.clock_hz, tc.control_period_s, msg, sizeof msg))
+            nb_controller_state_set_clock(st, tc.clock_hz, tc.control_period_s, msg, sizeof msg) ||
+            nb_controller_state_set_clock_reset(st, tc.clock_reset, msg, sizeof msg))
             return fail(mem ? msg : "out of memory");
         if (!strcmp(argv[1], "step")) {
             struct timespec a, b;

@@ -1,6 +1,7 @@
 -- The controller's clock (issue 13) from Lua: a 13-input champion's controller with its recorded
 -- clock (examples/lua/controller_loop.lua sets it) gives C's outputs (tests/bindings/nbref.c), and
--- ControllerState:set_clock refuses an 11-input controller, naming its input count.
+-- ControllerState:set_clock refuses an 11-input controller, naming its input count; with phase
+-- resetting (trial clock_reset, set_clock_reset) the same, and set_clock_reset's refusals.
 local H = require "helper"
 local nb = require "neatbiped"
 
@@ -33,6 +34,41 @@ describe("the controller's clock", function()
     os.remove(path)
     assert.are.equal(ref[1], string.format("%u", h))
     for i = 1, 7 do assert.are.equal(tonumber(ref[i + 1]), out[i]) end
+  end)
+
+  it("a champion with phase resetting gives C's outputs over 10,000 ticks, not the free clock's", function()
+    local path, free = os.tmpname(), os.tmpname()
+    H.run(H.ref, "clockchamp", path, "1")            -- the same genome, trial clock_reset 1
+    H.run(H.ref, "clockchamp", free, "0")
+    do
+      local doc <close> = nb.ChampionDocument.load(path)
+      local tc <close> = doc:trial()
+      assert.are.equal(1, tc.clock_reset)
+    end
+    local loop = require("controller_loop")
+    local h, out = loop.run(path, 10000, 7)
+    local hf = loop.run(free, 10000, 7)
+    local ref = H.words(H.run(H.ref, "ctrl", path, "10000", "7"))
+    os.remove(path)
+    os.remove(free)
+    assert.are.equal(ref[1], string.format("%u", h))
+    for i = 1, 7 do assert.are.equal(tonumber(ref[i + 1]), out[i]) end
+    assert.are_not.equal(ref[1], string.format("%u", hf))
+  end)
+
+  it("set_clock_reset refuses an 11-input controller and values other than 0 and 1", function()
+    with_state(nb.NB_CONTROLLER_NUM_INPUTS, function(ctrl, st)
+      local e = H.error_of(st.set_clock_reset, st, 1)
+      assert.are.equal("NB_ERR_INVALID_ARG", e.name)
+      assert.truthy(e.message:find("11 inputs", 1, true), e.message)
+      st:set_clock_reset(0)                           -- a free clock: allowed on any controller
+    end)
+    with_state(nb.NB_CONTROLLER_MAX_INPUTS, function(ctrl, st)
+      local e = H.error_of(st.set_clock_reset, st, 2)
+      assert.truthy(e.message:find("on = 2", 1, true), e.message)
+      st:set_clock(0.9)
+      st:set_clock_reset(1)
+    end)
   end)
 
   it("set_clock refuses an 11-input controller, naming the input count", function()

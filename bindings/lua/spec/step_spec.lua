@@ -13,6 +13,7 @@ local function state(path)
   local st = nb.ControllerState(ctrl, scales)
   st:set_filter(tc.output_tau_s, tc.control_period_s)
   st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13-input genome's clock (0: none)
+  st:set_clock_reset(tc.clock_reset)               -- foot strikes restart it (0: a free clock)
   return st
 end
 

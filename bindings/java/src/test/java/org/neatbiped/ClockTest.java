@@ -8,7 +8,8 @@ import org.junit.jupiter.api.io.TempDir;
 import org.neatbiped.examples.ControllerLoop;
 
 /** The controller's clock (issue 13) from Java: a 13-input champion's controller with its recorded
- *  clock steps as C's (tests/bindings/nbref.c), and setClock refuses an 11-input controller. */
+ *  clock (and phase resetting) steps as C's (tests/bindings/nbref.c), and setClock / setClockReset
+ *  refuse an 11-input controller. */
 class ClockTest {
     @Test
     void clockedControllerInAHostLoopMatchesC(@TempDir Path dir) throws Exception {
@@ -24,6 +25,42 @@ class ClockTest {
         String[] ref = Env.run("nbref", "ctrl", path, "10000", "7").split(" ");
         assertEquals(ref[0], Long.toUnsignedString(h), "hash of the 70,000 outputs");
         for (int i = 0; i < 7; i++) assertEquals(Double.parseDouble(ref[i + 1]), last[i], 0.0, "target " + i);
+    }
+
+    @Test
+    void resetClockControllerInAHostLoopMatchesC(@TempDir Path dir) throws Exception {
+        String path = dir.resolve("reset.json").toString(), free = dir.resolve("free.json").toString();
+        Env.run("nbref", "clockchamp", path, "1");      // the same genome, trial clock_reset 1
+        Env.run("nbref", "clockchamp", free, "0");
+        try (ChampionDocument doc = ChampionDocument.load(path); TrialConfig tc = doc.trial()) {
+            assertEquals(1, tc.getClockReset());
+        }
+        double[] last = new double[7];
+        long h = ControllerLoop.run(path, 10000, 7, last);
+        String[] ref = Env.run("nbref", "ctrl", path, "10000", "7").split(" ");
+        assertEquals(ref[0], Long.toUnsignedString(h), "hash of the 70,000 outputs");
+        for (int i = 0; i < 7; i++) assertEquals(Double.parseDouble(ref[i + 1]), last[i], 0.0, "target " + i);
+        assertNotEquals(Long.toUnsignedString(ControllerLoop.run(free, 10000, 7, last)), ref[0], "the reset changes the outputs");
+    }
+
+    @Test
+    void setClockResetRefusesAnElevenInputControllerAndBadValues() {
+        try (NeatConfig cfg = new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
+             NeatConfig cfg13 = new NeatConfig(NeatBiped.NB_CONTROLLER_MAX_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
+             Genome g = Genome.minimal(cfg, 1); Controller c = new Controller(g);
+             Genome g13 = Genome.minimal(cfg13, 1); Controller c13 = new Controller(g13);
+             Morphology m = Morphology.fromName("female-p50"); ControllerScales sc = ControllerScales.forMorph(m);
+             ControllerState st = new ControllerState(c, sc); ControllerState st13 = new ControllerState(c13, sc)) {
+            NeatBipedException e = assertThrows(NeatBipedException.class, () -> st.setClockReset(1));
+            assertEquals("NB_ERR_INVALID_ARG", e.statusName());
+            assertTrue(e.getMessage().contains("11 inputs"), e.getMessage());
+            st.setClockReset(0);                              // a free clock: allowed on any controller
+            e = assertThrows(NeatBipedException.class, () -> st13.setClockReset(2));
+            assertTrue(e.getMessage().contains("on = 2"), e.getMessage());
+            st13.setClock(0.9, 0.07);
+            st13.setClockReset(1);
+            st13.step(new double[16], new double[7]);
+        }
     }
 
     @Test
