@@ -135,7 +135,8 @@ START_TEST(test_resume_across_modes)
 END_TEST
 
 /* A worker killed mid-generation (NB_EVOLVE_FAULT makes rank 1 SIGKILL itself on its first trial of
- * generation 2). By default OpenMPI ends the job: mpirun names the rank, rank 0 names the trials
+ * generation 2). By default OpenMPI ends the job: mpirun names the rank (or, on a loaded machine,
+ * rank 0's exit status 143 if it sees that first), rank 0 names the trials
  * in flight when it gets the chance before mpirun's SIGKILL (not asserted: on a loaded machine it
  * may not), the last checkpoint is intact and --resume continues exactly. Under
  * mpirun --enable-recovery the dead rank is a silent one: named with its genome after
@@ -148,7 +149,12 @@ START_TEST(test_worker_killed)
     rc = nb_test_sh("NB_EVOLVE_FAULT=kill:1:2 " MPIRUN "@/evolve --mpi " ARGS " --gens 4 --out " DIR "/k > " DIR "/k.out 2>&1");
     ck_assert_int_ne(exit_status(rc), 0);
     e = nb_test_slurp(DIR "/k.out");
-    ck_assert_msg(strstr(e, "process rank 1 ") != NULL, "message: %s", e);
+    /* mpirun names the dead rank ("process rank 1 ... exited on signal 9"); on a loaded machine it may
+     * first see rank 0 leave with 143 (rank 0 stops on the SIGTERM mpirun sends when a rank dies) and
+     * name that one instead (seen once in session 7): either is OpenMPI's report of the job's end */
+    ck_assert_msg(strstr(e, "process rank 1 ") != NULL ||
+                  (strstr(e, "exited with non-zero status") != NULL && strstr(e, "Exit code:    143") != NULL),
+                  "message: %s", e);
     if (strstr(e, "trials in flight"))
         ck_assert_msg(strstr(e, "during generation 2 (finishing it); trials in flight: rank ") &&
                       strstr(e, "the last checkpoint (generation 2, or 1 if its writing is cut short) is intact"), "message: %s", e);
