@@ -431,63 +431,77 @@ static int conns_from(const nb_genome *g, int node)
     return k;
 }
 
-/* The clock (issue 13): 13-input genomes, connected from both clock inputs (grown ones also with
- * hidden neurons and recurrent connections), exported with the output filter and the clock, run
- * 3200 ticks against nb_controller_step with a refused (NaN) tick and a reset at 1700 (the driver
- * resets by P_state_reset, P_reset and all-zero bytes): the same bits in double, within the float
- * bound in float32. The clock is not idle: the targets differ from a phase held at 0. The last
- * genome has clock_hz 0, which the library allows (the phase held at 0: sin 0, cos 1). */
-START_TEST(test_clock_exported)
+/* The loop both clock tests share: four 13-input genomes, connected from both clock inputs (two grown
+ * ones also with hidden neurons and recurrent links; the last with clock_hz 0, which the library
+ * allows), exported with g_filter_tau and g_clock_reset, run on seq (n ticks, a refused NaN tick at 900,
+ * a reset at 1700) against nb_controller_step: the same bits in double, within the float bound in
+ * float32. Then the clock is shown not idle: with the clock held (reset 0) or, with resetting, with a
+ * free clock, the targets differ. Returns the worst float difference. */
+static double check_clocked_exports(const double *seq, int n, uint64_t seed, const char *prefix, const char *label)
 {
-    int k, n = 3200;
-    double *seq = synthetic_sequence(n, 11), worst = 0;
-    seq[(size_t)900 * NS + 5] = NAN;   /* refused: neither clock moves on */
-    g_filter_tau = 0.1;
+    const int reset = g_clock_reset;
+    char tag[8];
+    double worst = 0;
+    int k;
     for (k = 0; k < 4; k++) {
         const double hz = k < 3 ? 0.9 : 0.0;
-        nb_genome *g = k < 2 ? nb_test_grown_genome_inputs(51 + (uint64_t)k, 25, NB_CONTROLLER_MAX_INPUTS)
-                             : minimal_genome(NB_CONTROLLER_MAX_INPUTS, 4, 5 + (uint64_t)k);
+        nb_genome *g = k < 2 ? nb_test_grown_genome_inputs(seed + (uint64_t)k, 25, NB_CONTROLLER_MAX_INPUTS)
+                             : minimal_genome(NB_CONTROLLER_MAX_INPUTS, 4, seed / 10 + (uint64_t)k);
         const char *bin;
-        double *ref, *got, d, mean = 0;
+        double *ref, *got, *other, d, mean = 0;
         int t, j;
         ck_assert_int_eq(nb_genome_num_inputs(g), NB_CONTROLLER_MAX_INPUTS);
         ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS), 0);
         ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS + 1), 0);
         if (k < 2) ck_assert_msg(is_recurrent_with_hidden(g), "genome %d: no hidden neuron or no recurrent link", k);
         g_clock_hz = hz;
-        bin = build_exported(g, "clk_", NB_EXPORT_DOUBLE, "cd");
+        snprintf(tag, sizeof tag, "%.1sd", prefix);
+        bin = build_exported(g, prefix, NB_EXPORT_DOUBLE, tag);
         ref = library_run(g, &k_scales, seq, n, 1700);
         got = exported_run(bin, &k_scales, seq, n, 1700);
         ck_assert_double_eq(ref[8 * 900], 1.0);
         if (memcmp(ref, got, (size_t)n * 8 * sizeof(double))) first_diff(ref, got, n);
         ck_assert_msg(memcmp(ref, got, (size_t)n * 8 * sizeof(double)) == 0,
-                      "genome %d (clock %g Hz): exported double controller differs (max %.3g)", k, hz, max_diff(ref, got, n));
+                      "genome %d (%s, clock %g Hz): exported double controller differs (max %.3g)", k, label, hz,
+                      max_diff(ref, got, n));
         free(got);
-        bin = build_exported(g, "clk_", NB_EXPORT_FLOAT, "cf");
+        snprintf(tag, sizeof tag, "%.1sf", prefix);
+        bin = build_exported(g, prefix, NB_EXPORT_FLOAT, tag);
         got = exported_run(bin, &k_scales, seq, n, 1700);
         d = max_diff(ref, got, n);
         for (t = 0; t < n; t++)
             for (j = 1; j < 8; j++) mean += fabs(ref[8 * t + j] - got[8 * t + j]);
         mean /= 7.0 * n;
-        fprintf(stderr, "clocked float export, genome %d (%d neurons, %d conns, %g Hz): max %.3g, mean %.3g\n", k,
+        fprintf(stderr, "%s float export, genome %d (%d neurons, %d conns, %g Hz): max %.3g, mean %.3g\n", label, k,
                 nb_genome_num_nodes(g), nb_genome_num_conns(g), hz, d, mean);
-        ck_assert_msg(d < 1e-5, "genome %d: clocked float export differs by %.3g", k, d);
-        ck_assert_msg(mean < 1e-6, "genome %d: clocked float export's mean error %.3g", k, mean);
+        ck_assert_msg(d < 1e-5, "genome %d: %s float export differs by %.3g", k, label, d);
+        ck_assert_msg(mean < 1e-6, "genome %d: %s float export's mean error %.3g", k, label, mean);
         if (d > worst) worst = d;
         free(got);
-        if (hz > 0) {   /* the clock drives the targets: without it they differ */
-            double *held;
-            g_clock_hz = 0;
-            held = library_run(g, &k_scales, seq, n, 1700);
-            ck_assert_double_gt(max_diff(ref, held, n), 1e-3);
-            free(held);
+        if (reset || hz > 0) {   /* not idle: a held clock (or a free one, with resetting) gives other targets */
+            if (reset) g_clock_reset = 0; else g_clock_hz = 0;
+            other = library_run(g, &k_scales, seq, n, 1700);
+            g_clock_reset = reset;
+            ck_assert_double_gt(max_diff(ref, other, n), 1e-3);
+            free(other);
         }
         free(ref);
         nb_genome_destroy(g);
     }
-    g_filter_tau = 0;
     g_clock_hz = 0;
-    fprintf(stderr, "clocked float export: worst %.3g\n", worst);
+    fprintf(stderr, "%s float export: worst %.3g\n", label, worst);
+    return worst;
+}
+
+/* The clock (issue 13): check_clocked_exports with the output filter on a synthetic sequence. */
+START_TEST(test_clock_exported)
+{
+    int n = 3200;
+    double *seq = synthetic_sequence(n, 11);
+    seq[(size_t)900 * NS + 5] = NAN;   /* refused: neither clock moves on */
+    g_filter_tau = 0.1;
+    check_clocked_exports(seq, n, 51, "clk_", "clocked");
+    g_filter_tau = 0;
     free(seq);
 }
 END_TEST
@@ -603,67 +617,22 @@ static double *stepping_sequence(int n, uint64_t seed, int *strikes_r, int *stri
     return v;
 }
 
-/* Phase resetting (trial.clock_reset; nb_export_options.clock_reset): 13-input genomes with the filter
- * and the clock, reset by foot strikes, on a stepping pattern of 3200 ticks with a refused (NaN) tick
- * and a state reset at 1700 (by P_state_reset, P_reset and all-zero bytes): the same bits as
- * nb_controller_step in double, within the float bound in float32; the reset is not idle (the
- * targets differ from a free clock's). The last genome has clock_hz 0, which the library allows with
- * the reset (the phase 0 or half a cycle). */
+/* Phase resetting (trial.clock_reset; nb_export_options.clock_reset): check_clocked_exports with the
+ * filter and foot strikes resetting the clock, on a stepping pattern of 3200 ticks (> 100 strikes of
+ * each foot, some ticks where both strike). */
 START_TEST(test_clock_reset_exported)
 {
-    int k, n = 3200, sr, sl, both;
-    double *seq = stepping_sequence(n, 13, &sr, &sl, &both), worst = 0;
+    int n = 3200, sr, sl, both;
+    double *seq = stepping_sequence(n, 13, &sr, &sl, &both);
     ck_assert_int_gt(sr, 100);
     ck_assert_int_gt(sl, 100);
     ck_assert_int_gt(both, 5);
     seq[(size_t)900 * NS + 5] = NAN;   /* refused: neither the clock nor the contacts move on */
     g_filter_tau = 0.1;
     g_clock_reset = 1;
-    for (k = 0; k < 4; k++) {
-        const double hz = k < 3 ? 0.9 : 0.0;
-        nb_genome *g = k < 2 ? nb_test_grown_genome_inputs(61 + (uint64_t)k, 25, NB_CONTROLLER_MAX_INPUTS)
-                             : minimal_genome(NB_CONTROLLER_MAX_INPUTS, 4, 7 + (uint64_t)k);
-        const char *bin;
-        double *ref, *got, *free_run, d, mean = 0;
-        int t, j;
-        ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS), 0);
-        ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS + 1), 0);
-        if (k < 2) ck_assert_msg(is_recurrent_with_hidden(g), "genome %d: no hidden neuron or no recurrent link", k);
-        g_clock_hz = hz;
-        bin = build_exported(g, "rst_", NB_EXPORT_DOUBLE, "rd");
-        ref = library_run(g, &k_scales, seq, n, 1700);
-        got = exported_run(bin, &k_scales, seq, n, 1700);
-        ck_assert_double_eq(ref[8 * 900], 1.0);
-        if (memcmp(ref, got, (size_t)n * 8 * sizeof(double))) first_diff(ref, got, n);
-        ck_assert_msg(memcmp(ref, got, (size_t)n * 8 * sizeof(double)) == 0,
-                      "genome %d (clock %g Hz, reset): exported double controller differs (max %.3g)", k, hz,
-                      max_diff(ref, got, n));
-        free(got);
-        bin = build_exported(g, "rst_", NB_EXPORT_FLOAT, "rf");
-        got = exported_run(bin, &k_scales, seq, n, 1700);
-        d = max_diff(ref, got, n);
-        for (t = 0; t < n; t++)
-            for (j = 1; j < 8; j++) mean += fabs(ref[8 * t + j] - got[8 * t + j]);
-        mean /= 7.0 * n;
-        fprintf(stderr, "reset clock float export, genome %d (%d neurons, %d conns, %g Hz): max %.3g, mean %.3g\n", k,
-                nb_genome_num_nodes(g), nb_genome_num_conns(g), hz, d, mean);
-        ck_assert_msg(d < 1e-5, "genome %d: reset clock float export differs by %.3g", k, d);
-        ck_assert_msg(mean < 1e-6, "genome %d: reset clock float export's mean error %.3g", k, mean);
-        if (d > worst) worst = d;
-        free(got);
-        /* the strikes drive the phase: a free clock gives other targets */
-        g_clock_reset = 0;
-        free_run = library_run(g, &k_scales, seq, n, 1700);
-        g_clock_reset = 1;
-        ck_assert_double_gt(max_diff(ref, free_run, n), 1e-3);
-        free(free_run);
-        free(ref);
-        nb_genome_destroy(g);
-    }
+    check_clocked_exports(seq, n, 61, "rst_", "reset clock");
     g_filter_tau = 0;
-    g_clock_hz = 0;
     g_clock_reset = 0;
-    fprintf(stderr, "reset clock float export: worst %.3g\n", worst);
     free(seq);
 }
 END_TEST
