@@ -46,7 +46,6 @@ def test_clocked_state_equals_trial(clocked_genome):
     tc.clock_hz = HZ
     tc.output_tau_s = 0.1
     t = nb.Trial(clocked_genome, m, tc, 1.0)   # the harness holds it up: the whole 20 s
-    view = t.biped
     ctrl = nb.Controller(clocked_genome)
     assert ctrl.num_inputs == 13
     cs = ctrl.new_state(m.scales())
@@ -55,17 +54,7 @@ def test_clocked_state_equals_trial(clocked_genome):
     held = ctrl.new_state(m.scales())           # the same, its phase held at 0
     held.set_filter(tc.output_tau_s, tc.control_period_s)
     held.set_clock(0.0, tc.control_period_s)
-    sensors, ours, differs = [], [], 0
-    while True:
-        s = view.sensors
-        targets = cs.step(s)
-        differs += held.step(s).tolist() != targets.tolist()
-        done = t.tick()
-        assert targets.tolist() == t.targets.tolist(), "tick %d" % len(ours)
-        sensors.append(s)
-        ours.append(targets)
-        if done:
-            break
+    sensors, ours, differs = _step_beside_trial(t, cs, held)
     assert len(ours) >= 280                      # 20 s at 0.07 s: 18 clock periods
     assert differs > len(ours) // 2              # the clock drives the targets
     # reset() restarts the clock (and the rest): the same sequence again, and a fresh state agrees
@@ -96,6 +85,23 @@ def test_set_clock_refused(clocked_genome):
         nb.Trial(g11, m, _trial(HZ))             # the trial: the same rule
     with pytest.raises(nb.InvalidArgError, match="13 inputs"):
         nb.Trial(clocked_genome, m, _trial(0.0))
+
+
+def _step_beside_trial(t, cs, other):
+    """Steps state cs on the sensors of trial t, tick by tick to its end, asserting its targets are the
+    trial's own to the bit; other steps on the same sensors. (sensors, cs's targets, the number of ticks
+    where other's targets differ)."""
+    sensors, ours, differs = [], [], 0
+    while True:
+        s = t.biped.sensors
+        targets = cs.step(s)
+        differs += other.step(s).tolist() != targets.tolist()
+        done = t.tick()
+        assert targets.tolist() == t.targets.tolist(), "tick %d" % len(ours)
+        sensors.append(s)
+        ours.append(targets)
+        if done:
+            return sensors, ours, differs
 
 
 def _trial(hz):
@@ -129,7 +135,6 @@ def test_clock_reset_state_equals_trial(root):
     tc.duration_s = 20.0
     tc.unassisted_duration_s = 0.0
     t = nb.Trial(g, m, tc, 1.0)
-    view = t.biped
     ctrl = nb.Controller(g)
     cs = ctrl.new_state(m.scales())
     cs.set_filter(tc.output_tau_s, tc.control_period_s)
@@ -138,17 +143,7 @@ def test_clock_reset_state_equals_trial(root):
     free = ctrl.new_state(m.scales())            # the same clock, running free
     free.set_filter(tc.output_tau_s, tc.control_period_s)
     free.set_clock(tc.clock_hz, tc.control_period_s)
-    sensors, ours, differs = [], [], 0
-    while True:
-        s = view.sensors
-        targets = cs.step(s)
-        differs += free.step(s).tolist() != targets.tolist()
-        done = t.tick()
-        assert targets.tolist() == t.targets.tolist(), "tick %d" % len(ours)
-        sensors.append(s)
-        ours.append(targets)
-        if done:
-            break
+    sensors, ours, differs = _step_beside_trial(t, cs, free)
     r, l = _strikes(sensors)
     assert len(ours) >= 280                      # the whole 20 s
     assert r >= 10 and l >= 10, "strikes: right %d, left %d" % (r, l)   # the reset is exercised
