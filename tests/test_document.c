@@ -432,22 +432,6 @@ START_TEST(test_bad_documents_named)
 }
 END_TEST
 
-/* stats.csv without its two timing columns */
-static char *stats_no_timing(const char *path)
-{
-    char *t = slurp(path), *out = calloc(strlen(t) + 1, 1), *line, *save = NULL;
-    size_t n = 0;
-    for (line = strtok_r(t, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
-        int commas = 0;
-        char *p;
-        for (p = line; *p; p++)
-            if (*p == ',' && ++commas == 10) { *p = 0; break; }
-        n += (size_t)sprintf(out + n, "%s\n", line);
-    }
-    nb_free(t);
-    return out;
-}
-
 /* A checkpoint written by evolve before the library owned the format resumes exactly: the resumed
  * run's statistics and champion are those of the run that was never interrupted. */
 START_TEST(test_legacy_checkpoint_resumes_exactly)
@@ -459,8 +443,8 @@ START_TEST(test_legacy_checkpoint_resumes_exactly)
                      0);
     snprintf(cmd, sizeof cmd, "%s/evolve --resume --gens 4 --threads 1 --quiet --out build/test-document/legacy", nb_test_bin());
     ck_assert_int_eq(system(cmd), 0);
-    a = stats_no_timing("build/test-document/legacy/stats.csv");
-    b = stats_no_timing(LEGACY "/uninterrupted-4-gens.csv");
+    a = nb_test_stats_file_no_timing("build/test-document/legacy/stats.csv");
+    b = nb_test_stats_file_no_timing(LEGACY "/uninterrupted-4-gens.csv");
     ck_assert_str_eq(a, b);
     free(a);
     free(b);

@@ -139,9 +139,15 @@ char *nb_test_slurp(const char *path)
 
 char *nb_test_stats_no_timing(const char *dir)
 {
-    char path[512], *t, *out, *line, *save = NULL;
-    size_t n = 0;
+    char path[512];
     snprintf(path, sizeof path, "%s/stats.csv", dir);
+    return nb_test_stats_file_no_timing(path);
+}
+
+char *nb_test_stats_file_no_timing(const char *path)
+{
+    char *t, *out, *line, *save = NULL;
+    size_t n = 0;
     t = nb_test_slurp(path);
     out = calloc(strlen(t) + 1, 1);
     ck_assert_ptr_nonnull(out);

@@ -40,6 +40,8 @@ void nb_test_c_numeric(void);
 char *nb_test_slurp(const char *path);
 /* DIR/stats.csv without its two timing columns (evals/s, s/gen), for comparing runs (free it). */
 char *nb_test_stats_no_timing(const char *dir);
+/* The same for a stats file at path. */
+char *nb_test_stats_file_no_timing(const char *path);
 
 /* The folder of the programs under test: $NB_BIN, else build/bin. */
 const char *nb_test_bin(void);
