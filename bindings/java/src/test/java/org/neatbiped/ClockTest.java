@@ -20,11 +20,7 @@ class ClockTest {
             assertEquals(13, c.numInputs());
             assertEquals(0.9, tc.getClockHz(), 0.0);
         }
-        double[] last = new double[7];
-        long h = ControllerLoop.run(path, 10000, 7, last);
-        String[] ref = Env.run("nbref", "ctrl", path, "10000", "7").split(" ");
-        assertEquals(ref[0], Long.toUnsignedString(h), "hash of the 70,000 outputs");
-        for (int i = 0; i < 7; i++) assertEquals(Double.parseDouble(ref[i + 1]), last[i], 0.0, "target " + i);
+        ScenariosTest.hostLoopMatchesC(path);
     }
 
     @Test
@@ -35,12 +31,9 @@ class ClockTest {
         try (ChampionDocument doc = ChampionDocument.load(path); TrialConfig tc = doc.trial()) {
             assertEquals(1, tc.getClockReset());
         }
+        String ref = ScenariosTest.hostLoopMatchesC(path);
         double[] last = new double[7];
-        long h = ControllerLoop.run(path, 10000, 7, last);
-        String[] ref = Env.run("nbref", "ctrl", path, "10000", "7").split(" ");
-        assertEquals(ref[0], Long.toUnsignedString(h), "hash of the 70,000 outputs");
-        for (int i = 0; i < 7; i++) assertEquals(Double.parseDouble(ref[i + 1]), last[i], 0.0, "target " + i);
-        assertNotEquals(Long.toUnsignedString(ControllerLoop.run(free, 10000, 7, last)), ref[0], "the reset changes the outputs");
+        assertNotEquals(Long.toUnsignedString(ControllerLoop.run(free, 10000, 7, last)), ref, "the reset changes the outputs");
     }
 
     @Test

@@ -72,11 +72,18 @@ class ScenariosTest {
     @ValueSource(strings = {"female-p50", "male-p95"})
     void controllerInAHostLoopMatchesC(String name) throws Exception {
         String path = Env.data("champions/v6/" + name + ".json");
+        hostLoopMatchesC(path);
+    }
+
+    /** ControllerLoop over 10,000 ticks of the champion at path gives nbref ctrl's outputs (hash of all
+     *  70,000 and the last 7 targets, exactly); returns the hash. */
+    static String hostLoopMatchesC(String path) throws Exception {
         double[] last = new double[7];
         long h = ControllerLoop.run(path, 10000, 7, last);
         String[] ref = Env.run("nbref", "ctrl", path, "10000", "7").split(" ");
         assertEquals(ref[0], Long.toUnsignedString(h), "hash of the 70,000 outputs");
         for (int i = 0; i < 7; i++) assertEquals(Double.parseDouble(ref[i + 1]), last[i], 0.0, "target " + i);
+        return ref[0];
     }
 
     @Test
