@@ -450,11 +450,11 @@ static int evolve_main(int argc, char **argv)
         if (trial_seconds > 0) tcfg.duration_s = trial_seconds;
         if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
         {
-            const int need = tcfg.clock_hz > 0 ? NB_CONTROLLER_MAX_INPUTS : NB_CONTROLLER_NUM_INPUTS;
+            const int need = nb_controller_inputs_for(tcfg.clock_hz > 0, tcfg.vestibular);
             if (ncfg.num_inputs == 0) ncfg.num_inputs = need;
             if (ncfg.num_inputs != need || ncfg.num_outputs != NB_CONTROLLER_NUM_OUTPUTS) {
-                fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d (trial.clock_hz %g) and num_outputs %d, "
-                                "the config gives %d and %d\n", config ? config : "the config", need, tcfg.clock_hz,
+                fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d (trial.clock_hz %g, trial.vestibular %d) and "
+                                "num_outputs %d, the config gives %d and %d\n", config ? config : "the config", need, tcfg.clock_hz, tcfg.vestibular,
                         NB_CONTROLLER_NUM_OUTPUTS, ncfg.num_inputs, ncfg.num_outputs);
                 { rc = 2; goto out; }
             }

@@ -110,7 +110,7 @@ int main(int argc, char **argv)
     {
         char filt[64] = "no output filter", clk[96] = "";
         if (opt.filter_tau_s > 0) snprintf(filt, sizeof filt, "output filter tau %g s", opt.filter_tau_s);
-        if (nb_genome_num_inputs(g) == NB_CONTROLLER_MAX_INPUTS)
+        if (nb_genome_num_inputs(g) == nb_controller_inputs_for(1, 0))
         {
             if (opt.clock_hz > 0) snprintf(clk, sizeof clk, ", clock %g Hz", opt.clock_hz);
             else snprintf(clk, sizeof clk, ", clock held at phase 0 (clock_hz 0)");

@@ -223,9 +223,9 @@ END_TEST
 /* The gait metrics of a recorded shuffler (v6 male-p50, 60 s, its own settings): the figures issue 13
  * gives for it (falls at 33.2 s after 6.9 m, straight knees, 1-2 cm of foot lift, hips reversing at
  * most ticks, ~290 strikes a minute), and the cost of transport far above a walker's. */
-/* A 13-input genome whose right hip sagittal output is sigma(w * input 11), input 11 being the clock's
- * sine; the other outputs hold the pose as in clock_genome. */
-static nb_genome *sine_genome(double w, int num_inputs)
+/* A genome of num_inputs inputs whose hip sagittal output is sigma(w * input from); the other outputs
+ * hold the pose as in clock_genome. */
+static nb_genome *input_genome(double w, int num_inputs, int from)
 {
     const double bias_w[4] = {-0.5466, 0.0, -6.0, 0.0};
     char json[4096];
@@ -244,11 +244,14 @@ static nb_genome *sine_genome(double w, int num_inputs)
         n += (size_t)snprintf(json + n, sizeof json - n, "%s{\"marker\": %d, \"from\": 0, \"to\": %d, \"weight\": %.17g, \"born\": 0}",
                               i ? ", " : "", marker++, first_out + i, bias_w[i]);
     n += (size_t)snprintf(json + n, sizeof json - n, ", {\"marker\": %d, \"from\": %d, \"to\": %d, \"weight\": %.17g, \"born\": 0}",
-                          marker++, 2 + NB_CONTROLLER_NUM_INPUTS, first_out + 1, w);
+                          marker++, 2 + from, first_out + 1, w);
     snprintf(json + n, sizeof json - n, "]}");
     ck_assert_msg(nb_genome_from_json(json, &g, msg, sizeof msg) == NB_OK, "%s", msg);
     return g;
 }
+
+/* A 13-input genome whose right hip sagittal output is sigma(w * input 11), input 11 being the clock's sine. */
+static nb_genome *sine_genome(double w, int num_inputs) { return input_genome(w, num_inputs, NB_CONTROLLER_NUM_INPUTS); }
 
 static double sigma(double x) { return 1.0 / (1.0 + exp(-x)); }
 
@@ -258,7 +261,7 @@ static double sigma(double x) { return 1.0 / (1.0 + exp(-x)); }
 START_TEST(test_clock_inputs)
 {
     const double w = 3.0, hz = 1.0 / (20 * 0.07);   /* a 20-tick stride */
-    nb_genome *g = sine_genome(w, NB_CONTROLLER_MAX_INPUTS), *g11 = sine_genome(w, NB_CONTROLLER_NUM_INPUTS);
+    nb_genome *g = sine_genome(w, (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS)), *g11 = sine_genome(w, NB_CONTROLLER_NUM_INPUTS);
     nb_controller *c = NULL, *c11 = NULL;
     nb_controller_state *st = NULL, *st11 = NULL;
     nb_controller_scales sc = {1.0, 1.0, 1.0};
@@ -268,7 +271,7 @@ START_TEST(test_clock_inputs)
     int k;
     memset(&sen, 0, sizeof sen);
     ck_assert_int_eq(nb_controller_create(g, &c, msg, sizeof msg), NB_OK);
-    ck_assert_int_eq(nb_controller_num_inputs(c), NB_CONTROLLER_MAX_INPUTS);
+    ck_assert_int_eq(nb_controller_num_inputs(c), (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS));
     ck_assert_uint_le(nb_controller_state_size(c), sizeof mem);
     ck_assert_int_eq(nb_controller_state_init(c, &sc, mem, sizeof mem, &st, msg, sizeof msg), NB_OK);
     ck_assert_msg(nb_controller_state_set_clock(st, hz, 0.07, msg, sizeof msg) == NB_OK, "%s", msg);
@@ -311,7 +314,7 @@ END_TEST
 /* A trial runs the clock of its config, and refuses a genome that does not match it (either way). */
 START_TEST(test_clock_trial)
 {
-    nb_genome *g = sine_genome(3.0, NB_CONTROLLER_MAX_INPUTS), *g11 = sine_genome(3.0, NB_CONTROLLER_NUM_INPUTS);
+    nb_genome *g = sine_genome(3.0, (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS)), *g11 = sine_genome(3.0, NB_CONTROLLER_NUM_INPUTS);
     nb_morph m;
     nb_trial_config tc;
     nb_trial *t = NULL;
@@ -343,12 +346,89 @@ START_TEST(test_clock_trial)
 }
 END_TEST
 
+/* The vestibular sense (trial vestibular): 14 inputs (16 with the clock), the last three the waist's roll,
+ * pitch and yaw, roll and yaw negated for the left network; the counts both ways; a trial refuses a genome
+ * that does not match its setting, and runs one that does with the body's angles as inputs. */
+START_TEST(test_vestibular_inputs)
+{
+    const double w = 3.0, ang[3] = {0.21, -0.13, 0.37}, sign_l[3] = {-1, 1, -1};
+    nb_controller_scales sc = {1.0, 1.0, 1.0};
+    nb_biped_sensors sen;
+    double mem[4096], tg[NB_CTRL_COUNT];
+    char msg[256];
+    int clock = -1, vest = -1, n, j;
+    ck_assert_int_eq(nb_controller_inputs_for(0, 0), 11);
+    ck_assert_int_eq(nb_controller_inputs_for(1, 0), 13);
+    ck_assert_int_eq(nb_controller_inputs_for(0, 1), 14);
+    ck_assert_int_eq(nb_controller_inputs_for(1, 1), 16);
+    ck_assert_int_eq(nb_controller_inputs_for(1, 1), NB_CONTROLLER_MAX_INPUTS);
+    ck_assert_int_eq(nb_controller_inputs_for(2, 0), -1);
+    ck_assert_int_eq(nb_controller_inputs_layout(14, &clock, &vest, msg, sizeof msg), NB_OK);
+    ck_assert(clock == 0 && vest == 1);
+    ck_assert_int_eq(nb_controller_inputs_layout(16, &clock, &vest, msg, sizeof msg), NB_OK);
+    ck_assert(clock == 1 && vest == 1);
+    ck_assert_int_eq(nb_controller_inputs_layout(13, &clock, &vest, msg, sizeof msg), NB_OK);
+    ck_assert(clock == 1 && vest == 0);
+    ck_assert_int_eq(nb_controller_inputs_layout(12, &clock, &vest, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "not 12") && clock == 1 && vest == 0, "%s", msg);
+    memset(&sen, 0, sizeof sen);
+    for (j = 0; j < 3; j++) sen.waist_angles[j] = ang[j];
+    for (n = 14; n <= 16; n += 2)
+        for (j = 0; j < 3; j++) {
+            nb_genome *g = input_genome(w, n, n - NB_CONTROLLER_NUM_VESTIBULAR_INPUTS + j);
+            nb_controller *c = NULL;
+            nb_controller_state *st = NULL;
+            ck_assert_msg(nb_controller_create(g, &c, msg, sizeof msg) == NB_OK, "%s", msg);
+            ck_assert_int_eq(nb_controller_num_inputs(c), n);
+            ck_assert_int_eq(nb_controller_state_init(c, &sc, mem, sizeof mem, &st, msg, sizeof msg), NB_OK);
+            if (n == 16) ck_assert_int_eq(nb_controller_state_set_clock(st, 0.9, 0.07, msg, sizeof msg), NB_OK);
+            else ck_assert_int_eq(nb_controller_state_set_clock(st, 0.9, 0.07, msg, sizeof msg), NB_ERR_INVALID_ARG);
+            ck_assert_int_eq(nb_controller_step(st, &sen, tg, msg, sizeof msg), NB_OK);
+            ck_assert_double_eq_tol(tg[NB_CTRL_HIP_R_SAGITTAL], sigma(w * ang[j]), 1e-14);
+            ck_assert_double_eq_tol(tg[NB_CTRL_HIP_L_SAGITTAL], sigma(w * sign_l[j] * ang[j]), 1e-14);
+            nb_controller_destroy(c);
+            nb_genome_destroy(g);
+        }
+    {   /* a trial: the setting and the genome must agree */
+        nb_genome *g11 = sine_genome(w, 11), *g14 = input_genome(w, 14, 12);   /* from the pitch */
+        nb_morph m;
+        nb_trial_config tc;
+        nb_trial *t = NULL;
+        int done = 0, k;
+        ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+        nb_trial_config_default(&tc);
+        tc.vestibular = 1;
+        ck_assert_int_eq(nb_trial_create(g11, &m, &tc, 1.0, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "11 inputs") && strstr(msg, "vestibular 1") && strstr(msg, "need 14"), "%s", msg);
+        ck_assert_ptr_null(t);
+        ck_assert_msg(nb_trial_create(g14, &m, &tc, 1.0, &t, msg, sizeof msg) == NB_OK, "%s", msg);
+        for (k = 0; k < 20 && !done; k++) {
+            nb_biped_sensors s;
+            ck_assert_int_eq(nb_biped_sensors_get(nb_trial_biped(t), &s, msg, sizeof msg), NB_OK);
+            ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+            nb_trial_targets(t, tg);
+            ck_assert_double_eq_tol(tg[NB_CTRL_HIP_R_SAGITTAL], sigma(w * s.waist_angles[1]), 1e-14);
+        }
+        nb_trial_destroy(t);
+        t = NULL;
+        tc.vestibular = 0;
+        ck_assert_int_eq(nb_trial_create(g14, &m, &tc, 1.0, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "14 inputs") && strstr(msg, "need 11"), "%s", msg);
+        tc.vestibular = 2;
+        ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "vestibular") && strstr(msg, "2"), "%s", msg);
+        nb_genome_destroy(g11);
+        nb_genome_destroy(g14);
+    }
+}
+END_TEST
+
 /* Phase resetting (trial clock_reset, nb_controller_state_set_clock_reset): a right-foot strike restarts
  * the phase at 0, a left-foot strike at half a cycle; with it off the same contacts change nothing. */
 START_TEST(test_clock_reset)
 {
     const double w = 3.0, hz = 1.0 / (20 * 0.07), cyc = hz * 0.07;
-    nb_genome *g = sine_genome(w, NB_CONTROLLER_MAX_INPUTS), *g11 = sine_genome(w, NB_CONTROLLER_NUM_INPUTS);
+    nb_genome *g = sine_genome(w, (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS)), *g11 = sine_genome(w, NB_CONTROLLER_NUM_INPUTS);
     nb_controller *c = NULL, *c11 = NULL;
     nb_controller_scales sc = {1.0, 1.0, 1.0};
     double mem[2][4096], mem11[4096];
@@ -510,6 +590,7 @@ int main(void)
     tcase_add_test(tc, test_clock_inputs);
     tcase_add_test(tc, test_clock_trial);
     tcase_add_test(tc, test_clock_reset);
+    tcase_add_test(tc, test_vestibular_inputs);
     tcase_add_test(tc, test_gait_of_a_shuffler);
     tcase_add_loop_test(tc, test_walk_joint_separation, 0, 4);
     suite_add_tcase(s, tc);

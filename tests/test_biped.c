@@ -824,11 +824,72 @@ START_TEST(sensor_frame)
         }
         ck_assert_double_eq(h.waist_height, w.waist_height);
         for (int k = 0; k < NB_CTRL_COUNT; k++) ck_assert_double_eq(h.joint[k], w.joint[k]);
+        /* the vestibular angles: the same in both frames; yaw that of the quaternion, roll and pitch the
+         * quaternion's up axis leaning toward the heading's left and forward */
+        for (int k = 0; k < 3; k++) ck_assert_double_eq(h.waist_angles[k], w.waist_angles[k]);
+        double ux = 2 * (q[0] * q[2] + q[1] * q[3]), uy = 2 * (q[1] * q[2] - q[0] * q[3]),
+               uz = 1 - 2 * (q[0] * q[0] + q[1] * q[1]);
+        ck_assert_double_eq_tol(w.waist_angles[2], yaw, 1e-12);
+        ck_assert_double_eq_tol(w.waist_angles[0], atan2(-sn * ux + c * uy, uz), 1e-12);
+        ck_assert_double_eq_tol(w.waist_angles[1], atan2(c * ux + sn * uy, uz), 1e-12);
     }
     printf("sensor frames: the body turned %.3f rad in 2 s\n", yaw);
     ck_assert_msg(fabs(yaw) > 0.1, "the body turned only %.3f rad: the test shows nothing", yaw);
     nb_biped_destroy(b[0]);
     nb_biped_destroy(b[1]);
+}
+END_TEST
+
+/* The vestibular sense (nb_biped_sensors.waist_angles): 0 at t = 0; standing on held joints the waist
+ * settles ~0.05-0.08 rad forward (the body leans onto its toes) and drifts < 0.03 rad in yaw, its roll
+ * within 5 mrad; a body whose hips flex (0.6 rad) and whose spine turns (0.3 rad), with no harness,
+ * pitches its waist forward (> 0.2 rad) and turns it (the yaw follows the spine's reaction, > 0.01 rad)
+ * before it falls; a body whose right hip turns out and left hip in rolls its waist toward +y (the left),
+ * and the mirror image rolls as far the other way. */
+START_TEST(vestibular_angles)
+{
+    nb_biped *b = make("female-p50", NULL);
+    nb_biped_sensors s;
+    double pitch = 0, yaw = 0;
+    nb_biped_sensors_get(b, &s, NULL, 0);
+    for (int k = 0; k < 3; k++) ck_assert_msg(fabs(s.waist_angles[k]) < 1e-12, "at t = 0: angle %d = %g", k, s.waist_angles[k]);
+    for (long i = 0; i < steps_for(b, 0.5); i++) step_ok(b);
+    nb_biped_sensors_get(b, &s, NULL, 0);
+    printf("vestibular: standing 0.5 s: roll %.4f pitch %.4f yaw %.4f rad\n", s.waist_angles[0], s.waist_angles[1],
+           s.waist_angles[2]);
+    ck_assert_msg(fabs(s.waist_angles[0]) < 5e-3 && fabs(s.waist_angles[1]) < 0.1 && fabs(s.waist_angles[2]) < 0.05,
+                  "standing: roll %g pitch %g yaw %g", s.waist_angles[0], s.waist_angles[1], s.waist_angles[2]);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_SAGITTAL, 0.6, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_L_SAGITTAL, 0.6, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_SPINE_TRANSVERSE, 0.3, NULL, 0), NB_OK);
+    for (long i = 0; i < steps_for(b, 1.0); i++) {
+        step_ok(b);
+        nb_biped_sensors_get(b, &s, NULL, 0);
+        if (s.waist_angles[1] > pitch) pitch = s.waist_angles[1];
+        if (fabs(s.waist_angles[2]) > fabs(yaw)) yaw = s.waist_angles[2];
+        if (s.waist_height < 0.5) break;
+    }
+    printf("vestibular: hips flexed: waist pitch up to %.3f rad, yaw %.3f rad\n", pitch, yaw);
+    ck_assert_msg(pitch > 0.2, "pitch %.3f", pitch);
+    ck_assert_msg(fabs(yaw) > 0.01, "yaw %.3f", yaw);
+    nb_biped_destroy(b);
+    double rolls[2] = {0, 0};
+    for (int side = 0; side < 2; side++) {   /* one hip abducted, the other adducted; then the mirror image */
+        b = make("female-p50", NULL);
+        ck_assert_int_eq(nb_biped_set_dof_target(b, side ? NB_DOF_HIP_L_CORONAL : NB_DOF_HIP_R_CORONAL, 3.14159265358979 / 24,
+                                                 NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b, side ? NB_DOF_HIP_R_CORONAL : NB_DOF_HIP_L_CORONAL, -3.14159265358979 / 48,
+                                                 NULL, 0), NB_OK);
+        for (long i = 0; i < steps_for(b, 1.0); i++) {
+            step_ok(b);
+            nb_biped_sensors_get(b, &s, NULL, 0);
+            if (fabs(s.waist_angles[0]) > fabs(rolls[side])) rolls[side] = s.waist_angles[0];
+        }
+        nb_biped_destroy(b);
+    }
+    printf("vestibular: right hip out, left in: waist roll %.3f rad; the mirror image %.3f rad\n", rolls[0], rolls[1]);
+    ck_assert_msg(rolls[0] > 0.02 && rolls[1] < -0.02 && fabs(rolls[0] + rolls[1]) < 0.3 * rolls[0], "rolls %.3f, %.3f",
+                  rolls[0], rolls[1]);
 }
 END_TEST
 
@@ -912,6 +973,7 @@ int main(void)
     tcase_add_test(tc, harness_tow);
     tcase_add_test(tc, harness_dampers);
     tcase_add_test(tc, sensor_frame);
+    tcase_add_test(tc, vestibular_angles);
     tcase_add_test(tc, targets_map);
     tcase_add_loop_test(tc, sensors_in_range, 0, 3);
     tcase_add_test(tc, contact_sensor);

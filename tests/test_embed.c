@@ -59,6 +59,7 @@ static nb_biped_sensors some_sensors(int t)
     nb_biped_sensors s;
     int j;
     double ph = 0.44 * t;
+    memset(&s, 0, sizeof s);
     for (j = 0; j < NB_CTRL_COUNT; j++) s.joint[j] = 0.7 * sin(ph + j);
     s.contact[0] = sin(ph) > 0 ? -1 : 1;
     s.contact[1] = -s.contact[0];
@@ -299,7 +300,7 @@ START_TEST(test_embed_loop_clock)
 {
     char prog[800], cmd[2048], out[16384], want[128], msg[256];
     nb_morph m;
-    nb_genome *g = nb_test_grown_genome_inputs(24, 10, NB_CONTROLLER_MAX_INPUTS);
+    nb_genome *g = nb_test_grown_genome_inputs(24, 10, (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS));
     nb_champion *ch = NULL;
     nb_trial_config tc;
     nb_trial_result r;

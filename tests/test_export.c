@@ -104,7 +104,7 @@ static double *biped_sequence(const nb_genome *g, int n, int *n_out, nb_controll
     for (t = 0; t < n; t++) {
         nb_biped_sensors s;
         ck_assert_int_eq(nb_biped_sensors_get(b, &s, NULL, 0), NB_OK);
-        memcpy(v + (size_t)t * NS, &s, sizeof s);
+        memcpy(v + (size_t)t * NS, &s, NS * sizeof(double));   /* the first 16: not the waist angles */
         if (nb_controller_step(st, &s, tg, NULL, 0) != NB_OK || nb_biped_set_targets(b, tg, NULL, 0) != NB_OK) break;
         for (k = 0; k < spt; k++)
             if (nb_biped_step(b, NULL, 0) != NB_OK) break;
@@ -144,7 +144,8 @@ static double *library_run(const nb_genome *g, const nb_controller_scales *sc, c
     for (t = 0; t < n; t++) {
         nb_biped_sensors s;
         if (t == reset_at) nb_controller_state_reset(st);
-        memcpy(&s, seq + (size_t)t * NS, sizeof s);
+        memset(&s, 0, sizeof s);
+        memcpy(&s, seq + (size_t)t * NS, NS * sizeof(double));
         out[8 * t] = nb_controller_step(st, &s, tg, NULL, 0) == NB_OK ? 0.0 : 1.0;
         memcpy(out + 8 * t + 1, tg, sizeof tg);
     }
@@ -445,12 +446,12 @@ static double check_clocked_exports(const double *seq, int n, uint64_t seed, con
     int k;
     for (k = 0; k < 4; k++) {
         const double hz = k < 3 ? 0.9 : 0.0;
-        nb_genome *g = k < 2 ? nb_test_grown_genome_inputs(seed + (uint64_t)k, 25, NB_CONTROLLER_MAX_INPUTS)
-                             : minimal_genome(NB_CONTROLLER_MAX_INPUTS, 4, seed / 10 + (uint64_t)k);
+        nb_genome *g = k < 2 ? nb_test_grown_genome_inputs(seed + (uint64_t)k, 25, (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS))
+                             : minimal_genome((NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS), 4, seed / 10 + (uint64_t)k);
         const char *bin;
         double *ref, *got, *other, d, mean = 0;
         int t, j;
-        ck_assert_int_eq(nb_genome_num_inputs(g), NB_CONTROLLER_MAX_INPUTS);
+        ck_assert_int_eq(nb_genome_num_inputs(g), (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS));
         ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS), 0);
         ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS + 1), 0);
         if (k < 2) ck_assert_msg(is_recurrent_with_hidden(g), "genome %d: no hidden neuron or no recurrent link", k);
@@ -513,7 +514,7 @@ START_TEST(test_clock_rules)
 {
     static const double hzs[] = {0.0, -0.0, 0.9, 10.0, 10.000001, -0.1, NAN, INFINITY};
     static const double periods[] = {0.07, 1.0, 1.0000001, 0.0, -0.07, NAN};
-    nb_genome *g11 = minimal_genome(NB_CONTROLLER_NUM_INPUTS, 4, 1), *g13 = minimal_genome(NB_CONTROLLER_MAX_INPUTS, 4, 1);
+    nb_genome *g11 = minimal_genome(NB_CONTROLLER_NUM_INPUTS, 4, 1), *g13 = minimal_genome((NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS), 4, 1);
     nb_export_options o;
     char msg[256] = "", *c = NULL, *h = NULL, want[64];
     size_t a, b;
@@ -644,7 +645,7 @@ END_TEST
 START_TEST(test_clock_reset_rules)
 {
     static const int ons[] = {0, 1, 2, -1};
-    nb_genome *g11 = minimal_genome(NB_CONTROLLER_NUM_INPUTS, 4, 1), *g13 = minimal_genome(NB_CONTROLLER_MAX_INPUTS, 4, 1);
+    nb_genome *g11 = minimal_genome(NB_CONTROLLER_NUM_INPUTS, 4, 1), *g13 = minimal_genome((NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS), 4, 1);
     nb_export_options o;
     char msg[256] = "", *c = NULL, *h = NULL;
     size_t a;
@@ -777,7 +778,7 @@ END_TEST
 START_TEST(test_two_prefixes_link_together)
 {
     nb_genome *g1 = nb_test_grown_genome(11, 10), *g2 = minimal_genome(11, 4, 2),
-              *g3 = nb_test_grown_genome_inputs(12, 10, NB_CONTROLLER_MAX_INPUTS);
+              *g3 = nb_test_grown_genome_inputs(12, 10, (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS));
     char msg[256], cmd[2048];
     const char *main_c =
         "#include \"a.h\"\n#include \"b.h\"\n"
@@ -849,7 +850,8 @@ START_TEST(test_step_does_not_allocate)
     nb_test_alloc_fail_after(1); /* any allocation from here on would fail */
     for (t = 0; t < 500; t++) {
         nb_biped_sensors s;
-        memcpy(&s, seq + (size_t)t * NS, sizeof s);
+        memset(&s, 0, sizeof s);
+        memcpy(&s, seq + (size_t)t * NS, NS * sizeof(double));
         bad += nb_controller_step(st, &s, tg, NULL, 0) != NB_OK; /* no ck_assert here: Check itself allocates */
         if (t == 250) nb_controller_state_reset(st);
     }
@@ -1058,7 +1060,7 @@ START_TEST(test_nbexport_program)
     /* the clock: --clock-hz on a 13-input genome; refused on an 11-input one; by default the clock
      * (and the filter) a champion records, which --clock-hz overrides */
     {
-        nb_genome *g13 = nb_test_grown_genome_inputs(13, 10, NB_CONTROLLER_MAX_INPUTS);
+        nb_genome *g13 = nb_test_grown_genome_inputs(13, 10, (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS));
         nb_champion *ch = NULL;
         nb_trial_config tc;
         char *text = NULL, line[512] = "";

@@ -255,6 +255,7 @@ static int nbs_sensors_from_array(const double *v, int n, nb_biped_sensors *s)
 {
     int i;
     if (n != NB_SENSOR_COUNT) return nbs_fail(NB_ERR_INVALID_ARG, "sensors: %d values given, %d needed", n, NB_SENSOR_COUNT);
+    memset(s, 0, sizeof *s);   /* the waist's angles (vestibular inputs) are not among the 16: 0 */
     for (i = 0; i < NB_CTRL_COUNT; i++) s->joint[i] = v[i];
     s->contact[0] = v[7]; s->contact[1] = v[8];
     s->foot_offset[0][0] = v[9]; s->foot_offset[0][1] = v[10];

@@ -195,6 +195,12 @@ typedef struct nb_biped_sensors {
     double foot_offset[2][2];        ///< [side][x, y]: foot CoM minus body CoM on the ground plane, m (sensor_frame)
     double waist_height;             ///< waist CoM height, m
     double com_vel[2];               ///< body CoM velocity on the ground plane (x, y), m/s (sensor_frame)
+    /// The waist's orientation, rad, the same in either sensor_frame: [0] roll, its up axis leaning
+    /// toward the heading frame's +y (left) as atan2(up . left, up . z); [1] pitch, leaning forward,
+    /// atan2(up . heading, up . z); [2] yaw, the heading (its forward axis on the ground) from the
+    /// world's +x, counter-clockwise, in (-pi, pi]. All 0 standing. Read by a controller with the
+    /// vestibular inputs (nb_controller.h); a host filling the struct itself gives its IMU's values.
+    double waist_angles[3];
 } nb_biped_sensors;
 /// The sensors after the last step (at t = 0: the standing pose). No allocation.
 NB_API nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out, char *msg, size_t msg_size);

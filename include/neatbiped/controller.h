@@ -26,6 +26,13 @@
 /// networks share half a period apart, as the two legs of a walk are (a central pattern generator's
 /// output, which a 0.07 s discrete network cannot easily make itself: its natural rhythm is the
 /// period-2, 7 Hz flip).
+/// With the vestibular sense (issue 13; trial.vestibular), three inputs more after those (a 14-input
+/// genome, 16 with the clock): the waist's orientation, rad (nb_biped_sensors.waist_angles),
+///  roll (leaning toward +y; negated for the left side), pitch (leaning forward), yaw (heading from
+///  the walking direction +x, counter-clockwise; negated for the left side),
+/// the sense of the trunk's tilt and heading that the inner ear and the eyes give a walker and that
+/// the paper's inputs leave out (they tell a leaning waist from an upright one only through the
+/// waist's height and the feet's offsets).
 /// Network outputs (NB_CONTROLLER_NUM_OUTPUTS = 4): hip coronal, hip sagittal, knee, spine transverse.
 #ifndef NEATBIPED_CONTROLLER_H
 #define NEATBIPED_CONTROLLER_H
@@ -43,8 +50,10 @@ extern "C" {
 #define NB_CONTROLLER_NUM_OUTPUTS 4
 /// Inputs a genome with the clock has on top of NB_CONTROLLER_NUM_INPUTS (sin and cos of the phase).
 #define NB_CONTROLLER_NUM_CLOCK_INPUTS 2
-/// The most network inputs a controller genome has (with the clock).
-#define NB_CONTROLLER_MAX_INPUTS (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS)
+/// Inputs a genome with the vestibular sense has on top of the others (waist roll, pitch, yaw).
+#define NB_CONTROLLER_NUM_VESTIBULAR_INPUTS 3
+/// The most network inputs a controller genome has (with the clock and the vestibular sense).
+#define NB_CONTROLLER_MAX_INPUTS (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS + NB_CONTROLLER_NUM_VESTIBULAR_INPUTS)
 
 /// Body constants that scale the sensors (from nb_controller_scales_for, or the host's own robot).
 typedef struct nb_controller_scales {
@@ -65,7 +74,7 @@ typedef struct nb_controller nb_controller;
 /// nb_controller_state_init instead.
 typedef struct nb_controller_state nb_controller_state;
 
-/// Compiles a genome (11 inputs, or 13 with the clock; 4 outputs) into a controller, allocating its memory (see
+/// Compiles a genome (11 inputs, 13 with the clock, 14 with the vestibular sense, 16 with both; 4 outputs) into a controller, allocating its memory (see
 /// nb_controller_create_into for none); the control loop itself never allocates. Caller owns *out.
 NB_API nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size);
 /// Bytes nb_controller_create_into needs for g (any alignment of the memory). Does not allocate.
@@ -79,9 +88,16 @@ NB_API nb_status nb_controller_create_into(const nb_genome *g, void *mem, size_t
                                            char *msg, size_t msg_size);
 /// NULL-safe. Frees a controller from nb_controller_create; no-op for one from nb_controller_create_into.
 NB_API void nb_controller_destroy(nb_controller *c);
-/// Network inputs of c's genome: NB_CONTROLLER_NUM_INPUTS, or NB_CONTROLLER_MAX_INPUTS with the clock
-/// inputs (0 for NULL).
+/// Network inputs of c's genome: 11 (NB_CONTROLLER_NUM_INPUTS), 13 with the clock, 14 with the
+/// vestibular sense, 16 with both (0 for NULL).
 NB_API int nb_controller_num_inputs(const nb_controller *c);
+/// The network inputs of a controller genome with (1) or without (0) the clock and the vestibular
+/// sense: 11, 13, 14 or 16; -1 if either flag is other than 0 or 1.
+NB_API int nb_controller_inputs_for(int clock, int vestibular);
+/// The other way: which of the clock and the vestibular sense a genome of num_inputs inputs has
+/// (either output may be NULL). NB_ERR_INVALID_ARG (outputs untouched) for a count other than 11,
+/// 13, 14 or 16.
+NB_API nb_status nb_controller_inputs_layout(int num_inputs, int *clock, int *vestibular, char *msg, size_t msg_size);
 /// Borrowed: the network both sides share (valid while c lives).
 NB_API const nb_net *nb_controller_net(const nb_controller *c);
 /// Bytes the host must supply for one run-time state (aligned for double).
@@ -106,12 +122,12 @@ NB_API nb_status nb_controller_state_set_filter(nb_controller_state *st, double 
 /// The filter coefficient alpha of nb_controller_state_set_filter (1 when tau_s = 0), as the C
 /// export writes it. Same checks and errors.
 NB_API nb_status nb_controller_filter_alpha(double tau_s, double period_s, double *alpha, char *msg, size_t msg_size);
-/// The clock of a 13-input controller (see the inputs above): stride frequency hz (cycles per s) at
+/// The clock of a 13- or 16-input controller (see the inputs above): stride frequency hz (cycles per s) at
 /// a control period of period_s; the phase at tick k (from 0 after a reset) is
 ///   phi = 2 pi fmod(k * hz * period_s, 1)   (right side; the left side's inputs are the negatives).
 /// Resets the tick count (the activations and the filter are left as they are); no allocation.
 /// hz = 0 holds phi at 0 (inputs 0 and 1). NB_ERR_INVALID_ARG (state unchanged) for hz outside
-/// [0, 10], period_s outside (0, 1], or hz > 0 on a controller without clock inputs (11 inputs).
+/// [0, 10], period_s outside (0, 1], or hz > 0 on a controller without clock inputs (11 or 14 inputs).
 NB_API nb_status nb_controller_state_set_clock(nb_controller_state *st, double hz, double period_s,
                                                char *msg, size_t msg_size);
 /// Phase resetting (issue 13; Aoi & Tsuchiya 2005): with on = 1 a foot strike (its contact sensor

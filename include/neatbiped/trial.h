@@ -56,13 +56,18 @@ typedef struct nb_trial_config {
     /// Stride frequency of the controller's clock, Hz (0 = none, the paper and the default; JSON
     /// "clock_hz"): > 0 gives the networks two inputs more, the sine and cosine of a phase running at
     /// this rate, the left side's half a period after the right's (nb_controller_state_set_clock), so
-    /// the genome has NB_CONTROLLER_MAX_INPUTS inputs. Human walking is ~0.9-1 Hz (100-120 steps/min).
+    /// the genome has 13 inputs (16 with the vestibular sense). Human walking is ~0.9-1 Hz (100-120 steps/min).
     /// It belongs to the controller (exported with it).
     double clock_hz;
     /// 1: foot strikes restart the clock's phase (nb_controller_state_set_clock_reset; needs clock_hz >
     /// 0); 0 (the default, and every file written before this field): the clock runs free. JSON
     /// "clock_reset" (0 or 1). It belongs to the controller.
     int clock_reset;
+    /// 1: the networks also read the waist's roll, pitch and yaw (nb_biped_sensors.waist_angles),
+    /// three inputs after the others (a 14-input genome, 16 with the clock; nb_controller_inputs_for);
+    /// 0 (the default, and every file written before this field): the paper's inputs. JSON
+    /// "vestibular" (0 or 1). It belongs to the controller.
+    int vestibular;
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -78,7 +83,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz" and "clock_reset" 0;
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset" and "vestibular" 0;
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);

@@ -657,6 +657,16 @@ nb_status nb_biped_sensors_get(const nb_biped *b, nb_biped_sensors *out, char *m
     out->waist_height = b->body[NB_SEG_WAIST]->getCenterOfMassPosition().z();
     out->com_vel[0] = cv.x();
     out->com_vel[1] = cv.y();
+    {   /* the vestibular sense: the waist's roll, pitch and yaw (nb_biped_sensors.waist_angles) */
+        const btMatrix3x3 &R = b->body[NB_SEG_WAIST]->getCenterOfMassTransform().getBasis();
+        const btVector3 fwd = R.getColumn(0), up = R.getColumn(2);
+        const double n = std::sqrt(fwd.x() * fwd.x() + fwd.y() * fwd.y());
+        const double yaw = n > 1e-9 ? std::atan2(fwd.y(), fwd.x()) : 0.0;
+        const double c = std::cos(yaw), sn = std::sin(yaw);
+        out->waist_angles[0] = std::atan2(-sn * up.x() + c * up.y(), up.z());
+        out->waist_angles[1] = std::atan2(c * up.x() + sn * up.y(), up.z());
+        out->waist_angles[2] = yaw;
+    }
     if (b->cfg.sensor_frame == 1) {
         /* the waist's heading: its forward axis projected on the ground (a waist pitched 90 degrees,
          * never upright, keeps the world's frame) */

@@ -22,10 +22,14 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+/* a genome with the clock (and no vestibular sense): the 11 inputs, then the clock's sin and cos */
+#define NB_EXPORT_CLOCK_INPUTS (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS)
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846   /* as lib/trial/controller.c */
@@ -719,11 +723,15 @@ static nb_status export_text_c_locale(const nb_genome *g, const nb_export_option
     else nb_export_options_default(&o);
     if (!o.prefix) o.prefix = "nbc_";
     ni = nb_genome_num_inputs(g);
-    if ((ni != NB_CONTROLLER_NUM_INPUTS && ni != NB_CONTROLLER_MAX_INPUTS) ||
+    if (ni == nb_controller_inputs_for(0, 1) || ni == nb_controller_inputs_for(1, 1))
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
+                       "export: the genome has %d inputs, the vestibular sense's (trial.vestibular): the C export does not "
+                       "write its inputs yet", ni);
+    if ((ni != NB_CONTROLLER_NUM_INPUTS && ni != NB_EXPORT_CLOCK_INPUTS) ||
         nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
                        "export: controller genome must have %d inputs (%d with the clock) and %d outputs, this one has %d and %d",
-                       NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_MAX_INPUTS, NB_CONTROLLER_NUM_OUTPUTS, ni,
+                       NB_CONTROLLER_NUM_INPUTS, NB_EXPORT_CLOCK_INPUTS, NB_CONTROLLER_NUM_OUTPUTS, ni,
                        nb_genome_num_outputs(g));
     /* the clock: nb_controller_state_set_clock's rules, in its order */
     if (!isfinite(o.clock_hz) || o.clock_hz < 0 || o.clock_hz > 10)
@@ -731,15 +739,15 @@ static nb_status export_text_c_locale(const nb_genome *g, const nb_export_option
     if (!isfinite(o.period_s) || o.period_s <= 0 || o.period_s > 1)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: period_s = %g (the control period of the filter and the clock) "
                        "is out of range (0, 1]", o.period_s);
-    if (o.clock_hz > 0 && ni != NB_CONTROLLER_MAX_INPUTS)
+    if (o.clock_hz > 0 && ni != NB_EXPORT_CLOCK_INPUTS)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock: clock_hz = %g, but the controller's genome has %d "
-                       "inputs, none for the clock (%d with it)", o.clock_hz, ni, NB_CONTROLLER_MAX_INPUTS);
+                       "inputs, none for the clock (%d with it)", o.clock_hz, ni, NB_EXPORT_CLOCK_INPUTS);
     /* phase resetting: nb_controller_state_set_clock_reset's rules, in its order */
     if (o.clock_reset != 0 && o.clock_reset != 1)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock reset: clock_reset = %d (0 or 1)", o.clock_reset);
-    if (o.clock_reset && ni != NB_CONTROLLER_MAX_INPUTS)
+    if (o.clock_reset && ni != NB_EXPORT_CLOCK_INPUTS)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock reset: clock_reset = 1, but the controller's genome "
-                       "has %d inputs, none for the clock (%d with it)", ni, NB_CONTROLLER_MAX_INPUTS);
+                       "has %d inputs, none for the clock (%d with it)", ni, NB_EXPORT_CLOCK_INPUTS);
     if ((s = check_prefix(o.prefix, msg, msg_size)) != NB_OK) return s;
     if (o.precision != NB_EXPORT_DOUBLE && o.precision != NB_EXPORT_FLOAT)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: precision %d is neither double (0) nor float (1)",
@@ -771,7 +779,7 @@ static nb_status export_text_c_locale(const nb_genome *g, const nb_export_option
         G.expf_ = G.expname;
     }
     G.itype = (c.n <= 65535 && c.nc <= 65535) ? "uint16_t" : "int32_t";
-    G.clock = ni == NB_CONTROLLER_MAX_INPUTS;
+    G.clock = ni == NB_EXPORT_CLOCK_INPUTS;
     G.reset = o.clock_reset;
     G.cycles = o.clock_hz * o.period_s;   /* st->clock_cycles of nb_controller_state_set_clock */
     G.cstep = (unsigned long long)ldexp(G.cycles - floor(G.cycles), 64);

@@ -14,7 +14,9 @@ struct nb_controller {
     nb_net *net;
     size_t net_state_bytes;   /* rounded up to 16 */
     int owned;                /* 1: from nb_controller_create (free it); 0: in caller memory */
-    int num_inputs;           /* NB_CONTROLLER_NUM_INPUTS, or NB_CONTROLLER_MAX_INPUTS with the clock */
+    int num_inputs;           /* 11, 13 with the clock, 14 with the vestibular sense, 16 with both */
+    int clock;                /* 1: inputs 11 and 12 are the clock's sin and cos */
+    int vestibular;           /* 1: the last three inputs are the waist's roll, pitch and yaw */
 };
 
 struct nb_controller_state {
@@ -52,16 +54,45 @@ nb_status nb_controller_scales_for(const nb_morph *m, nb_controller_scales *out,
     return NB_OK;
 }
 
-static int inputs_ok(int n) { return n == NB_CONTROLLER_NUM_INPUTS || n == NB_CONTROLLER_MAX_INPUTS; }
+int nb_controller_inputs_for(int clock, int vestibular)
+{
+    if ((clock != 0 && clock != 1) || (vestibular != 0 && vestibular != 1)) return -1;
+    return NB_CONTROLLER_NUM_INPUTS + clock * NB_CONTROLLER_NUM_CLOCK_INPUTS + vestibular * NB_CONTROLLER_NUM_VESTIBULAR_INPUTS;
+}
+
+nb_status nb_controller_inputs_layout(int n, int *clock, int *vestibular, char *msg, size_t msg_size)
+{
+    int c, v;
+    for (c = 0; c < 2; c++)
+        for (v = 0; v < 2; v++)
+            if (nb_controller_inputs_for(c, v) == n) {
+                if (clock) *clock = c;
+                if (vestibular) *vestibular = v;
+                return NB_OK;
+            }
+    return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "a controller genome has %d inputs (%d with the clock, %d with the "
+                   "vestibular sense, %d with both), not %d", NB_CONTROLLER_NUM_INPUTS, nb_controller_inputs_for(1, 0),
+                   nb_controller_inputs_for(0, 1), nb_controller_inputs_for(1, 1), n);
+}
+
+static int inputs_ok(int n) { return nb_controller_inputs_layout(n, NULL, NULL, NULL, 0) == NB_OK; }
 
 static nb_status check_genome(const nb_genome *g, char *msg, size_t msg_size)
 {
     if (!inputs_ok(nb_genome_num_inputs(g)) || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
-                       "controller genome must have %d inputs (%d with the clock) and %d outputs, this one has %d and %d",
-                       NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_MAX_INPUTS, NB_CONTROLLER_NUM_OUTPUTS,
+                       "controller genome must have %d inputs (%d with the clock, %d with the vestibular sense, %d with both) "
+                       "and %d outputs, this one has %d and %d",
+                       NB_CONTROLLER_NUM_INPUTS, nb_controller_inputs_for(1, 0), nb_controller_inputs_for(0, 1),
+                       nb_controller_inputs_for(1, 1), NB_CONTROLLER_NUM_OUTPUTS,
                        nb_genome_num_inputs(g), nb_genome_num_outputs(g));
     return NB_OK;
+}
+
+static void set_layout(nb_controller *c, int n)
+{
+    c->num_inputs = n;
+    nb_controller_inputs_layout(n, &c->clock, &c->vestibular, NULL, 0);
 }
 
 nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size)
@@ -76,7 +107,7 @@ nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *ms
     s = nb_net_compile(g, &c->net, msg, msg_size);
     if (s != NB_OK) { free(c); return s; }
     c->net_state_bytes = NB_ALIGN16(nb_net_state_size(c->net));
-    c->num_inputs = nb_genome_num_inputs(g);
+    set_layout(c, nb_genome_num_inputs(g));
     c->owned = 1;
     *out = c;
     return NB_OK;
@@ -90,9 +121,10 @@ nb_status nb_controller_compiled_size(const nb_genome *g, size_t *bytes, char *m
     if (bytes) *bytes = 0;
     if (!g || !bytes) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_compiled_size: g or bytes is NULL");
     if (!inputs_ok(nb_genome_num_inputs(g)) || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
-        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_compiled_size: the genome has %d inputs and %d outputs, a controller %d (%d with the clock) and %d",
-                       nb_genome_num_inputs(g), nb_genome_num_outputs(g), NB_CONTROLLER_NUM_INPUTS, NB_CONTROLLER_MAX_INPUTS,
-                       NB_CONTROLLER_NUM_OUTPUTS);
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_compiled_size: the genome has %d inputs and %d outputs, "
+                       "a controller %d (%d with the clock, %d with the vestibular sense, %d with both) and %d",
+                       nb_genome_num_inputs(g), nb_genome_num_outputs(g), NB_CONTROLLER_NUM_INPUTS, nb_controller_inputs_for(1, 0),
+                       nb_controller_inputs_for(0, 1), nb_controller_inputs_for(1, 1), NB_CONTROLLER_NUM_OUTPUTS);
     if ((s = nb_net_compiled_size(g, &nb, msg, msg_size)) != NB_OK) return s;
     *bytes = 15 + NB_ALIGN16(sizeof(nb_controller)) + nb;
     return NB_OK;
@@ -118,7 +150,7 @@ nb_status nb_controller_create_into(const nb_genome *g, void *mem, size_t size, 
                             &c->net, msg, msg_size);
     if (s != NB_OK) return s;
     c->net_state_bytes = NB_ALIGN16(nb_net_state_size(c->net));
-    c->num_inputs = nb_genome_num_inputs(g);
+    set_layout(c, nb_genome_num_inputs(g));
     c->owned = 0;
     *out = c;
     return NB_OK;
@@ -224,9 +256,9 @@ nb_status nb_controller_state_set_clock(nb_controller_state *st, double hz, doub
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock: hz = %g is out of range [0, 10]", hz);
     if (!isfinite(period_s) || period_s <= 0 || period_s > 1)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock: period_s = %g is out of range (0, 1]", period_s);
-    if (hz > 0 && st->ctrl->num_inputs != NB_CONTROLLER_MAX_INPUTS)
+    if (hz > 0 && !st->ctrl->clock)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock: hz = %g, but the controller's genome has %d inputs, "
-                       "none for the clock (%d with it)", hz, st->ctrl->num_inputs, NB_CONTROLLER_MAX_INPUTS);
+                       "none for the clock (%d with it)", hz, st->ctrl->num_inputs, st->ctrl->num_inputs + NB_CONTROLLER_NUM_CLOCK_INPUTS);
     st->clock_cycles = hz * period_s;
     st->clock_tick = 0.0;
     st->clock_offset = 0.0;
@@ -237,9 +269,9 @@ nb_status nb_controller_state_set_clock_reset(nb_controller_state *st, int on, c
 {
     if (!st) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock reset: NULL state");
     if (on != 0 && on != 1) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock reset: on = %d (0 or 1)", on);
-    if (on && st->ctrl->num_inputs != NB_CONTROLLER_MAX_INPUTS)
+    if (on && !st->ctrl->clock)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "clock reset: the controller's genome has %d inputs, none for "
-                       "the clock (%d with it)", st->ctrl->num_inputs, NB_CONTROLLER_MAX_INPUTS);
+                       "the clock (%d with it)", st->ctrl->num_inputs, st->ctrl->num_inputs + NB_CONTROLLER_NUM_CLOCK_INPUTS);
     st->clock_reset = on;
     return NB_OK;
 }
@@ -288,7 +320,8 @@ nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *se
 {
     double in[NB_CONTROLLER_MAX_INPUTS], sn = 0.0, cs = 1.0;
     const double *oR, *oL;
-    const int clock = st && st->ctrl->num_inputs == NB_CONTROLLER_MAX_INPUTS;
+    const int clock = st && st->ctrl->clock;
+    const int vi = st ? st->ctrl->num_inputs - NB_CONTROLLER_NUM_VESTIBULAR_INPUTS : 0;   /* first vestibular input */
     if (!st || !sensors || !t) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_step: st, sensors or targets is NULL");
     if (!sensors_finite(sensors)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_step: a sensor value is not finite");
     if (clock) {   /* the phase from the tick count: no drift, the same bits in the C export */
@@ -305,12 +338,22 @@ nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *se
         st->clock_tick += 1.0;
     }
     inputs_of(&st->scales, sensors, 0, in);
-    in[NB_CONTROLLER_NUM_INPUTS] = sn;
+    in[NB_CONTROLLER_NUM_INPUTS] = sn;   /* without a clock, overwritten by the vestibular inputs or unread */
     in[NB_CONTROLLER_NUM_INPUTS + 1] = cs;
+    if (st->ctrl->vestibular) {
+        in[vi] = sensors->waist_angles[0];
+        in[vi + 1] = sensors->waist_angles[1];
+        in[vi + 2] = sensors->waist_angles[2];
+    }
     nb_net_step(st->side[0], in);
     inputs_of(&st->scales, sensors, 1, in);
     in[NB_CONTROLLER_NUM_INPUTS] = -sn;   /* the left leg half a period later */
     in[NB_CONTROLLER_NUM_INPUTS + 1] = -cs;
+    if (st->ctrl->vestibular) {   /* mirrored, as the lateral inputs: roll and yaw change sign */
+        in[vi] = -sensors->waist_angles[0];
+        in[vi + 1] = sensors->waist_angles[1];
+        in[vi + 2] = -sensors->waist_angles[2];
+    }
     nb_net_step(st->side[1], in);
     oR = nb_net_outputs(st->side[0]);
     oL = nb_net_outputs(st->side[1]);

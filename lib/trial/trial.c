@@ -36,6 +36,7 @@ static const nb__field trial_fields[] = {
     F(output_tau_s, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
     F(clock_hz, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
     F(clock_reset, INT, 0, 1, 0, 0, 1, 0),
+    F(vestibular, INT, 0, 1, 0, 0, 1, 0),
     /* the first files measured the paper's distance, and ended a trial only on the waist's height */
     { "distance_of", offsetof(nb_trial_config, distance_of), NB__FIELD_ENUM, NB_DISTANCE_FOOT_AND_COM,
       NB_DISTANCE_HINDMOST_FOOT, 0, NB_DISTANCE_FOOT_AND_COM, NB_DISTANCE_FOOT_AND_COM, 1, NB_DISTANCE_HINDMOST_FOOT,
@@ -300,10 +301,10 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
     if ((s = nb_controller_state_init(t->ctrl, &sc, t->cmem, sz, &t->cst, msg, msg_size)) != NB_OK) goto fail;
     if ((s = nb_controller_state_set_filter(t->cst, cfg->output_tau_s, cfg->control_period_s, msg, msg_size)) != NB_OK)
         goto fail;
-    if ((cfg->clock_hz > 0) != (nb_controller_num_inputs(t->ctrl) == NB_CONTROLLER_MAX_INPUTS)) {
-        s = nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_create: the genome has %d inputs and the trial's clock_hz is %g "
-                    "(a clock needs %d inputs, none %d)", nb_controller_num_inputs(t->ctrl), cfg->clock_hz,
-                    NB_CONTROLLER_MAX_INPUTS, NB_CONTROLLER_NUM_INPUTS);
+    if (nb_controller_num_inputs(t->ctrl) != nb_controller_inputs_for(cfg->clock_hz > 0, cfg->vestibular)) {
+        s = nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_create: the genome has %d inputs and the trial's clock_hz is %g, "
+                    "vestibular %d (which need %d inputs)", nb_controller_num_inputs(t->ctrl), cfg->clock_hz, cfg->vestibular,
+                    nb_controller_inputs_for(cfg->clock_hz > 0, cfg->vestibular));
         goto fail;
     }
     if ((s = nb_controller_state_set_clock(t->cst, cfg->clock_hz, cfg->control_period_s, msg, msg_size)) != NB_OK)

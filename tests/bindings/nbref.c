@@ -53,6 +53,7 @@ static void sensors(uint64_t *x, nb_biped_sensors *s)
     s->foot_offset[0][0] = v[9]; s->foot_offset[0][1] = v[10];
     s->foot_offset[1][0] = v[11]; s->foot_offset[1][1] = v[12];
     s->waist_height = v[13]; s->com_vel[0] = v[14]; s->com_vel[1] = v[15];
+    s->waist_angles[0] = s->waist_angles[1] = s->waist_angles[2] = 0.0;   /* not among the 16 */
 }
 
 static int fail(const char *msg) { fprintf(stderr, "nbref: %s\n", msg); return 1; }
@@ -67,7 +68,7 @@ static int clock_champion(const char *out, int reset)
     int gen, i, best = 0;
     nb_neat_config_default(&cfg);
     cfg.pop_size = 32;
-    cfg.num_inputs = NB_CONTROLLER_MAX_INPUTS;
+    cfg.num_inputs = (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS);
     cfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
     cfg.add_node_prob = 0.6;
     cfg.add_conn_prob = 0.9;

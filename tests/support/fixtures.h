@@ -22,7 +22,7 @@ nb_pop *nb_test_grown_pop(uint64_t seed, int gens);
 /* The genome with the most connections of nb_test_grown_pop(seed, gens); gens = 0: a minimal
  * controller genome. Caller destroys. */
 nb_genome *nb_test_grown_genome(uint64_t seed, int gens);
-/* As nb_test_grown_genome with num_inputs network inputs (NB_CONTROLLER_MAX_INPUTS: a genome with
+/* As nb_test_grown_genome with num_inputs network inputs (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS: a genome with
  * the controller's clock inputs). */
 nb_genome *nb_test_grown_genome_inputs(uint64_t seed, int gens, int num_inputs);
 

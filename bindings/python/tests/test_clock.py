@@ -17,7 +17,7 @@ HZ = 0.9
 def clocked_genome():
     """A 13-input genome with hidden neurons and recurrent links (a few generations under an
     arbitrary deterministic fitness, no physics), connected from both clock inputs."""
-    cfg = nb.NeatConfig(nb.NB_CONTROLLER_MAX_INPUTS, nb.NB_CONTROLLER_NUM_OUTPUTS)
+    cfg = nb.NeatConfig(nb.NB_CONTROLLER_NUM_INPUTS + nb.NB_CONTROLLER_NUM_CLOCK_INPUTS, nb.NB_CONTROLLER_NUM_OUTPUTS)
     cfg.pop_size = 40
     cfg.add_node_prob = 0.5
     cfg.add_conn_prob = 0.5
@@ -36,7 +36,8 @@ def clocked_genome():
 
 
 def test_constants():
-    assert nb.NB_CONTROLLER_MAX_INPUTS == nb.NB_CONTROLLER_NUM_INPUTS + nb.NB_CONTROLLER_NUM_CLOCK_INPUTS == 13
+    assert nb.NB_CONTROLLER_NUM_INPUTS + nb.NB_CONTROLLER_NUM_CLOCK_INPUTS == 13
+    assert nb.NB_CONTROLLER_MAX_INPUTS == 13 + nb.NB_CONTROLLER_NUM_VESTIBULAR_INPUTS == 16
 
 
 def test_clocked_state_equals_trial(clocked_genome):

@@ -39,7 +39,7 @@ class ClockTest {
     @Test
     void setClockResetRefusesAnElevenInputControllerAndBadValues() {
         try (NeatConfig cfg = new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
-             NeatConfig cfg13 = new NeatConfig(NeatBiped.NB_CONTROLLER_MAX_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
+             NeatConfig cfg13 = new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS + NeatBiped.NB_CONTROLLER_NUM_CLOCK_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
              Genome g = Genome.minimal(cfg, 1); Controller c = new Controller(g);
              Genome g13 = Genome.minimal(cfg13, 1); Controller c13 = new Controller(g13);
              Morphology m = Morphology.fromName("female-p50"); ControllerScales sc = ControllerScales.forMorph(m);
@@ -73,7 +73,7 @@ class ClockTest {
 
     @Test
     void setClockChecksItsRanges() {
-        try (NeatConfig cfg = new NeatConfig(NeatBiped.NB_CONTROLLER_MAX_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
+        try (NeatConfig cfg = new NeatConfig(NeatBiped.NB_CONTROLLER_NUM_INPUTS + NeatBiped.NB_CONTROLLER_NUM_CLOCK_INPUTS, NeatBiped.NB_CONTROLLER_NUM_OUTPUTS);
              Genome g = Genome.minimal(cfg, 1); Controller c = new Controller(g);
              Morphology m = Morphology.fromName("female-p50"); ControllerScales sc = ControllerScales.forMorph(m);
              ControllerState st = new ControllerState(c, sc)) {
