@@ -121,6 +121,20 @@ typedef struct {
     int gens, ckpt_every;     /* the run's target and checkpoint period (a resume keeps them) */
 } run_state;
 
+/* Is this generation's unassisted result a better champion than the one so far? The paper's measure
+ * is the distance; with trial.upright_weight w > 0 it is the unassisted fitness, d (t / T)^w, so that
+ * the champion is the best by the objective evolution ran with (the champion's from its distance and
+ * duration: the same formula as nb_trial's, up to the one physics step a fall adds to the duration). */
+static int better_champion(const nb_trial_config *tc, const nb_trial_result *ua, const run_state *rs)
+{
+    double T, u, f;
+    if (!(tc->upright_weight > 0)) return ua->distance_m > rs->champ_distance;
+    T = tc->unassisted_duration_s > 0 ? tc->unassisted_duration_s : tc->duration_s;
+    u = rs->champ_duration / T;
+    f = tc->k_d * (rs->champ_distance > tc->epsilon ? rs->champ_distance : tc->epsilon) * pow(u < 1.0 ? u : 1.0, tc->upright_weight);
+    return ua->fitness > f;
+}
+
 /* Champion file (the library's champion document): the genome with what produced it. */
 static nb_status write_champion(const char *path, const nb_genome *g, const run_state *rs, int gen, double wall,
                                 const nb_trial_result *r, double fit_h, char *msg, size_t msg_size)
@@ -591,7 +605,7 @@ static int evolve_main(int argc, char **argv)
         if (write_champion(bestgen_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), &ua,
                            res[best].fitness, msg, sizeof msg) != NB_OK)
             fprintf(stderr, "evolve: warning: %s: %s\n", bestgen_path, msg);
-        if (ua.termination != NB_TERM_UNSTABLE && (rs.champ_gen < 0 || ua.distance_m > rs.champ_distance)) {
+        if (ua.termination != NB_TERM_UNSTABLE && (rs.champ_gen < 0 || better_champion(&tcfg, &ua, &rs))) {
             rs.champ_gen = gen;
             rs.champ_distance = ua.distance_m;
             rs.champ_duration = ua.duration_s;

@@ -544,7 +544,7 @@ START_TEST(test_trial_config_table)
             ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
             ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
         }
-    ck_assert_int_eq(numeric, 11 + 23);   /* every numeric field of nb_trial_config and nb_biped_config */
+    ck_assert_int_eq(numeric, 12 + 23);   /* every numeric field of nb_trial_config and nb_biped_config */
     cJSON_Delete(o);
     /* the validator's messages: the field (biped ones by their path) and the value */
     c.biped.pd_gain = -1;
@@ -556,6 +556,47 @@ START_TEST(test_trial_config_table)
     c.epsilon = 1;   /* an open end */
     ck_assert_int_eq(nb_trial_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_msg(strstr(msg, "epsilon = 1 out of range (0, 1)"), "%s", msg);
+}
+END_TEST
+
+/* trial.upright_weight w: the fitness is the distance times (t / T)^w, t the time the trial ran. r1's
+ * champion (session 7) falls at 6.7 s: in a 40 s trial w = 1 scales its fitness by t / 40 (t the fall
+ * step's time, the fitness the step's before: within one physics step), w = 2 by its square; a trial
+ * that runs to its end keeps its fitness exactly; a weight outside [0, 4] is refused, naming it. */
+START_TEST(test_trial_upright_weight)
+{
+    nb_champion *c = NULL;
+    nb_trial_config tc;
+    nb_morph m;
+    nb_trial_result r[3];
+    const double w[3] = {0, 1, 2};
+    char msg[256];
+    int k;
+    ck_assert_msg(nb_champion_load("data/runs/r1-female-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    for (k = 0; k < 3; k++) {
+        tc = *nb_champion_trial(c);
+        tc.upright_weight = w[k];
+        ck_assert_msg(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &r[k], msg, sizeof msg) == NB_OK, "%s", msg);
+    }
+    printf("upright weight: %.3f m in %.2f s of %g: fitness %.4f (w 0), %.4f (w 1), %.4f (w 2)\n", r[0].distance_m,
+           r[0].duration_s, tc.unassisted_duration_s, r[0].fitness, r[1].fitness, r[2].fitness);
+    ck_assert_int_eq(r[0].termination, NB_TERM_FELL);
+    ck_assert(r[0].duration_s < 10);
+    ck_assert_double_eq(r[1].distance_m, r[0].distance_m);
+    ck_assert_double_eq_tol(r[1].fitness, r[0].fitness * r[0].duration_s / 40.0, 1e-3 * r[0].fitness);
+    ck_assert_double_eq_tol(r[2].fitness, r[0].fitness * pow(r[0].duration_s / 40.0, 2), 1e-3 * r[0].fitness);
+    tc = *nb_champion_trial(c);
+    tc.unassisted_duration_s = 3.0;   /* ends on time, upright */
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &r[0], msg, sizeof msg), NB_OK);
+    tc.upright_weight = 1;
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &r[1], msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(r[1].termination, NB_TERM_TIME);
+    ck_assert_double_eq(r[1].fitness, r[0].fitness);
+    tc.upright_weight = 4.5;
+    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "upright_weight") && strstr(msg, "4.5"), "%s", msg);
+    nb_champion_destroy(c);
 }
 END_TEST
 
@@ -761,6 +802,7 @@ static Suite *suite(void)
     tcase_add_test(t, test_trial_config_json);
     tcase_add_test(t, test_trial_config_table);
     tcase_add_test(t, test_trial_unstable_says_why);
+    tcase_add_test(t, test_trial_upright_weight);
     tcase_add_test(t, test_pop_run_trials);
     tcase_add_test(t, test_trial_bad_args);
     tcase_set_timeout(t, 300);

@@ -68,6 +68,13 @@ typedef struct nb_trial_config {
     /// 0 (the default, and every file written before this field): the paper's inputs. JSON
     /// "vestibular" (0 or 1). It belongs to the controller.
     int vestibular;
+    /// Weight w of the time upright in the fitness (JSON "upright_weight", [0, 4]): f = k_d max(d,
+    /// epsilon) (t / T)^w, t the time the trial ran before it ended (a fall keeps the previous step's
+    /// f, and so its t), T its length (duration_s, or unassisted_duration_s without the harness).
+    /// 0 (the default, the paper, and every file written before this field): f = k_d max(d, epsilon).
+    /// With w = 1 a body that lunges 2.8 m and falls at 7 s of a 40 s trial scores 0.49, one that walks
+    /// 1 m in 40 s without falling 1: the paper's distance alone rewards the lunge (issue 13).
+    double upright_weight;
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -83,7 +90,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset" and "vestibular" 0;
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular" and "upright_weight" 0;
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
@@ -111,7 +118,7 @@ NB_API nb_status nb_termination_from_name(const char *name, nb_termination *out,
 
 /// How a trial went (nb_trial_result_get, nb_trial_run). Plain data.
 typedef struct nb_trial_result {
-    double fitness;           ///< k_d * max(distance, epsilon) (epsilon * k_d when unstable)
+    double fitness;           ///< k_d * max(distance, epsilon), times (duration / length)^upright_weight (epsilon * k_d when unstable)
     double distance_m;        ///< forward travel d at the end (see nb_distance_of; after a fall: the step before it; 0 if unstable)
     double duration_s;        ///< simulated time when the trial ended
     nb_termination termination;  ///< why it ended (NB_TERM_RUNNING while it runs)

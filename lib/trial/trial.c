@@ -37,6 +37,7 @@ static const nb__field trial_fields[] = {
     F(clock_hz, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
     F(clock_reset, INT, 0, 1, 0, 0, 1, 0),
     F(vestibular, INT, 0, 1, 0, 0, 1, 0),
+    F(upright_weight, DOUBLE, 0, 4, 0, 0.0, 1, 0.0),
     /* the first files measured the paper's distance, and ended a trial only on the waist's height */
     { "distance_of", offsetof(nb_trial_config, distance_of), NB__FIELD_ENUM, NB_DISTANCE_FOOT_AND_COM,
       NB_DISTANCE_HINDMOST_FOOT, 0, NB_DISTANCE_FOOT_AND_COM, NB_DISTANCE_FOOT_AND_COM, 1, NB_DISTANCE_HINDMOST_FOOT,
@@ -375,6 +376,10 @@ nb_status nb_trial_tick(nb_trial *t, int *done, char *msg, size_t msg_size)
         t->res.distance_m = d;
         t->res.fitness = t->cfg.k_d * (d > t->cfg.epsilon ? d : t->cfg.epsilon);
         t->res.duration_s = nb_biped_time(t->biped);
+        if (t->cfg.upright_weight > 0) {   /* the share of the trial spent upright, to the weight's power */
+            double u = t->res.duration_s / t->duration_s;
+            t->res.fitness *= pow(u < 1.0 ? u : 1.0, t->cfg.upright_weight);
+        }
         if (t->res.duration_s >= t->duration_s - 1e-9) {
             t->res.termination = NB_TERM_TIME;
             break;
