@@ -544,7 +544,7 @@ START_TEST(test_trial_config_table)
             ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
             ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
         }
-    ck_assert_int_eq(numeric, 12 + 23);   /* every numeric field of nb_trial_config and nb_biped_config */
+    ck_assert_int_eq(numeric, 15 + 23);   /* every numeric field of nb_trial_config and nb_biped_config */
     cJSON_Delete(o);
     /* the validator's messages: the field (biped ones by their path) and the value */
     c.biped.pd_gain = -1;
@@ -596,6 +596,57 @@ START_TEST(test_trial_upright_weight)
     tc.upright_weight = 4.5;
     ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_msg(strstr(msg, "upright_weight") && strstr(msg, "4.5"), "%s", msg);
+    nb_champion_destroy(c);
+}
+END_TEST
+
+/* trial.bodies: nb_trial_run walks the genome on its own body and on shorter and taller ones (the same
+ * mass and breadth, statures +- bodies_spread_sd SD of the sex's), the result the own body's with the
+ * fitness the bodies' mean (bodies_min: the lowest): the same bits as the single-body trials combined;
+ * the statures those of the percentile bodies 1 SD either side (within 1 cm); an even count refused. */
+START_TEST(test_trial_bodies)
+{
+    nb_champion *c = NULL;
+    nb_trial_config tc, one;
+    nb_morph m, b[3], p16, p84;
+    nb_trial_result own, r[3], mean, low;
+    char msg[256];
+    int k;
+    ck_assert_msg(nb_champion_load("data/runs/r1-female-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    tc = *nb_champion_trial(c);
+    ck_assert_int_eq(tc.bodies, 1);   /* a file written before the field: its own body only */
+    one = tc;
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &one, 0.0, &own, msg, sizeof msg), NB_OK);
+    tc.bodies = 3;
+    for (k = 0; k < 3; k++) {
+        double h;
+        ck_assert_msg(nb_trial_body_height(&m, &tc, k, &h, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_int_eq(nb_morph_from_measures(m.sex, h, m.mass_kg, m.breadth_m, &b[k], msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &b[k], &one, 0.0, &r[k], msg, sizeof msg), NB_OK);
+    }
+    ck_assert_double_eq(b[0].height_m, m.height_m);
+    ck_assert_int_eq(nb_morph_from_percentiles(NB_SEX_FEMALE, 15.865525, 50, 50, &p16, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_morph_from_percentiles(NB_SEX_FEMALE, 84.134475, 50, 50, &p84, msg, sizeof msg), NB_OK);
+    ck_assert_double_eq_tol(b[1].height_m, p16.height_m, 0.01);
+    ck_assert_double_eq_tol(b[2].height_m, p84.height_m, 0.01);
+    ck_assert_double_eq(r[0].fitness, own.fitness);
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &mean, msg, sizeof msg), NB_OK);
+    tc.bodies_min = 1;
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &low, msg, sizeof msg), NB_OK);
+    printf("bodies: %.3f m (own, %.3f m tall), %.3f m (%.3f m), %.3f m (%.3f m): mean %.4f, lowest %.4f\n", r[0].distance_m,
+           b[0].height_m, r[1].distance_m, b[1].height_m, r[2].distance_m, b[2].height_m, mean.fitness, low.fitness);
+    ck_assert_double_eq(mean.fitness, (r[0].fitness + r[1].fitness + r[2].fitness) / 3);
+    ck_assert_double_eq(low.fitness, fmin(r[0].fitness, fmin(r[1].fitness, r[2].fitness)));
+    ck_assert_double_eq(mean.distance_m, own.distance_m);
+    ck_assert_double_eq(mean.duration_s, own.duration_s);
+    ck_assert_msg(mean.fitness != own.fitness, "the other bodies changed nothing: the test shows nothing");
+    tc.bodies = 2;
+    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "bodies = 2") && strstr(msg, "odd"), "%s", msg);
+    tc.bodies = 11;
+    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "bodies") && strstr(msg, "11"), "%s", msg);
     nb_champion_destroy(c);
 }
 END_TEST
@@ -803,6 +854,7 @@ static Suite *suite(void)
     tcase_add_test(t, test_trial_config_table);
     tcase_add_test(t, test_trial_unstable_says_why);
     tcase_add_test(t, test_trial_upright_weight);
+    tcase_add_test(t, test_trial_bodies);
     tcase_add_test(t, test_pop_run_trials);
     tcase_add_test(t, test_trial_bad_args);
     tcase_set_timeout(t, 300);

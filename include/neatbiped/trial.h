@@ -75,6 +75,16 @@ typedef struct nb_trial_config {
     /// With w = 1 a body that lunges 2.8 m and falls at 7 s of a 40 s trial scores 0.49, one that walks
     /// 1 m in 40 s without falling 1: the paper's distance alone rewards the lunge (issue 13).
     double upright_weight;
+    /// Bodies a genome walks on in nb_trial_run (JSON "bodies", odd, 1..9; 1, the default and every
+    /// file written before this field: its own body only): its own, then bodies-1 of the same sex, mass
+    /// and breadth at statures spread evenly over its own +- bodies_spread_sd standard deviations of the
+    /// sex's stature (nb_trial_body_height), so that a gait tuned to one exact body and trajectory scores
+    /// lower (the paper's Fig. 6: today's champions walk 3.8 m on their body, 0.05 m on one 1.7 cm
+    /// taller). The result is the own body's, with the fitness the mean of the bodies' (bodies_min 1:
+    /// the lowest). The step-wise nb_trial_create / nb_trial_tick run the given body alone.
+    int bodies;
+    double bodies_spread_sd;  ///< JSON "bodies_spread_sd", [0, 2] SD (default 1)
+    int bodies_min;           ///< JSON "bodies_min", 0 (default: the mean of the bodies' fitness) or 1 (the lowest)
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -90,7 +100,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular" and "upright_weight" 0;
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1;
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
@@ -147,7 +157,13 @@ NB_API const char *nb_trial_message(const nb_trial *t);
 NB_API const nb_biped *nb_trial_biped(const nb_trial *t);
 /// The last targets sent to the biped (7 values in [0, 1]).
 NB_API void nb_trial_targets(const nb_trial *t, double targets01[NB_CTRL_COUNT]);
-/// Convenience: create, tick to the end, destroy.
+/// Stature of body k (0 .. cfg->bodies - 1) of a trial on m (see nb_trial_config.bodies): k = 0 is m's
+/// own; odd k shorter, even k taller, by bodies_spread_sd * ceil(k / 2) / ((bodies - 1) / 2) SD of the
+/// sex's stature, (P95 - P5) / 3.29 of the tables. Reads the tables (allocates temporarily).
+NB_API nb_status nb_trial_body_height(const nb_morph *m, const nb_trial_config *cfg, int k, double *height_m,
+                                      char *msg, size_t msg_size);
+/// Convenience: create, tick to the end, destroy; with cfg->bodies > 1, once on each body (the result
+/// the own body's, its fitness the bodies' mean or lowest: nb_trial_config.bodies).
 NB_API nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_config *cfg, double harness,
                               nb_trial_result *out, char *msg, size_t msg_size);
 /// A generation's trials in one call: nb_trial_run of every individual i of pop's current generation

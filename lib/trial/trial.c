@@ -38,6 +38,9 @@ static const nb__field trial_fields[] = {
     F(clock_reset, INT, 0, 1, 0, 0, 1, 0),
     F(vestibular, INT, 0, 1, 0, 0, 1, 0),
     F(upright_weight, DOUBLE, 0, 4, 0, 0.0, 1, 0.0),
+    F(bodies, INT, 1, 9, 0, 1, 1, 1),
+    F(bodies_spread_sd, DOUBLE, 0, 2, 0, 1.0, 1, 1.0),
+    F(bodies_min, INT, 0, 1, 0, 0, 1, 0),
     /* the first files measured the paper's distance, and ended a trial only on the waist's height */
     { "distance_of", offsetof(nb_trial_config, distance_of), NB__FIELD_ENUM, NB_DISTANCE_FOOT_AND_COM,
       NB_DISTANCE_HINDMOST_FOOT, 0, NB_DISTANCE_FOOT_AND_COM, NB_DISTANCE_FOOT_AND_COM, 1, NB_DISTANCE_HINDMOST_FOOT,
@@ -68,6 +71,9 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
                             msg_size) != NB_OK ||
         nb__biped_config_check_pairs(&cfg->biped, "trial config: field biped.", msg, msg_size) != NB_OK)
         return NB_ERR_INVALID_ARG;
+    if (cfg->bodies % 2 == 0)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field bodies = %d must be odd (the own body and "
+                       "pairs of taller and shorter ones)", cfg->bodies);
     if (cfg->clock_reset && !(cfg->clock_hz > 0))
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field clock_reset = 1 needs a clock (clock_hz > 0, "
                        "it is %g)", cfg->clock_hz);
@@ -406,8 +412,8 @@ void nb_trial_targets(const nb_trial *t, double targets01[NB_CTRL_COUNT])
     if (t && targets01) memcpy(targets01, t->targets, sizeof t->targets);
 }
 
-nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_config *cfg, double harness,
-                       nb_trial_result *out, char *msg, size_t msg_size)
+static nb_status run_one(const nb_genome *g, const nb_morph *m, const nb_trial_config *cfg, double harness,
+                         nb_trial_result *out, char *msg, size_t msg_size)
 {
     nb_trial *t;
     int done = 0;
@@ -417,4 +423,50 @@ nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_con
     if (out) nb_trial_result_get(t, out);
     nb_trial_destroy(t);
     return s;
+}
+
+nb_status nb_trial_body_height(const nb_morph *m, const nb_trial_config *cfg, int k, double *height_m, char *msg,
+                               size_t msg_size)
+{
+    nb_morph lo, hi;
+    nb_status s;
+    int half, j;
+    if (!m || !cfg || !height_m) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_body_height: NULL argument");
+    if (k < 0 || k >= cfg->bodies || cfg->bodies % 2 == 0)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_body_height: body %d of %d (an odd count)", k, cfg->bodies);
+    if (k == 0) { *height_m = m->height_m; return NB_OK; }
+    /* the sex's stature SD from its P5 and P95 (the tables' normal-quantile interpolation) */
+    if ((s = nb_morph_from_percentiles(m->sex, 5, 50, 50, &lo, msg, msg_size)) != NB_OK ||
+        (s = nb_morph_from_percentiles(m->sex, 95, 50, 50, &hi, msg, msg_size)) != NB_OK)
+        return s;
+    half = (cfg->bodies - 1) / 2;
+    j = (k + 1) / 2;   /* 1, 1, 2, 2, ...: shorter for odd k, taller for even */
+    *height_m = m->height_m + (k % 2 ? -1.0 : 1.0) * cfg->bodies_spread_sd * (double)j / (double)half *
+                                  (hi.height_m - lo.height_m) / (2.0 * 1.6448536269514722);
+    return NB_OK;
+}
+
+nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_config *cfg, double harness,
+                       nb_trial_result *out, char *msg, size_t msg_size)
+{
+    nb_trial_result own, r;
+    double sum, worst;
+    nb_status s;
+    int k;
+    if (!cfg || cfg->bodies <= 1) return run_one(g, m, cfg, harness, out, msg, msg_size);
+    if ((s = run_one(g, m, cfg, harness, &own, msg, msg_size)) != NB_OK) return s;
+    sum = worst = own.fitness;
+    for (k = 1; k < cfg->bodies; k++) {   /* the same mass and breadth at another stature */
+        nb_morph o;
+        double h;
+        if ((s = nb_trial_body_height(m, cfg, k, &h, msg, msg_size)) != NB_OK ||
+            (s = nb_morph_from_measures(m->sex, h, m->mass_kg, m->breadth_m, &o, msg, msg_size)) != NB_OK ||
+            (s = run_one(g, &o, cfg, harness, &r, msg, msg_size)) != NB_OK)
+            return s;
+        sum += r.fitness;
+        if (r.fitness < worst) worst = r.fitness;
+    }
+    own.fitness = cfg->bodies_min ? worst : sum / cfg->bodies;
+    if (out) *out = own;
+    return NB_OK;
 }
