@@ -2,7 +2,9 @@
  * that need only libm) for a microcontroller toolchain or any host program.
  *
  * usage: nbexport GENOME -o controller.c [--header controller.h] [--prefix nbc_] [--float] [--morph NAME]
- *   GENOME      a genome or champion JSON file (11 inputs, or 13 with the clock; 4 outputs)
+ *   GENOME      a genome or champion JSON file (11 inputs, 13 with the clock, 14 with the vestibular
+ *               sense, 16 with both; 4 outputs; with the vestibular sense the generated sensors are
+ *               19 values, the waist's roll, pitch and yaw appended)
  *   -o FILE     the source file to write
  *   --header F  the header (default: FILE with .c replaced by .h)
  *   --prefix P  prefix of every generated name (default nbc_)
@@ -11,9 +13,9 @@
  *               the morphology a champion file records; a plain genome gets no default scales)
  *   --filter-tau S  the controller's output filter time constant, s (default: the output_tau_s and
  *               control period a champion file records; a plain genome: 0, none)
- *   --clock-hz HZ   the controller's clock, Hz (13-input genomes only; default: the clock_hz a
+ *   --clock-hz HZ   the controller's clock, Hz (genomes with the clock only; default: the clock_hz a
  *               champion file records; a plain genome: 0, the phase held at 0)
- *   --clock-reset 0|1  phase resetting: 1 = a foot strike restarts the clock (13-input genomes only;
+ *   --clock-reset 0|1  phase resetting: 1 = a foot strike restarts the clock (genomes with the clock;
  *               default: the clock_reset a champion file records; a plain genome: 0, a free clock) */
 #include "neatbiped/neatbiped.h"
 #include "neatbiped/export.h"
@@ -25,8 +27,9 @@
 static int usage(FILE *f)
 {
     fprintf(f, "usage: nbexport GENOME -o controller.c [--header controller.h] [--prefix nbc_] [--float] [--morph NAME]\n"
-               "Writes the controller of GENOME (11 inputs, or 13 with the clock; 4 outputs) as standalone C99\n"
-               "needing only libm.\n"
+               "Writes the controller of GENOME (11 inputs, 13 with the clock, 14 with the vestibular sense, 16 with\n"
+               "both; 4 outputs) as standalone C99 needing only libm (with the vestibular sense its sensors are 19\n"
+               "values: the waist's roll, pitch and yaw after com_vel).\n"
                "  --header F  the header (default: the source name with .c replaced by .h)\n"
                "  --prefix P  prefix of every generated name (default nbc_)\n"
                "  --float     float32 arithmetic (default double: bit-identical to nb_controller_step)\n"
@@ -34,11 +37,11 @@ static int usage(FILE *f)
                "              morphology a champion file records; a plain genome gets none)\n"
                "  --filter-tau S  output filter time constant, s, at a 0.07 s period (default: the output_tau_s and\n"
                "              control_period_s a champion file records; a plain genome: 0, no filter)\n"
-               "  --clock-hz HZ   the controller's clock (sin and cos of its phase: inputs 11 and 12 of a 13-input\n"
+               "  --clock-hz HZ   the controller's clock (sin and cos of its phase: inputs 11 and 12 of a 13- or 16-input\n"
                "              genome), Hz in [0, 10] (default: the clock_hz a champion file records; a plain\n"
                "              genome: 0, the phase held at 0)\n"
                "  --clock-reset 0|1  phase resetting: 1 = a foot strike restarts the clock, the right foot's at phase\n"
-               "              0, the left's at half a cycle (13-input genomes; default: the clock_reset a champion\n"
+               "              0, the left's at half a cycle (genomes with the clock; default: the clock_reset a champion\n"
                "              file records; a plain genome: 0, a free clock)\n");
     return f == stdout ? 0 : 2;
 }
@@ -108,14 +111,16 @@ int main(int argc, char **argv)
         return 1;
     }
     {
-        char filt[64] = "no output filter", clk[96] = "";
+        char filt[64] = "no output filter", clk[128] = "";
+        int clock = 0, vest = 0;
         if (opt.filter_tau_s > 0) snprintf(filt, sizeof filt, "output filter tau %g s", opt.filter_tau_s);
-        if (nb_genome_num_inputs(g) == nb_controller_inputs_for(1, 0))
-        {
+        nb_controller_inputs_layout(nb_genome_num_inputs(g), &clock, &vest, NULL, 0);   /* the export checked the count */
+        if (clock) {
             if (opt.clock_hz > 0) snprintf(clk, sizeof clk, ", clock %g Hz", opt.clock_hz);
             else snprintf(clk, sizeof clk, ", clock held at phase 0 (clock_hz 0)");
             if (opt.clock_reset) snprintf(clk + strlen(clk), sizeof clk - strlen(clk), ", reset by foot strikes");
         }
+        if (vest) snprintf(clk + strlen(clk), sizeof clk - strlen(clk), ", vestibular sense (19 sensor values)");
         printf("nbexport: %s -> %s (%d neurons, %d connections, %s, %s%s, %s%s)\n", genome, out, nb_genome_num_nodes(g),
                nb_genome_num_conns(g), opt.precision == NB_EXPORT_FLOAT ? "float32" : "double",
                morph_name ? "default scales of " : "no default scales", morph_name ? morph_name : "", filt, clk);

@@ -18,7 +18,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#define NS 16 /* sensor values per tick */
+#define NS 19 /* sensor values per tick: all of nb_biped_sensors, the waist's angles last */
+typedef char ns_is_nb_biped_sensors[sizeof(nb_biped_sensors) == NS * sizeof(double) ? 1 : -1];
 
 static void setup_dir(void) { nb_test_dir_make("export"); }
 static void teardown_dir(void) { nb_test_dir_remove(); }
@@ -54,8 +55,8 @@ static int is_recurrent_with_hidden(const nb_genome *g)
 
 static const nb_controller_scales k_scales = {0.98, 1.55, 0.95};
 
-/* Synthetic: smooth joint motions with noise, contacts switching, occasional extreme values that
- * saturate the sigmoids. n ticks of NS doubles. */
+/* Synthetic: smooth joint motions with noise, contacts switching, the waist rocking and turning
+ * (its angles non-zero), occasional extreme values that saturate the sigmoids. n ticks of NS doubles. */
 static double *synthetic_sequence(int n, uint64_t seed)
 {
     double *v = (double *)malloc((size_t)n * NS * sizeof *v);
@@ -74,6 +75,9 @@ static double *synthetic_sequence(int n, uint64_t seed)
         s[13] = 0.95 + 0.05 * cos(2 * ph);
         s[14] = 1.2 + 0.4 * sin(ph + 0.3);
         s[15] = 0.2 * sin(ph + 1.0);
+        s[16] = 0.12 * sin(ph + 0.4);             /* roll */
+        s[17] = 0.05 + 0.08 * cos(2 * ph);        /* pitch */
+        s[18] = 1.3 * sin(t / 400.0);             /* yaw: a slow turn both ways */
         if (t % 97 == 50) for (j = 0; j < NS; j++) s[j] *= 40.0;   /* saturating */
         if (t % 131 == 7) s[14] = 1e6;
     }
@@ -104,7 +108,7 @@ static double *biped_sequence(const nb_genome *g, int n, int *n_out, nb_controll
     for (t = 0; t < n; t++) {
         nb_biped_sensors s;
         ck_assert_int_eq(nb_biped_sensors_get(b, &s, NULL, 0), NB_OK);
-        memcpy(v + (size_t)t * NS, &s, NS * sizeof(double));   /* the first 16: not the waist angles */
+        memcpy(v + (size_t)t * NS, &s, sizeof s);
         if (nb_controller_step(st, &s, tg, NULL, 0) != NB_OK || nb_biped_set_targets(b, tg, NULL, 0) != NB_OK) break;
         for (k = 0; k < spt; k++)
             if (nb_biped_step(b, NULL, 0) != NB_OK) break;
@@ -144,8 +148,7 @@ static double *library_run(const nb_genome *g, const nb_controller_scales *sc, c
     for (t = 0; t < n; t++) {
         nb_biped_sensors s;
         if (t == reset_at) nb_controller_state_reset(st);
-        memset(&s, 0, sizeof s);
-        memcpy(&s, seq + (size_t)t * NS, NS * sizeof(double));
+        memcpy(&s, seq + (size_t)t * NS, sizeof s);
         out[8 * t] = nb_controller_step(st, &s, tg, NULL, 0) == NB_OK ? 0.0 : 1.0;
         memcpy(out + 8 * t + 1, tg, sizeof tg);
     }
@@ -154,7 +157,8 @@ static double *library_run(const nb_genome *g, const nb_controller_scales *sc, c
     return out;
 }
 
-/* The driver: reads "scales[3] n reset_at" then n*16 sensor doubles; runs the exported code on a
+/* The driver: reads "scales[3] n reset_at" then n*NSEQ (19) sensor doubles, of which the exported
+ * code reads the first NSEN (16, 19 with the vestibular sense: its sensor struct); runs it on a
  * caller-owned state (array API), on the static state (struct API) and on a second state
  * interleaved with a throw-away third one (reentrancy); all three must agree exactly (else exit 3);
  * writes n*8 doubles as library_run does. P(x) pastes the prefix. */
@@ -166,11 +170,12 @@ static const char *k_driver =
     "#define CAT2(a, b) a##b\n"
     "#define CAT(a, b) CAT2(a, b)\n"
     "#define P(x) CAT(PFX, x)\n"
+    "#define NSEN (int)(sizeof(P(sensors)) / sizeof(P(real)))\n"
     "int main(int argc, char **argv)\n"
     "{\n"
     "    FILE *fi, *fo;\n"
-    "    double hdr[5], v[16];\n"
-    "    P(real) a[16], t1[7] = {0}, t2[7] = {0}, t3[7] = {0}, junk[7];\n"
+    "    double hdr[5], v[NSEQ];\n"
+    "    P(real) a[NSEN], t1[7] = {0}, t2[7] = {0}, t3[7] = {0}, junk[7];\n"
     "    P(scales) sc;\n"
     "    P(sensors) s;\n"
     "    static P(state) st1, st2, st3;\n"
@@ -183,8 +188,8 @@ static const char *k_driver =
     "    P(state_reset)(&st1); P(reset)();\n"
     "    for (t = 0; t < n; t++) {\n"
     "        double o[8];\n"
-    "        if (fread(v, sizeof(double), 16, fi) != 16) return 2;\n"
-    "        for (i = 0; i < 16; i++) a[i] = (P(real))v[i];\n"
+    "        if (fread(v, sizeof(double), NSEQ, fi) != NSEQ) return 2;\n"
+    "        for (i = 0; i < NSEN; i++) a[i] = (P(real))v[i];\n"
     "        memcpy(&s, a, sizeof s);\n"
     "        if (t == reset_at) { P(state_reset)(&st1); P(reset)(); memset(&st2, 0, sizeof st2); }\n"
     "        r1 = P(state_step_array)(&st1, a, &sc, t1);\n"
@@ -233,9 +238,9 @@ static const char *build_exported(const nb_genome *g, const char *prefix, nb_exp
     write_text(nb_test_in_dir("driver.c"), k_driver);
     snprintf(bin, sizeof bin, "%s/%s_drv", nb_test_dir(), tag);
     snprintf(cmd, sizeof cmd,
-             "cc -std=c99 -Wall -Wextra -Werror -pedantic -O2 '-DHDR=\"%s\"' -DPFX=%s "
+             "cc -std=c99 -Wall -Wextra -Werror -pedantic -O2 '-DHDR=\"%s\"' -DPFX=%s -DNSEQ=%d "
              "-I'%s' '%s/driver.c' '%s' -o '%s' -lm",
-             hname, prefix, nb_test_dir(), nb_test_dir(), cpath, bin);
+             hname, prefix, NS, nb_test_dir(), nb_test_dir(), cpath, bin);
     ck_assert_int_eq(run(cmd), 0);
     return bin;
 }
@@ -322,23 +327,31 @@ START_TEST(test_double_bit_identical_synthetic)
 }
 END_TEST
 
+/* Closed loop on the Bullet biped, a plain genome and a vestibular one (the waist's angles as the
+ * physics gives them, non-zero). */
 START_TEST(test_double_bit_identical_biped)
 {
-    nb_genome *g = nb_test_grown_genome(21, 25);
-    nb_controller_scales sc;
-    int n = 0;
-    double *seq = biped_sequence(g, 300, &n, &sc);
-    const char *bin = build_exported(g, "walker_", NB_EXPORT_DOUBLE, "b");
-    double *ref, *got;
-    ck_assert_int_gt(n, 20);
-    ref = library_run(g, &sc, seq, n, -1);
-    got = exported_run(bin, &sc, seq, n, -1);
-    ck_assert_msg(memcmp(ref, got, (size_t)n * 8 * sizeof(double)) == 0, "biped run: max diff %.3g",
-                  max_diff(ref, got, n));
-    free(ref);
-    free(got);
-    free(seq);
-    nb_genome_destroy(g);
+    int gi;
+    for (gi = 0; gi < 2; gi++) {
+        const int ni = nb_controller_inputs_for(0, gi);
+        nb_genome *g = nb_test_grown_genome_inputs(21, 25, ni);
+        nb_controller_scales sc;
+        int n = 0, t;
+        double *seq = biped_sequence(g, 300, &n, &sc), tilt = 0;
+        const char *bin = build_exported(g, "walker_", NB_EXPORT_DOUBLE, gi ? "bv" : "b");
+        double *ref, *got;
+        ck_assert_int_gt(n, 20);
+        for (t = 0; t < n; t++) tilt = fmax(tilt, fabs(seq[(size_t)t * NS + 16]) + fabs(seq[(size_t)t * NS + 17]));
+        ck_assert_msg(tilt > 1e-3, "the biped's waist never tilts (%g)", tilt);
+        ref = library_run(g, &sc, seq, n, -1);
+        got = exported_run(bin, &sc, seq, n, -1);
+        ck_assert_msg(memcmp(ref, got, (size_t)n * 8 * sizeof(double)) == 0, "biped run, %d inputs: max diff %.3g", ni,
+                      max_diff(ref, got, n));
+        free(ref);
+        free(got);
+        free(seq);
+        nb_genome_destroy(g);
+    }
 }
 END_TEST
 
@@ -432,28 +445,50 @@ static int conns_from(const nb_genome *g, int node)
     return k;
 }
 
-/* The loop both clock tests share: four 13-input genomes, connected from both clock inputs (two grown
- * ones also with hidden neurons and recurrent links; the last with clock_hz 0, which the library
- * allows), exported with g_filter_tau and g_clock_reset, run on seq (n ticks, a refused NaN tick at 900,
- * a reset at 1700) against nb_controller_step: the same bits in double, within the float bound in
- * float32. Then the clock is shown not idle: with the clock held (reset 0) or, with resetting, with a
- * free clock, the targets differ. Returns the worst float difference. */
-static double check_clocked_exports(const double *seq, int n, uint64_t seed, const char *prefix, const char *label)
+/* seq (n ticks) with the waist's angles 0 (a non-finite one kept: that tick is still refused). Caller frees. */
+static double *without_angles(const double *seq, int n)
+{
+    double *v = (double *)malloc((size_t)n * NS * sizeof *v);
+    int t, j;
+    memcpy(v, seq, (size_t)n * NS * sizeof *v);
+    for (t = 0; t < n; t++)
+        for (j = 16; j < NS; j++)
+            if (isfinite(v[(size_t)t * NS + j])) v[(size_t)t * NS + j] = 0.0;
+    return v;
+}
+
+/* The loop the clock and vestibular tests share: four genomes of ni inputs (13: the clock; 14: the
+ * vestibular sense; 16: both), connected from every clock and vestibular input (two grown ones also
+ * with hidden neurons and recurrent links; with a clock, the last with clock_hz 0, which the library
+ * allows), exported with g_filter_tau and g_clock_reset, run on seq (n ticks, a refused NaN tick at
+ * 900, a reset at 1700) against nb_controller_step: the same bits in double, within the float bound
+ * in float32. Then the clock and the waist's angles are shown not idle: with the clock held (reset 0)
+ * or, with resetting, with a free clock, the targets differ, and with the angles 0 they differ.
+ * Returns the worst float difference. */
+static double check_exports(const double *seq, int n, uint64_t seed, int ni, const char *prefix, const char *label)
 {
     const int reset = g_clock_reset;
     char tag[8];
-    double worst = 0;
-    int k;
+    double worst = 0, *flat = NULL;
+    int k, clock = -1, vest = -1;
+    ck_assert_int_eq(nb_controller_inputs_layout(ni, &clock, &vest, NULL, 0), NB_OK);
+    ck_assert_msg(clock || vest, "%d inputs: neither a clock nor the vestibular sense", ni);
+    ck_assert_msg(clock || !reset, "%d inputs: no clock to reset", ni);
+    if (vest) flat = without_angles(seq, n);
     for (k = 0; k < 4; k++) {
-        const double hz = k < 3 ? 0.9 : 0.0;
-        nb_genome *g = k < 2 ? nb_test_grown_genome_inputs(seed + (uint64_t)k, 25, (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS))
-                             : minimal_genome((NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS), 4, seed / 10 + (uint64_t)k);
+        const double hz = clock && k < 3 ? 0.9 : 0.0;
+        nb_genome *g = k < 2 ? nb_test_grown_genome_inputs(seed + (uint64_t)k, 25, ni) : minimal_genome(ni, 4, seed / 10 + (uint64_t)k);
         const char *bin;
         double *ref, *got, *other, d, mean = 0;
         int t, j;
-        ck_assert_int_eq(nb_genome_num_inputs(g), (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS));
-        ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS), 0);
-        ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS + 1), 0);
+        ck_assert_int_eq(nb_genome_num_inputs(g), ni);
+        if (clock) {
+            ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS), 0);
+            ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS + 1), 0);
+        }
+        for (j = 0; vest && j < NB_CONTROLLER_NUM_VESTIBULAR_INPUTS; j++)
+            ck_assert_msg(conns_from(g, 2 + ni - NB_CONTROLLER_NUM_VESTIBULAR_INPUTS + j) > 0, "genome %d: no link from "
+                          "vestibular input %d", k, ni - NB_CONTROLLER_NUM_VESTIBULAR_INPUTS + j);
         if (k < 2) ck_assert_msg(is_recurrent_with_hidden(g), "genome %d: no hidden neuron or no recurrent link", k);
         g_clock_hz = hz;
         snprintf(tag, sizeof tag, "%.1sd", prefix);
@@ -463,7 +498,7 @@ static double check_clocked_exports(const double *seq, int n, uint64_t seed, con
         ck_assert_double_eq(ref[8 * 900], 1.0);
         if (memcmp(ref, got, (size_t)n * 8 * sizeof(double))) first_diff(ref, got, n);
         ck_assert_msg(memcmp(ref, got, (size_t)n * 8 * sizeof(double)) == 0,
-                      "genome %d (%s, clock %g Hz): exported double controller differs (max %.3g)", k, label, hz,
+                      "genome %d (%s, %d inputs, clock %g Hz): exported double controller differs (max %.3g)", k, label, ni, hz,
                       max_diff(ref, got, n));
         free(got);
         snprintf(tag, sizeof tag, "%.1sf", prefix);
@@ -473,8 +508,8 @@ static double check_clocked_exports(const double *seq, int n, uint64_t seed, con
         for (t = 0; t < n; t++)
             for (j = 1; j < 8; j++) mean += fabs(ref[8 * t + j] - got[8 * t + j]);
         mean /= 7.0 * n;
-        fprintf(stderr, "%s float export, genome %d (%d neurons, %d conns, %g Hz): max %.3g, mean %.3g\n", label, k,
-                nb_genome_num_nodes(g), nb_genome_num_conns(g), hz, d, mean);
+        fprintf(stderr, "%s float export, genome %d (%d inputs, %d neurons, %d conns, %g Hz): max %.3g, mean %.3g\n", label, k,
+                ni, nb_genome_num_nodes(g), nb_genome_num_conns(g), hz, d, mean);
         ck_assert_msg(d < 1e-5, "genome %d: %s float export differs by %.3g", k, label, d);
         ck_assert_msg(mean < 1e-6, "genome %d: %s float export's mean error %.3g", k, label, mean);
         if (d > worst) worst = d;
@@ -483,25 +518,49 @@ static double check_clocked_exports(const double *seq, int n, uint64_t seed, con
             if (reset) g_clock_reset = 0; else g_clock_hz = 0;
             other = library_run(g, &k_scales, seq, n, 1700);
             g_clock_reset = reset;
+            g_clock_hz = hz;
             ck_assert_double_gt(max_diff(ref, other, n), 1e-3);
+            free(other);
+        }
+        if (vest) {   /* nor the angles: with them 0, other targets */
+            other = library_run(g, &k_scales, flat, n, 1700);
+            ck_assert_msg(max_diff(ref, other, n) > 1e-3, "genome %d: the waist's angles change nothing", k);
             free(other);
         }
         free(ref);
         nb_genome_destroy(g);
     }
     g_clock_hz = 0;
+    free(flat);
     fprintf(stderr, "%s float export: worst %.3g\n", label, worst);
     return worst;
 }
 
-/* The clock (issue 13): check_clocked_exports with the output filter on a synthetic sequence. */
+/* The clock (issue 13): check_exports with the output filter on a synthetic sequence, 13-input genomes
+ * and 16-input ones (the clock and the vestibular sense). */
 START_TEST(test_clock_exported)
 {
     int n = 3200;
     double *seq = synthetic_sequence(n, 11);
     seq[(size_t)900 * NS + 5] = NAN;   /* refused: neither clock moves on */
     g_filter_tau = 0.1;
-    check_clocked_exports(seq, n, 51, "clk_", "clocked");
+    check_exports(seq, n, 51, nb_controller_inputs_for(1, 0), "clk_", "clocked");
+    check_exports(seq, n, 71, nb_controller_inputs_for(1, 1), "vc_", "clocked vestibular");
+    g_filter_tau = 0;
+    free(seq);
+}
+END_TEST
+
+/* The vestibular sense (trial.vestibular): check_exports with the output filter on 14-input genomes
+ * (no clock), a synthetic sequence whose NaN tick is a waist angle's (the export checks them too). */
+START_TEST(test_vestibular_exported)
+{
+    int n = 3200;
+    double *seq = synthetic_sequence(n, 17), worst;
+    seq[(size_t)900 * NS + 17] = NAN;
+    g_filter_tau = 0.1;
+    worst = check_exports(seq, n, 91, nb_controller_inputs_for(0, 1), "ves_", "vestibular");
+    ck_assert_double_gt(worst, 0.0);   /* float is float */
     g_filter_tau = 0;
     free(seq);
 }
@@ -552,9 +611,10 @@ START_TEST(test_clock_rules)
     ck_assert_int_eq(nb_controller_export_c_text(g11, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_ptr_null(c);
     ck_assert_ptr_null(h);
-    /* the same rules as the library's */
-    for (gi = 0; gi < 2; gi++) {
-        nb_genome *g = gi ? g13 : g11;
+    /* the same rules as the library's, for every input layout */
+    for (gi = 0; gi < 4; gi++) {
+        const int ni = nb_controller_inputs_for(gi & 1, gi >> 1);
+        nb_genome *g = gi == 0 ? g11 : gi == 1 ? g13 : minimal_genome(ni, 4, 1);
         nb_controller *ctl = NULL;
         nb_controller_state *st = NULL;
         void *mem;
@@ -569,7 +629,8 @@ START_TEST(test_clock_rules)
                 se = nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg);
                 ck_assert_msg(se == sl, "%d inputs, clock_hz %g, period_s %g: library %d, export %d (%s)",
                               nb_genome_num_inputs(g), hzs[a], periods[b], (int)sl, (int)se, msg);
-                if (se == NB_OK) ck_assert_ptr_nonnull(strstr(h, gi ? "clock_tick" : "NUM_INPUTS 11"));
+                snprintf(want, sizeof want, "NUM_INPUTS %d ", ni);
+                if (se == NB_OK) ck_assert_msg(strstr(h, want) && !strstr(h, "clock_tick") == !(gi & 1), "%s", h);
                 else {
                     ck_assert_msg(strstr(msg, "export: clock: clock_hz") || strstr(msg, "export: period_s"), "%s", msg);
                     ck_assert_ptr_null(c);
@@ -581,8 +642,9 @@ START_TEST(test_clock_rules)
             }
         free(mem);
         nb_controller_destroy(ctl);
+        if (gi > 1) nb_genome_destroy(g);
     }
-    ck_assert_int_gt(refused, 40);
+    ck_assert_int_gt(refused, 80);
     nb_genome_destroy(g11);
     nb_genome_destroy(g13);
 }
@@ -618,9 +680,9 @@ static double *stepping_sequence(int n, uint64_t seed, int *strikes_r, int *stri
     return v;
 }
 
-/* Phase resetting (trial.clock_reset; nb_export_options.clock_reset): check_clocked_exports with the
- * filter and foot strikes resetting the clock, on a stepping pattern of 3200 ticks (> 100 strikes of
- * each foot, some ticks where both strike). */
+/* Phase resetting (trial.clock_reset; nb_export_options.clock_reset): check_exports with the filter
+ * and foot strikes resetting the clock, on a stepping pattern of 3200 ticks (> 100 strikes of each
+ * foot, some ticks where both strike), 13-input genomes and 16-input ones (with the vestibular sense). */
 START_TEST(test_clock_reset_exported)
 {
     int n = 3200, sr, sl, both;
@@ -631,7 +693,8 @@ START_TEST(test_clock_reset_exported)
     seq[(size_t)900 * NS + 5] = NAN;   /* refused: neither the clock nor the contacts move on */
     g_filter_tau = 0.1;
     g_clock_reset = 1;
-    check_clocked_exports(seq, n, 61, "rst_", "reset clock");
+    check_exports(seq, n, 61, nb_controller_inputs_for(1, 0), "rst_", "reset clock");
+    check_exports(seq, n, 81, nb_controller_inputs_for(1, 1), "vr_", "reset clock vestibular");
     g_filter_tau = 0;
     g_clock_reset = 0;
     free(seq);
@@ -652,15 +715,16 @@ START_TEST(test_clock_reset_rules)
     int gi, prec, refused = 0;
     nb_export_options_default(&o);
     ck_assert_int_eq(o.clock_reset, 0);
-    for (gi = 0; gi < 2; gi++) {
-        nb_genome *g = gi ? g13 : g11;
+    for (gi = 0; gi < 4; gi++) {   /* every input layout: 11, 13, 14, 16 */
+        const int ni = nb_controller_inputs_for(gi & 1, gi >> 1);
+        nb_genome *g = gi == 0 ? g11 : gi == 1 ? g13 : minimal_genome(ni, 4, 1);
         nb_controller *ctl = NULL;
         nb_controller_state *st = NULL;
         void *mem;
         ck_assert_int_eq(nb_controller_create(g, &ctl, msg, sizeof msg), NB_OK);
         mem = malloc(nb_controller_state_size(ctl));
         ck_assert_int_eq(nb_controller_state_init(ctl, &k_scales, mem, nb_controller_state_size(ctl), &st, msg, sizeof msg), NB_OK);
-        o.clock_hz = gi ? 0.9 : 0.0;
+        o.clock_hz = gi & 1 ? 0.9 : 0.0;
         for (a = 0; a < sizeof ons / sizeof ons[0]; a++) {
             nb_status sl = nb_controller_state_set_clock_reset(st, ons[a], NULL, 0), se;
             o.clock_reset = ons[a];
@@ -668,10 +732,11 @@ START_TEST(test_clock_reset_rules)
             ck_assert_msg(se == sl, "%d inputs, clock_reset %d: library %d, export %d (%s)", nb_genome_num_inputs(g), ons[a],
                           (int)sl, (int)se, msg);
             if (se != NB_OK) {
-                char want[64];
+                char want[64], counts[64];
                 snprintf(want, sizeof want, "clock_reset = %d", ons[a]);
+                snprintf(counts, sizeof counts, "%d inputs, none for the clock (%d with it)", ni, ni + 2);
                 ck_assert_msg(strstr(msg, "export: clock reset: ") && strstr(msg, want), "%s", msg);
-                if (ons[a] == 1) ck_assert_msg(strstr(msg, "11 inputs") && strstr(msg, "13 with it"), "%s", msg);
+                if (ons[a] == 1) ck_assert_msg(strstr(msg, counts), "%s", msg);
                 ck_assert_ptr_null(c);
                 ck_assert_ptr_null(h);
                 refused++;
@@ -682,8 +747,9 @@ START_TEST(test_clock_reset_rules)
         }
         free(mem);
         nb_controller_destroy(ctl);
+        if (gi > 1) nb_genome_destroy(g);
     }
-    ck_assert_int_eq(refused, 5);   /* 2 and -1 for both, 1 for the 11-input genome */
+    ck_assert_int_eq(refused, 10);   /* 2 and -1 for all four, 1 for the 11- and 14-input genomes */
     /* refused on an 11-input genome: nothing written */
     o.clock_hz = 0;
     o.clock_reset = 1;
@@ -718,6 +784,79 @@ START_TEST(test_clock_reset_rules)
     }
     nb_genome_destroy(g11);
     nb_genome_destroy(g13);
+}
+END_TEST
+
+/* The vestibular sense's layout: a 14- or 16-input genome's export has the 19-value sensor struct and
+ * array (NUM_SENSORS 19, waist_angles last), the vestibular inputs last (the left's roll and yaw
+ * negated), the first non-input neuron at 2 + inputs; an 11- or 13-input genome's has neither (the
+ * 16-value layout of before). Clock options on a 14-input genome are refused naming its count; input
+ * counts between the layouts are refused naming them. */
+START_TEST(test_vestibular_rules)
+{
+    static const int bad_counts[] = {12, 15, 17, 19};
+    nb_export_options o;
+    char msg[256] = "", *c = NULL, *h = NULL, want[96];
+    size_t a;
+    int gi, prec;
+    nb_export_options_default(&o);
+    for (gi = 0; gi < 4; gi++)
+        for (prec = 0; prec < 2; prec++) {
+            const int clock = gi & 1, vest = gi >> 1, ni = nb_controller_inputs_for(clock, vest), vi = ni - 3;
+            nb_genome *g = minimal_genome(ni, 4, 5);
+            o.precision = prec ? NB_EXPORT_FLOAT : NB_EXPORT_DOUBLE;
+            o.clock_hz = clock ? 0.9 : 0.0;
+            ck_assert_msg(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg) == NB_OK, "%d inputs: %s", ni, msg);
+            snprintf(want, sizeof want, "#define NBC_NUM_SENSORS %d ", vest ? 19 : 16);
+            ck_assert_msg(strstr(h, want), "%d inputs: %s", ni, h);
+            snprintf(want, sizeof want, "#define NBC_NUM_INPUTS %d ", ni);
+            ck_assert_msg(strstr(h, want), "%d inputs: %s", ni, h);
+            snprintf(want, sizeof want, "#define NBC_FIRST %d ", 2 + ni);
+            ck_assert_msg(strstr(c, want), "%d inputs", ni);
+            if (vest) {
+                ck_assert_ptr_nonnull(strstr(h, "    nbc_real waist_angles[3];"));
+                ck_assert_ptr_nonnull(strstr(h, "com_vel[0..1], waist_angles[0..2]. */"));
+                ck_assert_ptr_nonnull(strstr(h, "#define NBC_VESTIBULAR 1\n"));
+                snprintf(want, sizeof want, "    in[%d] = s->waist_angles[0];", vi);
+                ck_assert_msg(strstr(c, want), "%s", want);
+                snprintf(want, sizeof want, "    in[%d] = -s->waist_angles[0];", vi);
+                ck_assert_msg(strstr(c, want), "%s", want);
+                snprintf(want, sizeof want, "    in[%d] = s->waist_angles[1];\n    in[%d] = -s->waist_angles[2];", vi + 1, vi + 2);
+                ck_assert_msg(strstr(c, want), "%s", want);
+                ck_assert_ptr_nonnull(strstr(c, "s.waist_angles[i] = a[16 + i];"));
+                ck_assert_ptr_nonnull(strstr(c, "isfinite(s->waist_angles[i])"));
+            } else {
+                ck_assert_ptr_null(strstr(c, "waist_angles"));
+                ck_assert_ptr_null(strstr(h, "waist_angles["));
+                ck_assert_ptr_null(strstr(h, "VESTIBULAR"));
+            }
+            nb_export_text_free(c);
+            nb_export_text_free(h);
+            if (!clock) {   /* no clock to run or reset */
+                o.clock_hz = 0.9;
+                ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+                snprintf(want, sizeof want, "has %d inputs, none for the clock (%d with it)", ni, ni + 2);
+                ck_assert_msg(strstr(msg, want), "%s", msg);
+                ck_assert_ptr_null(c);
+                o.clock_hz = 0;
+                o.clock_reset = 1;
+                ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+                ck_assert_msg(strstr(msg, want), "%s", msg);
+                o.clock_reset = 0;
+            }
+            nb_genome_destroy(g);
+        }
+    o.precision = NB_EXPORT_DOUBLE;
+    o.clock_hz = 0;
+    for (a = 0; a < sizeof bad_counts / sizeof bad_counts[0]; a++) {
+        nb_genome *g = minimal_genome(bad_counts[a], 4, 5);
+        ck_assert_int_eq(nb_controller_export_c_text(g, &o, &c, &h, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        snprintf(want, sizeof want, "has %d and 4", bad_counts[a]);
+        ck_assert_msg(strstr(msg, want) && strstr(msg, "14 with the vestibular sense, 16 with both"), "%s", msg);
+        ck_assert_ptr_null(c);
+        ck_assert_ptr_null(h);
+        nb_genome_destroy(g);
+    }
 }
 END_TEST
 
@@ -778,7 +917,9 @@ END_TEST
 START_TEST(test_two_prefixes_link_together)
 {
     nb_genome *g1 = nb_test_grown_genome(11, 10), *g2 = minimal_genome(11, 4, 2),
-              *g3 = nb_test_grown_genome_inputs(12, 10, (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS));
+              *g3 = nb_test_grown_genome_inputs(12, 10, (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS)),
+              *g4 = nb_test_grown_genome_inputs(14, 10, nb_controller_inputs_for(1, 1)),
+              *g5 = nb_test_grown_genome_inputs(15, 10, nb_controller_inputs_for(0, 1));
     char msg[256], cmd[2048];
     const char *main_c =
         "#include \"a.h\"\n#include \"b.h\"\n"
@@ -818,18 +959,29 @@ START_TEST(test_two_prefixes_link_together)
     o.prefix = "f_";
     o.precision = NB_EXPORT_FLOAT;
     ck_assert_msg(nb_controller_export_c(g3, nb_test_in_dir("f.c"), NULL, &o, msg, sizeof msg) == NB_OK, "%s", msg);
+    /* with the vestibular sense: the clock, resetting and the filter in float; alone in double */
+    o.prefix = "g_";
+    ck_assert_msg(nb_controller_export_c(g4, nb_test_in_dir("g.c"), NULL, &o, msg, sizeof msg) == NB_OK, "%s", msg);
+    o.prefix = "h_";
+    o.precision = NB_EXPORT_DOUBLE;
+    o.clock_hz = 0;
+    o.clock_reset = 0;
+    ck_assert_msg(nb_controller_export_c(g5, nb_test_in_dir("h.c"), NULL, &o, msg, sizeof msg) == NB_OK, "%s", msg);
     write_text(nb_test_in_dir("main.c"), main_c);
     snprintf(cmd, sizeof cmd,
              "cd '%s' && cc -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion "
-             "-Wmissing-prototypes -Wstrict-prototypes -Wcast-qual -c a.c b.c c.c d.c e.c f.c && "
+             "-Wmissing-prototypes -Wstrict-prototypes -Wcast-qual -c a.c b.c c.c d.c e.c f.c g.c h.c && "
              "cc -std=c99 -Wall -Wextra -Werror -pedantic main.c a.o b.o -o two -lm && ./two && "
              "{ ! command -v c++ >/dev/null || { c++ -Wall -Wextra -Werror -x c++ -fsyntax-only a.h && "
-             "c++ -Wall -Wextra -Werror -x c++ -fsyntax-only c.h && c++ -Wall -Wextra -Werror -x c++ -fsyntax-only f.h; }; }",
+             "c++ -Wall -Wextra -Werror -x c++ -fsyntax-only c.h && c++ -Wall -Wextra -Werror -x c++ -fsyntax-only f.h && "
+             "c++ -Wall -Wextra -Werror -x c++ -fsyntax-only g.h; }; }",
              nb_test_dir());
     ck_assert_int_eq(run(cmd), 0);
     nb_genome_destroy(g1);
     nb_genome_destroy(g2);
     nb_genome_destroy(g3);
+    nb_genome_destroy(g4);
+    nb_genome_destroy(g5);
 }
 END_TEST
 
@@ -850,8 +1002,7 @@ START_TEST(test_step_does_not_allocate)
     nb_test_alloc_fail_after(1); /* any allocation from here on would fail */
     for (t = 0; t < 500; t++) {
         nb_biped_sensors s;
-        memset(&s, 0, sizeof s);
-        memcpy(&s, seq + (size_t)t * NS, NS * sizeof(double));
+        memcpy(&s, seq + (size_t)t * NS, sizeof s);
         bad += nb_controller_step(st, &s, tg, NULL, 0) != NB_OK; /* no ck_assert here: Check itself allocates */
         if (t == 250) nb_controller_state_reset(st);
     }
@@ -1148,6 +1299,27 @@ START_TEST(test_nbexport_program)
         ck_assert_int_eq(access(nb_test_in_dir("bad.c"), F_OK), -1);
         nb_genome_destroy(g13);
     }
+    /* the vestibular sense: exported (19 sensor values), and the summary line says so; a plain
+     * genome's does not */
+    {
+        nb_genome *g16 = nb_test_grown_genome_inputs(16, 10, nb_controller_inputs_for(1, 1));
+        char *text = NULL;
+        size_t len;
+        ck_assert_msg(nb_genome_save(g16, nb_test_in_dir("g16.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+        snprintf(cmd, sizeof cmd, "cd '%s' && '%s' g16.json -o c16.c --clock-hz 0.9 > c16.txt && '%s' g.json -o c11.c > c11.txt"
+                 " && cc -std=c99 -Wall -Wextra -Werror -pedantic -c c16.c", nb_test_dir(), bin, bin);
+        ck_assert_int_eq(run(cmd), 0);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("c16.txt"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(strstr(text, "clock 0.9 Hz, vestibular sense (19 sensor values))"), "%s", text);
+        nb_free(text);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("c16.h"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(strstr(text, "#define NBC_NUM_SENSORS 19 ") && strstr(text, "#define NBC_VESTIBULAR 1\n"), "%s", text);
+        nb_free(text);
+        ck_assert_int_eq(nb_file_read(nb_test_in_dir("c11.txt"), &text, &len, msg, sizeof msg), NB_OK);
+        ck_assert_msg(!strstr(text, "vestibular") && strstr(text, "no output filter)"), "%s", text);
+        nb_free(text);
+        nb_genome_destroy(g16);
+    }
     nb_genome_destroy(g);
     nb_genome_destroy(g10);
 }
@@ -1165,9 +1337,11 @@ static Suite *suite(void)
     tcase_add_test(tc, test_filter_exported);
     tcase_add_test(tc, test_float_close_to_double);
     tcase_add_test(tc, test_clock_exported);
+    tcase_add_test(tc, test_vestibular_exported);
     tcase_add_test(tc, test_clock_rules);
     tcase_add_test(tc, test_clock_reset_exported);
     tcase_add_test(tc, test_clock_reset_rules);
+    tcase_add_test(tc, test_vestibular_rules);
     tcase_add_test(tc, test_generated_text_shape);
     tcase_add_test(tc, test_two_prefixes_link_together);
     tcase_add_test(tc, test_step_does_not_allocate);
