@@ -248,7 +248,31 @@ NBS_JHANDLES(nb_replay, Replay, IN_REPLAYS, NUM_REPLAYS)
 %rename(Termination) nb_termination;
 %rename(NetOptions) nb_net_options;
 
+/* controller_inputs_layout: Java has controllerInputsLayout (below), a ControllerInputsLayout record. */
+%ignore controller_inputs_layout;
+%typemap(in, numinputs=0) int *NBS_FLAG_OUT (int flag = 0) { $1 = &flag; }
+
 %include "neatbiped.i"
+
+/* The layout as two bits for controllerInputsLayout: bit 0 the clock, bit 1 the vestibular sense. */
+%javamethodmodifiers controller_inputs_layout_bits "private";
+%inline %{
+int controller_inputs_layout_bits(int num_inputs)
+{
+    int c = 0, v = 0;
+    controller_inputs_layout(num_inputs, &c, &v);
+    return c | v << 1;
+}
+%}
+%pragma(java) modulecode=%{
+  /** Which of the clock and the vestibular sense a controller genome of {@code numInputs} inputs has
+   *  (nb_controller_inputs_layout): 11 neither, 13 the clock, 14 the vestibular sense, 16 both. Throws
+   *  NeatBipedException (NB_ERR_INVALID_ARG, naming the count) for any other count. */
+  public static ControllerInputsLayout controllerInputsLayout(int numInputs) {
+    int bits = controllerInputsLayoutBits(numInputs);
+    return new ControllerInputsLayout((bits & 1) != 0, (bits & 2) != 0);
+  }
+%}
 
 %{
 static void nbs_java_throw(JNIEnv *jenv)

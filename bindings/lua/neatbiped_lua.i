@@ -174,6 +174,10 @@ NBS_LUA_HANDLES(nb_replay, IN_REPLAYS, NUM_REPLAYS)
     }
 }
 
+/* controller_inputs_layout's flags: two booleans returned (local clock, vestibular = ...). */
+%typemap(in, numinputs=0) int *NBS_FLAG_OUT (int flag = 0) { $1 = &flag; }
+%typemap(argout) int *NBS_FLAG_OUT { lua_pushboolean(L, *$1); SWIG_arg++; }
+
 %include "neatbiped.i"
 
 %{

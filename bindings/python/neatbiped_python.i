@@ -89,6 +89,10 @@ NBS_NOGIL(nb_replay::x_run)
     self._parent = args[0] if args else kwargs.get("controller")
 %}
 
+/* controller_inputs_layout's flags: True or False each, after the call's result (a list of two). */
+%typemap(in, numinputs=0) int *NBS_FLAG_OUT (int flag = 0) { $1 = &flag; }
+%typemap(argout) int *NBS_FLAG_OUT { $result = SWIG_Python_AppendOutput($result, PyBool_FromLong(*$1)); }
+
 %include "neatbiped.i"
 
 %{

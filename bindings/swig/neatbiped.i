@@ -239,9 +239,12 @@ static void nbs_genome_release(const nb_swig_genome *g)
     if (g && !g->own) nbs_read_leave(g->pop->gp);
 }
 
-/* 16 sensor values: joint[0..6], contact right, left, foot_offset right x, y, left x, y,
- * waist_height, com_vel x, y (the order of export.h's P_step_array). */
-#define NB_SENSOR_COUNT 16
+/* 19 sensor values: joint[0..6], contact right, left, foot_offset right x, y, left x, y,
+ * waist_height, com_vel x, y, waist roll, pitch, yaw (the order of nb_biped_sensors, and of export.h's
+ * P_step_array for a vestibular genome). The first 16 are the sensors of before the vestibular sense
+ * (a plain export's array), which from_array still accepts: the waist's angles are then 0. */
+#define NB_SENSOR_COUNT 19
+#define NB_SENSOR_COUNT_NO_ANGLES 16
 static void nbs_sensors_to_array(const nb_biped_sensors *s, double v[NB_SENSOR_COUNT])
 {
     int i;
@@ -250,17 +253,21 @@ static void nbs_sensors_to_array(const nb_biped_sensors *s, double v[NB_SENSOR_C
     v[9] = s->foot_offset[0][0]; v[10] = s->foot_offset[0][1];
     v[11] = s->foot_offset[1][0]; v[12] = s->foot_offset[1][1];
     v[13] = s->waist_height; v[14] = s->com_vel[0]; v[15] = s->com_vel[1];
+    v[16] = s->waist_angles[0]; v[17] = s->waist_angles[1]; v[18] = s->waist_angles[2];
 }
 static int nbs_sensors_from_array(const double *v, int n, nb_biped_sensors *s)
 {
     int i;
-    if (n != NB_SENSOR_COUNT) return nbs_fail(NB_ERR_INVALID_ARG, "sensors: %d values given, %d needed", n, NB_SENSOR_COUNT);
-    memset(s, 0, sizeof *s);   /* the waist's angles (vestibular inputs) are not among the 16: 0 */
+    if (n != NB_SENSOR_COUNT && n != NB_SENSOR_COUNT_NO_ANGLES)
+        return nbs_fail(NB_ERR_INVALID_ARG, "sensors: %d values given, %d needed (or %d without the waist's roll, pitch and yaw)",
+                        n, NB_SENSOR_COUNT, NB_SENSOR_COUNT_NO_ANGLES);
+    memset(s, 0, sizeof *s);   /* 16 values: the waist's angles (the vestibular inputs) 0 */
     for (i = 0; i < NB_CTRL_COUNT; i++) s->joint[i] = v[i];
     s->contact[0] = v[7]; s->contact[1] = v[8];
     s->foot_offset[0][0] = v[9]; s->foot_offset[0][1] = v[10];
     s->foot_offset[1][0] = v[11]; s->foot_offset[1][1] = v[12];
     s->waist_height = v[13]; s->com_vel[0] = v[14]; s->com_vel[1] = v[15];
+    if (n == NB_SENSOR_COUNT) { s->waist_angles[0] = v[16]; s->waist_angles[1] = v[17]; s->waist_angles[2] = v[18]; }
     return 0;
 }
 
@@ -283,7 +290,8 @@ static int nbs_need_finite(const char *what, const double *v, int n)
 static const char *nbs_sensor_names[NB_SENSOR_COUNT] = {
     "joint_spine_transverse", "joint_hip_r_coronal", "joint_hip_r_sagittal", "joint_knee_r",
     "joint_hip_l_coronal", "joint_hip_l_sagittal", "joint_knee_l", "contact_r", "contact_l",
-    "foot_r_x", "foot_r_y", "foot_l_x", "foot_l_y", "waist_height", "com_vel_x", "com_vel_y"};
+    "foot_r_x", "foot_r_y", "foot_l_x", "foot_l_y", "waist_height", "com_vel_x", "com_vel_y",
+    "waist_roll", "waist_pitch", "waist_yaw"};
 
 /* ------------------------------------------------------------------ motif helpers */
 static nb_swig_digraph *nbs_digraph_wrap(nb_digraph *g)
@@ -428,7 +436,8 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 %include "neatbiped/motif.h"
 %include "neatbiped/viewer.h"
 
-#define NB_SENSOR_COUNT 16
+#define NB_SENSOR_COUNT 19           /* values of a sensor vector (Biped.sensors), the waist's angles last */
+#define NB_SENSOR_COUNT_NO_ANGLES 16 /* the sensor vector without them, which the steps still accept (angles 0) */
 
 /* ------------------------------------------------------------------ module functions */
 %newobject read_file;
@@ -449,7 +458,7 @@ const char *distance_of_str(int d) { return nb_distance_of_str((nb_distance_of)d
 const char *dof_name(int d) { return nb_dof_name((nb_dof)d); }
 /// Static name of a segment ("thigh_l"); "?" if out of range.
 const char *segment_name(int s) { return nb_segment_name((nb_segment)s); }
-/// Name of sensor value i in the 16-value sensor vector; "?" if out of range.
+/// Name of sensor value i in the 19-value sensor vector; "?" if out of range.
 const char *sensor_name(int i) { return i >= 0 && i < NB_SENSOR_COUNT ? nbs_sensor_names[i] : "?"; }
 /// Number of live handle objects (all classes with a destructor that frees C memory); for tests.
 long live_objects(void) { return NBS_LOAD(&nbs_live); }
@@ -1412,7 +1421,7 @@ struct nb_swig_biped {};
         if (s != NB_OK) nbs_fail(s, "Biped.set_harness: h_s = %g outside [0, 1]", hs);
         nbs_write_leave(NBS_BGUARD($self));
     }
-    /// The 16 sensor values (see sensor_name).
+    /// The 19 sensor values (see sensor_name; the waist's roll, pitch and yaw last).
     void sensors(double ARGOUT_ARRAY1[NB_SENSOR_COUNT]) {
         nb_biped_sensors s;
         if (nbs_read_enter(NBS_BGUARD($self), "Biped")) return;
@@ -1515,7 +1524,8 @@ struct nb_swig_cstate {};
     const nb_net *x_net() { return nb_controller_net($self); }
     /// Bytes of one ControllerState (nb_controller_state_size), for a host that supplies the memory.
     size_t x_state_size() { return nb_controller_state_size($self); }
-    /// Network inputs of the genome: 11, or 13 with the clock's two (nb_controller_num_inputs).
+    /// Network inputs of the genome: 11, 13 with the clock's two, 14 with the vestibular sense's three, 16 with
+    /// both (nb_controller_num_inputs; controller_inputs_layout tells which).
     int x_num_inputs() { return nb_controller_num_inputs($self); }
 }
 %extend nb_swig_cstate {
@@ -1543,20 +1553,21 @@ struct nb_swig_cstate {};
     void set_filter(double tau_s, double period_s = 0.07) {
         nbs_check(nb_controller_state_set_filter($self->st, tau_s, period_s, NBS_MSG));
     }
-    /// The clock of a 13-input controller: inputs 11, 12 = sin, cos of phi = 2 pi fmod(k hz period_s, 1)
+    /// The clock of a 13- or 16-input controller: inputs 11, 12 = sin, cos of phi = 2 pi fmod(k hz period_s, 1)
     /// at tick k since the reset (the left side's negated); resets the tick count. hz 0 holds phi at 0;
-    /// hz > 0 on an 11-input controller, hz outside [0, 10] or period_s outside (0, 1] raise (state unchanged).
+    /// hz > 0 on a controller without the clock (11 or 14 inputs), hz outside [0, 10] or period_s outside
+    /// (0, 1] raise (state unchanged).
     void set_clock(double hz, double period_s = 0.07) {
         nbs_check(nb_controller_state_set_clock($self->st, hz, period_s, NBS_MSG));
     }
     /// Phase resetting (nb_controller_state_set_clock_reset; a champion records it as trial.clock_reset):
     /// on = 1: a foot strike (its contact sensor from > 0 to < 0) restarts the clock, the right foot's at
-    /// phase 0, the left foot's at half a cycle; 0: the clock runs free. on other than 0 or 1, or 1 on an
-    /// 11-input controller, raise (state unchanged).
+    /// phase 0, the left foot's at half a cycle; 0: the clock runs free. on other than 0 or 1, or 1 on a
+    /// controller without the clock, raise (state unchanged).
     void set_clock_reset(int on) {
         nbs_check(nb_controller_state_set_clock_reset($self->st, on, NBS_MSG));
     }
-    /// One control tick: 16 sensor values in, the 7 targets in [0, 1] out.
+    /// One control tick: 19 sensor values in (or 16, the waist's angles then 0), the 7 targets in [0, 1] out.
     void step(const double *IN_ARRAY1, int DIM1, double ARGOUT_ARRAY1[NB_CTRL_COUNT]) {
         nb_biped_sensors s;
         if (nbs_sensors_from_array(IN_ARRAY1, DIM1, &s)) return;
@@ -1565,7 +1576,7 @@ struct nb_swig_cstate {};
     }
 }
 %inline %{
-/// The 11 network inputs side (0 right, 1 left) sees for 16 sensor values under scales.
+/// The 11 network inputs side (0 right, 1 left) sees for 19 (or 16) sensor values under scales.
 void controller_inputs(const nb_controller_scales *scales, const double *IN_ARRAY1, int DIM1, int side,
                               double ARGOUT_ARRAY1[NB_CONTROLLER_NUM_INPUTS])
 {
@@ -1574,6 +1585,28 @@ void controller_inputs(const nb_controller_scales *scales, const double *IN_ARRA
     if (side != 0 && side != 1) { nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs: side %d must be 0 (right) or 1 (left)", side); return; }
     if (nbs_sensors_from_array(IN_ARRAY1, DIM1, &s)) return;
     nb_controller_inputs(scales, &s, side, ARGOUT_ARRAY1, NBS_MSG);
+}
+/// Network inputs of a controller genome with (1) or without (0) the clock and the vestibular sense:
+/// 11, 13, 14 or 16 (nb_controller_inputs_for; NeatConfig(num_inputs, ...) for a trial's setting). A flag
+/// other than 0 or 1 raises, naming it.
+int controller_inputs_for(int clock, int vestibular)
+{
+    const int n = nb_controller_inputs_for(clock, vestibular);
+    if (n < 0) nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs_for: clock = %d, vestibular = %d (each must be 0 or 1)", clock, vestibular);
+    return n;
+}
+%}
+/* controller_inputs_layout(num_inputs): which of the clock and the vestibular sense a genome of
+ * num_inputs inputs has, two flags (each language returns them its own way: the NBS_FLAG_OUT
+ * typemaps); a count other than 11, 13, 14 or 16 raises, naming it (nb_controller_inputs_layout). */
+%apply int *NBS_FLAG_OUT { int *clock_out, int *vestibular_out };
+%inline %{
+void controller_inputs_layout(int num_inputs, int *clock_out, int *vestibular_out)
+{
+    char m[256];
+    *clock_out = *vestibular_out = 0;
+    if (nb_controller_inputs_layout(num_inputs, clock_out, vestibular_out, m, sizeof m) != NB_OK)
+        nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs_layout: %s", m);
 }
 %}
 

@@ -19,9 +19,10 @@ public final class ControllerLoop {
         return v * 2685821657736338717L;
     }
 
-    /** nbref's 16 sensor values of one tick. */
+    /** nbref's sensor values of one tick, s.length of them: 16, or 19 with the waist's roll, pitch and yaw
+     *  (for a controller with the vestibular sense; each in [-1, 1) rad). */
     public static void sensors(long[] x, double[] s) {
-        for (int i = 0; i < 16; i++) s[i] = (double) (next(x) >>> 11) * (1.0 / 9007199254740992.0) * 2.0 - 1.0;
+        for (int i = 0; i < s.length; i++) s[i] = (double) (next(x) >>> 11) * (1.0 / 9007199254740992.0) * 2.0 - 1.0;
         s[7] = s[7] > 0 ? -1.0 : 1.0;
         s[8] = s[8] > 0 ? -1.0 : 1.0;
     }
@@ -36,9 +37,11 @@ public final class ControllerLoop {
              Controller ctrl = new Controller(g);
              ControllerState st = new ControllerState(ctrl, scales)) {
             st.setFilter(tc.getOutputTauS(), tc.getControlPeriodS());
-            st.setClock(tc.getClockHz(), tc.getControlPeriodS());   // a 13-input genome's clock (0: none)
+            st.setClock(tc.getClockHz(), tc.getControlPeriodS());   // a 13- or 16-input genome's clock (0: none)
             st.setClockReset(tc.getClockReset());                   // foot strikes restart it (0: a free clock)
-            double[] s = new double[16];
+            // 19 sensor values for a genome with the vestibular sense (the waist's angles last), else 16
+            double[] s = new double[NeatBiped.controllerInputsLayout(ctrl.numInputs()).vestibular()
+                                    ? NeatBiped.NB_SENSOR_COUNT : NeatBiped.NB_SENSOR_COUNT_NO_ANGLES];
             long[] x = {seed};
             long h = 1469598103934665603L;
             for (long k = 0; k < ticks; k++) {

@@ -1,4 +1,5 @@
--- A champion's controller in a host loop: 16 sensor values in, 7 targets out, every tick. The
+-- A champion's controller in a host loop: 16 sensor values in (19 with the vestibular sense: the
+-- waist's roll, pitch and yaw appended), 7 targets out, every tick. The
 -- sensors are tests/bindings/nbref.c's pseudo-random sequence, so the outputs can be compared with
 -- C's bit for bit.   lua5.4 examples/lua/controller_loop.lua data/champions/v6/female-p50.json 10000 7
 local nb = require "neatbiped"
@@ -11,10 +12,11 @@ local function next_u64(x)                          -- nbref's xorshift64* (64-b
   return x, x * 2685821657736338717
 end
 
--- nbref's 16 sensor values of one tick into s; returns the new state
-function M.sensors(x, s)
+-- nbref's n sensor values of one tick into s (n: 16, the default, or 19 with the waist's angles);
+-- returns the new state
+function M.sensors(x, s, n)
   local v
-  for i = 1, 16 do
+  for i = 1, n or 16 do
     x, v = next_u64(x)
     s[i] = (v >> 11) * (1.0 / 9007199254740992.0) * 2.0 - 1.0
   end
@@ -33,11 +35,13 @@ function M.run(champion, ticks, seed)
   local ctrl <close> = nb.Controller(g)
   local st <close> = nb.ControllerState(ctrl, scales)
   st:set_filter(tc.output_tau_s, tc.control_period_s)
-  st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13-input genome's clock (0: none)
+  st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13- or 16-input genome's clock (0: none)
   st:set_clock_reset(tc.clock_reset)               -- foot strikes restart it (0: a free clock)
+  local _, vestibular = nb.controller_inputs_layout(ctrl:num_inputs())
+  local n = vestibular and nb.NB_SENSOR_COUNT or nb.NB_SENSOR_COUNT_NO_ANGLES   -- 19 or 16
   local s, x, h, out = {}, seed, 1469598103934665603, {}
   for _ = 1, ticks do
-    x = M.sensors(x, s)
+    x = M.sensors(x, s, n)
     st:step(s, out)                                 -- into the caller's table: no allocation per tick
     for i = 1, 7 do h = (h ~ string.unpack("<i8", string.pack("<d", out[i]))) * 1099511628211 end
   end

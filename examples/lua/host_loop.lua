@@ -14,13 +14,13 @@ local scales <close> = nb.ControllerScales.for_morph(body)
 local ctrl <close> = nb.Controller(g)
 local st <close> = nb.ControllerState(ctrl, scales)
 st:set_filter(tc.output_tau_s, tc.control_period_s)
-st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13-input genome's clock (0: none)
+st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13- or 16-input genome's clock (0: none)
 st:set_clock_reset(tc.clock_reset)               -- foot strikes restart it (0: a free clock)
 
 local steps = math.floor(tc.control_period_s / biped:dt() + 0.5)   -- physics steps per control tick
 local next_report = 1.0
 while biped:time() < seconds - 1e-9 do
-  biped:set_targets(st:step(biped:sensors()))
+  biped:set_targets(st:step(biped:sensors()))   -- all 19 sensor values: a vestibular genome reads the waist's angles
   biped:step(steps)
   if biped:time() >= next_report - 1e-9 then
     local com = biped:com()

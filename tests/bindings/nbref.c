@@ -13,9 +13,16 @@
  *                                from the clock inputs), on female-p50, trial clock_hz 0.9 and
  *                                output_tau_s 0.1, trial clock_reset RESET (0 or 1, default 0);
  *                                deterministic (the same genome either way)
+ *   nbref vestchamp OUT [CLOCK]  writes a champion with the vestibular sense, grown as clockchamp's:
+ *                                a 14-input genome (trial vestibular 1, output_tau_s 0.1), or with
+ *                                CLOCK 1 a 16-input one (also clock_hz 0.9 and clock_reset 1); links
+ *                                from the vestibular inputs
  *
  * The sensors: x <- xorshift64*(x); value = (x >> 11) * 2^-53 * 2 - 1 for the 16 values of a
- * tick, in the order of the bindings' sensor vector; contacts (7, 8) are -1 (touching) when value > 0, else +1. */
+ * tick, in the order of the bindings' sensor vector; contacts (7, 8) are -1 (touching) when value > 0,
+ * else +1. For a controller with the vestibular sense 19 values a tick: the last three are the waist's
+ * roll, pitch and yaw (rad, in [-1, 1)); the angles are 0 otherwise (and not drawn: the sequence of a
+ * controller without the sense is the 16-value one of before). */
 #define _POSIX_C_SOURCE 200809L   /* clock_gettime */
 #include <neatbiped/neatbiped.h>
 
@@ -41,11 +48,12 @@ static uint64_t next(uint64_t *x)
     return *x * 2685821657736338717ULL;
 }
 
-static void sensors(uint64_t *x, nb_biped_sensors *s)
+static void sensors(uint64_t *x, nb_biped_sensors *s, int vestibular)
 {
-    double v[16];
+    double v[19] = {0};
+    const int n = vestibular ? 19 : 16;
     int i;
-    for (i = 0; i < 16; i++) v[i] = (double)(next(x) >> 11) * (1.0 / 9007199254740992.0) * 2.0 - 1.0;
+    for (i = 0; i < n; i++) v[i] = (double)(next(x) >> 11) * (1.0 / 9007199254740992.0) * 2.0 - 1.0;
     v[7] = v[7] > 0 ? -1.0 : 1.0;
     v[8] = v[8] > 0 ? -1.0 : 1.0;
     for (i = 0; i < NB_CTRL_COUNT; i++) s->joint[i] = v[i];
@@ -53,12 +61,15 @@ static void sensors(uint64_t *x, nb_biped_sensors *s)
     s->foot_offset[0][0] = v[9]; s->foot_offset[0][1] = v[10];
     s->foot_offset[1][0] = v[11]; s->foot_offset[1][1] = v[12];
     s->waist_height = v[13]; s->com_vel[0] = v[14]; s->com_vel[1] = v[15];
-    s->waist_angles[0] = s->waist_angles[1] = s->waist_angles[2] = 0.0;   /* not among the 16 */
+    s->waist_angles[0] = v[16]; s->waist_angles[1] = v[17]; s->waist_angles[2] = v[18];
 }
 
 static int fail(const char *msg) { fprintf(stderr, "nbref: %s\n", msg); return 1; }
 
-static int clock_champion(const char *out, int reset)
+/* A grown genome of num_inputs inputs (the one with the most connections of 10 generations) as a
+ * champion on female-p50 with trial output_tau_s 0.1 and the given clock, phase resetting and
+ * vestibular settings. */
+static int grown_champion(const char *out, int num_inputs, double clock_hz, int reset, int vestibular)
 {
     nb_neat_config cfg;
     nb_trial_config tc;
@@ -68,7 +79,7 @@ static int clock_champion(const char *out, int reset)
     int gen, i, best = 0;
     nb_neat_config_default(&cfg);
     cfg.pop_size = 32;
-    cfg.num_inputs = (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS);
+    cfg.num_inputs = num_inputs;
     cfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
     cfg.add_node_prob = 0.6;
     cfg.add_conn_prob = 0.9;
@@ -84,9 +95,10 @@ static int clock_champion(const char *out, int reset)
     for (i = 1; i < nb_pop_size(p); i++)
         if (nb_genome_num_conns(nb_pop_genome(p, i)) > nb_genome_num_conns(nb_pop_genome(p, best))) best = i;
     nb_trial_config_default(&tc);
-    tc.clock_hz = 0.9;
+    tc.clock_hz = clock_hz;
     tc.output_tau_s = 0.1;
     tc.clock_reset = reset;
+    tc.vestibular = vestibular;
     if (nb_champion_create(nb_pop_genome(p, best), &c, msg, sizeof msg) || nb_champion_set_morph(c, "female-p50", msg, sizeof msg) ||
         nb_champion_set_trial(c, &tc, msg, sizeof msg) || nb_champion_save(c, out, msg, sizeof msg))
         return fail(msg);
@@ -102,8 +114,16 @@ int main(int argc, char **argv)
     nb_trial_config tc;
     nb_morph m;
     const char *morph;
-    if (argc < 3) { fprintf(stderr, "usage: nbref replay FILE | ctrl FILE TICKS SEED | step FILE TICKS | clockchamp OUT [0|1]\n"); return 2; }
-    if (!strcmp(argv[1], "clockchamp")) return clock_champion(argv[2], argc > 3 && !strcmp(argv[3], "1"));
+    if (argc < 3) {
+        fprintf(stderr, "usage: nbref replay FILE | ctrl FILE TICKS SEED | step FILE TICKS | clockchamp OUT [0|1] | vestchamp OUT [0|1]\n");
+        return 2;
+    }
+    if (!strcmp(argv[1], "clockchamp"))
+        return grown_champion(argv[2], nb_controller_inputs_for(1, 0), 0.9, argc > 3 && !strcmp(argv[3], "1"), 0);
+    if (!strcmp(argv[1], "vestchamp")) {
+        const int clock = argc > 3 && !strcmp(argv[3], "1");
+        return grown_champion(argv[2], nb_controller_inputs_for(clock, 1), clock ? 0.9 : 0.0, clock, 1);
+    }
     if (nb_champion_load(argv[2], &c, msg, sizeof msg)) return fail(msg);
     if (nb_champion_trial(c)) tc = *nb_champion_trial(c);
     else nb_trial_config_default(&tc);
@@ -128,7 +148,7 @@ int main(int argc, char **argv)
         uint64_t h = 1469598103934665603ULL, x;
         long k, ticks = argc > 3 ? atol(argv[3]) : 10000;
         void *mem;
-        int i;
+        int i, vest = 0;
         x = argc > 4 ? strtoull(argv[4], NULL, 10) : 1;
         if (nb_controller_create(nb_champion_genome(c), &ctl, msg, sizeof msg) || nb_controller_scales_for(&m, &sc, msg, sizeof msg))
             return fail(msg);
@@ -138,11 +158,12 @@ int main(int argc, char **argv)
             nb_controller_state_set_clock(st, tc.clock_hz, tc.control_period_s, msg, sizeof msg) ||
             nb_controller_state_set_clock_reset(st, tc.clock_reset, msg, sizeof msg))
             return fail(mem ? msg : "out of memory");
+        if (nb_controller_inputs_layout(nb_controller_num_inputs(ctl), NULL, &vest, msg, sizeof msg)) return fail(msg);
         if (!strcmp(argv[1], "step")) {
             struct timespec a, b;
             double best = 1e300;
             int rep;
-            sensors(&x, &s);
+            sensors(&x, &s, vest);
             for (rep = 0; rep < 5; rep++) {
                 clock_gettime(CLOCK_MONOTONIC, &a);
                 for (k = 0; k < ticks; k++) nb_controller_step(st, &s, out NBREF_MSG);
@@ -152,7 +173,7 @@ int main(int argc, char **argv)
             printf("%.1f\n", best / (double)ticks);
         } else {
             for (k = 0; k < ticks; k++) {
-                sensors(&x, &s);
+                sensors(&x, &s, vest);
                 if (nb_controller_step(st, &s, out NBREF_MSG)) return fail("controller step failed");
                 for (i = 0; i < NB_CTRL_COUNT; i++) {
                     uint64_t bits;

@@ -29,11 +29,8 @@ describe("the controller's clock", function()
       assert.are.equal(0.9, tc.clock_hz)
       assert.are.equal(13, ctrl:num_inputs())
     end
-    local h, out = require("controller_loop").run(path, 10000, 7)
-    local ref = H.words(H.run(H.ref, "ctrl", path, "10000", "7"))
+    H.host_loop_matches_c(path)
     os.remove(path)
-    assert.are.equal(ref[1], string.format("%u", h))
-    for i = 1, 7 do assert.are.equal(tonumber(ref[i + 1]), out[i]) end
   end)
 
   it("a champion with phase resetting gives C's outputs over 10,000 ticks, not the free clock's", function()
@@ -45,15 +42,11 @@ describe("the controller's clock", function()
       local tc <close> = doc:trial()
       assert.are.equal(1, tc.clock_reset)
     end
-    local loop = require("controller_loop")
-    local h, out = loop.run(path, 10000, 7)
-    local hf = loop.run(free, 10000, 7)
-    local ref = H.words(H.run(H.ref, "ctrl", path, "10000", "7"))
+    local ref = H.host_loop_matches_c(path)
+    local hf = require("controller_loop").run(free, 10000, 7)
     os.remove(path)
     os.remove(free)
-    assert.are.equal(ref[1], string.format("%u", h))
-    for i = 1, 7 do assert.are.equal(tonumber(ref[i + 1]), out[i]) end
-    assert.are_not.equal(ref[1], string.format("%u", hf))
+    assert.are_not.equal(ref, string.format("%u", hf))
   end)
 
   it("set_clock_reset refuses an 11-input controller and values other than 0 and 1", function()

@@ -84,7 +84,7 @@ describe("vectors", function()
     assert.are.equal(7, #out)
     assert.are.equal("number", math.type(out[1]) and "number")
     local e = H.error_of(st.step, st, {1, 2, 3})
-    assert.truthy(e.message:find("3 values given, 16 needed", 1, true), e.message)
+    assert.truthy(e.message:find("3 values given, 19 needed (or 16 without", 1, true), e.message)
     s[4] = 0 / 0
     assert.are.equal("NB_ERR_INVALID_ARG", H.error_of(st.step, st, s).name)
     local net <close> = nb.Network(g)

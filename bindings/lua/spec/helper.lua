@@ -37,6 +37,19 @@ function H.write(path, s)
   f:close()
 end
 
+-- examples/lua/controller_loop.lua over 10,000 ticks (seed 7) of the champion at path gives nbref
+-- ctrl's outputs (the hash of all 70,000 and the last 7 targets, exactly); returns the hash (Lua's
+-- own assert: busted's is the specs', not this module's)
+function H.host_loop_matches_c(path)
+  local h, out = require("controller_loop").run(path, 10000, 7)
+  local ref = H.words(H.run(H.ref, "ctrl", path, "10000", "7"))
+  assert(ref[1] == string.format("%u", h), "hash of the 70,000 outputs: C " .. ref[1] .. ", Lua " .. string.format("%u", h))
+  for i = 1, 7 do
+    assert(tonumber(ref[i + 1]) == out[i], string.format("target %d: C %s, Lua %.17g", i - 1, ref[i + 1], out[i]))
+  end
+  return ref[1]
+end
+
 -- the error object a call raises (fails if it does not raise)
 function H.error_of(f, ...)
   local ok, e = pcall(f, ...)

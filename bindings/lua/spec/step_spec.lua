@@ -33,7 +33,7 @@ describe("ControllerState:step into a caller's table", function()
     end
     local e = H.error_of(b.step, b, {1, 2, 3}, out)   -- a short sensor table: the library's error
     assert.are.equal("NB_ERR_INVALID_ARG", e.name)
-    assert.truthy(e.message:find("16 needed", 1, true), e.message)
+    assert.truthy(e.message:find("19 needed (or 16", 1, true), e.message)
   end)
 
   it("keeps its Controller (and a NetworkState its Network) alive after the caller drops them", function()

@@ -4,7 +4,8 @@ after Allen & Faloutsos, "Complex Networks of Simple Neurons for Bipedal Locomot
 Classes: Genome, NeatConfig, Population, Network, NetworkState, Morphology, BodySpec, BipedConfig,
 Biped, Controller, ControllerScales, ControllerState, TrialConfig, Trial, TrialResult; network motif
 analysis: Digraph, MotifConfig, MotifClass, MotifResult, MotifStat; the replay viewer: Replay, replay_html,
-write_replays_html; functions run_trial, load_champion, controller_inputs, harness_strength,
+write_replays_html; functions run_trial, load_champion, controller_inputs, controller_inputs_for,
+controller_inputs_layout, harness_strength,
 motif_analyze, motif_pool, motif_class, motif_classes. Every C
 error status raises a subclass of NeatBipedError (see neatbiped._errors) whose text is the
 library's message.
@@ -44,7 +45,7 @@ from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedCo
                    BodySpec, Digraph, MotifConfig, MotifClass, MotifResult, Replay, ChampionDocument, ChampionResult,
                    Checkpoint, RunState,
                    status_str, version, build_id, harness_strength, termination_str, distance_of_str, dof_name, segment_name, sensor_name, live_objects,
-                   raise_status, run_trial, controller_inputs, read_file, write_file_atomic,
+                   raise_status, run_trial, controller_inputs, controller_inputs_for, read_file, write_file_atomic,
                    motif_num_classes, motif_num_motifs, motif_class_of_code, motif_class_of_igraph, motif_containment,
                    motif_class, motif_class_dot, motif_class_svg)
 
@@ -58,7 +59,8 @@ __version__ = version()
 
 FEMALE = _core.NB_SEX_FEMALE
 MALE = _core.NB_SEX_MALE
-NUM_SENSORS = _core.NB_SENSOR_COUNT          #: length of a sensor vector (Biped.sensors)
+NUM_SENSORS = _core.NB_SENSOR_COUNT          #: length of a sensor vector (Biped.sensors), the waist's angles last
+NUM_SENSORS_NO_ANGLES = _core.NB_SENSOR_COUNT_NO_ANGLES  #: the 16 values before them (steps accept these too: angles 0)
 NUM_TARGETS = _core.NB_CTRL_COUNT            #: length of a target vector (Biped.set_targets)
 NUM_DOFS = _core.NB_DOF_COUNT                #: length of joint_angles / dof_targets
 NUM_SEGMENTS = _core.NB_SEG_COUNT
@@ -66,6 +68,15 @@ DOF_NAMES = tuple(dof_name(i) for i in range(NUM_DOFS))
 SEGMENT_NAMES = tuple(segment_name(i) for i in range(NUM_SEGMENTS))
 SENSOR_NAMES = tuple(sensor_name(i) for i in range(NUM_SENSORS))
 TARGET_NAMES = tuple(n[len("joint_"):] for n in SENSOR_NAMES[:NUM_TARGETS])
+
+
+def controller_inputs_layout(num_inputs):
+    """(clock, vestibular): whether a controller genome of num_inputs inputs has the clock (sin, cos of its
+    phase: inputs 11 and 12) and the vestibular sense (the waist's roll, pitch, yaw: its last three inputs);
+    11 neither, 13 the clock, 14 the vestibular sense, 16 both. InvalidArgError naming any other count.
+    The inverse of controller_inputs_for(clock, vestibular)."""
+    clock, vestibular = _core.controller_inputs_layout(num_inputs)
+    return clock, vestibular
 
 
 def _prop(cls, name, conv=None, doc=None):
@@ -382,7 +393,7 @@ Biped.com = property(_biped_com2, doc=_biped_com2.__doc__)
 _prop(Biped, "ground_mask", doc="segments touching the ground after the last step: bit s for segment s")
 Biped.touching = property(lambda self: tuple(SEGMENT_NAMES[s] for s in range(NUM_SEGMENTS) if self.ground_mask >> s & 1),
                           doc="names of the segments touching the ground after the last step")
-_prop(Biped, "sensors", doc="the 16 sensor values (SENSOR_NAMES order), a new float64 array")
+_prop(Biped, "sensors", doc="the 19 sensor values (SENSOR_NAMES order: the waist's roll, pitch, yaw last), a new float64 array")
 _prop(Biped, "joint_angles", doc="the 15 joint angles (DOF_NAMES order), rad, mirrored per side")
 _prop(Biped, "dof_targets", doc="the 15 servo targets in force (DOF_NAMES order), rad")
 _prop(Biped, "time", doc="simulated seconds since creation")
@@ -395,7 +406,8 @@ Biped.__repr__ = lambda self: "<Biped%s at t = %.4f s>" % (" (trial view)" if se
 
 _prop(Controller, "net", doc="the network both sides share (keeps the Controller alive)")
 _prop(Controller, "state_size", doc="bytes of one ControllerState (nb_controller_state_size; for embedded hosts)")
-_prop(Controller, "num_inputs", doc="network inputs of the genome: 11, or 13 with the clock (sin, cos of its phase)")
+_prop(Controller, "num_inputs", doc="network inputs of the genome: 11, 13 with the clock (sin, cos of its phase), 14 with "
+                                    "the vestibular sense (the waist's roll, pitch, yaw), 16 with both (controller_inputs_layout)")
 Controller.new_state = lambda self, scales: ControllerState(self, scales)
 Trial.run = lambda self, max_ticks=-1: self.run_to_end(max_ticks)
 Trial.run.__doc__ = "Ticks to the end (GIL released) and returns the TrialResult."
@@ -933,6 +945,7 @@ __all__ = [
     "Replay", "replay_html", "replays_to_html", "write_replays_html", "ChampionDocument", "ChampionResult",
     "Checkpoint", "RunState",
     "status_str", "version", "build_id", "harness_strength", "termination_str", "distance_of_str", "dof_name", "segment_name",
-    "sensor_name", "live_objects", "raise_status", "read_file", "Champion", "load_champion", "write_file_atomic", "run_trial", "controller_inputs", "FEMALE", "MALE", "NUM_SENSORS", "NUM_TARGETS", "NUM_DOFS",
+    "sensor_name", "live_objects", "raise_status", "read_file", "Champion", "load_champion", "write_file_atomic", "run_trial", "controller_inputs",
+    "controller_inputs_for", "controller_inputs_layout", "FEMALE", "MALE", "NUM_SENSORS", "NUM_SENSORS_NO_ANGLES", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",
 ]

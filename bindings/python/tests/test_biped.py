@@ -68,7 +68,7 @@ def test_trial_equals_python_loop(walker):
     compared = 0
     for _ in range(10):
         s = b.sensors
-        assert isinstance(s, np.ndarray) and s.shape == (16,) and s.dtype == np.float64
+        assert isinstance(s, np.ndarray) and s.shape == (19,) and s.dtype == np.float64
         assert s.tolist() == view.sensors.tolist()
         targets = cs.step(s)
         done = t.tick()

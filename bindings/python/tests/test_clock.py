@@ -13,26 +13,33 @@ import neatbiped as nb
 HZ = 0.9
 
 
-@pytest.fixture(scope="module")
-def clocked_genome():
-    """A 13-input genome with hidden neurons and recurrent links (a few generations under an
-    arbitrary deterministic fitness, no physics), connected from both clock inputs."""
-    cfg = nb.NeatConfig(nb.NB_CONTROLLER_NUM_INPUTS + nb.NB_CONTROLLER_NUM_CLOCK_INPUTS, nb.NB_CONTROLLER_NUM_OUTPUTS)
+def grown_genome(num_inputs, seed=7):
+    """A controller genome of num_inputs inputs with hidden neurons and recurrent links (a few
+    generations under an arbitrary deterministic fitness, no physics), connected from every input
+    past the 11 sensor ones (the clock's, the vestibular sense's: test_vestibular uses it too)."""
+    cfg = nb.NeatConfig(num_inputs, nb.NB_CONTROLLER_NUM_OUTPUTS)
     cfg.pop_size = 40
     cfg.add_node_prob = 0.5
     cfg.add_conn_prob = 0.5
     cfg.self_loop_fraction = 0.3
-    pop = nb.Population(cfg, 7)
+    pop = nb.Population(cfg, seed)
     for _ in range(6):
         for i, g in enumerate(pop):
             pop.set_fitness(i, float(g.num_nodes + 0.01 * (i % 7)))
         pop.advance()
     g = max((g.clone() for g in pop), key=lambda g: g.num_conns)
     froms = [c.from_ for c in g.conns]
-    assert 2 + 11 in froms and 2 + 12 in froms   # connected from both clock inputs (nodes 13, 14)
+    for k in range(nb.NB_CONTROLLER_NUM_INPUTS, num_inputs):
+        assert 2 + k in froms, "no link from input %d" % k   # e.g. both clock inputs (nodes 13, 14)
     assert any(c.to <= c.from_ for c in g.conns)  # and recurrent
-    assert g.num_inputs == 13 and g.num_nodes > 2 + 13 + 4
+    assert g.num_inputs == num_inputs and g.num_nodes > 2 + num_inputs + 4
     return g
+
+
+@pytest.fixture(scope="module")
+def clocked_genome():
+    """A 13-input genome (grown_genome), connected from both clock inputs."""
+    return grown_genome(nb.NB_CONTROLLER_NUM_INPUTS + nb.NB_CONTROLLER_NUM_CLOCK_INPUTS)
 
 
 def test_constants():

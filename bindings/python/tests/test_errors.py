@@ -107,7 +107,7 @@ def test_network_and_biped_errors(biped_config):
         st.step([0.0] * 3)
     with pytest.raises(nb.InvalidArgError, match="Genome is required"):
         nb.Network(None)
-    with pytest.raises(nb.InvalidArgError, match=r"11 inputs \(13 with the clock\) and 4 outputs, this one has 2 and 1"):
+    with pytest.raises(nb.InvalidArgError, match=r"11 inputs \(13 with the clock, 14 with the vestibular sense, 16 with both\) and 4 outputs, this one has 2 and 1"):
         nb.Controller(nb.Genome.minimal(nb.NeatConfig(2, 1), 1))
     m = nb.Morphology.from_name("female-p50")
     b = nb.Biped(m)
@@ -127,7 +127,7 @@ def test_network_and_biped_errors(biped_config):
     with pytest.raises(nb.StateError, match="read-only"):
         view.step()
     cs = nb.Controller(g).new_state(m.scales())
-    with pytest.raises(nb.InvalidArgError, match="16 needed"):
+    with pytest.raises(nb.InvalidArgError, match="15 values given, 19 needed \\(or 16 without"):
         cs.step(np.zeros(15))
     with pytest.raises(nb.InvalidArgError, match="non-finite"):
         cs.step(np.full(16, np.nan))

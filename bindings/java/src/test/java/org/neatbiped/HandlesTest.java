@@ -119,7 +119,7 @@ class HandlesTest {
              ControllerState st = new ControllerState(c, sc)) {
             double[] s = new double[16], out = new double[7];
             NeatBipedException e = assertThrows(NeatBipedException.class, () -> st.step(new double[15], out));
-            assertTrue(e.getMessage().contains("15 values given, 16 needed"), e.getMessage());
+            assertTrue(e.getMessage().contains("15 values given, 19 needed (or 16 without"), e.getMessage());
             assertThrows(IllegalArgumentException.class, () -> st.step(s, new double[6]));
             s[3] = Double.NaN;
             java.util.Arrays.fill(out, 42);
