@@ -33,7 +33,7 @@ static union {
 } g_state_mem;
 
 static nb_controller_state *g_ctrl;      /* placed in g_state_mem */
-static nb_biped_sensors g_sensors;       /* last sensor read */
+static nb_biped_sensors g_sensors;       /* last sensor read (the waist's angles too: a vestibular genome reads them) */
 static double g_targets[NB_CTRL_COUNT];  /* last targets sent */
 
 /* One control tick: sensors in, controller step, targets out. No allocation, no I/O. */

@@ -294,13 +294,14 @@ START_TEST(test_embed_loop_matches_trial)
 }
 END_TEST
 
-/* A 13-input champion with a clock (and a filter) recorded in its trial settings: embed_loop sets
- * both from them, so its walk is the trial's (which refuses a 13-input genome without its clock). */
-START_TEST(test_embed_loop_clock)
+/* embed_loop on a grown genome of num_inputs inputs (seed 24, 10 generations) as a champion whose trial
+ * records clock_hz, vestibular and a filter, run 4 s: its walk is the trial's (which refuses a genome
+ * without the inputs its settings need). */
+static void embed_loop_matches_trial(int num_inputs, double clock_hz, int vestibular, const char *name)
 {
     char prog[800], cmd[2048], out[16384], want[128], msg[256];
     nb_morph m;
-    nb_genome *g = nb_test_grown_genome_inputs(24, 10, (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS));
+    nb_genome *g = nb_test_grown_genome_inputs(24, 10, num_inputs);
     nb_champion *ch = NULL;
     nb_trial_config tc;
     nb_trial_result r;
@@ -308,20 +309,37 @@ START_TEST(test_embed_loop_clock)
     ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
     nb_trial_config_default(&tc);
     tc.duration_s = 4;
-    tc.clock_hz = 0.9;
+    tc.clock_hz = clock_hz;
+    tc.vestibular = vestibular;
     tc.output_tau_s = 0.1;
     ck_assert_int_eq(nb_champion_create(g, &ch, msg, sizeof msg), NB_OK);
     ck_assert_msg(nb_champion_set_trial(ch, &tc, msg, sizeof msg) == NB_OK, "%s", msg);
     ck_assert_msg(nb_champion_set_morph(ch, "male-p50", msg, sizeof msg) == NB_OK, "%s", msg);
-    ck_assert_msg(nb_champion_save(ch, nb_test_in_dir("clock.json"), msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_champion_save(ch, nb_test_in_dir(name), msg, sizeof msg) == NB_OK, "%s", msg);
     nb_champion_destroy(ch);
-    snprintf(cmd, sizeof cmd, "'%s' '%s' --seconds 4", prog, nb_test_in_dir("clock.json"));
+    snprintf(cmd, sizeof cmd, "'%s' '%s' --seconds 4", prog, nb_test_in_dir(name));
     ck_assert_msg(run_capture(cmd, out, sizeof out) == 0, "%s", out);
     ck_assert_msg(nb_trial_run(g, &m, &tc, 0.0, &r, msg, sizeof msg) == NB_OK, "%s", msg);
     snprintf(want, sizeof want, "end: t=%.4f s distance=%.6f m\n", r.duration_s, r.distance_m);
     ck_assert_msg(strstr(out, want) != NULL, "want '%s' in:\n%s", want, out);
-    ck_assert_double_gt(r.duration_s, 0.5);   /* long enough for the clock to matter */
+    ck_assert_double_gt(r.duration_s, 0.5);   /* long enough for the clock or the angles to matter */
     nb_genome_destroy(g);
+}
+
+/* A 13-input champion with a clock (and a filter) recorded in its trial settings: embed_loop sets
+ * both from them, so its walk is the trial's. */
+START_TEST(test_embed_loop_clock)
+{
+    embed_loop_matches_trial(nb_controller_inputs_for(1, 0), 0.9, 0, "clock.json");
+}
+END_TEST
+
+/* Champions with the vestibular sense (14 inputs; 16 with the clock): embed_loop reads the waist's
+ * angles with nb_biped_sensors_get, so its walk is the trial's. */
+START_TEST(test_embed_loop_vestibular)
+{
+    embed_loop_matches_trial(nb_controller_inputs_for(0, 1), 0.0, 1, "vest.json");
+    embed_loop_matches_trial(nb_controller_inputs_for(1, 1), 0.9, 1, "vestclock.json");
 }
 END_TEST
 
@@ -413,6 +431,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_embed_bad_input);
     tcase_add_test(tc, test_embed_loop_matches_trial);
     tcase_add_test(tc, test_embed_loop_clock);
+    tcase_add_test(tc, test_embed_loop_vestibular);
     tcase_add_test(tc, test_embed_loop_clock_reset);
     tcase_add_test(tc, test_embed_loop_errors);
     suite_add_tcase(s, tc);
