@@ -41,8 +41,8 @@
 /// group of fields after com_vel, P_real waist_angles[3] (nb_biped_sensors.waist_angles: roll,
 /// pitch, yaw), and its sensor array 19 values (PU_NUM_SENSORS 19), the three angles appended;
 /// PU_VESTIBULAR (1) is defined. The step also refuses a non-finite angle (-1). The same bits in
-/// double, the float bound above in float (test_export: test_vestibular_exported, and the clock
-/// tests' 16-input genomes). A genome without the sense is exported exactly as before: 16 values, no
+/// double; in float within 1e-5, mean < 1e-6 (test_export: test_vestibular_exported, and the clock
+/// tests' 16-input genomes; measured 2.2e-6 at worst over 3200 ticks, mean 2e-8). A genome without the sense is exported exactly as before: 16 values, no
 /// waist_angles field, so code written against such an export is unchanged.
 ///
 /// Generated API (prefix P, upper-case PU; "nbc_" by default), all in the generated header:
