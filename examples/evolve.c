@@ -115,24 +115,19 @@ typedef struct {
     double wall_s;            /* wall time spent in earlier runs of this output folder */
     long evaluations;
     int champ_gen;            /* -1: no champion yet; the champion's genome lives in champion.json */
-    double champ_distance, champ_duration, champ_fitness_harness;
+    double champ_distance, champ_duration, champ_fitness_harness, champ_fitness;
     nb_termination champ_term;
     const nb_trial_config *tcfg;  /* the trials' settings, recorded in champion files and checkpoints */
     int gens, ckpt_every;     /* the run's target and checkpoint period (a resume keeps them) */
 } run_state;
 
 /* Is this generation's unassisted result a better champion than the one so far? The paper's measure
- * is the distance; with trial.upright_weight w > 0 it is the unassisted fitness, d (t / T)^w, so that
- * the champion is the best by the objective evolution ran with (the champion's from its distance and
- * duration: the same formula as nb_trial's, up to the one physics step a fall adds to the duration). */
+ * is the distance; with trial.upright_weight > 0 or trial.bodies > 1 it is the unassisted fitness (the
+ * time upright, the other bodies), so that the champion is the best by the objective evolution ran with. */
 static int better_champion(const nb_trial_config *tc, const nb_trial_result *ua, const run_state *rs)
 {
-    double T, u, f;
-    if (!(tc->upright_weight > 0)) return ua->distance_m > rs->champ_distance;
-    T = tc->unassisted_duration_s > 0 ? tc->unassisted_duration_s : tc->duration_s;
-    u = rs->champ_duration / T;
-    f = tc->k_d * (rs->champ_distance > tc->epsilon ? rs->champ_distance : tc->epsilon) * pow(u < 1.0 ? u : 1.0, tc->upright_weight);
-    return ua->fitness > f;
+    if (tc->upright_weight > 0 || tc->bodies > 1) return ua->fitness > rs->champ_fitness;
+    return ua->distance_m > rs->champ_distance;
 }
 
 /* Champion file (the library's champion document): the genome with what produced it. */
@@ -182,6 +177,7 @@ static nb_status save_checkpoint(const char *path, nb_checkpoint *ck, const run_
     st.champion_distance_m = rs->champ_distance;
     st.champion_duration_s = rs->champ_duration;
     st.champion_fitness_in_generation = rs->champ_fitness_harness;
+    st.champion_fitness = rs->champ_fitness;
     st.champion_termination = rs->champ_term;
     if ((s = nb_checkpoint_set_command(ck, rs->command, msg, msg_size)) != NB_OK ||
         (s = nb_checkpoint_set_run_state(ck, &st, msg, msg_size)) != NB_OK)
@@ -238,6 +234,7 @@ static nb_status load_checkpoint(const char *path, nb_checkpoint **ck, run_state
     rs->champ_gen = st->champion_generation;
     rs->champ_distance = st->champion_distance_m;
     rs->champ_duration = st->champion_duration_s;
+    rs->champ_fitness = st->champion_fitness;
     rs->champ_fitness_harness = st->champion_fitness_in_generation;
     rs->champ_term = st->champion_termination;
     rs->gens = st->gens;
@@ -610,6 +607,7 @@ static int evolve_main(int argc, char **argv)
             rs.champ_distance = ua.distance_m;
             rs.champ_duration = ua.duration_s;
             rs.champ_fitness_harness = res[best].fitness;
+            rs.champ_fitness = ua.fitness;
             rs.champ_term = ua.termination;
             if (write_champion(champ_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), &ua,
                                res[best].fitness, msg, sizeof msg) != NB_OK) {

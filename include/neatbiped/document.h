@@ -117,6 +117,9 @@ typedef struct nb_run_state {
     double champion_distance_m;     ///< the champion's unassisted distance
     double champion_duration_s;     ///< the champion's unassisted trial length (>= 0)
     double champion_fitness_in_generation; ///< its fitness in its generation
+    /// Its unassisted fitness: what evolve picks the champion by when the trial's upright_weight > 0 or
+    /// bodies > 1 (else by the distance). Files without it (written before it existed): 0.
+    double champion_fitness;
     nb_termination champion_termination;   ///< why its trial ended (JSON "" when there is no champion)
 } nb_run_state;
 

@@ -487,6 +487,8 @@ static nb_status check_run_state(const char *src, const nb_run_state *rs, char *
         bad = "champion_duration_s", v = rs->champion_duration_s;
     else if (!(isfinite(rs->champion_fitness_in_generation) && fabs(rs->champion_fitness_in_generation) <= 1e300))
         bad = "champion_fitness_in_generation", v = rs->champion_fitness_in_generation;
+    else if (!(isfinite(rs->champion_fitness) && fabs(rs->champion_fitness) <= 1e300))
+        bad = "champion_fitness", v = rs->champion_fitness;
     else if (!nb_termination_name(rs->champion_termination))
         bad = "champion_termination", v = (double)rs->champion_termination;
     if (bad)
@@ -583,7 +585,8 @@ static nb_status run_from_tree(const char *src, const cJSON *ev, nb_checkpoint *
     if ((s = opt_number(src, ev, "evolve", "champion_distance_m", -1e300, 1e300, 0, &rs->champion_distance_m, msg, msg_size)) ||
         (s = opt_number(src, ev, "evolve", "champion_duration_s", 0, 1e300, 0, &rs->champion_duration_s, msg, msg_size)) ||
         (s = opt_number(src, ev, "evolve", "champion_fitness_in_generation", -1e300, 1e300, 0,
-                        &rs->champion_fitness_in_generation, msg, msg_size)))
+                        &rs->champion_fitness_in_generation, msg, msg_size)) ||
+        (s = opt_number(src, ev, "evolve", "champion_fitness", -1e300, 1e300, 0, &rs->champion_fitness, msg, msg_size)))
         return s;
     v = rs->gens;
     if ((s = opt_number(src, ev, "evolve", "gens", 1, 100000000, 1, &v, msg, msg_size)))
@@ -722,6 +725,7 @@ nb_status nb_checkpoint_to_json(const nb_checkpoint *ck, char **json, char *msg,
           add_double(ev, "champion_distance_m", rs->champion_distance_m) ||
           add_double(ev, "champion_duration_s", rs->champion_duration_s) ||
           add_double(ev, "champion_fitness_in_generation", rs->champion_fitness_in_generation) ||
+          add_double(ev, "champion_fitness", rs->champion_fitness) ||
           add_str(ev, "champion_termination",
                   rs->champion_generation < 0 ? "" : nb_termination_str(rs->champion_termination)) ||
           add_double(ev, "gens", rs->gens) || add_double(ev, "checkpoint_every", rs->checkpoint_every);
