@@ -717,9 +717,44 @@ START_TEST(parallel_ankle)
     ck_assert_int_eq(nb_biped_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_msg(strstr(msg, "ankle_parallel") && strstr(msg, "ankle_stiffness = 12"), "%s", msg);
     c.ankle_stiffness = 0;
-    c.ankle_parallel = 2;
+    c.ankle_parallel = 3;
     ck_assert_int_eq(nb_biped_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
-    ck_assert_msg(strstr(msg, "ankle_parallel = 2"), "%s", msg);
+    ck_assert_msg(strstr(msg, "ankle_parallel = 3"), "%s", msg);
+}
+END_TEST
+
+/* The roll of a segment's up axis about the world's x (the forward direction of a body that has not turned). */
+static double roll_of(const nb_biped *b, nb_segment seg)
+{
+    double p[3], q[4];
+    nb_biped_segment_pose(b, seg, p, q, NULL, 0);
+    return atan2(2 * (q[1] * q[2] - q[0] * q[3]), 1 - 2 * (q[0] * q[0] + q[1] * q[1]));
+}
+
+/* The coronal parallel ankle (ankle_parallel 2): both hips abducted 0.12 rad, the body held by the full
+ * harness for 2 s, each sole stays level with the waist (roll within 0.025 rad of it; v1 0.006, v2 0.016); with the sagittal
+ * linkage alone (ankle_parallel 1) the soles tilt with the legs (> 0.05 rad), and land on their edges. */
+START_TEST(parallel_ankle_coronal)
+{
+    const int physics = _i;
+    double tilt[3] = {0, 0, 0};
+    for (int mode = 1; mode <= 2; mode++) {
+        nb_biped_config c;
+        physics_of(physics, &c);
+        c.ankle_parallel = mode;
+        nb_biped *b = make("female-p50", &c);
+        ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_CORONAL, 0.12, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_L_CORONAL, 0.12, NULL, 0), NB_OK);
+        for (long i = 0; i < steps_for(b, 2.0); i++) step_ok(b);
+        double w = roll_of(b, NB_SEG_WAIST);
+        tilt[mode] = fmax(fabs(roll_of(b, NB_SEG_FOOT_R) - w), fabs(roll_of(b, NB_SEG_FOOT_L) - w));
+        nb_biped_destroy(b);
+    }
+    printf("physics v%d, hips abducted 0.12 rad: soles tilted %.3f rad from the waist (ankle_parallel 1), %.3f (2)\n",
+           physics + 1, tilt[1], tilt[2]);
+    ck_assert_msg(tilt[1] > 0.05, "ankle_parallel 1: the soles tilted only %.3f rad", tilt[1]);
+    ck_assert_msg(tilt[2] < 0.025, "ankle_parallel 2: the soles tilted %.3f rad", tilt[2]);
 }
 END_TEST
 
@@ -970,6 +1005,7 @@ int main(void)
     tcase_add_loop_test(tc, drop_lands_on_feet, 0, 3);   /* v1, v2, v2 + contact_multipoint */
     tcase_add_loop_test(tc, compliant_ankle, 0, 2);
     tcase_add_loop_test(tc, parallel_ankle, 0, 2);
+    tcase_add_loop_test(tc, parallel_ankle_coronal, 0, 2);
     tcase_add_test(tc, harness_tow);
     tcase_add_test(tc, harness_dampers);
     tcase_add_test(tc, sensor_frame);

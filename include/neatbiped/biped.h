@@ -127,7 +127,9 @@ typedef struct nb_biped_config {
     /// parallel-linkage (pantograph) leg: a knee bent in stance then no longer tips the foot onto its
     /// heel or toe, and a knee bent in swing lifts the foot level. 0 (the default, the paper's held
     /// ankle, and every file written before this field): the set-point is the standing pose, 0 rad.
-    /// Not with ankle_stiffness > 0 (refused).
+    /// 2: the coronal set-point too, eversion = -hip abduction, so that a leg placed out to the side
+    /// (the hip's coronal target, a walker's lateral balance) puts its sole down flat rather than on
+    /// its edge. Not with ankle_stiffness > 0 (refused).
     int    ankle_parallel;
     /// Scale of the harness's forward force h_s m (v_d - v_CoM,x) (the paper's tow): 1 (the default,
     /// the paper, and every file written before this field); 0 = support without a tow, so that a

@@ -215,6 +215,13 @@ static void drive(nb_biped *b)
             tg = b->angle[r ? NB_DOF_KNEE_R : NB_DOF_KNEE_L] - b->angle[r ? NB_DOF_HIP_R_SAGITTAL : NB_DOF_HIP_L_SAGITTAL];
             if (tg < b->spec.dof_range[d][0]) tg = b->spec.dof_range[d][0];
             if (tg > b->spec.dof_range[d][1]) tg = b->spec.dof_range[d][1];
+        } else if (b->cfg.ankle_parallel == 2 && (d == NB_DOF_ANKLE_R_CORONAL || d == NB_DOF_ANKLE_L_CORONAL)) {
+            /* and in the coronal plane: an abducted leg puts its sole down flat, not on its edge (the
+             * ankle turns the foot back by the hip's angle: the two mirrored angles have opposite senses) */
+            const int r = d == NB_DOF_ANKLE_R_CORONAL;
+            tg = -b->angle[r ? NB_DOF_HIP_R_CORONAL : NB_DOF_HIP_L_CORONAL];
+            if (tg < b->spec.dof_range[d][0]) tg = b->spec.dof_range[d][0];
+            if (tg > b->spec.dof_range[d][1]) tg = b->spec.dof_range[d][1];
         }
         double w = gain * (tg - b->angle[d]);
         if (w > vmax) w = vmax;

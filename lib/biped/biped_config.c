@@ -53,7 +53,7 @@ NB_HIDDEN const nb__field nb__biped_fields[] = {
     F(ankle_stiffness, DOUBLE, 0, 100, 0, 0.0, 0.0, 1, 0.0),
     F(ankle_damping, DOUBLE, 0, 10, 0, 0.0, 0.0, 1, 0.0),
     /* the parallel-linkage ankle (issue 13): 0, the held ankle, for files without the field */
-    F(ankle_parallel, INT, 0, 1, 0, 0, 0, 1, 0),
+    F(ankle_parallel, INT, 0, 2, 0, 0, 0, 1, 0),
     /* the tow's scale (issue 13): 1, the paper's, for files without the field */
     F(harness_forward, DOUBLE, 0, 10, 0, 1.0, 1.0, 1, 1.0),
     /* the springs' share of the lateral and torsional supports (issue 13): 1 for files without it */
