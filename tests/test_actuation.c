@@ -339,8 +339,7 @@ START_TEST(test_clock_trial)
     ck_assert_int_eq(nb_trial_create(g, &m, &tc, 1.0, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_msg(strstr(msg, "13 inputs"), "%s", msg);
     tc.clock_hz = 10.5;
-    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
-    ck_assert_msg(strstr(msg, "clock_hz") && strstr(msg, "10.5"), "%s", msg);
+    nb_test_trial_config_refused(&tc, "clock_hz", "10.5");
     nb_genome_destroy(g);
     nb_genome_destroy(g11);
 }
@@ -415,8 +414,7 @@ START_TEST(test_vestibular_inputs)
         ck_assert_int_eq(nb_trial_create(g14, &m, &tc, 1.0, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
         ck_assert_msg(strstr(msg, "14 inputs") && strstr(msg, "need 11"), "%s", msg);
         tc.vestibular = 2;
-        ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
-        ck_assert_msg(strstr(msg, "vestibular") && strstr(msg, "2"), "%s", msg);
+        nb_test_trial_config_refused(&tc, "vestibular", "2");
         nb_genome_destroy(g11);
         nb_genome_destroy(g14);
     }
@@ -472,8 +470,7 @@ START_TEST(test_clock_reset)
     ck_assert_msg(strstr(msg, "11 inputs"), "%s", msg);
     nb_trial_config_default(&tc);
     tc.clock_reset = 1;
-    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
-    ck_assert_msg(strstr(msg, "clock_reset = 1") && strstr(msg, "clock_hz"), "%s", msg);
+    nb_test_trial_config_refused(&tc, "clock_reset = 1", "clock_hz");
     tc.clock_hz = 0.9;
     ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_OK);
     nb_controller_destroy(c);

@@ -10,6 +10,7 @@
 
 #include "neatbiped/neatbiped.h"
 #include "support/alloc_count.h"
+#include "support/fixtures.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -594,8 +595,7 @@ START_TEST(test_trial_upright_weight)
     ck_assert_int_eq(r[1].termination, NB_TERM_TIME);
     ck_assert_double_eq(r[1].fitness, r[0].fitness);
     tc.upright_weight = 4.5;
-    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
-    ck_assert_msg(strstr(msg, "upright_weight") && strstr(msg, "4.5"), "%s", msg);
+    nb_test_trial_config_refused(&tc, "upright_weight", "4.5");
     nb_champion_destroy(c);
 }
 END_TEST
@@ -642,11 +642,9 @@ START_TEST(test_trial_bodies)
     ck_assert_double_eq(mean.duration_s, own.duration_s);
     ck_assert_msg(mean.fitness != own.fitness, "the other bodies changed nothing: the test shows nothing");
     tc.bodies = 2;
-    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
-    ck_assert_msg(strstr(msg, "bodies = 2") && strstr(msg, "odd"), "%s", msg);
+    nb_test_trial_config_refused(&tc, "bodies = 2", "odd");
     tc.bodies = 11;
-    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
-    ck_assert_msg(strstr(msg, "bodies") && strstr(msg, "11"), "%s", msg);
+    nb_test_trial_config_refused(&tc, "bodies", "11");
     nb_champion_destroy(c);
 }
 END_TEST

@@ -180,3 +180,10 @@ int nb_test_sh(const char *fmt)
     cmd[n] = 0;
     return system(cmd);
 }
+
+void nb_test_trial_config_refused(const nb_trial_config *tc, const char *a, const char *b)
+{
+    char msg[512];
+    ck_assert_int_eq(nb_trial_config_validate(tc, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, a) && strstr(msg, b), "refused, but the message does not name '%s' and '%s': %s", a, b, msg);
+}

@@ -48,4 +48,8 @@ const char *nb_test_bin(void);
 /* Runs cmd (sh -c) with every "@" replaced by nb_test_bin(); returns system()'s status. */
 int nb_test_sh(const char *cmd);
 
+/* Asserts that nb_trial_config_validate refuses tc with NB_ERR_INVALID_ARG and a message holding both
+ * a and b (the field and its value, say). */
+void nb_test_trial_config_refused(const nb_trial_config *tc, const char *a, const char *b);
+
 #endif
