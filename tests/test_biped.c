@@ -723,6 +723,49 @@ START_TEST(parallel_ankle)
 }
 END_TEST
 
+/* The hips' sagittal half-range (hip_sagittal_range): Table I's pi/16 by default; widened to 0.55 rad, a
+ * flexing hip under the harness reaches past 0.45 rad (held at pi/16 otherwise, within 0.02), the joint
+ * sensor reads it over the wider range, the spec reports it, and a value outside [pi/32, pi/2] is refused. */
+START_TEST(hip_sagittal_range)
+{
+    double reached[2];
+    const double range[2] = {0.19634954084936207, 0.55};
+    char msg[256];
+    for (int k = 0; k < 2; k++) {
+        nb_biped_config c;
+        nb_body_spec sp;
+        nb_biped_sensors s;
+        double a[NB_DOF_COUNT];
+        nb_biped_config_default(&c);
+        ck_assert_double_eq(c.hip_sagittal_range, 3.14159265358979323846 / 16);
+        c.hip_sagittal_range = range[k];
+        nb_biped *b = make("female-p50", &c);
+        ck_assert_int_eq(nb_biped_spec(b, &sp, NULL, 0), NB_OK);
+        ck_assert_double_eq(sp.dof_range[NB_DOF_HIP_L_SAGITTAL][0], -range[k]);
+        ck_assert_double_eq(sp.dof_range[NB_DOF_HIP_R_SAGITTAL][1], range[k]);
+        ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_SAGITTAL, 1.0, NULL, 0), NB_OK);   /* past the range: clipped */
+        for (long i = 0; i < steps_for(b, 1.5); i++) step_ok(b);
+        nb_biped_joint_angles(b, a, NULL, 0);
+        nb_biped_sensors_get(b, &s, NULL, 0);
+        reached[k] = a[NB_DOF_HIP_R_SAGITTAL];
+        ck_assert_double_eq_tol(s.joint[NB_CTRL_HIP_R_SAGITTAL], fmin(1.0, 2 * (reached[k] + range[k]) / (2 * range[k]) - 1), 1e-12);
+        nb_biped_destroy(b);
+    }
+    printf("hip sagittal range: a hip flexing to its limit reaches %.3f rad (range pi/16) and %.3f rad (0.55)\n",
+           reached[0], reached[1]);
+    ck_assert_msg(fabs(reached[0] - range[0]) < 0.02, "Table I range: %.3f", reached[0]);
+    ck_assert_msg(reached[1] > 0.45, "widened range: %.3f", reached[1]);
+    {
+        nb_biped_config c;
+        nb_biped_config_default(&c);
+        c.hip_sagittal_range = 2.0;
+        ck_assert_int_eq(nb_biped_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "hip_sagittal_range") && strstr(msg, "2"), "%s", msg);
+    }
+}
+END_TEST
+
 /* The roll of a segment's up axis about the world's x (the forward direction of a body that has not turned). */
 static double roll_of(const nb_biped *b, nb_segment seg)
 {
@@ -1006,6 +1049,7 @@ int main(void)
     tcase_add_loop_test(tc, compliant_ankle, 0, 2);
     tcase_add_loop_test(tc, parallel_ankle, 0, 2);
     tcase_add_loop_test(tc, parallel_ankle_coronal, 0, 2);
+    tcase_add_test(tc, hip_sagittal_range);
     tcase_add_test(tc, harness_tow);
     tcase_add_test(tc, harness_dampers);
     tcase_add_test(tc, sensor_frame);

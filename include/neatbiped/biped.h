@@ -143,6 +143,14 @@ typedef struct nb_biped_config {
     /// any damping still falls), so the controller must balance from the first generation, with
     /// more time to react while the support is strong. The vertical support is unchanged.
     double harness_restoring;
+    /// Half-range of the hips' sagittal joints, rad: [-r, r] (issue 13, session 8). pi/16 (11.25 deg, the
+    /// default, the paper's Table I, and every file written before this field). A person's hip moves
+    /// from ~10-20 deg of extension to ~30 deg of flexion in a walk (Winter 2009); at +-11.25 deg the
+    /// step is at most ~0.33 m for the median woman, and the session-8 champions' hips run into both
+    /// limits every stride: a body that speeds up cannot step out far enough to catch itself. The
+    /// controller's output still maps its central 0.8 onto the range, so a wider range also widens
+    /// what an output means. [pi/32, pi/2].
+    double hip_sagittal_range;
     /// The frame of the ground-plane sensors (foot_offset, com_vel of nb_biped_sensors): 0 (the
     /// default, and every file written before this field) the world's x (the walking direction) and
     /// y; 1 the waist's heading, x along its forward axis projected on the ground, y to its left

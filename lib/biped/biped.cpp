@@ -501,6 +501,11 @@ nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_bipe
     if (!b) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_biped_create: out of memory");
     if ((st = nb_body_spec_from_morph(m, &b->spec, msg, msg_size)) != NB_OK) { free(b); return st; }
     b->cfg = *cfg;
+    if (cfg->hip_sagittal_range != b->spec.dof_range[NB_DOF_HIP_R_SAGITTAL][1])   /* Table I's unless the config widens it */
+        for (int d : {NB_DOF_HIP_R_SAGITTAL, NB_DOF_HIP_L_SAGITTAL}) {
+            b->spec.dof_range[d][0] = -cfg->hip_sagittal_range;
+            b->spec.dof_range[d][1] = cfg->hip_sagittal_range;
+        }
     try {
         st = build(b, msg, msg_size);
     } catch (const std::bad_alloc &) {

@@ -58,6 +58,9 @@ NB_HIDDEN const nb__field nb__biped_fields[] = {
     F(harness_forward, DOUBLE, 0, 10, 0, 1.0, 1.0, 1, 1.0),
     /* the springs' share of the lateral and torsional supports (issue 13): 1 for files without it */
     F(harness_restoring, DOUBLE, 0, 1, 0, 1.0, 1.0, 1, 1.0),
+    /* the hips' sagittal half-range (issue 13, session 8): Table I's pi/16 for files without it */
+    F(hip_sagittal_range, DOUBLE, 0.09817477042468103, 1.5707963267948966, 0, 0.19634954084936207,
+      0.19634954084936207, 1, 0.19634954084936207),
     /* the ground-plane sensors' frame (issue 13): 0, the world's, for files without it */
     F(sensor_frame, INT, 0, 1, 0, 0, 0, 1, 0),
 };
