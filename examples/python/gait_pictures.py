@@ -162,8 +162,10 @@ def main():
         ax.plot(ref, winter, "k--", lw=1.2, label="human (approx., after Winter 2009)")
         ax.plot(cyc, ours, color="#c0392b", lw=1.6, label="%s, right leg (%.2f s stride)" % (name, ts[-1] - ts[0]))
         if i == 1:
-            lim = math.degrees(math.pi / 16)
-            ax.axhspan(-lim, lim, color="#f5b7b1", alpha=0.3, label="Table I hip range")
+            r = champ.trial.biped.hip_sagittal_range if champ.trial is not None else math.pi / 16
+            lim = math.degrees(r)
+            ax.axhspan(-lim, lim, color="#f5b7b1", alpha=0.3,
+                       label="Table I hip range" if abs(r - math.pi / 16) < 1e-12 else "hip range (+-%.0f deg)" % lim)
         ax.set_xlim(0, 100)
         ax.set_xlabel("% of the stride from the right foot's strike", fontsize=8)
         ax.set_ylabel(label + ", deg", fontsize=8)
