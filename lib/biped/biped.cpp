@@ -20,6 +20,9 @@
  */
 #include "neatbiped/biped.h"
 #include "nb_internal.h"
+extern "C" {
+#include "biped_fields.h"
+}
 
 #include <btBulletDynamicsCommon.h>
 #include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
@@ -213,15 +216,13 @@ static void drive(nb_biped *b)
             /* the parallel-linkage ankle: the sole parallel to the waist (see nb_biped_config) */
             const int r = d == NB_DOF_ANKLE_R_SAGITTAL;
             tg = b->angle[r ? NB_DOF_KNEE_R : NB_DOF_KNEE_L] - b->angle[r ? NB_DOF_HIP_R_SAGITTAL : NB_DOF_HIP_L_SAGITTAL];
-            if (tg < b->spec.dof_range[d][0]) tg = b->spec.dof_range[d][0];
-            if (tg > b->spec.dof_range[d][1]) tg = b->spec.dof_range[d][1];
+            tg = tg < b->spec.dof_range[d][0] ? b->spec.dof_range[d][0] : tg > b->spec.dof_range[d][1] ? b->spec.dof_range[d][1] : tg;
         } else if (b->cfg.ankle_parallel == 2 && (d == NB_DOF_ANKLE_R_CORONAL || d == NB_DOF_ANKLE_L_CORONAL)) {
             /* and in the coronal plane: an abducted leg puts its sole down flat, not on its edge (the
              * ankle turns the foot back by the hip's angle: the two mirrored angles have opposite senses) */
             const int r = d == NB_DOF_ANKLE_R_CORONAL;
             tg = -b->angle[r ? NB_DOF_HIP_R_CORONAL : NB_DOF_HIP_L_CORONAL];
-            if (tg < b->spec.dof_range[d][0]) tg = b->spec.dof_range[d][0];
-            if (tg > b->spec.dof_range[d][1]) tg = b->spec.dof_range[d][1];
+            tg = tg < b->spec.dof_range[d][0] ? b->spec.dof_range[d][0] : tg > b->spec.dof_range[d][1] ? b->spec.dof_range[d][1] : tg;
         }
         double w = gain * (tg - b->angle[d]);
         if (w > vmax) w = vmax;
@@ -501,11 +502,7 @@ nb_status nb_biped_create(const nb_morph *m, const nb_biped_config *cfg, nb_bipe
     if (!b) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_biped_create: out of memory");
     if ((st = nb_body_spec_from_morph(m, &b->spec, msg, msg_size)) != NB_OK) { free(b); return st; }
     b->cfg = *cfg;
-    if (cfg->hip_sagittal_range != b->spec.dof_range[NB_DOF_HIP_R_SAGITTAL][1])   /* Table I's unless the config widens it */
-        for (int d : {NB_DOF_HIP_R_SAGITTAL, NB_DOF_HIP_L_SAGITTAL}) {
-            b->spec.dof_range[d][0] = -cfg->hip_sagittal_range;
-            b->spec.dof_range[d][1] = cfg->hip_sagittal_range;
-        }
+    nb__biped_spec_apply_config(&b->spec, cfg);
     try {
         st = build(b, msg, msg_size);
     } catch (const std::bad_alloc &) {

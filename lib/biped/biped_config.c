@@ -91,3 +91,9 @@ nb_status nb__biped_config_check_pairs(const nb_biped_config *cfg, const char *p
                        "set-point is for the held ankle; set one of the two", prefix, cfg->ankle_stiffness);
     return NB_OK;
 }
+
+void nb__biped_spec_apply_config(nb_body_spec *sp, const nb_biped_config *cfg)
+{
+    sp->dof_range[NB_DOF_HIP_R_SAGITTAL][0] = sp->dof_range[NB_DOF_HIP_L_SAGITTAL][0] = -cfg->hip_sagittal_range;
+    sp->dof_range[NB_DOF_HIP_R_SAGITTAL][1] = sp->dof_range[NB_DOF_HIP_L_SAGITTAL][1] = cfg->hip_sagittal_range;
+}

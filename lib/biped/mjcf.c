@@ -4,6 +4,7 @@
 #include "neatbiped/biped.h"
 #include "neatbiped/io.h"
 #include "nb_internal.h"
+#include "biped_fields.h"
 #include <stdlib.h>
 
 #include <errno.h>
@@ -140,8 +141,7 @@ static nb_status export_mjcf_c_locale(const nb_morph *m, const nb_biped_config *
                            "morphology name '%.40s' cannot go into MJCF (letters, digits, '.', '_' and single '-' only)",
                            m->name);
     if ((st = nb_body_spec_from_morph(m, &sp, msg, msg_size)) != NB_OK) return st;
-    sp.dof_range[NB_DOF_HIP_R_SAGITTAL][0] = sp.dof_range[NB_DOF_HIP_L_SAGITTAL][0] = -cfg->hip_sagittal_range;   /* as nb_biped_create */
-    sp.dof_range[NB_DOF_HIP_R_SAGITTAL][1] = sp.dof_range[NB_DOF_HIP_L_SAGITTAL][1] = cfg->hip_sagittal_range;
+    nb__biped_spec_apply_config(&sp, cfg);   /* as nb_biped_create */
     if (!(f = open_memstream(&text, &len))) return nb_fail(msg, msg_size, NB_ERR_NOMEM, "MJCF export: out of memory");
     write_model(f, m, cfg, &sp);
     bad = ferror(f);
