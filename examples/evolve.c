@@ -333,6 +333,8 @@ static int evolve_main(int argc, char **argv)
     nb_pop *pop = NULL;          /* the population, owned by ck once ck exists */
     nb_checkpoint *ck = NULL;
     nb_trial_result *res = NULL;
+    double *nov_b = NULL, *nov_n = NULL, *nov_f = NULL, *nov_s = NULL;   /* novelty: behaviours, novelty, fitness, blend */
+    int nov_samples = 0;
     run_state rs;
     csv_rows csv = {0};
     bg_checkpoint bg;
@@ -535,6 +537,40 @@ static int evolve_main(int argc, char **argv)
     rs.ckpt_every = ckpt_every;
     res = calloc((size_t)nb_pop_size(pop), sizeof *res);
     if (!res) { fprintf(stderr, "evolve: out of memory\n"); { rc = 1; goto out; } }
+    if (tcfg.novelty_weight > 0) {   /* novelty search: the archive lives in the checkpoint */
+        const size_t n = (size_t)nb_pop_size(pop);
+        nb_novelty *arch = nb_checkpoint_novelty(ck);
+        nov_samples = nb_trial_path_samples(tcfg.unassisted_duration_s > tcfg.duration_s ? tcfg.unassisted_duration_s
+                                                                                          : tcfg.duration_s);
+        if (g_mpi) {
+            fprintf(stderr, "evolve: trial.novelty_weight %g: novelty search does not run over MPI yet (the workers do not "
+                            "send the trials' paths back); run it without --mpi\n", tcfg.novelty_weight);
+            { rc = 2; goto out; }
+        }
+        if (!arch && resume && nb_pop_generation(pop) > 0) {
+            fprintf(stderr, "evolve: resume: %s searches for novelty (trial.novelty_weight %g) but holds no \"novelty\" archive\n",
+                    ckpt_path, tcfg.novelty_weight);
+            { rc = 1; goto out; }
+        }
+        if (!arch) {
+            if (nb_novelty_create(2 * nov_samples, tcfg.novelty_archive_max, &arch, msg, sizeof msg) != NB_OK ||
+                nb_checkpoint_set_novelty(ck, arch, msg, sizeof msg) != NB_OK) {
+                nb_novelty_destroy(arch);
+                fprintf(stderr, "evolve: novelty: %s\n", msg);
+                { rc = 1; goto out; }
+            }
+        } else if (nb_novelty_dims(arch) != 2 * nov_samples || nb_novelty_capacity(arch) != tcfg.novelty_archive_max) {
+            fprintf(stderr, "evolve: resume: %s: its novelty archive holds behaviours of %d values and %d at most, its trial "
+                            "settings give %d and %d\n", ckpt_path, nb_novelty_dims(arch), nb_novelty_capacity(arch),
+                    2 * nov_samples, tcfg.novelty_archive_max);
+            { rc = 1; goto out; }
+        }
+        nov_b = malloc(n * (size_t)(2 * nov_samples) * sizeof *nov_b);
+        nov_n = malloc(n * sizeof *nov_n);
+        nov_f = malloc(n * sizeof *nov_f);
+        nov_s = malloc(n * sizeof *nov_s);
+        if (!nov_b || !nov_n || !nov_f || !nov_s) { fprintf(stderr, "evolve: out of memory\n"); { rc = 1; goto out; } }
+    }
     {   /* the first SIGINT/SIGTERM finishes the generation and checkpoints; a second one kills */
         struct sigaction sa;
         memset(&sa, 0, sizeof sa);
@@ -575,9 +611,26 @@ static int evolve_main(int argc, char **argv)
         }
         if (bg_checkpoint_join(&bg)) ckpt_failed = 1;   /* before the population changes */
         else if (bg.path) ckpt_failed = 0;
+        if (nov_b) {   /* what NEAT selects by: the fitness blended with the paths' novelty (novelty.h) */
+            nb_novelty *arch = nb_checkpoint_novelty(ck);
+            const int dims = 2 * nov_samples;
+            for (i = 0; i < n; i++) {
+                nov_f[i] = res[i].fitness;
+                if (nb_trial_result_behaviour(&res[i], nov_samples, nov_b + (size_t)i * (size_t)dims, msg, sizeof msg) != NB_OK)
+                    break;
+            }
+            if (i < n || nb_novelty_score(arch, nov_b, n, tcfg.novelty_k, nov_n, msg, sizeof msg) != NB_OK ||
+                nb_novelty_blend(nov_f, nov_n, n, tcfg.novelty_weight, tcfg.k_d * tcfg.epsilon, nov_s, msg, sizeof msg) != NB_OK ||
+                nb_novelty_add(arch, nov_b, nov_n, n, tcfg.novelty_archive_add < n ? tcfg.novelty_archive_add : n, msg,
+                               sizeof msg) != NB_OK) {
+                fprintf(stderr, "evolve: generation %d: novelty: %s\n", gen, msg);
+                { rc = 1; goto out; }
+            }
+        }
         for (i = 0; i < n; i++) {
-            if (nb_pop_set_fitness(pop, i, res[i].fitness, NULL, 0) != NB_OK) {
-                fprintf(stderr, "evolve: generation %d: individual %d: fitness %g refused\n", gen, i, res[i].fitness);
+            const double f = nov_b ? nov_s[i] : res[i].fitness;
+            if (nb_pop_set_fitness(pop, i, f, NULL, 0) != NB_OK) {
+                fprintf(stderr, "evolve: generation %d: individual %d: fitness %g refused\n", gen, i, f);
                 { rc = 1; goto out; }
             }
             sum += res[i].fitness;
@@ -642,6 +695,13 @@ static int evolve_main(int argc, char **argv)
                    "%.0f evals/s  %.1f s/gen  ETA %.0f min\n",
                    gen, hs, res[best].fitness, sum / n, st.num_species, ua.distance_m, rs.champ_distance,
                    rs.champ_gen, eps, gsec, gen_time_sum / gens_run * (gens - gen - 1) / 60.0);
+        if (!quiet && nov_b) {
+            int m = 0;
+            double nsum = 0;
+            for (i = 0; i < n; i++) { nsum += nov_n[i]; if (nov_n[i] > nov_n[m]) m = i; }
+            printf("          novelty: archive %d, mean %.3f m, most novel %.3f m (its trial %.2f m in %.1f s)\n",
+                   nb_novelty_size(nb_checkpoint_novelty(ck)), nsum / n, nov_n[m], res[m].distance_m, res[m].duration_s);
+        }
         fflush(stdout);
         if ((nb_pop_generation(pop) % ckpt_every) == 0 || nb_pop_generation(pop) >= gens || g_stop) {
             rs.wall_s += now_s() - t_run0;
@@ -692,6 +752,7 @@ out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer
     for (i = 0; i < csv.n; i++) free(csv.rows[i]);
     free(csv.rows);
     free(res);
+    free(nov_b); free(nov_n); free(nov_f); free(nov_s);
     if (ck) nb_checkpoint_destroy(ck);   /* and its population */
     else nb_pop_destroy(pop);
     free(ckpt_path); free(csv_path); free(champ_path); free(bestgen_path);

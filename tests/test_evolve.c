@@ -139,6 +139,58 @@ START_TEST(test_champion_by_objective)
 }
 END_TEST
 
+/* trial.novelty_weight > 0: NEAT selects by the blend of distance and the paths' novelty, and the archive
+ * lives in the checkpoint: an interrupted run on another thread count resumes to the same bits (stats,
+ * champion, archive); the blend changes the search (the population differs from the distance-only run's
+ * of the same seed); a checkpoint that lost its archive is refused with a message naming it. */
+START_TEST(test_novelty_resume_identical)
+{
+    FILE *f;
+    char *a, *b, *c, *ga, *gb, *na, *nb_, msg[512];
+    nb_checkpoint *k1 = NULL, *k2 = NULL;
+    ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/nv*"), 0);
+    f = fopen("build/test-evolve/novelty.json", "w");
+    ck_assert_ptr_nonnull(f);
+    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"novelty_weight\": 0.5, "
+               "\"novelty_archive_add\": 3, \"novelty_archive_max\": 10}}\n");
+    fclose(f);
+    ck_assert_int_eq(sh(EVOLVE "--config build/test-evolve/novelty.json --gens 5 --threads 1 --out build/test-evolve/nv1%s%s",
+                        NULL, NULL), 0);
+    ck_assert_int_eq(sh(EVOLVE "--config build/test-evolve/novelty.json --gens 2 --threads 1 --out build/test-evolve/nv2%s%s",
+                        NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/evolve --gens 5 --threads 2 --resume --out build/test-evolve/nv2 --quiet%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh(EVOLVE "--gens 5 --threads 1 --out build/test-evolve/nv0%s%s", NULL, NULL), 0);
+    a = nb_test_stats_no_timing("build/test-evolve/nv1");
+    b = nb_test_stats_no_timing("build/test-evolve/nv2");
+    ck_assert_str_eq(a, b);
+    ga = genome_json("build/test-evolve/nv1/champion.json");
+    gb = genome_json("build/test-evolve/nv2/champion.json");
+    ck_assert_str_eq(ga, gb);
+    ck_assert_msg(nb_checkpoint_load("build/test-evolve/nv1/checkpoint.json", &k1, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_msg(nb_checkpoint_load("build/test-evolve/nv2/checkpoint.json", &k2, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_ptr_nonnull(nb_checkpoint_novelty(k1));
+    ck_assert_int_eq(nb_novelty_size(nb_checkpoint_novelty(k1)), 10);   /* 5 generations x 3, the oldest 5 dropped */
+    ck_assert_int_eq(nb_novelty_dims(nb_checkpoint_novelty(k1)), 2 * 2);   /* 2 s trials: 2 points */
+    ck_assert_int_eq(nb_novelty_to_json(nb_checkpoint_novelty(k1), &na, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_novelty_to_json(nb_checkpoint_novelty(k2), &nb_, msg, sizeof msg), NB_OK);
+    ck_assert_str_eq(na, nb_);
+    c = nb_test_stats_no_timing("build/test-evolve/nv0");
+    ck_assert_str_ne(a, c);   /* the same seed by the distance alone searched elsewhere */
+    /* an archive lost from the checkpoint: refused, the folder left as it was */
+    ck_assert_int_eq(nb_checkpoint_set_novelty(k2, NULL, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_checkpoint_save(k2, "build/test-evolve/nv2/checkpoint.json", msg, sizeof msg), NB_OK);
+    ck_assert_int_ne(sh("%s/evolve --gens 6 --resume --out build/test-evolve/nv2 --quiet 2> build/test-evolve/nv2.err%s%s",
+                        NULL, NULL), 0);
+    nb_free(na);
+    na = nb_test_slurp("build/test-evolve/nv2.err");
+    ck_assert_msg(strstr(na, "holds no \"novelty\" archive"), "%s", na);
+    free(a); free(b); free(c);
+    nb_free(ga); nb_free(gb); nb_free(na); nb_free(nb_);
+    nb_checkpoint_destroy(k1);
+    nb_checkpoint_destroy(k2);
+}
+END_TEST
+
 START_TEST(test_bad_input)
 {
     ck_assert_int_eq(system("mkdir -p build/test-evolve && printf '{\"schema\":' > build/test-evolve/bad.json"), 0);
@@ -231,6 +283,7 @@ int main(void)
     tcase_add_test(t, test_threads_and_resume_identical);
     tcase_add_test(t, test_replay_reproduces_champion);
     tcase_add_test(t, test_champion_by_objective);
+    tcase_add_test(t, test_novelty_resume_identical);
     tcase_add_test(t, test_bad_input);
     tcase_add_test(t, test_folder_safety_and_signals);
     tcase_set_timeout(t, 600);

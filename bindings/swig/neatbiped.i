@@ -394,6 +394,8 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 %immutable nb_trial_result::duration_s;
 %immutable nb_trial_result::termination;
 %immutable nb_trial_result::ticks;
+%immutable nb_trial_result::path_samples;
+%ignore nb_trial_result::path_m;   /* a 2-D array: read through path_x / path_y */
 %immutable nb_champion_result::distance_m;
 %immutable nb_champion_result::duration_s;
 %immutable nb_champion_result::termination;
@@ -687,6 +689,10 @@ NBS_VALUE_COPY(nb_motif_stat)
 %extend nb_trial_result {
     /// "running", "time", "fell", "unstable" or "touched".
     const char *termination_name() { return nb_termination_str($self->termination); }
+    /// Point i (0 .. path_samples - 1) of the centre of mass's path, its forward (x) and lateral (y)
+    /// offset from the start in metres, one point a second; NaN outside.
+    double path_x(int i) { return i >= 0 && i < $self->path_samples ? $self->path_m[i][0] : NAN; }
+    double path_y(int i) { return i >= 0 && i < $self->path_samples ? $self->path_m[i][1] : NAN; }
 }
 
 

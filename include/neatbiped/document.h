@@ -14,6 +14,7 @@
 
 #include "neatbiped/common.h"
 #include "neatbiped/neat.h"
+#include "neatbiped/novelty.h"
 #include "neatbiped/trial.h"
 
 #ifdef __cplusplus
@@ -147,6 +148,12 @@ NB_API nb_status nb_checkpoint_set_command(nb_checkpoint *ck, const char *comman
 /// Replaces the run state (checked against the ranges above; the champion's generation is checked
 /// against the population's when the checkpoint is written and read).
 NB_API nb_status nb_checkpoint_set_run_state(nb_checkpoint *ck, const nb_run_state *rs, char *msg, size_t msg_size);
+
+/// The novelty archive of a run that searches for novelty (trial.novelty_weight > 0; JSON member
+/// "novelty", nb_novelty_to_json's object), borrowed while ck lives; NULL if the checkpoint has none.
+NB_API nb_novelty *nb_checkpoint_novelty(nb_checkpoint *ck);
+/// Gives the checkpoint an archive, which it takes over (destroying the one it had; NULL: none).
+NB_API nb_status nb_checkpoint_set_novelty(nb_checkpoint *ck, nb_novelty *archive, char *msg, size_t msg_size);
 
 /// Checkpoint from JSON text: "schema", "version", "evolve" (at least "seed" and "morph"; fields
 /// absent from older files take nb_run_state_default's values), "trial" (read with

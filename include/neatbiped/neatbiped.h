@@ -4,6 +4,7 @@
 #define NEATBIPED_H
 #include "neatbiped/common.h"
 #include "neatbiped/neat.h"
+#include "neatbiped/novelty.h"
 #include "neatbiped/net.h"
 #include "neatbiped/io.h"
 #include "neatbiped/biped.h"

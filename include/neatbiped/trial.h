@@ -85,6 +85,17 @@ typedef struct nb_trial_config {
     int bodies;
     double bodies_spread_sd;  ///< JSON "bodies_spread_sd", [0, 2] SD (default 1)
     int bodies_min;           ///< JSON "bodies_min", 0 (default: the mean of the bodies' fitness) or 1 (the lowest)
+    /// Weight of novelty in what evolve selects by (JSON "novelty_weight", [0, 1]; novelty.h): each
+    /// generation's fitness and novelty, each scaled to [0, 1], blended as (1 - w) f + w n
+    /// (nb_novelty_blend; 1: novelty alone, Lehman & Stanley 2011), the novelty that of the centre of
+    /// mass's path (nb_trial_result_behaviour, one point a second over the longest trial) against the
+    /// generation's and an archive's. 0 (the default, the paper, and every file written before this
+    /// field): the fitness alone. The champion is still the unassisted distance's (or the fitness's,
+    /// as for upright_weight); the trial itself is the same either way.
+    double novelty_weight;
+    int novelty_k;            ///< JSON "novelty_k", 1..256 (default 15, Lehman & Stanley's): neighbours a novelty averages over
+    int novelty_archive_add;  ///< JSON "novelty_archive_add", 0..1000 (default 4): a generation's most novel added to the archive
+    int novelty_archive_max;  ///< JSON "novelty_archive_max", 0..100000 (default 2500): the archive's size; the oldest go first
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -100,7 +111,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1;
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max their defaults);
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
@@ -126,6 +137,11 @@ NB_API const char *nb_termination_name(nb_termination t);
 /// The termination of a nb_termination_name name; NB_ERR_NOT_FOUND otherwise.
 NB_API nb_status nb_termination_from_name(const char *name, nb_termination *out, char *msg, size_t msg_size);
 
+/// The period of a trial's path samples (nb_trial_result.path_m), s.
+#define NB_TRIAL_PATH_PERIOD_S 1.0
+/// Most path samples a trial keeps (a 64 s trial's; a longer trial's later seconds are not sampled).
+#define NB_TRIAL_PATH_MAX 64
+
 /// How a trial went (nb_trial_result_get, nb_trial_run). Plain data.
 typedef struct nb_trial_result {
     double fitness;           ///< k_d * max(distance, epsilon), times (duration / length)^upright_weight (epsilon * k_d when unstable)
@@ -133,7 +149,23 @@ typedef struct nb_trial_result {
     double duration_s;        ///< simulated time when the trial ended
     nb_termination termination;  ///< why it ended (NB_TERM_RUNNING while it runs)
     int    ticks;             ///< controller updates performed
+    /// Samples of path_m taken (0 .. NB_TRIAL_PATH_MAX): one per NB_TRIAL_PATH_PERIOD_S of the trial.
+    int    path_samples;
+    /// The path of the centre of mass: its ground-plane offset (x forward, y left) from its start, m,
+    /// at t = NB_TRIAL_PATH_PERIOD_S, 2 NB_TRIAL_PATH_PERIOD_S, ... while the trial ran (the behaviour
+    /// that novelty search compares, Lehman & Stanley 2011's biped; nb_trial_result_behaviour). After
+    /// path_samples the entries are 0. Of the own body with trial.bodies > 1.
+    double path_m[NB_TRIAL_PATH_MAX][2];
 } nb_trial_result;
+
+/// The behaviour of a trial for novelty search: samples points of its path (x, y, x, y, ...; 2 x
+/// samples values into out), the points after the trial ended (a fall, or fewer samples taken) set to
+/// the last one taken (the body lies where it fell; the start, 0, if none was taken). samples 1 ..
+/// NB_TRIAL_PATH_MAX; nb_trial_path_samples gives a trial length's count.
+NB_API nb_status nb_trial_result_behaviour(const nb_trial_result *r, int samples, double *out, char *msg, size_t msg_size);
+/// The path samples a trial of length duration_s takes: floor(duration_s / NB_TRIAL_PATH_PERIOD_S), at
+/// most NB_TRIAL_PATH_MAX, at least 1.
+NB_API int nb_trial_path_samples(double duration_s);
 
 /// One trial in progress: its biped, the controller state and the distance so far (opaque).
 typedef struct nb_trial nb_trial;

@@ -116,6 +116,11 @@ NB_HIDDEN nb_status nb__genome_from_tree(const char *src, const struct cJSON *o,
                                          char *msg, size_t msg_size);
 NB_HIDDEN nb_status nb__pop_from_tree(const char *src, const struct cJSON *o, struct nb_pop **out, char *msg,
                                       size_t msg_size);
+/* A novelty archive from the object nb_novelty_to_json writes (lib/neat/novelty.c; a checkpoint's
+ * "novelty"); messages "src: novelty: ...". */
+struct nb_novelty;
+NB_HIDDEN nb_status nb__novelty_from_tree(const char *src, const struct cJSON *o, struct nb_novelty **out, char *msg,
+                                          size_t msg_size);
 
 /* ------------------------------------------------------------------ configuration tables
  * lib/common/fields.c. A plain-data settings struct (nb_neat_config, nb_trial_config,

@@ -459,6 +459,7 @@ struct nb_checkpoint {
     nb_trial_config trial;
     char *morph, *command;
     nb_run_state run;
+    nb_novelty *novelty;   /* evolve's novelty archive (trial.novelty_weight > 0), or NULL */
 };
 
 void nb_run_state_default(nb_run_state *rs)
@@ -528,6 +529,7 @@ void nb_checkpoint_destroy(nb_checkpoint *ck)
     if (!ck)
         return;
     nb_pop_destroy(ck->pop);
+    nb_novelty_destroy(ck->novelty);
     free(ck->morph);
     free(ck->command);
     free(ck);
@@ -538,6 +540,15 @@ const nb_trial_config *nb_checkpoint_trial(const nb_checkpoint *ck) { return ck 
 const char *nb_checkpoint_morph(const nb_checkpoint *ck) { return ck ? ck->morph : NULL; }
 const char *nb_checkpoint_command(const nb_checkpoint *ck) { return ck ? ck->command : NULL; }
 const nb_run_state *nb_checkpoint_run_state(const nb_checkpoint *ck) { return ck ? &ck->run : NULL; }
+nb_novelty *nb_checkpoint_novelty(nb_checkpoint *ck) { return ck ? ck->novelty : NULL; }
+
+nb_status nb_checkpoint_set_novelty(nb_checkpoint *ck, nb_novelty *archive, char *msg, size_t msg_size)
+{
+    if (!ck) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_checkpoint_set_novelty: ck is NULL");
+    if (archive != ck->novelty) nb_novelty_destroy(ck->novelty);
+    ck->novelty = archive;
+    return NB_OK;
+}
 
 nb_status nb_checkpoint_set_command(nb_checkpoint *ck, const char *command, char *msg, size_t msg_size)
 {
@@ -661,6 +672,8 @@ static nb_status checkpoint_from_text(const char *src, const char *json, nb_chec
         snprintf(where, sizeof where, "%s: population", src);
         s = nb__pop_from_tree(where, member(doc, "population"), &ck->pop, msg, msg_size);
     }
+    if (s == NB_OK && member(doc, "novelty"))
+        s = nb__novelty_from_tree(src, member(doc, "novelty"), &ck->novelty, msg, msg_size);
     if (s == NB_OK && ck->run.champion_generation >= nb_pop_generation(ck->pop))
         s = nb__json_fail(src, "evolve", NB_ERR_SCHEMA, msg, msg_size,
                           "field \"champion_generation\" = %d must be below the population's generation %d",
@@ -698,7 +711,7 @@ nb_status nb_checkpoint_to_json(const nb_checkpoint *ck, char **json, char *msg,
 {
     const nb_run_state *rs;
     cJSON *doc, *ev;
-    char *pj = NULL, *tj = NULL;
+    char *pj = NULL, *tj = NULL, *nj = NULL;
     int bad;
     nb_status s;
     if (json)
@@ -712,8 +725,10 @@ nb_status nb_checkpoint_to_json(const nb_checkpoint *ck, char **json, char *msg,
                        rs->champion_generation, nb_pop_generation(ck->pop));
     if ((s = nb_trial_config_to_json(&ck->trial, &tj, msg, msg_size)) != NB_OK)
         return s;
-    if ((s = nb_pop_to_json(ck->pop, &pj, msg, msg_size)) != NB_OK) {
+    if ((s = nb_pop_to_json(ck->pop, &pj, msg, msg_size)) != NB_OK ||
+        (ck->novelty && (s = nb_novelty_to_json(ck->novelty, &nj, msg, msg_size)) != NB_OK)) {
         nb_free(tj);
+        nb_free(pj);
         return s;
     }
     doc = cJSON_CreateObject();
@@ -729,12 +744,13 @@ nb_status nb_checkpoint_to_json(const nb_checkpoint *ck, char **json, char *msg,
           add_str(ev, "champion_termination",
                   rs->champion_generation < 0 ? "" : nb_termination_str(rs->champion_termination)) ||
           add_double(ev, "gens", rs->gens) || add_double(ev, "checkpoint_every", rs->checkpoint_every);
-    bad = bad || add_raw(doc, "trial", tj) || add_raw(doc, "population", pj);
+    bad = bad || add_raw(doc, "trial", tj) || add_raw(doc, "population", pj) || (nj && add_raw(doc, "novelty", nj));
     if (!bad)
         *json = print_doc(doc, 0);
     cJSON_Delete(doc);
     nb_free(tj);
     nb_free(pj);
+    nb_free(nj);
     if (!*json)
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_checkpoint_to_json: out of memory");
     return NB_OK;

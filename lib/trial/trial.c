@@ -41,6 +41,10 @@ static const nb__field trial_fields[] = {
     F(bodies, INT, 1, 9, 0, 1, 1, 1),
     F(bodies_spread_sd, DOUBLE, 0, 2, 0, 1.0, 1, 1.0),
     F(bodies_min, INT, 0, 1, 0, 0, 1, 0),
+    F(novelty_weight, DOUBLE, 0, 1, 0, 0.0, 1, 0.0),
+    F(novelty_k, INT, 1, 256, 0, 15, 1, 15),
+    F(novelty_archive_add, INT, 0, 1000, 0, 4, 1, 4),
+    F(novelty_archive_max, INT, 0, 100000, 0, 2500, 1, 2500),
     /* the first files measured the paper's distance, and ended a trial only on the waist's height */
     { "distance_of", offsetof(nb_trial_config, distance_of), NB__FIELD_ENUM, NB_DISTANCE_FOOT_AND_COM,
       NB_DISTANCE_HINDMOST_FOOT, 0, NB_DISTANCE_FOOT_AND_COM, NB_DISTANCE_FOOT_AND_COM, 1, NB_DISTANCE_HINDMOST_FOOT,
@@ -255,6 +259,7 @@ struct nb_trial {
     double duration_s;     /* duration_s, or unassisted_duration_s without the harness */
     double start_x;        /* hindmost foot at the start */
     double start_com_x;    /* centre of mass at the start */
+    double start_com_y;
     double waist0;         /* waist CoM height at the start */
     double targets[NB_CTRL_COUNT];
     nb_trial_result res;
@@ -322,6 +327,7 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
     t->start_x = hindmost_foot_x(t->biped);
     nb_biped_com(t->biped, pos, NULL, NULL, 0);
     t->start_com_x = pos[0];
+    t->start_com_y = pos[1];
     nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q, NULL, 0);
     t->waist0 = pos[2];
     for (i = 0; i < NB_CTRL_COUNT; i++) t->targets[i] = 0.5;
@@ -386,6 +392,13 @@ nb_status nb_trial_tick(nb_trial *t, int *done, char *msg, size_t msg_size)
             double u = t->res.duration_s / t->duration_s;
             t->res.fitness *= pow(u < 1.0 ? u : 1.0, t->cfg.upright_weight);
         }
+        if (t->res.path_samples < NB_TRIAL_PATH_MAX &&
+            t->res.duration_s >= NB_TRIAL_PATH_PERIOD_S * (t->res.path_samples + 1) - 1e-9) {
+            nb_biped_com(t->biped, pos, NULL, NULL, 0);   /* the path: once a second, not a hot path */
+            t->res.path_m[t->res.path_samples][0] = pos[0] - t->start_com_x;
+            t->res.path_m[t->res.path_samples][1] = pos[1] - t->start_com_y;
+            t->res.path_samples++;
+        }
         if (t->res.duration_s >= t->duration_s - 1e-9) {
             t->res.termination = NB_TERM_TIME;
             break;
@@ -410,6 +423,32 @@ const char *nb_trial_message(const nb_trial *t)
 void nb_trial_targets(const nb_trial *t, double targets01[NB_CTRL_COUNT])
 {
     if (t && targets01) memcpy(targets01, t->targets, sizeof t->targets);
+}
+
+int nb_trial_path_samples(double duration_s)
+{
+    double n = isfinite(duration_s) ? floor(duration_s / NB_TRIAL_PATH_PERIOD_S + 1e-9) : 0.0;
+    return n < 1 ? 1 : n > NB_TRIAL_PATH_MAX ? NB_TRIAL_PATH_MAX : (int)n;
+}
+
+nb_status nb_trial_result_behaviour(const nb_trial_result *r, int samples, double *out, char *msg, size_t msg_size)
+{
+    double x = 0.0, y = 0.0;
+    int i, n;
+    if (!r || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_result_behaviour: r or out is NULL");
+    if (samples < 1 || samples > NB_TRIAL_PATH_MAX)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_result_behaviour: samples %d outside 1..%d", samples,
+                       NB_TRIAL_PATH_MAX);
+    if (r->path_samples < 0 || r->path_samples > NB_TRIAL_PATH_MAX)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_result_behaviour: path_samples %d outside 0..%d",
+                       r->path_samples, NB_TRIAL_PATH_MAX);
+    n = r->path_samples < samples ? r->path_samples : samples;
+    for (i = 0; i < samples; i++) {
+        if (i < n) { x = r->path_m[i][0]; y = r->path_m[i][1]; }
+        out[2 * i] = x;
+        out[2 * i + 1] = y;
+    }
+    return NB_OK;
 }
 
 static nb_status run_one(const nb_genome *g, const nb_morph *m, const nb_trial_config *cfg, double harness,
