@@ -542,11 +542,6 @@ static int evolve_main(int argc, char **argv)
         nb_novelty *arch = nb_checkpoint_novelty(ck);
         nov_samples = nb_trial_path_samples(tcfg.unassisted_duration_s > tcfg.duration_s ? tcfg.unassisted_duration_s
                                                                                           : tcfg.duration_s);
-        if (g_mpi) {
-            fprintf(stderr, "evolve: trial.novelty_weight %g: novelty search does not run over MPI yet (the workers do not "
-                            "send the trials' paths back); run it without --mpi\n", tcfg.novelty_weight);
-            { rc = 2; goto out; }
-        }
         if (!arch && resume && nb_pop_generation(pop) > 0) {
             fprintf(stderr, "evolve: resume: %s searches for novelty (trial.novelty_weight %g) but holds no \"novelty\" archive\n",
                     ckpt_path, tcfg.novelty_weight);
@@ -676,7 +671,7 @@ static int evolve_main(int argc, char **argv)
             if (nb_pop_advance(pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: advance: %s\n", msg); { rc = 1; goto out; } }
 #ifdef NB_WITH_MPI
             /* the workers' replicas make the same step (they check each job's genome hash) */
-            if (g_mpi && mf_advance(res, n, reset, gen, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 1; goto out; } }
+            if (g_mpi && mf_advance(res, nov_b ? nov_s : NULL, n, reset, gen, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 1; goto out; } }
 #endif
         }
         if (nb_pop_stats_get(pop, &st, NULL, 0) != NB_OK) memset(&st, 0, sizeof st);

@@ -46,6 +46,8 @@
 enum { MF_TAG_SETUP = 11, MF_TAG_JOB = 12, MF_TAG_RESULT = 13, MF_TAG_STOP = 14, MF_TAG_ADVANCE = 15 };
 #define MF_MAX_PREFETCH 8
 #define MF_ERR 400
+/* a result: 5 ints, 7 doubles, the message and the path (an int and 2 x NB_TRIAL_PATH_MAX doubles), packed */
+#define MF_RESULT_BYTES (MF_ERR + 256 + (int)sizeof(double) * 2 * NB_TRIAL_PATH_MAX + 64)
 
 typedef struct {
     int job, index;           /* job id (unique over the run), position in the batch */
@@ -208,7 +210,7 @@ static int mpi_worker(void)
             int pos = 0, hd[3], outpos = 0, ist[3];   /* job, index, generation */
             unsigned long long hash = 0;
             double harness = 0, d[7], t0 = mf_now();
-            char out[MF_ERR + 256];   /* 5 ints, 7 doubles and the message, packed */
+            char out[MF_RESULT_BYTES];   /* 5 ints, 7 doubles, the message and the path, packed */
             const nb_genome *g = NULL;
             nb_trial_result r;
             nb_status s = NB_ERR_STATE;
@@ -233,6 +235,8 @@ static int mpi_worker(void)
             MPI_Pack(d, 7, MPI_DOUBLE, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
             MPI_Pack(ist, 3, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
             MPI_Pack(msg, MF_ERR, MPI_CHAR, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
+            MPI_Pack(&r.path_samples, 1, MPI_INT, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
+            MPI_Pack(&r.path_m[0][0], 2 * NB_TRIAL_PATH_MAX, MPI_DOUBLE, out, (int)sizeof out, &outpos, MPI_COMM_WORLD);
             MPI_Send(out, outpos, MPI_PACKED, 0, MF_TAG_RESULT, MPI_COMM_WORLD);
         }
     }
@@ -315,9 +319,11 @@ static nb_status mf_setup(const char *morph_name, const nb_trial_config *tc, con
     return NB_OK;
 }
 
-/* After rank 0's nb_pop_advance: the fitnesses it reported and whether it reset stagnation first,
- * so every worker's replica makes the same step. gen is the generation just evaluated. */
-static nb_status mf_advance(const nb_trial_result *res, int n, int reset, int gen, char *msg, size_t msg_size)
+/* After rank 0's nb_pop_advance: the fitnesses it reported (sel[i] when sel is given: what it selected
+ * by, e.g. the novelty blend; else res[i].fitness) and whether it reset stagnation first, so every
+ * worker's replica makes the same step. gen is the generation just evaluated. */
+static nb_status mf_advance(const nb_trial_result *res, const double *sel, int n, int reset, int gen, char *msg,
+                            size_t msg_size)
 {
     int hd[3], pos = 0, cap = n * 8 + 64, r, i;
     char *buf = malloc((size_t)cap);
@@ -326,7 +332,7 @@ static nb_status mf_advance(const nb_trial_result *res, int n, int reset, int ge
     double t0 = mf_now();
     if (!buf || !fit || !req) { free(buf); free(fit); free(req); snprintf(msg, msg_size, "out of memory"); return NB_ERR_NOMEM; }
     hd[0] = reset; hd[1] = n; hd[2] = gen;
-    for (i = 0; i < n; i++) fit[i] = res[i].fitness;
+    for (i = 0; i < n; i++) fit[i] = sel ? sel[i] : res[i].fitness;
     MPI_Pack(hd, 3, MPI_INT, buf, cap, &pos, MPI_COMM_WORLD);
     MPI_Pack(fit, n, MPI_DOUBLE, buf, cap, &pos, MPI_COMM_WORLD);
     for (r = 1; r < g_mf.size; r++) {
@@ -483,9 +489,9 @@ static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const n
                         until = g_mf.heard[r] + g_mf.timeout_s;
             }
             if (mf_wait(MPI_ANY_SOURCE, MF_TAG_RESULT, &st, until, stop, &stop_seen)) {
-                char in[MF_ERR + 256], emsg[MF_ERR];
-                int pos = 0, job, index, ist[3], src = st.MPI_SOURCE, len;
-                double d[7];
+                char in[MF_RESULT_BYTES], emsg[MF_ERR];
+                int pos = 0, job, index, ist[3], src = st.MPI_SOURCE, len, path_n = 0;
+                double d[7], path[NB_TRIAL_PATH_MAX][2];
                 g_mf.wait_s += mf_now() - tw;
                 MPI_Get_count(&st, MPI_PACKED, &len);
                 MPI_Recv(in, (int)sizeof in, MPI_PACKED, src, MF_TAG_RESULT, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
@@ -494,6 +500,8 @@ static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const n
                 MPI_Unpack(in, len, &pos, d, 7, MPI_DOUBLE, MPI_COMM_WORLD);
                 MPI_Unpack(in, len, &pos, ist, 3, MPI_INT, MPI_COMM_WORLD);
                 MPI_Unpack(in, len, &pos, emsg, MF_ERR, MPI_CHAR, MPI_COMM_WORLD);
+                MPI_Unpack(in, len, &pos, &path_n, 1, MPI_INT, MPI_COMM_WORLD);
+                MPI_Unpack(in, len, &pos, &path[0][0], 2 * NB_TRIAL_PATH_MAX, MPI_DOUBLE, MPI_COMM_WORLD);
                 emsg[MF_ERR - 1] = 0;
                 if (!g_mf.alive[src]) continue;   /* a lost rank came back late: its work was given away */
                 memcpy(g_mf.acct[src], d + 4, sizeof g_mf.acct[src]);
@@ -516,6 +524,8 @@ static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const n
                             nb_trial_result *o = &res[slot];
                             o->fitness = d[0]; o->distance_m = d[1]; o->duration_s = d[2];
                             o->termination = (nb_termination)ist[0]; o->ticks = ist[1];
+                            o->path_samples = path_n >= 0 && path_n <= NB_TRIAL_PATH_MAX ? path_n : 0;
+                            memcpy(o->path_m, path, sizeof o->path_m);   /* the path: novelty search's behaviour */
                         }
                         got[slot] = 1;
                         done++;

@@ -122,6 +122,31 @@ START_TEST(test_mpi_identical_to_one_thread)
 }
 END_TEST
 
+/* Novelty search over MPI: the workers send the trials' paths back, so the run (stats, champion, and the
+ * checkpoint with its novelty archive) is the --threads 1 run's. */
+START_TEST(test_mpi_novelty_identical)
+{
+    char *a, *b;
+    FILE *f;
+    ck_assert_int_eq(nb_test_sh("rm -rf " DIR "/n1 " DIR "/nm && mkdir -p " DIR), 0);
+    f = fopen(DIR "/novelty.json", "w");
+    ck_assert_ptr_nonnull(f);
+    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"novelty_weight\": 0.7, \"novelty_archive_add\": 2}}\n");
+    fclose(f);
+    ck_assert_int_eq(nb_test_sh("@/evolve --config " DIR "/novelty.json " ARGS " --gens 3 --threads 1 --out " DIR "/n1"), 0);
+    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi --config " DIR "/novelty.json " ARGS " --gens 3 --out " DIR "/nm"), 0);
+    a = nb_test_stats_no_timing(DIR "/n1");
+    b = nb_test_stats_no_timing(DIR "/nm");
+    ck_assert_str_eq(a, b);
+    free(a); free(b);
+    a = checkpoint_core(DIR "/n1");
+    b = checkpoint_core(DIR "/nm");
+    ck_assert_ptr_nonnull(strstr(a, "\"novelty\":{"));
+    ck_assert_str_eq(a, b);
+    nb_free(a); nb_free(b);
+}
+END_TEST
+
 START_TEST(test_resume_across_modes)
 {
     reference();
@@ -263,6 +288,7 @@ int main(void)
     t = tcase_create("mpirun");
     tcase_add_test(t, test_mpi_identical_to_one_thread);
     tcase_add_test(t, test_resume_across_modes);
+    tcase_add_test(t, test_mpi_novelty_identical);
     tcase_add_test(t, test_worker_killed);
     tcase_add_test(t, test_worker_hung);
     tcase_add_test(t, test_replica_divergence_caught);
