@@ -417,6 +417,9 @@ _prop(Trial, "message", doc="why the trial ended as unstable (\"\" for any other
 _prop(Trial, "biped", doc="read-only view of the trial's biped (keeps the Trial alive)")
 TrialResult.termination_str = property(lambda self: self.termination_name(),
                                        doc='"running", "time", "fell", "unstable" or "touched"')
+TrialResult.path = property(lambda self: [(self.path_x(i), self.path_y(i)) for i in range(self.path_samples)],
+                            doc="the centre of mass's path: (x forward, y left) offsets from its start in metres, "
+                                "one point a second while the trial ran (novelty search's behaviour)")
 
 # ------------------------------------------------------------------ BodySpec
 
