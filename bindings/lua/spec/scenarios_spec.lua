@@ -13,6 +13,11 @@ describe("a shipped champion", function()
       assert.are.equal(bits(tonumber(ref[1])), bits(r.distance_m))
       assert.are.equal(tonumber(ref[2]), r.fitness)
       assert.are.equal(math.tointeger(tonumber(ref[3])), r.ticks)
+      -- the centre of mass's path: a point a second while the trial ran, NaN past it
+      assert.are.equal(math.floor(r.duration_s + 1e-9), r.path_samples)
+      assert.is_true(r:path_x(r.path_samples - 1) > 0.5 * r.distance_m)
+      local past = r:path_x(r.path_samples)
+      assert.is_true(past ~= past)
       local doc <close> = nb.ChampionDocument.load(path)
       assert.are.equal(doc:result().distance_m, r.distance_m)   -- the distance the file records
       local json = H.run(H.build .. "/bin/replay", path, "--json")

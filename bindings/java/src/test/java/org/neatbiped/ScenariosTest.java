@@ -24,6 +24,10 @@ class ScenariosTest {
                          "distance " + r.getDistanceM() + " vs C " + ref[0]);
             assertEquals(Double.parseDouble(ref[1]), r.getFitness());
             assertEquals(Integer.parseInt(ref[2]), r.getTicks());
+            // the centre of mass's path: a point a second while the trial ran, NaN past it
+            assertEquals((int) Math.floor(r.getDurationS() + 1e-9), r.getPathSamples());
+            assertTrue(r.pathX(r.getPathSamples() - 1) > 0.5 * r.getDistanceM(), "path ends at " + r.pathX(r.getPathSamples() - 1));
+            assertTrue(Double.isNaN(r.pathX(r.getPathSamples())) && Double.isNaN(r.pathY(-1)));
             try (ChampionDocument doc = ChampionDocument.load(path); ChampionResult rec = doc.result()) {
                 assertEquals(rec.getDistanceM(), r.getDistanceM(), 0.0, "the distance the file records");
             }
