@@ -209,6 +209,22 @@ START_TEST(mjcf_written)
     ck_assert_ptr_nonnull(strstr(text, "range=\"0 2.35619449019"));
     ck_assert_ptr_nonnull(strstr(text, "forcerange=\""));
     ck_assert_ptr_nonnull(strstr(text, "</mujoco>"));
+    ck_assert_ptr_null(strstr(text, "condim=\"4\""));   /* no torsional friction by default */
+    {   /* the soles' torsional friction: MuJoCo's second coefficient on the feet alone (condim 4) */
+        nb_biped_config bc;
+        char *t2, *p2;
+        nb_biped_config_default(&bc);
+        bc.foot_spinning_friction = 0.05;
+        ck_assert_int_eq(nb_morph_export_mjcf(&m, &bc, path, msg, sizeof msg), NB_OK);
+        t2 = nb_test_slurp(path);
+        p2 = strstr(t2, "<geom name=\"foot_r_geom\"");
+        ck_assert_ptr_nonnull(p2);
+        ck_assert_ptr_nonnull(strstr(p2, "condim=\"4\" friction=\"1 0.05 0.0001\"/>"));
+        ck_assert(strstr(t2, "condim=\"4\"") > strstr(t2, "<geom name=\"shank_l_geom\"") ||
+                  strstr(t2, "condim=\"4\"") > strstr(t2, "<geom name=\"shank_r_geom\""));
+        nb_free(t2);
+        ck_assert_int_eq(nb_morph_export_mjcf(&m, NULL, path, msg, sizeof msg), NB_OK);
+    }
     /* in a host's decimal-comma locale: the same file, and names with a fraction read back */
     if (nb_test_decimal_comma("MJCF and names in a decimal-comma locale")) {
         char *text2;

@@ -545,7 +545,7 @@ START_TEST(test_trial_config_table)
             ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
             ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
         }
-    ck_assert_int_eq(numeric, 19 + 24);   /* every numeric field of nb_trial_config and nb_biped_config */
+    ck_assert_int_eq(numeric, 19 + 25);   /* every numeric field of nb_trial_config and nb_biped_config */
     cJSON_Delete(o);
     /* the validator's messages: the field (biped ones by their path) and the value */
     c.biped.pd_gain = -1;
@@ -596,6 +596,67 @@ START_TEST(test_trial_upright_weight)
     ck_assert_double_eq(r[1].fitness, r[0].fitness);
     tc.upright_weight = 4.5;
     nb_test_trial_config_refused(&tc, "upright_weight", "4.5");
+    nb_champion_destroy(c);
+}
+END_TEST
+
+/* The soles' torsional friction (biped.foot_spinning_friction): a stance foot pivots less about the
+ * ground's normal. On physics without it the session-7/8 champions' stance feet turn 0.05-0.09 rad
+ * per control tick while on the ground (a rigid box on one corner has no torsional friction); r1's
+ * champion replayed with it pivots less than half as much per stance tick. 0 is the default, and
+ * out of range is refused naming the field. */
+static double stance_pivot(const nb_champion *c, const nb_morph *m, double spin, int *ticks)
+{
+    nb_trial_config tc = *nb_champion_trial(c);
+    nb_trial *t = NULL;
+    double prev[2] = {0, 0}, sum = 0;
+    int had[2] = {0, 0}, done = 0, n = 0, side;
+    char msg[256];
+    tc.biped.foot_spinning_friction = spin;
+    ck_assert_msg(nb_trial_create(nb_champion_genome(c), m, &tc, 0.0, &t, msg, sizeof msg) == NB_OK, "%s", msg);
+    while (!done) {
+        int con[2];
+        ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_biped_contacts(nb_trial_biped(t), con, msg, sizeof msg), NB_OK);
+        for (side = 0; side < 2; side++) {
+            double pos[3], q[4], yaw;
+            nb_biped_segment_pose(nb_trial_biped(t), side ? NB_SEG_FOOT_L : NB_SEG_FOOT_R, pos, q, NULL, 0);
+            yaw = atan2(2 * (q[3] * q[2] + q[0] * q[1]), 1 - 2 * (q[1] * q[1] + q[2] * q[2]));
+            if (con[side] && had[side]) {
+                double d = fmod(yaw - prev[side] + 3 * M_PI, 2 * M_PI) - M_PI;
+                sum += fabs(d);
+                n++;
+            }
+            had[side] = con[side];
+            prev[side] = yaw;
+        }
+    }
+    nb_trial_destroy(t);
+    *ticks = n;
+    return n > 0 ? sum / n : 0;
+}
+
+START_TEST(test_foot_spinning_friction)
+{
+    nb_champion *c = NULL;
+    nb_morph m;
+    nb_trial_config tc;
+    double p0, p1;
+    int n0, n1;
+    char msg[256];
+    ck_assert_msg(nb_champion_load("data/runs/r1-female-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    ck_assert_double_eq(nb_champion_trial(c)->biped.foot_spinning_friction, 0.0);   /* a file without the field */
+    p0 = stance_pivot(c, &m, 0.0, &n0);
+    p1 = stance_pivot(c, &m, 0.1, &n1);
+    printf("stance-foot pivot: %.4f rad per stance tick (%d) without torsional friction, %.4f (%d) with 0.1 m\n", p0, n0, p1, n1);
+    ck_assert(n0 > 40 && n1 > 10);
+    ck_assert(p0 > 0.05);
+    ck_assert_msg(p1 < 0.5 * p0, "%.4f vs %.4f", p1, p0);
+    nb_trial_config_default(&tc);
+    ck_assert_double_eq(tc.biped.foot_spinning_friction, 0.0);
+    tc.biped.foot_spinning_friction = 0.25;
+    nb_test_trial_config_refused(&tc, "biped.foot_spinning_friction", "0.25");
     nb_champion_destroy(c);
 }
 END_TEST
@@ -853,6 +914,7 @@ static Suite *suite(void)
     tcase_add_test(t, test_trial_unstable_says_why);
     tcase_add_test(t, test_trial_upright_weight);
     tcase_add_test(t, test_trial_bodies);
+    tcase_add_test(t, test_foot_spinning_friction);
     tcase_add_test(t, test_pop_run_trials);
     tcase_add_test(t, test_trial_bad_args);
     tcase_set_timeout(t, 300);

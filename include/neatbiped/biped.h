@@ -157,6 +157,15 @@ typedef struct nb_biped_config {
     /// (issue 13): what a body-mounted sense reports, so the same lateral drift reads the same
     /// whichever way the body has turned. Physics unchanged.
     int    sensor_frame;
+    /// Torsional ("spinning") friction of the soles, m (issue 13, session 9): a contact point of a foot
+    /// resists twisting about the ground's normal with a torque up to this x its normal force (x the
+    /// friction). 0 (the default, and every file written before this field): none. A rigid box on
+    /// Bullet's plane touches at 1-2 points for most of a step (measured: 45-61 % of the contact time of
+    /// the session-8 champions on one corner, 26-38 % on one edge, 4-7 % flat), and a single point has
+    /// no torsional friction at all, so a stance foot pivots freely about its corner; a real sole
+    /// touches over a patch (a heel pad of ~4-5 cm radius: (2/3) mu N a ~ 0.03 m). Bullet applies it
+    /// only with rolling friction, so the feet then also get a rolling friction of 1e-9 m (nil). [0, 0.2].
+    double foot_spinning_friction;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
 /// steps), 8 solver iterations, joint_erp 0.8 (see lib/biped/biped.cpp and bench/README.md).

@@ -392,6 +392,11 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
         ri.m_linearDamping = cfg.linear_damping;
         ri.m_angularDamping = cfg.angular_damping;
         b->body[s] = new btRigidBody(ri);
+        if ((s == NB_SEG_FOOT_R || s == NB_SEG_FOOT_L) && cfg.foot_spinning_friction > 0) {
+            /* Bullet sets up a contact's torsional friction only when it has rolling friction too */
+            b->body[s]->setSpinningFriction(cfg.foot_spinning_friction);
+            b->body[s]->setRollingFriction(1e-9);
+        }
         b->body[s]->setActivationState(DISABLE_DEACTIVATION);
         int group, mask;
         if (s <= NB_SEG_WAIST) { group = G_TORSO; mask = G_GROUND; }

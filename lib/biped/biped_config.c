@@ -63,6 +63,8 @@ NB_HIDDEN const nb__field nb__biped_fields[] = {
       0.19634954084936207, 1, 0.19634954084936207),
     /* the ground-plane sensors' frame (issue 13): 0, the world's, for files without it */
     F(sensor_frame, INT, 0, 1, 0, 0, 0, 1, 0),
+    /* the soles' torsional friction (issue 13, session 9), m: none for files without it */
+    F(foot_spinning_friction, DOUBLE, 0, 0.2, 0, 0.0, 0.0, 1, 0.0),
 };
 NB_HIDDEN const int nb__biped_num_fields = (int)(sizeof nb__biped_fields / sizeof nb__biped_fields[0]);
 

@@ -36,14 +36,14 @@ static void joint(FILE *f, const nb_body_spec *sp, const nb_biped_config *cfg, i
 }
 
 static void body_open(FILE *f, const nb_body_spec *sp, int s, double x, double y, double z, const char *ind,
-                      int contype, int conaff)
+                      int contype, int conaff, const char *geom_extra)
 {
     fprintf(f, "%s<body name=\"%s\" pos=\"%.9g %.9g %.9g\">\n", ind, nb_segment_name((nb_segment)s), x, y, z);
     fprintf(f, "%s  <inertial pos=\"0 0 0\" mass=\"%.12g\" diaginertia=\"%.12g %.12g %.12g\"/>\n", ind, sp->seg_mass[s],
             sp->seg_inertia[s][0], sp->seg_inertia[s][1], sp->seg_inertia[s][2]);
-    fprintf(f, "%s  <geom name=\"%s_geom\" type=\"box\" size=\"%.9g %.9g %.9g\" contype=\"%d\" conaffinity=\"%d\"/>\n", ind,
+    fprintf(f, "%s  <geom name=\"%s_geom\" type=\"box\" size=\"%.9g %.9g %.9g\" contype=\"%d\" conaffinity=\"%d\"%s/>\n", ind,
             nb_segment_name((nb_segment)s), sp->seg_size[s][0] / 2, sp->seg_size[s][1] / 2, sp->seg_size[s][2] / 2,
-            contype, conaff);
+            contype, conaff, geom_extra);
 }
 
 static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, const nb_body_spec *sp)
@@ -52,6 +52,10 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
     const double ht = sp->seg_size[NB_SEG_THIGH_R][2], hw = sp->seg_size[NB_SEG_WAIST][2];
     const double htr = sp->seg_size[NB_SEG_TRUNK][2], z0 = 0.001;
     int side, d;
+    char foot[96] = "";
+    /* the soles' torsional friction: MuJoCo's second friction coefficient, which needs condim 4 */
+    if (cfg->foot_spinning_friction > 0)
+        snprintf(foot, sizeof foot, " condim=\"4\" friction=\"%.6g %.6g 0.0001\"", cfg->friction, cfg->foot_spinning_friction);
     fprintf(f, "<!-- libneatbiped %s: morphology %s (%s, %.4f m, %.3f kg, breadth %.4f m). Joint angles follow\n"
                "     include/neatbiped/biped.h (per-side mirrored); the hips' transverse axes are locked and left out. -->\n",
             nb_version(), m->name, m->sex == NB_SEX_MALE ? "male" : "female", m->height_m, m->mass_kg, m->breadth_m);
@@ -62,9 +66,9 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
     fprintf(f, "  <worldbody>\n");
     /* collision: torso only with the floor; a leg with the floor and the other leg */
     fprintf(f, "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" contype=\"0\" conaffinity=\"14\"/>\n");
-    body_open(f, sp, NB_SEG_WAIST, 0, 0, z0 + sp->leg_length + hw / 2, "    ", 2, 0);
+    body_open(f, sp, NB_SEG_WAIST, 0, 0, z0 + sp->leg_length + hw / 2, "    ", 2, 0, "");
     fprintf(f, "      <freejoint name=\"root\"/>\n");
-    body_open(f, sp, NB_SEG_TRUNK, 0, 0, hw / 2 + htr / 2, "      ", 2, 0);
+    body_open(f, sp, NB_SEG_TRUNK, 0, 0, hw / 2 + htr / 2, "      ", 2, 0, "");
     joint(f, sp, cfg, NB_DOF_SPINE_CORONAL, 0, 0, -htr / 2, "        ");
     joint(f, sp, cfg, NB_DOF_SPINE_SAGITTAL, 0, 0, -htr / 2, "        ");
     joint(f, sp, cfg, NB_DOF_SPINE_TRANSVERSE, 0, 0, -htr / 2, "        ");
@@ -74,12 +78,12 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
         int base = side == 0 ? NB_DOF_HIP_R_CORONAL : NB_DOF_HIP_L_CORONAL;
         int ct = side == 0 ? 4 : 8, ca = side == 0 ? 8 : 4;
         double y = side == 0 ? -sp->hip_offset : sp->hip_offset;
-        body_open(f, sp, th, 0, y, -hw / 2 - ht / 2, "      ", ct, ca);
+        body_open(f, sp, th, 0, y, -hw / 2 - ht / 2, "      ", ct, ca, "");
         joint(f, sp, cfg, base + 0, 0, 0, ht / 2, "        ");
         joint(f, sp, cfg, base + 1, 0, 0, ht / 2, "        ");
-        body_open(f, sp, th + 1, 0, 0, -(ht / 2 + hs / 2), "        ", ct, ca);
+        body_open(f, sp, th + 1, 0, 0, -(ht / 2 + hs / 2), "        ", ct, ca, "");
         joint(f, sp, cfg, base + 2, 0, 0, hs / 2, "          ");
-        body_open(f, sp, th + 2, sp->ankle_offset, 0, -(hs / 2 + hf / 2), "          ", ct, ca);
+        body_open(f, sp, th + 2, sp->ankle_offset, 0, -(hs / 2 + hf / 2), "          ", ct, ca, foot);
         joint(f, sp, cfg, base + 4, -sp->ankle_offset, 0, hf / 2, "            ");
         joint(f, sp, cfg, base + 5, -sp->ankle_offset, 0, hf / 2, "            ");
         joint(f, sp, cfg, base + 3, -sp->ankle_offset, 0, hf / 2, "            ");
