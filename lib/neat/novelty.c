@@ -62,7 +62,7 @@ static double dist(const double *x, const double *y, int d)
     return s;   /* squared: the root is taken of the k kept */
 }
 
-/* Keeps the k smallest of the values seen in best[0 .. *m) (unordered; *worst its largest's index). */
+/* Keeps the k smallest of the values seen in best[0 .. *m) (unordered). */
 static void keep(double *best, int *m, int k, double v)
 {
     int i, w = 0;
@@ -75,15 +75,16 @@ nb_status nb_novelty_score(const nb_novelty *a, const double *behaviours, int n,
                            size_t msg_size)
 {
     double best[NB_NOVELTY_MAX_K];
+    size_t v;
     int i, j, d;
     if (!a || !behaviours || !novelty) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_score: NULL argument");
     if (n < 0 || k < 1 || k > NB_NOVELTY_MAX_K)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_score: n %d < 0 or k %d outside 1..%d", n, k, NB_NOVELTY_MAX_K);
     d = a->dims;
-    for (i = 0; i < n * d; i++)
-        if (!isfinite(behaviours[i]))
+    for (v = 0; v < (size_t)n * (size_t)d; v++)
+        if (!isfinite(behaviours[v]))
             return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_score: behaviour %d, value %d is not finite (%g)",
-                           i / d, i % d, behaviours[i]);
+                           (int)(v / (size_t)d), (int)(v % (size_t)d), behaviours[v]);
     for (i = 0; i < n; i++) {
         const double *x = behaviours + (size_t)i * (size_t)d;
         double s = 0.0;
