@@ -664,9 +664,11 @@ static int evolve_main(int argc, char **argv)
             }
         }
         /* A fading harness changes the fitness function every generation: scores are not comparable
-         * with earlier generations', so they must not count as stagnation. */
+         * with earlier generations', so they must not count as stagnation. Nor are novelty blends (each
+         * generation's scaled to [0, 1], against an archive that grows): with novelty_weight > 0 no
+         * species is culled for stagnation. */
         {
-            int reset = gen > 0 && hs != nb_harness_strength(gen - 1, tcfg.harness_gens);
+            int reset = (gen > 0 && hs != nb_harness_strength(gen - 1, tcfg.harness_gens)) || nov_b != NULL;
             if (reset) nb_pop_reset_stagnation(pop, NULL, 0);
             if (nb_pop_advance(pop, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: advance: %s\n", msg); { rc = 1; goto out; } }
 #ifdef NB_WITH_MPI

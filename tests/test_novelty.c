@@ -82,6 +82,9 @@ START_TEST(test_archive_picks_and_ring)
     ck_assert_ptr_nonnull(strstr(msg, "dims 0"));
     ck_assert_int_eq(nb_novelty_create(1, -1, &a, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_ptr_nonnull(strstr(msg, "capacity -1"));
+    ck_assert_int_eq(nb_novelty_create(4096, 1000000, &a, msg, sizeof msg), NB_ERR_INVALID_ARG);   /* 32 GB: refused */
+    ck_assert_ptr_nonnull(strstr(msg, "capacity 1000000 x dims 4096"));
+    ck_assert_ptr_null(a);
 }
 END_TEST
 
@@ -190,12 +193,17 @@ START_TEST(test_checkpoint_carries_archive)
     ck_assert_str_eq(js, js2);
     nb_free(js2);
     nb_checkpoint_destroy(ck2);
-    {   /* a bad archive names the file's member */
-        char *bad = strstr(js, "\"archive\":[[");
+    {   /* a bad archive names the document's member, the entry and the value */
+        char *bad = strstr(js, "\"archive\":[["), *text;
+        size_t len = strlen(js) + 8;
         ck_assert_ptr_nonnull(bad);
-        bad[12] = 'x';
-        ck_assert(nb_checkpoint_from_json(js, &ck2, msg, sizeof msg) != NB_OK);
+        text = malloc(len);
+        ck_assert_ptr_nonnull(text);
+        snprintf(text, len, "%.*s\"x\"%s", (int)(bad + 12 - js), js, strchr(bad + 12, ','));   /* the first value */
+        ck_assert_int_eq(nb_checkpoint_from_json(text, &ck2, msg, sizeof msg), NB_ERR_SCHEMA);
+        ck_assert_msg(strstr(msg, "novelty") && strstr(msg, "archive[0][0] = \"x\""), "%s", msg);
         ck_assert_ptr_null(ck2);
+        free(text);
     }
     nb_free(js);
     ck_assert_int_eq(nb_checkpoint_set_novelty(ck, NULL, msg, sizeof msg), NB_OK);   /* destroys the archive */

@@ -157,14 +157,17 @@ typedef struct nb_biped_config {
     /// (issue 13): what a body-mounted sense reports, so the same lateral drift reads the same
     /// whichever way the body has turned. Physics unchanged.
     int    sensor_frame;
-    /// Torsional ("spinning") friction of the soles, m (issue 13, session 9): a contact point of a foot
-    /// resists twisting about the ground's normal with a torque up to this x its normal force (x the
-    /// friction). 0 (the default, and every file written before this field): none. A rigid box on
+    /// Torsional ("spinning") friction of the soles, m (issue 13, session 9): Bullet's spinning friction s
+    /// of the feet. Each contact point of a foot resists twisting about the ground's normal with an
+    /// impulse per step up to s mu min(its normal impulse, 1 N s): at a walking foot's loads (above
+    /// ~1 N s / dt = 143 N a point at v2's 7 ms step) that is a torque of s mu / dt a point (Bullet's
+    /// cap, so it depends on dt): 0.12 m gives ~17 N m at 7 ms, a heel pad's (2/3) mu N a for N = 600 N,
+    /// a = 4.3 cm. 0 (the default, and every file written before this field): none. A rigid box on
     /// Bullet's plane touches at 1-2 points for most of a step (measured: 45-61 % of the contact time of
     /// the session-8 champions on one corner, 26-38 % on one edge, 4-7 % flat), and a single point has
     /// no torsional friction at all, so a stance foot pivots freely about its corner; a real sole
-    /// touches over a patch (a heel pad of ~4-5 cm radius: (2/3) mu N a ~ 0.03 m). Bullet applies it
-    /// only with rolling friction, so the feet then also get a rolling friction of 1e-9 m (nil). [0, 0.2].
+    /// touches over a patch, which resists twisting. Bullet applies it only with rolling friction, so the
+    /// feet then also get a rolling friction of 1e-9 m (nil). [0, 0.2].
     double foot_spinning_friction;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10

@@ -19,6 +19,8 @@ extern "C" {
 
 /// Most values one behaviour may have.
 #define NB_NOVELTY_MAX_DIMS 4096
+/// Most values (capacity x dims) one archive may hold: 10^8, 800 MB.
+#define NB_NOVELTY_MAX_VALUES 100000000
 /// Most neighbours a novelty score may average over (nb_novelty_score's k).
 #define NB_NOVELTY_MAX_K 256
 
@@ -26,7 +28,8 @@ extern "C" {
 typedef struct nb_novelty nb_novelty;
 
 /// An empty archive of behaviours of dims values (1 .. NB_NOVELTY_MAX_DIMS), holding at most capacity
-/// (0 .. 10^6; 0: none is kept, novelty is then measured within the generation). Caller owns *out.
+/// (0 .. 10^6; 0: none is kept, novelty is then measured within the generation; capacity x dims at most
+/// NB_NOVELTY_MAX_VALUES, allocated here). Caller owns *out.
 NB_API nb_status nb_novelty_create(int dims, int capacity, nb_novelty **out, char *msg, size_t msg_size);
 /// NULL-safe.
 NB_API void nb_novelty_destroy(nb_novelty *a);
@@ -48,11 +51,12 @@ NB_API nb_status nb_novelty_score(const nb_novelty *a, const double *behaviours,
 NB_API nb_status nb_novelty_add(nb_novelty *a, const double *behaviours, const double *novelty, int n, int count,
                                 char *msg, size_t msg_size);
 
-/// out[i] = floor + (1 - weight) f'(i) + weight n'(i), with f' and n' the fitness and novelty scaled
+/// out[i] = base + (1 - weight) f'(i) + weight n'(i), with f' and n' the fitness and novelty scaled
 /// to [0, 1] over the n individuals ((x - min) / (max - min); 0 for all when they are all equal).
-/// weight in [0, 1] (1: novelty alone, Lehman & Stanley's); floor >= 0 (evolve: k_d epsilon, so every
-/// score is positive). Inputs must be finite.
-NB_API nb_status nb_novelty_blend(const double *fitness, const double *novelty, int n, double weight, double floor,
+/// weight in [0, 1] (1: novelty alone, Lehman & Stanley's); base >= 0 (evolve: k_d epsilon, so every
+/// score is positive). Inputs must be finite. The scores of different generations are not comparable
+/// (evolve counts no stagnation with them).
+NB_API nb_status nb_novelty_blend(const double *fitness, const double *novelty, int n, double weight, double base,
                                   double *out, char *msg, size_t msg_size);
 
 /// The archive as JSON: {"dims": d, "capacity": c, "archive": [[...], ...]} (oldest first; numbers

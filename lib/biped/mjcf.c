@@ -55,7 +55,8 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
     char foot[96] = "";
     /* the soles' torsional friction: MuJoCo's second friction coefficient, which needs condim 4 */
     if (cfg->foot_spinning_friction > 0)
-        snprintf(foot, sizeof foot, " condim=\"4\" friction=\"%.6g %.6g 0.0001\"", cfg->friction, cfg->foot_spinning_friction);
+        snprintf(foot, sizeof foot, " condim=\"4\" friction=\"%.6g %.6g 0.0001\"", cfg->friction,
+                 cfg->friction * cfg->foot_spinning_friction);
     fprintf(f, "<!-- libneatbiped %s: morphology %s (%s, %.4f m, %.3f kg, breadth %.4f m). Joint angles follow\n"
                "     include/neatbiped/biped.h (per-side mirrored); the hips' transverse axes are locked and left out. -->\n",
             nb_version(), m->name, m->sex == NB_SEX_MALE ? "male" : "female", m->height_m, m->mass_kg, m->breadth_m);

@@ -23,6 +23,9 @@ nb_status nb_novelty_create(int dims, int capacity, nb_novelty **out, char *msg,
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_create: dims %d outside 1..%d", dims, NB_NOVELTY_MAX_DIMS);
     if (capacity < 0 || capacity > 1000000)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_create: capacity %d outside 0..1000000", capacity);
+    if ((double)capacity * (double)dims > NB_NOVELTY_MAX_VALUES)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_create: capacity %d x dims %d = %.0f values, above %d",
+                       capacity, dims, (double)capacity * (double)dims, NB_NOVELTY_MAX_VALUES);
     if (!(a = (nb_novelty *)calloc(1, sizeof *a)) ||
         (capacity > 0 && !(a->rows = (double *)malloc((size_t)capacity * (size_t)dims * sizeof(double))))) {
         free(a);
@@ -146,15 +149,15 @@ nb_status nb_novelty_add(nb_novelty *a, const double *behaviours, const double *
     return NB_OK;
 }
 
-nb_status nb_novelty_blend(const double *fitness, const double *novelty, int n, double weight, double floor, double *out,
+nb_status nb_novelty_blend(const double *fitness, const double *novelty, int n, double weight, double base, double *out,
                            char *msg, size_t msg_size)
 {
     double fl = 0, fh = 0, nl = 0, nh = 0;
     int i;
     if (n > 0 && (!fitness || !novelty || !out)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_blend: NULL argument");
-    if (n < 0 || !(weight >= 0.0 && weight <= 1.0) || !(floor >= 0.0) || !isfinite(floor))
-        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_blend: n %d, weight %g (0..1) or floor %g (>= 0) out of range",
-                       n, weight, floor);
+    if (n < 0 || !(weight >= 0.0 && weight <= 1.0) || !(base >= 0.0) || !isfinite(base))
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_blend: n %d, weight %g (0..1) or base %g (>= 0) out of range",
+                       n, weight, base);
     for (i = 0; i < n; i++) {
         if (!isfinite(fitness[i]) || !isfinite(novelty[i]))
             return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_blend: individual %d: fitness %g or novelty %g is not finite",
@@ -166,7 +169,10 @@ nb_status nb_novelty_blend(const double *fitness, const double *novelty, int n, 
     }
     for (i = 0; i < n; i++) {
         double f = fh > fl ? (fitness[i] - fl) / (fh - fl) : 0.0, v = nh > nl ? (novelty[i] - nl) / (nh - nl) : 0.0;
-        out[i] = floor + (1.0 - weight) * f + weight * v;
+        out[i] = base + (1.0 - weight) * f + weight * v;
+        if (!isfinite(out[i]))   /* a range too wide for a double (fitnesses near +-DBL_MAX) */
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_blend: individual %d: the blend of fitness %g "
+                           "(range %g .. %g) and novelty %g is not finite", i, fitness[i], fl, fh, novelty[i]);
     }
     return NB_OK;
 }
@@ -230,7 +236,10 @@ nb_status nb__novelty_from_tree(const char *src, const cJSON *o, nb_novelty **ou
         j = 0;
         cJSON_ArrayForEach(v, row) {
             if (!cJSON_IsNumber(v) || !isfinite(v->valuedouble)) {
-                s = nb__json_fail(src, "novelty", NB_ERR_SCHEMA, msg, msg_size, "archive[%d][%d] is not a finite number", i, j);
+                char *txt = cJSON_PrintUnformatted(v);
+                s = nb__json_fail(src, "novelty", NB_ERR_SCHEMA, msg, msg_size, "archive[%d][%d] = %.40s is not a finite number",
+                                  i, j, txt ? txt : "?");
+                cJSON_free(txt);
                 break;
             }
             x[j++] = v->valuedouble;
