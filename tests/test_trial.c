@@ -601,7 +601,7 @@ START_TEST(test_trial_upright_weight)
 END_TEST
 
 /* The soles' torsional friction (biped.foot_spinning_friction): a stance foot pivots less about the
- * ground's normal. On physics without it the session-7/8 champions' stance feet turn 0.05-0.09 rad
+ * ground's normal. On physics without it the session-7/8 champions' stance feet turn 0.04-0.09 rad
  * per control tick while on the ground (a rigid box on one corner has no torsional friction); r1's
  * champion replayed with it pivots less than half as much per stance tick. 0 is the default, and
  * out of range is refused naming the field. */
