@@ -3,10 +3,11 @@
  * with the harness fading over the first generations, atomic checkpoints and resume.
  *
  * usage: evolve [--config FILE] [--morph NAME] [--pop N] [--gens G] [--seed S] [--threads T]
- *               [--out DIR] [--resume] [--trial-seconds X] [--harness-gens H]
+ *               [--out DIR] [--resume | --from RUN] [--trial-seconds X] [--harness-gens H]
  *               [--checkpoint-every K] [--quiet]
  * Leaves in DIR: checkpoint.json (the population, evolve's own state and the trial settings, one
- * atomic file; --resume continues from it with its own settings), stats.csv (one row per generation),
+ * atomic file; --resume continues from it with its own settings; --from starts a new run in DIR from
+ * another run's population under new trial settings), stats.csv (one row per generation),
  * champion.json (the best walker judged with the harness OFF, with its provenance) and best_gen.json
  * (the last generation's best, with its unassisted result). */
 #include "neatbiped/neatbiped.h"
@@ -293,7 +294,7 @@ static nb_status csv_write(const char *path, const csv_rows *c, char *msg, size_
 static void usage(FILE *f)
 {
     fprintf(f, "usage: evolve [--config FILE] [--morph NAME] [--pop N] [--gens G] [--seed S] [--threads T]\n"
-               "              [--out DIR] [--resume] [--trial-seconds X] [--harness-gens H]\n"
+               "              [--out DIR] [--resume | --from RUN] [--trial-seconds X] [--harness-gens H]\n"
                "              [--checkpoint-every K] [--overwrite] [--quiet]\n"
                "       mpirun -n N evolve --mpi [--mpi-timeout S] [--mpi-schedule auto|longest|index]\n"
                "              [--mpi-prefetch K] [...the same options]\n"
@@ -303,6 +304,11 @@ static void usage(FILE *f)
                "program was built in.\n"
                "A folder that holds a checkpoint is continued with --resume (its settings, and its --gens\n"
                "unless given again) or replaced with --overwrite; evolve refuses to touch it otherwise.\n"
+               "--from RUN (a run's folder or its checkpoint.json) starts a new run in --out from RUN's\n"
+               "population at its checkpoint (genomes, species, innovations, random state, generation)\n"
+               "under the trial settings of --config (else RUN's own) and --morph (else RUN's): NEAT's\n"
+               "settings stay RUN's, the species' stagnation counts restart, and --gens is the generation\n"
+               "to stop at, as always. A curriculum: change the body or the trial and go on evolving.\n"
                "--mpi: rank 0 keeps the population and the folder, ranks 1..N-1 run the trials (the same\n"
                "files, bit for bit, as --threads 1); a rank silent for --mpi-timeout S (default 300) while\n"
                "it holds a trial is dropped and its trials go to the others. SIGTERM to rank 0, or SIGUSR1\n"
@@ -318,7 +324,7 @@ static void usage(FILE *f)
 
 static int evolve_main(int argc, char **argv)
 {
-    const char *config = NULL, *morph_name = "female-p50", *out = NULL;
+    const char *config = NULL, *morph_name = "female-p50", *out = NULL, *from = NULL;
     int pop_size = 0, gens = 500, threads = (int)sysconf(_SC_NPROCESSORS_ONLN), resume = 0, quiet = 0;
     int ckpt_every = 1, harness_gens = -1, i, gen, gens_run = 0;
     int set_config = 0, set_morph = 0, set_seed = 0, set_gens = 0, set_ckpt = 0;   /* given on the command line */
@@ -332,10 +338,13 @@ static int evolve_main(int argc, char **argv)
     nb_morph morph;
     nb_pop *pop = NULL;          /* the population, owned by ck once ck exists */
     nb_checkpoint *ck = NULL;
+    nb_checkpoint *from_ck = NULL;   /* --from: the source run's checkpoint, until its population is copied */
     nb_trial_result *res = NULL;
     double *nov_b = NULL, *nov_n = NULL, *nov_f = NULL, *nov_s = NULL;   /* novelty: behaviours, novelty, fitness, blend */
     int nov_samples = 0;
-    run_state rs;
+    run_state rs, from_rs;
+    nb_status s_from_status;
+    char from_path[1024] = "";
     csv_rows csv = {0};
     bg_checkpoint bg;
     char *ckpt_path = NULL, *csv_path = NULL, *champ_path = NULL, *bestgen_path = NULL, *text = NULL;
@@ -343,6 +352,7 @@ static int evolve_main(int argc, char **argv)
     int rc = 0;
 
     memset(&rs, 0, sizeof rs);
+    memset(&from_rs, 0, sizeof from_rs);
     memset(&bg, 0, sizeof bg);
     rs.champ_gen = -1;
     cli_prog = "evolve";
@@ -385,6 +395,7 @@ static int evolve_main(int argc, char **argv)
             mpi_schedule = !strcmp(v, "longest") ? 1 : !strcmp(v, "index") ? 2 : 0;
         }
         else if (!strcmp(a, "--resume")) resume = 1;
+        else if (!strcmp(a, "--from")) { NEEDV; if (!*v) { fprintf(stderr, "evolve: --from needs a run's folder or checkpoint\n"); return 2; } from = v; }
         else if (!strcmp(a, "--quiet")) quiet = 1;
         else if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); return 0; }
         else { fprintf(stderr, "evolve: unknown option '%s'\n", a); usage(stderr); return 2; }
@@ -409,7 +420,12 @@ static int evolve_main(int argc, char **argv)
     (void)mpi_prefetch; (void)mpi_timeout; (void)mpi_schedule;
 #endif
     if (resume && overwrite) { fprintf(stderr, "evolve: --resume and --overwrite exclude each other\n"); return 2; }
-    if (!config) {
+    if (from && (resume || pop_size > 0 || set_seed)) {
+        fprintf(stderr, "evolve: --from starts from another run's population, which brings its own size and random state: "
+                        "drop %s\n", resume ? "--resume (--from starts a new run; --resume continues one)" : pop_size > 0 ? "--pop" : "--seed");
+        return 2;
+    }
+    if (!config && !from) {
         snprintf(defconfig, sizeof defconfig, "%s/configs/paper.json", cli_data_dir(datadir, sizeof datadir));
         config = defconfig;
     }
@@ -441,8 +457,39 @@ static int evolve_main(int argc, char **argv)
             { rc = 2; goto out; }
         }
     } else {
+        if (from) {   /* the source run: its population, NEAT settings and, unless --config is given, trial settings */
+            struct stat fst;
+            char *fpath = stat(from, &fst) == 0 && S_ISDIR(fst.st_mode) ? join(from, "checkpoint.json") : strdup(from);
+            if (!fpath) { fprintf(stderr, "evolve: out of memory\n"); { rc = 1; goto out; } }
+            s_from_status = load_checkpoint(fpath, &from_ck, &from_rs, &tcfg, msg, sizeof msg);
+            if (s_from_status != NB_OK) {
+                fprintf(stderr, "evolve: --from: %s\n", msg);
+                free(fpath);
+                { rc = 2; goto out; }
+            }
+            snprintf(from_path, sizeof from_path, "%s", fpath);
+            free(fpath);
+            if (!set_morph) morph_name = from_rs.morph;
+            seed = from_rs.seed;
+            ncfg = *nb_pop_config(nb_checkpoint_pop(from_ck));
+        }
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 2; goto out; } }
+        if (from && !config) {
+            /* RUN's own trial settings (read above) */
+        } else if (from) {
+            /* --config's trial section; its NEAT section is not read: the population keeps RUN's */
+            nb_trial_config_default(&tcfg);
+            if (cli_read(config, &text, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 2; goto out; } }
+            if (nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
+                cli_name_source(msg, sizeof msg, "config JSON", config);
+                fprintf(stderr, "evolve: %s\n", msg);
+                { rc = 2; goto out; }
+            }
+            nb_free(text);
+            text = NULL;
+        }
         /* Config: the NEAT part and the trial part of one document, read once (a pipe works). */
+        if (!from) {
         nb_neat_config_default(&ncfg);
         ncfg.num_inputs = 0;   /* not given: set from the trial's clock below */
         ncfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
@@ -459,6 +506,7 @@ static int evolve_main(int argc, char **argv)
         }
         nb_free(text);
         text = NULL;
+        }
         if (pop_size > 0) ncfg.pop_size = pop_size;
         if (trial_seconds > 0) tcfg.duration_s = trial_seconds;
         if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
@@ -466,6 +514,12 @@ static int evolve_main(int argc, char **argv)
             const int need = nb_controller_inputs_for(tcfg.clock_hz > 0, tcfg.vestibular);
             if (ncfg.num_inputs == 0) ncfg.num_inputs = need;
             if (ncfg.num_inputs != need || ncfg.num_outputs != NB_CONTROLLER_NUM_OUTPUTS) {
+                if (from)
+                    fprintf(stderr, "evolve: --from %s: its networks have %d inputs and %d outputs, and the biped controller of "
+                                    "%s needs %d and %d (trial.clock_hz %g, trial.vestibular %d)\n", from_path, ncfg.num_inputs,
+                            ncfg.num_outputs, config ? config : "its trial settings", need, NB_CONTROLLER_NUM_OUTPUTS,
+                            tcfg.clock_hz, tcfg.vestibular);
+                else
                 fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d (trial.clock_hz %g, trial.vestibular %d) and "
                                 "num_outputs %d, the config gives %d and %d\n", config ? config : "the config", need, tcfg.clock_hz, tcfg.vestibular,
                         NB_CONTROLLER_NUM_OUTPUTS, ncfg.num_inputs, ncfg.num_outputs);
@@ -527,11 +581,36 @@ static int evolve_main(int argc, char **argv)
         if (overwrite) { remove(csv_path); remove(champ_path); remove(bestgen_path); }
         snprintf(rs.morph, sizeof rs.morph, "%s", morph_name);
         rs.seed = seed;
-        if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK ||
-            nb_checkpoint_create(pop, &tcfg, morph_name, &ck, msg, sizeof msg) != NB_OK) {
+        if (from) {
+            /* a copy of RUN's population (its checkpoint, and the morph name it lends, go once it is made) */
+            char *pj = NULL;
+            nb_status ps = nb_pop_to_json(nb_checkpoint_pop(from_ck), &pj, msg, sizeof msg);
+            if (ps == NB_OK) ps = nb_pop_from_json(pj, &pop, msg, sizeof msg);
+            nb_free(pj);
+            if (ps == NB_OK) ps = nb_pop_reset_stagnation(pop, msg, sizeof msg);   /* the fitness changed its meaning */
+            if (ps != NB_OK) { fprintf(stderr, "evolve: --from %s: %s\n", from_path, msg); { rc = 1; goto out; } }
+            {   /* provenance: this command, then where the population came from and how that run was made */
+                size_t n = strlen(rs.command);
+                snprintf(rs.command + n, sizeof rs.command - n, " ; from %s at generation %d, made by: %s", from_path,
+                         nb_pop_generation(pop), from_rs.command);
+            }
+        } else if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: %s\n", msg);
             { rc = 1; goto out; }
         }
+        if (nb_checkpoint_create(pop, &tcfg, morph_name, &ck, msg, sizeof msg) != NB_OK) {
+            nb_pop_destroy(pop);
+            pop = NULL;
+            fprintf(stderr, "evolve: %s\n", msg);
+            { rc = 1; goto out; }
+        }
+        pop = nb_checkpoint_pop(ck);
+        morph_name = nb_checkpoint_morph(ck);
+        if (from_ck) { nb_checkpoint_destroy(from_ck); from_ck = NULL; }
+        if (from && !quiet) printf("from %s at generation %d\n", from_path, nb_pop_generation(pop));
+        if (from && gens <= nb_pop_generation(pop))
+            fprintf(stderr, "evolve: note: the population of %s is at generation %d already, and the run stops at --gens %d: "
+                            "nothing to do (--gens is the generation to stop at)\n", from_path, nb_pop_generation(pop), gens);
     }
     rs.gens = gens;
     rs.ckpt_every = ckpt_every;
@@ -752,6 +831,7 @@ out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer
     free(nov_b); free(nov_n); free(nov_f); free(nov_s);
     if (ck) nb_checkpoint_destroy(ck);   /* and its population */
     else nb_pop_destroy(pop);
+    nb_checkpoint_destroy(from_ck);
     free(ckpt_path); free(csv_path); free(champ_path); free(bestgen_path);
     nb_free(text);
     return rc;

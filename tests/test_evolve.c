@@ -191,6 +191,79 @@ START_TEST(test_novelty_resume_identical)
 }
 END_TEST
 
+/* --from: a new run from another run's population under new trial settings (a curriculum) */
+START_TEST(test_from_another_run)
+{
+    FILE *f;
+    char *a, *b, *ga, *gb, *err, msg[512];
+    nb_checkpoint *k = NULL;
+    ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/fr*"), 0);
+    ck_assert_int_eq(sh(EVOLVE "--gens 2 --threads 1 --out build/test-evolve/fr0%s%s", NULL, NULL), 0);
+    f = fopen("build/test-evolve/fr.json", "w");
+    ck_assert_ptr_nonnull(f);
+    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"neat\": {\"pop_size\": 50}, "
+               "\"trial\": {\"duration_s\": 3, \"harness_gens\": 0, \"biped\": {\"hip_sagittal_range\": 0.3}}}\n");
+    fclose(f);
+    f = fopen("build/test-evolve/frclock.json", "w");
+    ck_assert_ptr_nonnull(f);
+    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"clock_hz\": 0.9}}\n");
+    fclose(f);
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --config build/test-evolve/fr.json --gens 4 --threads 1 "
+                        "--quiet --out build/test-evolve/fr1%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0/checkpoint.json --config build/test-evolve/fr.json --gens 4 "
+                        "--threads 2 --quiet --out build/test-evolve/fr2%s%s", NULL, NULL), 0);
+    ck_assert_msg(nb_checkpoint_load("build/test-evolve/fr1/checkpoint.json", &k, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_pop_generation(nb_checkpoint_pop(k)), 4);
+    ck_assert_int_eq(nb_pop_size(nb_checkpoint_pop(k)), 24);   /* the population's NEAT settings, not the config's */
+    ck_assert(nb_checkpoint_trial(k)->duration_s == 3);
+    ck_assert(nb_checkpoint_trial(k)->biped.hip_sagittal_range == 0.3);
+    ck_assert_str_eq(nb_checkpoint_morph(k), "female-p50");
+    ck_assert_int_eq((int)nb_checkpoint_run_state(k)->seed, 5);
+    ck_assert_msg(strstr(nb_checkpoint_command(k), " ; from build/test-evolve/fr0/checkpoint.json at generation 2, made by: ")
+                  && strstr(nb_checkpoint_command(k), "--seed 5"), "%s", nb_checkpoint_command(k));
+    nb_checkpoint_destroy(k);
+    k = NULL;
+    a = nb_test_stats_no_timing("build/test-evolve/fr1");
+    b = nb_test_stats_no_timing("build/test-evolve/fr2");
+    ck_assert_str_eq(a, b);   /* as every run: the same bits on one thread and two */
+    ck_assert_msg(strstr(a, "\n2,") && strstr(a, "\n3,") && !strstr(a, "\n1,"), "%s", a);   /* generations 2 and 3 */
+    ga = genome_json("build/test-evolve/fr1/champion.json");
+    gb = genome_json("build/test-evolve/fr2/champion.json");
+    ck_assert_str_eq(ga, gb);
+    free(a); free(b);
+    nb_free(ga); nb_free(gb);
+    /* no --config: the run's own trial settings, on another body */
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --morph male-p50 --gens 3 --threads 1 --quiet "
+                        "--out build/test-evolve/fr3%s%s", NULL, NULL), 0);
+    ck_assert_msg(nb_checkpoint_load("build/test-evolve/fr3/checkpoint.json", &k, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_str_eq(nb_checkpoint_morph(k), "male-p50");
+    ck_assert(nb_checkpoint_trial(k)->duration_s == 2);
+    ck_assert_int_eq(nb_pop_generation(nb_checkpoint_pop(k)), 3);
+    nb_checkpoint_destroy(k);
+    /* refused, and no folder made: a population that cannot take the config's inputs, a missing run, and
+     * what a population brings itself (its size, its random state) or a resume */
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --config build/test-evolve/frclock.json --gens 4 --quiet "
+                        "--out build/test-evolve/fr4 2> build/test-evolve/fr4.err%s%s", NULL, NULL) >> 8, 2);
+    err = nb_test_slurp("build/test-evolve/fr4.err");
+    ck_assert_msg(strstr(err, "--from build/test-evolve/fr0/checkpoint.json: its networks have 11 inputs"), "%s", err);
+    nb_free(err);
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/nothing --gens 4 --quiet --out build/test-evolve/fr4 "
+                        "2> build/test-evolve/fr4.err%s%s", NULL, NULL) >> 8, 2);
+    err = nb_test_slurp("build/test-evolve/fr4.err");
+    ck_assert_msg(strstr(err, "--from: ") && strstr(err, "build/test-evolve/nothing"), "%s", err);
+    nb_free(err);
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --seed 6 --out build/test-evolve/fr4 2>/dev/null%s%s", NULL, NULL) >> 8, 2);
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --pop 30 --out build/test-evolve/fr4 2>/dev/null%s%s", NULL, NULL) >> 8, 2);
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --resume --out build/test-evolve/fr1 2>/dev/null%s%s", NULL, NULL) >> 8, 2);
+    ck_assert_int_ne(system("test -e build/test-evolve/fr4"), 0);
+    /* the new run resumes as any other, under its new settings */
+    ck_assert_int_eq(sh("%s/evolve --resume --gens 5 --threads 1 --quiet --out build/test-evolve/fr1%s%s", NULL, NULL), 0);
+    a = nb_test_stats_no_timing("build/test-evolve/fr1");
+    ck_assert_msg(strstr(a, "\n4,"), "%s", a);
+    free(a);
+}
+END_TEST
+
 START_TEST(test_bad_input)
 {
     ck_assert_int_eq(system("mkdir -p build/test-evolve && printf '{\"schema\":' > build/test-evolve/bad.json"), 0);
@@ -284,6 +357,7 @@ int main(void)
     tcase_add_test(t, test_replay_reproduces_champion);
     tcase_add_test(t, test_champion_by_objective);
     tcase_add_test(t, test_novelty_resume_identical);
+    tcase_add_test(t, test_from_another_run);
     tcase_add_test(t, test_bad_input);
     tcase_add_test(t, test_folder_safety_and_signals);
     tcase_set_timeout(t, 600);

@@ -34,7 +34,11 @@ static int ended_cleanly(int rc, const char *out)
     if (st == 0) return 1;
     if (!strstr(out, "ending the MPI job (exit status 0)")) return 0;
     /* rank 0 finished the run and asked for code 0; mpirun then crashed, or hung until timeout(1)
-     * ended it (124, or 137 after -k): the run's files are checked against the reference all the same */
+     * ended it (124, or 137 after -k): the run's files are checked against the reference all the same.
+     * The crash may come before mpirun prints MPI_Abort's help text: it fails to unpack it
+     * ("ORTE_ERROR_LOG: Data unpack would read past end of buffer in file .../show_help.c") and dies in
+     * PMIx_server_finalize with SIGSEGV (139; seen in session 9's CI and once in six runs here) */
+    if (st == 139 && (strstr(out, "PMIx_server_finalize") || strstr(out, "show_help.c"))) return 1;
     return strstr(out, "with errorcode 0.") != NULL || st == 124 || st == 137;
 }
 
