@@ -545,7 +545,7 @@ START_TEST(test_trial_config_table)
             ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
             ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
         }
-    ck_assert_int_eq(numeric, 19 + 25);   /* every numeric field of nb_trial_config and nb_biped_config */
+    ck_assert_int_eq(numeric, 22 + 25);   /* every numeric field of nb_trial_config and nb_biped_config */
     cJSON_Delete(o);
     /* the validator's messages: the field (biped ones by their path) and the value */
     c.biped.pd_gain = -1;
@@ -657,6 +657,85 @@ START_TEST(test_foot_spinning_friction)
     ck_assert_double_eq(tc.biped.foot_spinning_friction, 0.0);
     tc.biped.foot_spinning_friction = 0.25;
     nb_test_trial_config_refused(&tc, "biped.foot_spinning_friction", "0.25");
+    nb_champion_destroy(c);
+}
+END_TEST
+
+/* Seeded pushes: nb_biped_push changes the whole body's CoM velocity by impulse / mass at once (bad
+ * pushes refused, the body untouched); in a trial the k-th push comes at k periods +- a quarter, from
+ * push_seed alone, so a rerun gives the same bits and another seed other pushes; a file without the
+ * fields (r1's champion) has none; out-of-range values refused by name and value. */
+START_TEST(test_trial_pushes)
+{
+    nb_champion *c = NULL;
+    nb_morph m;
+    nb_biped *b = NULL;
+    nb_body_spec sp;
+    nb_trial_config tc;
+    nb_trial_result r0, r1, r1b, r2;
+    nb_trial *t = NULL;
+    double v0[3], v1[3], pos[3], j[3] = {30.0, -12.0, 0.0}, bad[3] = {0, NAN, 0}, big[3] = {1001, 0, 0};
+    double prev_v[3] = {0, 0, 0}, best = 0, best_t = -1;
+    uint64_t h;
+    int done = 0, first = 1;
+    char msg[256];
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_biped_create(&m, NULL, &b, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_biped_spec(b, &sp, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_biped_com(b, pos, v0, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_biped_push(b, NB_SEG_TRUNK, j, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_biped_com(b, pos, v1, msg, sizeof msg), NB_OK);
+    ck_assert_double_eq_tol(v1[0] - v0[0], j[0] / sp.total_mass, 1e-12);
+    ck_assert_double_eq_tol(v1[1] - v0[1], j[1] / sp.total_mass, 1e-12);
+    ck_assert_double_eq_tol(v1[2] - v0[2], 0.0, 1e-12);
+    h = nb_biped_state_hash(b);
+    ck_assert_int_eq(nb_biped_push(b, NB_SEG_TRUNK, bad, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "component 1 is not finite"), "%s", msg);
+    ck_assert_int_eq(nb_biped_push(b, NB_SEG_TRUNK, big, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "1001"), "%s", msg);
+    ck_assert_int_eq(nb_biped_push(b, (nb_segment)NB_SEG_COUNT, j, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_biped_push(NULL, NB_SEG_TRUNK, j, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert(nb_biped_state_hash(b) == h);
+    nb_biped_destroy(b);
+
+    ck_assert_msg(nb_champion_load("data/runs/r1-female-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    tc = *nb_champion_trial(c);
+    ck_assert_double_eq(tc.push_dv_mps, 0.0);   /* a file without the field: no pushes */
+    ck_assert_double_eq(tc.push_period_s, 3.0);
+    ck_assert_int_eq(tc.push_seed, 1);
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &r0, msg, sizeof msg), NB_OK);
+    ck_assert_double_eq(r0.distance_m, nb_champion_result_get(c)->distance_m);   /* as recorded: pushes off changes nothing */
+    tc.push_dv_mps = 1.0;   /* a hard shove, to find it in the trace */
+    ck_assert_int_eq(nb_trial_create(nb_champion_genome(c), &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
+    while (!done && nb_biped_time(nb_trial_biped(t)) < 4.0) {
+        double v[3], dv;
+        ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_biped_com(nb_trial_biped(t), pos, v, msg, sizeof msg), NB_OK);
+        dv = hypot(v[0] - prev_v[0], v[1] - prev_v[1]);
+        if (!first && dv > best) { best = dv; best_t = nb_biped_time(nb_trial_biped(t)); }
+        memcpy(prev_v, v, sizeof v);
+        first = 0;
+    }
+    nb_trial_destroy(t);
+    printf("pushes: the largest CoM velocity change in a tick of the first 4 s: %.3f m/s at %.3f s (push 1 of 1 m/s "
+           "due in [2.25, 3.75] s)\n", best, best_t);
+    ck_assert_msg(best > 0.6 && best_t > 2.25 && best_t < 3.75 + 0.071, "%.3f m/s at %.3f s", best, best_t);
+    tc.push_dv_mps = 0.3;
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &r1, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &r1b, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(memcmp(&r1, &r1b, sizeof r1), 0);
+    tc.push_seed = 2;
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &r2, msg, sizeof msg), NB_OK);
+    printf("pushes of 0.3 m/s every ~3 s: %.3f m in %.2f s (seed 1), %.3f m in %.2f s (seed 2); none: %.3f m in %.2f s\n",
+           r1.distance_m, r1.duration_s, r2.distance_m, r2.duration_s, r0.distance_m, r0.duration_s);
+    ck_assert(r1.distance_m != r0.distance_m);
+    ck_assert(r1.distance_m != r2.distance_m);
+    nb_trial_config_default(&tc);
+    tc.push_dv_mps = 2.5;
+    nb_test_trial_config_refused(&tc, "push_dv_mps", "2.5");
+    nb_trial_config_default(&tc);
+    tc.push_period_s = 0.25;
+    nb_test_trial_config_refused(&tc, "push_period_s", "0.25");
     nb_champion_destroy(c);
 }
 END_TEST
@@ -915,6 +994,7 @@ static Suite *suite(void)
     tcase_add_test(t, test_trial_upright_weight);
     tcase_add_test(t, test_trial_bodies);
     tcase_add_test(t, test_foot_spinning_friction);
+    tcase_add_test(t, test_trial_pushes);
     tcase_add_test(t, test_pop_run_trials);
     tcase_add_test(t, test_trial_bad_args);
     tcase_set_timeout(t, 300);

@@ -1427,6 +1427,22 @@ struct nb_swig_biped {};
         if (s != NB_OK) nbs_fail(s, "Biped.set_harness: h_s = %g outside [0, 1]", hs);
         nbs_write_leave(NBS_BGUARD($self));
     }
+    /// A push: adds the impulse (x forward, y left, z up; N s) to segment's momentum now (nb_biped_push).
+    void push(int segment, double x, double y, double z) {
+        nb_status s;
+        double j[3];
+        j[0] = x; j[1] = y; j[2] = z;
+        if ($self->trial) { nbs_fail(NB_ERR_STATE, "Biped.push: this Biped belongs to a Trial and is read-only"); return; }
+        if (nbs_write_enter(NBS_BGUARD($self), "Biped")) return;
+        if (segment < 0 || segment >= NB_SEG_COUNT) {
+            nbs_fail(NB_ERR_INVALID_ARG, "Biped.push: segment %d outside [0, %d)", segment, NB_SEG_COUNT);
+        } else {
+            s = nb_biped_push($self->b, (nb_segment)segment, j, NBS_MSG);
+            if (s != NB_OK) nbs_fail(s, "Biped.push: (%g, %g, %g) N s on segment %d: each component finite, |impulse| <= %g",
+                                     x, y, z, segment, NB_BIPED_PUSH_MAX_NS);
+        }
+        nbs_write_leave(NBS_BGUARD($self));
+    }
     /// The 19 sensor values (see sensor_name; the waist's roll, pitch and yaw last).
     void sensors(double ARGOUT_ARRAY1[NB_SENSOR_COUNT]) {
         nb_biped_sensors s;

@@ -202,6 +202,12 @@ NB_API nb_status nb_biped_dof_targets(const nb_biped *b, double out[NB_DOF_COUNT
 /// Harness strength h_s in [0, 1] (0 = off, the default): lateral, vertical and torsional support
 /// plus the forward force h_s * m * (v_d - v_CoM,x), v_d = sqrt(g * leg_length / 4).
 NB_API nb_status nb_biped_set_harness(nb_biped *b, double hs, char *msg, size_t msg_size);
+/// A push: adds impulse_ns (N s, world frame x forward, y left, z up) to segment s's momentum at its
+/// centre of mass now, before the next step (so the whole body's CoM velocity changes by
+/// impulse / total_mass at once). Each component finite and |impulse| <= NB_BIPED_PUSH_MAX_NS.
+/// The trial's seeded pushes (nb_trial_config.push_dv_mps) use it on the trunk.
+NB_API nb_status nb_biped_push(nb_biped *b, nb_segment s, const double impulse_ns[3], char *msg, size_t msg_size);
+#define NB_BIPED_PUSH_MAX_NS 1000.0
 /// Advances one physics step of cfg.dt. Returns NB_ERR_UNSTABLE (with a message) when the
 /// simulation diverged (NaN, runaway speeds, joints pulled apart or far outside their ranges);
 /// after that (or NB_ERR_NOMEM / NB_ERR_INTERNAL from a step) every further step returns

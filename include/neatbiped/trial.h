@@ -96,6 +96,16 @@ typedef struct nb_trial_config {
     int novelty_k;            ///< JSON "novelty_k", 1..256 (default 15, Lehman & Stanley's): neighbours a novelty averages over
     int novelty_archive_add;  ///< JSON "novelty_archive_add", 0..1000 (default 4): a generation's most novel added to the archive
     int novelty_archive_max;  ///< JSON "novelty_archive_max", 0..100000 (default 2500): the archive's size; the oldest go first
+    /// Seeded pushes, evaluation noise that a gait depending on one exact trajectory does not survive
+    /// (0, the default and the value of files without it: none). About every push_period_s (the k-th
+    /// at k * period, moved by up to a quarter period either way) the trunk gets a horizontal impulse
+    /// of push_dv_mps times the body's mass, changing its centre of mass's velocity by push_dv_mps
+    /// (nb_biped_push), in a direction drawn uniformly for each push. Times and directions come from
+    /// push_seed alone: every genome of a run meets the same pushes (a fair comparison, the same bits
+    /// on any number of threads). JSON "push_dv_mps", m/s, [0, 2].
+    double push_dv_mps;
+    double push_period_s;     ///< JSON "push_period_s", s, [0.5, 60] (default 3)
+    int push_seed;            ///< JSON "push_seed", 0..2147483647 (default 1)
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -111,7 +121,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max their defaults);
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period and seed, their defaults);
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);

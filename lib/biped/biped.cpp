@@ -572,6 +572,23 @@ nb_status nb_biped_set_harness(nb_biped *b, double hs, char *msg, size_t msg_siz
     return NB_OK;
 }
 
+nb_status nb_biped_push(nb_biped *b, nb_segment s, const double impulse_ns[3], char *msg, size_t msg_size)
+{
+    if (!b || !impulse_ns) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_push: b or impulse_ns is NULL");
+    if ((int)s < 0 || (int)s >= NB_SEG_COUNT)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_push: segment %d outside 0..%d", (int)s, NB_SEG_COUNT - 1);
+    for (int i = 0; i < 3; i++)
+        if (!std::isfinite(impulse_ns[i]))
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_push: impulse component %d is not finite", i);
+    const btVector3 j(impulse_ns[0], impulse_ns[1], impulse_ns[2]);
+    if (j.length() > NB_BIPED_PUSH_MAX_NS)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_push: |impulse| %g N s above %g", (double)j.length(),
+                       NB_BIPED_PUSH_MAX_NS);
+    b->body[s]->activate(true);
+    b->body[s]->applyCentralImpulse(j);
+    return NB_OK;
+}
+
 /* The joints' mechanical work in the last step: per joint, the constraint's torque about the pivot
  * (the torque on B less the moment of the pivot force about B's centre) dotted with the relative
  * angular velocity, |.| summed over joints (motors, limits and locked axes alike: the locked ones do

@@ -2,6 +2,7 @@
 #include "neatbiped/trial.h"
 #include "neatbiped/io.h"
 #include "nb_internal.h"
+#include "nb_rng.h"
 #include "../biped/biped_fields.h"
 
 #include <cjson/cJSON.h>
@@ -45,6 +46,9 @@ static const nb__field trial_fields[] = {
     F(novelty_k, INT, 1, 256, 0, 15, 1, 15),
     F(novelty_archive_add, INT, 0, 1000, 0, 4, 1, 4),
     F(novelty_archive_max, INT, 0, 100000, 0, 2500, 1, 2500),
+    F(push_dv_mps, DOUBLE, 0, 2, 0, 0.0, 1, 0.0),
+    F(push_period_s, DOUBLE, 0.5, 60, 0, 3.0, 1, 3.0),
+    F(push_seed, INT, 0, 2147483647, 0, 1, 1, 1),
     /* the first files measured the paper's distance, and ended a trial only on the waist's height */
     { "distance_of", offsetof(nb_trial_config, distance_of), NB__FIELD_ENUM, NB_DISTANCE_FOOT_AND_COM,
       NB_DISTANCE_HINDMOST_FOOT, 0, NB_DISTANCE_FOOT_AND_COM, NB_DISTANCE_FOOT_AND_COM, 1, NB_DISTANCE_HINDMOST_FOOT,
@@ -262,6 +266,8 @@ struct nb_trial {
     double start_com_y;
     double waist0;         /* waist CoM height at the start */
     double targets[NB_CTRL_COUNT];
+    double push_at_s;      /* the next push's time (push_dv_mps > 0), and its number (1 first) */
+    int push_k;
     nb_trial_result res;
     char why[256];         /* why it ended as NB_TERM_UNSTABLE ("" otherwise): nb_trial_message */
 };
@@ -274,6 +280,16 @@ static double hindmost_foot_x(const nb_biped *b)
     nb_biped_segment_pose(b, NB_SEG_FOOT_R, pr, q, NULL, 0);
     nb_biped_segment_pose(b, NB_SEG_FOOT_L, pl, q, NULL, 0);
     return pr[0] < pl[0] ? pr[0] : pl[0];
+}
+
+/* The k-th push (k >= 1) of push_seed's schedule: its time and its direction's angle, from one
+ * stream per push, so that a push does not depend on the trial's length or on earlier pushes. */
+static void push_of(const nb_trial_config *cfg, int k, double *at_s, double *angle)
+{
+    nb_rng r;
+    nb_rng_seed(&r, (uint64_t)cfg->push_seed, 0x70757368ULL + (uint64_t)k);   /* "push" */
+    *at_s = cfg->push_period_s * ((double)k + 0.5 * (nb_rng_uniform(&r) - 0.5));
+    *angle = 6.283185307179586 * nb_rng_uniform(&r);
 }
 
 void nb_trial_destroy(nb_trial *t)
@@ -331,6 +347,11 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
     nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q, NULL, 0);
     t->waist0 = pos[2];
     for (i = 0; i < NB_CTRL_COUNT; i++) t->targets[i] = 0.5;
+    if (cfg->push_dv_mps > 0) {
+        double angle;
+        t->push_k = 1;
+        push_of(cfg, 1, &t->push_at_s, &angle);
+    }
     t->res.fitness = cfg->k_d * cfg->epsilon;
     t->res.termination = NB_TERM_RUNNING;
     *out = t;
@@ -363,6 +384,19 @@ nb_status nb_trial_tick(nb_trial *t, int *done, char *msg, size_t msg_size)
     for (k = 0; k < t->steps_per_tick; k++) {
         double pos[3], q[4], d;
         int low;
+        if (t->push_k > 0 && nb_biped_time(t->biped) >= t->push_at_s - 1e-9) {   /* a seeded push, then the next */
+            nb_body_spec sp;
+            double angle, at, j[3], mass;
+            push_of(&t->cfg, t->push_k, &at, &angle);
+            nb_biped_spec(t->biped, &sp, NULL, 0);
+            mass = sp.total_mass;
+            j[0] = t->cfg.push_dv_mps * mass * cos(angle);
+            j[1] = t->cfg.push_dv_mps * mass * sin(angle);
+            j[2] = 0.0;
+            nb_biped_push(t->biped, NB_SEG_TRUNK, j, NULL, 0);
+            t->push_k++;
+            push_of(&t->cfg, t->push_k, &t->push_at_s, &angle);
+        }
         if (nb_biped_step(t->biped, t->why, sizeof t->why) != NB_OK) {
             t->res.termination = NB_TERM_UNSTABLE;
             t->res.fitness = t->cfg.k_d * t->cfg.epsilon;

@@ -2,6 +2,7 @@
 Trial equals the same loop written with Biped + ControllerState, and the vectors are numpy; the
 body spec follows the morphology tables."""
 import json
+import math
 import os
 import subprocess
 
@@ -189,3 +190,24 @@ def test_ground_mask_and_fall_on_touch():
     with pytest.raises(nb.SchemaError, match="fall_on_touch"):
         nb.TrialConfig.from_json('{"trial": {"fall_on_touch": 1}}')
     assert nb.TrialConfig.from_json('{"trial": {"fall_on_touch": false}}').fall_on_touch == 0
+
+
+def test_biped_push():
+    m = nb.Morphology.from_name("female-p50")
+    b = nb.Biped(m)
+    mass = m.body_spec().total_mass
+    _, v0 = b.com
+    b.push(nb.NB_SEG_TRUNK, 30.0, -12.0, 0.0)
+    _, v1 = b.com
+    assert v1[0] - v0[0] == pytest.approx(30.0 / mass, abs=1e-12)
+    assert v1[1] - v0[1] == pytest.approx(-12.0 / mass, abs=1e-12)
+    h = b.state_hash()
+    with pytest.raises(nb.InvalidArgError, match="segment 8"):
+        b.push(8, 1.0, 0.0, 0.0)
+    with pytest.raises(nb.InvalidArgError, match="finite"):
+        b.push(nb.NB_SEG_TRUNK, math.nan, 0.0, 0.0)
+    with pytest.raises(nb.InvalidArgError, match="1001"):
+        b.push(nb.NB_SEG_TRUNK, 1001.0, 0.0, 0.0)
+    assert b.state_hash() == h  # the refused pushes changed nothing
+    tc = nb.TrialConfig()
+    assert tc.push_dv_mps == 0.0 and tc.push_period_s == 3.0 and tc.push_seed == 1
