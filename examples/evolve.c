@@ -797,7 +797,13 @@ static int evolve_main(int argc, char **argv)
         }
     }
     if (bg_checkpoint_join(&bg)) ckpt_failed = 1;   /* a stop between a periodic checkpoint and the next generation */
-    if (!quiet) printf("evolve: stopped at generation %d; champion %.2f m unassisted (generation %d) in %s\n",
+    if (!resume && gens_run == 0 && !g_stop) {   /* a new run with nothing to do (--from at --gens): a folder to resume */
+        ckpt_failed = save_checkpoint(ckpt_path, ck, &rs, msg, sizeof msg) != NB_OK;
+        if (ckpt_failed) fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", msg);
+    }
+    if (!quiet && rs.champ_gen < 0)
+        printf("evolve: stopped at generation %d; no champion yet (no generation ran)\n", nb_pop_generation(pop));
+    else if (!quiet) printf("evolve: stopped at generation %d; champion %.2f m unassisted (generation %d) in %s\n",
                        nb_pop_generation(pop), rs.champ_distance, rs.champ_gen, champ_path);
 #ifdef NB_WITH_MPI
     if (g_mpi && !quiet && gens_run > 0) {   /* the master's own cost: all but the time it waited for results */

@@ -191,6 +191,18 @@ START_TEST(test_novelty_resume_identical)
 }
 END_TEST
 
+static int checkpoint_gen(const char *dir)
+{
+    char path[512], msg[256];
+    nb_checkpoint *k = NULL;
+    int g;
+    snprintf(path, sizeof path, "%s/checkpoint.json", dir);
+    ck_assert_msg(nb_checkpoint_load(path, &k, msg, sizeof msg) == NB_OK, "%s", msg);
+    g = nb_pop_generation(nb_checkpoint_pop(k));
+    nb_checkpoint_destroy(k);
+    return g;
+}
+
 /* --from: a new run from another run's population under new trial settings (a curriculum) */
 START_TEST(test_from_another_run)
 {
@@ -256,6 +268,15 @@ START_TEST(test_from_another_run)
     ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --pop 30 --out build/test-evolve/fr4 2>/dev/null%s%s", NULL, NULL) >> 8, 2);
     ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --resume --out build/test-evolve/fr1 2>/dev/null%s%s", NULL, NULL) >> 8, 2);
     ck_assert_int_ne(system("test -e build/test-evolve/fr4"), 0);
+    /* nothing to do (--gens at the population's generation): a folder to resume, no champion claimed */
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --gens 2 --out build/test-evolve/fr5 > build/test-evolve/fr5.out "
+                        "2>&1%s%s", NULL, NULL), 0);
+    err = nb_test_slurp("build/test-evolve/fr5.out");
+    ck_assert_msg(strstr(err, "nothing to do") && strstr(err, "no champion yet"), "%s", err);
+    nb_free(err);
+    ck_assert_int_eq(checkpoint_gen("build/test-evolve/fr5"), 2);
+    ck_assert_int_eq(sh("%s/evolve --resume --gens 3 --threads 1 --quiet --out build/test-evolve/fr5%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(checkpoint_gen("build/test-evolve/fr5"), 3);
     /* the new run resumes as any other, under its new settings */
     ck_assert_int_eq(sh("%s/evolve --resume --gens 5 --threads 1 --quiet --out build/test-evolve/fr1%s%s", NULL, NULL), 0);
     a = nb_test_stats_no_timing("build/test-evolve/fr1");
