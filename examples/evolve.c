@@ -291,6 +291,35 @@ static nb_status csv_write(const char *path, const csv_rows *c, char *msg, size_
     return s;
 }
 
+/* The first NEAT setting in which a and b differ (their JSON, member by member): its name and both
+ * values, as the JSON writes them; 0 if they agree. */
+static int neat_differs(const nb_neat_config *a, const nb_neat_config *b, char field[64], char va[64], char vb[64])
+{
+    char *ja = NULL, *jb = NULL, msg[MSG];
+    int differ = 0;
+    if (nb_neat_config_to_json(a, &ja, msg, sizeof msg) == NB_OK && nb_neat_config_to_json(b, &jb, msg, sizeof msg) == NB_OK &&
+        strcmp(ja, jb) != 0) {
+        const char *pa = ja, *pb = jb, *k, *e;
+        size_t i = 0;
+        while (pa[i] && pa[i] == pb[i]) i++;
+        for (k = pa + i; k > pa && !(k[-1] == '"' && k > pa + 1 && (k[-2] == ',' || k[-2] == '{')); k--) {}
+        e = strchr(k, '"');
+        snprintf(field, 64, "%.*s", e ? (int)(e - k) : 0, k);
+        differ = 1;
+        if (e && e[1] == ':') {
+            const char *v = e + 2, *w = pb + (v - pa);
+            snprintf(va, 64, "%.*s", (int)strcspn(v, ",}"), v);
+            snprintf(vb, 64, "%.*s", (int)strcspn(w, ",}"), w);
+        } else {
+            snprintf(va, 64, "?");
+            snprintf(vb, 64, "?");
+        }
+    }
+    nb_free(ja);
+    nb_free(jb);
+    return differ;
+}
+
 static void usage(FILE *f)
 {
     fprintf(f, "usage: evolve [--config FILE] [--morph NAME] [--pop N] [--gens G] [--seed S] [--threads T]\n"
@@ -420,6 +449,10 @@ static int evolve_main(int argc, char **argv)
     (void)mpi_prefetch; (void)mpi_timeout; (void)mpi_schedule;
 #endif
     if (resume && overwrite) { fprintf(stderr, "evolve: --resume and --overwrite exclude each other\n"); return 2; }
+    if (from && !out) {   /* the default folder would be named after RUN's body and seed: RUN's own, often */
+        fprintf(stderr, "evolve: --from needs --out, a folder of its own for the new run\n");
+        return 2;
+    }
     if (from && (resume || pop_size > 0 || set_seed)) {
         fprintf(stderr, "evolve: --from starts from another run's population, which brings its own size and random state: "
                         "drop %s\n", resume ? "--resume (--from starts a new run; --resume continues one)" : pop_size > 0 ? "--pop" : "--seed");
@@ -477,16 +510,46 @@ static int evolve_main(int argc, char **argv)
         if (from && !config) {
             /* RUN's own trial settings (read above) */
         } else if (from) {
-            /* --config's trial section; its NEAT section is not read: the population keeps RUN's */
+            /* --config's trial section; a NEAT section, if it has one, must agree with RUN's (the population's) */
+            nb_neat_config given;
+            char field[64], va[64], vb[64];
             nb_trial_config_default(&tcfg);
+            nb_neat_config_default(&given);
             if (cli_read(config, &text, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 2; goto out; } }
-            if (nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
+            if (nb_neat_config_from_json(text, &given, msg, sizeof msg) != NB_OK ||
+                nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
                 cli_name_source(msg, sizeof msg, "config JSON", config);
                 fprintf(stderr, "evolve: %s\n", msg);
                 { rc = 2; goto out; }
             }
+            if (given.num_inputs == 0) given.num_inputs = ncfg.num_inputs;   /* not given: the population's */
+            if (given.num_outputs == 0) given.num_outputs = ncfg.num_outputs;
+            if (strstr(text, "\"neat\"") && neat_differs(&given, &ncfg, field, va, vb)) {
+                fprintf(stderr, "evolve: --from keeps the NEAT settings of %s's population, and %s's \"neat\" section differs: "
+                                "neat.%s is %s there and %s in %s (drop the section, or make it agree)\n", from_path, config,
+                        field, va, vb, from_path);
+                { rc = 2; goto out; }
+            }
             nb_free(text);
             text = NULL;
+        }
+        if (from) {
+            struct stat a, b;
+            char *rdir = strdup(from_path), *slash;
+            if (!rdir) { fprintf(stderr, "evolve: out of memory\n"); { rc = 1; goto out; } }
+            slash = strrchr(rdir, '/');
+            if (slash) *slash = 0; else snprintf(rdir, strlen(rdir) + 1, ".");
+            if (stat(rdir, &a) == 0 && stat(out, &b) == 0 && a.st_dev == b.st_dev && a.st_ino == b.st_ino) {
+                fprintf(stderr, "evolve: --out %s is the folder of --from %s: the new run needs a folder of its own\n", out, from_path);
+                free(rdir);
+                { rc = 2; goto out; }
+            }
+            free(rdir);
+            if (gens < nb_pop_generation(nb_checkpoint_pop(from_ck))) {
+                fprintf(stderr, "evolve: --gens %d: the population of %s is at generation %d already (--gens is the generation "
+                                "to stop at)\n", gens, from_path, nb_pop_generation(nb_checkpoint_pop(from_ck)));
+                { rc = 2; goto out; }
+            }
         }
         /* Config: the NEAT part and the trial part of one document, read once (a pipe works). */
         if (!from) {
@@ -589,10 +652,13 @@ static int evolve_main(int argc, char **argv)
             nb_free(pj);
             if (ps == NB_OK) ps = nb_pop_reset_stagnation(pop, msg, sizeof msg);   /* the fitness changed its meaning */
             if (ps != NB_OK) { fprintf(stderr, "evolve: --from %s: %s\n", from_path, msg); { rc = 1; goto out; } }
-            {   /* provenance: this command, then where the population came from and how that run was made */
+            {   /* provenance: this command, then where the population came from and how that run was made
+                 * (valid UTF-8 whatever the folder's name, cut at a character) */
+                char raw[4096];
                 size_t n = strlen(rs.command);
-                snprintf(rs.command + n, sizeof rs.command - n, " ; from %s at generation %d, made by: %s", from_path,
-                         nb_pop_generation(pop), from_rs.command);
+                snprintf(raw, sizeof raw, " ; from %s at generation %d, made by: %s", from_path, nb_pop_generation(pop),
+                         from_rs.command);
+                cli_utf8(raw, rs.command + n, sizeof rs.command - n);
             }
         } else if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: %s\n", msg);
@@ -608,9 +674,10 @@ static int evolve_main(int argc, char **argv)
         morph_name = nb_checkpoint_morph(ck);
         if (from_ck) { nb_checkpoint_destroy(from_ck); from_ck = NULL; }
         if (from && !quiet) printf("from %s at generation %d\n", from_path, nb_pop_generation(pop));
-        if (from && gens <= nb_pop_generation(pop))
+        if (from && gens == nb_pop_generation(pop))
             fprintf(stderr, "evolve: note: the population of %s is at generation %d already, and the run stops at --gens %d: "
-                            "nothing to do (--gens is the generation to stop at)\n", from_path, nb_pop_generation(pop), gens);
+                            "nothing to do but write the new run's checkpoint (--gens is the generation to stop at)\n",
+                    from_path, nb_pop_generation(pop), gens);
     }
     rs.gens = gens;
     rs.ckpt_every = ckpt_every;
@@ -802,7 +869,8 @@ static int evolve_main(int argc, char **argv)
         if (ckpt_failed) fprintf(stderr, "evolve: warning: checkpoint not written: %s\n", msg);
     }
     if (!quiet && rs.champ_gen < 0)
-        printf("evolve: stopped at generation %d; no champion yet (no generation ran)\n", nb_pop_generation(pop));
+        printf("evolve: stopped at generation %d; no champion yet (%s)\n", nb_pop_generation(pop),
+               gens_run == 0 ? "no generation ran" : "no unassisted trial stayed stable");
     else if (!quiet) printf("evolve: stopped at generation %d; champion %.2f m unassisted (generation %d) in %s\n",
                        nb_pop_generation(pop), rs.champ_distance, rs.champ_gen, champ_path);
 #ifdef NB_WITH_MPI

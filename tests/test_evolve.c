@@ -213,8 +213,12 @@ START_TEST(test_from_another_run)
     ck_assert_int_eq(sh(EVOLVE "--gens 2 --threads 1 --out build/test-evolve/fr0%s%s", NULL, NULL), 0);
     f = fopen("build/test-evolve/fr.json", "w");
     ck_assert_ptr_nonnull(f);
-    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"neat\": {\"pop_size\": 50}, "
+    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"neat\": {\"pop_size\": 24}, "
                "\"trial\": {\"duration_s\": 3, \"harness_gens\": 0, \"biped\": {\"hip_sagittal_range\": 0.3}}}\n");
+    fclose(f);
+    f = fopen("build/test-evolve/frneat.json", "w");
+    ck_assert_ptr_nonnull(f);
+    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"neat\": {\"pop_size\": 24, \"add_node_prob\": 0.05}}\n");
     fclose(f);
     f = fopen("build/test-evolve/frclock.json", "w");
     ck_assert_ptr_nonnull(f);
@@ -267,7 +271,30 @@ START_TEST(test_from_another_run)
     ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --seed 6 --out build/test-evolve/fr4 2>/dev/null%s%s", NULL, NULL) >> 8, 2);
     ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --pop 30 --out build/test-evolve/fr4 2>/dev/null%s%s", NULL, NULL) >> 8, 2);
     ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --resume --out build/test-evolve/fr1 2>/dev/null%s%s", NULL, NULL) >> 8, 2);
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --config build/test-evolve/frneat.json --gens 4 --out "
+                        "build/test-evolve/fr4 2> build/test-evolve/fr4.err%s%s", NULL, NULL) >> 8, 2);
+    err = nb_test_slurp("build/test-evolve/fr4.err");
+    ck_assert_msg(strstr(err, "neat.add_node_prob is 0.050000000000000003 there and 0.029999999999999999 in "
+                              "build/test-evolve/fr0/checkpoint.json"), "%s", err);
+    nb_free(err);
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --gens 1 --out build/test-evolve/fr4 2> build/test-evolve/fr4.err%s%s",
+                        NULL, NULL) >> 8, 2);
+    err = nb_test_slurp("build/test-evolve/fr4.err");
+    ck_assert_msg(strstr(err, "--gens 1: the population of build/test-evolve/fr0/checkpoint.json is at generation 2"), "%s", err);
+    nb_free(err);
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --gens 4 2>/dev/null%s%s", NULL, NULL) >> 8, 2);   /* no --out */
     ck_assert_int_ne(system("test -e build/test-evolve/fr4"), 0);
+    /* the source's own folder, even with --overwrite: refused, the source run intact */
+    a = nb_test_stats_no_timing("build/test-evolve/fr0");
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --gens 4 --overwrite --out build/test-evolve/./fr0 "
+                        "2> build/test-evolve/fr4.err%s%s", NULL, NULL) >> 8, 2);
+    err = nb_test_slurp("build/test-evolve/fr4.err");
+    ck_assert_msg(strstr(err, "is the folder of --from"), "%s", err);
+    nb_free(err);
+    b = nb_test_stats_no_timing("build/test-evolve/fr0");
+    ck_assert_str_eq(a, b);
+    free(a); free(b);
+    ck_assert_int_eq(checkpoint_gen("build/test-evolve/fr0"), 2);
     /* nothing to do (--gens at the population's generation): a folder to resume, no champion claimed */
     ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --gens 2 --out build/test-evolve/fr5 > build/test-evolve/fr5.out "
                         "2>&1%s%s", NULL, NULL), 0);
