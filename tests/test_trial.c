@@ -545,7 +545,7 @@ START_TEST(test_trial_config_table)
             ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
             ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
         }
-    ck_assert_int_eq(numeric, 22 + 25);   /* every numeric field of nb_trial_config and nb_biped_config */
+    ck_assert_int_eq(numeric, 23 + 25);   /* every numeric field of nb_trial_config and nb_biped_config */
     cJSON_Delete(o);
     /* the validator's messages: the field (biped ones by their path) and the value */
     c.biped.pd_gain = -1;
@@ -730,12 +730,41 @@ START_TEST(test_trial_pushes)
            r1.distance_m, r1.duration_s, r2.distance_m, r2.duration_s, r0.distance_m, r0.duration_s);
     ck_assert(r1.distance_m != r0.distance_m);
     ck_assert(r1.distance_m != r2.distance_m);
+    {   /* push_trials 3: seeds 1, 2, 3, the result seed 1's with the fitness their mean (bodies_min: the lowest) */
+        nb_trial_result one[3], all, low;
+        double sum = 0, worst = 1e9;
+        int p;
+        for (p = 0; p < 3; p++) {
+            tc.push_seed = 1 + p;
+            ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &one[p], msg, sizeof msg), NB_OK);
+            sum += one[p].fitness;
+            if (one[p].fitness < worst) worst = one[p].fitness;
+        }
+        tc.push_seed = 1;
+        tc.push_trials = 3;
+        ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &all, msg, sizeof msg), NB_OK);
+        ck_assert_double_eq(all.distance_m, one[0].distance_m);
+        ck_assert_double_eq(all.duration_s, one[0].duration_s);
+        ck_assert_double_eq(all.fitness, sum / 3);
+        tc.bodies_min = 1;
+        ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &low, msg, sizeof msg), NB_OK);
+        ck_assert_double_eq(low.fitness, worst);
+        tc.bodies_min = 0;
+        tc.push_dv_mps = 0;   /* without pushes the count is moot: one trial */
+        ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &all, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(memcmp(&all, &r0, sizeof r0), 0);
+        printf("push_trials 3: fitness %.4f (the mean of %.4f, %.4f, %.4f)\n", sum / 3, one[0].fitness, one[1].fitness,
+               one[2].fitness);
+    }
     nb_trial_config_default(&tc);
     tc.push_dv_mps = 2.5;
     nb_test_trial_config_refused(&tc, "push_dv_mps", "2.5");
     nb_trial_config_default(&tc);
     tc.push_period_s = 0.25;
     nb_test_trial_config_refused(&tc, "push_period_s", "0.25");
+    nb_trial_config_default(&tc);
+    tc.push_trials = 10;
+    nb_test_trial_config_refused(&tc, "push_trials", "10");
     nb_champion_destroy(c);
 }
 END_TEST

@@ -106,6 +106,11 @@ typedef struct nb_trial_config {
     double push_dv_mps;
     double push_period_s;     ///< JSON "push_period_s", s, [0.5, 60] (default 3)
     int push_seed;            ///< JSON "push_seed", 0..2147483647 (default 1)
+    /// With pushes, the trials a genome walks in nb_trial_run (on each of its bodies), the i-th with the
+    /// pushes of push_seed + i: the result is the first's, with the fitness the mean of all (bodies_min
+    /// 1: the lowest), so a gait that survives one schedule's pushes by luck gains little. JSON
+    /// "push_trials", 1..9 (default 1, and the value of files without it).
+    int push_trials;
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -121,7 +126,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period and seed, their defaults);
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);

@@ -49,6 +49,7 @@ static const nb__field trial_fields[] = {
     F(push_dv_mps, DOUBLE, 0, 2, 0, 0.0, 1, 0.0),
     F(push_period_s, DOUBLE, 0.5, 60, 0, 3.0, 1, 3.0),
     F(push_seed, INT, 0, 2147483647, 0, 1, 1, 1),
+    F(push_trials, INT, 1, 9, 0, 1, 1, 1),
     /* the first files measured the paper's distance, and ended a trial only on the waist's height */
     { "distance_of", offsetof(nb_trial_config, distance_of), NB__FIELD_ENUM, NB_DISTANCE_FOOT_AND_COM,
       NB_DISTANCE_HINDMOST_FOOT, 0, NB_DISTANCE_FOOT_AND_COM, NB_DISTANCE_FOOT_AND_COM, 1, NB_DISTANCE_HINDMOST_FOOT,
@@ -523,23 +524,30 @@ nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_con
                        nb_trial_result *out, char *msg, size_t msg_size)
 {
     nb_trial_result own, r;
-    double sum, worst;
+    double sum = 0, worst = 0;
     nb_status s;
-    int k;
-    if (!cfg || cfg->bodies <= 1) return run_one(g, m, cfg, harness, out, msg, msg_size);
-    if ((s = run_one(g, m, cfg, harness, &own, msg, msg_size)) != NB_OK) return s;
-    sum = worst = own.fitness;
-    for (k = 1; k < cfg->bodies; k++) {   /* the same mass and breadth at another stature */
-        nb_morph o;
-        double h;
-        if ((s = nb_trial_body_height(m, cfg, k, &h, msg, msg_size)) != NB_OK ||
-            (s = nb_morph_from_measures(m->sex, h, m->mass_kg, m->breadth_m, &o, msg, msg_size)) != NB_OK ||
-            (s = run_one(g, &o, cfg, harness, &r, msg, msg_size)) != NB_OK)
-            return s;
-        sum += r.fitness;
-        if (r.fitness < worst) worst = r.fitness;
+    int k, p, pushes;
+    if (!cfg) return run_one(g, m, cfg, harness, out, msg, msg_size);
+    pushes = cfg->push_dv_mps > 0 && cfg->push_trials > 1 ? cfg->push_trials : 1;
+    if (cfg->bodies <= 1 && pushes == 1) return run_one(g, m, cfg, harness, out, msg, msg_size);
+    for (k = 0; k < (cfg->bodies > 1 ? cfg->bodies : 1); k++) {
+        nb_morph o = *m;
+        if (k > 0) {   /* the same mass and breadth at another stature */
+            double h;
+            if ((s = nb_trial_body_height(m, cfg, k, &h, msg, msg_size)) != NB_OK ||
+                (s = nb_morph_from_measures(m->sex, h, m->mass_kg, m->breadth_m, &o, msg, msg_size)) != NB_OK)
+                return s;
+        }
+        for (p = 0; p < pushes; p++) {   /* the pushes of seeds push_seed, push_seed + 1, ... */
+            nb_trial_config c = *cfg;
+            c.push_seed = (int)(((long long)cfg->push_seed + p) % 2147483648LL);
+            if ((s = run_one(g, k ? &o : m, &c, harness, &r, msg, msg_size)) != NB_OK) return s;
+            if (k == 0 && p == 0) { own = r; sum = worst = r.fitness; continue; }
+            sum += r.fitness;
+            if (r.fitness < worst) worst = r.fitness;
+        }
     }
-    own.fitness = cfg->bodies_min ? worst : sum / cfg->bodies;
+    own.fitness = cfg->bodies_min ? worst : sum / ((cfg->bodies > 1 ? cfg->bodies : 1) * pushes);
     if (out) *out = own;
     return NB_OK;
 }
