@@ -28,6 +28,15 @@ static char *genome_json(const char *path)
     return js;
 }
 
+/* A small file the test writes (a config). */
+static void put(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    ck_assert_msg(f != NULL, "%s", path);
+    fputs(text, f);
+    fclose(f);
+}
+
 #define EVOLVE "%s/evolve --pop 24 --trial-seconds 2 --harness-gens 2 --seed 5 --quiet "
 
 START_TEST(test_threads_and_resume_identical)
@@ -105,10 +114,7 @@ START_TEST(test_champion_by_objective)
     int gen, dist_gen = -1, champ_gen;
     double fit, d, best = -1e300, far = -1e300, champ_fit;
     ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/ob build/test-evolve/ob2"), 0);
-    f = fopen("build/test-evolve/objective.json", "w");
-    ck_assert_ptr_nonnull(f);
-    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"bodies\": 3, \"upright_weight\": 1}}\n");
-    fclose(f);
+    put("build/test-evolve/objective.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"bodies\": 3, \"upright_weight\": 1}}\n");
     ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/objective.json --pop 24 --trial-seconds 2 --harness-gens 0 "
                         "--seed 1 --quiet --gens 8 --out build/test-evolve/ob%s%s", NULL, NULL), 0);
     ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/objective.json --pop 24 --trial-seconds 2 --harness-gens 0 "
@@ -145,15 +151,11 @@ END_TEST
  * of the same seed); a checkpoint that lost its archive is refused with a message naming it. */
 START_TEST(test_novelty_resume_identical)
 {
-    FILE *f;
     char *a, *b, *c, *ga, *gb, *na, *nb_, msg[512];
     nb_checkpoint *k1 = NULL, *k2 = NULL;
     ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/nv*"), 0);
-    f = fopen("build/test-evolve/novelty.json", "w");
-    ck_assert_ptr_nonnull(f);
-    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"novelty_weight\": 0.5, "
+    put("build/test-evolve/novelty.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"novelty_weight\": 0.5, "
                "\"novelty_archive_add\": 3, \"novelty_archive_max\": 10}}\n");
-    fclose(f);
     ck_assert_int_eq(sh(EVOLVE "--config build/test-evolve/novelty.json --gens 5 --threads 1 --out build/test-evolve/nv1%s%s",
                         NULL, NULL), 0);
     ck_assert_int_eq(sh(EVOLVE "--config build/test-evolve/novelty.json --gens 2 --threads 1 --out build/test-evolve/nv2%s%s",
@@ -206,24 +208,14 @@ static int checkpoint_gen(const char *dir)
 /* --from: a new run from another run's population under new trial settings (a curriculum) */
 START_TEST(test_from_another_run)
 {
-    FILE *f;
     char *a, *b, *ga, *gb, *err, msg[512];
     nb_checkpoint *k = NULL;
     ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/fr*"), 0);
     ck_assert_int_eq(sh(EVOLVE "--gens 2 --threads 1 --out build/test-evolve/fr0%s%s", NULL, NULL), 0);
-    f = fopen("build/test-evolve/fr.json", "w");
-    ck_assert_ptr_nonnull(f);
-    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"neat\": {\"pop_size\": 24}, "
+    put("build/test-evolve/fr.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"neat\": {\"pop_size\": 24}, "
                "\"trial\": {\"duration_s\": 3, \"harness_gens\": 0, \"biped\": {\"hip_sagittal_range\": 0.3}}}\n");
-    fclose(f);
-    f = fopen("build/test-evolve/frneat.json", "w");
-    ck_assert_ptr_nonnull(f);
-    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"neat\": {\"pop_size\": 24, \"add_node_prob\": 0.05}}\n");
-    fclose(f);
-    f = fopen("build/test-evolve/frclock.json", "w");
-    ck_assert_ptr_nonnull(f);
-    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"clock_hz\": 0.9}}\n");
-    fclose(f);
+    put("build/test-evolve/frneat.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"neat\": {\"pop_size\": 24, \"add_node_prob\": 0.05}}\n");
+    put("build/test-evolve/frclock.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"clock_hz\": 0.9}}\n");
     ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --config build/test-evolve/fr.json --gens 4 --threads 1 "
                         "--quiet --out build/test-evolve/fr1%s%s", NULL, NULL), 0);
     ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0/checkpoint.json --config build/test-evolve/fr.json --gens 4 "
