@@ -82,6 +82,25 @@ class VestibularTest {
     }
 
     @Test
+    void pushChangesTheCentreOfMassVelocity() {
+        try (Morphology m = Morphology.fromName("female-p50"); BipedConfig bc = new BipedConfig(); Biped b = new Biped(m, bc);
+             BodySpec spec = m.bodySpec()) {
+            double[] p = new double[3], v0 = new double[3], v1 = new double[3];
+            b.com(p, v0);
+            b.push(Segment.NB_SEG_TRUNK, 30.0, -12.0, 0.0);
+            b.com(p, v1);
+            assertEquals(30.0 / spec.getTotalMass(), v1[0] - v0[0], 1e-12);
+            assertEquals(-12.0 / spec.getTotalMass(), v1[1] - v0[1], 1e-12);
+            long h = b.stateHash();
+            NeatBipedException e = assertThrows(NeatBipedException.class, () -> b.push(8, 1.0, 0.0, 0.0));
+            assertTrue(e.getMessage().contains("segment 8"), e.getMessage());
+            e = assertThrows(NeatBipedException.class, () -> b.push(Segment.NB_SEG_TRUNK, Double.NaN, 0.0, 0.0));
+            assertTrue(e.getMessage().contains("finite"), e.getMessage());
+            assertEquals(h, b.stateHash());   // the refused pushes changed nothing
+        }
+    }
+
+    @Test
     void inputsForAndLayout() {
         assertEquals(3, NeatBiped.NB_CONTROLLER_NUM_VESTIBULAR_INPUTS);
         assertEquals(16, NeatBiped.NB_CONTROLLER_MAX_INPUTS);
