@@ -766,6 +766,46 @@ START_TEST(hip_sagittal_range)
 }
 END_TEST
 
+/* The hips' coronal range (hip_coronal_scale): Table I's [-pi/48, pi/24] by default, doubled at 2 (the
+ * spec reports it, and an abducting hip under the harness reaches past Table I's limit), and a scale
+ * outside [1, 4] is refused. */
+START_TEST(hip_coronal_scale)
+{
+    double reached[2];
+    const double scale[2] = {1.0, 2.0};
+    char msg[256];
+    for (int k = 0; k < 2; k++) {
+        nb_biped_config c;
+        nb_body_spec sp;
+        double a[NB_DOF_COUNT];
+        nb_biped_config_default(&c);
+        ck_assert_double_eq(c.hip_coronal_scale, 1.0);
+        c.hip_coronal_scale = scale[k];
+        nb_biped *b = make("female-p50", &c);
+        ck_assert_int_eq(nb_biped_spec(b, &sp, NULL, 0), NB_OK);
+        ck_assert_double_eq_tol(sp.dof_range[NB_DOF_HIP_L_CORONAL][0], -scale[k] * 3.14159265358979323846 / 48, 1e-15);
+        ck_assert_double_eq_tol(sp.dof_range[NB_DOF_HIP_R_CORONAL][1], scale[k] * 3.14159265358979323846 / 24, 1e-15);
+        ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_CORONAL, 1.0, NULL, 0), NB_OK);   /* past the range: clipped */
+        for (long i = 0; i < steps_for(b, 1.5); i++) step_ok(b);
+        nb_biped_joint_angles(b, a, NULL, 0);
+        reached[k] = a[NB_DOF_HIP_R_CORONAL];
+        nb_biped_destroy(b);
+    }
+    printf("hip coronal range: a hip abducting to its limit reaches %.3f rad (Table I, %.3f) and %.3f rad (x2)\n",
+           reached[0], 3.14159265358979323846 / 24, reached[1]);
+    ck_assert_msg(fabs(reached[0] - 3.14159265358979323846 / 24) < 0.02, "Table I range: %.3f", reached[0]);
+    ck_assert_msg(reached[1] > 0.2, "doubled range: %.3f", reached[1]);
+    {
+        nb_biped_config c;
+        nb_biped_config_default(&c);
+        c.hip_coronal_scale = 0.5;
+        ck_assert_int_eq(nb_biped_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "hip_coronal_scale") && strstr(msg, "0.5"), "%s", msg);
+    }
+}
+END_TEST
+
 /* The roll of a segment's up axis about the world's x (the forward direction of a body that has not turned). */
 static double roll_of(const nb_biped *b, nb_segment seg)
 {
@@ -1050,6 +1090,7 @@ int main(void)
     tcase_add_loop_test(tc, parallel_ankle, 0, 2);
     tcase_add_loop_test(tc, parallel_ankle_coronal, 0, 2);
     tcase_add_test(tc, hip_sagittal_range);
+    tcase_add_test(tc, hip_coronal_scale);
     tcase_add_test(tc, harness_tow);
     tcase_add_test(tc, harness_dampers);
     tcase_add_test(tc, sensor_frame);

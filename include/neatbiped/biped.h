@@ -169,6 +169,14 @@ typedef struct nb_biped_config {
     /// touches over a patch, which resists twisting. Bullet applies it only with rolling friction, so the
     /// feet then also get a rolling friction of 1e-9 m (nil). [0, 0.2].
     double foot_spinning_friction;
+    /// The hips' coronal (ab/adduction) range as a multiple of Table I's [-3.75, +7.5] deg (issue 13,
+    /// session 10): 1 (the default, and every file written before this field) is Table I's. Lateral
+    /// balance in walking comes mostly from where the swing foot lands (Hof 2008's extrapolated centre
+    /// of mass; Bauby & Kuo 2000), and at +7.5 deg of abduction the median woman's foot steps out at
+    /// most ~11 cm: sp's champions fall sideways as well as forward. A person's hip abducts ~30-45 deg
+    /// (range of motion), ~8 deg in a walk. The controller's output maps its central 0.8 onto the
+    /// range, as for the sagittal hips. [1, 4].
+    double hip_coronal_scale;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
 /// steps), 8 solver iterations, joint_erp 0.8 (see lib/biped/biped.cpp and bench/README.md).

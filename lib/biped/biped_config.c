@@ -65,6 +65,8 @@ NB_HIDDEN const nb__field nb__biped_fields[] = {
     F(sensor_frame, INT, 0, 1, 0, 0, 0, 1, 0),
     /* the soles' torsional friction (issue 13, session 9), m: none for files without it */
     F(foot_spinning_friction, DOUBLE, 0, 0.2, 0, 0.0, 0.0, 1, 0.0),
+    /* the hips' coronal range, times Table I's (issue 13, session 10): 1 for files without it */
+    F(hip_coronal_scale, DOUBLE, 1, 4, 0, 1.0, 1.0, 1, 1.0),
 };
 NB_HIDDEN const int nb__biped_num_fields = (int)(sizeof nb__biped_fields / sizeof nb__biped_fields[0]);
 
@@ -98,4 +100,10 @@ void nb__biped_spec_apply_config(nb_body_spec *sp, const nb_biped_config *cfg)
 {
     sp->dof_range[NB_DOF_HIP_R_SAGITTAL][0] = sp->dof_range[NB_DOF_HIP_L_SAGITTAL][0] = -cfg->hip_sagittal_range;
     sp->dof_range[NB_DOF_HIP_R_SAGITTAL][1] = sp->dof_range[NB_DOF_HIP_L_SAGITTAL][1] = cfg->hip_sagittal_range;
+    if (cfg->hip_coronal_scale != 1.0) {   /* exactly Table I's otherwise */
+        sp->dof_range[NB_DOF_HIP_R_CORONAL][0] *= cfg->hip_coronal_scale;
+        sp->dof_range[NB_DOF_HIP_R_CORONAL][1] *= cfg->hip_coronal_scale;
+        sp->dof_range[NB_DOF_HIP_L_CORONAL][0] *= cfg->hip_coronal_scale;
+        sp->dof_range[NB_DOF_HIP_L_CORONAL][1] *= cfg->hip_coronal_scale;
+    }
 }
