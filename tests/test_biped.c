@@ -723,6 +723,25 @@ START_TEST(parallel_ankle)
 }
 END_TEST
 
+/* Drives dof past its upper limit for 1.5 s under the full harness: the angle it reaches. */
+static double reach_upper_limit(nb_biped *b, nb_dof d)
+{
+    double a[NB_DOF_COUNT];
+    ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, d, 1.0, NULL, 0), NB_OK);   /* past the range: clipped */
+    for (long i = 0; i < steps_for(b, 1.5); i++) step_ok(b);
+    nb_biped_joint_angles(b, a, NULL, 0);
+    return a[d];
+}
+
+/* A config with one field set to a value out of range: refused, naming the field and the value. */
+static void refused_biped_field(nb_biped_config *c, const char *field, const char *value)
+{
+    char msg[256];
+    ck_assert_int_eq(nb_biped_config_validate(c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, field) && strstr(msg, value), "%s", msg);
+}
+
 /* The hips' sagittal half-range (hip_sagittal_range): Table I's pi/16 by default; widened to 0.55 rad, a
  * flexing hip under the harness reaches past 0.45 rad (held at pi/16 otherwise, within 0.02), the joint
  * sensor reads it over the wider range, the spec reports it, and a value outside [pi/32, pi/2] is refused. */
@@ -730,12 +749,10 @@ START_TEST(hip_sagittal_range)
 {
     double reached[2];
     const double range[2] = {0.19634954084936207, 0.55};
-    char msg[256];
     for (int k = 0; k < 2; k++) {
         nb_biped_config c;
         nb_body_spec sp;
         nb_biped_sensors s;
-        double a[NB_DOF_COUNT];
         nb_biped_config_default(&c);
         ck_assert_double_eq(c.hip_sagittal_range, 3.14159265358979323846 / 16);
         c.hip_sagittal_range = range[k];
@@ -743,12 +760,8 @@ START_TEST(hip_sagittal_range)
         ck_assert_int_eq(nb_biped_spec(b, &sp, NULL, 0), NB_OK);
         ck_assert_double_eq(sp.dof_range[NB_DOF_HIP_L_SAGITTAL][0], -range[k]);
         ck_assert_double_eq(sp.dof_range[NB_DOF_HIP_R_SAGITTAL][1], range[k]);
-        ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
-        ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_SAGITTAL, 1.0, NULL, 0), NB_OK);   /* past the range: clipped */
-        for (long i = 0; i < steps_for(b, 1.5); i++) step_ok(b);
-        nb_biped_joint_angles(b, a, NULL, 0);
+        reached[k] = reach_upper_limit(b, NB_DOF_HIP_R_SAGITTAL);
         nb_biped_sensors_get(b, &s, NULL, 0);
-        reached[k] = a[NB_DOF_HIP_R_SAGITTAL];
         ck_assert_double_eq_tol(s.joint[NB_CTRL_HIP_R_SAGITTAL], fmin(1.0, 2 * (reached[k] + range[k]) / (2 * range[k]) - 1), 1e-12);
         nb_biped_destroy(b);
     }
@@ -760,8 +773,7 @@ START_TEST(hip_sagittal_range)
         nb_biped_config c;
         nb_biped_config_default(&c);
         c.hip_sagittal_range = 2.0;
-        ck_assert_int_eq(nb_biped_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
-        ck_assert_msg(strstr(msg, "hip_sagittal_range") && strstr(msg, "2"), "%s", msg);
+        refused_biped_field(&c, "hip_sagittal_range", "2");
     }
 }
 END_TEST
@@ -773,11 +785,9 @@ START_TEST(hip_coronal_scale)
 {
     double reached[2];
     const double scale[2] = {1.0, 2.0};
-    char msg[256];
     for (int k = 0; k < 2; k++) {
         nb_biped_config c;
         nb_body_spec sp;
-        double a[NB_DOF_COUNT];
         nb_biped_config_default(&c);
         ck_assert_double_eq(c.hip_coronal_scale, 1.0);
         c.hip_coronal_scale = scale[k];
@@ -785,11 +795,7 @@ START_TEST(hip_coronal_scale)
         ck_assert_int_eq(nb_biped_spec(b, &sp, NULL, 0), NB_OK);
         ck_assert_double_eq_tol(sp.dof_range[NB_DOF_HIP_L_CORONAL][0], -scale[k] * 3.14159265358979323846 / 48, 1e-15);
         ck_assert_double_eq_tol(sp.dof_range[NB_DOF_HIP_R_CORONAL][1], scale[k] * 3.14159265358979323846 / 24, 1e-15);
-        ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
-        ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_CORONAL, 1.0, NULL, 0), NB_OK);   /* past the range: clipped */
-        for (long i = 0; i < steps_for(b, 1.5); i++) step_ok(b);
-        nb_biped_joint_angles(b, a, NULL, 0);
-        reached[k] = a[NB_DOF_HIP_R_CORONAL];
+        reached[k] = reach_upper_limit(b, NB_DOF_HIP_R_CORONAL);
         nb_biped_destroy(b);
     }
     printf("hip coronal range: a hip abducting to its limit reaches %.3f rad (Table I, %.3f) and %.3f rad (x2)\n",
@@ -800,8 +806,7 @@ START_TEST(hip_coronal_scale)
         nb_biped_config c;
         nb_biped_config_default(&c);
         c.hip_coronal_scale = 0.5;
-        ck_assert_int_eq(nb_biped_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
-        ck_assert_msg(strstr(msg, "hip_coronal_scale") && strstr(msg, "0.5"), "%s", msg);
+        refused_biped_field(&c, "hip_coronal_scale", "0.5");
     }
 }
 END_TEST
