@@ -996,6 +996,11 @@ START_TEST(test_trial_bad_args)
     tc.control_period_s = 0.0705;   /* not a whole number of physics steps */
     ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_ptr_nonnull(strstr(msg, "whole number"));
+    tc = short_trial(1.0);   /* several bodies and pushes: a NULL body refused, not read */
+    tc.bodies = 3;
+    tc.push_dv_mps = 0.1;
+    tc.push_trials = 2;
+    ck_assert_int_eq(nb_trial_run(g, NULL, &tc, 0.0, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
     nb_genome_destroy(g);
 }
 END_TEST

@@ -527,7 +527,7 @@ nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_con
     double sum = 0, worst = 0;
     nb_status s;
     int k, p, pushes;
-    if (!cfg) return run_one(g, m, cfg, harness, out, msg, msg_size);
+    if (!cfg || !m) return run_one(g, m, cfg, harness, out, msg, msg_size);   /* which refuses a NULL */
     pushes = cfg->push_dv_mps > 0 && cfg->push_trials > 1 ? cfg->push_trials : 1;
     if (cfg->bodies <= 1 && pushes == 1) return run_one(g, m, cfg, harness, out, msg, msg_size);
     for (k = 0; k < (cfg->bodies > 1 ? cfg->bodies : 1); k++) {
