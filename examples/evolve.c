@@ -373,7 +373,6 @@ static int evolve_main(int argc, char **argv)
     double *nov_b = NULL, *nov_n = NULL, *nov_f = NULL, *nov_s = NULL;   /* novelty: behaviours, novelty, fitness, blend */
     int nov_samples = 0;
     run_state rs, from_rs;
-    nb_status s_from_status;
     char from_path[1024] = "";
     csv_rows csv = {0};
     bg_checkpoint bg;
@@ -495,8 +494,7 @@ static int evolve_main(int argc, char **argv)
             struct stat fst;
             char *fpath = stat(from, &fst) == 0 && S_ISDIR(fst.st_mode) ? join(from, "checkpoint.json") : strdup(from);
             if (!fpath) { fprintf(stderr, "evolve: out of memory\n"); { rc = 1; goto out; } }
-            s_from_status = load_checkpoint(fpath, &from_ck, &from_rs, &tcfg, msg, sizeof msg);
-            if (s_from_status != NB_OK) {
+            if (load_checkpoint(fpath, &from_ck, &from_rs, &tcfg, msg, sizeof msg) != NB_OK) {
                 fprintf(stderr, "evolve: --from: %s\n", msg);
                 free(fpath);
                 { rc = 2; goto out; }
@@ -508,9 +506,7 @@ static int evolve_main(int argc, char **argv)
             ncfg = *nb_pop_config(nb_checkpoint_pop(from_ck));
         }
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 2; goto out; } }
-        if (from && !config) {
-            /* RUN's own trial settings (read above) */
-        } else if (from) {
+        if (from && config) {
             /* --config's trial section; a NEAT section, if it has one, must agree with RUN's (the population's) */
             nb_neat_config given;
             char field[64], va[64], vb[64];
@@ -529,6 +525,24 @@ static int evolve_main(int argc, char **argv)
                 fprintf(stderr, "evolve: --from keeps the NEAT settings of %s's population, and %s's \"neat\" section differs: "
                                 "neat.%s is %s there and %s in %s (drop the section, or make it agree)\n", from_path, config,
                         field, va, vb, from_path);
+                { rc = 2; goto out; }
+            }
+            nb_free(text);
+            text = NULL;
+        } else if (!from) {   /* (--from without --config: RUN's own trial settings, read above) */
+            /* Config: the NEAT part and the trial part of one document, read once (a pipe works). */
+            nb_neat_config_default(&ncfg);
+            ncfg.num_inputs = 0;   /* not given: set from the trial's clock below */
+            ncfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+            if (cli_read(config, &text, msg, sizeof msg) != NB_OK) {
+                fprintf(stderr, "evolve: %s%s\n", msg, set_config ? "" : " (the default config: give --config FILE, or set NB_DATA)");
+                { rc = 2; goto out; }
+            }
+            /* the NEAT reader also refuses duplicate members anywhere in the document (the trial section too) */
+            if (nb_neat_config_from_json(text, &ncfg, msg, sizeof msg) != NB_OK ||
+                nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
+                cli_name_source(msg, sizeof msg, "config JSON", config);
+                fprintf(stderr, "evolve: %s\n", msg);
                 { rc = 2; goto out; }
             }
             nb_free(text);
@@ -552,25 +566,6 @@ static int evolve_main(int argc, char **argv)
                 { rc = 2; goto out; }
             }
         }
-        /* Config: the NEAT part and the trial part of one document, read once (a pipe works). */
-        if (!from) {
-        nb_neat_config_default(&ncfg);
-        ncfg.num_inputs = 0;   /* not given: set from the trial's clock below */
-        ncfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
-        if (cli_read(config, &text, msg, sizeof msg) != NB_OK) {
-            fprintf(stderr, "evolve: %s%s\n", msg, set_config ? "" : " (the default config: give --config FILE, or set NB_DATA)");
-            { rc = 2; goto out; }
-        }
-        /* the NEAT reader also refuses duplicate members anywhere in the document (the trial section too) */
-        if (nb_neat_config_from_json(text, &ncfg, msg, sizeof msg) != NB_OK ||
-            nb_trial_config_from_json(text, &tcfg, msg, sizeof msg) != NB_OK) {
-            cli_name_source(msg, sizeof msg, "config JSON", config);
-            fprintf(stderr, "evolve: %s\n", msg);
-            { rc = 2; goto out; }
-        }
-        nb_free(text);
-        text = NULL;
-        }
         if (pop_size > 0) ncfg.pop_size = pop_size;
         if (trial_seconds > 0) tcfg.duration_s = trial_seconds;
         if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
@@ -584,9 +579,9 @@ static int evolve_main(int argc, char **argv)
                             ncfg.num_outputs, config ? config : "its trial settings", need, NB_CONTROLLER_NUM_OUTPUTS,
                             tcfg.clock_hz, tcfg.vestibular);
                 else
-                fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d (trial.clock_hz %g, trial.vestibular %d) and "
-                                "num_outputs %d, the config gives %d and %d\n", config ? config : "the config", need, tcfg.clock_hz, tcfg.vestibular,
-                        NB_CONTROLLER_NUM_OUTPUTS, ncfg.num_inputs, ncfg.num_outputs);
+                    fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d (trial.clock_hz %g, trial.vestibular %d) "
+                                    "and num_outputs %d, the config gives %d and %d\n", config ? config : "the config", need,
+                            tcfg.clock_hz, tcfg.vestibular, NB_CONTROLLER_NUM_OUTPUTS, ncfg.num_inputs, ncfg.num_outputs);
                 { rc = 2; goto out; }
             }
         }
