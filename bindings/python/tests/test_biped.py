@@ -210,4 +210,4 @@ def test_biped_push():
         b.push(nb.NB_SEG_TRUNK, 1001.0, 0.0, 0.0)
     assert b.state_hash() == h  # the refused pushes changed nothing
     tc = nb.TrialConfig()
-    assert tc.push_dv_mps == 0.0 and tc.push_period_s == 3.0 and tc.push_seed == 1 and tc.push_trials == 1
+    assert tc.push_dv_mps == 0.0 and tc.push_period_s == 3.0 and tc.push_seed == 1 and tc.push_trials == 1 and tc.speed_cap_mps == 0.0
