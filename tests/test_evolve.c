@@ -102,19 +102,22 @@ START_TEST(test_replay_reproduces_champion)
 }
 END_TEST
 
-/* With trial.upright_weight > 0 or trial.bodies > 1 the champion is the best by the unassisted fitness
- * (the objective), not by the distance: with no harness the generation bests' fitnesses are stats.csv's
- * best_fitness (4 decimals), and the champion's recorded fitness is their maximum; in this run (seed 1)
- * the distance alone would have picked an earlier generation's best. A resume (the champion's fitness
- * kept in the checkpoint) picks the same champion as the uninterrupted run. */
+/* With trial.upright_weight > 0 or trial.bodies > 1 (loop 0), or trial.speed_cap_mps > 0 (loop 1), the
+ * champion is the best by the unassisted fitness (the objective), not by the distance: with no harness the
+ * generation bests' fitnesses are stats.csv's best_fitness (4 decimals), and the champion's recorded fitness
+ * is their maximum; in these runs (seed 1) the distance alone would have picked another generation's best.
+ * A resume (the champion's fitness kept in the checkpoint) picks the same champion as the uninterrupted run. */
 START_TEST(test_champion_by_objective)
 {
     FILE *f;
     char line[512], *ga, *gb, *champ;
     int gen, dist_gen = -1, champ_gen;
     double fit, d, best = -1e300, far = -1e300, champ_fit;
+    static const char *objective[2] = {"{\"bodies\": 3, \"upright_weight\": 1}", "{\"speed_cap_mps\": 0.1}"};
+    char text[256];
     ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/ob build/test-evolve/ob2"), 0);
-    put("build/test-evolve/objective.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"bodies\": 3, \"upright_weight\": 1}}\n");
+    snprintf(text, sizeof text, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": %s}\n", objective[_i]);
+    put("build/test-evolve/objective.json", text);
     ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/objective.json --pop 24 --trial-seconds 2 --harness-gens 0 "
                         "--seed 1 --quiet --gens 8 --out build/test-evolve/ob%s%s", NULL, NULL), 0);
     ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/objective.json --pop 24 --trial-seconds 2 --harness-gens 0 "
@@ -132,8 +135,8 @@ START_TEST(test_champion_by_objective)
     champ = nb_test_slurp("build/test-evolve/ob/champion.json");
     champ_gen = (int)json_num(strstr(champ, "\"provenance\""), "\"generation\"");
     champ_fit = json_num(strstr(champ, "\"result\""), "\"fitness_in_generation\"");
-    printf("champion by objective: generation %d, fitness %.5f (the bests' highest %.4f); by distance it would be "
-           "generation %d (%.3f m)\n", champ_gen, champ_fit, best, dist_gen, far);
+    printf("champion by objective %s: generation %d, fitness %.5f (the bests' highest %.4f); by distance it would be "
+           "generation %d (%.3f m)\n", objective[_i], champ_gen, champ_fit, best, dist_gen, far);
     ck_assert_msg(champ_fit >= best - 5e-5, "champion fitness %.5f, a generation's best %.4f", champ_fit, best);
     ck_assert_int_ne(champ_gen, dist_gen);   /* the run tells the two rules apart */
     ga = genome_json("build/test-evolve/ob/champion.json");
@@ -395,7 +398,7 @@ int main(void)
     int failed;
     tcase_add_test(t, test_threads_and_resume_identical);
     tcase_add_test(t, test_replay_reproduces_champion);
-    tcase_add_test(t, test_champion_by_objective);
+    tcase_add_loop_test(t, test_champion_by_objective, 0, 2);
     tcase_add_test(t, test_novelty_resume_identical);
     tcase_add_test(t, test_from_another_run);
     tcase_add_test(t, test_bad_input);
