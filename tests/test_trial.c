@@ -545,7 +545,7 @@ START_TEST(test_trial_config_table)
             ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
             ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
         }
-    ck_assert_int_eq(numeric, 24 + 26);   /* every numeric field of nb_trial_config and nb_biped_config */
+    ck_assert_int_eq(numeric, 25 + 26);   /* every numeric field of nb_trial_config and nb_biped_config */
     cJSON_Delete(o);
     /* the validator's messages: the field (biped ones by their path) and the value */
     c.biped.pd_gain = -1;
@@ -600,35 +600,41 @@ START_TEST(test_trial_upright_weight)
 }
 END_TEST
 
-/* trial.speed_cap_mps v: the fitness's distance is at most v t, t the time the trial ran. r1's champion
- * (session 7) lunges ~2 m and falls at 6.7 s: with v = 0.1 m/s its fitness is v times the time of the
- * last step before the fall (the fall's step is one physics step later), with v = 10 m/s (no body walks
- * that fast) the distance exactly; the distance walked is reported unchanged; a cap outside [0, 10] is
- * refused, naming it. */
+/* trial.speed_cap_mps v: the fitness's distance is at most v t, t the time the trial ran; trial.upright_bonus_mps
+ * b adds b t. r1's champion (session 7) lunges ~2.8 m and falls at 6.7 s: with v = 0.1 m/s its fitness is v
+ * times the time of the last step before the fall (the fall's step is one physics step later), with v = 10 m/s
+ * (no body walks that fast) the distance exactly, with b = 0.05 m/s the distance plus b times that time; the
+ * distance walked is reported unchanged; a cap outside [0, 10] or a bonus outside [0, 1] is refused, naming it. */
 START_TEST(test_trial_speed_cap)
 {
     nb_champion *c = NULL;
     nb_trial_config tc;
     nb_morph m;
-    nb_trial_result r[3];
-    const double v[3] = {0, 0.1, 10};
+    nb_trial_result r[4];
+    const double v[4] = {0, 0.1, 10, 0}, b[4] = {0, 0, 0, 0.05};
     char msg[256];
     int k;
     ck_assert_msg(nb_champion_load("data/runs/r1-female-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
     ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
-    for (k = 0; k < 3; k++) {
+    for (k = 0; k < 4; k++) {
         tc = *nb_champion_trial(c);
         tc.speed_cap_mps = v[k];
+        tc.upright_bonus_mps = b[k];
         ck_assert_msg(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &r[k], msg, sizeof msg) == NB_OK, "%s", msg);
     }
-    printf("speed cap: %.3f m in %.2f s: fitness %.4f (no cap), %.4f (0.1 m/s), %.4f (10 m/s)\n", r[0].distance_m,
-           r[0].duration_s, r[0].fitness, r[1].fitness, r[2].fitness);
+    printf("speed cap: %.3f m in %.2f s: fitness %.4f (no cap), %.4f (0.1 m/s), %.4f (10 m/s), %.4f (bonus 0.05 m/s)\n",
+           r[0].distance_m, r[0].duration_s, r[0].fitness, r[1].fitness, r[2].fitness, r[3].fitness);
     ck_assert_int_eq(r[0].termination, NB_TERM_FELL);
     ck_assert(r[0].distance_m > 1.0 && r[0].distance_m > 0.1 * r[0].duration_s);
     ck_assert_double_eq(r[1].distance_m, r[0].distance_m);
     ck_assert_double_eq(r[1].duration_s, r[0].duration_s);
     ck_assert_double_eq_tol(r[1].fitness, 0.1 * (r[0].duration_s - tc.biped.dt), 1e-9);
     ck_assert_double_eq(r[2].fitness, r[0].fitness);
+    ck_assert_double_eq(r[3].distance_m, r[0].distance_m);
+    ck_assert_double_eq_tol(r[3].fitness, r[0].fitness + 0.05 * (r[0].duration_s - tc.biped.dt), 1e-9);
+    tc.upright_bonus_mps = 1.5;
+    nb_test_trial_config_refused(&tc, "upright_bonus_mps", "1.5");
+    tc.upright_bonus_mps = 0;
     tc.speed_cap_mps = 10.5;
     nb_test_trial_config_refused(&tc, "speed_cap_mps", "10.5");
     tc.speed_cap_mps = -0.1;

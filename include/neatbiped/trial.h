@@ -119,6 +119,14 @@ typedef struct nb_trial_config {
     /// at 7.4 s outscores a 0.2 m/s walk for 20 s); with a cap of 0.4 m/s the lunge is credited 2.96 m
     /// and a 0.4 m/s walk for 40 s 16 m. With a cap evolve picks its champion by the unassisted fitness.
     double speed_cap_mps;
+    /// Credit for the time upright (JSON "upright_bonus_mps", m/s, [0, 1]): b t added to the fitness's
+    /// distance, t the time the trial has run, so that a body that stands for the whole trial scores b T
+    /// where today's fitness scores it epsilon like one that falls at once (RL's "alive bonus"; a
+    /// stand-then-walk in one objective: issue 13's runs found no walk that stays up, and the distance
+    /// alone gives balance nothing until it comes with distance). 0 (the default, the paper, and every
+    /// file written before this field): none. With a bonus evolve picks its champion by the unassisted
+    /// fitness.
+    double upright_bonus_mps;
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -134,7 +142,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps", "upright_bonus_mps" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
@@ -167,7 +175,7 @@ NB_API nb_status nb_termination_from_name(const char *name, nb_termination *out,
 
 /// How a trial went (nb_trial_result_get, nb_trial_run). Plain data.
 typedef struct nb_trial_result {
-    double fitness;           ///< k_d * max(min(distance, speed_cap_mps * duration), epsilon), times (duration / length)^upright_weight (epsilon * k_d when unstable)
+    double fitness;           ///< k_d * (max(min(distance, speed_cap_mps * duration), epsilon) + upright_bonus_mps * duration), times (duration / length)^upright_weight (epsilon * k_d when unstable)
     double distance_m;        ///< forward travel d at the end (see nb_distance_of; after a fall: the step before it; 0 if unstable)
     double duration_s;        ///< simulated time when the trial ended
     nb_termination termination;  ///< why it ended (NB_TERM_RUNNING while it runs)

@@ -51,6 +51,7 @@ static const nb__field trial_fields[] = {
     F(push_seed, INT, 0, 2147483647, 0, 1, 1, 1),
     F(push_trials, INT, 1, 9, 0, 1, 1, 1),
     F(speed_cap_mps, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
+    F(upright_bonus_mps, DOUBLE, 0, 1, 0, 0.0, 1, 0.0),
     /* the first files measured the paper's distance, and ended a trial only on the waist's height */
     { "distance_of", offsetof(nb_trial_config, distance_of), NB__FIELD_ENUM, NB_DISTANCE_FOOT_AND_COM,
       NB_DISTANCE_HINDMOST_FOOT, 0, NB_DISTANCE_FOOT_AND_COM, NB_DISTANCE_FOOT_AND_COM, 1, NB_DISTANCE_HINDMOST_FOOT,
@@ -425,7 +426,7 @@ nb_status nb_trial_tick(nb_trial *t, int *done, char *msg, size_t msg_size)
         t->res.duration_s = nb_biped_time(t->biped);
         if (t->cfg.speed_cap_mps > 0 && d > t->cfg.speed_cap_mps * t->res.duration_s)
             d = t->cfg.speed_cap_mps * t->res.duration_s;   /* the credited distance: at most the cap's speed for the time so far */
-        t->res.fitness = t->cfg.k_d * (d > t->cfg.epsilon ? d : t->cfg.epsilon);
+        t->res.fitness = t->cfg.k_d * ((d > t->cfg.epsilon ? d : t->cfg.epsilon) + t->cfg.upright_bonus_mps * t->res.duration_s);
         if (t->cfg.upright_weight > 0) {   /* the share of the trial spent upright, to the weight's power */
             double u = t->res.duration_s / t->duration_s;
             t->res.fitness *= pow(u < 1.0 ? u : 1.0, t->cfg.upright_weight);

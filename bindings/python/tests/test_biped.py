@@ -211,3 +211,4 @@ def test_biped_push():
     assert b.state_hash() == h  # the refused pushes changed nothing
     tc = nb.TrialConfig()
     assert tc.push_dv_mps == 0.0 and tc.push_period_s == 3.0 and tc.push_seed == 1 and tc.push_trials == 1 and tc.speed_cap_mps == 0.0
+    assert tc.upright_bonus_mps == 0.0
