@@ -65,6 +65,7 @@ NBS_NOGIL(run_trial)
 NBS_NOGIL(motif_analyze)
 NBS_NOGIL(motif_pool)
 NBS_NOGIL(nb_swig_digraph::census_into)
+NBS_NOGIL(nb_swig_novelty::score_into)
 NBS_NOGIL(nb_swig_digraph::randomize)
 NBS_NOGIL(nb_replay::x_run)
 

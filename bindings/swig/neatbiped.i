@@ -18,6 +18,8 @@
  *                                             a sequence of MotifResult objects (None -> NULL),
  *                                             each kept alive for the call
  *       (const nb_replay *const *IN_REPLAYS, int NUM_REPLAYS)   the same for Replay objects
+ *     (a call with two input vectors %apply's the IN_ARRAY1 pattern to named pairs, e.g.
+ *     (const double *novelty, int num_novelty): the same typemap, no new one);
  *   - objects that borrow from a parent (marked "borrows" below) must keep the parent alive.
  *
  * Handles become classes: Genome, Network, NetworkState, Population, Biped, Controller,
@@ -27,6 +29,7 @@
  * ChampionResult, RunState.
  * Motif analysis (motif.h): Digraph (handle, guarded), MotifResult (immutable handle), and the
  * value classes MotifConfig, MotifClass, MotifStatC. Replay viewer (viewer.h): Replay (handle).
+ * Novelty search (novelty.h): NoveltyArchive (handle, guarded) and the function novelty_blend_into.
  *
  * Concurrency: objects that a long call may be using while the language runtime lets other threads
  * run (Population, Biped, Trial, and a Population's genome views) carry a small atomic guard; a call
@@ -157,6 +160,9 @@ struct nb_swig_trial { nb_trial *t; int guard; };
 struct nb_swig_cstate { nb_controller_state *st; void *mem; const nb_controller *ctrl; };
 struct nb_swig_nstate { nb_net_state *st; const nb_net *net; };
 struct nb_swig_gait { nb_gait *g; };
+/* A NoveltyArchive: score and entry read it (read guard; score runs with Python's GIL released),
+ * add changes it (write guard). */
+struct nb_swig_novelty { nb_novelty *a; int guard; };
 /* A Digraph: census, randomisation and analysis read it with the GIL released (read guard);
  * add_edge needs it alone (write guard). */
 struct nb_swig_digraph { nb_digraph *g; int guard; };
@@ -169,6 +175,7 @@ typedef struct nb_swig_trial nb_swig_trial;
 typedef struct nb_swig_cstate nb_swig_cstate;
 typedef struct nb_swig_nstate nb_swig_nstate;
 typedef struct nb_swig_gait nb_swig_gait;
+typedef struct nb_swig_novelty nb_swig_novelty;
 typedef struct nb_swig_digraph nb_swig_digraph;
 
 /* A Trial's biped view shares the Trial's guard. */
@@ -330,6 +337,30 @@ static int nbs_need_size(const char *what, int size, int allow_both)
     if (size == 3 || size == 4 || (allow_both && size == 0)) return 0;
     return nbs_fail(NB_ERR_INVALID_ARG, "%s: size = %d (expected 3, 4%s)", what, size, allow_both ? " or 0 for both" : "");
 }
+
+/* ------------------------------------------------------------------ novelty helpers */
+static nb_swig_novelty *nbs_novelty_wrap(nb_novelty *a)
+{
+    nb_swig_novelty *w;
+    if (!a) return NULL;
+    w = (nb_swig_novelty *)calloc(1, sizeof *w);
+    if (!w) { nb_novelty_destroy(a); nbs_fail(NB_ERR_NOMEM, "out of memory wrapping a novelty archive"); return NULL; }
+    w->a = a;
+    NBS_LIVE_INC();
+    return w;
+}
+
+/* The number of behaviours in a flat vector of num_values values, dims a row (-1, error recorded,
+ * if num_values is not a multiple of dims). */
+static int nbs_novelty_rows(const char *what, int num_values, int dims)
+{
+    if (dims < 1 || num_values % dims != 0) {
+        nbs_fail(NB_ERR_INVALID_ARG, "%s: %d behaviour values given, not a multiple of the archive's dims %d", what,
+                 num_values, dims);
+        return -1;
+    }
+    return num_values / dims;
+}
 %}
 
 /* ------------------------------------------------------------------ the C headers: data only */
@@ -364,6 +395,7 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 %rename(ControllerState) nb_swig_cstate;
 %rename(Trial) nb_swig_trial;
 %rename(Gait) nb_swig_gait;
+%rename(NoveltyArchive) nb_swig_novelty;
 %rename(BodySpec) nb_body_spec;
 %rename(Digraph) nb_swig_digraph;
 %rename(MotifConfig) nb_motif_config;
@@ -437,6 +469,7 @@ static int nbs_need_size(const char *what, int size, int allow_both)
 %include "neatbiped/export.h"
 %include "neatbiped/motif.h"
 %include "neatbiped/viewer.h"
+%include "neatbiped/novelty.h"
 
 #define NB_SENSOR_COUNT 19           /* values of a sensor vector (Biped.sensors), the waist's angles last */
 #define NB_SENSOR_COUNT_NO_ANGLES 16 /* the sensor vector without them, which the steps still accept (angles 0) */
@@ -1687,6 +1720,130 @@ struct nb_swig_gait {};
         return out;
     }
 }
+
+/* ------------------------------------------------------------------ NoveltyArchive (novelty.h) */
+/* Behaviours are flat vectors, n x dims values row after row; the outputs follow the file's
+ * pattern (the caller passes the length: n for score_into and novelty_blend_into, dims for
+ * entry_into; each language's convenience wrapper passes it). A second input vector in one call
+ * uses the (const double *IN_ARRAY1, int DIM1) pattern under the names below. */
+%apply (const double *IN_ARRAY1, int DIM1) {
+    (const double *behaviours, int num_values),
+    (const double *novelty, int num_novelty),
+    (const double *fitness, int num_fitness)
+};
+/// Novelty search's archive (novelty.h, Lehman & Stanley 2011): behaviours of dims values, at most
+/// capacity of them, the oldest dropped first. score gives each of a generation's behaviours its mean
+/// distance to the k nearest among the others and the archive's; add keeps the most novel.
+struct nb_swig_novelty {};
+%extend nb_swig_novelty {
+    /// An empty archive of behaviours of dims values (1 .. NB_NOVELTY_MAX_DIMS) holding at most capacity
+    /// (0 .. 10^6; 0 keeps none: novelty is then measured within the generation).
+    nb_swig_novelty(int dims, int capacity) {
+        nb_novelty *a = NULL;
+        if (nbs_check(nb_novelty_create(dims, capacity, &a, NBS_MSG))) return NULL;
+        return nbs_novelty_wrap(a);
+    }
+    %newobject from_json;
+    /// The archive of to_json's text; a bad member raises, named with its value.
+    static nb_swig_novelty *from_json(const char *json) {
+        nb_novelty *a = NULL;
+        if (!json) { nbs_fail(NB_ERR_INVALID_ARG, "NoveltyArchive.from_json: the text is None"); return NULL; }
+        if (nbs_check(nb_novelty_from_json(json, &a, NBS_MSG))) return NULL;
+        return nbs_novelty_wrap(a);
+    }
+    ~nb_swig_novelty() { NBS_LIVE_DEC(); nb_novelty_destroy($self->a); free($self); }
+    /// Values per behaviour.
+    int dims() { return nb_novelty_dims($self->a); }
+    /// Most behaviours kept.
+    int capacity() { return nb_novelty_capacity($self->a); }
+    /// Behaviours held now.
+    int size() {
+        int r;
+        if (nbs_read_enter(&$self->guard, "NoveltyArchive")) return 0;
+        r = nb_novelty_size($self->a);
+        nbs_read_leave(&$self->guard);
+        return r;
+    }
+    /// Behaviour i of the archive (0 the oldest .. size - 1): its dims values (pass dims); an index out
+    /// of range raises, naming it.
+    void entry_into(int i, double *ARGOUT_ARRAY1, int DIM1) {
+        const double *x;
+        if (nbs_read_enter(&$self->guard, "NoveltyArchive")) return;
+        if (!(x = nb_novelty_entry($self->a, i)))
+            nbs_fail(NB_ERR_INVALID_ARG, "NoveltyArchive.entry: index %d outside [0, %d)", i, nb_novelty_size($self->a));
+        else if (!nbs_need_len("NoveltyArchive.entry", DIM1, nb_novelty_dims($self->a)))
+            memcpy(ARGOUT_ARRAY1, x, (size_t)DIM1 * sizeof(double));
+        nbs_read_leave(&$self->guard);
+    }
+    /// The novelty of each of n behaviours (behaviours: n x dims values, row after row) into out
+    /// (pass n): the mean Euclidean distance to its k (1 .. NB_NOVELTY_MAX_K) nearest among the other
+    /// n - 1 and the archive's (nb_novelty_score). Values must be finite; the archive is not changed.
+    void score_into(const double *behaviours, int num_values, int k, double *ARGOUT_ARRAY1, int DIM1) {
+        double none = 0.0;
+        int n = nbs_novelty_rows("NoveltyArchive.score", num_values, nb_novelty_dims($self->a));
+        if (n < 0) return;
+        if (k < 1 || k > NB_NOVELTY_MAX_K) {
+            nbs_fail(NB_ERR_INVALID_ARG, "NoveltyArchive.score: k = %d outside 1..%d", k, NB_NOVELTY_MAX_K);
+            return;
+        }
+        if (nbs_need_len("NoveltyArchive.score novelties", DIM1, n)) return;
+        if (nbs_read_enter(&$self->guard, "NoveltyArchive")) return;
+        nbs_check(nb_novelty_score($self->a, n ? behaviours : &none, n, k, n ? ARGOUT_ARRAY1 : &none, NBS_MSG));
+        nbs_read_leave(&$self->guard);
+    }
+    /// Adds the count (0 .. n) most novel of n behaviours (n x dims values; novelty: their n scores, as
+    /// score gave them; equal novelty: the lower index first) to the archive, dropping the oldest beyond
+    /// its capacity (nb_novelty_add). Values must be finite; on any error the archive is unchanged.
+    void add(const double *behaviours, int num_values, const double *novelty, int num_novelty, int count) {
+        int k, n = nbs_novelty_rows("NoveltyArchive.add", num_values, nb_novelty_dims($self->a));
+        if (n < 0) return;
+        if (num_novelty != n) {
+            nbs_fail(NB_ERR_INVALID_ARG, "NoveltyArchive.add: %d novelty values given for %d behaviours (one each)",
+                     num_novelty, n);
+            return;
+        }
+        for (k = 0; k < num_values; k++)   /* nb_novelty_add checks the novelty; the behaviours here */
+            if (!isfinite(behaviours[k])) {
+                nbs_fail(NB_ERR_INVALID_ARG, "NoveltyArchive.add: behaviour %d, value %d is %g (values must be finite)",
+                         k / nb_novelty_dims($self->a), k % nb_novelty_dims($self->a), behaviours[k]);
+                return;
+            }
+        if (nbs_write_enter(&$self->guard, "NoveltyArchive")) return;
+        nbs_check(nb_novelty_add($self->a, behaviours, novelty, n, count, NBS_MSG));
+        nbs_write_leave(&$self->guard);
+    }
+    %newobject to_json;
+    /// The archive as JSON: {"dims": d, "capacity": c, "archive": [[...], ...]}, oldest first, numbers
+    /// that read back to the same bits (from_json).
+    char *to_json() {
+        char *j = NULL;
+        nb_status s;
+        if (nbs_read_enter(&$self->guard, "NoveltyArchive")) return NULL;
+        s = nb_novelty_to_json($self->a, &j, NBS_MSG);
+        nbs_read_leave(&$self->guard);
+        if (nbs_check(s)) return NULL;
+        return nbs_take_string(j);
+    }
+}
+%inline %{
+/// out[i] = base + (1 - weight) f'(i) + weight n'(i) for n individuals (pass n), f' and n' the fitness
+/// and novelty scaled to [0, 1] over them ((x - min) / (max - min); 0 for all when all are equal)
+/// (nb_novelty_blend). fitness and novelty: n values each, finite; weight in [0, 1]; base >= 0.
+void novelty_blend_into(const double *fitness, int num_fitness, const double *novelty, int num_novelty, double weight,
+                        double base, double *ARGOUT_ARRAY1, int DIM1)
+{
+    if (num_fitness != num_novelty) {
+        nbs_fail(NB_ERR_INVALID_ARG, "novelty_blend: %d fitness values and %d novelty values given (one each per individual)",
+                 num_fitness, num_novelty);
+        return;
+    }
+    if (nbs_need_len("novelty_blend out", DIM1, num_fitness)) return;
+    nbs_check(nb_novelty_blend(fitness, novelty, num_fitness, weight, base, ARGOUT_ARRAY1, NBS_MSG));
+}
+%}
+%clear (const double *behaviours, int num_values);
+%clear (const double *novelty, int num_novelty);
+%clear (const double *fitness, int num_fitness);
 
 /* ------------------------------------------------------------------ Trial */
 %newobject run_trial;

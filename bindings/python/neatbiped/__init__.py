@@ -4,7 +4,7 @@ after Allen & Faloutsos, "Complex Networks of Simple Neurons for Bipedal Locomot
 Classes: Genome, NeatConfig, Population, Network, NetworkState, Morphology, BodySpec, BipedConfig,
 Biped, Controller, ControllerScales, ControllerState, TrialConfig, Trial, TrialResult; network motif
 analysis: Digraph, MotifConfig, MotifClass, MotifResult, MotifStat; the replay viewer: Replay, replay_html,
-write_replays_html; functions run_trial, load_champion, controller_inputs, controller_inputs_for,
+write_replays_html; novelty search: NoveltyArchive, novelty_blend; functions run_trial, load_champion, controller_inputs, controller_inputs_for,
 controller_inputs_layout, harness_strength,
 motif_analyze, motif_pool, motif_class, motif_classes. Every C
 error status raises a subclass of NeatBipedError (see neatbiped._errors) whose text is the
@@ -43,7 +43,7 @@ from . import core as _core
 from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedConfig, ControllerScales, TrialConfig,
                    TrialResult, Genome, Population, Network, NetworkState, Biped, Controller, ControllerState, Trial, Gait,
                    BodySpec, Digraph, MotifConfig, MotifClass, MotifResult, Replay, ChampionDocument, ChampionResult,
-                   Checkpoint, RunState,
+                   Checkpoint, RunState, NoveltyArchive,
                    status_str, version, build_id, harness_strength, termination_str, distance_of_str, dof_name, segment_name, sensor_name, live_objects,
                    raise_status, run_trial, controller_inputs, controller_inputs_for, read_file, write_file_atomic,
                    motif_num_classes, motif_num_motifs, motif_class_of_code, motif_class_of_igraph, motif_containment,
@@ -877,6 +877,42 @@ BipedConfig.__reduce__ = lambda self: (_biped_config_from_fields, (
 Morphology.__reduce__ = lambda self: (_morph_from_fields, (self.name, self.sex, self.height_m, self.mass_kg,
                                                              self.breadth_m))
 
+# ------------------------------------------------------------------ NoveltyArchive (novelty.h)
+
+_prop(NoveltyArchive, "dims", doc="values per behaviour")
+_prop(NoveltyArchive, "capacity", doc="most behaviours kept (the oldest dropped first)")
+_prop(NoveltyArchive, "size", doc="behaviours held now (also len(archive))")
+
+
+def _novelty_entry(self, i):
+    """Behaviour i of the archive (0 the oldest .. size - 1): its dims values, a new float64 array;
+    InvalidArgError naming an index out of range."""
+    return self.entry_into(i, self.dims)
+
+
+def _novelty_score(self, behaviours, k):
+    """The novelty of each of n behaviours (behaviours: a flat vector of n x dims values, row after
+    row; a length not a multiple of dims raises, naming both): the mean Euclidean distance to its k
+    nearest among the other n - 1 and the archive's (nb_novelty_score; GIL released). A float64 array
+    of n values; the archive is not changed."""
+    return self.score_into(behaviours, k, len(behaviours) // self.dims)
+
+
+NoveltyArchive.entry = _novelty_entry
+NoveltyArchive.score = _novelty_score
+NoveltyArchive.__len__ = lambda self: self.size
+NoveltyArchive.__repr__ = lambda self: "<NoveltyArchive: %d of %d behaviours of %d values>" % (
+    self.size, self.capacity, self.dims)
+
+
+def novelty_blend(fitness, novelty, weight, base):
+    """base + (1 - weight) f' + weight n' for each individual, f' and n' the fitness and novelty scaled to
+    [0, 1] over them ((x - min) / (max - min); 0 for all when all are equal) (nb_novelty_blend): a float64
+    array. fitness and novelty: one finite value each per individual (lengths that differ raise, naming
+    both); weight in [0, 1] (1: novelty alone); base >= 0."""
+    return _core.novelty_blend_into(fitness, novelty, weight, base, len(fitness))
+
+
 # ------------------------------------------------------------------ signatures of the wrapped functions
 
 try:
@@ -946,7 +982,7 @@ __all__ = [
     "motif_pool", "motif_class", "motif_classes", "motif_class_dot", "motif_class_svg", "motif_num_classes",
     "motif_num_motifs", "motif_class_of_code", "motif_class_of_igraph", "motif_containment",
     "Replay", "replay_html", "replays_to_html", "write_replays_html", "ChampionDocument", "ChampionResult",
-    "Checkpoint", "RunState",
+    "Checkpoint", "RunState", "NoveltyArchive", "novelty_blend",
     "status_str", "version", "build_id", "harness_strength", "termination_str", "distance_of_str", "dof_name", "segment_name",
     "sensor_name", "live_objects", "raise_status", "read_file", "Champion", "load_champion", "write_file_atomic", "run_trial", "controller_inputs",
     "controller_inputs_for", "controller_inputs_layout", "FEMALE", "MALE", "NUM_SENSORS", "NUM_SENSORS_NO_ANGLES", "NUM_TARGETS", "NUM_DOFS",
