@@ -72,6 +72,14 @@ START_TEST(test_archive_picks_and_ring)
     ck_assert_double_eq(nb_novelty_entry(a, 2)[0], 4.0);
     ck_assert_int_eq(nb_novelty_add(a, b, nov, 5, 6, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_ptr_nonnull(strstr(msg, "count 6"));
+    {   /* a non-finite behaviour is refused, naming it, and the archive keeps what it had */
+        double bad[5] = {0.0, 1.0, 2.0, 3.0, 4.0};
+        bad[3] = NAN;
+        ck_assert_int_eq(nb_novelty_add(a, bad, nov, 5, 1, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "behaviour 3, value 0 is not finite"), "%s", msg);
+        ck_assert_int_eq(nb_novelty_size(a), 3);
+        ck_assert_double_eq(nb_novelty_entry(a, 2)[0], 4.0);
+    }
     nb_novelty_destroy(a);
     /* capacity 0 keeps nothing */
     ck_assert_int_eq(nb_novelty_create(1, 0, &a, msg, sizeof msg), NB_OK);

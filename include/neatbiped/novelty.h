@@ -47,7 +47,8 @@ NB_API const double *nb_novelty_entry(const nb_novelty *a, int i);
 NB_API nb_status nb_novelty_score(const nb_novelty *a, const double *behaviours, int n, int k, double *novelty,
                                   char *msg, size_t msg_size);
 /// Adds the count most novel of the n behaviours (novelty as nb_novelty_score gave it; equal novelty:
-/// the lower index first) to the archive, dropping the oldest beyond its capacity. count 0 .. n.
+/// the lower index first) to the archive, dropping the oldest beyond its capacity. count 0 .. n; values
+/// must be finite (a non-finite one is refused, named, and the archive left as it was).
 NB_API nb_status nb_novelty_add(nb_novelty *a, const double *behaviours, const double *novelty, int n, int count,
                                 char *msg, size_t msg_size);
 

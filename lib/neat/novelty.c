@@ -132,6 +132,14 @@ nb_status nb_novelty_add(nb_novelty *a, const double *behaviours, const double *
     for (i = 0; i < n; i++)
         if (!isfinite(novelty[i]))
             return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_add: novelty %d is not finite (%g)", i, novelty[i]);
+    {   /* a non-finite behaviour would poison every later score */
+        const size_t d = (size_t)a->dims, all = (size_t)n * d;
+        size_t v;
+        for (v = 0; v < all; v++)
+            if (!isfinite(behaviours[v]))
+                return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_novelty_add: behaviour %zu, value %zu is not finite (%g)",
+                               v / d, v % d, behaviours[v]);
+    }
     /* count passes, each taking the best of those ranked below the previous pick; the ranking:
      * more novel first, equal novelty the lower index first (no memory needed) */
     {
