@@ -1795,19 +1795,13 @@ struct nb_swig_novelty {};
     /// score gave them; equal novelty: the lower index first) to the archive, dropping the oldest beyond
     /// its capacity (nb_novelty_add). Values must be finite; on any error the archive is unchanged.
     void add(const double *behaviours, int num_values, const double *novelty, int num_novelty, int count) {
-        int k, n = nbs_novelty_rows("NoveltyArchive.add", num_values, nb_novelty_dims($self->a));
+        int n = nbs_novelty_rows("NoveltyArchive.add", num_values, nb_novelty_dims($self->a));
         if (n < 0) return;
         if (num_novelty != n) {
             nbs_fail(NB_ERR_INVALID_ARG, "NoveltyArchive.add: %d novelty values given for %d behaviours (one each)",
                      num_novelty, n);
             return;
         }
-        for (k = 0; k < num_values; k++)   /* nb_novelty_add checks the novelty; the behaviours here */
-            if (!isfinite(behaviours[k])) {
-                nbs_fail(NB_ERR_INVALID_ARG, "NoveltyArchive.add: behaviour %d, value %d is %g (values must be finite)",
-                         k / nb_novelty_dims($self->a), k % nb_novelty_dims($self->a), behaviours[k]);
-                return;
-            }
         if (nbs_write_enter(&$self->guard, "NoveltyArchive")) return;
         nbs_check(nb_novelty_add($self->a, behaviours, novelty, n, count, NBS_MSG));
         nbs_write_leave(&$self->guard);

@@ -118,7 +118,7 @@ def test_bad_input_raises_and_leaves_the_archive_unchanged():
         (lambda: a.add(THREE, [1.0, 2.0], 1), "2 novelty values given for 3 behaviours"),
         (lambda: a.add(THREE, [1.0, 2.0, 3.0], 4), "count 4"),
         (lambda: a.add(THREE, [1.0, 2.0, 3.0], -1), "count -1"),
-        (lambda: a.add([0.0, 0.0, 1.0, math.inf], [1.0, 2.0], 1), "behaviour 1, value 1 is inf"),
+        (lambda: a.add([0.0, 0.0, 1.0, math.inf], [1.0, 2.0], 1), "behaviour 1, value 1 is not finite (inf)"),
         (lambda: a.add(THREE, [1.0, math.nan, 3.0], 1), "novelty 1 is not finite"),
         (lambda: nb.NoveltyArchive(0, 4), "dims 0"),
         (lambda: nb.NoveltyArchive(2, -1), "capacity -1"),

@@ -107,7 +107,7 @@ class NoveltyTest {
             () -> invalid(() -> a.add(THREE, new double[2], 1), "2 novelty values given for 3 behaviours"),
             () -> invalid(() -> a.add(THREE, new double[3], 4), "count 4"),
             () -> invalid(() -> a.add(new double[] {0, 0, 1, Double.POSITIVE_INFINITY}, new double[2], 1),
-                          "behaviour 1, value 1 is inf"),
+                          "behaviour 1, value 1 is not finite (inf)"),
             () -> invalid(() -> a.add(THREE, new double[] {1, Double.NaN, 3}, 1), "novelty 1 is not finite"),
             () -> invalid(() -> new NoveltyArchive(0, 4), "dims 0"),
             () -> invalid(() -> NoveltyArchive.fromJson(null), "NoveltyArchive.from_json"),
