@@ -560,6 +560,27 @@ START_TEST(test_trial_config_table)
 }
 END_TEST
 
+/* r1's champion (session 7, falls at 6.7 s) walked n times under its own trial settings, the k-th with
+ * the fitness fields upright_weight w[k], speed_cap_mps v[k] and upright_bonus_mps b[k] (NULL: as recorded);
+ * *tc gets the last trial's settings. */
+static void r1_under(int n, const double *w, const double *v, const double *b, nb_trial_result *r, nb_trial_config *tc)
+{
+    nb_champion *c = NULL;
+    nb_morph m;
+    char msg[256];
+    int k;
+    ck_assert_msg(nb_champion_load("data/runs/r1-female-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    for (k = 0; k < n; k++) {
+        *tc = *nb_champion_trial(c);
+        if (w) tc->upright_weight = w[k];
+        if (v) tc->speed_cap_mps = v[k];
+        if (b) tc->upright_bonus_mps = b[k];
+        ck_assert_msg(nb_trial_run(nb_champion_genome(c), &m, tc, 0.0, &r[k], msg, sizeof msg) == NB_OK, "%s", msg);
+    }
+    nb_champion_destroy(c);
+}
+
 /* trial.upright_weight w: the fitness is the distance times (t / T)^w, t the time the trial ran. r1's
  * champion (session 7) falls at 6.7 s: in a 40 s trial w = 1 scales its fitness by t / 40 (t the fall
  * step's time, the fitness the step's before: within one physics step), w = 2 by its square; a trial
@@ -572,14 +593,9 @@ START_TEST(test_trial_upright_weight)
     nb_trial_result r[3];
     const double w[3] = {0, 1, 2};
     char msg[256];
-    int k;
+    r1_under(3, w, NULL, NULL, r, &tc);
     ck_assert_msg(nb_champion_load("data/runs/r1-female-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
     ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
-    for (k = 0; k < 3; k++) {
-        tc = *nb_champion_trial(c);
-        tc.upright_weight = w[k];
-        ck_assert_msg(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &r[k], msg, sizeof msg) == NB_OK, "%s", msg);
-    }
     printf("upright weight: %.3f m in %.2f s of %g: fitness %.4f (w 0), %.4f (w 1), %.4f (w 2)\n", r[0].distance_m,
            r[0].duration_s, tc.unassisted_duration_s, r[0].fitness, r[1].fitness, r[2].fitness);
     ck_assert_int_eq(r[0].termination, NB_TERM_FELL);
@@ -607,21 +623,10 @@ END_TEST
  * distance walked is reported unchanged; a cap outside [0, 10] or a bonus outside [0, 1] is refused, naming it. */
 START_TEST(test_trial_speed_cap)
 {
-    nb_champion *c = NULL;
     nb_trial_config tc;
-    nb_morph m;
     nb_trial_result r[4];
     const double v[4] = {0, 0.1, 10, 0}, b[4] = {0, 0, 0, 0.05};
-    char msg[256];
-    int k;
-    ck_assert_msg(nb_champion_load("data/runs/r1-female-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
-    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
-    for (k = 0; k < 4; k++) {
-        tc = *nb_champion_trial(c);
-        tc.speed_cap_mps = v[k];
-        tc.upright_bonus_mps = b[k];
-        ck_assert_msg(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &r[k], msg, sizeof msg) == NB_OK, "%s", msg);
-    }
+    r1_under(4, NULL, v, b, r, &tc);
     printf("speed cap: %.3f m in %.2f s: fitness %.4f (no cap), %.4f (0.1 m/s), %.4f (10 m/s), %.4f (bonus 0.05 m/s)\n",
            r[0].distance_m, r[0].duration_s, r[0].fitness, r[1].fitness, r[2].fitness, r[3].fitness);
     ck_assert_int_eq(r[0].termination, NB_TERM_FELL);
@@ -639,7 +644,6 @@ START_TEST(test_trial_speed_cap)
     nb_test_trial_config_refused(&tc, "speed_cap_mps", "10.5");
     tc.speed_cap_mps = -0.1;
     nb_test_trial_config_refused(&tc, "speed_cap_mps", "-0.1");
-    nb_champion_destroy(c);
 }
 END_TEST
 
