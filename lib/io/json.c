@@ -684,9 +684,9 @@ static nb_status pop_from_tree(const nb__jctx *c, const cJSON *o, nb_pop **out)
             (s = nb__jnumber(c, x, "stats", "mean_nodes", &p->stats.mean_nodes)) ||
             (s = nb__jnumber(c, x, "stats", "mean_conns", &p->stats.mean_conns)))
             goto fail;
-        /* "champion" came later: -1 (unknown) in a checkpoint written before it */
+        /* "champion" came later: -1 (unknown) in a checkpoint written before it, and so written back as -1 */
         p->stats.champion = -1;
-        if (member(x, "champion") && (s = get_int(c, x, "stats", "champion", 0, n - 1, &p->stats.champion)))
+        if (member(x, "champion") && (s = get_int(c, x, "stats", "champion", -1, n - 1, &p->stats.champion)))
             goto fail;
         p->has_stats = 1;
     }
