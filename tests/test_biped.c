@@ -811,6 +811,74 @@ START_TEST(hip_coronal_scale)
 }
 END_TEST
 
+/* Standing on passive or semi-active knees (knee_mode m, knee_damping c, the knees' targets k; the
+ * hips' and ankles' held at the standing pose) for 5 s: the time either knee first bends past 0.3 rad
+ * (5 when neither does), and the larger knee angle at the end. */
+static double knee_buckles(const char *body, int physics, int mode, double c, double k, double *knee)
+{
+    nb_biped_config cfg;
+    double a[NB_DOF_COUNT], t = 5.0;
+    physics_of(physics, &cfg);
+    cfg.knee_mode = mode;
+    cfg.knee_damping = c;
+    nb_biped *b = make(body, &cfg);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_KNEE_R, k, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_KNEE_L, k, NULL, 0), NB_OK);
+    for (long i = 0; i < steps_for(b, 5.0); i++) {
+        step_ok(b);
+        nb_biped_joint_angles(b, a, NULL, 0);
+        if (t == 5.0 && (a[NB_DOF_KNEE_R] > 0.3 || a[NB_DOF_KNEE_L] > 0.3)) t = nb_biped_time(b);
+    }
+    *knee = a[NB_DOF_KNEE_R] > a[NB_DOF_KNEE_L] ? a[NB_DOF_KNEE_R] : a[NB_DOF_KNEE_L];
+    nb_biped_destroy(b);
+    return t;
+}
+
+/* The passive and semi-active knees (issue 13, session 12: knee_mode 1, 2). No motor: the knee's range
+ * stops it at full extension, and a body standing straight on them is balanced on that stop, so without
+ * damping its knees buckle within ~1 s and more damping only slows the buckle (mode 1, 0.05 -> 0.2
+ * N m s/rad/kg); with mode 2 the knee's target sets the share of knee_damping, so a target at the top of
+ * the range (all of 1 N m s/rad/kg: 60-80 N m s/rad) holds both median bodies straight for 5 s and one at
+ * the bottom (none) lets them fold. The servo is the default (knee_mode 0), and the refusals name the
+ * field and the value. */
+START_TEST(passive_knee)
+{
+    const int physics = _i;
+    const char *bodies[2] = {"female-p50", "male-p50"};
+    const double top = 0.75 * 3.14159265358979323846;
+    nb_biped_config c;
+    char msg[256];
+    for (int j = 0; j < 2; j++) {
+        double k0, k1, k2, held, free_, t0, t1, t2, th, tf;
+        t0 = knee_buckles(bodies[j], physics, 1, 0.0, 0.0, &k0);
+        t1 = knee_buckles(bodies[j], physics, 1, 0.05, 0.0, &k1);
+        t2 = knee_buckles(bodies[j], physics, 1, 0.2, 0.0, &k2);
+        th = knee_buckles(bodies[j], physics, 2, 1.0, top, &held);
+        tf = knee_buckles(bodies[j], physics, 2, 1.0, 0.0, &free_);
+        printf("%s, physics v%d, passive knees: past 0.3 rad at %.2f s (no damping), %.2f s (0.05), %.2f s (0.2); "
+               "semi-active, all damping: %.2f s (knee %.3f rad at 5 s), none: %.2f s\n", bodies[j], physics + 1,
+               t0, t1, t2, th, held, tf);
+        ck_assert_msg(t0 < 2.0 && k0 > 0.5, "%s: a knee without damping held (%.2f s, %.3f rad)", bodies[j], t0, k0);
+        ck_assert_msg(t1 > t0 && t2 > t1, "%s: damping did not slow the buckle (%.2f, %.2f, %.2f s)", bodies[j], t0, t1, t2);
+        ck_assert_msg(th == 5.0 && held < 0.05, "%s: the semi-active knee at full damping bent (%.2f s, %.3f rad)",
+                      bodies[j], th, held);
+        ck_assert_msg(tf < 2.0 && free_ > 0.5, "%s: the semi-active knee at no damping held (%.2f s)", bodies[j], tf);
+    }
+    nb_biped_config_default(&c);
+    ck_assert_int_eq(c.knee_mode, 0);
+    ck_assert_double_eq(c.knee_damping, 0.0);
+    c.knee_mode = 3;
+    refused_biped_field(&c, "knee_mode", "3");
+    c.knee_mode = 1;
+    c.knee_damping = 11;
+    refused_biped_field(&c, "knee_damping", "11");
+    c.knee_mode = 2;
+    c.knee_damping = 0;
+    ck_assert_int_eq(nb_biped_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "knee_mode = 2") && strstr(msg, "knee_damping = 0"), "%s", msg);
+}
+END_TEST
+
 /* The roll of a segment's up axis about the world's x (the forward direction of a body that has not turned). */
 static double roll_of(const nb_biped *b, nb_segment seg)
 {
@@ -1096,6 +1164,7 @@ int main(void)
     tcase_add_loop_test(tc, parallel_ankle_coronal, 0, 2);
     tcase_add_test(tc, hip_sagittal_range);
     tcase_add_test(tc, hip_coronal_scale);
+    tcase_add_loop_test(tc, passive_knee, 0, 2);   /* v1, v2 */
     tcase_add_test(tc, harness_tow);
     tcase_add_test(tc, harness_dampers);
     tcase_add_test(tc, sensor_frame);

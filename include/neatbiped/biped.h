@@ -177,6 +177,21 @@ typedef struct nb_biped_config {
     /// (range of motion), ~8 deg in a walk. The controller's output maps its central 0.8 onto the
     /// range, as for the sagittal hips. [1, 4].
     double hip_coronal_scale;
+    /// The knees' actuation (issue 13, session 12). 0 (the default, and every file written before this
+    /// field): the servo, like every controlled axis. 1: a passive knee, as in a passive-dynamic walker
+    /// (McGeer 1990) and Reil & Massey's evolved 3D walkers: no motor, only viscous damping knee_damping
+    /// and the range's stop at full extension (the knee cap); the knees' outputs are ignored, and a
+    /// swing leg's knee bends by the thigh's swing and straightens against the stop before the foot
+    /// lands. 2: semi-active, as in a microprocessor prosthetic knee: the damping is knee_damping times
+    /// the knee's output over its range, t = clamp((out - 0.1) / 0.8, 0, 1) (the same map as a
+    /// target), so that the network stiffens a stance knee and frees a swing one but never drives it.
+    /// The damping is applied implicitly (Bullet's motor aiming at zero relative velocity, its impulse
+    /// capped at damping x |relative velocity| x dt): it never reverses the motion, so it is stable at
+    /// any value and step. [0, 2].
+    int    knee_mode;
+    /// The knees' damping with knee_mode 1 or 2, N m s/rad per kg of body mass (a person's knee in swing:
+    /// ~0.01-0.05; 1 all but locks a loaded knee). Unused with knee_mode 0. [0, 10].
+    double knee_damping;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
 /// steps), 8 solver iterations, joint_erp 0.8 (see lib/biped/biped.cpp and bench/README.md).

@@ -67,6 +67,10 @@ NB_HIDDEN const nb__field nb__biped_fields[] = {
     F(foot_spinning_friction, DOUBLE, 0, 0.2, 0, 0.0, 0.0, 1, 0.0),
     /* the hips' coronal range, times Table I's (issue 13, session 10): 1 for files without it */
     F(hip_coronal_scale, DOUBLE, 1, 4, 0, 1.0, 1.0, 1, 1.0),
+    /* the knees' actuation and their damping, N m s/rad per kg (issue 13, session 12): the servo for
+     * files without them */
+    F(knee_mode, INT, 0, 2, 0, 0, 0, 1, 0),
+    F(knee_damping, DOUBLE, 0, 10, 0, 0.0, 0.0, 1, 0.0),
 };
 NB_HIDDEN const int nb__biped_num_fields = (int)(sizeof nb__biped_fields / sizeof nb__biped_fields[0]);
 
@@ -93,6 +97,9 @@ nb_status nb__biped_config_check_pairs(const nb_biped_config *cfg, const char *p
     if (cfg->ankle_parallel && cfg->ankle_stiffness > 0)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "%sankle_parallel = 1 with ankle_stiffness = %g: the parallel "
                        "set-point is for the held ankle; set one of the two", prefix, cfg->ankle_stiffness);
+    if (cfg->knee_mode == 2 && !(cfg->knee_damping > 0))
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "%sknee_mode = 2 with knee_damping = %g: the semi-active "
+                       "knee scales knee_damping by the knee's output; set knee_damping > 0", prefix, cfg->knee_damping);
     return NB_OK;
 }
 

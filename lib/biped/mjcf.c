@@ -22,6 +22,12 @@ static int spring_dof(const nb_biped_config *cfg, int d)
     return cfg->ankle_stiffness > 0 && (d == NB_DOF_ANKLE_R_SAGITTAL || d == NB_DOF_ANKLE_L_SAGITTAL);
 }
 
+/* The passive knee (knee_mode 1): a damped hinge, no actuator. */
+static int passive_dof(const nb_biped_config *cfg, int d)
+{
+    return cfg->knee_mode == 1 && (d == NB_DOF_KNEE_R || d == NB_DOF_KNEE_L);
+}
+
 static void joint(FILE *f, const nb_body_spec *sp, const nb_biped_config *cfg, int d, double px, double py, double pz,
                   const char *ind)
 {
@@ -32,6 +38,7 @@ static void joint(FILE *f, const nb_body_spec *sp, const nb_biped_config *cfg, i
     if (spring_dof(cfg, d))
         fprintf(f, " stiffness=\"%.12g\" damping=\"%.12g\" springref=\"0\"", cfg->ankle_stiffness * sp->total_mass,
                 cfg->ankle_damping * sp->total_mass);
+    if (passive_dof(cfg, d)) fprintf(f, " damping=\"%.12g\"", cfg->knee_damping * sp->total_mass);
     fprintf(f, "/>\n");
 }
 
@@ -96,7 +103,7 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
     fprintf(f, "  <actuator>\n");
     for (d = 0; d < NB_DOF_COUNT; d++) {
         double T = sp->dof_torque[d] * cfg->torque_scale, kp = T / 0.05;
-        if (spring_dof(cfg, d)) continue;
+        if (spring_dof(cfg, d) || passive_dof(cfg, d)) continue;
         fprintf(f, "    <position name=\"%s\" joint=\"%s\" kp=\"%.9g\" kv=\"%.9g\" forcerange=\"%.9g %.9g\" ctrlrange=\"%.12g %.12g\"/>\n",
                 nb_dof_name((nb_dof)d), nb_dof_name((nb_dof)d), kp, kp / cfg->pd_gain, -T, T, sp->dof_range[d][0],
                 sp->dof_range[d][1]);
@@ -137,6 +144,9 @@ static nb_status export_mjcf_c_locale(const nb_morph *m, const nb_biped_config *
     if (cfg->ankle_parallel)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "MJCF export: ankle_parallel = 1 (the ankle's set-point "
                        "follows knee and hip) has no MJCF form here; export with ankle_parallel = 0");
+    if (cfg->knee_mode == 2)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "MJCF export: knee_mode = 2 (damping set by the controller "
+                       "every step) has no MJCF form here; export with knee_mode 0 or 1");
     /* the name goes into XML attributes and a comment as it is: letters, digits, '.', '_', '-' only,
      * and no "--" (which a comment cannot hold) */
     for (c = m->name; *c; c++)
