@@ -223,6 +223,30 @@ START_TEST(mjcf_written)
         ck_assert(strstr(t2, "condim=\"4\"") > strstr(t2, "<geom name=\"shank_l_geom\"") ||
                   strstr(t2, "condim=\"4\"") > strstr(t2, "<geom name=\"shank_r_geom\""));
         nb_free(t2);
+        /* the passive knee (knee_mode 1): a damped hinge (N m s/rad per kg times the body's mass), no
+         * actuator; the other joints keep theirs */
+        nb_biped_config_default(&bc);
+        bc.knee_mode = 1;
+        bc.knee_damping = 0.05;
+        ck_assert_int_eq(nb_morph_export_mjcf(&m, &bc, path, msg, sizeof msg), NB_OK);
+        t2 = nb_test_slurp(path);
+        {
+            nb_body_spec sp;
+            char needle[64];
+            ck_assert_int_eq(nb_body_spec_from_morph(&m, &sp, msg, sizeof msg), NB_OK);
+            snprintf(needle, sizeof needle, " damping=\"%.12g\"/>", 0.05 * sp.total_mass);
+            p2 = strstr(t2, "<joint name=\"knee_r\"");
+            ck_assert_ptr_nonnull(p2);
+            ck_assert_msg(strstr(p2, needle) && strstr(p2, needle) < strchr(p2, '\n'), "knee_r: %.200s (%s)", p2, needle);
+            ck_assert_ptr_null(strstr(t2, "<position name=\"knee_r\""));
+            ck_assert_ptr_null(strstr(t2, "<position name=\"knee_l\""));
+            ck_assert_ptr_nonnull(strstr(t2, "<position name=\"hip_r_sagittal\""));
+        }
+        nb_free(t2);
+        bc.knee_mode = 2;   /* damping the controller sets every step: no MJCF form */
+        bc.knee_damping = 1;
+        ck_assert_int_eq(nb_morph_export_mjcf(&m, &bc, path, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "knee_mode = 2") != NULL, "%s", msg);
         ck_assert_int_eq(nb_morph_export_mjcf(&m, NULL, path, msg, sizeof msg), NB_OK);
     }
     /* in a host's decimal-comma locale: the same file, and names with a fraction read back */
