@@ -867,8 +867,8 @@ START_TEST(passive_knee)
     nb_biped_config_default(&c);
     ck_assert_int_eq(c.knee_mode, 0);
     ck_assert_double_eq(c.knee_damping, 0.0);
-    c.knee_mode = 3;
-    refused_biped_field(&c, "knee_mode", "3");
+    c.knee_mode = 4;
+    refused_biped_field(&c, "knee_mode", "4");
     c.knee_mode = 1;
     c.knee_damping = 11;
     refused_biped_field(&c, "knee_damping", "11");
@@ -876,6 +876,47 @@ START_TEST(passive_knee)
     c.knee_damping = 0;
     ck_assert_int_eq(nb_biped_config_validate(&c, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_msg(strstr(msg, "knee_mode = 2") && strstr(msg, "knee_damping = 0"), "%s", msg);
+}
+END_TEST
+
+/* The right leg hanging from a pinned waist, its hip flexed to 0.4 rad, its knee's target k, for 3 s
+ * (knee_mode mode, damping 0.05): the knee's angle at the end. */
+static double hanging_knee(int physics, int mode, double k)
+{
+    nb_biped_config c;
+    double a[NB_DOF_COUNT];
+    physics_of(physics, &c);
+    c.hip_sagittal_range = 0.6;
+    c.knee_mode = mode;
+    c.knee_damping = mode ? 0.05 : 0.0;
+    nb_biped *b = make("male-p50", &c);
+    nb_biped_test_lift(b, 0.3);
+    nb_biped_test_pin(b, NB_SEG_WAIST);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_HIP_R_SAGITTAL, 0.4, NULL, 0), NB_OK);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_KNEE_R, k, NULL, 0), NB_OK);
+    for (long i = 0; i < steps_for(b, 3.0); i++) step_ok(b);
+    nb_biped_joint_angles(b, a, NULL, 0);
+    nb_biped_destroy(b);
+    return a[NB_DOF_KNEE_R];
+}
+
+/* The extensor knee (knee_mode 3): its actuator only straightens. A hanging leg whose thigh is flexed
+ * 0.4 rad: the servo bends the knee to a 1 rad target; the extensor does not (the shank hangs about
+ * plumb, the knee near the hip's 0.4 rad); with a target of 0 the extensor holds the knee straight
+ * against the shank's weight, and a body standing on it with that target stays up straight 5 s. */
+START_TEST(extensor_knee)
+{
+    const int physics = _i;
+    double servo = hanging_knee(physics, 0, 1.0), freed = hanging_knee(physics, 3, 1.0), held = hanging_knee(physics, 3, 0.0);
+    printf("physics v%d, a hanging leg, hip flexed 0.4 rad: knee %.3f rad on the servo (target 1), %.3f on the extensor "
+           "(target 1), %.3f on the extensor (target 0)\n", physics + 1, servo, freed, held);
+    ck_assert_msg(fabs(servo - 1.0) < 0.05, "the servo did not bend the knee to 1 rad: %.3f", servo);
+    ck_assert_msg(freed > 0.25 && freed < 0.55, "the extensor knee did not hang passively: %.3f rad", freed);
+    ck_assert_msg(held < 0.05, "the extensor did not hold the knee straight: %.3f rad", held);
+    for (int j = 0; j < 2; j++) {
+        double knee, t = knee_buckles(j ? "male-p50" : "female-p50", physics, 3, 0.05, 0.0, &knee);
+        ck_assert_msg(t == 5.0 && knee < 0.05, "standing on extensor knees (target 0): bent at %.2f s, %.3f rad", t, knee);
+    }
 }
 END_TEST
 
@@ -1165,6 +1206,7 @@ int main(void)
     tcase_add_test(tc, hip_sagittal_range);
     tcase_add_test(tc, hip_coronal_scale);
     tcase_add_loop_test(tc, passive_knee, 0, 2);   /* v1, v2 */
+    tcase_add_loop_test(tc, extensor_knee, 0, 2);
     tcase_add_test(tc, harness_tow);
     tcase_add_test(tc, harness_dampers);
     tcase_add_test(tc, sensor_frame);

@@ -243,6 +243,16 @@ START_TEST(mjcf_written)
             ck_assert_ptr_nonnull(strstr(t2, "<position name=\"hip_r_sagittal\""));
         }
         nb_free(t2);
+        bc.knee_mode = 3;   /* the extensor knee: damped, its servo's force range the straightening side */
+        ck_assert_int_eq(nb_morph_export_mjcf(&m, &bc, path, msg, sizeof msg), NB_OK);
+        t2 = nb_test_slurp(path);
+        p2 = strstr(t2, "<position name=\"knee_l\"");
+        ck_assert_ptr_nonnull(p2);
+        ck_assert_msg(strstr(p2, " 0\" ctrlrange=") && strstr(p2, " 0\" ctrlrange=") < strchr(p2, '\n'), "%.200s", p2);
+        p2 = strstr(t2, "<joint name=\"knee_l\"");
+        ck_assert_ptr_nonnull(p2);
+        ck_assert_msg(strstr(p2, " damping=\"") && strstr(p2, " damping=\"") < strchr(p2, '\n'), "%.200s", p2);
+        nb_free(t2);
         bc.knee_mode = 2;   /* damping the controller sets every step: no MJCF form */
         bc.knee_damping = 1;
         ck_assert_int_eq(nb_morph_export_mjcf(&m, &bc, path, msg, sizeof msg), NB_ERR_INVALID_ARG);

@@ -185,11 +185,17 @@ typedef struct nb_biped_config {
     /// lands. 2: semi-active, as in a microprocessor prosthetic knee: the damping is knee_damping times
     /// the knee's output over its range, t = clamp((out - 0.1) / 0.8, 0, 1) (the same map as a
     /// target), so that the network stiffens a stance knee and frees a swing one but never drives it.
-    /// The damping is applied implicitly (Bullet's motor aiming at zero relative velocity, its impulse
-    /// capped at damping x |relative velocity| x dt): it never reverses the motion, so it is stable at
-    /// any value and step. [0, 2].
+    /// Neither can straighten a knee that has bent: a stance leg that folds stays folded. 3: an extensor
+    /// knee, like a leg whose knee muscle is the quadriceps alone: the knee's output is a target as with
+    /// the servo, but the actuator only straightens, with the joint's torque limit x min(1, (angle -
+    /// target) / 0.2 rad) while the knee is bent past its target and no torque otherwise; it never
+    /// bends the knee. A low target holds a stance knee straight; a high one frees the swing knee to
+    /// bend as the shank lags the thigh (in swing a person's knee flexes mostly passively), and
+    /// knee_damping damps it. The damping is applied implicitly (Bullet's motor aiming at zero relative
+    /// velocity, its impulse capped at damping x |relative velocity| x dt): it never reverses the
+    /// motion, so it is stable at any value and step. [0, 3].
     int    knee_mode;
-    /// The knees' damping with knee_mode 1 or 2, N m s/rad per kg of body mass (a person's knee in swing:
+    /// The knees' damping with knee_mode 1-3, N m s/rad per kg of body mass (a person's knee in swing:
     /// ~0.01-0.05; 1 all but locks a loaded knee). Unused with knee_mode 0. [0, 10].
     double knee_damping;
 } nb_biped_config;

@@ -202,15 +202,19 @@ static bool is_spring_dof(const nb_biped_config *cfg, int d)
     return cfg->ankle_stiffness > 0 && (d == NB_DOF_ANKLE_R_SAGITTAL || d == NB_DOF_ANKLE_L_SAGITTAL);
 }
 
-/* The passive and semi-active knees (knee_mode 1, 2): no servo; the hinge's motor aims at zero relative
- * velocity with at most damping x |relative velocity| x dt of impulse, viscous damping that cannot
- * reverse the motion (stable at any value). */
+/* The passive, semi-active and extensor knees (knee_mode 1, 2, 3): no servo; the hinge's motor aims at
+ * zero relative velocity with at most damping x |relative velocity| x dt of impulse, viscous damping that
+ * cannot reverse the motion (stable at any value). The extensor knee (3) adds a torque that only
+ * straightens: the joint's torque limit x min(1, (angle - target) / kExtensorSpan) while the knee is
+ * flexed past its target, none otherwise (applied explicitly: its stiffness, limit / span, puts the
+ * shank's natural frequency at ~40 rad/s, well inside the step's stable range). */
+const double kExtensorSpan = 0.2;   /* rad past the target at which the extensor gives its full torque */
 static bool is_passive_dof(const nb_biped_config *cfg, int d)
 {
     return cfg->knee_mode != 0 && (d == NB_DOF_KNEE_R || d == NB_DOF_KNEE_L);
 }
 
-static void damp_knee(nb_biped *b, int d)
+static void drive_knee(nb_biped *b, int d)
 {
     const DofMap &m = kDof[d];
     btHingeConstraint *h = static_cast<btHingeConstraint *>(b->joint[m.joint]);
@@ -218,7 +222,15 @@ static void damp_knee(nb_biped *b, int d)
     btVector3 axis = A.getCenterOfMassTransform().getBasis() * h->getAFrame().getBasis().getColumn(2);
     double wrel = (B.getAngularVelocity() - A.getAngularVelocity()).dot(axis);
     double c = b->cfg.knee_damping * b->spec.total_mass;
-    if (b->cfg.knee_mode == 2) {
+    if (b->cfg.knee_mode == 3) {
+        const double e = b->angle[d] - b->target[d];
+        if (e > 0 && b->cfg.torque_scale > 0) {
+            const double tau = b->spec.dof_torque[d] * b->cfg.torque_scale * (e < kExtensorSpan ? e / kExtensorSpan : 1.0);
+            const btVector3 v = axis * tau;   /* + about the frame's axis on the shank straightens the knee (measured) */
+            b->body[m.joint == J_KNEE_R ? NB_SEG_SHANK_R : NB_SEG_SHANK_L]->applyTorque(v);
+            b->body[m.joint == J_KNEE_R ? NB_SEG_THIGH_R : NB_SEG_THIGH_L]->applyTorque(-v);
+        }
+    } else if (b->cfg.knee_mode == 2) {
         const double lo = b->spec.dof_range[d][0], hi = b->spec.dof_range[d][1];
         double t = (b->target[d] - lo) / (hi - lo);
         c *= t < 0 ? 0 : t > 1 ? 1 : t;
@@ -233,14 +245,14 @@ static void drive(nb_biped *b)
     const double gain = b->cfg.pd_gain, vmax = b->cfg.max_servo_speed;
     if (!(b->cfg.torque_scale > 0)) {   /* limp: the motors off, a passive knee's damping still there */
         for (int d = NB_DOF_KNEE_R; d <= NB_DOF_KNEE_L; d += NB_DOF_KNEE_L - NB_DOF_KNEE_R)
-            if (is_passive_dof(&b->cfg, d) && !(b->free_mask >> d & 1u)) damp_knee(b, d);
+            if (is_passive_dof(&b->cfg, d) && !(b->free_mask >> d & 1u)) drive_knee(b, d);
         return;
     }
     for (int d = 0; d < NB_DOF_COUNT; d++) {
         const DofMap &m = kDof[d];
         if (b->free_mask >> d & 1u) continue;
         if (is_spring_dof(&b->cfg, d)) continue;
-        if (is_passive_dof(&b->cfg, d)) { damp_knee(b, d); continue; }
+        if (is_passive_dof(&b->cfg, d)) { drive_knee(b, d); continue; }
         double tg = b->target[d];
         if (b->cfg.ankle_parallel && (d == NB_DOF_ANKLE_R_SAGITTAL || d == NB_DOF_ANKLE_L_SAGITTAL)) {
             /* the parallel-linkage ankle: the sole parallel to the waist (see nb_biped_config) */
@@ -487,7 +499,7 @@ static nb_status build(nb_biped *b, char *msg, size_t msg_size)
         if (m.axis < 0) {
             btHingeConstraint *h = static_cast<btHingeConstraint *>(b->joint[m.joint]);
             h->setLimit(lo, hi, 0.9, cfg.limit_erp);
-            if (is_passive_dof(&cfg, d)) h->enableAngularMotor(false, 0, 0);  /* damp_knee sets it each step */
+            if (is_passive_dof(&cfg, d)) h->enableAngularMotor(false, 0, 0);  /* drive_knee sets it each step */
             else h->enableAngularMotor(tmax > 0, 0, tmax * cfg.dt);
         } else {
             btGeneric6DofSpring2Constraint *c = static_cast<btGeneric6DofSpring2Constraint *>(b->joint[m.joint]);

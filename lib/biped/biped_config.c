@@ -69,7 +69,7 @@ NB_HIDDEN const nb__field nb__biped_fields[] = {
     F(hip_coronal_scale, DOUBLE, 1, 4, 0, 1.0, 1.0, 1, 1.0),
     /* the knees' actuation and their damping, N m s/rad per kg (issue 13, session 12): the servo for
      * files without them */
-    F(knee_mode, INT, 0, 2, 0, 0, 0, 1, 0),
+    F(knee_mode, INT, 0, 3, 0, 0, 0, 1, 0),
     F(knee_damping, DOUBLE, 0, 10, 0, 0.0, 0.0, 1, 0.0),
 };
 NB_HIDDEN const int nb__biped_num_fields = (int)(sizeof nb__biped_fields / sizeof nb__biped_fields[0]);

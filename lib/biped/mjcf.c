@@ -22,10 +22,13 @@ static int spring_dof(const nb_biped_config *cfg, int d)
     return cfg->ankle_stiffness > 0 && (d == NB_DOF_ANKLE_R_SAGITTAL || d == NB_DOF_ANKLE_L_SAGITTAL);
 }
 
-/* The passive knee (knee_mode 1): a damped hinge, no actuator. */
+/* The passive and extensor knees (knee_mode 1, 3): a damped hinge; the extensor's actuator is a
+ * position servo whose force range is the straightening side alone (full torque 0.2 rad past the
+ * target, as lib/biped/biped.cpp's kExtensorSpan), the passive knee has none. */
+static int knee_dof(int d) { return d == NB_DOF_KNEE_R || d == NB_DOF_KNEE_L; }
 static int passive_dof(const nb_biped_config *cfg, int d)
 {
-    return cfg->knee_mode == 1 && (d == NB_DOF_KNEE_R || d == NB_DOF_KNEE_L);
+    return (cfg->knee_mode == 1 || cfg->knee_mode == 3) && knee_dof(d);
 }
 
 static void joint(FILE *f, const nb_body_spec *sp, const nb_biped_config *cfg, int d, double px, double py, double pz,
@@ -103,7 +106,12 @@ static void write_model(FILE *f, const nb_morph *m, const nb_biped_config *cfg, 
     fprintf(f, "  <actuator>\n");
     for (d = 0; d < NB_DOF_COUNT; d++) {
         double T = sp->dof_torque[d] * cfg->torque_scale, kp = T / 0.05;
-        if (spring_dof(cfg, d) || passive_dof(cfg, d)) continue;
+        if (spring_dof(cfg, d) || (cfg->knee_mode == 1 && knee_dof(d))) continue;
+        if (cfg->knee_mode == 3 && knee_dof(d)) {   /* + is flexion: the extensor pushes towards - only */
+            fprintf(f, "    <position name=\"%s\" joint=\"%s\" kp=\"%.9g\" forcerange=\"%.9g 0\" ctrlrange=\"%.12g %.12g\"/>\n",
+                    nb_dof_name((nb_dof)d), nb_dof_name((nb_dof)d), T / 0.2, -T, sp->dof_range[d][0], sp->dof_range[d][1]);
+            continue;
+        }
         fprintf(f, "    <position name=\"%s\" joint=\"%s\" kp=\"%.9g\" kv=\"%.9g\" forcerange=\"%.9g %.9g\" ctrlrange=\"%.12g %.12g\"/>\n",
                 nb_dof_name((nb_dof)d), nb_dof_name((nb_dof)d), kp, kp / cfg->pd_gain, -T, T, sp->dof_range[d][0],
                 sp->dof_range[d][1]);
