@@ -212,3 +212,24 @@ def test_biped_push():
     tc = nb.TrialConfig()
     assert tc.push_dv_mps == 0.0 and tc.push_period_s == 3.0 and tc.push_seed == 1 and tc.push_trials == 1 and tc.speed_cap_mps == 0.0
     assert tc.upright_bonus_mps == 0.0
+
+
+def test_knee_mode():
+    """The knees' actuation from Python: the servo by default; the extensor knee (3) read from a trial
+    config's JSON and written back; a value out of range refused naming the field and the value; on
+    extensor knees with targets at the bottom of their range a standing body keeps its knees straight."""
+    tc = nb.TrialConfig()
+    assert tc.biped.knee_mode == 0 and tc.biped.knee_damping == 0.0
+    ext = nb.TrialConfig.from_json('{"trial": {"biped": {"knee_mode": 3, "knee_damping": 0.02}}}')
+    assert (ext.biped.knee_mode, ext.biped.knee_damping) == (3, 0.02)
+    assert json.loads(ext.to_json())["biped"]["knee_mode"] == 3
+    with pytest.raises(nb.SchemaError, match="knee_mode.* = 4"):
+        nb.TrialConfig.from_json('{"trial": {"biped": {"knee_mode": 4}}}')
+    with pytest.raises(nb.SchemaError, match="knee_mode = 2 with knee_damping = 0"):
+        nb.TrialConfig.from_json('{"trial": {"biped": {"knee_mode": 2}}}')
+    b = nb.Biped(nb.Morphology.from_name("male-p50"), ext.biped)
+    b.set_targets(np.array([0.5, 0.5, 0.5, 0.1, 0.5, 0.5, 0.1]))
+    for _ in range(300):
+        b.step()
+    a = b.joint_angles
+    assert a[nb.NB_DOF_KNEE_R] < 0.05 and a[nb.NB_DOF_KNEE_L] < 0.05
