@@ -207,7 +207,8 @@ static bool is_spring_dof(const nb_biped_config *cfg, int d)
  * cannot reverse the motion (stable at any value). The extensor knee (3) adds a torque that only
  * straightens: the joint's torque limit x min(1, (angle - target) / kExtensorSpan) while the knee is
  * flexed past its target, none otherwise (applied explicitly: its stiffness, limit / span, puts the
- * shank's natural frequency at ~40 rad/s, well inside the step's stable range). */
+ * median bodies' shank and foot at ~34 rad/s about the knee, omega dt = 0.24 at 7 ms, well inside the
+ * stable range of the step, < 2). */
 const double kExtensorSpan = 0.2;   /* rad past the target at which the extensor gives its full torque */
 static bool is_passive_dof(const nb_biped_config *cfg, int d)
 {
@@ -218,7 +219,7 @@ static void drive_knee(nb_biped *b, int d)
 {
     const DofMap &m = kDof[d];
     btHingeConstraint *h = static_cast<btHingeConstraint *>(b->joint[m.joint]);
-    const btRigidBody &A = h->getRigidBodyA(), &B = h->getRigidBodyB();
+    btRigidBody &A = h->getRigidBodyA(), &B = h->getRigidBodyB();   /* thigh, shank */
     btVector3 axis = A.getCenterOfMassTransform().getBasis() * h->getAFrame().getBasis().getColumn(2);
     double wrel = (B.getAngularVelocity() - A.getAngularVelocity()).dot(axis);
     double c = b->cfg.knee_damping * b->spec.total_mass;
@@ -227,8 +228,8 @@ static void drive_knee(nb_biped *b, int d)
         if (e > 0 && b->cfg.torque_scale > 0) {
             const double tau = b->spec.dof_torque[d] * b->cfg.torque_scale * (e < kExtensorSpan ? e / kExtensorSpan : 1.0);
             const btVector3 v = axis * tau;   /* + about the frame's axis on the shank straightens the knee (measured) */
-            b->body[m.joint == J_KNEE_R ? NB_SEG_SHANK_R : NB_SEG_SHANK_L]->applyTorque(v);
-            b->body[m.joint == J_KNEE_R ? NB_SEG_THIGH_R : NB_SEG_THIGH_L]->applyTorque(-v);
+            B.applyTorque(v);
+            A.applyTorque(-v);
         }
     } else if (b->cfg.knee_mode == 2) {
         const double lo = b->spec.dof_range[d][0], hi = b->spec.dof_range[d][1];

@@ -154,7 +154,7 @@ static nb_status export_mjcf_c_locale(const nb_morph *m, const nb_biped_config *
                        "follows knee and hip) has no MJCF form here; export with ankle_parallel = 0");
     if (cfg->knee_mode == 2)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "MJCF export: knee_mode = 2 (damping set by the controller "
-                       "every step) has no MJCF form here; export with knee_mode 0 or 1");
+                       "every step) has no MJCF form here; export with knee_mode 0, 1 or 3");
     /* the name goes into XML attributes and a comment as it is: letters, digits, '.', '_', '-' only,
      * and no "--" (which a comment cannot hold) */
     for (c = m->name; *c; c++)
