@@ -900,10 +900,51 @@ static double hanging_knee(int physics, int mode, double k)
     return a[NB_DOF_KNEE_R];
 }
 
+/* A scripted walk under the full harness (median man): the hips swing in anti-phase over their range at
+ * 1 Hz for 10 s, each knee's output at the bottom while its hip extends (stance) and at the top while it
+ * flexes (swing), the other way round for the semi-active knee (whose output is damping, 1 N m s/rad/kg;
+ * the others' 0.02), set every 0.07 s tick. Gives the largest knee angle after the first 2 s and the waist's
+ * height at the end over its start. */
+static void scripted_walk(int physics, int mode, double *knee, double *waist)
+{
+    nb_biped_config c;
+    nb_biped_sensors s;
+    double a[NB_DOF_COUNT];
+    physics_of(physics, &c);
+    c.knee_mode = mode;
+    c.knee_damping = mode == 2 ? 1.0 : mode ? 0.02 : 0.0;
+    nb_biped *b = make("male-p50", &c);
+    /* the knee's output in swing and in stance: for the semi-active knee it is damping, so the other way round */
+    const double sw = mode == 2 ? 0.1 : 0.9, st = mode == 2 ? 0.9 : 0.1;
+    nb_biped_sensors_get(b, &s, NULL, 0);
+    const double z0 = s.waist_height;
+    const long per = (long)(0.07 / nb_biped_dt(b) + 0.5);
+    ck_assert_int_eq(nb_biped_set_harness(b, 1.0, NULL, 0), NB_OK);
+    *knee = 0;
+    for (long i = 0; i < steps_for(b, 10.0); i++) {
+        if (i % per == 0) {
+            const double t = nb_biped_time(b), sn = sin(2 * 3.14159265358979323846 * t), cs = cos(2 * 3.14159265358979323846 * t);
+            const double out[NB_CTRL_COUNT] = {0.5, 0.5, 0.5 + 0.4 * sn, cs > 0 ? sw : st, 0.5, 0.5 - 0.4 * sn, cs > 0 ? st : sw};
+            ck_assert_int_eq(nb_biped_set_targets(b, out, NULL, 0), NB_OK);
+        }
+        step_ok(b);
+        nb_biped_joint_angles(b, a, NULL, 0);
+        if (nb_biped_time(b) > 2.0) {
+            if (a[NB_DOF_KNEE_R] > *knee) *knee = a[NB_DOF_KNEE_R];
+            if (a[NB_DOF_KNEE_L] > *knee) *knee = a[NB_DOF_KNEE_L];
+        }
+    }
+    nb_biped_sensors_get(b, &s, NULL, 0);
+    *waist = s.waist_height / z0;
+    nb_biped_destroy(b);
+}
+
 /* The extensor knee (knee_mode 3): its actuator only straightens. A hanging leg whose thigh is flexed
  * 0.4 rad: the servo bends the knee to a 1 rad target; the extensor does not (the shank hangs about
  * plumb, the knee near the hip's 0.4 rad); with a target of 0 the extensor holds the knee straight
- * against the shank's weight, and a body standing on it with that target stays up straight 5 s. */
+ * against the shank's weight, and a body standing on it with that target stays up straight 5 s. In the
+ * scripted walk (docs/model.md; measured, v1 / v2: extensor 0.82 / 0.94 rad, waist 0.98 / 0.97; servo 2.36 rad;
+ * semi-active, damping 1, waist 0.56 / 0.57) the swing knee bends about as much as a person's (~1 rad). */
 START_TEST(extensor_knee)
 {
     const int physics = _i;
@@ -916,6 +957,18 @@ START_TEST(extensor_knee)
     for (int j = 0; j < 2; j++) {
         double knee, t = knee_buckles(j ? "male-p50" : "female-p50", physics, 3, 0.05, 0.0, &knee);
         ck_assert_msg(t == 5.0 && knee < 0.05, "standing on extensor knees (target 0): bent at %.2f s, %.3f rad", t, knee);
+    }
+    {   /* the scripted walk: the swing knee bends by itself on extensor knees, upright; the servo given the
+         * same targets drives the swing knee to the end of its range; semi-active knees sink */
+        double k3, w3, k0, w0, k2, w2;
+        scripted_walk(physics, 3, &k3, &w3);
+        scripted_walk(physics, 0, &k0, &w0);
+        scripted_walk(physics, 2, &k2, &w2);
+        printf("physics v%d, scripted walk in the harness: extensor knees %.2f rad at most, waist %.2f of its start; "
+               "servo %.2f rad, waist %.2f; semi-active %.2f rad, waist %.2f\n", physics + 1, k3, w3, k0, w0, k2, w2);
+        ck_assert_msg(k3 > 0.6 && k3 < 1.5 && w3 > 0.9, "extensor knees in the scripted walk: %.3f rad, waist %.3f", k3, w3);
+        ck_assert_msg(k0 > 2.2, "the servo did not follow the swing target: %.3f rad", k0);
+        ck_assert_msg(w2 < 0.8, "semi-active knees held the scripted walk up: waist %.3f", w2);
     }
 }
 END_TEST
