@@ -26,7 +26,7 @@ static int spring_dof(const nb_biped_config *cfg, int d)
  * position servo whose force range is the straightening side alone (full torque 0.2 rad past the
  * target, as lib/biped/biped.cpp's kExtensorSpan), the passive knee has none. */
 static int knee_dof(int d) { return d == NB_DOF_KNEE_R || d == NB_DOF_KNEE_L; }
-static int passive_dof(const nb_biped_config *cfg, int d)
+static int damped_knee_dof(const nb_biped_config *cfg, int d)
 {
     return (cfg->knee_mode == 1 || cfg->knee_mode == 3) && knee_dof(d);
 }
@@ -41,7 +41,7 @@ static void joint(FILE *f, const nb_body_spec *sp, const nb_biped_config *cfg, i
     if (spring_dof(cfg, d))
         fprintf(f, " stiffness=\"%.12g\" damping=\"%.12g\" springref=\"0\"", cfg->ankle_stiffness * sp->total_mass,
                 cfg->ankle_damping * sp->total_mass);
-    if (passive_dof(cfg, d)) fprintf(f, " damping=\"%.12g\"", cfg->knee_damping * sp->total_mass);
+    if (damped_knee_dof(cfg, d)) fprintf(f, " damping=\"%.12g\"", cfg->knee_damping * sp->total_mass);
     fprintf(f, "/>\n");
 }
 
