@@ -5,7 +5,8 @@ Samples 60 gain vectors a generation from a diagonal Gaussian, keeps the 10 best
 gains are searched (14, 16, 20 or 21: see walk.c), the rest held at 0. A gain vector's score is the mean,
 over a trial without pushes and one with 0.01 m/s pushes every 3 s, of its distance credited at most at
 0.4 m/s (min(d, 0.4 t), the speed cap of docs/model.md): a walk of 0.4 m/s that stays up scores 0.4 T.
-Environment: WALK (the binary, default ./walk) and whatever walk.c reads (MP, SF, HT, HAX, ANK, PER, FTAU);
+Environment: WALK (the binary, default ./walk), FIX (comma-separated 1-based gain numbers held at 0 while the rest
+of the first NPARAM are searched, e.g. FIX=19,20 for no coronal ankle feedback) and whatever walk.c reads (MP, SF, HT, HAX, ANK, PER, FTAU);
 OUT names a file that gets the best gains after every generation. Prints one line a generation: its best
 score, then walk's output for the two trials (distance m, time s, fell 1/0, ...)."""
 import math, os, random, subprocess, sys
@@ -17,6 +18,9 @@ wide = float(hr) >= 0.3
 lo = [0, -1, -1, 0, -1, -1, 0.05, 0.3, -0.1, -1, -1, -2, -2, 0, -3, -3, -3, -3, -3, -3, -4]
 hi = [float(hr) if wide else 0.2, 2, 1, float(hr) if wide else 0.2, 1, 1, 0.5, 1.0, 0.2, 2, 1, 2, 2, 0.8, 3, 3, 3, 3, 3, 3, 4]
 lo, hi = lo[:npar], hi[:npar]
+for k in os.environ.get("FIX", "").split(","):
+    if k.strip():
+        lo[int(k) - 1] = hi[int(k) - 1] = 0.0
 mu = [(a + b) / 2 for a, b in zip(lo, hi)]
 sd = [(b - a) / 3 for a, b in zip(lo, hi)]
 walk = os.environ.get("WALK", "./walk")
