@@ -535,7 +535,7 @@ static int evolve_main(int argc, char **argv)
             /* Config: the NEAT part and the trial part of one document, read once (a pipe works). */
             nb_neat_config_default(&ncfg);
             ncfg.num_inputs = 0;   /* not given: set from the trial's clock below */
-            ncfg.num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+            ncfg.num_outputs = 0;   /* not given: set from the trial's ankle_outputs below */
             if (cli_read(config, &text, msg, sizeof msg) != NB_OK) {
                 fprintf(stderr, "evolve: %s%s\n", msg, set_config ? "" : " (the default config: give --config FILE, or set NB_DATA)");
                 { rc = 2; goto out; }
@@ -573,17 +573,20 @@ static int evolve_main(int argc, char **argv)
         if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
         {
             const int need = nb_controller_inputs_for(tcfg.clock_hz > 0, tcfg.vestibular);
+            const int need_out = nb_controller_outputs_for(tcfg.ankle_outputs);
             if (ncfg.num_inputs == 0) ncfg.num_inputs = need;
-            if (ncfg.num_inputs != need || ncfg.num_outputs != NB_CONTROLLER_NUM_OUTPUTS) {
+            if (ncfg.num_outputs == 0) ncfg.num_outputs = need_out;
+            if (ncfg.num_inputs != need || ncfg.num_outputs != need_out) {
                 if (from)
                     fprintf(stderr, "evolve: --from %s: its networks have %d inputs and %d outputs, and the biped controller of "
-                                    "%s needs %d and %d (trial.clock_hz %g, trial.vestibular %d)\n", from_path, ncfg.num_inputs,
-                            ncfg.num_outputs, config ? config : "its trial settings", need, NB_CONTROLLER_NUM_OUTPUTS,
-                            tcfg.clock_hz, tcfg.vestibular);
+                                    "%s needs %d and %d (trial.clock_hz %g, trial.vestibular %d, trial.ankle_outputs %d)\n", from_path,
+                            ncfg.num_inputs, ncfg.num_outputs, config ? config : "its trial settings", need, need_out,
+                            tcfg.clock_hz, tcfg.vestibular, tcfg.ankle_outputs);
                 else
                     fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d (trial.clock_hz %g, trial.vestibular %d) "
-                                    "and num_outputs %d, the config gives %d and %d\n", config ? config : "the config", need,
-                            tcfg.clock_hz, tcfg.vestibular, NB_CONTROLLER_NUM_OUTPUTS, ncfg.num_inputs, ncfg.num_outputs);
+                                    "and num_outputs %d (trial.ankle_outputs %d), the config gives %d and %d\n",
+                            config ? config : "the config", need, tcfg.clock_hz, tcfg.vestibular, need_out, tcfg.ankle_outputs,
+                            ncfg.num_inputs, ncfg.num_outputs);
                 { rc = 2; goto out; }
             }
         }

@@ -223,6 +223,19 @@ NB_API void nb_biped_destroy(nb_biped *b);
 /// Controller outputs in [0, 1] for the 7 controlled joints (nb_ctrl order): the central 0.8
 /// maps linearly onto the joint's range, the outer 0.1 at each end clamps. NaN is refused.
 NB_API nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT], char *msg, size_t msg_size);
+/// Targets a controller gives the ankles (nb_biped_set_ankle_targets): right sagittal, right coronal,
+/// left sagittal, left coronal.
+#define NB_BIPED_ANKLE_TARGETS 4
+/// The ankles under the controller (issue 13; trial.ankle_outputs): out01 in [0, 1] for the ankles'
+/// sagittal and coronal axes, in the order right sagittal, right coronal, left sagittal, left coronal
+/// (per-side mirrored, as nb_dof). Each is an offset on the axis's set-point: its central 0.8 maps
+/// linearly onto [-h, h], h the half-width of the axis's range (Table I: pi/4 sagittal, pi/12 coronal),
+/// the outer 0.1 at each end clamps, 0.5 is no offset; the set-point is the one the axis has without
+/// it (the standing pose or nb_biped_set_dof_target's, or the parallel linkage's with ankle_parallel,
+/// recomputed at every step) plus the offset, clipped to the range. Until the first call the ankles are
+/// exactly as before (no offset). Ignored on a spring ankle's sagittal axis (ankle_stiffness > 0). NaN
+/// is refused (nothing changed).
+NB_API nb_status nb_biped_set_ankle_targets(nb_biped *b, const double out01[NB_BIPED_ANKLE_TARGETS], char *msg, size_t msg_size);
 /// Sets one joint's servo target directly, rad in nb_dof's mirrored convention; clamped to its range.
 /// Overrides the standing pose (or the controller's target, until the next nb_biped_set_targets).
 NB_API nb_status nb_biped_set_dof_target(nb_biped *b, nb_dof d, double rad, char *msg, size_t msg_size);

@@ -34,6 +34,12 @@
 /// the paper's inputs leave out (they tell a leaning waist from an upright one only through the
 /// waist's height and the feet's offsets).
 /// Network outputs (NB_CONTROLLER_NUM_OUTPUTS = 4): hip coronal, hip sagittal, knee, spine transverse.
+/// With the ankles (issue 13; trial.ankle_outputs), two outputs more (a 6-output genome): 4 the own
+/// ankle's sagittal, 5 its coronal target, offsets on the ankle's set-point (nb_biped_set_ankle_targets),
+/// read after each step with nb_controller_ankle_targets: the paper's ankles are held, so no network
+/// could shift its weight over the stance foot as a person's ankle strategy does (a scripted
+/// controller on this body stays up 60 s with ankle feedback, and falls within 3-7 s without:
+/// data/runs/scripted-s13).
 #ifndef NEATBIPED_CONTROLLER_H
 #define NEATBIPED_CONTROLLER_H
 
@@ -48,6 +54,10 @@ extern "C" {
 
 #define NB_CONTROLLER_NUM_INPUTS 11
 #define NB_CONTROLLER_NUM_OUTPUTS 4
+/// Outputs a genome with the ankles has on top of NB_CONTROLLER_NUM_OUTPUTS (ankle sagittal and coronal).
+#define NB_CONTROLLER_NUM_ANKLE_OUTPUTS 2
+/// The most network outputs a controller genome has (with the ankles).
+#define NB_CONTROLLER_MAX_OUTPUTS (NB_CONTROLLER_NUM_OUTPUTS + NB_CONTROLLER_NUM_ANKLE_OUTPUTS)
 /// Inputs a genome with the clock has on top of NB_CONTROLLER_NUM_INPUTS (sin and cos of the phase).
 #define NB_CONTROLLER_NUM_CLOCK_INPUTS 2
 /// Inputs a genome with the vestibular sense has on top of the others (waist roll, pitch, yaw).
@@ -74,7 +84,7 @@ typedef struct nb_controller nb_controller;
 /// nb_controller_state_init instead.
 typedef struct nb_controller_state nb_controller_state;
 
-/// Compiles a genome (11 inputs, 13 with the clock, 14 with the vestibular sense, 16 with both; 4 outputs) into a controller, allocating its memory (see
+/// Compiles a genome (11 inputs, 13 with the clock, 14 with the vestibular sense, 16 with both; 4 outputs, 6 with the ankles) into a controller, allocating its memory (see
 /// nb_controller_create_into for none); the control loop itself never allocates. Caller owns *out.
 NB_API nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size);
 /// Bytes nb_controller_create_into needs for g (any alignment of the memory). Does not allocate.
@@ -98,6 +108,10 @@ NB_API int nb_controller_inputs_for(int clock, int vestibular);
 /// (either output may be NULL). NB_ERR_INVALID_ARG (outputs untouched) for a count other than 11,
 /// 13, 14 or 16.
 NB_API nb_status nb_controller_inputs_layout(int num_inputs, int *clock, int *vestibular, char *msg, size_t msg_size);
+/// Network outputs of c's genome: 4 (NB_CONTROLLER_NUM_OUTPUTS), 6 with the ankles (0 for NULL).
+NB_API int nb_controller_num_outputs(const nb_controller *c);
+/// The network outputs of a controller genome with (1) or without (0) the ankles: 4 or 6; -1 for another flag.
+NB_API int nb_controller_outputs_for(int ankles);
 /// Borrowed: the network both sides share (valid while c lives).
 NB_API const nb_net *nb_controller_net(const nb_controller *c);
 /// Bytes the host must supply for one run-time state (aligned for double).
@@ -141,6 +155,12 @@ NB_API nb_status nb_controller_state_set_clock_reset(nb_controller_state *st, in
 /// sensors with NB_ERR_INVALID_ARG (state unchanged). No allocation, no I/O, reentrant.
 NB_API nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors,
                                     double targets01[NB_CTRL_COUNT], char *msg, size_t msg_size);
+/// The ankle targets of the last nb_controller_step, [0, 1], in nb_biped_set_ankle_targets's order (right
+/// sagittal, right coronal, left sagittal, left coronal): each side's outputs 4 and 5, through the output
+/// filter as the other targets (starting at 0.5, no offset). 0.5 each for a controller without the
+/// ankles, or after a reset before the next step. No allocation.
+NB_API nb_status nb_controller_ankle_targets(const nb_controller_state *st, double out01[NB_BIPED_ANKLE_TARGETS],
+                                             char *msg, size_t msg_size);
 /// The 11 network inputs the given side (0 right, 1 left) would see for these sensors.
 /// NB_ERR_INVALID_ARG (inputs untouched) for a NULL argument or a side other than 0 or 1.
 NB_API nb_status nb_controller_inputs(const nb_controller_scales *scales, const nb_biped_sensors *s, int side,

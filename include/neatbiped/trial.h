@@ -127,6 +127,16 @@ typedef struct nb_trial_config {
     /// file written before this field): none. With a bonus evolve picks its champion by the unassisted
     /// fitness.
     double upright_bonus_mps;
+    /// 1: the networks drive the ankles too (issue 13, session 14): each has two outputs more (a 6-output
+    /// genome, nb_controller_outputs_for), its side's ankle sagittal and coronal targets, offsets of up to
+    /// the axis's half-range on the set-point the ankle has without them (the standing pose, or the
+    /// parallel linkage's with biped.ankle_parallel), applied with nb_biped_set_ankle_targets at every
+    /// tick; a person balances over the stance foot with the ankle (the ankle strategy), and a scripted
+    /// controller on this body walks 60 s with ankle feedback and falls within 3-7 s without it
+    /// (data/runs/scripted-s13). 0 (the default, the paper, and every file written before this field):
+    /// 4 outputs, the ankles held. Not with biped.ankle_stiffness > 0. JSON "ankle_outputs" (0 or 1). It
+    /// belongs to the controller.
+    int ankle_outputs;
     nb_biped_config biped;    ///< physics settings
 } nb_trial_config;
 
@@ -142,7 +152,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps", "upright_bonus_mps" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps", "upright_bonus_mps", "ankle_outputs" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);

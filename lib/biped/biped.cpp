@@ -132,6 +132,8 @@ struct nb_biped {
     int failed;             /* a step failed (diverged, out of memory): no further step runs */
     double work;            /* sum over steps and joints of |tau . omega_rel| dt, J */
     unsigned free_mask;     /* test hook: DoFs whose servo is off (bit d) */
+    int ankle_ctl;          /* 1 once nb_biped_set_ankle_targets was called: ankle_off is added */
+    double ankle_off[NB_DOF_COUNT];   /* the ankles' set-point offsets, rad (sagittal and coronal axes only) */
 };
 
 /* ---- helpers ----------------------------------------------------------------------------- */
@@ -240,6 +242,15 @@ static void drive_knee(nb_biped *b, int d)
     h->enableAngularMotor(imp > 0, 0, imp);
 }
 
+/* The ankle axes that nb_biped_set_ankle_targets drives, in its order: right sagittal, right coronal,
+ * left sagittal, left coronal. */
+static const int kAnkleDof[NB_BIPED_ANKLE_TARGETS] = {NB_DOF_ANKLE_R_SAGITTAL, NB_DOF_ANKLE_R_CORONAL,
+                                                     NB_DOF_ANKLE_L_SAGITTAL, NB_DOF_ANKLE_L_CORONAL};
+static bool is_ankle_target_dof(int d)
+{
+    return d == NB_DOF_ANKLE_R_SAGITTAL || d == NB_DOF_ANKLE_R_CORONAL || d == NB_DOF_ANKLE_L_SAGITTAL || d == NB_DOF_ANKLE_L_CORONAL;
+}
+
 /* Sets every motor's target velocity from the current angles: the servo law above. */
 static void drive(nb_biped *b)
 {
@@ -265,6 +276,10 @@ static void drive(nb_biped *b)
              * ankle turns the foot back by the hip's angle: the two mirrored angles have opposite senses) */
             const int r = d == NB_DOF_ANKLE_R_CORONAL;
             tg = -b->angle[r ? NB_DOF_HIP_R_CORONAL : NB_DOF_HIP_L_CORONAL];
+            tg = tg < b->spec.dof_range[d][0] ? b->spec.dof_range[d][0] : tg > b->spec.dof_range[d][1] ? b->spec.dof_range[d][1] : tg;
+        }
+        if (b->ankle_ctl && is_ankle_target_dof(d)) {   /* the controller's offset on that set-point (nb_biped_set_ankle_targets) */
+            tg += b->ankle_off[d];
             tg = tg < b->spec.dof_range[d][0] ? b->spec.dof_range[d][0] : tg > b->spec.dof_range[d][1] ? b->spec.dof_range[d][1] : tg;
         }
         double w = gain * (tg - b->angle[d]);
@@ -588,6 +603,25 @@ nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_COUNT], c
         if (t > 1) t = 1;
         b->target[d] = b->spec.dof_range[d][0] + t * (b->spec.dof_range[d][1] - b->spec.dof_range[d][0]);
     }
+    return NB_OK;
+}
+
+nb_status nb_biped_set_ankle_targets(nb_biped *b, const double out01[NB_BIPED_ANKLE_TARGETS], char *msg, size_t msg_size)
+{
+    static const char *const names[NB_BIPED_ANKLE_TARGETS] = {"ankle_r_sagittal", "ankle_r_coronal", "ankle_l_sagittal", "ankle_l_coronal"};
+    if (!b || !out01) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_ankle_targets: b or out01 is NULL");
+    for (int i = 0; i < NB_BIPED_ANKLE_TARGETS; i++)
+        if (!std::isfinite(out01[i]))
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_ankle_targets: target %d (%s) is not finite", i, names[i]);
+    for (int i = 0; i < NB_BIPED_ANKLE_TARGETS; i++) {
+        const int d = kAnkleDof[i];
+        double t = (out01[i] - 0.1) / 0.8;
+        if (t < 0) t = 0;
+        if (t > 1) t = 1;
+        /* the central 0.8 onto [-h, h], h the half-width of the ankle's range (Table I's are symmetric): 0.5 is no offset */
+        b->ankle_off[d] = (2.0 * t - 1.0) * 0.5 * (b->spec.dof_range[d][1] - b->spec.dof_range[d][0]);
+    }
+    b->ankle_ctl = 1;
     return NB_OK;
 }
 

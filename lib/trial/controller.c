@@ -17,6 +17,7 @@ struct nb_controller {
     int num_inputs;           /* 11, 13 with the clock, 14 with the vestibular sense, 16 with both */
     int clock;                /* 1: inputs 11 and 12 are the clock's sin and cos */
     int vestibular;           /* 1: the last three inputs are the waist's roll, pitch and yaw */
+    int ankles;               /* 1: a 6-output genome, outputs 4 and 5 its side's ankle sagittal and coronal */
 };
 
 struct nb_controller_state {
@@ -25,6 +26,7 @@ struct nb_controller_state {
     nb_net_state *side[2];    /* 0 right, 1 left; both live in the host's memory after this header */
     double alpha;             /* output filter: 1 - exp(-period / tau); 1 = no filter */
     double filtered[NB_CTRL_COUNT];
+    double ankle[NB_BIPED_ANKLE_TARGETS];   /* the last step's ankle targets (filtered), 0.5 = no offset */
     double clock_cycles;      /* clock: hz * period, cycles per tick (0 = phase held at 0) */
     double clock_tick;        /* ticks since the reset (an integer, exact in a double to 2^53) */
     double clock_offset;      /* phase at tick 0, cycles: 0, or 0.5 after the left foot's strike */
@@ -77,22 +79,31 @@ nb_status nb_controller_inputs_layout(int n, int *clock, int *vestibular, char *
 
 static int inputs_ok(int n) { return nb_controller_inputs_layout(n, NULL, NULL, NULL, 0) == NB_OK; }
 
+int nb_controller_outputs_for(int ankles)
+{
+    if (ankles != 0 && ankles != 1) return -1;
+    return NB_CONTROLLER_NUM_OUTPUTS + ankles * NB_CONTROLLER_NUM_ANKLE_OUTPUTS;
+}
+
+static int outputs_ok(int n) { return n == nb_controller_outputs_for(0) || n == nb_controller_outputs_for(1); }
+
 static nb_status check_genome(const nb_genome *g, char *msg, size_t msg_size)
 {
-    if (!inputs_ok(nb_genome_num_inputs(g)) || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
+    if (!inputs_ok(nb_genome_num_inputs(g)) || !outputs_ok(nb_genome_num_outputs(g)))
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
                        "controller genome must have %d inputs (%d with the clock, %d with the vestibular sense, %d with both) "
-                       "and %d outputs, this one has %d and %d",
+                       "and %d outputs (%d with the ankles), this one has %d and %d",
                        NB_CONTROLLER_NUM_INPUTS, nb_controller_inputs_for(1, 0), nb_controller_inputs_for(0, 1),
-                       nb_controller_inputs_for(1, 1), NB_CONTROLLER_NUM_OUTPUTS,
+                       nb_controller_inputs_for(1, 1), NB_CONTROLLER_NUM_OUTPUTS, nb_controller_outputs_for(1),
                        nb_genome_num_inputs(g), nb_genome_num_outputs(g));
     return NB_OK;
 }
 
-static void set_layout(nb_controller *c, int n)
+static void set_layout(nb_controller *c, const nb_genome *g)
 {
-    c->num_inputs = n;
-    nb_controller_inputs_layout(n, &c->clock, &c->vestibular, NULL, 0);
+    c->num_inputs = nb_genome_num_inputs(g);
+    nb_controller_inputs_layout(c->num_inputs, &c->clock, &c->vestibular, NULL, 0);
+    c->ankles = nb_genome_num_outputs(g) == nb_controller_outputs_for(1);
 }
 
 nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size)
@@ -107,7 +118,7 @@ nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *ms
     s = nb_net_compile(g, &c->net, msg, msg_size);
     if (s != NB_OK) { free(c); return s; }
     c->net_state_bytes = NB_ALIGN16(nb_net_state_size(c->net));
-    set_layout(c, nb_genome_num_inputs(g));
+    set_layout(c, g);
     c->owned = 1;
     *out = c;
     return NB_OK;
@@ -120,11 +131,12 @@ nb_status nb_controller_compiled_size(const nb_genome *g, size_t *bytes, char *m
     nb_status s;
     if (bytes) *bytes = 0;
     if (!g || !bytes) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_compiled_size: g or bytes is NULL");
-    if (!inputs_ok(nb_genome_num_inputs(g)) || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
+    if (!inputs_ok(nb_genome_num_inputs(g)) || !outputs_ok(nb_genome_num_outputs(g)))
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_compiled_size: the genome has %d inputs and %d outputs, "
-                       "a controller %d (%d with the clock, %d with the vestibular sense, %d with both) and %d",
+                       "a controller %d (%d with the clock, %d with the vestibular sense, %d with both) and %d (%d with the ankles)",
                        nb_genome_num_inputs(g), nb_genome_num_outputs(g), NB_CONTROLLER_NUM_INPUTS, nb_controller_inputs_for(1, 0),
-                       nb_controller_inputs_for(0, 1), nb_controller_inputs_for(1, 1), NB_CONTROLLER_NUM_OUTPUTS);
+                       nb_controller_inputs_for(0, 1), nb_controller_inputs_for(1, 1), NB_CONTROLLER_NUM_OUTPUTS,
+                       nb_controller_outputs_for(1));
     if ((s = nb_net_compiled_size(g, &nb, msg, msg_size)) != NB_OK) return s;
     *bytes = 15 + NB_ALIGN16(sizeof(nb_controller)) + nb;
     return NB_OK;
@@ -150,7 +162,7 @@ nb_status nb_controller_create_into(const nb_genome *g, void *mem, size_t size, 
                             &c->net, msg, msg_size);
     if (s != NB_OK) return s;
     c->net_state_bytes = NB_ALIGN16(nb_net_state_size(c->net));
-    set_layout(c, nb_genome_num_inputs(g));
+    set_layout(c, g);
     c->owned = 0;
     *out = c;
     return NB_OK;
@@ -166,6 +178,8 @@ void nb_controller_destroy(nb_controller *c)
 const nb_net *nb_controller_net(const nb_controller *c) { return c ? c->net : NULL; }
 
 int nb_controller_num_inputs(const nb_controller *c) { return c ? c->num_inputs : 0; }
+
+int nb_controller_num_outputs(const nb_controller *c) { return c ? nb_controller_outputs_for(c->ankles) : 0; }
 
 size_t nb_controller_state_size(const nb_controller *c)
 {
@@ -206,6 +220,7 @@ nb_status nb_controller_state_init(const nb_controller *c, const nb_controller_s
     nb_net_state_set_side_bias(st->side[1], -1.0);
     st->alpha = 1.0;
     memcpy(st->filtered, kPose01, sizeof st->filtered);
+    for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++) st->ankle[i] = 0.5;
     st->clock_cycles = 0.0;
     st->clock_tick = 0.0;
     st->clock_offset = 0.0;
@@ -235,6 +250,7 @@ nb_status nb_controller_state_set_filter(nb_controller_state *st, double tau_s, 
     if ((s = nb_controller_filter_alpha(tau_s, period_s, &a, msg, msg_size)) != NB_OK) return s;
     st->alpha = a;
     memcpy(st->filtered, kPose01, sizeof st->filtered);
+    st->ankle[0] = st->ankle[1] = st->ankle[2] = st->ankle[3] = 0.5;
     return NB_OK;
 }
 
@@ -244,6 +260,7 @@ void nb_controller_state_reset(nb_controller_state *st)
     nb_net_state_reset(st->side[0]);
     nb_net_state_reset(st->side[1]);
     memcpy(st->filtered, kPose01, sizeof st->filtered);
+    st->ankle[0] = st->ankle[1] = st->ankle[2] = st->ankle[3] = 0.5;
     st->clock_tick = 0.0;
     st->clock_offset = 0.0;
     st->prev_contact[0] = st->prev_contact[1] = -1.0;
@@ -371,5 +388,18 @@ nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *se
             t[i] = st->filtered[i];
         }
     }
+    if (st->ctrl->ankles) {   /* each side's ankle sagittal and coronal, through the same filter (from 0.5, no offset) */
+        const double raw[NB_BIPED_ANKLE_TARGETS] = {oR[4], oR[5], oL[4], oL[5]};
+        int i;
+        for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++)
+            st->ankle[i] = st->alpha != 1.0 ? st->ankle[i] + st->alpha * (raw[i] - st->ankle[i]) : raw[i];
+    }
+    return NB_OK;
+}
+
+nb_status nb_controller_ankle_targets(const nb_controller_state *st, double out01[NB_BIPED_ANKLE_TARGETS], char *msg, size_t msg_size)
+{
+    if (!st || !out01) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_ankle_targets: st or out01 is NULL");
+    memcpy(out01, st->ankle, sizeof st->ankle);
     return NB_OK;
 }

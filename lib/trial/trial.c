@@ -52,6 +52,7 @@ static const nb__field trial_fields[] = {
     F(push_trials, INT, 1, 9, 0, 1, 1, 1),
     F(speed_cap_mps, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
     F(upright_bonus_mps, DOUBLE, 0, 1, 0, 0.0, 1, 0.0),
+    F(ankle_outputs, INT, 0, 1, 0, 0, 1, 0),
     /* the first files measured the paper's distance, and ended a trial only on the waist's height */
     { "distance_of", offsetof(nb_trial_config, distance_of), NB__FIELD_ENUM, NB_DISTANCE_FOOT_AND_COM,
       NB_DISTANCE_HINDMOST_FOOT, 0, NB_DISTANCE_FOOT_AND_COM, NB_DISTANCE_FOOT_AND_COM, 1, NB_DISTANCE_HINDMOST_FOOT,
@@ -88,6 +89,9 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
     if (cfg->clock_reset && !(cfg->clock_hz > 0))
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field clock_reset = 1 needs a clock (clock_hz > 0, "
                        "it is %g)", cfg->clock_hz);
+    if (cfg->ankle_outputs && cfg->biped.ankle_stiffness > 0)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field ankle_outputs = 1 needs servoed ankles, and "
+                       "biped.ankle_stiffness = %g makes the sagittal ankles springs (set it to 0)", cfg->biped.ankle_stiffness);
     n = steps_per_tick(cfg);
     if (cfg->control_period_s / cfg->biped.dt > 1e6 || n < 1)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field control_period_s = %.17g out of range: "
@@ -338,6 +342,12 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
                     nb_controller_inputs_for(cfg->clock_hz > 0, cfg->vestibular));
         goto fail;
     }
+    if (nb_controller_num_outputs(t->ctrl) != nb_controller_outputs_for(cfg->ankle_outputs)) {
+        s = nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_create: the genome has %d outputs and the trial's ankle_outputs "
+                    "is %d (which needs %d outputs)", nb_controller_num_outputs(t->ctrl), cfg->ankle_outputs,
+                    nb_controller_outputs_for(cfg->ankle_outputs));
+        goto fail;
+    }
     if ((s = nb_controller_state_set_clock(t->cst, cfg->clock_hz, cfg->control_period_s, msg, msg_size)) != NB_OK)
         goto fail;
     if ((s = nb_controller_state_set_clock_reset(t->cst, cfg->clock_reset, msg, msg_size)) != NB_OK) goto fail;
@@ -374,6 +384,11 @@ nb_status nb_trial_tick(nb_trial *t, int *done, char *msg, size_t msg_size)
     nb_biped_sensors_get(t->biped, &sen, NULL, 0);
     s = nb_controller_step(t->cst, &sen, t->targets, t->why, sizeof t->why);
     if (s == NB_OK) s = nb_biped_set_targets(t->biped, t->targets, t->why, sizeof t->why);
+    if (s == NB_OK && t->cfg.ankle_outputs) {
+        double ank[NB_BIPED_ANKLE_TARGETS];
+        nb_controller_ankle_targets(t->cst, ank, NULL, 0);
+        s = nb_biped_set_ankle_targets(t->biped, ank, t->why, sizeof t->why);
+    }
     if (s != NB_OK) {
         /* Non-finite sensors: the simulation has diverged. */
         t->res.termination = NB_TERM_UNSTABLE;
