@@ -230,6 +230,9 @@ NB_API const char *nb_trial_message(const nb_trial *t);
 NB_API const nb_biped *nb_trial_biped(const nb_trial *t);
 /// The last targets sent to the biped (7 values in [0, 1]).
 NB_API void nb_trial_targets(const nb_trial *t, double targets01[NB_CTRL_COUNT]);
+/// The last ankle targets sent to the biped (trial.ankle_outputs; nb_biped_set_ankle_targets's order and
+/// units); 0.5 each (no offset) without the ankles, before the first tick, or for a NULL trial.
+NB_API void nb_trial_ankle_targets(const nb_trial *t, double out01[NB_BIPED_ANKLE_TARGETS]);
 /// Stature of body k (0 .. cfg->bodies - 1) of a trial on m (see nb_trial_config.bodies): k = 0 is m's
 /// own; odd k shorter, even k taller, by bodies_spread_sd * ceil(k / 2) / ((bodies - 1) / 2) SD of the
 /// sex's stature, (P95 - P5) / 3.29 of the tables. Reads the tables (allocates temporarily).

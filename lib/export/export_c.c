@@ -282,6 +282,7 @@ typedef struct gen {
     int vest;           /* 1: the vestibular sense (14 or 16 inputs): the last three are the waist's roll, pitch, yaw */
     int vi;             /* with vest: the first vestibular input, ni - 3 */
     int reset;          /* 1: phase resetting (nb_controller_state_set_clock_reset): a foot strike restarts the clock */
+    int ank;            /* 1: a 6-output genome (trial.ankle_outputs): targets 7..10 are the ankles' (11 targets) */
     double cycles;      /* the clock's cycles per tick, hz * period_s, as nb_controller_state_set_clock */
     unsigned long long cstep; /* float mode: frac(cycles) in units of 2^-64 cycle */
     char expname[MAX_PREFIX + 8];
@@ -347,20 +348,23 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         " * Genome fingerprint %016llx (FNV-1a of its structure and weights).\n"
         " *\n"
         " * Call %sstep (one static state) or %sstate_step (a state you own) once per control period\n"
-        " * (0.07 s) with the latest sensors; it writes the 7 joint targets in [0, 1]. No allocation,\n"
+        " * (0.07 s) with the latest sensors; it writes the %d joint targets in [0, 1]. No allocation,\n"
         " * no I/O. A state whose bytes are all zero is a reset state. Double precision reproduces\n"
         " * libneatbiped's nb_controller_step bit for bit (on IEEE-754 doubles). */\n",
-        nb_version(), c->n, c->nc, G->flt ? "float32" : "double", (unsigned long long)c->hash, P, P);
+        nb_version(), c->n, c->nc, G->flt ? "float32" : "double", (unsigned long long)c->hash, P, P,
+        G->ank ? NB_CTRL_COUNT + NB_BIPED_ANKLE_TARGETS : NB_CTRL_COUNT);
     sb_printf(b, "#ifndef %sCONTROLLER_H\n#define %sCONTROLLER_H\n\n", U, U);
     sb_printf(b, "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n");
     sb_printf(b,
         "#define %sNUM_SENSORS %d  /* values in %ssensors / the sensor array */\n"
-        "#define %sNUM_TARGETS 7   /* joint targets written per step */\n"
+        "#define %sNUM_TARGETS %d%s   /* joint targets written per step%s */\n"
         "#define %sNUM_INPUTS %d   /* network inputs per side: the 11 sensor inputs%s%s */\n"
         "#define %sNUM_NEURONS %d  /* per network, both biases and the %d inputs included */\n"
         "#define %sNUM_CONNS %d\n"
         "#define %sGENOME_HASH 0x%016llxULL\n\n",
-        U, G->vest ? NB_EXPORT_SENSORS_VESTIBULAR : NB_EXPORT_SENSORS, P, U, U, c->ni,
+        U, G->vest ? NB_EXPORT_SENSORS_VESTIBULAR : NB_EXPORT_SENSORS, P, U,
+        G->ank ? NB_CTRL_COUNT + NB_BIPED_ANKLE_TARGETS : NB_CTRL_COUNT, G->ank ? "" : " ",
+        G->ank ? ": the 7 joints' and the 4 ankle targets" : "", U, c->ni,
         G->clock ? (G->vest ? ", the clock's sin and cos," : " and the clock's sin and cos") : "",
         G->vest ? " and the waist's roll, pitch and yaw" : "", U, c->n, c->ni, U, c->nc, U,
         (unsigned long long)c->hash);
@@ -420,6 +424,14 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
             " * roll, pitch and yaw (%ssensors.waist_angles, the array's values 16, 17 and 18) for the right\n"
             " * side; the left side's roll and yaw are negated (it sees the world mirrored), its pitch is not. */\n"
             "#define %sVESTIBULAR 1\n\n", G->vi, G->vi + 1, G->vi + 2, P, U);
+    if (G->ank)
+        sb_printf(b,
+            "/* Ankles (libneatbiped's trial.ankle_outputs): each network has two outputs more, its side's ankle\n"
+            " * sagittal and coronal targets, written as targets 7 (right sagittal), 8 (right coronal), 9 (left\n"
+            " * sagittal) and 10 (left coronal), in [0, 1]: offsets on the ankle's set-point, 0.5 none, the central\n"
+            " * 0.8 onto +- the half-range of the axis (nb_biped_set_ankle_targets), through the same filter as\n"
+            " * the other targets (from 0.5). libneatbiped gives them with nb_controller_ankle_targets. */\n"
+            "#define %sANKLES 1\n\n", U);
     sb_printf(b,
         "/* Run-time state (plain data; all-zero bytes, e.g. a static object, are a reset state): the\n"
         " * activations of the right [0] and left [1] network%s%s. */\n"
@@ -448,8 +460,8 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
     sb_printf(b,
         "/* Zero activations%s (the state after start-up). */\n"
         "void %sstate_reset(%sstate *st);\n"
-        "/* One control tick: sensors in, targets[7] out (spine transverse, hip_r coronal, hip_r sagittal,\n"
-        " * knee_r, hip_l coronal, hip_l sagittal, knee_l; each in [0, 1]). Returns 0; -1 for a NULL\n"
+        "/* One control tick: sensors in, targets[%d] out (spine transverse, hip_r coronal, hip_r sagittal,\n"
+        " * knee_r, hip_l coronal, hip_l sagittal, knee_l%s; each in [0, 1]). Returns 0; -1 for a NULL\n"
         " * argument or a non-finite sensor, -2 for bad scales (nothing changed then). */\n"
         "int %sstate_step(%sstate *st, const %ssensors *s, const %sscales *sc, %sreal targets[%sNUM_TARGETS]);\n"
         "/* As %sstate_step, the sensors as an array in the order documented at %ssensors. */\n"
@@ -462,6 +474,8 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         G->alpha != 1.0 || G->clock ? (G->clock ? (G->alpha != 1.0 ? ", the filter at the standing pose,\n * the clock at step 0"
                                                                    : ", the clock at step 0") : ", the filter at the standing pose") : "",
         P, P,
+        G->ank ? NB_CTRL_COUNT + NB_BIPED_ANKLE_TARGETS : NB_CTRL_COUNT,
+        G->ank ? ",\n * ankle_r sagittal, ankle_r coronal, ankle_l sagittal, ankle_l coronal" : "",
         P, P, P, P, P, U,
         P, P,
         P, P, P, U, P,
@@ -567,9 +581,9 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
     if (G->alpha != 1.0) {   /* the standing pose in output units, where the library's filter starts */
         const double *pose = nb__controller_pose01();
         sb_printf(b, "static const %sreal %spose[%sNUM_TARGETS] = {", P, P, U);
-        for (i = 0; i < NB_CTRL_COUNT; i++) {
+        for (i = 0; i < NB_CTRL_COUNT + (G->ank ? NB_BIPED_ANKLE_TARGETS : 0); i++) {
             sb_printf(b, i ? ", " : "");
-            put_real(b, G, pose[i]);
+            put_real(b, G, i < NB_CTRL_COUNT ? pose[i] : 0.5);   /* the ankles' filter starts at no offset */
         }
         sb_printf(b, "};\n\n");
     }
@@ -675,6 +689,12 @@ static void gen_source(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         P, P, P, P, P, U, P, U, P, G->alpha != 1.0 ? "    int i;\n" : "", clock_decl, P, P, clock_phase, P,
         G->clock ? "    in[11] = sn;\n    in[12] = cs;\n" : "", vest_r, P, L, P,
         G->clock ? "    in[11] = -sn;   /* the left leg half a period later */\n    in[12] = -cs;\n" : "", vest_l, P, L, U, U, L);
+    if (G->ank)   /* the ankles, as nb_controller_step / nb_controller_ankle_targets */
+        sb_printf(b,
+            "    targets[7] = oR[4];   /* the ankles: right sagittal, coronal, left sagittal, coronal */\n"
+            "    targets[8] = oR[5];\n"
+            "    targets[9] = oL[4];\n"
+            "    targets[10] = oL[5];\n");
     if (G->alpha != 1.0)   /* the output filter, as nb_controller_step: f = f + alpha * (t - f) */
         sb_printf(b,
             "    if (!st->filter_primed) {\n"
@@ -754,12 +774,14 @@ static nb_status export_text_c_locale(const nb_genome *g, const nb_export_option
     else nb_export_options_default(&o);
     if (!o.prefix) o.prefix = "nbc_";
     ni = nb_genome_num_inputs(g);
-    if (nb_controller_inputs_layout(ni, &clock, &vest, NULL, 0) != NB_OK || nb_genome_num_outputs(g) != NB_CONTROLLER_NUM_OUTPUTS)
+    if (nb_controller_inputs_layout(ni, &clock, &vest, NULL, 0) != NB_OK ||
+        (nb_genome_num_outputs(g) != nb_controller_outputs_for(0) && nb_genome_num_outputs(g) != nb_controller_outputs_for(1)))
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
                        "export: controller genome must have %d inputs (%d with the clock, %d with the vestibular sense, %d with "
-                       "both) and %d outputs, this one has %d and %d",
+                       "both) and %d outputs (%d with the ankles), this one has %d and %d",
                        NB_CONTROLLER_NUM_INPUTS, nb_controller_inputs_for(1, 0), nb_controller_inputs_for(0, 1),
-                       nb_controller_inputs_for(1, 1), NB_CONTROLLER_NUM_OUTPUTS, ni, nb_genome_num_outputs(g));
+                       nb_controller_inputs_for(1, 1), NB_CONTROLLER_NUM_OUTPUTS, nb_controller_outputs_for(1), ni,
+                       nb_genome_num_outputs(g));
     /* the clock: nb_controller_state_set_clock's rules, in its order */
     if (!isfinite(o.clock_hz) || o.clock_hz < 0 || o.clock_hz > 10)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock: clock_hz = %g is out of range [0, 10]", o.clock_hz);
@@ -810,6 +832,7 @@ static nb_status export_text_c_locale(const nb_genome *g, const nb_export_option
     G.vest = vest;
     G.vi = ni - NB_CONTROLLER_NUM_VESTIBULAR_INPUTS;
     G.reset = o.clock_reset;
+    G.ank = nb_genome_num_outputs(g) == nb_controller_outputs_for(1);
     G.cycles = o.clock_hz * o.period_s;   /* st->clock_cycles of nb_controller_state_set_clock */
     G.cstep = (unsigned long long)ldexp(G.cycles - floor(G.cycles), 64);
     if ((s = nb_controller_filter_alpha(o.filter_tau_s, o.period_s, &G.alpha, msg, msg_size)) != NB_OK) {

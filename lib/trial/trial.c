@@ -479,6 +479,14 @@ void nb_trial_targets(const nb_trial *t, double targets01[NB_CTRL_COUNT])
     if (t && targets01) memcpy(targets01, t->targets, sizeof t->targets);
 }
 
+void nb_trial_ankle_targets(const nb_trial *t, double out01[NB_BIPED_ANKLE_TARGETS])
+{
+    int i;
+    if (!out01) return;
+    if (t && t->cfg.ankle_outputs && t->res.ticks > 0) nb_controller_ankle_targets(t->cst, out01, NULL, 0);
+    else for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++) out01[i] = 0.5;
+}
+
 int nb_trial_path_samples(double duration_s)
 {
     double n = isfinite(duration_s) ? floor(duration_s / NB_TRIAL_PATH_PERIOD_S + 1e-9) : 0.0;

@@ -36,12 +36,14 @@ const char *nb_test_in_dir(const char *name)
     return buf[k];
 }
 
+static int g_grown_outputs = NB_CONTROLLER_NUM_OUTPUTS;   /* nb_test_grown_genome_shape sets it for one call */
+
 static void grown_config(nb_neat_config *cfg, int num_inputs)
 {
     nb_neat_config_default(cfg);
     cfg->pop_size = 32;
     cfg->num_inputs = num_inputs;
-    cfg->num_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+    cfg->num_outputs = g_grown_outputs;
     cfg->add_node_prob = 0.6;
     cfg->add_conn_prob = 0.9;
     cfg->target_species = 3;
@@ -70,6 +72,15 @@ nb_pop *nb_test_grown_pop(uint64_t seed, int gens) { return grown_pop(seed, gens
 nb_genome *nb_test_grown_genome(uint64_t seed, int gens)
 {
     return nb_test_grown_genome_inputs(seed, gens, NB_CONTROLLER_NUM_INPUTS);
+}
+
+nb_genome *nb_test_grown_genome_shape(uint64_t seed, int gens, int num_inputs, int num_outputs)
+{
+    nb_genome *g;
+    g_grown_outputs = num_outputs;
+    g = nb_test_grown_genome_inputs(seed, gens, num_inputs);
+    g_grown_outputs = NB_CONTROLLER_NUM_OUTPUTS;
+    return g;
 }
 
 nb_genome *nb_test_grown_genome_inputs(uint64_t seed, int gens, int num_inputs)

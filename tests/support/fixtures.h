@@ -25,6 +25,8 @@ nb_genome *nb_test_grown_genome(uint64_t seed, int gens);
 /* As nb_test_grown_genome with num_inputs network inputs (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS: a genome with
  * the controller's clock inputs). */
 nb_genome *nb_test_grown_genome_inputs(uint64_t seed, int gens, int num_inputs);
+/* As nb_test_grown_genome_inputs with num_outputs outputs (6: a controller with the ankles). */
+nb_genome *nb_test_grown_genome_shape(uint64_t seed, int gens, int num_inputs, int num_outputs);
 
 /* Runs a shell command; its standard output (and whatever the command redirects there) into *out
  * (NUL-terminated, caller frees). Returns the exit status, or -1 if it did not exit normally. */
