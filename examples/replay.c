@@ -7,7 +7,8 @@
  * defaults here, so a replay repeats the trial that was measured. --morph and --config override them.
  * CSV columns: time_s; angle_<dof> (rad, the 15 joint angles); target_<ctrl> (the 7 controlled
  * joints' targets in the controller's output units, [0, 1]: 0.1 and 0.9 are the ends of the joint's
- * range, linear in between); <segment>_x/_y/_z and com_x/_y/_z (m, world frame, x forward, z up);
+ * range, linear in between; with trial.ankle_outputs then target_ankle_r_sagittal, _r_coronal,
+ * _l_sagittal, _l_coronal, offsets on the ankles' set-points, 0.5 none); <segment>_x/_y/_z and com_x/_y/_z (m, world frame, x forward, z up);
  * contact_r/_l (1 = the foot touches the ground). One row before the first tick, then one per tick.
  * --html FILE writes the viewer page of the trial (include/neatbiped/viewer.h): the same frames, in 3D. */
 #include <cJSON.h>
@@ -41,26 +42,33 @@ static void usage(FILE *f)
                "Exit status: 0 done, 1 error, 2 bad usage.\n");
 }
 
-static void csv_header(FILE *f)
+static const char *ankle_names[NB_BIPED_ANKLE_TARGETS] = {"ankle_r_sagittal", "ankle_r_coronal", "ankle_l_sagittal",
+                                                          "ankle_l_coronal"};
+
+/* ankles: the trial's controller drives the ankles (trial.ankle_outputs): their 4 targets follow the 7 */
+static void csv_header(FILE *f, int ankles)
 {
     int i;
     fprintf(f, "time_s");
     for (i = 0; i < NB_DOF_COUNT; i++) fprintf(f, ",angle_%s", dof_names[i]);
     for (i = 0; i < NB_CTRL_COUNT; i++) fprintf(f, ",target_%s", ctrl_names[i]);
+    for (i = 0; ankles && i < NB_BIPED_ANKLE_TARGETS; i++) fprintf(f, ",target_%s", ankle_names[i]);
     for (i = 0; i < NB_SEG_COUNT; i++) fprintf(f, ",%s_x,%s_y,%s_z", seg_names[i], seg_names[i], seg_names[i]);
     fprintf(f, ",com_x,com_y,com_z,contact_r,contact_l\n");
 }
 
-static void csv_row(FILE *f, const nb_trial *t)
+static void csv_row(FILE *f, const nb_trial *t, int ankles)
 {
     const nb_biped *b = nb_trial_biped(t);
-    double a[NB_DOF_COUNT], tg[NB_CTRL_COUNT], p[3], q[4], v[3];
+    double a[NB_DOF_COUNT], tg[NB_CTRL_COUNT], ak[NB_BIPED_ANKLE_TARGETS], p[3], q[4], v[3];
     int i, c[2];
     nb_biped_joint_angles(b, a, NULL, 0);
     nb_trial_targets(t, tg);
+    nb_trial_ankle_targets(t, ak);
     fprintf(f, "%.4f", nb_biped_time(b));
     for (i = 0; i < NB_DOF_COUNT; i++) fprintf(f, ",%.5f", a[i]);
     for (i = 0; i < NB_CTRL_COUNT; i++) fprintf(f, ",%.5f", tg[i]);
+    for (i = 0; ankles && i < NB_BIPED_ANKLE_TARGETS; i++) fprintf(f, ",%.5f", ak[i]);
     for (i = 0; i < NB_SEG_COUNT; i++) {
         nb_biped_segment_pose(b, (nb_segment)i, p, q, NULL, 0);
         fprintf(f, ",%.5f,%.5f,%.5f", p[0], p[1], p[2]);
@@ -168,6 +176,11 @@ int main(int argc, char **argv)
         }
         nb_trial_targets(t, tg);
         nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0);
+        if (tcfg.ankle_outputs) {
+            double ak[NB_BIPED_ANKLE_TARGETS];
+            nb_trial_ankle_targets(t, ak);
+            nb_gait_add_ankles(gait, ak, NULL, 0);
+        }
     }
     if (html && ((s = nb_replay_create(path, &morph, &tcfg, harness, &rec, msg, sizeof msg)) != NB_OK ||
                  (s = nb_replay_record(rec, t, msg, sizeof msg)) != NB_OK)) {
@@ -177,16 +190,21 @@ int main(int argc, char **argv)
     if (csv) {
         cf = fopen(csv, "w");
         if (!cf) { fprintf(stderr, "replay: cannot write %s: %s\n", csv, strerror(errno)); { rc = 1; goto out; } }
-        csv_header(cf);
-        csv_row(cf, t);
+        csv_header(cf, tcfg.ankle_outputs);
+        csv_row(cf, t, tcfg.ankle_outputs);
     }
     while (!done) {
         if ((s = nb_trial_tick(t, &done, NULL, 0)) != NB_OK) { fprintf(stderr, "replay: %s\n", nb_status_str(s)); { rc = 1; goto out; } }
-        if (cf) csv_row(cf, t);
+        if (cf) csv_row(cf, t, tcfg.ankle_outputs);
         {
             double tg[NB_CTRL_COUNT];
             nb_trial_targets(t, tg);
             nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0);
+            if (tcfg.ankle_outputs) {
+                double ak[NB_BIPED_ANKLE_TARGETS];
+                nb_trial_ankle_targets(t, ak);
+                nb_gait_add_ankles(gait, ak, NULL, 0);
+            }
         }
         if (rec && (s = nb_replay_record(rec, t, msg, sizeof msg)) != NB_OK) { fprintf(stderr, "replay: %s\n", msg); { rc = 1; goto out; } }
     }

@@ -494,6 +494,51 @@ START_TEST(test_export)
 }
 END_TEST
 
+/* The gait metrics count the ankle targets' period-2 reversals when given, and only then. */
+START_TEST(test_gait_reversals)
+{
+    nb_biped_config cfg;
+    nb_biped *b;
+    nb_gait *g = NULL;
+    nb_gait_metrics m;
+    double tg[NB_CTRL_COUNT] = {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5}, ak[4] = {0.5, 0.5, 0.5, 0.5}, bad[4] = {0.5, 0.5, INFINITY, 0.5};
+    char msg[256], *json = NULL;
+    int k, j, pass;
+    nb_biped_config_default(&cfg);
+    b = standing(&cfg);
+    ck_assert_int_eq(nb_gait_create(200, &g, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_gait_add_ankles(g, ak, msg, sizeof msg), NB_ERR_STATE);
+    for (pass = 0; pass < 2; pass++) {
+        nb_gait_clear(g);
+        for (k = 0; k < 100; k++) {
+            ak[2] = k % 2 ? 0.9 : 0.1;   /* the left ankle's sagittal target flips every tick */
+            for (j = 0; j < 10; j++) nb_biped_step(b, NULL, 0);
+            ck_assert_int_eq(nb_gait_add(g, b, tg, msg, sizeof msg), NB_OK);
+            if (pass) ck_assert_int_eq(nb_gait_add_ankles(g, ak, msg, sizeof msg), NB_OK);
+        }
+        ck_assert_int_eq(nb_gait_metrics_get(g, &m, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_gait_metrics_to_json(&m, &json, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(m.ankles, pass);
+        if (pass) {
+            ck_assert_double_eq_tol(m.ankle_reversal_rate[2], 0.98, 1e-12);
+            ck_assert_double_eq(m.ankle_reversal_rate[0], 0.0);
+            ck_assert_double_eq_tol(m.reversal_rate_max, 0.98, 1e-12);
+            ck_assert_ptr_nonnull(strstr(json, "\"ankle_l_sagittal\":0.98"));
+        } else {
+            ck_assert(isnan(m.ankle_reversal_rate[2]));
+            ck_assert_double_eq(m.reversal_rate_max, 0.0);
+            ck_assert_ptr_null(strstr(json, "ankle_l_sagittal"));
+        }
+        nb_free(json);
+    }
+    ck_assert_int_eq(nb_gait_add_ankles(g, bad, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_gait_metrics_get(g, &m, msg, sizeof msg), NB_OK);
+    ck_assert_double_eq_tol(m.ankle_reversal_rate[2], 0.98, 1e-12);   /* nothing recorded */
+    nb_gait_destroy(g);
+    nb_biped_destroy(b);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("ankles");
@@ -506,6 +551,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_config);
     tcase_add_test(tc, test_trial_applies);
     tcase_add_test(tc, test_export);
+    tcase_add_test(tc, test_gait_reversals);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -46,6 +46,11 @@ static void check_walk(const char *path, const nb_genome *g, const nb_morph *m, 
         ck_assert_int_eq(nb_trial_tick(t, &done, NULL, 0), NB_OK);
         nb_trial_targets(t, tg);
         nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0);
+        if (tc.ankle_outputs) {   /* the ankles' targets are controlled targets too */
+            double ak[NB_BIPED_ANKLE_TARGETS];
+            nb_trial_ankle_targets(t, ak);
+            nb_gait_add_ankles(gait, ak, NULL, 0);
+        }
     }
     nb_trial_result_get(t, &r);
     ck_assert_int_eq(nb_gait_metrics_get(gait, &gm, msg, sizeof msg), NB_OK);
@@ -68,6 +73,10 @@ static void check_walk(const char *path, const nb_genome *g, const nb_morph *m, 
     for (i = 0; i < NB_CTRL_COUNT; i++)
         ck_assert_msg(gm.reversal_rate[i] <= kWalk.max_reversal, "%s: target %d reverses at %.3f of the ticks", path, i,
                       gm.reversal_rate[i]);
+    for (i = 0; gm.ankles && i < NB_BIPED_ANKLE_TARGETS; i++)
+        ck_assert_msg(gm.ankle_reversal_rate[i] <= kWalk.max_reversal, "%s: ankle target %d reverses at %.3f of the ticks",
+                      path, i, gm.ankle_reversal_rate[i]);
+    ck_assert_msg(gm.ankles == tc.ankle_outputs, "%s: ankle targets not recorded", path);
     ck_assert_msg(gm.cadence_per_min >= kWalk.min_cadence && gm.cadence_per_min <= kWalk.max_cadence,
                   "%s: %.0f strikes per minute", path, gm.cadence_per_min);
     nb_gait_destroy(gait);

@@ -54,6 +54,10 @@ typedef struct nb_gait_metrics {
     double reversal_rate_max;             ///< the largest of reversal_rate
     double work_j;                        ///< joints' mechanical work over the samples, J
     double cost_of_transport;             ///< work_j / (m g distance_m), dimensionless
+    int    ankles;                        ///< 1: ankle targets were recorded (nb_gait_add_ankles)
+    /// Period-2 reversals per sample of the ankle targets (nb_biped_set_ankle_targets's order), NaN
+    /// without them; with them reversal_rate_max is the largest of these too.
+    double ankle_reversal_rate[NB_BIPED_ANKLE_TARGETS];
 } nb_gait_metrics;
 
 /// A gait recorder (opaque).
@@ -71,13 +75,18 @@ NB_API void nb_gait_clear(nb_gait *g);
 /// sample is dropped), NB_ERR_INVALID_ARG for a NULL argument, a non-finite target, or a biped of
 /// another body than the earlier samples'.
 NB_API nb_status nb_gait_add(nb_gait *g, const nb_biped *b, const double targets01[NB_CTRL_COUNT], char *msg, size_t msg_size);
+/// The ankle targets in force at the last sample (a controller with the ankles, trial.ankle_outputs: 4
+/// values in [0, 1], nb_biped_set_ankle_targets's order); call it after its nb_gait_add. Samples without
+/// it count as 0.5 (no offset). NB_ERR_STATE before the first sample, NB_ERR_INVALID_ARG for a NULL
+/// argument or a non-finite value (nothing recorded). No allocation.
+NB_API nb_status nb_gait_add_ankles(nb_gait *g, const double ankle01[NB_BIPED_ANKLE_TARGETS], char *msg, size_t msg_size);
 /// Samples recorded so far.
 NB_API int nb_gait_samples(const nb_gait *g);
 /// The metrics of the samples so far (at least 3 needed: NB_ERR_STATE otherwise). No allocation.
 NB_API nb_status nb_gait_metrics_get(const nb_gait *g, nb_gait_metrics *out, char *msg, size_t msg_size);
 
 /// The metrics as one JSON object (the field names of nb_gait_metrics; pairs as [right, left],
-/// reversal_rate as an object keyed by target name; 4 significant digits; null where NaN), as
+/// reversal_rate as an object keyed by target name, the ankles' too when recorded; 4 significant digits; null where NaN), as
 /// `replay --json` prints it under "gait". Caller frees *json with nb_free.
 NB_API nb_status nb_gait_metrics_to_json(const nb_gait_metrics *m, char **json, char *msg, size_t msg_size);
 

@@ -13,11 +13,13 @@ typedef struct sample {
     double t, cx, cy, yaw, work;
     double fx[2], fz[2], knee[2];
     double u[NB_CTRL_COUNT];
+    double ua[NB_BIPED_ANKLE_TARGETS];   /* the ankle targets (nb_gait_add_ankles), 0.5 otherwise */
     unsigned char contact[2];
 } sample;
 
 struct nb_gait {
     int cap, n;
+    int ankles;        /* 1: nb_gait_add_ankles gave some sample's ankle targets */
     double mass;       /* of the body of the first sample */
     sample *s;
     double *scratch;   /* cap doubles: percentiles and medians */
@@ -52,7 +54,7 @@ void nb_gait_destroy(nb_gait *g)
 
 void nb_gait_clear(nb_gait *g)
 {
-    if (g) g->n = 0;
+    if (g) { g->n = 0; g->ankles = 0; }
 }
 
 int nb_gait_samples(const nb_gait *g) { return g ? g->n : 0; }
@@ -98,7 +100,20 @@ nb_status nb_gait_add(nb_gait *g, const nb_biped *b, const double targets01[NB_C
     x->contact[0] = (unsigned char)(c[0] != 0);
     x->contact[1] = (unsigned char)(c[1] != 0);
     memcpy(x->u, targets01, sizeof x->u);
+    for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++) x->ua[i] = 0.5;
     g->n++;
+    return NB_OK;
+}
+
+nb_status nb_gait_add_ankles(nb_gait *g, const double ankle01[NB_BIPED_ANKLE_TARGETS], char *msg, size_t msg_size)
+{
+    int i;
+    if (!g || !ankle01) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_gait_add_ankles: g or ankle01 is NULL");
+    if (g->n == 0) return nb_fail(msg, msg_size, NB_ERR_STATE, "nb_gait_add_ankles: no sample yet (call nb_gait_add first)");
+    for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++)
+        if (!isfinite(ankle01[i])) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_gait_add_ankles: ankle target %d is not finite", i);
+    memcpy(g->s[g->n - 1].ua, ankle01, sizeof g->s[g->n - 1].ua);
+    g->ankles = 1;
     return NB_OK;
 }
 
@@ -226,6 +241,17 @@ nb_status nb_gait_metrics_get(const nb_gait *g, nb_gait_metrics *m, char *msg, s
         m->reversal_rate[i] = (double)count / n;
         if (m->reversal_rate[i] > m->reversal_rate_max) m->reversal_rate_max = m->reversal_rate[i];
     }
+    m->ankles = g->ankles;
+    for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++) {   /* the same count on the ankle targets, when recorded */
+        int count = 0;
+        if (!g->ankles) { m->ankle_reversal_rate[i] = NAN; continue; }
+        for (k = 1; k + 1 < n; k++) {
+            double d0 = s[k].ua[i] - s[k - 1].ua[i], d1 = s[k + 1].ua[i] - s[k].ua[i];
+            if (fabs(d0) > 0.3 && d0 * d1 < 0) count++;
+        }
+        m->ankle_reversal_rate[i] = (double)count / n;
+        if (m->ankle_reversal_rate[i] > m->reversal_rate_max) m->reversal_rate_max = m->ankle_reversal_rate[i];
+    }
     return NB_OK;
 }
 
@@ -233,6 +259,8 @@ nb_status nb_gait_metrics_get(const nb_gait *g, nb_gait_metrics *m, char *msg, s
 
 static const char *const kCtrlName[NB_CTRL_COUNT] = {"spine_transverse", "hip_r_coronal", "hip_r_sagittal", "knee_r",
                                                      "hip_l_coronal", "hip_l_sagittal", "knee_l"};
+static const char *const kAnkleName[NB_BIPED_ANKLE_TARGETS] = {"ankle_r_sagittal", "ankle_r_coronal", "ankle_l_sagittal",
+                                                               "ankle_l_coronal"};
 
 /* v rounded to 4 significant digits as a JSON number, or null for NaN / infinity. */
 static cJSON *fig(double v)
@@ -275,6 +303,7 @@ nb_status nb_gait_metrics_to_json(const nb_gait_metrics *m, char **json, char *m
           add_pair(o, "ground_travel", m->ground_travel[0], m->ground_travel[1]) ||
           add(o, "double_support", fig(m->double_support));
     for (i = 0; !bad && i < NB_CTRL_COUNT; i++) bad = add(rv, kCtrlName[i], fig(m->reversal_rate[i]));
+    for (i = 0; !bad && m->ankles && i < NB_BIPED_ANKLE_TARGETS; i++) bad = add(rv, kAnkleName[i], fig(m->ankle_reversal_rate[i]));
     if (!bad) { bad = add(o, "reversal_rate", rv); rv = NULL; }
     bad = bad || add(o, "reversal_rate_max", fig(m->reversal_rate_max)) || add(o, "work_j", fig(m->work_j)) ||
           add(o, "cost_of_transport", fig(m->cost_of_transport));
