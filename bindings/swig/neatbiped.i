@@ -156,7 +156,7 @@ struct nb_swig_genome {
 /* A Biped owns its nb_biped, or is a read-only view of a Trial's. */
 struct nb_swig_trial;
 struct nb_swig_biped { nb_biped *b; struct nb_swig_trial *trial; int guard; };
-struct nb_swig_trial { nb_trial *t; int guard; };
+struct nb_swig_trial { nb_trial *t; int guard; int ankles; };   /* ankles: trial.ankle_outputs */
 struct nb_swig_cstate { nb_controller_state *st; void *mem; const nb_controller *ctrl; };
 struct nb_swig_nstate { nb_net_state *st; const nb_net *net; };
 struct nb_swig_gait { nb_gait *g; };
@@ -1442,6 +1442,15 @@ struct nb_swig_biped {};
         }
         nbs_write_leave(NBS_BGUARD($self));
     }
+    /// The 4 ankle targets in [0, 1] (right sagittal, right coronal, left sagittal, left coronal): offsets on the
+    /// ankles' set-points, 0.5 none, the central 0.8 onto +- the axis's half-range (nb_biped_set_ankle_targets).
+    void set_ankle_targets(const double *IN_ARRAY1, int DIM1) {
+        if ($self->trial) { nbs_fail(NB_ERR_STATE, "Biped.set_ankle_targets: this Biped belongs to a Trial and is read-only"); return; }
+        if (nbs_need_len("Biped.set_ankle_targets", DIM1, NB_BIPED_ANKLE_TARGETS)) return;
+        if (nbs_write_enter(NBS_BGUARD($self), "Biped")) return;
+        nbs_check(nb_biped_set_ankle_targets($self->b, IN_ARRAY1, NBS_MSG));
+        nbs_write_leave(NBS_BGUARD($self));
+    }
     /// One joint's servo target, rad (clamped to its range).
     void set_dof_target(int dof, double rad) {
         nb_status s;
@@ -1582,6 +1591,8 @@ struct nb_swig_cstate {};
     /// Network inputs of the genome: 11, 13 with the clock's two, 14 with the vestibular sense's three, 16 with
     /// both (nb_controller_num_inputs; controller_inputs_layout tells which).
     int x_num_inputs() { return nb_controller_num_inputs($self); }
+    /// Network outputs of the genome: 4, or 6 with the ankles (trial.ankle_outputs; nb_controller_num_outputs).
+    int x_num_outputs() { return nb_controller_num_outputs($self); }
 }
 %extend nb_swig_cstate {
     /// Run-time state of a controller (borrows controller) with the body's sensor scales.
@@ -1622,6 +1633,11 @@ struct nb_swig_cstate {};
     void set_clock_reset(int on) {
         nbs_check(nb_controller_state_set_clock_reset($self->st, on, NBS_MSG));
     }
+    /// The ankle targets of the last step (a 6-output controller's outputs 4 and 5 per side, filtered; right
+    /// sagittal, right coronal, left sagittal, left coronal; 0.5 each without the ankles).
+    void ankle_targets(double ARGOUT_ARRAY1[NB_BIPED_ANKLE_TARGETS]) {
+        nbs_check(nb_controller_ankle_targets($self->st, ARGOUT_ARRAY1, NBS_MSG));
+    }
     /// One control tick: 19 sensor values in (or 16, the waist's angles then 0), the 7 targets in [0, 1] out.
     void step(const double *IN_ARRAY1, int DIM1, double ARGOUT_ARRAY1[NB_CTRL_COUNT]) {
         nb_biped_sensors s;
@@ -1648,6 +1664,14 @@ int controller_inputs_for(int clock, int vestibular)
 {
     const int n = nb_controller_inputs_for(clock, vestibular);
     if (n < 0) nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs_for: clock = %d, vestibular = %d (each must be 0 or 1)", clock, vestibular);
+    return n;
+}
+/// Network outputs of a controller genome with (1) or without (0) the ankles: 4 or 6 (nb_controller_outputs_for;
+/// NeatConfig(..., num_outputs) for a trial's ankle_outputs). A flag other than 0 or 1 raises, naming it.
+int controller_outputs_for(int ankles)
+{
+    const int n = nb_controller_outputs_for(ankles);
+    if (n < 0) nbs_fail(NB_ERR_INVALID_ARG, "controller_outputs_for: ankles = %d (0 or 1)", ankles);
     return n;
 }
 %}
@@ -1691,6 +1715,10 @@ struct nb_swig_gait {};
         if (s == NB_ERR_BUFFER) nbs_fail(s, "Gait.add: all %d samples are used", nb_gait_samples($self->g));
         else if (s != NB_OK) nbs_fail(s, "Gait.add: non-finite target, or a biped of another body than the earlier samples'");
     }
+    /// The 4 ankle targets in force at the last sample (a controller with the ankles; call it after add).
+    void add_ankles(const double IN_ARRAY1[NB_BIPED_ANKLE_TARGETS]) {
+        nbs_check(nb_gait_add_ankles($self->g, IN_ARRAY1, NBS_MSG));
+    }
     /// One sample of a trial's biped and its last targets (call it after each tick).
     void add_trial(const nb_swig_trial *trial) {
         double tg[NB_CTRL_COUNT];
@@ -1699,6 +1727,11 @@ struct nb_swig_gait {};
         if (nbs_read_enter((int *)&trial->guard, "Trial")) return;
         nb_trial_targets(trial->t, tg);
         s = nb_gait_add($self->g, nb_trial_biped(trial->t), tg, NBS_MSG);
+        if (s == NB_OK && trial->ankles) {   /* and the ankles' targets, which it also controls */
+            double ak[NB_BIPED_ANKLE_TARGETS];
+            nb_trial_ankle_targets(trial->t, ak);
+            s = nb_gait_add_ankles($self->g, ak, NBS_MSG);
+        }
         nbs_read_leave((int *)&trial->guard);
         if (s == NB_ERR_BUFFER) nbs_fail(s, "Gait.add_trial: all %d samples are used", nb_gait_samples($self->g));
         else if (s != NB_OK) nbs_fail(s, "Gait.add_trial: a biped of another body than the earlier samples'");
@@ -1862,6 +1895,7 @@ struct nb_swig_trial {};
         w = (nb_swig_trial *)calloc(1, sizeof *w);
         if (!w) { nb_trial_destroy(t); nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         w->t = t;
+        w->ankles = cfg->ankle_outputs;
         NBS_LIVE_INC();
         return w;
     }
@@ -1912,6 +1946,13 @@ struct nb_swig_trial {};
     void targets(double ARGOUT_ARRAY1[NB_CTRL_COUNT]) {
         if (nbs_read_enter(&$self->guard, "Trial")) return;
         nb_trial_targets($self->t, ARGOUT_ARRAY1);
+        nbs_read_leave(&$self->guard);
+    }
+    /// The last 4 ankle targets sent to the biped (trial.ankle_outputs; right sagittal, right coronal, left
+    /// sagittal, left coronal; 0.5 each without the ankles).
+    void ankle_targets(double ARGOUT_ARRAY1[NB_BIPED_ANKLE_TARGETS]) {
+        if (nbs_read_enter(&$self->guard, "Trial")) return;
+        nb_trial_ankle_targets($self->t, ARGOUT_ARRAY1);
         nbs_read_leave(&$self->guard);
     }
     %newobject biped;

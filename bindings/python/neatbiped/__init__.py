@@ -45,7 +45,7 @@ from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedCo
                    BodySpec, Digraph, MotifConfig, MotifClass, MotifResult, Replay, ChampionDocument, ChampionResult,
                    Checkpoint, RunState, NoveltyArchive,
                    status_str, version, build_id, harness_strength, termination_str, distance_of_str, dof_name, segment_name, sensor_name, live_objects,
-                   raise_status, run_trial, controller_inputs, controller_inputs_for, read_file, write_file_atomic,
+                   raise_status, run_trial, controller_inputs, controller_inputs_for, controller_outputs_for, read_file, write_file_atomic,
                    motif_num_classes, motif_num_motifs, motif_class_of_code, motif_class_of_igraph, motif_containment,
                    motif_class, motif_class_dot, motif_class_svg)
 
@@ -62,6 +62,8 @@ MALE = _core.NB_SEX_MALE
 NUM_SENSORS = _core.NB_SENSOR_COUNT          #: length of a sensor vector (Biped.sensors), the waist's angles last
 NUM_SENSORS_NO_ANGLES = _core.NB_SENSOR_COUNT_NO_ANGLES  #: the 16 values before them (steps accept these too: angles 0)
 NUM_TARGETS = _core.NB_CTRL_COUNT            #: length of a target vector (Biped.set_targets)
+NUM_ANKLE_TARGETS = _core.NB_BIPED_ANKLE_TARGETS   #: length of an ankle target vector (Biped.set_ankle_targets)
+ANKLE_TARGET_NAMES = ("ankle_r_sagittal", "ankle_r_coronal", "ankle_l_sagittal", "ankle_l_coronal")
 NUM_DOFS = _core.NB_DOF_COUNT                #: length of joint_angles / dof_targets
 NUM_SEGMENTS = _core.NB_SEG_COUNT
 DOF_NAMES = tuple(dof_name(i) for i in range(NUM_DOFS))
@@ -408,11 +410,15 @@ _prop(Controller, "net", doc="the network both sides share (keeps the Controller
 _prop(Controller, "state_size", doc="bytes of one ControllerState (nb_controller_state_size; for embedded hosts)")
 _prop(Controller, "num_inputs", doc="network inputs of the genome: 11, 13 with the clock (sin, cos of its phase), 14 with "
                                     "the vestibular sense (the waist's roll, pitch, yaw), 16 with both (controller_inputs_layout)")
+_prop(Controller, "num_outputs", doc="network outputs of the genome: 4, or 6 with the ankles (trial.ankle_outputs; "
+                                     "ControllerState.ankle_targets)")
 Controller.new_state = lambda self, scales: ControllerState(self, scales)
 Trial.run = lambda self, max_ticks=-1: self.run_to_end(max_ticks)
 Trial.run.__doc__ = "Ticks to the end (GIL released) and returns the TrialResult."
 _prop(Trial, "result", doc="the TrialResult so far (final once tick() returned True), a copy")
 _prop(Trial, "targets", doc="the last 7 targets sent to the biped (TARGET_NAMES order)")
+_prop(Trial, "ankle_targets", doc="the last 4 ankle targets sent to the biped (ANKLE_TARGET_NAMES order; 0.5 each "
+                                  "without trial.ankle_outputs)")
 _prop(Trial, "message", doc="why the trial ended as unstable (\"\" for any other ending or while it runs)")
 _prop(Trial, "biped", doc="read-only view of the trial's biped (keeps the Trial alive)")
 TrialResult.termination_str = property(lambda self: self.termination_name(),
@@ -985,6 +991,6 @@ __all__ = [
     "Checkpoint", "RunState", "NoveltyArchive", "novelty_blend",
     "status_str", "version", "build_id", "harness_strength", "termination_str", "distance_of_str", "dof_name", "segment_name",
     "sensor_name", "live_objects", "raise_status", "read_file", "Champion", "load_champion", "write_file_atomic", "run_trial", "controller_inputs",
-    "controller_inputs_for", "controller_inputs_layout", "FEMALE", "MALE", "NUM_SENSORS", "NUM_SENSORS_NO_ANGLES", "NUM_TARGETS", "NUM_DOFS",
+    "controller_inputs_for", "controller_inputs_layout", "controller_outputs_for", "NUM_ANKLE_TARGETS", "ANKLE_TARGET_NAMES", "FEMALE", "MALE", "NUM_SENSORS", "NUM_SENSORS_NO_ANGLES", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",
 ]

@@ -107,7 +107,7 @@ def test_network_and_biped_errors(biped_config):
         st.step([0.0] * 3)
     with pytest.raises(nb.InvalidArgError, match="Genome is required"):
         nb.Network(None)
-    with pytest.raises(nb.InvalidArgError, match=r"11 inputs \(13 with the clock, 14 with the vestibular sense, 16 with both\) and 4 outputs, this one has 2 and 1"):
+    with pytest.raises(nb.InvalidArgError, match=r"11 inputs \(13 with the clock, 14 with the vestibular sense, 16 with both\) and 4 outputs \(6 with the ankles\), this one has 2 and 1"):
         nb.Controller(nb.Genome.minimal(nb.NeatConfig(2, 1), 1))
     m = nb.Morphology.from_name("female-p50")
     b = nb.Biped(m)
