@@ -35,6 +35,8 @@ static union {
 static nb_controller_state *g_ctrl;      /* placed in g_state_mem */
 static nb_biped_sensors g_sensors;       /* last sensor read (the waist's angles too: a vestibular genome reads them) */
 static double g_targets[NB_CTRL_COUNT];  /* last targets sent */
+static double g_ankles[NB_BIPED_ANKLE_TARGETS];   /* and the ankles', for a 6-output genome (trial.ankle_outputs) */
+static int g_has_ankles;
 
 /* One control tick: sensors in, controller step, targets out. No allocation, no I/O. */
 static nb_status control_tick(nb_biped *robot)
@@ -42,6 +44,10 @@ static nb_status control_tick(nb_biped *robot)
     nb_status s = nb_biped_sensors_get(robot, &g_sensors, NULL, 0);
     if (s == NB_OK) s = nb_controller_step(g_ctrl, &g_sensors, g_targets, NULL, 0);
     if (s == NB_OK) s = nb_biped_set_targets(robot, g_targets, NULL, 0);
+    if (s == NB_OK && g_has_ankles) {   /* the networks drive the ankles too */
+        s = nb_controller_ankle_targets(g_ctrl, g_ankles, NULL, 0);
+        if (s == NB_OK) s = nb_biped_set_ankle_targets(robot, g_ankles, NULL, 0);
+    }
     return s;
 }
 
@@ -161,6 +167,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "embed_loop: %s\n", msg);
         goto out;
     }
+    g_has_ankles = nb_controller_num_outputs(ctrl) == nb_controller_outputs_for(1);   /* trial.ankle_outputs */
     bcfg = tcfg.biped;
     if ((s = nb_biped_create(&morph, &bcfg, &robot, msg, sizeof msg)) != NB_OK) {
         fprintf(stderr, "embed_loop: %s\n", msg);
