@@ -17,10 +17,12 @@ st:set_filter(tc.output_tau_s, tc.control_period_s)
 st:set_clock(tc.clock_hz, tc.control_period_s)   -- a 13- or 16-input genome's clock (0: none)
 st:set_clock_reset(tc.clock_reset)               -- foot strikes restart it (0: a free clock)
 
+local ankles = ctrl:num_outputs() == nb.controller_outputs_for(1)   -- trial.ankle_outputs
 local steps = math.floor(tc.control_period_s / biped:dt() + 0.5)   -- physics steps per control tick
 local next_report = 1.0
 while biped:time() < seconds - 1e-9 do
   biped:set_targets(st:step(biped:sensors()))   -- all 19 sensor values: a vestibular genome reads the waist's angles
+  if ankles then biped:set_ankle_targets(st:ankle_targets()) end   -- a 6-output genome drives the ankles too
   biped:step(steps)
   if biped:time() >= next_report - 1e-9 then
     local com = biped:com()
