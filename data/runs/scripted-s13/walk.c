@@ -13,7 +13,10 @@
  * those it does not search at 0, which gives the earlier, smaller forms exactly):
  *   thf cd cv the ed ev ksw tmax cl cdl cvl kyaw kpitch v* krs krw ka1 ka2 kc1 kc2 kps
  * ka1..kc2 act only with ANK=1: the ankles then take targets (parallel linkage plus ka1 d + ka2 (v - v*) in the
- * sagittal plane, kc1 dl + kc2 vl in the coronal) instead of being held / parallel.
+ * sagittal plane, kc1 dl + kc2 vl in the coronal) instead of being held / parallel. ANK=2 (session 14) gives the
+ * same feedback through the library's nb_biped_set_ankle_targets, as trial.ankle_outputs does: the biped's own
+ * parallel linkage (biped.ankle_parallel 1, recomputed every physics step) plus the filtered offsets, each as a
+ * [0, 1] target (0.5 + 0.4 offset / half-range, clamped to [0.1, 0.9]).
  * Environment: MORPH (male-p50), MP (contact_multipoint), SF (foot_spinning_friction), HT h (the harness's
  * torsional support alone at strength h: its forward force off, its lateral and vertical springs ~0; with a
  * library built with harness_axes.patch, HAX picks the axes: 1 roll, 2 pitch, 4 yaw), PER (control period, s),
@@ -38,7 +41,7 @@ int main(int argc, char **argv)
     nb_morph_from_name(getenv("MORPH") ? getenv("MORPH") : "male-p50", &m, msg, sizeof msg);
     nb_biped_config_default(&c);
     c.ankle_parallel = 1; c.sensor_frame = 1; c.foot_spinning_friction = 0.12; c.hip_coronal_scale = 2;
-    c.knee_mode = 3; c.knee_damping = 0.02; c.hip_sagittal_range = hr; if (ANK) c.ankle_parallel = 0;
+    c.knee_mode = 3; c.knee_damping = 0.02; c.hip_sagittal_range = hr; if (ANK == 1) c.ankle_parallel = 0;
     if (getenv("MP")) c.contact_multipoint = atoi(getenv("MP"));
     if (getenv("SF")) c.foot_spinning_friction = atof(getenv("SF"));
     if (getenv("TS")) c.torque_scale = atof(getenv("TS"));
@@ -79,14 +82,27 @@ int main(int argc, char **argv)
             out[HC[st]] = clampd(krs * (st == 0 ? -1 : 1) * s.waist_angles[0], sp.dof_range[HC[st]]);
             out[NB_DOF_SPINE_TRANSVERSE] = clampd(kyaw * yaw, sp.dof_range[NB_DOF_SPINE_TRANSVERSE]);
             const int AS[2] = {NB_DOF_ANKLE_R_SAGITTAL, NB_DOF_ANKLE_L_SAGITTAL}, AC[2] = {NB_DOF_ANKLE_R_CORONAL, NB_DOF_ANKLE_L_CORONAL};
-            if (ANK) {
+            static double ya[4] = {0.5, 0.5, 0.5, 0.5};   /* ANK=2: the filtered ankle targets */
+            if (ANK == 2) {
+                double off[4] = {0, 0, 0, 0}, u[4];
+                off[2 * st] = ka1 * d + ka2 * (vx - vstar);                       /* the stance ankle's sagittal offset */
+                off[2 * st + 1] = (st == 0 ? -1 : 1) * (kc1 * dl + kc2 * vl);     /* and coronal */
+                for (int k = 0; k < 4; k++) {
+                    const int dd = (k & 1) ? AC[k / 2] : AS[k / 2];
+                    const double h = 0.5 * (sp.dof_range[dd][1] - sp.dof_range[dd][0]);
+                    u[k] = 0.5 + 0.4 * off[k] / h;
+                    u[k] = u[k] < 0.1 ? 0.1 : u[k] > 0.9 ? 0.9 : u[k];
+                    ya[k] += alpha * (u[k] - ya[k]);
+                }
+                nb_biped_set_ankle_targets(b, ya, msg, sizeof msg);
+            } else if (ANK) {
                 for (int k = 0; k < 2; k++) out[AS[k]] = clampd(a[KN[k]] - a[HS[k]], sp.dof_range[AS[k]]);   /* the parallel linkage */
                 out[AS[st]] = clampd(a[KN[st]] - a[HS[st]] + ka1 * d + ka2 * (vx - vstar), sp.dof_range[AS[st]]);
                 out[AC[st]] = clampd((st == 0 ? -1 : 1) * (kc1 * dl + kc2 * vl), sp.dof_range[AC[st]]);
                 out[AC[w]] = 0;
             }
             const int ctl[11] = {NB_DOF_SPINE_TRANSVERSE, HS[0], HS[1], HC[0], HC[1], KN[0], KN[1], AS[0], AS[1], AC[0], AC[1]};
-            for (int j = 0; j < (ANK ? 11 : 7); j++) { int k = ctl[j]; y[k] += alpha * (out[k] - y[k]); nb_biped_set_dof_target(b, k, y[k], msg, sizeof msg); }
+            for (int j = 0; j < (ANK == 1 ? 11 : 7); j++) { int k = ctl[j]; y[k] += alpha * (out[k] - y[k]); nb_biped_set_dof_target(b, k, y[k], msg, sizeof msg); }
             if (getenv("TRACE")) {
                 double pf[3], qf[4]; nb_biped_segment_pose(b, st == 0 ? NB_SEG_FOOT_R : NB_SEG_FOOT_L, pf, qf, msg, sizeof msg);
                 double fyaw = atan2(2 * (qf[3] * qf[2] + qf[0] * qf[1]), 1 - 2 * (qf[1] * qf[1] + qf[2] * qf[2]));
