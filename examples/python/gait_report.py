@@ -9,7 +9,7 @@ Everything is sampled at the control ticks (replay writes one row per 0.07 s tic
 - per foot: the highest lift above its starting height, the share of ticks it is off the ground,
   its forward travel, and how much of that travel happened between two ticks at which the foot was
   on the ground (sliding, rocking on heel or toe, or a lift too brief for the ticks to see);
-- per controlled joint target: how often it reverses direction by more than 0.3 (of its [0, 1]
+- per controlled joint target (the ankles' too, for a controller with trial.ankle_outputs): how often it reverses direction by more than 0.3 (of its [0, 1]
   range) from one tick to the next (a period-2 "bang-bang" oscillation reverses at every tick);
 - the knee and hip sagittal angle ranges (rad).
 Needs nothing but the standard library."""
@@ -19,6 +19,7 @@ import json
 
 TARGETS = ("spine_transverse", "hip_r_coronal", "hip_r_sagittal", "knee_r", "hip_l_coronal", "hip_l_sagittal",
            "knee_l")
+ANKLE_TARGETS = ("ankle_r_sagittal", "ankle_r_coronal", "ankle_l_sagittal", "ankle_l_coronal")   # trial.ankle_outputs
 ANGLES = ("hip_r_sagittal", "knee_r", "hip_l_sagittal", "knee_l")
 
 
@@ -44,7 +45,7 @@ def report(rows):
         }
     out["feet"] = feet
     rev = {}
-    for k in TARGETS:
+    for k in TARGETS + tuple(a for a in ANKLE_TARGETS if "target_" + a in rows[0]):   # the ankles' when controlled
         v = [f(r, "target_" + k) for r in rows[1:]]
         rev[k] = sum(1 for a, b, c in zip(v, v[1:], v[2:]) if (b - a) * (c - b) < 0 and abs(b - a) > 0.3)
     out["target_reversals"] = rev
