@@ -258,6 +258,24 @@ START_TEST(test_from_another_run)
     err = nb_test_slurp("build/test-evolve/fr4.err");
     ck_assert_msg(strstr(err, "--from build/test-evolve/fr0/checkpoint.json: its networks have 11 inputs"), "%s", err);
     nb_free(err);
+    /* nor the ankles' outputs (trial.ankle_outputs: 6) */
+    put("build/test-evolve/frankle.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"ankle_outputs\": 1}}\n");
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --config build/test-evolve/frankle.json --gens 4 --quiet "
+                        "--out build/test-evolve/fr4 2> build/test-evolve/fr4.err%s%s", NULL, NULL) >> 8, 2);
+    err = nb_test_slurp("build/test-evolve/fr4.err");
+    ck_assert_msg(strstr(err, "11 inputs and 4 outputs") && strstr(err, "needs 11 and 6") && strstr(err, "trial.ankle_outputs 1"),
+                  "%s", err);
+    nb_free(err);
+    /* a new run takes its output count from the trial: 6 with the ankles */
+    put("build/test-evolve/frankle6.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"neat\": {\"pop_size\": 12}, "
+               "\"trial\": {\"duration_s\": 1, \"harness_gens\": 0, \"ankle_outputs\": 1}}\n");
+    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/frankle6.json --gens 1 --threads 1 --quiet "
+                        "--out build/test-evolve/fr6%s%s", NULL, NULL), 0);
+    ck_assert_msg(nb_checkpoint_load("build/test-evolve/fr6/checkpoint.json", &k, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_pop_config(nb_checkpoint_pop(k))->num_outputs, 6);
+    ck_assert_int_eq(nb_checkpoint_trial(k)->ankle_outputs, 1);
+    nb_checkpoint_destroy(k);
+    k = NULL;
     ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/nothing --gens 4 --quiet --out build/test-evolve/fr4 "
                         "2> build/test-evolve/fr4.err%s%s", NULL, NULL) >> 8, 2);
     err = nb_test_slurp("build/test-evolve/fr4.err");
