@@ -276,6 +276,16 @@ START_TEST(test_from_another_run)
     ck_assert_int_eq(nb_checkpoint_trial(k)->ankle_outputs, 1);
     nb_checkpoint_destroy(k);
     k = NULL;
+    /* its champion replays with the ankle targets in the CSV and their reversals in the gait metrics */
+    ck_assert_int_eq(sh("%s/replay build/test-evolve/fr6/champion.json --seconds 2 --json --csv build/test-evolve/fr6.csv "
+                        "> build/test-evolve/fr6.out%s%s", NULL, NULL), 0);
+    err = nb_test_slurp("build/test-evolve/fr6.csv");
+    ck_assert_msg(strstr(err, ",target_knee_l,target_ankle_r_sagittal,target_ankle_r_coronal,target_ankle_l_sagittal,"
+                              "target_ankle_l_coronal,trunk_x"), "%.300s", err);
+    nb_free(err);
+    err = nb_test_slurp("build/test-evolve/fr6.out");
+    ck_assert_msg(strstr(err, "\"ankle_l_coronal\":"), "%s", err);
+    nb_free(err);
     ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/nothing --gens 4 --quiet --out build/test-evolve/fr4 "
                         "2> build/test-evolve/fr4.err%s%s", NULL, NULL) >> 8, 2);
     err = nb_test_slurp("build/test-evolve/fr4.err");
