@@ -168,6 +168,11 @@ int main(int argc, char **argv)
         goto out;
     }
     g_has_ankles = nb_controller_num_outputs(ctrl) == nb_controller_outputs_for(1);   /* trial.ankle_outputs */
+    if (g_has_ankles != tcfg.ankle_outputs) {   /* as nb_trial_create refuses it */
+        fprintf(stderr, "embed_loop: %s: the genome has %d outputs and the trial's ankle_outputs is %d (which needs %d)\n", path,
+                nb_controller_num_outputs(ctrl), tcfg.ankle_outputs, nb_controller_outputs_for(tcfg.ankle_outputs));
+        goto out;
+    }
     bcfg = tcfg.biped;
     if ((s = nb_biped_create(&morph, &bcfg, &robot, msg, sizeof msg)) != NB_OK) {
         fprintf(stderr, "embed_loop: %s\n", msg);

@@ -175,8 +175,7 @@ int main(int argc, char **argv)
             { rc = 1; goto out; }
         }
         nb_trial_targets(t, tg);
-        nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0);
-        if (tcfg.ankle_outputs) {
+        if (nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0) == NB_OK && tcfg.ankle_outputs) {
             double ak[NB_BIPED_ANKLE_TARGETS];
             nb_trial_ankle_targets(t, ak);
             nb_gait_add_ankles(gait, ak, NULL, 0);
@@ -199,8 +198,7 @@ int main(int argc, char **argv)
         {
             double tg[NB_CTRL_COUNT];
             nb_trial_targets(t, tg);
-            nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0);
-            if (tcfg.ankle_outputs) {
+            if (nb_gait_add(gait, nb_trial_biped(t), tg, NULL, 0) == NB_OK && tcfg.ankle_outputs) {
                 double ak[NB_BIPED_ANKLE_TARGETS];
                 nb_trial_ankle_targets(t, ak);
                 nb_gait_add_ankles(gait, ak, NULL, 0);

@@ -211,7 +211,7 @@ START_TEST(test_biped_offsets)
     }
     ck_assert_uint_eq(nb_biped_state_hash(a), nb_biped_state_hash(b));
     ck_assert_int_eq(nb_biped_set_ankle_targets(b, bad, msg, sizeof msg), NB_ERR_INVALID_ARG);
-    ck_assert_msg(strstr(msg, "ankle_r_coronal") && strstr(msg, "not finite"), "%s", msg);
+    ck_assert_msg(strstr(msg, "ankle_r_coronal") && strstr(msg, "is nan, not finite"), "%s", msg);
     ck_assert_int_eq(nb_biped_set_ankle_targets(NULL, half, msg, sizeof msg), NB_ERR_INVALID_ARG);
     ck_assert_int_eq(nb_biped_step(a, msg, sizeof msg), NB_OK);
     ck_assert_int_eq(nb_biped_step(b, msg, sizeof msg), NB_OK);
@@ -419,7 +419,8 @@ static const char *k_driver =
     "    return fclose(fo) != 0;\n"
     "}\n";
 
-static double *exported_run(const nb_genome *g, nb_export_precision prec, const double *seq, int n, int reset_at)
+static double *exported_run(const nb_genome *g, nb_export_precision prec, const double *seq, int n, int reset_at, double tau,
+                            double hz, int reset)
 {
     nb_export_options o;
     char msg[256], cmd[2048];
@@ -429,9 +430,9 @@ static double *exported_run(const nb_genome *g, nb_export_precision prec, const 
     nb_export_options_default(&o);
     o.prefix = "ak_";
     o.precision = prec;
-    o.filter_tau_s = 0.1;
-    o.clock_hz = 0.9;
-    o.clock_reset = 1;
+    o.filter_tau_s = tau;
+    o.clock_hz = hz;
+    o.clock_reset = reset;
     ck_assert_msg(nb_controller_export_c(g, nb_test_in_dir("ak_ctl.c"), nb_test_in_dir("ak_ctl.h"), &o, msg, sizeof msg) == NB_OK,
                   "%s", msg);
     {
@@ -465,9 +466,12 @@ START_TEST(test_export)
     double *seq = sequence(n), worst = 0;
     int k;
     seq[(size_t)900 * NS + 3] = NAN;   /* a refused tick */
-    for (k = 0; k < 2; k++) {
-        nb_genome *g = k == 0 ? nb_test_grown_genome_shape(11, 25, 16, 6) : minimal(16, 6, 12);
-        double *ref = library_run(g, seq, n, 0.1, 0.9, 1, 1700), *got = exported_run(g, NB_EXPORT_DOUBLE, seq, n, 1700);
+    for (k = 0; k < 3; k++) {   /* with the filter, the clock and phase resetting (16 inputs), and (k = 2) none of them */
+        nb_genome *g = k == 0 ? nb_test_grown_genome_shape(11, 25, 16, 6) : k == 1 ? minimal(16, 6, 12)
+                                                                            : nb_test_grown_genome_shape(13, 25, 11, 6);
+        const double tau = k < 2 ? 0.1 : 0.0, hz = k < 2 ? 0.9 : 0.0;
+        const int reset = k < 2;
+        double *ref = library_run(g, seq, n, tau, hz, reset, 1700), *got = exported_run(g, NB_EXPORT_DOUBLE, seq, n, 1700, tau, hz, reset);
         int t, j;
         ck_assert_double_eq(ref[(NT + 1) * 900], 1.0);
         for (t = 0; t < n; t++)
@@ -475,7 +479,7 @@ START_TEST(test_export)
                 ck_assert_msg(ref[(NT + 1) * t + j] == got[(NT + 1) * t + j], "genome %d tick %d value %d: %.17g vs %.17g", k, t, j,
                               ref[(NT + 1) * t + j], got[(NT + 1) * t + j]);
         free(got);
-        got = exported_run(g, NB_EXPORT_FLOAT, seq, n, 1700);
+        got = exported_run(g, NB_EXPORT_FLOAT, seq, n, 1700, tau, hz, reset);
         for (t = 0; t < n; t++) {
             ck_assert_double_eq(ref[(NT + 1) * t], got[(NT + 1) * t]);
             for (j = 1; j <= NT; j++) {
@@ -488,6 +492,16 @@ START_TEST(test_export)
         nb_genome_destroy(g);
     }
     fprintf(stderr, "ankle export, float: worst %.3g\n", worst);
+    {   /* a 4-output genome exports as before: 7 targets, no ANKLES */
+        nb_genome *g4 = minimal(11, 4, 5);
+        char *c = NULL, *h = NULL, m2[256];
+        ck_assert_int_eq(nb_controller_export_c_text(g4, NULL, &c, &h, m2, sizeof m2), NB_OK);
+        ck_assert_ptr_nonnull(strstr(h, "#define NBC_NUM_TARGETS 7   /* joint targets written per step */"));
+        ck_assert_ptr_null(strstr(h, "ANKLES"));
+        nb_export_text_free(c);
+        nb_export_text_free(h);
+        nb_genome_destroy(g4);
+    }
     ck_assert_double_lt(worst, 1e-5);
     ck_assert_double_gt(worst, 0.0);
     free(seq);
@@ -532,6 +546,13 @@ START_TEST(test_gait_reversals)
         nb_free(json);
     }
     ck_assert_int_eq(nb_gait_add_ankles(g, bad, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "ankle_l_sagittal") && strstr(msg, "inf"), "%s", msg);
+    {   /* after a refused sample there is nothing to complete: the previous sample keeps its targets */
+        double nan7[NB_CTRL_COUNT] = {0.5, 0.5, NAN, 0.5, 0.5, 0.5, 0.5};
+        ck_assert_int_eq(nb_gait_add(g, b, nan7, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_int_eq(nb_gait_add_ankles(g, ak, msg, sizeof msg), NB_ERR_STATE);
+        ck_assert_msg(strstr(msg, "failed"), "%s", msg);
+    }
     ck_assert_int_eq(nb_gait_metrics_get(g, &m, msg, sizeof msg), NB_OK);
     ck_assert_double_eq_tol(m.ankle_reversal_rate[2], 0.98, 1e-12);   /* nothing recorded */
     nb_gait_destroy(g);

@@ -1731,6 +1731,7 @@ struct nb_swig_gait {};
             double ak[NB_BIPED_ANKLE_TARGETS];
             nb_trial_ankle_targets(trial->t, ak);
             s = nb_gait_add_ankles($self->g, ak, NBS_MSG);
+            if (s != NB_OK) { nbs_read_leave((int *)&trial->guard); nbs_check(s); return; }
         }
         nbs_read_leave((int *)&trial->guard);
         if (s == NB_ERR_BUFFER) nbs_fail(s, "Gait.add_trial: all %d samples are used", nb_gait_samples($self->g));

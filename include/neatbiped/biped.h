@@ -239,7 +239,8 @@ NB_API nb_status nb_biped_set_ankle_targets(nb_biped *b, const double out01[NB_B
 /// Sets one joint's servo target directly, rad in nb_dof's mirrored convention; clamped to its range.
 /// Overrides the standing pose (or the controller's target, until the next nb_biped_set_targets).
 NB_API nb_status nb_biped_set_dof_target(nb_biped *b, nb_dof d, double rad, char *msg, size_t msg_size);
-/// The 15 servo targets now in force (nb_dof order), rad.
+/// The 15 servo targets now in force (nb_dof order), rad: nb_biped_set_targets' and nb_biped_set_dof_target's,
+/// without the parallel linkage's set-points and the ankles' offsets (nb_biped_set_ankle_targets).
 NB_API nb_status nb_biped_dof_targets(const nb_biped *b, double out[NB_DOF_COUNT], char *msg, size_t msg_size);
 /// Harness strength h_s in [0, 1] (0 = off, the default): lateral, vertical and torsional support
 /// plus the forward force h_s * m * (v_d - v_CoM,x), v_d = sqrt(g * leg_length / 4).

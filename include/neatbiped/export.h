@@ -46,17 +46,20 @@
 /// waist_angles field, so code written against such an export is unchanged.
 ///
 /// Generated API (prefix P, upper-case PU; "nbc_" by default), all in the generated header:
-///   PU_NUM_SENSORS (16; 19 with the vestibular sense), PU_NUM_TARGETS (7), PU_NUM_INPUTS (11, 13
+///   PU_NUM_SENSORS (16; 19 with the vestibular sense), PU_NUM_TARGETS (7; 11 with the ankles), PU_NUM_INPUTS (11, 13
 ///   with the clock, 14 with the vestibular sense, 16 with both), PU_NUM_NEURONS, PU_NUM_CONNS,
 ///   typedef P_real;
 ///   P_sensors (the fields of nb_biped_sensors, same order; waist_angles only with the vestibular
 ///   sense), P_scales (as nb_controller_scales),
 ///   P_state (plain data; all-zero bytes = reset state); PU_FILTER_ALPHA (only with a filter);
 ///   PU_CLOCK_HZ (only for a genome with the clock); PU_CLOCK_RESET (only with clock_reset = 1);
-///   PU_VESTIBULAR (only for a genome with the vestibular sense);
+///   PU_VESTIBULAR (only for a genome with the vestibular sense); PU_ANKLES (only for a 6-output genome,
+///   trial.ankle_outputs: targets 7..10 are the ankles' of nb_controller_ankle_targets, right sagittal,
+///   right coronal, left sagittal, left coronal, their filter starting at 0.5; a 4-output genome exports
+///   exactly as before);
 ///   void P_state_reset(P_state *st);
-///   int  P_state_step(P_state *st, const P_sensors *s, const P_scales *sc, P_real targets[7]);
-///   int  P_state_step_array(P_state *st, const P_real s[PU_NUM_SENSORS], const P_scales *sc, P_real targets[7]);
+///   int  P_state_step(P_state *st, const P_sensors *s, const P_scales *sc, P_real targets[PU_NUM_TARGETS]);
+///   int  P_state_step_array(P_state *st, const P_real s[PU_NUM_SENSORS], const P_scales *sc, P_real targets[PU_NUM_TARGETS]);
 ///   void P_reset(void); int P_step(...); int P_step_array(...)   (the same on one static state);
 ///   const P_scales P_default_scales (only when scales were given to the exporter).
 /// The step functions return 0, or -1 for a NULL argument or a non-finite sensor value, -2 for

@@ -77,7 +77,8 @@ NB_API void nb_gait_clear(nb_gait *g);
 NB_API nb_status nb_gait_add(nb_gait *g, const nb_biped *b, const double targets01[NB_CTRL_COUNT], char *msg, size_t msg_size);
 /// The ankle targets in force at the last sample (a controller with the ankles, trial.ankle_outputs: 4
 /// values in [0, 1], nb_biped_set_ankle_targets's order); call it after its nb_gait_add. Samples without
-/// it count as 0.5 (no offset). NB_ERR_STATE before the first sample, NB_ERR_INVALID_ARG for a NULL
+/// it count as 0.5 (no offset). NB_ERR_STATE when the last nb_gait_add did not record a sample (or none was
+/// called), NB_ERR_INVALID_ARG for a NULL
 /// argument or a non-finite value (nothing recorded). No allocation.
 NB_API nb_status nb_gait_add_ankles(nb_gait *g, const double ankle01[NB_BIPED_ANKLE_TARGETS], char *msg, size_t msg_size);
 /// Samples recorded so far.

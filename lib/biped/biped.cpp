@@ -612,7 +612,8 @@ nb_status nb_biped_set_ankle_targets(nb_biped *b, const double out01[NB_BIPED_AN
     if (!b || !out01) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_ankle_targets: b or out01 is NULL");
     for (int i = 0; i < NB_BIPED_ANKLE_TARGETS; i++)
         if (!std::isfinite(out01[i]))
-            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_ankle_targets: target %d (%s) is not finite", i, names[i]);
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_biped_set_ankle_targets: target %d (%s) is %g, not finite", i,
+                           names[i], out01[i]);
     for (int i = 0; i < NB_BIPED_ANKLE_TARGETS; i++) {
         const int d = kAnkleDof[i];
         double t = (out01[i] - 0.1) / 0.8;

@@ -186,9 +186,9 @@ static nb_status csr_build(const nb_genome *g, csr *c, char *msg, size_t msg_siz
     c->ni = nb_genome_num_inputs(g);
     c->first = 2 + c->ni;
     c->nt = c->n - c->first;
-    if (c->nt < NB_CONTROLLER_NUM_OUTPUTS || c->nc < 0)
+    if (c->nt < nb_genome_num_outputs(g) || c->nc < 0)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: genome has %d neurons, at least %d needed",
-                       c->n, c->first + NB_CONTROLLER_NUM_OUTPUTS);
+                       c->n, c->first + nb_genome_num_outputs(g));
     c->row = (int *)calloc((size_t)c->nt + 1, sizeof *c->row);
     c->src = (int *)malloc(((size_t)c->nc + 1) * sizeof *c->src);
     c->w = (double *)malloc(((size_t)c->nc + 1) * sizeof *c->w);
@@ -357,13 +357,13 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
     sb_printf(b, "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n");
     sb_printf(b,
         "#define %sNUM_SENSORS %d  /* values in %ssensors / the sensor array */\n"
-        "#define %sNUM_TARGETS %d%s   /* joint targets written per step%s */\n"
+        "#define %sNUM_TARGETS %d%s /* joint targets written per step%s */\n"
         "#define %sNUM_INPUTS %d   /* network inputs per side: the 11 sensor inputs%s%s */\n"
         "#define %sNUM_NEURONS %d  /* per network, both biases and the %d inputs included */\n"
         "#define %sNUM_CONNS %d\n"
         "#define %sGENOME_HASH 0x%016llxULL\n\n",
         U, G->vest ? NB_EXPORT_SENSORS_VESTIBULAR : NB_EXPORT_SENSORS, P, U,
-        G->ank ? NB_CTRL_COUNT + NB_BIPED_ANKLE_TARGETS : NB_CTRL_COUNT, G->ank ? "" : " ",
+        G->ank ? NB_CTRL_COUNT + NB_BIPED_ANKLE_TARGETS : NB_CTRL_COUNT, G->ank ? " " : "  ",
         G->ank ? ": the 7 joints' and the 4 ankle targets" : "", U, c->ni,
         G->clock ? (G->vest ? ", the clock's sin and cos," : " and the clock's sin and cos") : "",
         G->vest ? " and the waist's roll, pitch and yaw" : "", U, c->n, c->ni, U, c->nc, U,
@@ -471,7 +471,7 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
         "void %sreset(void);\n"
         "int %sstep(const %ssensors *s, const %sscales *sc, %sreal targets[%sNUM_TARGETS]);\n"
         "int %sstep_array(const %sreal s[%sNUM_SENSORS], const %sscales *sc, %sreal targets[%sNUM_TARGETS]);\n",
-        G->alpha != 1.0 || G->clock ? (G->clock ? (G->alpha != 1.0 ? ", the filter at the standing pose,\n * the clock at step 0"
+        G->alpha != 1.0 || G->clock ? (G->clock ? (G->alpha != 1.0 ? (G->ank ? ", the filter at the standing pose (the ankles' at\n * 0.5), the clock at step 0" : ", the filter at the standing pose,\n * the clock at step 0")
                                                                    : ", the clock at step 0") : ", the filter at the standing pose") : "",
         P, P,
         G->ank ? NB_CTRL_COUNT + NB_BIPED_ANKLE_TARGETS : NB_CTRL_COUNT,

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+static const char *const kAnkleName[NB_BIPED_ANKLE_TARGETS];
+
 typedef struct sample {
     double t, cx, cy, yaw, work;
     double fx[2], fz[2], knee[2];
@@ -20,6 +22,7 @@ typedef struct sample {
 struct nb_gait {
     int cap, n;
     int ankles;        /* 1: nb_gait_add_ankles gave some sample's ankle targets */
+    int last_ok;       /* 1: the last nb_gait_add recorded its sample (nb_gait_add_ankles may complete it) */
     double mass;       /* of the body of the first sample */
     sample *s;
     double *scratch;   /* cap doubles: percentiles and medians */
@@ -54,7 +57,7 @@ void nb_gait_destroy(nb_gait *g)
 
 void nb_gait_clear(nb_gait *g)
 {
-    if (g) { g->n = 0; g->ankles = 0; }
+    if (g) { g->n = 0; g->ankles = 0; g->last_ok = 0; }
 }
 
 int nb_gait_samples(const nb_gait *g) { return g ? g->n : 0; }
@@ -71,6 +74,7 @@ nb_status nb_gait_add(nb_gait *g, const nb_biped *b, const double targets01[NB_C
     sample *x;
     double p[3], q[4], a[NB_DOF_COUNT];
     int c[2], i;
+    if (g) g->last_ok = 0;
     if (!g || !b || !targets01) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_gait_add: g, b or targets01 is NULL");
     for (i = 0; i < NB_CTRL_COUNT; i++)
         if (!isfinite(targets01[i])) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_gait_add: target %d is not finite", i);
@@ -102,6 +106,7 @@ nb_status nb_gait_add(nb_gait *g, const nb_biped *b, const double targets01[NB_C
     memcpy(x->u, targets01, sizeof x->u);
     for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++) x->ua[i] = 0.5;
     g->n++;
+    g->last_ok = 1;
     return NB_OK;
 }
 
@@ -109,9 +114,13 @@ nb_status nb_gait_add_ankles(nb_gait *g, const double ankle01[NB_BIPED_ANKLE_TAR
 {
     int i;
     if (!g || !ankle01) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_gait_add_ankles: g or ankle01 is NULL");
-    if (g->n == 0) return nb_fail(msg, msg_size, NB_ERR_STATE, "nb_gait_add_ankles: no sample yet (call nb_gait_add first)");
+    if (g->n == 0 || !g->last_ok)
+        return nb_fail(msg, msg_size, NB_ERR_STATE, "nb_gait_add_ankles: no sample to complete (the last nb_gait_add %s)",
+                       g->n == 0 ? "has not been called" : "failed");
     for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++)
-        if (!isfinite(ankle01[i])) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_gait_add_ankles: ankle target %d is not finite", i);
+        if (!isfinite(ankle01[i]))
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_gait_add_ankles: ankle target %d (%s) is %g, not finite", i,
+                           kAnkleName[i], ankle01[i]);
     memcpy(g->s[g->n - 1].ua, ankle01, sizeof g->s[g->n - 1].ua);
     g->ankles = 1;
     return NB_OK;
