@@ -341,6 +341,8 @@ static void usage(FILE *f)
                "under the trial settings of --config (else RUN's own) and --morph (else RUN's): NEAT's\n"
                "settings stay RUN's, the species' stagnation counts restart, and --gens is the generation\n"
                "to stop at, as always. A curriculum: change the body or the trial and go on evolving.\n"
+               "A population without the ankles' outputs under trial.ankle_outputs 1 gets them, connected to\n"
+               "nothing (each reads 0.5: no offset), so its networks walk as they did until mutation links them.\n"
                "--mpi: rank 0 keeps the population and the folder, ranks 1..N-1 run the trials (the same\n"
                "files, bit for bit, as --threads 1); a rank silent for --mpi-timeout S (default 300) while\n"
                "it holds a trial is dropped and its trials go to the others. SIGTERM to rank 0, or SIGUSR1\n"
@@ -371,6 +373,7 @@ static int evolve_main(int argc, char **argv)
     nb_pop *pop = NULL;          /* the population, owned by ck once ck exists */
     nb_checkpoint *ck = NULL;
     nb_checkpoint *from_ck = NULL;   /* --from: the source run's checkpoint, until its population is copied */
+    int add_ankles = 0;              /* --from a 4-output population under trial.ankle_outputs 1: grow it to 6 */
     nb_trial_result *res = NULL;
     double *nov_b = NULL, *nov_n = NULL, *nov_f = NULL, *nov_s = NULL;   /* novelty: behaviours, novelty, fitness, blend */
     int nov_samples = 0;
@@ -523,6 +526,8 @@ static int evolve_main(int argc, char **argv)
             }
             if (given.num_inputs == 0) given.num_inputs = ncfg.num_inputs;   /* not given: the population's */
             if (given.num_outputs == 0) given.num_outputs = ncfg.num_outputs;
+            if (tcfg.ankle_outputs && given.num_outputs == nb_controller_outputs_for(1) && ncfg.num_outputs == nb_controller_outputs_for(0))
+                given.num_outputs = ncfg.num_outputs;   /* the ankles' outputs are added below */
             if (strstr(text, "\"neat\"") && neat_differs(&given, &ncfg, field, va, vb)) {
                 fprintf(stderr, "evolve: --from keeps the NEAT settings of %s's population, and %s's \"neat\" section differs: "
                                 "neat.%s is %s there and %s in %s (drop the section, or make it agree)\n", from_path, config,
@@ -576,6 +581,13 @@ static int evolve_main(int argc, char **argv)
             const int need_out = nb_controller_outputs_for(tcfg.ankle_outputs);
             if (ncfg.num_inputs == 0) ncfg.num_inputs = need;
             if (ncfg.num_outputs == 0) ncfg.num_outputs = need_out;
+            if (from && ncfg.num_inputs == need && ncfg.num_outputs == nb_controller_outputs_for(0) &&
+                need_out == nb_controller_outputs_for(1)) {
+                /* a population without the ankles' outputs under trial.ankle_outputs 1: they are added, connected to
+                 * nothing (each reads 0.5, no offset), so every network walks as it did (nb_pop_add_outputs) */
+                add_ankles = 1;
+                ncfg.num_outputs = need_out;
+            }
             if (ncfg.num_inputs != need || ncfg.num_outputs != need_out) {
                 if (from)
                     fprintf(stderr, "evolve: --from %s: its networks have %d inputs and %d outputs, and the biped controller of "
@@ -652,13 +664,14 @@ static int evolve_main(int argc, char **argv)
             if (ps == NB_OK) ps = nb_pop_from_json(pj, &pop, msg, sizeof msg);
             nb_free(pj);
             if (ps == NB_OK) ps = nb_pop_reset_stagnation(pop, msg, sizeof msg);   /* the fitness changed its meaning */
+            if (ps == NB_OK && add_ankles) ps = nb_pop_add_outputs(pop, NB_CONTROLLER_NUM_ANKLE_OUTPUTS, msg, sizeof msg);
             if (ps != NB_OK) { fprintf(stderr, "evolve: --from %s: %s\n", from_path, msg); { rc = 1; goto out; } }
             {   /* provenance: this command, then where the population came from and how that run was made
                  * (valid UTF-8 whatever the folder's name, cut at a character) */
                 char raw[4096];
                 size_t n = strlen(rs.command);
-                snprintf(raw, sizeof raw, " ; from %s at generation %d, made by: %s", from_path, nb_pop_generation(pop),
-                         from_rs.command);
+                snprintf(raw, sizeof raw, " ; from %s at generation %d%s, made by: %s", from_path, nb_pop_generation(pop),
+                         add_ankles ? " (the ankles' two outputs added, unconnected)" : "", from_rs.command);
                 cli_utf8(raw, rs.command + n, sizeof rs.command - n);
             }
         } else if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK) {

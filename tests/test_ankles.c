@@ -560,6 +560,84 @@ START_TEST(test_gait_reversals)
 }
 END_TEST
 
+/* nb_pop_add_outputs: a population gets the ankles' two outputs, unconnected; every genome then walks the
+ * same bits under trial.ankle_outputs 1 as before without it, its genome is valid (a JSON round trip), and
+ * evolution goes on to connect the new outputs. */
+START_TEST(test_pop_add_outputs)
+{
+    nb_pop *p = nb_test_grown_pop(21, 12);
+    nb_trial_config t0, t1;
+    nb_trial_result r0[6], r1;
+    nb_morph m;
+    char msg[512], *json = NULL;
+    int i, j, k, linked = 0;
+    const int n = nb_pop_size(p), ni = NB_CONTROLLER_NUM_INPUTS;
+    uint32_t hidden_before = 0;
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    nb_trial_config_default(&t0);
+    t0.duration_s = 3;
+    t0.output_tau_s = 0.1;
+    t0.biped.ankle_parallel = 1;
+    t1 = t0;
+    t1.ankle_outputs = 1;
+    for (i = 0; i < 6; i++) ck_assert_int_eq(nb_trial_run(nb_pop_genome(p, i * (n / 6)), &m, &t0, 0.5, &r0[i], msg, sizeof msg), NB_OK);
+    for (i = 0; i < nb_genome_num_nodes(nb_pop_genome(p, 0)); i++) {
+        nb_node_info ni_;
+        nb_genome_node(nb_pop_genome(p, 0), i, &ni_, NULL, 0);
+        if (ni_.kind == NB_NODE_HIDDEN) hidden_before++;
+    }
+    ck_assert_int_eq(nb_pop_add_outputs(p, 0, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_pop_add_outputs(NULL, 2, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_pop_add_outputs(p, NB_CONTROLLER_NUM_ANKLE_OUTPUTS, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_pop_config(p)->num_outputs, 6);
+    for (i = 0; i < 6; i++) {
+        const nb_genome *g = nb_pop_genome(p, i * (n / 6));
+        nb_genome *back = NULL;
+        ck_assert_int_eq(nb_genome_num_outputs(g), 6);
+        ck_assert_int_eq(nb_genome_to_json(g, &json, msg, sizeof msg), NB_OK);
+        ck_assert_msg(nb_genome_from_json(json, &back, msg, sizeof msg) == NB_OK, "%s", msg);   /* every invariant holds */
+        nb_genome_destroy(back);
+        nb_free(json);
+        ck_assert_int_eq(nb_trial_run(g, &m, &t1, 0.5, &r1, msg, sizeof msg), NB_OK);
+        ck_assert_msg(r1.distance_m == r0[i].distance_m && r1.duration_s == r0[i].duration_s && r1.fitness == r0[i].fitness &&
+                      r1.ticks == r0[i].ticks, "genome %d: %.17g m in %.17g s, before %.17g m in %.17g s", i * (n / 6),
+                      r1.distance_m, r1.duration_s, r0[i].distance_m, r0[i].duration_s);
+        ck_assert_int_eq(nb_trial_run(g, &m, &t0, 0.5, &r1, msg, sizeof msg), NB_ERR_INVALID_ARG);   /* 6 outputs need the setting */
+    }
+    {   /* the new outputs are the fixed neurons 2 + ni + 4 and + 5, the hidden ones follow them */
+        const nb_genome *g = nb_pop_genome(p, 0);
+        nb_node_info a, b;
+        uint32_t hidden_after = 0;
+        nb_genome_node(g, 2 + ni + 4, &a, NULL, 0);
+        nb_genome_node(g, 2 + ni + 5, &b, NULL, 0);
+        ck_assert_int_eq(a.kind, NB_NODE_OUTPUT);
+        ck_assert_int_eq(b.kind, NB_NODE_OUTPUT);
+        for (i = 0; i < nb_genome_num_nodes(g); i++) {
+            nb_genome_node(g, i, &a, NULL, 0);
+            if (a.kind == NB_NODE_HIDDEN) { hidden_after++; ck_assert_int_ge(i, 2 + ni + 6); }
+        }
+        ck_assert_uint_eq(hidden_after, hidden_before);
+    }
+    for (k = 0; k < 8; k++) {   /* evolution links them */
+        for (i = 0; i < n; i++) {
+            const nb_genome *g = nb_pop_genome(p, i);
+            ck_assert_int_eq(nb_pop_set_fitness(p, i, nb_genome_num_conns(g) + 0.01 * i, NULL, 0), NB_OK);
+        }
+        ck_assert_msg(nb_pop_advance(p, msg, sizeof msg) == NB_OK, "%s", msg);
+    }
+    for (i = 0; i < n; i++) {
+        const nb_genome *g = nb_pop_genome(p, i);
+        for (j = 0; j < nb_genome_num_conns(g); j++) {
+            nb_conn_info c;
+            nb_genome_conn(g, j, &c, NULL, 0);
+            linked += c.to == 2 + ni + 4 || c.to == 2 + ni + 5;
+        }
+    }
+    ck_assert_int_gt(linked, 0);
+    nb_pop_destroy(p);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("ankles");
@@ -573,6 +651,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_trial_applies);
     tcase_add_test(tc, test_export);
     tcase_add_test(tc, test_gait_reversals);
+    tcase_add_test(tc, test_pop_add_outputs);
     suite_add_tcase(s, tc);
     return s;
 }

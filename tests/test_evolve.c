@@ -258,12 +258,23 @@ START_TEST(test_from_another_run)
     err = nb_test_slurp("build/test-evolve/fr4.err");
     ck_assert_msg(strstr(err, "--from build/test-evolve/fr0/checkpoint.json: its networks have 11 inputs"), "%s", err);
     nb_free(err);
-    /* nor the ankles' outputs (trial.ankle_outputs: 6) */
-    put("build/test-evolve/frankle.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"ankle_outputs\": 1}}\n");
-    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --config build/test-evolve/frankle.json --gens 4 --quiet "
+    /* under trial.ankle_outputs 1 a 4-output population gets the ankles' two outputs, unconnected (nb_pop_add_outputs;
+     * tests/test_ankles.c: the gaits are the same bits); a population with other outputs is refused */
+    put("build/test-evolve/frankle.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"duration_s\": 2, "
+               "\"ankle_outputs\": 1}}\n");
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr0 --config build/test-evolve/frankle.json --gens 3 --threads 1 --quiet "
+                        "--out build/test-evolve/fr7%s%s", NULL, NULL), 0);
+    ck_assert_msg(nb_checkpoint_load("build/test-evolve/fr7/checkpoint.json", &k, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_pop_config(nb_checkpoint_pop(k))->num_outputs, 6);
+    ck_assert_int_eq(nb_genome_num_outputs(nb_pop_genome(nb_checkpoint_pop(k), 0)), 6);
+    ck_assert_msg(strstr(nb_checkpoint_command(k), "(the ankles' two outputs added, unconnected)"), "%s", nb_checkpoint_command(k));
+    nb_checkpoint_destroy(k);
+    k = NULL;
+    put("build/test-evolve/frankle0.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"ankle_outputs\": 0}}\n");
+    ck_assert_int_eq(sh("%s/evolve --from build/test-evolve/fr7 --config build/test-evolve/frankle0.json --gens 4 --quiet "
                         "--out build/test-evolve/fr4 2> build/test-evolve/fr4.err%s%s", NULL, NULL) >> 8, 2);
     err = nb_test_slurp("build/test-evolve/fr4.err");
-    ck_assert_msg(strstr(err, "11 inputs and 4 outputs") && strstr(err, "needs 11 and 6") && strstr(err, "trial.ankle_outputs 1"),
+    ck_assert_msg(strstr(err, "11 inputs and 6 outputs") && strstr(err, "needs 11 and 4") && strstr(err, "trial.ankle_outputs 0"),
                   "%s", err);
     nb_free(err);
     /* a new run takes its output count from the trial: 6 with the ankles */

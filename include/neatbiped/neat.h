@@ -181,6 +181,14 @@ NB_API const nb_neat_config *nb_pop_config(const nb_pop *p);
 /// nb_pop_advance in each generation whose fitness function differs from the previous one's.
 /// Deterministic; its effect is part of the checkpoint.
 NB_API nb_status nb_pop_reset_stagnation(nb_pop *p, char *msg, size_t msg_size);
+/// Gives every genome of the population (its individuals, species representatives and best) k more
+/// output neurons, after the old ones and connected to nothing, so that each network computes what it
+/// did and each new output reads 0.5 (a sigmoid of 0) until mutation connects it; num_outputs grows by
+/// k. Hidden neurons' markers move up by k (their order, and every connection marker, unchanged). A
+/// curriculum: evolve --from gives a population the ankles' outputs (trial.ankle_outputs), whose 0.5 is
+/// no offset, so its gaits carry over bit for bit (issue 13). k in [1, 64]; NB_ERR_NOMEM or
+/// NB_ERR_INVALID_ARG leave the population as it was. Deterministic; part of the checkpoint after.
+NB_API nb_status nb_pop_add_outputs(nb_pop *p, int k, char *msg, size_t msg_size);
 
 #ifdef __cplusplus
 }

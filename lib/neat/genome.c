@@ -536,6 +536,33 @@ int nb__mutate_weights(nb_genome *g, const nb_neat_config *cfg, nb_rng *rng)
     return 0;
 }
 
+int nb__genome_add_outputs(nb_genome *g, int k, int born)
+{
+    const uint32_t nf = (uint32_t)nb__num_fixed(g->num_inputs, g->num_outputs);
+    int i;
+    if (k < 1) return 0;
+    if (nb__genome_reserve(g, g->num_nodes + k, g->num_conns) != 0) return -1;
+    /* hidden markers (>= the old fixed count) move up by k, the order unchanged; the new outputs take
+     * the freed markers, right after the old outputs */
+    for (i = 0; i < g->num_conns; i++) {
+        if (g->conns[i].from >= nf) g->conns[i].from += (uint32_t)k;
+        if (g->conns[i].to >= nf) g->conns[i].to += (uint32_t)k;
+    }
+    for (i = g->num_nodes - 1; i >= (int)nf; i--) {
+        g->nodes[i + k] = g->nodes[i];
+        g->nodes[i + k].marker += (uint32_t)k;
+    }
+    for (i = 0; i < k; i++) {
+        g->nodes[nf + (uint32_t)i].marker = nf + (uint32_t)i;
+        g->nodes[nf + (uint32_t)i].kind = NB_NODE_OUTPUT;
+        g->nodes[nf + (uint32_t)i].born = born;
+    }
+    g->num_nodes += k;
+    g->num_outputs += k;
+    if (g->node_ix) (void)nb__genome_index(g);   /* rebuilt (if memory runs out, dropped: lookups still work) */
+    return 0;
+}
+
 static int insert_node(nb_genome *g, uint32_t marker, int born)
 {
     int i = g->num_nodes;

@@ -88,6 +88,10 @@ NB_HIDDEN int nb__num_fixed(int ni, int no);
 NB_HIDDEN nb_genome *nb__genome_new(int ni, int no, int cap_nodes, int cap_conns);
 NB_HIDDEN int nb__genome_reserve(nb_genome *g, int nodes, int conns);
 NB_HIDDEN int nb__genome_find_node(const nb_genome *g, uint32_t marker); /* index or -1 */
+/* k more output neurons, unconnected, after the old ones: every hidden marker moves up by k (nodes and
+ * connection endpoints), the new outputs take the freed markers. 0, or -1 out of memory (node capacity
+ * reserved first: the genome is then unchanged). */
+NB_HIDDEN int nb__genome_add_outputs(nb_genome *g, int k, int born);
 /* Builds the node index that speeds up nb__genome_find_node on a large genome (loaders call it once
  * the nodes are sorted); 0, or -1 if out of memory (the genome is then unchanged, and still works). */
 NB_HIDDEN int nb__genome_index(nb_genome *g);

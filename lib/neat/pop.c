@@ -295,6 +295,35 @@ int nb_pop_size(const nb_pop *p) { return p ? p->size : 0; }
 int nb_pop_generation(const nb_pop *p) { return p ? p->generation : 0; }
 const nb_neat_config *nb_pop_config(const nb_pop *p) { return p ? &p->cfg : NULL; }
 
+nb_status nb_pop_add_outputs(nb_pop *p, int k, char *msg, size_t msg_size)
+{
+    nb_neat_config c;
+    int i, s;
+    if (!p) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_add_outputs: p is NULL");
+    if (k < 1 || k > 64) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_add_outputs: k = %d outside [1, 64]", k);
+    c = p->cfg;
+    c.num_outputs += k;
+    if (nb_neat_config_validate(&c, msg, msg_size) != NB_OK) return NB_ERR_INVALID_ARG;
+    if (p->next_node_marker > UINT32_MAX - (uint32_t)k)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_add_outputs: the node markers would overflow");
+    /* room first, so that running out of memory leaves every genome as it was */
+    for (i = 0; i < p->size; i++)
+        if (nb__genome_reserve(p->genomes[i], p->genomes[i]->num_nodes + k, 0) != 0)
+            return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_pop_add_outputs: out of memory");
+    for (s = 0; s < p->num_species; s++)
+        if (p->species[s].rep && nb__genome_reserve(p->species[s].rep, p->species[s].rep->num_nodes + k, 0) != 0)
+            return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_pop_add_outputs: out of memory");
+    if (p->best && nb__genome_reserve(p->best, p->best->num_nodes + k, 0) != 0)
+        return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_pop_add_outputs: out of memory");
+    for (i = 0; i < p->size; i++) nb__genome_add_outputs(p->genomes[i], k, p->generation);
+    for (s = 0; s < p->num_species; s++)
+        if (p->species[s].rep) nb__genome_add_outputs(p->species[s].rep, k, p->generation);
+    if (p->best) nb__genome_add_outputs(p->best, k, p->generation);
+    p->cfg.num_outputs += k;
+    p->next_node_marker += (uint32_t)k;
+    return NB_OK;
+}
+
 nb_status nb_pop_reset_stagnation(nb_pop *p, char *msg, size_t msg_size)
 {
     int s;
