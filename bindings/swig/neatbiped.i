@@ -1118,6 +1118,13 @@ struct nb_swig_pop {};
         nbs_check(nb_pop_reset_stagnation($self->p, NBS_MSG));
         nbs_write_leave($self->gp);
     }
+    /// Gives every genome k more outputs, connected to nothing (each reads 0.5 until mutation links it), so the
+    /// networks compute what they did: a curriculum, e.g. the ankles' two (trial.ankle_outputs; nb_pop_add_outputs).
+    void add_outputs(int k) {
+        if (nbs_write_enter($self->gp, "Population")) return;
+        nbs_check(nb_pop_add_outputs($self->p, k, NBS_MSG));
+        nbs_write_leave($self->gp);
+    }
     /// Statistics of the generation last evaluated (after an advance).
     nb_pop_stats *stats() {
         nb_pop_stats *st;

@@ -109,3 +109,21 @@ def test_biped_ankle_targets():
     t = nb.Trial(nb.Genome.minimal(nb.NeatConfig(11, 4), 1), m)
     with pytest.raises(nb.StateError, match="read-only"):
         t.biped.set_ankle_targets([0.5] * 4)
+
+
+def test_population_add_outputs():
+    """A population's genomes get the ankles' outputs unconnected: each walks the same trial bits under
+    ankle_outputs 1 as before without it."""
+    cfg = nb.NeatConfig(11, 4)
+    cfg.pop_size = 20
+    pop = nb.Population(cfg, 3)
+    m = nb.Morphology.from_name("female-p50")
+    tc = nb.TrialConfig()
+    tc.duration_s = 2.0
+    before = [nb.run_trial(g, m, tc, 0.5).distance_m for g in pop]
+    with pytest.raises(nb.InvalidArgError, match="k = 0"):
+        pop.add_outputs(0)
+    pop.add_outputs(2)
+    tc.ankle_outputs = 1
+    assert all(g.num_outputs == 6 for g in pop)
+    assert [nb.run_trial(g, m, tc, 0.5).distance_m for g in pop] == before
