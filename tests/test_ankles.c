@@ -22,17 +22,8 @@ static const nb_controller_scales k_scales = {0.98, 1.55, 0.95};
 static void setup_dir(void) { nb_test_dir_make("ankles"); }
 static void teardown_dir(void) { nb_test_dir_remove(); }
 
-static nb_genome *minimal(int ni, int no, uint64_t seed)
-{
-    nb_neat_config cfg;
-    nb_genome *g = NULL;
-    char msg[256];
-    nb_neat_config_default(&cfg);
-    cfg.num_inputs = ni;
-    cfg.num_outputs = no;
-    ck_assert_msg(nb_genome_create_minimal(&cfg, seed, &g, msg, sizeof msg) == NB_OK, "%s", msg);
-    return g;
-}
+/* a minimal controller genome of ni inputs and no outputs (the fixtures' grown genome at 0 generations) */
+static nb_genome *minimal(int ni, int no, uint64_t seed) { return nb_test_grown_genome_shape(seed, 0, ni, no); }
 
 /* n ticks of NS sensor values: smooth motions, switching contacts, a rocking, turning waist. */
 static double *sequence(int n)

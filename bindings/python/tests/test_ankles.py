@@ -8,20 +8,12 @@ import numpy as np
 import pytest
 
 import neatbiped as nb
+from test_clock import grown_genome
 
 
 def grown6(num_inputs=16, seed=5):
-    cfg = nb.NeatConfig(num_inputs, nb.controller_outputs_for(1))
-    cfg.pop_size = 40
-    cfg.add_node_prob = 0.5
-    cfg.add_conn_prob = 0.5
-    pop = nb.Population(cfg, seed)
-    for _ in range(6):
-        for i, g in enumerate(pop):
-            pop.set_fitness(i, float(g.num_nodes + 0.01 * (i % 7)))
-        pop.advance()
-    g = max((g.clone() for g in pop), key=lambda g: g.num_conns)
-    assert g.num_outputs == 6 and g.num_nodes > 2 + num_inputs + 6
+    g = grown_genome(num_inputs, seed=seed, num_outputs=nb.controller_outputs_for(1))
+    assert g.num_outputs == 6
     return g
 
 

@@ -13,11 +13,12 @@ import neatbiped as nb
 HZ = 0.9
 
 
-def grown_genome(num_inputs, seed=7):
-    """A controller genome of num_inputs inputs with hidden neurons and recurrent links (a few
-    generations under an arbitrary deterministic fitness, no physics), connected from every input
-    past the 11 sensor ones (the clock's, the vestibular sense's: test_vestibular uses it too)."""
-    cfg = nb.NeatConfig(num_inputs, nb.NB_CONTROLLER_NUM_OUTPUTS)
+def grown_genome(num_inputs, seed=7, num_outputs=nb.NB_CONTROLLER_NUM_OUTPUTS):
+    """A controller genome of num_inputs inputs (and num_outputs outputs: 6 with the ankles) with hidden
+    neurons and recurrent links (a few generations under an arbitrary deterministic fitness, no physics),
+    connected from every input past the 11 sensor ones (the clock's, the vestibular sense's: test_vestibular
+    and test_ankles use it too)."""
+    cfg = nb.NeatConfig(num_inputs, num_outputs)
     cfg.pop_size = 40
     cfg.add_node_prob = 0.5
     cfg.add_conn_prob = 0.5
@@ -32,7 +33,7 @@ def grown_genome(num_inputs, seed=7):
     for k in range(nb.NB_CONTROLLER_NUM_INPUTS, num_inputs):
         assert 2 + k in froms, "no link from input %d" % k   # e.g. both clock inputs (nodes 13, 14)
     assert any(c.to <= c.from_ for c in g.conns)  # and recurrent
-    assert g.num_inputs == num_inputs and g.num_nodes > 2 + num_inputs + 4
+    assert g.num_inputs == num_inputs and g.num_nodes > 2 + num_inputs + num_outputs
     return g
 
 
