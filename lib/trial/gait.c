@@ -9,7 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const kAnkleName[NB_BIPED_ANKLE_TARGETS];
+static const char *const kAnkleName[NB_BIPED_ANKLE_TARGETS] = {"ankle_r_sagittal", "ankle_r_coronal", "ankle_l_sagittal",
+                                                               "ankle_l_coronal"};
 
 typedef struct sample {
     double t, cx, cy, yaw, work;
@@ -268,8 +269,6 @@ nb_status nb_gait_metrics_get(const nb_gait *g, nb_gait_metrics *m, char *msg, s
 
 static const char *const kCtrlName[NB_CTRL_COUNT] = {"spine_transverse", "hip_r_coronal", "hip_r_sagittal", "knee_r",
                                                      "hip_l_coronal", "hip_l_sagittal", "knee_l"};
-static const char *const kAnkleName[NB_BIPED_ANKLE_TARGETS] = {"ankle_r_sagittal", "ankle_r_coronal", "ankle_l_sagittal",
-                                                               "ankle_l_coronal"};
 
 /* v rounded to 4 significant digits as a JSON number, or null for NaN / infinity. */
 static cJSON *fig(double v)

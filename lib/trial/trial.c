@@ -483,7 +483,7 @@ void nb_trial_ankle_targets(const nb_trial *t, double out01[NB_BIPED_ANKLE_TARGE
 {
     int i;
     if (!out01) return;
-    if (t && t->cfg.ankle_outputs && t->res.ticks > 0) nb_controller_ankle_targets(t->cst, out01, NULL, 0);
+    if (t) nb_controller_ankle_targets(t->cst, out01, NULL, 0);   /* 0.5 each before a step, or without the ankles */
     else for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++) out01[i] = 0.5;
 }
 
