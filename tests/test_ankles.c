@@ -284,6 +284,71 @@ START_TEST(test_config)
 }
 END_TEST
 
+/* biped.ankle_offset_range scales the offsets' span: 0.7 on a bent knee's parallel linkage is +0.39 rad
+ * at 1 and +0.098 at 0.25; before any ankle call the setting changes nothing; the field is refused
+ * outside (0, 1] naming it, and files without it read 1. */
+START_TEST(test_offset_range)
+{
+    nb_biped_config cfg, quarter;
+    nb_trial_config tc;
+    nb_biped *a, *b;
+    double off[4] = {0.7, 0.5, 0.5, 0.3}, ang[NB_DOF_COUNT], angq[NB_DOF_COUNT];
+    char msg[512];
+    int k;
+    nb_biped_config_default(&cfg);
+    ck_assert_double_eq(cfg.ankle_offset_range, 1.0);
+    cfg.ankle_parallel = 1;
+    quarter = cfg;
+    quarter.ankle_offset_range = 0.25;
+    a = standing(&cfg);
+    b = standing(&quarter);
+    for (k = 0; k < 100; k++) {   /* no ankle call yet: the same bits */
+        ck_assert_int_eq(nb_biped_step(a, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_biped_step(b, msg, sizeof msg), NB_OK);
+    }
+    ck_assert_uint_eq(nb_biped_state_hash(a), nb_biped_state_hash(b));
+    ck_assert_int_eq(nb_biped_set_dof_target(a, NB_DOF_KNEE_R, 0.4, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_biped_set_dof_target(b, NB_DOF_KNEE_R, 0.4, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_biped_set_ankle_targets(a, off, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_biped_set_ankle_targets(b, off, msg, sizeof msg), NB_OK);
+    for (k = 0; k < 150; k++) {
+        ck_assert_int_eq(nb_biped_step(a, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_biped_step(b, msg, sizeof msg), NB_OK);
+    }
+    nb_biped_joint_angles(a, ang, NULL, 0);
+    nb_biped_joint_angles(b, angq, NULL, 0);
+    fprintf(stderr, "ankle_offset_range: +%.3f rad at 1, +%.3f at 0.25; left coronal %.3f / %.3f\n",
+            ang[NB_DOF_ANKLE_R_SAGITTAL] - (ang[NB_DOF_KNEE_R] - ang[NB_DOF_HIP_R_SAGITTAL]),
+            angq[NB_DOF_ANKLE_R_SAGITTAL] - (angq[NB_DOF_KNEE_R] - angq[NB_DOF_HIP_R_SAGITTAL]),
+            ang[NB_DOF_ANKLE_L_CORONAL], angq[NB_DOF_ANKLE_L_CORONAL]);
+    ck_assert_double_lt(fabs(ang[NB_DOF_ANKLE_R_SAGITTAL] - (ang[NB_DOF_KNEE_R] - ang[NB_DOF_HIP_R_SAGITTAL]) - 0.3927), 0.06);
+    ck_assert_double_lt(fabs(angq[NB_DOF_ANKLE_R_SAGITTAL] - (angq[NB_DOF_KNEE_R] - angq[NB_DOF_HIP_R_SAGITTAL]) - 0.0982), 0.03);
+    /* left coronal at 0.3: targets -(0.2 / 0.4) pi/12 = -0.131 at 1 and -0.033 at 0.25; the loaded foot
+     * gets to ~0.6 of either (measured -0.080 / -0.019), so the quarter's share of the full deflection */
+    ck_assert_double_lt(ang[NB_DOF_ANKLE_L_CORONAL], -0.05);
+    ck_assert_double_lt(angq[NB_DOF_ANKLE_L_CORONAL], -0.005);
+    ck_assert_double_gt(angq[NB_DOF_ANKLE_L_CORONAL] / ang[NB_DOF_ANKLE_L_CORONAL], 0.15);
+    ck_assert_double_lt(angq[NB_DOF_ANKLE_L_CORONAL] / ang[NB_DOF_ANKLE_L_CORONAL], 0.35);
+    nb_biped_destroy(a);
+    nb_biped_destroy(b);
+    nb_trial_config_default(&tc);
+    tc.biped.ankle_offset_range = 0;
+    nb_test_trial_config_refused(&tc, "ankle_offset_range", "0");
+    tc.biped.ankle_offset_range = 1.5;
+    nb_test_trial_config_refused(&tc, "ankle_offset_range", "1.5");
+    ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"biped\":{\"ankle_offset_range\":0.25}}}", &tc, msg, sizeof msg), NB_OK);
+    ck_assert_double_eq(tc.biped.ankle_offset_range, 0.25);
+    {
+        char *text = nb_test_slurp("data/runs/au-female-p50-s1/champion.json");
+        ck_assert_ptr_null(strstr(text, "ankle_offset_range"));
+        ck_assert_msg(nb_trial_config_from_recorded_json(text, &tc, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_double_eq(tc.biped.ankle_offset_range, 1.0);
+        ck_assert_int_eq(tc.ankle_outputs, 1);
+        nb_free(text);
+    }
+}
+END_TEST
+
 /* A trial with the ankles applies them: it is the loop of controller, biped and ankle targets, bit for
  * bit; without the ankle call the body moves otherwise. The genome shape must match the setting. */
 START_TEST(test_trial_applies)
@@ -639,6 +704,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_targets_are_outputs);
     tcase_add_test(tc, test_biped_offsets);
     tcase_add_test(tc, test_config);
+    tcase_add_test(tc, test_offset_range);
     tcase_add_test(tc, test_trial_applies);
     tcase_add_test(tc, test_export);
     tcase_add_test(tc, test_gait_reversals);

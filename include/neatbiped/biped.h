@@ -198,6 +198,15 @@ typedef struct nb_biped_config {
     /// The knees' damping with knee_mode 1-3, N m s/rad per kg of body mass (a person's knee in swing:
     /// ~0.01-0.05; 1 all but locks a loaded knee). Unused with knee_mode 0. [0, 10].
     double knee_damping;
+    /// The share of the ankle's half-range that nb_biped_set_ankle_targets' offsets span (issue 13,
+    /// session 15): an output's central 0.8 maps onto +- ankle_offset_range x h, h the half-width of the
+    /// axis's range (Table I: pi/4 sagittal, pi/12 coronal). 1 (the default, and every file written
+    /// before this field): the whole half-range. A balancing ankle moves by tenths of a radian (the
+    /// scripted walker of data/runs/scripted-s13 keeps its sagittal offsets within +-0.2 rad), so at 1
+    /// most of an output's span is wasted and a new random link moves a gait's ankle by up to 0.8 rad;
+    /// 0.25 gives +-0.2 rad sagittal, +-0.065 coronal. Unused until nb_biped_set_ankle_targets is
+    /// called. (0, 1].
+    double ankle_offset_range;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
 /// steps), 8 solver iterations, joint_erp 0.8 (see lib/biped/biped.cpp and bench/README.md).

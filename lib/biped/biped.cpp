@@ -619,8 +619,9 @@ nb_status nb_biped_set_ankle_targets(nb_biped *b, const double out01[NB_BIPED_AN
         double t = (out01[i] - 0.1) / 0.8;
         if (t < 0) t = 0;
         if (t > 1) t = 1;
-        /* the central 0.8 onto [-h, h], h the half-width of the ankle's range (Table I's are symmetric): 0.5 is no offset */
-        b->ankle_off[d] = (2.0 * t - 1.0) * 0.5 * (b->spec.dof_range[d][1] - b->spec.dof_range[d][0]);
+        /* the central 0.8 onto [-s h, s h], h the half-width of the ankle's range (Table I's are symmetric),
+         * s = ankle_offset_range: 0.5 is no offset */
+        b->ankle_off[d] = (2.0 * t - 1.0) * 0.5 * (b->spec.dof_range[d][1] - b->spec.dof_range[d][0]) * b->cfg.ankle_offset_range;
     }
     b->ankle_ctl = 1;
     return NB_OK;

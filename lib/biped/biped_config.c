@@ -71,6 +71,9 @@ NB_HIDDEN const nb__field nb__biped_fields[] = {
      * files without them */
     F(knee_mode, INT, 0, 3, 0, 0, 0, 1, 0),
     F(knee_damping, DOUBLE, 0, 10, 0, 0.0, 0.0, 1, 0.0),
+    /* the span of the ankles' offsets, a share of their half-range (issue 13, session 15): all of it for
+     * files without the field */
+    F(ankle_offset_range, DOUBLE, 0, 1, LO, 1.0, 1.0, 1, 1.0),
 };
 NB_HIDDEN const int nb__biped_num_fields = (int)(sizeof nb__biped_fields / sizeof nb__biped_fields[0]);
 
