@@ -20,7 +20,8 @@
  * Environment: MORPH (male-p50), MP (contact_multipoint), SF (foot_spinning_friction), HT h (the harness's
  * torsional support alone at strength h: its forward force off, its lateral and vertical springs ~0; with a
  * library built with harness_axes.patch, HAX picks the axes: 1 roll, 2 pitch, 4 yaw), PER (control period, s),
- * FTAU (output filter, s; 0 none), TS (torque_scale: every joint's torque limit times TS), WHY (say what ended a fall), TRACE (one line a tick).
+ * FTAU (output filter, s; 0 none), TS (torque_scale: every joint's torque limit times TS), AOR (ANK=2:
+ * biped.ankle_offset_range, the offsets' span, session 15), WHY (say what ended a fall), TRACE (one line a tick).
  * usage: walk SECONDS HIP_RANGE PUSH_DV g1..g21 -> "distance_m seconds fell strikes/min ... knees ... air ..."
  * build: cc -O2 -I../../../include walk.c -L../../../build/lib -lneatbiped -lm -Wl,-rpath,../../../build/lib -o walk */
 #include <neatbiped/biped.h>
@@ -45,6 +46,7 @@ int main(int argc, char **argv)
     if (getenv("MP")) c.contact_multipoint = atoi(getenv("MP"));
     if (getenv("SF")) c.foot_spinning_friction = atof(getenv("SF"));
     if (getenv("TS")) c.torque_scale = atof(getenv("TS"));
+    if (getenv("AOR")) c.ankle_offset_range = atof(getenv("AOR"));   /* ANK=2: biped.ankle_offset_range (session 15) */
     if (getenv("HT")) { c.harness_forward = 0; c.harness_lateral = 1e-9; c.harness_vertical = 1e-9; }
     if (nb_biped_create(&m, &c, &b, msg, sizeof msg)) { printf("%s\n", msg); return 1; }
     nb_body_spec sp; nb_biped_spec(b, &sp, msg, sizeof msg);
@@ -89,7 +91,7 @@ int main(int argc, char **argv)
                 off[2 * st + 1] = (st == 0 ? -1 : 1) * (kc1 * dl + kc2 * vl);     /* and coronal */
                 for (int k = 0; k < 4; k++) {
                     const int dd = (k & 1) ? AC[k / 2] : AS[k / 2];
-                    const double h = 0.5 * (sp.dof_range[dd][1] - sp.dof_range[dd][0]);
+                    const double h = 0.5 * (sp.dof_range[dd][1] - sp.dof_range[dd][0]) * c.ankle_offset_range;
                     u[k] = 0.5 + 0.4 * off[k] / h;
                     u[k] = u[k] < 0.1 ? 0.1 : u[k] > 0.9 ? 0.9 : u[k];
                     ya[k] += alpha * (u[k] - ya[k]);
