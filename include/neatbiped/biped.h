@@ -202,10 +202,10 @@ typedef struct nb_biped_config {
     /// session 15): an output's central 0.8 maps onto +- ankle_offset_range x h, h the half-width of the
     /// axis's range (Table I: pi/4 sagittal, pi/12 coronal). 1 (the default, and every file written
     /// before this field): the whole half-range. A balancing ankle moves by tenths of a radian (the
-    /// scripted walker of data/runs/scripted-s13 keeps its sagittal offsets within +-0.2 rad), so at 1
-    /// most of an output's span is wasted and a new random link moves a gait's ankle by up to 0.8 rad;
-    /// 0.25 gives +-0.2 rad sagittal, +-0.065 coronal. Unused until nb_biped_set_ankle_targets is
-    /// called. (0, 1].
+    /// scripted walker of data/runs/scripted-s13 keeps 90 % of its offsets within 0.3-0.5 of the
+    /// half-range, and falls within 2 s if they are clipped to 0.25 of it), so at 1 a new random link
+    /// can move a gait's ankle by up to 0.8 rad; 0.5 gives +-0.39 rad sagittal, +-0.13 coronal.
+    /// Unused until nb_biped_set_ankle_targets is called. (0, 1].
     double ankle_offset_range;
 } nb_biped_config;
 /// Fills cfg with the library's defaults, physics v2: dt = 0.007 s (a 0.07 s control period is 10
