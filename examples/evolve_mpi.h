@@ -224,8 +224,11 @@ static int mpi_worker(void)
             else if (nb_pop_generation(rep) != hd[2] || !(g = nb_pop_genome(rep, hd[1])) || nb_genome_hash(g) != (uint64_t)hash)
                 snprintf(msg, sizeof msg, "rank %d: its population replica (generation %d) does not hold genome %d of "
                          "generation %d with hash %016llx: the replicas diverged", rank, nb_pop_generation(rep), hd[1], hd[2], hash);
-            else
-                s = nb_trial_run(g, &morph, &tc, harness, &r, msg, sizeof msg);
+            else {   /* the job's generation's trials (trial.push_reseed: its own pushes), as rank 0's serial path */
+                nb_trial_config gc;
+                s = nb_trial_config_for_generation(&tc, hd[2], &gc, msg, sizeof msg);
+                if (s == NB_OK) s = nb_trial_run(g, &morph, &gc, harness, &r, msg, sizeof msg);
+            }
             d[0] = r.fitness; d[1] = r.distance_m; d[2] = r.duration_s; d[3] = mf_now() - t0;
             acct[0] += d[3];
             d[4] = acct[0]; d[5] = acct[1]; d[6] = acct[2];

@@ -148,6 +148,49 @@ START_TEST(test_champion_by_objective)
 }
 END_TEST
 
+/* trial.push_reseed: each generation meets its own pushes (seed push_seed + generation), the same on any thread
+ * count and across a resume; the run differs from one with the same pushes every generation; the champion
+ * records the seed its generation ran with, and replays to its recorded distance. */
+START_TEST(test_push_reseed_run)
+{
+    char *a, *b, *c, *champ, *out;
+    double rec, rep, seed;
+    int gen;
+    ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/pr1 build/test-evolve/pr2 "
+                            "build/test-evolve/pr3"), 0);
+    put("build/test-evolve/reseed.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"push_dv_mps\": 0.3, "
+        "\"push_period_s\": 0.5, \"push_seed\": 3, \"push_reseed\": 1}}\n");
+    put("build/test-evolve/same-pushes.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"push_dv_mps\": 0.3, "
+        "\"push_period_s\": 0.5, \"push_seed\": 3}}\n");
+    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/reseed.json --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 "
+                        "--quiet --gens 6 --threads 2 --out build/test-evolve/pr1%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/reseed.json --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 "
+                        "--quiet --gens 3 --threads 1 --out build/test-evolve/pr2%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/evolve --gens 6 --resume --out build/test-evolve/pr2 --quiet%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/same-pushes.json --pop 24 --trial-seconds 2 --harness-gens 0 "
+                        "--seed 1 --quiet --gens 6 --out build/test-evolve/pr3%s%s", NULL, NULL), 0);
+    a = nb_test_stats_no_timing("build/test-evolve/pr1");
+    b = nb_test_stats_no_timing("build/test-evolve/pr2");
+    c = nb_test_stats_no_timing("build/test-evolve/pr3");
+    ck_assert_str_eq(a, b);
+    ck_assert_str_ne(a, c);
+    champ = nb_test_slurp("build/test-evolve/pr1/champion.json");
+    gen = (int)json_num(strstr(champ, "\"provenance\""), "\"generation\"");
+    seed = json_num(strstr(champ, "\"trial\""), "\"push_seed\"");
+    printf("push_reseed run: champion of generation %d, recorded push_seed %.0f\n", gen, seed);
+    ck_assert_int_eq((int)seed, 3 + gen);
+    ck_assert_ptr_nonnull(strstr(champ, "\"push_reseed\":1"));
+    ck_assert_int_eq(sh("%s/replay build/test-evolve/pr1/champion.json --json > build/test-evolve/pr1/replay.json%s%s", NULL, NULL), 0);
+    out = nb_test_slurp("build/test-evolve/pr1/replay.json");
+    rec = json_num(strstr(champ, "\"result\""), "\"distance_m\"");
+    rep = json_num(out, "\"distance_m\"");
+    ck_assert_msg(rec - rep <= 5.01e-5 && rep - rec <= 5.01e-5, "champion says %.4f m, replay walked %.4f m", rec, rep);
+    free(a); free(b); free(c);
+    nb_free(champ);
+    nb_free(out);
+}
+END_TEST
+
 /* trial.novelty_weight > 0: NEAT selects by the blend of distance and the paths' novelty, and the archive
  * lives in the checkpoint: an interrupted run on another thread count resumes to the same bits (stats,
  * champion, archive); the blend changes the search (the population differs from the distance-only run's
@@ -439,6 +482,7 @@ int main(void)
     tcase_add_test(t, test_replay_reproduces_champion);
     tcase_add_loop_test(t, test_champion_by_objective, 0, 2);
     tcase_add_test(t, test_novelty_resume_identical);
+    tcase_add_test(t, test_push_reseed_run);
     tcase_add_test(t, test_from_another_run);
     tcase_add_test(t, test_bad_input);
     tcase_add_test(t, test_folder_safety_and_signals);

@@ -151,6 +151,32 @@ START_TEST(test_mpi_novelty_identical)
 }
 END_TEST
 
+/* trial.push_reseed over MPI: each worker runs a job with its generation's pushes, as the --threads 1 run
+ * does (the same stats and champion, whose file records that generation's seed). */
+START_TEST(test_mpi_push_reseed_identical)
+{
+    char *a, *b;
+    FILE *f;
+    ck_assert_int_eq(nb_test_sh("rm -rf " DIR "/p1 " DIR "/pm && mkdir -p " DIR), 0);
+    f = fopen(DIR "/reseed.json", "w");
+    ck_assert_ptr_nonnull(f);
+    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"push_dv_mps\": 0.3, \"push_period_s\": 0.5, "
+               "\"push_reseed\": 1}}\n");
+    fclose(f);
+    ck_assert_int_eq(nb_test_sh("@/evolve --config " DIR "/reseed.json " ARGS " --gens 3 --threads 1 --out " DIR "/p1"), 0);
+    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi --config " DIR "/reseed.json " ARGS " --gens 3 --out " DIR "/pm"), 0);
+    a = nb_test_stats_no_timing(DIR "/p1");
+    b = nb_test_stats_no_timing(DIR "/pm");
+    ck_assert_str_eq(a, b);
+    free(a); free(b);
+    a = nb_test_slurp(DIR "/p1/champion.json");
+    b = nb_test_slurp(DIR "/pm/champion.json");
+    ck_assert_ptr_nonnull(strstr(a, "\"push_reseed\":1"));
+    ck_assert_str_eq(strstr(a, "\"genome\""), strstr(b, "\"genome\""));
+    nb_free(a); nb_free(b);
+}
+END_TEST
+
 START_TEST(test_resume_across_modes)
 {
     reference();
@@ -293,6 +319,7 @@ int main(void)
     tcase_add_test(t, test_mpi_identical_to_one_thread);
     tcase_add_test(t, test_resume_across_modes);
     tcase_add_test(t, test_mpi_novelty_identical);
+    tcase_add_test(t, test_mpi_push_reseed_identical);
     tcase_add_test(t, test_worker_killed);
     tcase_add_test(t, test_worker_hung);
     tcase_add_test(t, test_replica_divergence_caught);

@@ -545,7 +545,7 @@ START_TEST(test_trial_config_table)
             ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
             ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
         }
-    ck_assert_int_eq(numeric, 26 + 29);   /* every numeric field of nb_trial_config and nb_biped_config */
+    ck_assert_int_eq(numeric, 27 + 29);   /* every numeric field of nb_trial_config and nb_biped_config */
     cJSON_Delete(o);
     /* the validator's messages: the field (biped ones by their path) and the value */
     c.biped.pd_gain = -1;
@@ -816,6 +816,73 @@ START_TEST(test_trial_pushes)
 }
 END_TEST
 
+/* trial.push_reseed: generation g's trials take push_seed + g * push_trials (mod 2^31), so every generation
+ * meets pushes no other generation met; without it (and in files without the field) nothing changes; it
+ * needs pushes; the copy can be made in place; the seeds differ, so do the trials. */
+START_TEST(test_push_reseed)
+{
+    nb_trial_config tc, g0, g5, same;
+    nb_champion *c = NULL;
+    nb_morph m;
+    nb_trial_result r0, r5, r5b;
+    char msg[256], *json = NULL;
+    nb_trial_config_default(&tc);
+    ck_assert_int_eq(tc.push_reseed, 0);
+    tc.push_reseed = 1;
+    nb_test_trial_config_refused(&tc, "push_reseed", "push_dv_mps = 0");
+    ck_assert_int_eq(nb_trial_config_for_generation(&tc, 3, &g0, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "push_reseed"), "%s", msg);
+    tc.push_reseed = 2;
+    nb_test_trial_config_refused(&tc, "push_reseed", "2");
+    tc.push_reseed = 0;
+    tc.push_dv_mps = 0.01;
+    tc.push_seed = 7;
+    tc.push_trials = 3;
+    ck_assert_int_eq(nb_trial_config_for_generation(&tc, 5, &same, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(same.push_seed, 7);   /* no reseeding: the run's own pushes */
+    ck_assert_int_eq(memcmp(&same, &tc, sizeof tc), 0);
+    tc.push_reseed = 1;
+    ck_assert_int_eq(nb_trial_config_for_generation(&tc, 0, &g0, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_config_for_generation(&tc, 5, &g5, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(g0.push_seed, 7);
+    ck_assert_int_eq(g5.push_seed, 7 + 5 * 3);   /* seeds 22, 23, 24: none of generation 4's 19, 20, 21 */
+    ck_assert_int_eq(g5.push_reseed, 1);
+    g5.push_seed = 7;
+    ck_assert_int_eq(memcmp(&g5, &tc, sizeof tc), 0);   /* nothing else changes */
+    tc.push_seed = 2147483646;
+    ck_assert_int_eq(nb_trial_config_for_generation(&tc, 1, &g5, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(g5.push_seed, 1);   /* (2147483646 + 3) mod 2^31 */
+    g5 = tc;
+    ck_assert_int_eq(nb_trial_config_for_generation(&g5, 2, &g5, msg, sizeof msg), NB_OK);   /* in place */
+    ck_assert_int_eq(g5.push_seed, 4);
+    ck_assert_int_eq(nb_trial_config_for_generation(&tc, -1, &g5, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "generation -1"), "%s", msg);
+    ck_assert_int_eq(nb_trial_config_for_generation(NULL, 0, &g5, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_trial_config_for_generation(&tc, 0, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    /* JSON: written, read back; a recorded file from before the field reads 0 */
+    ck_assert_int_eq(nb_trial_config_to_json(&tc, &json, msg, sizeof msg), NB_OK);
+    ck_assert_ptr_nonnull(strstr(json, "\"push_reseed\":1"));
+    nb_free(json);
+    ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"push_reseed\":true}}", &same, msg, sizeof msg) != NB_OK, 1);
+    ck_assert_msg(nb_champion_load("data/runs/r1-female-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_champion_trial(c)->push_reseed, 0);
+    /* two generations' trials of one genome differ, and each repeats to the bit */
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    tc = *nb_champion_trial(c);
+    tc.push_dv_mps = 0.3;
+    tc.push_reseed = 1;
+    ck_assert_int_eq(nb_trial_config_for_generation(&tc, 0, &g0, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_config_for_generation(&tc, 5, &g5, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &g0, 0.0, &r0, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &g5, 0.0, &r5, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &g5, 0.0, &r5b, msg, sizeof msg), NB_OK);
+    printf("push_reseed: generation 0's pushes %.3f m, generation 5's %.3f m\n", r0.distance_m, r5.distance_m);
+    ck_assert(r0.distance_m != r5.distance_m);
+    ck_assert_int_eq(memcmp(&r5, &r5b, sizeof r5), 0);
+    nb_champion_destroy(c);
+}
+END_TEST
+
 /* trial.bodies: nb_trial_run walks the genome on its own body and on shorter and taller ones (the same
  * mass and breadth, statures +- bodies_spread_sd SD of the sex's), the result the own body's with the
  * fitness the bodies' mean (bodies_min: the lowest): the same bits as the single-body trials combined;
@@ -1077,6 +1144,7 @@ static Suite *suite(void)
     tcase_add_test(t, test_trial_bodies);
     tcase_add_test(t, test_foot_spinning_friction);
     tcase_add_test(t, test_trial_pushes);
+    tcase_add_test(t, test_push_reseed);
     tcase_add_test(t, test_pop_run_trials);
     tcase_add_test(t, test_trial_bad_args);
     tcase_set_timeout(t, 300);

@@ -385,6 +385,9 @@ static int nbs_novelty_rows(const char *what, int num_values, int dims)
 %rename(BipedConfig) nb_biped_config;
 %rename(ControllerScales) nb_controller_scales;
 %rename(TrialConfig) nb_trial_config;
+#ifndef SWIGJAVA   /* Java's name is its own (bindings/java/neatbiped_java.i) */
+%rename(for_generation) nb_trial_config::x_for_generation;
+#endif
 %rename(TrialResult) nb_trial_result;
 %rename(Genome) nb_swig_genome;
 %rename(Population) nb_swig_pop;
@@ -704,6 +707,16 @@ NBS_VALUE_COPY(nb_motif_stat)
         char *j = NULL;
         if (nbs_check(nb_trial_config_to_json($self, &j, NBS_MSG))) return NULL;
         return nbs_take_string(j);
+    }
+    %newobject x_for_generation;
+    /// The settings generation `generation` of an evolution runs its trials with (a copy; with
+    /// push_reseed its own pushes: nb_trial_config_for_generation). Named for_generation
+    /// (forGeneration in Java) by the %rename below.
+    nb_trial_config *x_for_generation(int generation) {
+        nb_trial_config *c = (nb_trial_config *)malloc(sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_check(nb_trial_config_for_generation($self, generation, c, NBS_MSG))) { free(c); return NULL; }
+        return c;
     }
 }
 

@@ -138,6 +138,17 @@ typedef struct nb_trial_config {
     /// belongs to the controller.
     int ankle_outputs;
     nb_biped_config biped;    ///< physics settings
+    /// 1: new pushes every generation (issue 13, session 15): evolve (and any loop that calls
+    /// nb_trial_config_for_generation) runs generation g's trials with push_seed + g push_trials (mod
+    /// 2^31; its push_trials schedules are then seeds from there on, none used by another generation), so a
+    /// genome that kept its place by surviving one schedule's pushes by luck meets other pushes in the
+    /// next generation, while every genome of one generation still meets the same ones (a fair
+    /// comparison, the same bits on any number of threads or ranks). A champion records the seed its
+    /// generation ran with, so it replays as judged. data/runs/mutation-s15: every evolved gait is a lucky
+    /// trajectory (one weight moved by 0.001 halves its time upright). 0 (the default, and every file
+    /// written before this field): the same pushes every generation. Needs push_dv_mps > 0. JSON
+    /// "push_reseed" (0 or 1).
+    int push_reseed;
 } nb_trial_config;
 
 /// Fills cfg with the documented defaults (15 s trials, the paper's 0.07 s control period, ...).
@@ -152,12 +163,18 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps", "upright_bonus_mps", "ankle_outputs" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps", "upright_bonus_mps", "ankle_outputs", "push_reseed" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
 /// The "trial" member as a JSON object string (caller frees with nb_free).
 NB_API nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char *msg, size_t msg_size);
+/// The settings generation `generation` (>= 0) of an evolution runs its trials with: *out = *cfg, with
+/// push_seed + generation * push_trials (mod 2^31) where push_reseed is 1 (push_reseed stays 1, so a champion's file
+/// says its run reseeded; a trial run with it uses push_seed as it is). cfg is checked first (the
+/// message names the field); out may be cfg.
+NB_API nb_status nb_trial_config_for_generation(const nb_trial_config *cfg, int generation, nb_trial_config *out,
+                                                char *msg, size_t msg_size);
 
 /// h_s = 1 - sin(pi/2 * g / gens) for g < gens, else 0 (gens <= 0: always 0).
 NB_API double nb_harness_strength(int generation, int gens);

@@ -50,6 +50,7 @@ static const nb__field trial_fields[] = {
     F(push_period_s, DOUBLE, 0.5, 60, 0, 3.0, 1, 3.0),
     F(push_seed, INT, 0, 2147483647, 0, 1, 1, 1),
     F(push_trials, INT, 1, 9, 0, 1, 1, 1),
+    F(push_reseed, INT, 0, 1, 0, 0, 1, 0),
     F(speed_cap_mps, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
     F(upright_bonus_mps, DOUBLE, 0, 1, 0, 0.0, 1, 0.0),
     F(ankle_outputs, INT, 0, 1, 0, 0, 1, 0),
@@ -92,6 +93,9 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
     if (cfg->ankle_outputs && cfg->biped.ankle_stiffness > 0)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field ankle_outputs = 1 needs servoed ankles, and "
                        "biped.ankle_stiffness = %g makes the sagittal ankles springs (set it to 0)", cfg->biped.ankle_stiffness);
+    if (cfg->push_reseed && !(cfg->push_dv_mps > 0))
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field push_reseed = 1 reseeds the pushes, and "
+                       "push_dv_mps = %g gives none (set push_dv_mps > 0)", cfg->push_dv_mps);
     n = steps_per_tick(cfg);
     if (cfg->control_period_s / cfg->biped.dt > 1e6 || n < 1)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field control_period_s = %.17g out of range: "
@@ -227,6 +231,21 @@ nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json, char 
     cJSON_Delete(o);
     if (!*json) return nb_fail(msg, msg_size, bad ? NB_ERR_INVALID_ARG : NB_ERR_NOMEM,
                                "nb_trial_config_to_json: %s", bad ? "a field is not a finite number (or out of memory)" : "out of memory");
+    return NB_OK;
+}
+
+nb_status nb_trial_config_for_generation(const nb_trial_config *cfg, int generation, nb_trial_config *out,
+                                        char *msg, size_t msg_size)
+{
+    nb_status s;
+    if (!cfg || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_for_generation: cfg or out is NULL");
+    if (generation < 0)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_for_generation: generation %d is negative", generation);
+    if ((s = nb_trial_config_validate(cfg, msg, msg_size)) != NB_OK) return s;
+    if (out != cfg) *out = *cfg;
+    /* generation g's trials take seeds push_seed + g * push_trials + i, i < push_trials: new ones every generation */
+    if (out->push_reseed)
+        out->push_seed = (int)(((long long)out->push_seed + (long long)generation * out->push_trials) % 2147483648LL);
     return NB_OK;
 }
 
