@@ -756,14 +756,14 @@ static int evolve_main(int argc, char **argv)
         int n = nb_pop_size(pop), best = 0;
         nb_trial_result ua;
         nb_pop_stats st;
-        nb_trial_config gcfg;   /* this generation's trials: tcfg, with its own pushes under trial.push_reseed */
+        nb_trial_config gcfg;   /* this generation's trials: tcfg, with pushes of its own under trial.push_reseed */
         if (nb_trial_config_for_generation(&tcfg, gen, &gcfg, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: generation %d: %s\n", gen, msg);
             { rc = 1; goto out; }
         }
         if ((
 #ifdef NB_WITH_MPI
-            g_mpi ? mpi_evaluate(pop, morph_name, &tcfg, hs, gen, NULL, 0, res, &g_stop, msg, sizeof msg) :   /* (the workers apply gen) */
+            g_mpi ? mpi_evaluate(pop, morph_name, &tcfg, hs, gen, gen, NULL, 0, res, &g_stop, msg, sizeof msg) :
 #endif
             nb_pop_run_trials(pop, &morph, &gcfg, hs, threads, res, msg, sizeof msg)) != NB_OK) {
             fprintf(stderr, "evolve: generation %d: %s\n", gen, msg);
@@ -797,13 +797,16 @@ static int evolve_main(int argc, char **argv)
             if (res[i].fitness > res[best].fitness) best = i;
         }
         rs.evaluations += n;
-        /* The champion is judged without the harness: re-run this generation's best unassisted. */
-        if (hs > 0) {
+        /* The champion is judged without the harness: re-run this generation's best unassisted. Under
+         * trial.push_reseed it is judged on the run's own pushes (push_seed's, generation 0's), the same
+         * for every generation, so that champions of different generations compare on one yardstick and
+         * the one kept is not the generation that drew the easiest pushes. */
+        if (hs > 0 || tcfg.push_reseed) {
             if ((
 #ifdef NB_WITH_MPI
-                g_mpi ? mpi_evaluate(pop, morph_name, &tcfg, 0.0, gen, &best, 1, &ua, &g_stop, msg, sizeof msg) :
+                g_mpi ? mpi_evaluate(pop, morph_name, &tcfg, 0.0, gen, 0, &best, 1, &ua, &g_stop, msg, sizeof msg) :
 #endif
-                nb_trial_run(nb_pop_genome(pop, best), &morph, &gcfg, 0.0, &ua, msg, sizeof msg)) != NB_OK) {
+                nb_trial_run(nb_pop_genome(pop, best), &morph, &tcfg, 0.0, &ua, msg, sizeof msg)) != NB_OK) {
                 fprintf(stderr, "evolve: %s\n", msg);
                 { rc = 1; goto out; }
             }
@@ -812,7 +815,6 @@ static int evolve_main(int argc, char **argv)
             ua = res[best];
         }
         t1 = now_s();
-        rs.tcfg = &gcfg;   /* a champion records the trials it was judged by (its generation's pushes) */
         if (write_champion(bestgen_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), &ua,
                            res[best].fitness, msg, sizeof msg) != NB_OK)
             fprintf(stderr, "evolve: warning: %s: %s\n", bestgen_path, msg);
@@ -829,7 +831,6 @@ static int evolve_main(int argc, char **argv)
                 { rc = 1; goto out; }
             }
         }
-        rs.tcfg = &tcfg;   /* the checkpoint keeps the run's own settings */
         /* A fading harness changes the fitness function every generation: scores are not comparable
          * with earlier generations', so they must not count as stagnation. Nor are novelty blends (each
          * generation's scaled to [0, 1], against an archive that grows): with novelty_weight > 0 no

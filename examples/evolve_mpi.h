@@ -207,14 +207,14 @@ static int mpi_worker(void)
             if (!failed[0] && nb_pop_advance(rep, msg, sizeof msg) != NB_OK) snprintf(failed, sizeof failed, "advance: %s", msg);
             acct[2] += mf_now() - ta;
         } else if (st.MPI_TAG == MF_TAG_JOB) {
-            int pos = 0, hd[3], outpos = 0, ist[3];   /* job, index, generation */
+            int pos = 0, hd[4], outpos = 0, ist[3];   /* job, index, generation, the pushes' generation */
             unsigned long long hash = 0;
             double harness = 0, d[7], t0 = mf_now();
             char out[MF_RESULT_BYTES];   /* 5 ints, 7 doubles, the message and the path, packed */
             const nb_genome *g = NULL;
             nb_trial_result r;
             nb_status s = NB_ERR_STATE;
-            MPI_Unpack(buf, len, &pos, hd, 3, MPI_INT, MPI_COMM_WORLD);
+            MPI_Unpack(buf, len, &pos, hd, 4, MPI_INT, MPI_COMM_WORLD);
             MPI_Unpack(buf, len, &pos, &harness, 1, MPI_DOUBLE, MPI_COMM_WORLD);
             MPI_Unpack(buf, len, &pos, &hash, 1, MPI_UNSIGNED_LONG_LONG, MPI_COMM_WORLD);
             mf_fault(rank, hd[2]);
@@ -224,9 +224,9 @@ static int mpi_worker(void)
             else if (nb_pop_generation(rep) != hd[2] || !(g = nb_pop_genome(rep, hd[1])) || nb_genome_hash(g) != (uint64_t)hash)
                 snprintf(msg, sizeof msg, "rank %d: its population replica (generation %d) does not hold genome %d of "
                          "generation %d with hash %016llx: the replicas diverged", rank, nb_pop_generation(rep), hd[1], hd[2], hash);
-            else {   /* the job's generation's trials (trial.push_reseed: its own pushes), as rank 0's serial path */
+            else {   /* the settings of the job's pushes' generation (trial.push_reseed), as rank 0's serial path */
                 nb_trial_config gc;
-                s = nb_trial_config_for_generation(&tc, hd[2], &gc, msg, sizeof msg);
+                s = nb_trial_config_for_generation(&tc, hd[3], &gc, msg, sizeof msg);
                 if (s == NB_OK) s = nb_trial_run(g, &morph, &gc, harness, &r, msg, sizeof msg);
             }
             d[0] = r.fitness; d[1] = r.distance_m; d[2] = r.duration_s; d[3] = mf_now() - t0;
@@ -421,9 +421,11 @@ static void mf_report_inflight(int gen, const char *why)
 
 /* Evaluates individuals only[0..n_only-1] of pop (only NULL: all of them, the main batch) over the
  * worker ranks with harness hs; the result for only[k] (or individual k) lands in res[k]. A stop
- * request (*stop) does not end the batch: it is reported once with the trials in flight. */
+ * request (*stop) does not end the batch: it is reported once with the trials in flight. The trials
+ * run with generation push_gen's settings (nb_trial_config_for_generation: under trial.push_reseed
+ * its pushes; gen for the main batch, 0 for the champion's judge). */
 static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const nb_trial_config *tc, double hs, int gen,
-                              const int *only, int n_only, nb_trial_result *res, volatile sig_atomic_t *stop,
+                              int push_gen, const int *only, int n_only, nb_trial_result *res, volatile sig_atomic_t *stop,
                               char *msg, size_t msg_size)
 {
     int n = only ? n_only : nb_pop_size(pop), next = 0, done = 0, r, k, *order = NULL, *got = NULL, nrq = 0, *requeue = NULL;
@@ -456,16 +458,16 @@ static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const n
             if (!g_mf.alive[r]) continue;
             live++;
             while (g_mf.ninflight[r] < g_mf.prefetch && (nrq > 0 || next < n)) {
-                int slot = nrq > 0 ? requeue[--nrq] : order[next++], i = only ? only[slot] : slot, pos = 0, need = 64, hd[3];
+                int slot = nrq > 0 ? requeue[--nrq] : order[next++], i = only ? only[slot] : slot, pos = 0, need = 64, hd[4];
                 unsigned long long hash;
                 char *pb;
                 double tp = mf_now();
                 mf_slot *sl;
                 if (got[slot]) continue;
                 if (!(pb = malloc((size_t)need))) { s = NB_ERR_NOMEM; snprintf(msg, msg_size, "out of memory"); goto done; }
-                hd[0] = g_mf.next_job++; hd[1] = i; hd[2] = gen;
+                hd[0] = g_mf.next_job++; hd[1] = i; hd[2] = gen; hd[3] = push_gen;
                 hash = (unsigned long long)nb_genome_hash(nb_pop_genome(pop, i));
-                MPI_Pack(hd, 3, MPI_INT, pb, need, &pos, MPI_COMM_WORLD);
+                MPI_Pack(hd, 4, MPI_INT, pb, need, &pos, MPI_COMM_WORLD);
                 MPI_Pack(&hs, 1, MPI_DOUBLE, pb, need, &pos, MPI_COMM_WORLD);
                 MPI_Pack(&hash, 1, MPI_UNSIGNED_LONG_LONG, pb, need, &pos, MPI_COMM_WORLD);
                 if (g_mf.ninflight[r] == 0) g_mf.heard[r] = mf_now();   /* its clock starts with its first job */

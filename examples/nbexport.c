@@ -16,7 +16,9 @@
  *   --clock-hz HZ   the controller's clock, Hz (genomes with the clock only; default: the clock_hz a
  *               champion file records; a plain genome: 0, the phase held at 0)
  *   --clock-reset 0|1  phase resetting: 1 = a foot strike restarts the clock (genomes with the clock;
- *               default: the clock_reset a champion file records; a plain genome: 0, a free clock) */
+ *               default: the clock_reset a champion file records; a plain genome: 0, a free clock)
+ *   --ankle-offset-range R  the ankles' offsets' span, written as <PREFIX>ANKLE_OFFSET_RANGE for the host
+ *               (6-output genomes; default: the biped.ankle_offset_range a champion file records, else 1) */
 #include "neatbiped/neatbiped.h"
 #include "neatbiped/export.h"
 #include "cli.h"
@@ -42,7 +44,10 @@ static int usage(FILE *f)
                "              genome: 0, the phase held at 0)\n"
                "  --clock-reset 0|1  phase resetting: 1 = a foot strike restarts the clock, the right foot's at phase\n"
                "              0, the left's at half a cycle (genomes with the clock; default: the clock_reset a champion\n"
-               "              file records; a plain genome: 0, a free clock)\n");
+               "              file records; a plain genome: 0, a free clock)\n"
+               "  --ankle-offset-range R  the span of the ankles' offsets, a share of their half-range in (0, 1],\n"
+               "              written as <PREFIX>ANKLE_OFFSET_RANGE for the host (6-output genomes; default: the\n"
+               "              biped.ankle_offset_range a champion file records; a plain genome: 1)\n");
     return f == stdout ? 0 : 2;
 }
 
@@ -54,7 +59,7 @@ int main(int argc, char **argv)
     const nb_genome *g = NULL;
     nb_morph morph;
     char msg[512] = "", champ_morph[64];
-    double filter_tau = -1, clock_hz = -1;
+    double filter_tau = -1, clock_hz = -1, ankle_range = -1;
     nb_champion *champ = NULL;
     const nb_trial_config *rec;
     long clock_reset = -1;
@@ -71,6 +76,11 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--filter-tau")) { NEEDV; if (cli_double(a, v, 0, 10, &filter_tau)) return 2; }
         else if (!strcmp(a, "--clock-hz")) { NEEDV; if (cli_double(a, v, 0, 10, &clock_hz)) return 2; }
         else if (!strcmp(a, "--clock-reset")) { NEEDV; if (cli_long(a, v, 0, 1, &clock_reset)) return 2; }
+        else if (!strcmp(a, "--ankle-offset-range")) {
+            NEEDV;
+            if (cli_double(a, v, 0, 1, &ankle_range)) return 2;
+            if (!(ankle_range > 0)) { fprintf(stderr, "nbexport: --ankle-offset-range: %s is not in (0, 1]\n", v); return 2; }
+        }
         else if (!strcmp(a, "--float")) opt.precision = NB_EXPORT_FLOAT;
         else if (!strcmp(a, "--double")) opt.precision = NB_EXPORT_DOUBLE;
         else if (!strcmp(a, "-h") || !strcmp(a, "--help")) return usage(stdout);
@@ -95,6 +105,7 @@ int main(int argc, char **argv)
     opt.filter_tau_s = filter_tau >= 0 ? filter_tau : rec ? rec->output_tau_s : 0.0;
     opt.clock_hz = clock_hz >= 0 ? clock_hz : rec ? rec->clock_hz : 0.0;
     opt.clock_reset = clock_reset >= 0 ? (int)clock_reset : rec ? rec->clock_reset : 0;
+    opt.ankle_offset_range = ankle_range > 0 ? ankle_range : rec ? rec->biped.ankle_offset_range : 1.0;
     opt.period_s = rec ? rec->control_period_s : 0.07;
     if (morph_name) {
         if (nb_morph_from_name(morph_name, &morph, msg, sizeof msg) != NB_OK ||

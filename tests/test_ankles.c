@@ -548,6 +548,25 @@ START_TEST(test_export)
         nb_genome_destroy(g);
     }
     fprintf(stderr, "ankle export, float: worst %.3g\n", worst);
+    {   /* the ankles' span for the host: 1 by default, as given; refused outside (0, 1], naming it */
+        nb_genome *g6 = minimal(16, 6, 5);
+        nb_export_options eo;
+        char *c = NULL, *h = NULL, m2[256];
+        nb_export_options_default(&eo);
+        ck_assert_int_eq(nb_controller_export_c_text(g6, &eo, &c, &h, m2, sizeof m2), NB_OK);
+        ck_assert_msg(strstr(h, "#define NBC_ANKLE_OFFSET_RANGE 1\n") != NULL, "%s", h);
+        nb_export_text_free(c);
+        nb_export_text_free(h);
+        eo.ankle_offset_range = 0.5;
+        ck_assert_int_eq(nb_controller_export_c_text(g6, &eo, &c, &h, m2, sizeof m2), NB_OK);
+        ck_assert_ptr_nonnull(strstr(h, "#define NBC_ANKLE_OFFSET_RANGE 0.5\n"));
+        nb_export_text_free(c);
+        nb_export_text_free(h);
+        eo.ankle_offset_range = 0;
+        ck_assert_int_eq(nb_controller_export_c_text(g6, &eo, &c, &h, m2, sizeof m2), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(m2, "ankle_offset_range = 0"), "%s", m2);
+        nb_genome_destroy(g6);
+    }
     {   /* a 4-output genome exports as before: 7 targets, no ANKLES */
         nb_genome *g4 = minimal(11, 4, 5);
         char *c = NULL, *h = NULL, m2[256];

@@ -149,13 +149,14 @@ START_TEST(test_champion_by_objective)
 END_TEST
 
 /* trial.push_reseed: each generation meets its own pushes (seed push_seed + generation), the same on any thread
- * count and across a resume; the run differs from one with the same pushes every generation; the champion
- * records the seed its generation ran with, and replays to its recorded distance. */
+ * count and across a resume; the run differs from one with the same pushes every generation; the champion and
+ * the last generation's best are judged on the run's own pushes (push_seed 3, whatever their generation), which
+ * their files record, and replay to their recorded distances. */
 START_TEST(test_push_reseed_run)
 {
     char *a, *b, *c, *champ, *out;
     double rec, rep, seed;
-    int gen;
+    int gen, k;
     ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/pr1 build/test-evolve/pr2 "
                             "build/test-evolve/pr3"), 0);
     put("build/test-evolve/reseed.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"push_dv_mps\": 0.3, "
@@ -174,20 +175,27 @@ START_TEST(test_push_reseed_run)
     c = nb_test_stats_no_timing("build/test-evolve/pr3");
     ck_assert_str_eq(a, b);
     ck_assert_str_ne(a, c);
-    champ = nb_test_slurp("build/test-evolve/pr1/champion.json");
-    gen = (int)json_num(strstr(champ, "\"provenance\""), "\"generation\"");
-    seed = json_num(strstr(champ, "\"trial\""), "\"push_seed\"");
-    printf("push_reseed run: champion of generation %d, recorded push_seed %.0f\n", gen, seed);
-    ck_assert_int_eq((int)seed, 3 + gen);
-    ck_assert_ptr_nonnull(strstr(champ, "\"push_reseed\":1"));
-    ck_assert_int_eq(sh("%s/replay build/test-evolve/pr1/champion.json --json > build/test-evolve/pr1/replay.json%s%s", NULL, NULL), 0);
-    out = nb_test_slurp("build/test-evolve/pr1/replay.json");
-    rec = json_num(strstr(champ, "\"result\""), "\"distance_m\"");
-    rep = json_num(out, "\"distance_m\"");
-    ck_assert_msg(rec - rep <= 5.01e-5 && rep - rec <= 5.01e-5, "champion says %.4f m, replay walked %.4f m", rec, rep);
+    for (k = 0; k < 2; k++) {
+        static const char *const file[2] = {"champion.json", "best_gen.json"};
+        char path[256], cmd[512];
+        snprintf(path, sizeof path, "build/test-evolve/pr1/%s", file[k]);
+        champ = nb_test_slurp(path);
+        gen = (int)json_num(strstr(champ, "\"provenance\""), "\"generation\"");
+        seed = json_num(strstr(champ, "\"trial\""), "\"push_seed\"");
+        printf("push_reseed run: %s of generation %d, judged on push_seed %.0f\n", file[k], gen, seed);
+        if (k == 1) ck_assert_int_eq(gen, 5);
+        ck_assert_int_eq((int)seed, 3);
+        ck_assert_ptr_nonnull(strstr(champ, "\"push_reseed\":1"));
+        snprintf(cmd, sizeof cmd, "%%s/replay %s --json > build/test-evolve/pr1/replay.json%%s%%s", path);
+        ck_assert_int_eq(sh(cmd, NULL, NULL), 0);
+        out = nb_test_slurp("build/test-evolve/pr1/replay.json");
+        rec = json_num(strstr(champ, "\"result\""), "\"distance_m\"");
+        rep = json_num(out, "\"distance_m\"");
+        ck_assert_msg(rec - rep <= 5.01e-5 && rep - rec <= 5.01e-5, "%s says %.4f m, replay walked %.4f m", file[k], rec, rep);
+        nb_free(champ);
+        nb_free(out);
+    }
     free(a); free(b); free(c);
-    nb_free(champ);
-    nb_free(out);
 }
 END_TEST
 

@@ -711,7 +711,7 @@ NBS_VALUE_COPY(nb_motif_stat)
     %newobject x_for_generation;
     /// The settings generation `generation` of an evolution runs its trials with (a copy; with
     /// push_reseed its own pushes: nb_trial_config_for_generation). Named for_generation
-    /// (forGeneration in Java) by the %rename below.
+    /// (forGeneration in Java) by the %renames above and in bindings/java/neatbiped_java.i.
     nb_trial_config *x_for_generation(int generation) {
         nb_trial_config *c = (nb_trial_config *)malloc(sizeof *c);
         if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
@@ -1463,7 +1463,8 @@ struct nb_swig_biped {};
         nbs_write_leave(NBS_BGUARD($self));
     }
     /// The 4 ankle targets in [0, 1] (right sagittal, right coronal, left sagittal, left coronal): offsets on the
-    /// ankles' set-points, 0.5 none, the central 0.8 onto +- the axis's half-range (nb_biped_set_ankle_targets).
+    /// ankles' set-points, 0.5 none, the central 0.8 onto +- the axis's half-range times biped.ankle_offset_range
+    /// (nb_biped_set_ankle_targets).
     void set_ankle_targets(const double *IN_ARRAY1, int DIM1) {
         if ($self->trial) { nbs_fail(NB_ERR_STATE, "Biped.set_ankle_targets: this Biped belongs to a Trial and is read-only"); return; }
         if (nbs_need_len("Biped.set_ankle_targets", DIM1, NB_BIPED_ANKLE_TARGETS)) return;

@@ -55,6 +55,8 @@ def evolve(a, pool=None):
     pop = nb.Population(cfg, a.seed)
     for gen in range(a.gens):
         hs = nb.harness_strength(gen, tc.harness_gens)
+        # (a config with trial.push_reseed would give each generation its own pushes: tc.for_generation(gen),
+        #  sent to the workers with the jobs; this one has no pushes)
         jobs = [(i, pop[i].to_json(), hs) for i in range(len(pop))]
         if pool is not None:
             random.Random(gen).shuffle(jobs)  # any order: the fitnesses land by index

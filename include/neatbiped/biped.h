@@ -203,8 +203,9 @@ typedef struct nb_biped_config {
     /// axis's range (Table I: pi/4 sagittal, pi/12 coronal). 1 (the default, and every file written
     /// before this field): the whole half-range. A balancing ankle moves by tenths of a radian (the
     /// scripted walker of data/runs/scripted-s13 keeps 90 % of its offsets within 0.3-0.5 of the
-    /// half-range, and falls within 2 s if they are clipped to 0.25 of it), so at 1 a new random link
-    /// can move a gait's ankle by up to 0.8 rad; 0.5 gives +-0.39 rad sagittal, +-0.13 coronal.
+    /// half-range; on gains searched at 1 it falls at 13.9 s instead of 29.5 s when they are clipped to
+    /// 0.5 of it, within 2 s at 0.25), so at 1 a new random link can move a gait's ankle by up to 0.8
+    /// rad; 0.5 gives +-0.39 rad sagittal, +-0.13 coronal.
     /// Unused until nb_biped_set_ankle_targets is called. (0, 1].
     double ankle_offset_range;
 } nb_biped_config;
@@ -238,7 +239,8 @@ NB_API nb_status nb_biped_set_targets(nb_biped *b, const double out01[NB_CTRL_CO
 /// The ankles under the controller (issue 13; trial.ankle_outputs): out01 in [0, 1] for the ankles'
 /// sagittal and coronal axes, in the order right sagittal, right coronal, left sagittal, left coronal
 /// (per-side mirrored, as nb_dof). Each is an offset on the axis's set-point: its central 0.8 maps
-/// linearly onto [-h, h], h the half-width of the axis's range (Table I: pi/4 sagittal, pi/12 coronal),
+/// linearly onto [-s h, s h], h the half-width of the axis's range (Table I: pi/4 sagittal, pi/12 coronal)
+/// and s the config's ankle_offset_range (1 by default),
 /// the outer 0.1 at each end clamps, 0.5 is no offset; the set-point is the one the axis has without
 /// it (the standing pose or nb_biped_set_dof_target's, or the parallel linkage's with ankle_parallel,
 /// recomputed at every step) plus the offset, clipped to the range. Until the first call the ankles are

@@ -110,10 +110,16 @@ typedef struct nb_export_options {
     /// value other than 0 or 1, and for 1 on a genome without the clock (11 or 14 inputs). A champion records it as
     /// trial.clock_reset (nbexport uses that).
     int clock_reset;
+    /// The span of the ankles' offsets as a share of each axis's half-range (biped.ankle_offset_range,
+    /// (0, 1], default 1): written as PU_ANKLE_OFFSET_RANGE for a 6-output genome, for the host that maps
+    /// targets 7-10 onto its ankles (offset = (2 clamp((u - 0.1) / 0.8, 0, 1) - 1) x it x the half-range);
+    /// the generated step does not use it. A champion records it as trial.biped.ankle_offset_range
+    /// (nbexport uses that). Refused outside (0, 1].
+    double ankle_offset_range;
 } nb_export_options;
 
 /// Defaults: prefix "nbc_", double precision, header named after h_path, no default scales, no
-/// filter, no clock, no phase resetting, period 0.07 s.
+/// filter, no clock, no phase resetting, period 0.07 s, the ankles' whole half-range (1).
 NB_API void nb_export_options_default(nb_export_options *opt);
 
 /// Generates the source and header text for a controller genome (11 inputs, 13 with the clock, 14

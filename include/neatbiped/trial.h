@@ -129,7 +129,7 @@ typedef struct nb_trial_config {
     double upright_bonus_mps;
     /// 1: the networks drive the ankles too (issue 13, session 14): each has two outputs more (a 6-output
     /// genome, nb_controller_outputs_for), its side's ankle sagittal and coronal targets, offsets of up to
-    /// the axis's half-range on the set-point the ankle has without them (the standing pose, or the
+    /// the axis's half-range (times biped.ankle_offset_range) on the set-point the ankle has without them (the standing pose, or the
     /// parallel linkage's with biped.ankle_parallel), applied with nb_biped_set_ankle_targets at every
     /// tick; a person balances over the stance foot with the ankle (the ankle strategy), and a scripted
     /// controller on this body walks 60 s with ankle feedback and falls within 3-7 s without it
@@ -143,8 +143,11 @@ typedef struct nb_trial_config {
     /// 2^31; its push_trials schedules are then seeds from there on, none used by another generation), so a
     /// genome that kept its place by surviving one schedule's pushes by luck meets other pushes in the
     /// next generation, while every genome of one generation still meets the same ones (a fair
-    /// comparison, the same bits on any number of threads or ranks). A champion records the seed its
-    /// generation ran with, so it replays as judged. data/runs/mutation-s15: every evolved gait is a lucky
+    /// comparison, the same bits on any number of threads or ranks). evolve judges each generation's
+    /// best for the champion on the run's own pushes (push_seed's, generation 0's), one yardstick for
+    /// every generation, and its champion files record those, so they replay as judged. Species'
+    /// stagnation records are kept as they are (the noise has no trend, unlike a fading harness).
+    /// data/runs/mutation-s15: every evolved gait is a lucky
     /// trajectory (one weight moved by 0.001 halves its time upright). 0 (the default, and every file
     /// written before this field): the same pushes every generation. Needs push_dv_mps > 0. JSON
     /// "push_reseed" (0 or 1).
@@ -163,7 +166,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps", "upright_bonus_mps", "ankle_outputs", "push_reseed" and "bodies_min" 0, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps", "upright_bonus_mps", "ankle_outputs", "push_reseed" and "bodies_min" 0, "biped.ankle_offset_range" 1, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);

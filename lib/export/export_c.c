@@ -244,6 +244,7 @@ void nb_export_options_default(nb_export_options *opt)
     opt->period_s = 0.07;
     opt->clock_hz = 0.0;
     opt->clock_reset = 0;
+    opt->ankle_offset_range = 1.0;
 }
 
 static nb_status check_prefix(const char *p, char *msg, size_t msg_size)
@@ -283,6 +284,7 @@ typedef struct gen {
     int vi;             /* with vest: the first vestibular input, ni - 3 */
     int reset;          /* 1: phase resetting (nb_controller_state_set_clock_reset): a foot strike restarts the clock */
     int ank;            /* 1: a 6-output genome (trial.ankle_outputs): targets 7..10 are the ankles' (11 targets) */
+    double ank_range;   /* biped.ankle_offset_range, written as P_ANKLE_OFFSET_RANGE for the host */
     double cycles;      /* the clock's cycles per tick, hz * period_s, as nb_controller_state_set_clock */
     unsigned long long cstep; /* float mode: frac(cycles) in units of 2^-64 cycle */
     char expname[MAX_PREFIX + 8];
@@ -429,9 +431,11 @@ static void gen_header(sbuf *b, const gen *G, const csr *c, const nb_export_opti
             "/* Ankles (libneatbiped's trial.ankle_outputs): each network has two outputs more, its side's ankle\n"
             " * sagittal and coronal targets, written as targets 7 (right sagittal), 8 (right coronal), 9 (left\n"
             " * sagittal) and 10 (left coronal), in [0, 1]: offsets on the ankle's set-point, 0.5 none, the central\n"
-            " * 0.8 onto +- the half-range of the axis (nb_biped_set_ankle_targets), through the same filter as\n"
-            " * the other targets (from 0.5). libneatbiped gives them with nb_controller_ankle_targets. */\n"
-            "#define %sANKLES 1\n\n", U);
+            " * 0.8 onto +- ANKLE_OFFSET_RANGE x the half-range of the axis (pi/4 sagittal, pi/12 coronal;\n"
+            " * nb_biped_set_ankle_targets, biped.ankle_offset_range), through the same filter as the other targets\n"
+            " * (from 0.5). libneatbiped gives them with nb_controller_ankle_targets. */\n"
+            "#define %sANKLES 1\n"
+            "#define %sANKLE_OFFSET_RANGE %.17g\n\n", U, U, G->ank_range);
     sb_printf(b,
         "/* Run-time state (plain data; all-zero bytes, e.g. a static object, are a reset state): the\n"
         " * activations of the right [0] and left [1] network%s%s. */\n"
@@ -792,6 +796,8 @@ static nb_status export_text_c_locale(const nb_genome *g, const nb_export_option
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock: clock_hz = %g, but the controller's genome has %d "
                        "inputs, none for the clock (%d with it)", o.clock_hz, ni, ni + NB_CONTROLLER_NUM_CLOCK_INPUTS);
     /* phase resetting: nb_controller_state_set_clock_reset's rules, in its order */
+    if (!isfinite(o.ankle_offset_range) || !(o.ankle_offset_range > 0) || o.ankle_offset_range > 1)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: ankle_offset_range = %g, not in (0, 1]", o.ankle_offset_range);
     if (o.clock_reset != 0 && o.clock_reset != 1)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "export: clock reset: clock_reset = %d (0 or 1)", o.clock_reset);
     if (o.clock_reset && !clock)
@@ -833,6 +839,7 @@ static nb_status export_text_c_locale(const nb_genome *g, const nb_export_option
     G.vi = ni - NB_CONTROLLER_NUM_VESTIBULAR_INPUTS;
     G.reset = o.clock_reset;
     G.ank = nb_genome_num_outputs(g) == nb_controller_outputs_for(1);
+    G.ank_range = o.ankle_offset_range;
     G.cycles = o.clock_hz * o.period_s;   /* st->clock_cycles of nb_controller_state_set_clock */
     G.cstep = (unsigned long long)ldexp(G.cycles - floor(G.cycles), 64);
     if ((s = nb_controller_filter_alpha(o.filter_tau_s, o.period_s, &G.alpha, msg, msg_size)) != NB_OK) {

@@ -22,6 +22,7 @@ int main(int argc, char **argv)
     nb_checkpoint *ck = NULL, *want = NULL;
     const nb_champion_result *rec;
     const nb_trial_config *tc;
+    nb_trial_config gtc;
     nb_trial_result r;
     nb_morph m;
     nb_pop *pop;
@@ -42,8 +43,9 @@ int main(int argc, char **argv)
     if (nb_morph_from_name(nb_checkpoint_morph(ck), &m, msg, sizeof msg) != NB_OK) { rc = fail(argv[2], msg); goto out; }
     gen = nb_pop_generation(pop);
     hs = nb_harness_strength(gen, tc->harness_gens);
+    if (nb_trial_config_for_generation(tc, gen, &gtc, msg, sizeof msg) != NB_OK) { rc = fail(argv[2], msg); goto out; }   /* as evolve does */
     for (i = 0; i < nb_pop_size(pop); i++)
-        if (nb_trial_run(nb_pop_genome(pop, i), &m, tc, hs, &r, msg, sizeof msg) != NB_OK ||
+        if (nb_trial_run(nb_pop_genome(pop, i), &m, &gtc, hs, &r, msg, sizeof msg) != NB_OK ||
             nb_pop_set_fitness(pop, i, r.fitness, msg, sizeof msg) != NB_OK) { rc = fail(argv[2], msg); goto out; }
     if (gen > 0 && hs != nb_harness_strength(gen - 1, tc->harness_gens) && nb_pop_reset_stagnation(pop, msg, sizeof msg) != NB_OK) {
         rc = fail(argv[2], msg);
