@@ -126,23 +126,37 @@ START_TEST(test_mpi_identical_to_one_thread)
 }
 END_TEST
 
+/* Writes DIR/<name>.json with the given trial settings, runs evolve on it with --threads 1 into DIR/<serial>
+ * and over MPI into DIR/<mpi> (3 generations each), and checks that the two wrote the same stats.csv. */
+static void serial_and_mpi(const char *name, const char *trial, const char *serial, const char *mpi)
+{
+    char cmd[1024], *a, *b;
+    FILE *f;
+    snprintf(cmd, sizeof cmd, "rm -rf " DIR "/%s " DIR "/%s && mkdir -p " DIR, serial, mpi);
+    ck_assert_int_eq(nb_test_sh(cmd), 0);
+    snprintf(cmd, sizeof cmd, DIR "/%s.json", name);
+    f = fopen(cmd, "w");
+    ck_assert_ptr_nonnull(f);
+    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": %s}\n", trial);
+    fclose(f);
+    snprintf(cmd, sizeof cmd, "@/evolve --config " DIR "/%s.json " ARGS " --gens 3 --threads 1 --out " DIR "/%s", name, serial);
+    ck_assert_int_eq(nb_test_sh(cmd), 0);
+    snprintf(cmd, sizeof cmd, MPIRUN "@/evolve --mpi --config " DIR "/%s.json " ARGS " --gens 3 --out " DIR "/%s", name, mpi);
+    ck_assert_int_eq(nb_test_sh(cmd), 0);
+    snprintf(cmd, sizeof cmd, DIR "/%s", serial);
+    a = nb_test_stats_no_timing(cmd);
+    snprintf(cmd, sizeof cmd, DIR "/%s", mpi);
+    b = nb_test_stats_no_timing(cmd);
+    ck_assert_str_eq(a, b);
+    free(a); free(b);
+}
+
 /* Novelty search over MPI: the workers send the trials' paths back, so the run (stats, champion, and the
  * checkpoint with its novelty archive) is the --threads 1 run's. */
 START_TEST(test_mpi_novelty_identical)
 {
     char *a, *b;
-    FILE *f;
-    ck_assert_int_eq(nb_test_sh("rm -rf " DIR "/n1 " DIR "/nm && mkdir -p " DIR), 0);
-    f = fopen(DIR "/novelty.json", "w");
-    ck_assert_ptr_nonnull(f);
-    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"novelty_weight\": 0.7, \"novelty_archive_add\": 2}}\n");
-    fclose(f);
-    ck_assert_int_eq(nb_test_sh("@/evolve --config " DIR "/novelty.json " ARGS " --gens 3 --threads 1 --out " DIR "/n1"), 0);
-    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi --config " DIR "/novelty.json " ARGS " --gens 3 --out " DIR "/nm"), 0);
-    a = nb_test_stats_no_timing(DIR "/n1");
-    b = nb_test_stats_no_timing(DIR "/nm");
-    ck_assert_str_eq(a, b);
-    free(a); free(b);
+    serial_and_mpi("novelty", "{\"novelty_weight\": 0.7, \"novelty_archive_add\": 2}", "n1", "nm");
     a = checkpoint_core(DIR "/n1");
     b = checkpoint_core(DIR "/nm");
     ck_assert_ptr_nonnull(strstr(a, "\"novelty\":{"));
@@ -151,27 +165,19 @@ START_TEST(test_mpi_novelty_identical)
 }
 END_TEST
 
-/* trial.push_reseed over MPI: each worker runs a job with its generation's pushes, as the --threads 1 run
- * does (the same stats and champion, whose file records that generation's seed). */
+/* trial.push_reseed over MPI: each worker runs a generation's trials with that generation's pushes and the
+ * champion's judge with the run's own, as the --threads 1 run does (the same stats, checkpoint and champion). */
 START_TEST(test_mpi_push_reseed_identical)
 {
     char *a, *b;
-    FILE *f;
-    ck_assert_int_eq(nb_test_sh("rm -rf " DIR "/p1 " DIR "/pm && mkdir -p " DIR), 0);
-    f = fopen(DIR "/reseed.json", "w");
-    ck_assert_ptr_nonnull(f);
-    fprintf(f, "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"push_dv_mps\": 0.3, \"push_period_s\": 0.5, "
-               "\"push_reseed\": 1}}\n");
-    fclose(f);
-    ck_assert_int_eq(nb_test_sh("@/evolve --config " DIR "/reseed.json " ARGS " --gens 3 --threads 1 --out " DIR "/p1"), 0);
-    ck_assert_int_eq(nb_test_sh(MPIRUN "@/evolve --mpi --config " DIR "/reseed.json " ARGS " --gens 3 --out " DIR "/pm"), 0);
-    a = nb_test_stats_no_timing(DIR "/p1");
-    b = nb_test_stats_no_timing(DIR "/pm");
+    serial_and_mpi("reseed", "{\"push_dv_mps\": 0.3, \"push_period_s\": 0.5, \"push_reseed\": 1}", "p1", "pm");
+    a = checkpoint_core(DIR "/p1");
+    b = checkpoint_core(DIR "/pm");
+    ck_assert_ptr_nonnull(strstr(a, "\"push_reseed\":1"));
     ck_assert_str_eq(a, b);
-    free(a); free(b);
+    nb_free(a); nb_free(b);
     a = nb_test_slurp(DIR "/p1/champion.json");
     b = nb_test_slurp(DIR "/pm/champion.json");
-    ck_assert_ptr_nonnull(strstr(a, "\"push_reseed\":1"));
     ck_assert_str_eq(strstr(a, "\"genome\""), strstr(b, "\"genome\""));
     nb_free(a); nb_free(b);
 }
