@@ -401,21 +401,33 @@ static void mf_worker_time(double out[3])
         for (k = 0; k < 3; k++) out[k] += g_mf.acct[r][k];
 }
 
-/* Reports the trials in flight (rank 0 asked to stop, or about to stop, mid-generation). */
+/* Reports the trials in flight (rank 0 asked to stop, or about to stop, mid-generation), in one write:
+ * mpirun may kill rank 0 at any moment once a rank has died, and a message cut between its parts would
+ * name no trial (seen in a loaded CI run: "trials in flight:" and nothing after it). */
 static void mf_report_inflight(int gen, const char *why)
 {
+    char buf[4096];
+    size_t n = 0;
     int r, k, any = 0;
     double t = mf_now();
     for (r = 1; r < g_mf.size; r++)
         for (k = 0; k < g_mf.ninflight[r]; k++) {
-            if (!any) fprintf(stderr, "evolve: %s during generation %d (finishing it); trials in flight:", why, gen);
-            fprintf(stderr, "%s rank %d genome %d (rank silent for %.1f s)", any ? "," : "", r,
-                    g_mf.cur_only ? g_mf.cur_only[g_mf.inflight[r][k].index] : g_mf.inflight[r][k].index, t - g_mf.heard[r]);
+            if (!any && n < sizeof buf)
+                n += (size_t)snprintf(buf + n, sizeof buf - n, "evolve: %s during generation %d (finishing it); trials in flight:",
+                                      why, gen);
+            if (n < sizeof buf)
+                n += (size_t)snprintf(buf + n, sizeof buf - n, "%s rank %d genome %d (rank silent for %.1f s)", any ? "," : "", r,
+                                      g_mf.cur_only ? g_mf.cur_only[g_mf.inflight[r][k].index] : g_mf.inflight[r][k].index,
+                                      t - g_mf.heard[r]);
             any = 1;
         }
-    if (any)
-        fprintf(stderr, ". If mpirun is ending the job because a rank died (mpirun names it), the last checkpoint "
-                        "(generation %d, or %d if its writing is cut short) is intact: continue with --resume\n", gen, gen - 1);
+    if (!any) return;
+    if (n < sizeof buf)
+        snprintf(buf + n, sizeof buf - n, ". If mpirun is ending the job because a rank died (mpirun names it), the last checkpoint "
+                 "(generation %d, or %d if its writing is cut short) is intact: continue with --resume\n", gen, gen - 1);
+    else
+        snprintf(buf + sizeof buf - 5, 5, "...\n");
+    fputs(buf, stderr);
     fflush(stderr);
 }
 
