@@ -545,7 +545,7 @@ START_TEST(test_trial_config_table)
             ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
             ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
         }
-    ck_assert_int_eq(numeric, 27 + 29);   /* every numeric field of nb_trial_config and nb_biped_config */
+    ck_assert_int_eq(numeric, 28 + 29);   /* every numeric field of nb_trial_config and nb_biped_config */
     cJSON_Delete(o);
     /* the validator's messages: the field (biped ones by their path) and the value */
     c.biped.pd_gain = -1;
@@ -883,6 +883,116 @@ START_TEST(test_push_reseed)
 }
 END_TEST
 
+/* trial.output_noise (issue 13, session 16): every target sent gets N(0, sd^2) from push_seed's noise
+ * stream, clipped to [0, 1]; the same bits every time, other bits for another seed or none; the first
+ * tick's draws have the documented spread; with push_trials the i-th trial has push_seed + i's noise
+ * (with no pushes) and the fitness is their mean; push_reseed may reseed the noise alone; files
+ * without the field read 0; out-of-range values are refused naming the field. */
+START_TEST(test_output_noise)
+{
+    nb_champion *c = NULL;
+    nb_morph m;
+    nb_trial_config tc, base, one, gen5;
+    nb_trial_result r0, rn, rn2, rs2, r3, ri;
+    nb_trial *t = NULL, *t0 = NULL;
+    double a[NB_CTRL_COUNT], b[NB_CTRL_COUNT], aa[NB_BIPED_ANKLE_TARGETS], ab[NB_BIPED_ANKLE_TARGETS];
+    double sum = 0, sq = 0, mean3;
+    char msg[256], *json = NULL;
+    int seed, i, n = 0, done = 0;
+    nb_trial_config_default(&tc);
+    ck_assert(tc.output_noise == 0.0);
+    tc.output_noise = -0.01;
+    nb_test_trial_config_refused(&tc, "output_noise", "-0.01");
+    tc.output_noise = 0.21;
+    nb_test_trial_config_refused(&tc, "output_noise", "0.2099");
+    tc.output_noise = NAN;
+    nb_test_trial_config_refused(&tc, "output_noise", "nan");
+    tc.output_noise = 0.02;
+    ck_assert_int_eq(nb_trial_config_to_json(&tc, &json, msg, sizeof msg), NB_OK);
+    ck_assert_msg(strstr(json, "\"output_noise\":0.02"), "%s", json);
+    {
+        char doc[4096];
+        ck_assert_int_lt(snprintf(doc, sizeof doc, "{\"trial\":%s}", json), (int)sizeof doc);
+        ck_assert_msg(nb_trial_config_from_json(doc, &one, msg, sizeof msg) == NB_OK, "%s", msg);
+    }
+    ck_assert(one.output_noise == 0.02);
+    nb_free(json);
+    ck_assert_msg(nb_champion_load("data/runs/r1-female-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert(nb_champion_trial(c)->output_noise == 0.0);   /* recorded before the field: no noise */
+    nb_champion_destroy(c);
+    /* push_reseed reseeds the noise alone */
+    tc.push_reseed = 1;
+    ck_assert_msg(nb_trial_config_validate(&tc, msg, sizeof msg) == NB_OK, "%s", msg);
+    tc.push_trials = 2;
+    ck_assert_int_eq(nb_trial_config_for_generation(&tc, 5, &gen5, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(gen5.push_seed, 1 + 5 * 2);
+    /* an evolved gait with the ankles (all 11 targets) */
+    ck_assert_msg(nb_champion_load("data/runs/rs-male-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_morph_from_name("male-p50", &m, msg, sizeof msg), NB_OK);
+    base = *nb_champion_trial(c);
+    ck_assert_int_eq(base.ankle_outputs, 1);
+    base.push_dv_mps = 0;
+    base.push_trials = 1;
+    base.push_reseed = 0;
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &base, 0.0, &r0, msg, sizeof msg), NB_OK);
+    one = base;
+    one.output_noise = 0.02;
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &one, 0.0, &rn, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &one, 0.0, &rn2, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(memcmp(&rn, &rn2, sizeof rn), 0);
+    ck_assert(rn.distance_m != r0.distance_m);
+    one.push_seed = 2;
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &one, 0.0, &rs2, msg, sizeof msg), NB_OK);
+    ck_assert(rs2.distance_m != rn.distance_m);
+    printf("output_noise: no noise %.3f m in %.2f s; 0.02 (seed 1) %.3f m in %.2f s, (seed 2) %.3f m in %.2f s\n",
+           r0.distance_m, r0.duration_s, rn.distance_m, rn.duration_s, rs2.distance_m, rs2.duration_s);
+    /* three trials without pushes: seeds 1, 2, 3's noise, the fitness their mean */
+    one.push_seed = 1;
+    one.push_trials = 3;
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &one, 0.0, &r3, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(r3.ticks, rn.ticks);   /* the result is the first trial's */
+    ck_assert(r3.distance_m == rn.distance_m);
+    mean3 = rn.fitness;
+    for (seed = 2; seed <= 3; seed++) {
+        nb_trial_config k = one;
+        k.push_trials = 1;
+        k.push_seed = seed;
+        ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &k, 0.0, &ri, msg, sizeof msg), NB_OK);
+        mean3 += ri.fitness;
+    }
+    ck_assert(r3.fitness == mean3 / 3);
+    /* the first tick: the same controller outputs, so the difference is the draw; its spread is the sd */
+    ck_assert_int_eq(nb_trial_create(nb_champion_genome(c), &m, &base, 0.0, &t0, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_tick(t0, &done, msg, sizeof msg), NB_OK);
+    nb_trial_targets(t0, a);
+    nb_trial_ankle_targets(t0, aa);
+    one.push_trials = 1;
+    one.output_noise = 0.05;
+    for (seed = 1; seed <= 100; seed++) {
+        one.push_seed = seed;
+        ck_assert_int_eq(nb_trial_create(nb_champion_genome(c), &m, &one, 0.0, &t, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+        nb_trial_targets(t, b);
+        nb_trial_ankle_targets(t, ab);
+        for (i = 0; i < NB_CTRL_COUNT; i++) {
+            ck_assert(b[i] > 0 && b[i] < 1);
+            sum += b[i] - a[i]; sq += (b[i] - a[i]) * (b[i] - a[i]); n++;
+        }
+        for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++) {
+            ck_assert(ab[i] > 0 && ab[i] < 1);
+            sum += ab[i] - aa[i]; sq += (ab[i] - aa[i]) * (ab[i] - aa[i]); n++;
+        }
+        nb_trial_destroy(t);
+        t = NULL;
+    }
+    printf("output_noise 0.05: first-tick draws mean %.4f, sd %.4f (%d)\n", sum / n, sqrt(sq / n - (sum / n) * (sum / n)), n);
+    ck_assert_double_le(fabs(sum / n), 3 * 0.05 / sqrt((double)n));
+    ck_assert_double_le(fabs(sqrt(sq / n - (sum / n) * (sum / n)) - 0.05), 0.005);
+    nb_trial_destroy(t0);
+    nb_champion_destroy(c);
+}
+END_TEST
+
 /* trial.bodies: nb_trial_run walks the genome on its own body and on shorter and taller ones (the same
  * mass and breadth, statures +- bodies_spread_sd SD of the sex's), the result the own body's with the
  * fitness the bodies' mean (bodies_min: the lowest): the same bits as the single-body trials combined;
@@ -1145,6 +1255,7 @@ static Suite *suite(void)
     tcase_add_test(t, test_foot_spinning_friction);
     tcase_add_test(t, test_trial_pushes);
     tcase_add_test(t, test_push_reseed);
+    tcase_add_test(t, test_output_noise);
     tcase_add_test(t, test_pop_run_trials);
     tcase_add_test(t, test_trial_bad_args);
     tcase_set_timeout(t, 300);

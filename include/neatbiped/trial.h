@@ -106,8 +106,8 @@ typedef struct nb_trial_config {
     double push_dv_mps;
     double push_period_s;     ///< JSON "push_period_s", s, [0.5, 60] (default 3)
     int push_seed;            ///< JSON "push_seed", 0..2147483647 (default 1)
-    /// With pushes, the trials a genome walks in nb_trial_run (on each of its bodies), the i-th with the
-    /// pushes of push_seed + i: the result is the first's, with the fitness the mean of all (bodies_min
+    /// With pushes or output_noise, the trials a genome walks in nb_trial_run (on each of its bodies), the
+    /// i-th with the pushes (and noise) of push_seed + i: the result is the first's, with the fitness the mean of all (bodies_min
     /// 1: the lowest), so a gait that survives one schedule's pushes by luck gains little. JSON
     /// "push_trials", 1..9 (default 1, and the value of files without it).
     int push_trials;
@@ -149,9 +149,22 @@ typedef struct nb_trial_config {
     /// stagnation records are kept as they are (the noise has no trend, unlike a fading harness).
     /// data/runs/mutation-s15: every evolved gait is a lucky
     /// trajectory (one weight moved by 0.001 halves its time upright). 0 (the default, and every file
-    /// written before this field): the same pushes every generation. Needs push_dv_mps > 0. JSON
-    /// "push_reseed" (0 or 1).
+    /// written before this field): the same pushes every generation. Needs push_dv_mps > 0 or
+    /// output_noise > 0 (then the noise is reseeded). JSON "push_reseed" (0 or 1).
     int push_reseed;
+    /// Motor noise (issue 13, session 16; JSON "output_noise", [0, 0.2], in the [0, 1] output units; 0,
+    /// the default and the value of every file written before this field: none): each control tick
+    /// every target the controller sends (the 7 joint targets after its filter, and the 4 ankle
+    /// targets with ankle_outputs) gets an independent N(0, output_noise^2) draw added, the result
+    /// clipped to [0, 1], before it goes to the biped (nb_trial_targets returns what was sent). The
+    /// draws come from push_seed alone, as the pushes do, so that every genome of a generation meets
+    /// the same noise and the bits are the same on any number of threads; with push_trials > 1 the
+    /// i-th trial has the noise of push_seed + i (with or without pushes), and push_reseed gives every
+    /// generation new noise. The controller is not changed: a host loop (nb_controller_step, the C
+    /// export) runs without it. data/runs/noise-s16: the scripted walker that stays up 30 s falls
+    /// within 2-14 s under 0.01 of it, and NEAT's walkers are as fragile, so a gait that survives
+    /// only its one exact trajectory scores low.
+    double output_noise;
 } nb_trial_config;
 
 /// Fills cfg with the documented defaults (15 s trials, the paper's 0.07 s control period, ...).
@@ -248,10 +261,10 @@ NB_API void nb_trial_result_get(const nb_trial *t, nb_trial_result *out);
 NB_API const char *nb_trial_message(const nb_trial *t);
 /// Borrowed biped of the trial (valid until nb_trial_destroy); read-only use.
 NB_API const nb_biped *nb_trial_biped(const nb_trial *t);
-/// The last targets sent to the biped (7 values in [0, 1]).
+/// The last targets sent to the biped (7 values in [0, 1]; with output_noise, the noise included).
 NB_API void nb_trial_targets(const nb_trial *t, double targets01[NB_CTRL_COUNT]);
 /// The last ankle targets sent to the biped (trial.ankle_outputs; nb_biped_set_ankle_targets's order and
-/// units); 0.5 each (no offset) without the ankles, before the first tick, or for a NULL trial.
+/// units; with output_noise, the noise included); 0.5 each (no offset) without the ankles, before the first tick, or for a NULL trial.
 NB_API void nb_trial_ankle_targets(const nb_trial *t, double out01[NB_BIPED_ANKLE_TARGETS]);
 /// Stature of body k (0 .. cfg->bodies - 1) of a trial on m (see nb_trial_config.bodies): k = 0 is m's
 /// own; odd k shorter, even k taller, by bodies_spread_sd * ceil(k / 2) / ((bodies - 1) / 2) SD of the

@@ -51,6 +51,7 @@ static const nb__field trial_fields[] = {
     F(push_seed, INT, 0, 2147483647, 0, 1, 1, 1),
     F(push_trials, INT, 1, 9, 0, 1, 1, 1),
     F(push_reseed, INT, 0, 1, 0, 0, 1, 0),
+    F(output_noise, DOUBLE, 0, 0.2, 0, 0.0, 1, 0.0),
     F(speed_cap_mps, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
     F(upright_bonus_mps, DOUBLE, 0, 1, 0, 0.0, 1, 0.0),
     F(ankle_outputs, INT, 0, 1, 0, 0, 1, 0),
@@ -93,9 +94,10 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
     if (cfg->ankle_outputs && cfg->biped.ankle_stiffness > 0)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field ankle_outputs = 1 needs servoed ankles, and "
                        "biped.ankle_stiffness = %g makes the sagittal ankles springs (set it to 0)", cfg->biped.ankle_stiffness);
-    if (cfg->push_reseed && !(cfg->push_dv_mps > 0))
-        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field push_reseed = 1 reseeds the pushes, and "
-                       "push_dv_mps = %g gives none (set push_dv_mps > 0)", cfg->push_dv_mps);
+    if (cfg->push_reseed && !(cfg->push_dv_mps > 0) && !(cfg->output_noise > 0))
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field push_reseed = 1 reseeds the pushes and the "
+                       "noise, and push_dv_mps = %g, output_noise = %g give neither (set one > 0)", cfg->push_dv_mps,
+                       cfg->output_noise);
     n = steps_per_tick(cfg);
     if (cfg->control_period_s / cfg->biped.dt > 1e6 || n < 1)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field control_period_s = %.17g out of range: "
@@ -294,6 +296,8 @@ struct nb_trial {
     double targets[NB_CTRL_COUNT];
     double push_at_s;      /* the next push's time (push_dv_mps > 0), and its number (1 first) */
     int push_k;
+    nb_rng noise;          /* output_noise > 0: the motor noise's stream (push_seed's) */
+    double ankle_sent[NB_BIPED_ANKLE_TARGETS];   /* the ankle targets last sent (noise included), 0.5 before */
     nb_trial_result res;
     char why[256];         /* why it ended as NB_TERM_UNSTABLE ("" otherwise): nb_trial_message */
 };
@@ -316,6 +320,24 @@ static void push_of(const nb_trial_config *cfg, int k, double *at_s, double *ang
     nb_rng_seed(&r, (uint64_t)cfg->push_seed, 0x70757368ULL + (uint64_t)k);   /* "push" */
     *at_s = cfg->push_period_s * ((double)k + 0.5 * (nb_rng_uniform(&r) - 0.5));
     *angle = 6.283185307179586 * nb_rng_uniform(&r);
+}
+
+/* N(0, 1) by Box-Muller from two uniforms of the noise stream (the cosine branch only: one draw per
+ * call, so a draw does not depend on how many came before it in pairs). */
+static double noise_normal(nb_rng *r)
+{
+    double u1 = nb_rng_uniform(r), u2 = nb_rng_uniform(r);
+    return sqrt(-2.0 * log(1.0 - u1)) * cos(6.283185307179586 * u2);   /* 1 - u1 in (0, 1] */
+}
+
+/* output_noise: adds the tick's draws to n targets in [0, 1], clipped */
+static void add_noise(nb_trial *t, double *v, int n)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        double x = v[i] + t->cfg.output_noise * noise_normal(&t->noise);
+        v[i] = x < 0.0 ? 0.0 : x > 1.0 ? 1.0 : x;
+    }
 }
 
 void nb_trial_destroy(nb_trial *t)
@@ -379,11 +401,13 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
     nb_biped_segment_pose(t->biped, NB_SEG_WAIST, pos, q, NULL, 0);
     t->waist0 = pos[2];
     for (i = 0; i < NB_CTRL_COUNT; i++) t->targets[i] = 0.5;
+    for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++) t->ankle_sent[i] = 0.5;
     if (cfg->push_dv_mps > 0) {
         double angle;
         t->push_k = 1;
         push_of(cfg, 1, &t->push_at_s, &angle);
     }
+    if (cfg->output_noise > 0) nb_rng_seed(&t->noise, (uint64_t)cfg->push_seed, 0x6e6f697365ULL);   /* "noise" */
     t->res.fitness = cfg->k_d * cfg->epsilon;
     t->res.termination = NB_TERM_RUNNING;
     *out = t;
@@ -402,11 +426,14 @@ nb_status nb_trial_tick(nb_trial *t, int *done, char *msg, size_t msg_size)
     if (t->res.termination != NB_TERM_RUNNING) { if (done) *done = 1; return NB_OK; }
     nb_biped_sensors_get(t->biped, &sen, NULL, 0);
     s = nb_controller_step(t->cst, &sen, t->targets, t->why, sizeof t->why);
+    if (s == NB_OK && t->cfg.output_noise > 0) add_noise(t, t->targets, NB_CTRL_COUNT);
     if (s == NB_OK) s = nb_biped_set_targets(t->biped, t->targets, t->why, sizeof t->why);
     if (s == NB_OK && t->cfg.ankle_outputs) {
         double ank[NB_BIPED_ANKLE_TARGETS];
         nb_controller_ankle_targets(t->cst, ank, NULL, 0);
+        if (t->cfg.output_noise > 0) add_noise(t, ank, NB_BIPED_ANKLE_TARGETS);
         s = nb_biped_set_ankle_targets(t->biped, ank, t->why, sizeof t->why);
+        if (s == NB_OK) memcpy(t->ankle_sent, ank, sizeof ank);
     }
     if (s != NB_OK) {
         /* Non-finite sensors: the simulation has diverged. */
@@ -502,7 +529,7 @@ void nb_trial_ankle_targets(const nb_trial *t, double out01[NB_BIPED_ANKLE_TARGE
 {
     int i;
     if (!out01) return;
-    if (t) nb_controller_ankle_targets(t->cst, out01, NULL, 0);   /* 0.5 each before a step, or without the ankles */
+    if (t) memcpy(out01, t->ankle_sent, sizeof t->ankle_sent);   /* 0.5 each before a step, or without the ankles */
     else for (i = 0; i < NB_BIPED_ANKLE_TARGETS; i++) out01[i] = 0.5;
 }
 
@@ -574,7 +601,7 @@ nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_con
     nb_status s;
     int k, p, pushes;
     if (!cfg || !m) return run_one(g, m, cfg, harness, out, msg, msg_size);   /* which refuses a NULL */
-    pushes = cfg->push_dv_mps > 0 && cfg->push_trials > 1 ? cfg->push_trials : 1;
+    pushes = (cfg->push_dv_mps > 0 || cfg->output_noise > 0) && cfg->push_trials > 1 ? cfg->push_trials : 1;
     if (cfg->bodies <= 1 && pushes == 1) return run_one(g, m, cfg, harness, out, msg, msg_size);
     for (k = 0; k < (cfg->bodies > 1 ? cfg->bodies : 1); k++) {
         nb_morph o = *m;
@@ -584,7 +611,7 @@ nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_con
                 (s = nb_morph_from_measures(m->sex, h, m->mass_kg, m->breadth_m, &o, msg, msg_size)) != NB_OK)
                 return s;
         }
-        for (p = 0; p < pushes; p++) {   /* the pushes of seeds push_seed, push_seed + 1, ... */
+        for (p = 0; p < pushes; p++) {   /* the pushes (and noise) of seeds push_seed, push_seed + 1, ... */
             nb_trial_config c = *cfg;
             c.push_seed = (int)(((long long)cfg->push_seed + p) % 2147483648LL);
             if ((s = run_one(g, k ? &o : m, &c, harness, &r, msg, msg_size)) != NB_OK) return s;
