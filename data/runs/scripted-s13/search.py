@@ -7,7 +7,10 @@ over a trial without pushes and one with 0.01 m/s pushes every 3 s, of its dista
 0.4 m/s (min(d, 0.4 t), the speed cap of docs/model.md): a walk of 0.4 m/s that stays up scores 0.4 T.
 Environment: WALK (the binary, default ./walk), FIX (comma-separated 1-based gain numbers held at 0 while the rest
 of the first NPARAM are searched, e.g. FIX=19,20 for no coronal ankle feedback) and whatever walk.c reads (MP, SF, HT, HAX, ANK, PER, FTAU);
-OUT names a file that gets the best gains after every generation. Prints one line a generation: its best
+OUT names a file that gets the best gains after every generation. Session 16: with NOISE (walk.c's output noise, sd in
+[0, 1] units) a gain vector's score is instead the mean over NK (default 3) trials without pushes, each under its own
+noise, seeds gen * NK + k + 1, new every generation; INIT names a gains.txt line to start the search from (its gains
+the mean, sd a tenth of each gain's box). Prints one line a generation: its best
 score, then walk's output for the two trials (distance m, time s, fell 1/0, ...)."""
 import math, os, random, subprocess, sys
 
@@ -23,11 +26,20 @@ for k in os.environ.get("FIX", "").split(","):
         lo[int(k) - 1] = hi[int(k) - 1] = 0.0
 mu = [(a + b) / 2 for a, b in zip(lo, hi)]
 sd = [(b - a) / 3 for a, b in zip(lo, hi)]
+if os.environ.get("INIT"):
+    here = os.path.dirname(os.path.abspath(__file__))
+    g = [l for l in open(os.path.join(here, "gains.txt")) if l.startswith(os.environ["INIT"] + ":")][0]
+    mu = [float(x) for x in g.split(":")[1].split()][:npar]
+    sd = [(b - a) / 10 for a, b in zip(lo, hi)]
+NOISE, NK = os.environ.get("NOISE"), int(os.environ.get("NK", "3"))
 walk = os.environ.get("WALK", "./walk")
 
-def trial(p, pdv):
+def trial(p, pdv, nseed=None):
     full = ["%.4f" % x for x in p] + ["0"] * (21 - len(p))
-    o = subprocess.run([walk, T, hr, pdv] + full, capture_output=True, text=True, check=True).stdout.split()
+    env = dict(os.environ)
+    if nseed is not None: env["NSEED"] = str(nseed)
+    else: env.pop("NOISE", None)
+    o = subprocess.run([walk, T, hr, pdv] + full, capture_output=True, text=True, check=True, env=env).stdout.split()
     d, t = float(o[0]), float(o[1])
     return min(max(d, 0), 0.4 * t), o
 
@@ -36,6 +48,10 @@ for it in range(iters):
     pop = []
     for k in range(60):
         p = [min(max(random.gauss(m, s), a), b) for m, s, a, b in zip(mu, sd, lo, hi)]
+        if NOISE:
+            R = [trial(p, "0", it * NK + k + 1) for k in range(NK)]
+            pop.append((sum(r[0] for r in R) / NK, p, R[0][1], R[-1][1]))
+            continue
         f, o = trial(p, "0")
         f2, o2 = trial(p, "0.01")
         pop.append(((f + f2) / 2, p, o, o2))

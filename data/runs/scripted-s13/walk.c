@@ -21,7 +21,9 @@
  * torsional support alone at strength h: its forward force off, its lateral and vertical springs ~0; with a
  * library built with harness_axes.patch, HAX picks the axes: 1 roll, 2 pitch, 4 yaw), PER (control period, s),
  * FTAU (output filter, s; 0 none), TS (torque_scale: every joint's torque limit times TS), AOR (ANK=2:
- * biped.ankle_offset_range, the offsets' span, session 15), WHY (say what ended a fall), TRACE (one line a tick).
+ * biped.ankle_offset_range, the offsets' span, session 15), NOISE sd and NSEED n (session 16: every target plus
+ * N(0, sd^2) in a network's [0, 1] output units each tick, before the filter; noise seed n, default 1), WHY (say
+ * what ended a fall), TRACE (one line a tick).
  * usage: walk SECONDS HIP_RANGE PUSH_DV g1..g21 -> "distance_m seconds fell strikes/min ... knees ... air ..."
  * build: cc -O2 -I../../../include walk.c -L../../../build/lib -lneatbiped -lm -Wl,-rpath,../../../build/lib -o walk */
 #include <neatbiped/biped.h>
@@ -29,6 +31,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 static double clampd(double x, const double r[2]) { return x < r[0] ? r[0] : x > r[1] ? r[1] : x; }
+static double gauss(unsigned long long *s)   /* N(0, 1): Box-Muller on a 64-bit LCG (Knuth's MMIX constants) */
+{
+    double u1, u2;
+    *s = *s * 6364136223846793005ull + 1442695040888963407ull; u1 = ((*s >> 11) + 1.0) / 9007199254740993.0;
+    *s = *s * 6364136223846793005ull + 1442695040888963407ull; u2 = (*s >> 11) / 9007199254740992.0;
+    return sqrt(-2.0 * log(u1)) * cos(6.283185307179586 * u2);
+}
 int main(int argc, char **argv)
 {
     enum { NP = 21 };
@@ -62,6 +71,8 @@ int main(int argc, char **argv)
     int st = 0, prevc[2] = {1, 1}, fell = 0; double tau = 0, kpk[2] = {0, 0}; long strikes = 0, ticks = 0, air[2] = {0, 0};
     double com[3], v[3], x0; nb_biped_com(b, com, v, msg, sizeof msg); x0 = com[0];
     unsigned rng = 12345u; double nextpush = 3.0;
+    const double noise = getenv("NOISE") ? atof(getenv("NOISE")) : 0.0;   /* session 16: output noise, [0, 1] units */
+    unsigned long long nrng = 0x9E3779B97F4A7C15ull * (unsigned long long)(getenv("NSEED") ? atoi(getenv("NSEED")) : 1) + 1ull;
     for (long i = 0; nb_biped_time(b) < T; i++) {
         if (i % per == 0) {
             double a[NB_DOF_COUNT]; nb_biped_joint_angles(b, a, msg, sizeof msg);
@@ -93,6 +104,7 @@ int main(int argc, char **argv)
                     const int dd = (k & 1) ? AC[k / 2] : AS[k / 2];
                     const double h = 0.5 * (sp.dof_range[dd][1] - sp.dof_range[dd][0]) * c.ankle_offset_range;
                     u[k] = 0.5 + 0.4 * off[k] / h;
+                    if (noise > 0) u[k] += noise * gauss(&nrng);
                     u[k] = u[k] < 0.1 ? 0.1 : u[k] > 0.9 ? 0.9 : u[k];
                     ya[k] += alpha * (u[k] - ya[k]);
                 }
@@ -104,6 +116,11 @@ int main(int argc, char **argv)
                 out[AC[w]] = 0;
             }
             const int ctl[11] = {NB_DOF_SPINE_TRANSVERSE, HS[0], HS[1], HC[0], HC[1], KN[0], KN[1], AS[0], AS[1], AC[0], AC[1]};
+            if (noise > 0)
+                for (int j = 0; j < (ANK == 1 ? 11 : 7); j++) {
+                    const int k = ctl[j];
+                    out[k] = clampd(out[k] + noise * (sp.dof_range[k][1] - sp.dof_range[k][0]) / 0.8 * gauss(&nrng), sp.dof_range[k]);
+                }
             for (int j = 0; j < (ANK == 1 ? 11 : 7); j++) { int k = ctl[j]; y[k] += alpha * (out[k] - y[k]); nb_biped_set_dof_target(b, k, y[k], msg, sizeof msg); }
             if (getenv("TRACE")) {
                 double pf[3], qf[4]; nb_biped_segment_pose(b, st == 0 ? NB_SEG_FOOT_R : NB_SEG_FOOT_L, pf, qf, msg, sizeof msg);
