@@ -199,6 +199,44 @@ START_TEST(test_push_reseed_run)
 }
 END_TEST
 
+/* trial.output_noise with push_reseed and no pushes (session 16): each generation's three trials meet noise of
+ * their own, the same bits on any thread count and across a resume; the run differs from one without noise;
+ * the champion's file records the noise and replays to its recorded distance under it. */
+START_TEST(test_output_noise_run)
+{
+    char *a, *b, *c, *champ, *out;
+    double rec, rep;
+    ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/on1 build/test-evolve/on2 "
+                            "build/test-evolve/on3"), 0);
+    put("build/test-evolve/noise.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"output_noise\": 0.02, "
+        "\"push_trials\": 3, \"push_seed\": 3, \"push_reseed\": 1}}\n");
+    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/noise.json --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 "
+                        "--quiet --gens 5 --threads 2 --out build/test-evolve/on1%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/noise.json --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 "
+                        "--quiet --gens 2 --threads 1 --out build/test-evolve/on2%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/evolve --gens 5 --resume --out build/test-evolve/on2 --quiet%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/evolve --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 --quiet --gens 5 "
+                        "--out build/test-evolve/on3%s%s", NULL, NULL), 0);
+    a = nb_test_stats_no_timing("build/test-evolve/on1");
+    b = nb_test_stats_no_timing("build/test-evolve/on2");
+    c = nb_test_stats_no_timing("build/test-evolve/on3");
+    ck_assert_str_eq(a, b);
+    ck_assert_str_ne(a, c);
+    champ = nb_test_slurp("build/test-evolve/on1/champion.json");
+    ck_assert_ptr_nonnull(strstr(champ, "\"output_noise\":0.02"));
+    ck_assert_int_eq((int)json_num(strstr(champ, "\"trial\""), "\"push_seed\""), 3);
+    ck_assert_int_eq(sh("%s/replay build/test-evolve/on1/champion.json --json > build/test-evolve/on1/replay.json%s%s", NULL, NULL), 0);
+    out = nb_test_slurp("build/test-evolve/on1/replay.json");
+    rec = json_num(strstr(champ, "\"result\""), "\"distance_m\"");
+    rep = json_num(out, "\"distance_m\"");
+    printf("output_noise run: champion %.4f m recorded, %.4f m replayed\n", rec, rep);
+    ck_assert_msg(rec - rep <= 5.01e-5 && rep - rec <= 5.01e-5, "champion says %.4f m, replay walked %.4f m", rec, rep);
+    nb_free(champ);
+    nb_free(out);
+    free(a); free(b); free(c);
+}
+END_TEST
+
 /* trial.novelty_weight > 0: NEAT selects by the blend of distance and the paths' novelty, and the archive
  * lives in the checkpoint: an interrupted run on another thread count resumes to the same bits (stats,
  * champion, archive); the blend changes the search (the population differs from the distance-only run's
@@ -491,6 +529,7 @@ int main(void)
     tcase_add_loop_test(t, test_champion_by_objective, 0, 2);
     tcase_add_test(t, test_novelty_resume_identical);
     tcase_add_test(t, test_push_reseed_run);
+    tcase_add_test(t, test_output_noise_run);
     tcase_add_test(t, test_from_another_run);
     tcase_add_test(t, test_bad_input);
     tcase_add_test(t, test_folder_safety_and_signals);

@@ -183,6 +183,24 @@ START_TEST(test_mpi_push_reseed_identical)
 }
 END_TEST
 
+/* trial.output_noise over MPI (session 16): the workers' trials meet the job's generation's noise (no pushes,
+ * push_reseed), so the run (stats, checkpoint, champion) is the --threads 1 run's. */
+START_TEST(test_mpi_output_noise_identical)
+{
+    char *a, *b;
+    serial_and_mpi("noise", "{\"output_noise\": 0.02, \"push_trials\": 2, \"push_reseed\": 1}", "o1", "om");
+    a = checkpoint_core(DIR "/o1");
+    b = checkpoint_core(DIR "/om");
+    ck_assert_ptr_nonnull(strstr(a, "\"output_noise\":0.02"));
+    ck_assert_str_eq(a, b);
+    nb_free(a); nb_free(b);
+    a = nb_test_slurp(DIR "/o1/champion.json");
+    b = nb_test_slurp(DIR "/om/champion.json");
+    ck_assert_str_eq(strstr(a, "\"genome\""), strstr(b, "\"genome\""));
+    nb_free(a); nb_free(b);
+}
+END_TEST
+
 START_TEST(test_resume_across_modes)
 {
     reference();
@@ -326,6 +344,7 @@ int main(void)
     tcase_add_test(t, test_resume_across_modes);
     tcase_add_test(t, test_mpi_novelty_identical);
     tcase_add_test(t, test_mpi_push_reseed_identical);
+    tcase_add_test(t, test_mpi_output_noise_identical);
     tcase_add_test(t, test_worker_killed);
     tcase_add_test(t, test_worker_hung);
     tcase_add_test(t, test_replica_divergence_caught);
