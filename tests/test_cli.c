@@ -98,6 +98,21 @@ START_TEST(test_replay_usage)
     expect(0, "the harness off", "%s/replay %s", "--help");
     expect(1, "replay: cannot write /nonexistent/dir/x.csv: No such file or directory", "%s/replay " CHAMP " --seconds 0.1 --csv %s",
            "/nonexistent/dir/x.csv");
+    /* --output-noise and --push-seed: checked, and they change the trial (the v6 man walks 1.02 m in 4 s
+     * without noise, 0.74 m under 0.05; another seed, another distance) */
+    expect(2, "replay: --output-noise expects a number in [0, 0.2], not '0.3'", "%s/replay " CHAMP " --output-noise %s", "0.3");
+    expect(2, "replay: --push-seed expects a whole number in [0, 2147483647], not '-1'", "%s/replay " CHAMP " --push-seed %s", "-1");
+    {
+        char *a = NULL, *b = NULL, *c = NULL, *d = NULL;
+        ck_assert_int_eq(run(&a, "%s/replay " CHAMP " --seconds 4", g_bin), 0);
+        ck_assert_int_eq(run(&b, "%s/replay " CHAMP " --seconds 4 --output-noise 0.05", g_bin), 0);
+        ck_assert_int_eq(run(&c, "%s/replay " CHAMP " --seconds 4 --output-noise 0.05 --push-seed 2", g_bin), 0);
+        ck_assert_int_eq(run(&d, "%s/replay " CHAMP " --seconds 4 --output-noise 0.05", g_bin), 0);
+        ck_assert_str_ne(a, b);
+        ck_assert_str_ne(b, c);
+        ck_assert_str_eq(b, d);
+        free(a); free(b); free(c); free(d);
+    }
     /* a config without a "trial" section says so */
     expect(0, "has no \"trial\" section", "%s/replay " CHAMP " --seconds 0.1 --config %s", "data/configs/xor.json");
     /* the file's own name once, not twice */

@@ -161,9 +161,10 @@ typedef struct nb_trial_config {
     /// the same noise and the bits are the same on any number of threads; with push_trials > 1 the
     /// i-th trial has the noise of push_seed + i (with or without pushes), and push_reseed gives every
     /// generation new noise. The controller is not changed: a host loop (nb_controller_step, the C
-    /// export) runs without it. data/runs/noise-s16: the scripted walker that stays up 30 s falls
-    /// within 2-14 s under 0.01 of it, and NEAT's walkers are as fragile, so a gait that survives
-    /// only its one exact trajectory scores low.
+    /// export) runs without it. data/runs/noise-s16: the scripted walker that stays up 30 s falls at
+    /// a median 2.8 s under noise of 0.01 (before its filter), as fragile as NEAT's walkers, while
+    /// gains searched under 0.02 stay up a median 54 s under 0.01: under noise a gait that survives
+    /// only its one exact trajectory scores low, and one that walks does not.
     double output_noise;
 } nb_trial_config;
 
