@@ -194,3 +194,22 @@ def test_harness_ablation(tmp_path):
     for part in ("no lateral support", "no torsional support", "no vertical support", "no harness"):
         assert "(fell)" in rows[part], out
     assert "(time)" in rows["no forward tow"]   # n1 ran without the tow: nothing changes
+
+
+def test_noise_robustness(tmp_path, replay_bin):
+    """noise_robustness.py: without noise every seed repeats the champion's own trial (a v6 champion has no pushes);
+    under noise the walk changes, and one seed's trial is the one replay runs with --output-noise and --push-seed."""
+    champ = os.path.join(ROOT, "data", "champions", "v6", "male-p50.json")
+    rep = json.loads(run([os.path.join(EX, "noise_robustness.py"), champ, "--seeds", "3", "--seconds", "3",
+                          "--noise", "0", "0.05", "--json"], tmp_path))
+    quiet, noisy = rep["levels"]
+    assert quiet["trials"] == 3 and quiet["whole"] == 3 and quiet["upright_s"][0] == quiet["upright_s"][2]
+    assert noisy["noise"] == 0.05 and noisy["distance_m"] != quiet["distance_m"]
+    one = json.loads(run([os.path.join(EX, "noise_robustness.py"), champ, "--seeds", "1", "--seconds", "3",
+                          "--noise", "0.05", "--first-seed", "7", "--json"], tmp_path))
+    r = json.loads(subprocess.run([replay_bin, champ, "--seconds", "3", "--output-noise", "0.05", "--push-seed", "7",
+                                   "--json"], check=True, capture_output=True, text=True).stdout)
+    assert round(one["levels"][0]["distance_m"], 4) == r["distance_m"]
+    bad = subprocess.run([sys.executable, os.path.join(EX, "noise_robustness.py"), champ, "--noise", "0.3"],
+                         capture_output=True, text=True)
+    assert bad.returncode == 2 and "--noise 0.3" in bad.stderr
