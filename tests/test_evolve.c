@@ -148,33 +148,51 @@ START_TEST(test_champion_by_objective)
 }
 END_TEST
 
+/* A run of config `cfg` over `gens` generations, in build/test-evolve/<name>1 on two threads and in <name>2 on one,
+ * stopped half-way and resumed, gives the same stats; a run under `other` (NULL: the defaults) in <name>3 does not. */
+static void same_on_threads_and_resume(const char *cfg, const char *other, const char *name, int gens)
+{
+    char cmd[2048], *a, *b, *c;
+    snprintf(cmd, sizeof cmd, "mkdir -p build/test-evolve && rm -rf build/test-evolve/%s1 build/test-evolve/%s2 "
+             "build/test-evolve/%s3", name, name, name);
+    ck_assert_int_eq(system(cmd), 0);
+    snprintf(cmd, sizeof cmd, "%%s/evolve --config %s --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 --quiet --gens %d "
+             "--threads 2 --out build/test-evolve/%s1%%s%%s", cfg, gens, name);
+    ck_assert_int_eq(sh(cmd, NULL, NULL), 0);
+    snprintf(cmd, sizeof cmd, "%%s/evolve --config %s --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 --quiet --gens %d "
+             "--threads 1 --out build/test-evolve/%s2%%s%%s", cfg, gens / 2, name);
+    ck_assert_int_eq(sh(cmd, NULL, NULL), 0);
+    snprintf(cmd, sizeof cmd, "%%s/evolve --gens %d --resume --out build/test-evolve/%s2 --quiet%%s%%s", gens, name);
+    ck_assert_int_eq(sh(cmd, NULL, NULL), 0);
+    snprintf(cmd, sizeof cmd, "%%s/evolve%s%s --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 --quiet --gens %d "
+             "--out build/test-evolve/%s3%%s%%s", other ? " --config " : "", other ? other : "", gens, name);
+    ck_assert_int_eq(sh(cmd, NULL, NULL), 0);
+    snprintf(cmd, sizeof cmd, "build/test-evolve/%s1", name);
+    a = nb_test_stats_no_timing(cmd);
+    snprintf(cmd, sizeof cmd, "build/test-evolve/%s2", name);
+    b = nb_test_stats_no_timing(cmd);
+    snprintf(cmd, sizeof cmd, "build/test-evolve/%s3", name);
+    c = nb_test_stats_no_timing(cmd);
+    ck_assert_str_eq(a, b);
+    ck_assert_str_ne(a, c);
+    free(a); free(b); free(c);
+}
+
 /* trial.push_reseed: each generation meets its own pushes (seed push_seed + generation), the same on any thread
  * count and across a resume; the run differs from one with the same pushes every generation; the champion and
  * the last generation's best are judged on the run's own pushes (push_seed 3, whatever their generation), which
  * their files record, and replay to their recorded distances. */
 START_TEST(test_push_reseed_run)
 {
-    char *a, *b, *c, *champ, *out;
+    char *champ, *out;
     double rec, rep, seed;
     int gen, k;
-    ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/pr1 build/test-evolve/pr2 "
-                            "build/test-evolve/pr3"), 0);
+    ck_assert_int_eq(system("mkdir -p build/test-evolve"), 0);
     put("build/test-evolve/reseed.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"push_dv_mps\": 0.3, "
         "\"push_period_s\": 0.5, \"push_seed\": 3, \"push_reseed\": 1}}\n");
     put("build/test-evolve/same-pushes.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"push_dv_mps\": 0.3, "
         "\"push_period_s\": 0.5, \"push_seed\": 3}}\n");
-    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/reseed.json --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 "
-                        "--quiet --gens 6 --threads 2 --out build/test-evolve/pr1%s%s", NULL, NULL), 0);
-    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/reseed.json --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 "
-                        "--quiet --gens 3 --threads 1 --out build/test-evolve/pr2%s%s", NULL, NULL), 0);
-    ck_assert_int_eq(sh("%s/evolve --gens 6 --resume --out build/test-evolve/pr2 --quiet%s%s", NULL, NULL), 0);
-    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/same-pushes.json --pop 24 --trial-seconds 2 --harness-gens 0 "
-                        "--seed 1 --quiet --gens 6 --out build/test-evolve/pr3%s%s", NULL, NULL), 0);
-    a = nb_test_stats_no_timing("build/test-evolve/pr1");
-    b = nb_test_stats_no_timing("build/test-evolve/pr2");
-    c = nb_test_stats_no_timing("build/test-evolve/pr3");
-    ck_assert_str_eq(a, b);
-    ck_assert_str_ne(a, c);
+    same_on_threads_and_resume("build/test-evolve/reseed.json", "build/test-evolve/same-pushes.json", "pr", 6);
     for (k = 0; k < 2; k++) {
         static const char *const file[2] = {"champion.json", "best_gen.json"};
         char path[256], cmd[512];
@@ -195,7 +213,6 @@ START_TEST(test_push_reseed_run)
         nb_free(champ);
         nb_free(out);
     }
-    free(a); free(b); free(c);
 }
 END_TEST
 
@@ -204,24 +221,12 @@ END_TEST
  * the champion's file records the noise and replays to its recorded distance under it. */
 START_TEST(test_output_noise_run)
 {
-    char *a, *b, *c, *champ, *out;
+    char *champ, *out;
     double rec, rep;
-    ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/on1 build/test-evolve/on2 "
-                            "build/test-evolve/on3"), 0);
+    ck_assert_int_eq(system("mkdir -p build/test-evolve"), 0);
     put("build/test-evolve/noise.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"output_noise\": 0.02, "
         "\"push_trials\": 3, \"push_seed\": 3, \"push_reseed\": 1}}\n");
-    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/noise.json --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 "
-                        "--quiet --gens 5 --threads 2 --out build/test-evolve/on1%s%s", NULL, NULL), 0);
-    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/noise.json --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 "
-                        "--quiet --gens 2 --threads 1 --out build/test-evolve/on2%s%s", NULL, NULL), 0);
-    ck_assert_int_eq(sh("%s/evolve --gens 5 --resume --out build/test-evolve/on2 --quiet%s%s", NULL, NULL), 0);
-    ck_assert_int_eq(sh("%s/evolve --pop 24 --trial-seconds 2 --harness-gens 0 --seed 1 --quiet --gens 5 "
-                        "--out build/test-evolve/on3%s%s", NULL, NULL), 0);
-    a = nb_test_stats_no_timing("build/test-evolve/on1");
-    b = nb_test_stats_no_timing("build/test-evolve/on2");
-    c = nb_test_stats_no_timing("build/test-evolve/on3");
-    ck_assert_str_eq(a, b);
-    ck_assert_str_ne(a, c);
+    same_on_threads_and_resume("build/test-evolve/noise.json", NULL, "on", 5);
     champ = nb_test_slurp("build/test-evolve/on1/champion.json");
     ck_assert_ptr_nonnull(strstr(champ, "\"output_noise\":0.02"));
     ck_assert_int_eq((int)json_num(strstr(champ, "\"trial\""), "\"push_seed\""), 3);
@@ -233,7 +238,6 @@ START_TEST(test_output_noise_run)
     ck_assert_msg(rec - rep <= 5.01e-5 && rep - rec <= 5.01e-5, "champion says %.4f m, replay walked %.4f m", rec, rep);
     nb_free(champ);
     nb_free(out);
-    free(a); free(b); free(c);
 }
 END_TEST
 

@@ -165,21 +165,32 @@ START_TEST(test_mpi_novelty_identical)
 }
 END_TEST
 
+/* serial_and_mpi, then the checkpoints (which must record `needle`) and the champions' genomes the same too */
+static void serial_and_mpi_all(const char *name, const char *trial, const char *serial, const char *mpi, const char *needle)
+{
+    char pa[256], pb[256], *a, *b;
+    serial_and_mpi(name, trial, serial, mpi);
+    snprintf(pa, sizeof pa, DIR "/%s", serial);
+    snprintf(pb, sizeof pb, DIR "/%s", mpi);
+    a = checkpoint_core(pa);
+    b = checkpoint_core(pb);
+    ck_assert_ptr_nonnull(strstr(a, needle));
+    ck_assert_str_eq(a, b);
+    nb_free(a); nb_free(b);
+    snprintf(pa, sizeof pa, DIR "/%s/champion.json", serial);
+    snprintf(pb, sizeof pb, DIR "/%s/champion.json", mpi);
+    a = nb_test_slurp(pa);
+    b = nb_test_slurp(pb);
+    ck_assert_str_eq(strstr(a, "\"genome\""), strstr(b, "\"genome\""));
+    nb_free(a); nb_free(b);
+}
+
 /* trial.push_reseed over MPI: each worker runs a generation's trials with that generation's pushes and the
  * champion's judge with the run's own, as the --threads 1 run does (the same stats, checkpoint and champion). */
 START_TEST(test_mpi_push_reseed_identical)
 {
-    char *a, *b;
-    serial_and_mpi("reseed", "{\"push_dv_mps\": 0.3, \"push_period_s\": 0.5, \"push_reseed\": 1}", "p1", "pm");
-    a = checkpoint_core(DIR "/p1");
-    b = checkpoint_core(DIR "/pm");
-    ck_assert_ptr_nonnull(strstr(a, "\"push_reseed\":1"));
-    ck_assert_str_eq(a, b);
-    nb_free(a); nb_free(b);
-    a = nb_test_slurp(DIR "/p1/champion.json");
-    b = nb_test_slurp(DIR "/pm/champion.json");
-    ck_assert_str_eq(strstr(a, "\"genome\""), strstr(b, "\"genome\""));
-    nb_free(a); nb_free(b);
+    serial_and_mpi_all("reseed", "{\"push_dv_mps\": 0.3, \"push_period_s\": 0.5, \"push_reseed\": 1}", "p1", "pm",
+                       "\"push_reseed\":1");
 }
 END_TEST
 
@@ -187,17 +198,8 @@ END_TEST
  * push_reseed), so the run (stats, checkpoint, champion) is the --threads 1 run's. */
 START_TEST(test_mpi_output_noise_identical)
 {
-    char *a, *b;
-    serial_and_mpi("noise", "{\"output_noise\": 0.02, \"push_trials\": 2, \"push_reseed\": 1}", "o1", "om");
-    a = checkpoint_core(DIR "/o1");
-    b = checkpoint_core(DIR "/om");
-    ck_assert_ptr_nonnull(strstr(a, "\"output_noise\":0.02"));
-    ck_assert_str_eq(a, b);
-    nb_free(a); nb_free(b);
-    a = nb_test_slurp(DIR "/o1/champion.json");
-    b = nb_test_slurp(DIR "/om/champion.json");
-    ck_assert_str_eq(strstr(a, "\"genome\""), strstr(b, "\"genome\""));
-    nb_free(a); nb_free(b);
+    serial_and_mpi_all("noise", "{\"output_noise\": 0.02, \"push_trials\": 2, \"push_reseed\": 1}", "o1", "om",
+                       "\"output_noise\":0.02");
 }
 END_TEST
 
