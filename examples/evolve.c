@@ -124,12 +124,12 @@ typedef struct {
 
 /* Is this generation's unassisted result a better champion than the one so far? The paper's measure
  * is the distance; with trial.upright_weight, speed_cap_mps or upright_bonus_mps > 0, trial.bodies > 1 or trial.push_trials
- * > 1 (with pushes or output_noise) it is the unassisted fitness (the time upright, the credited speed, the other bodies,
+ * > 1 (with pushes, output_noise or sensor_noise) it is the unassisted fitness (the time upright, the credited speed, the other bodies,
  * the other pushes or noise), so that the champion is the best by the objective evolution ran with. */
 static int better_champion(const nb_trial_config *tc, const nb_trial_result *ua, const run_state *rs)
 {
     if (tc->upright_weight > 0 || tc->speed_cap_mps > 0 || tc->upright_bonus_mps > 0 || tc->bodies > 1 ||
-        ((tc->push_dv_mps > 0 || tc->output_noise > 0) && tc->push_trials > 1))
+        ((tc->push_dv_mps > 0 || tc->output_noise > 0 || tc->sensor_noise > 0) && tc->push_trials > 1))
         return ua->fitness > rs->champ_fitness;
     return ua->distance_m > rs->champ_distance;
 }

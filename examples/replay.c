@@ -3,7 +3,7 @@
  * control tick (the data behind the paper's Figs. 3-4).
  *
  * usage: replay GENOME [--morph NAME] [--config FILE] [--harness H] [--seconds X] [--output-noise SD]
- *               [--push-seed N] [--json] [--csv FILE]
+ *               [--sensor-noise SD] [--push-seed N] [--json] [--csv FILE]
  * A champion file written by evolve carries its morphology and trial settings; they are the
  * defaults here, so a replay repeats the trial that was measured. --morph and --config override them.
  * CSV columns: time_s; angle_<dof> (rad, the 15 joint angles); target_<ctrl> (the 7 controlled
@@ -33,13 +33,14 @@ static const char *ctrl_names[NB_CTRL_COUNT] = {"spine_transverse", "hip_r_coron
 static void usage(FILE *f)
 {
     fprintf(f, "usage: replay GENOME [--morph NAME] [--config FILE] [--harness H] [--seconds X] [--output-noise SD]\n"
-               "              [--push-seed N] [--json] [--csv FILE] [--html FILE]\n"
+               "              [--sensor-noise SD] [--push-seed N] [--json] [--csv FILE] [--html FILE]\n"
                "Runs one trial of GENOME and prints how far it walked. Defaults: the harness off (H = 0; 1 is\n"
                "the full support of generation 0); the morphology and trial settings a champion file records\n"
                "(else female-p50 and the library defaults); --config FILE takes the \"trial\" section of a\n"
-               "config instead; --seconds overrides the trial's length; --output-noise and --push-seed the trial's\n"
-               "motor noise (trial.output_noise, [0, 0.2]) and the seed of its noise and pushes, so that a gait can\n"
-               "be tried under noise it was not evolved with. --csv writes one row per control tick:\n"
+               "config instead; --seconds overrides the trial's length; --output-noise, --sensor-noise and\n"
+               "--push-seed the trial's motor and sensor noise (trial.output_noise, sensor_noise, [0, 0.2]) and the\n"
+               "seed of its noise and pushes, so that a gait can be tried under noise it was not evolved with.\n"
+               "--csv writes one row per control tick:\n"
                "angle_* in rad, target_* in the controller's output units [0, 1] (0.1 and 0.9 are the ends of\n"
                "the joint's range), positions in m (x forward, z up), contact_* 1 when the foot touches.\n"
                "--html writes one self-contained web page that shows the trial in 3D with its joint angles.\n"
@@ -97,7 +98,7 @@ static void add_gait(cJSON *o, const nb_gait *gait)
 int main(int argc, char **argv)
 {
     const char *path = NULL, *morph_name = NULL, *config = NULL, *csv = NULL, *html = NULL;
-    double harness = 0.0, seconds = 0.0, noise = -1.0;
+    double harness = 0.0, seconds = 0.0, noise = -1.0, snoise = -1.0;
     long push_seed = -1;
     int json = 0, i, done = 0;
     char msg[512] = "", *text = NULL, champ_morph[64], utf8_path[3 * 4096 + 4];
@@ -122,6 +123,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--harness")) { NEEDV; if (cli_double(a, v, 0.0, 1.0, &harness)) return 2; }
         else if (!strcmp(a, "--seconds")) { NEEDV; if (cli_double(a, v, 1e-3, 3600, &seconds)) return 2; }
         else if (!strcmp(a, "--output-noise")) { NEEDV; if (cli_double(a, v, 0.0, 0.2, &noise)) return 2; }
+        else if (!strcmp(a, "--sensor-noise")) { NEEDV; if (cli_double(a, v, 0.0, 0.2, &snoise)) return 2; }
         else if (!strcmp(a, "--push-seed")) { NEEDV; if (cli_long(a, v, 0, 2147483647L, &push_seed)) return 2; }
         else if (!strcmp(a, "--csv")) { NEEDV; csv = v; }
         else if (!strcmp(a, "--html")) { NEEDV; html = v; }
@@ -171,6 +173,7 @@ int main(int argc, char **argv)
     }
     if (seconds > 0) { tcfg.duration_s = seconds; tcfg.unassisted_duration_s = 0; }   /* the one length, with or without harness */
     if (noise >= 0) tcfg.output_noise = noise;
+    if (snoise >= 0) tcfg.sensor_noise = snoise;
     if (push_seed >= 0) tcfg.push_seed = (int)push_seed;
     if ((s = nb_trial_create(g, &morph, &tcfg, harness, &t, msg, sizeof msg)) != NB_OK) {
         fprintf(stderr, "replay: %s\n", msg);

@@ -102,6 +102,7 @@ START_TEST(test_replay_usage)
      * without noise, 0.74 m under 0.05; another seed, another distance) */
     expect(2, "replay: --output-noise expects a number in [0, 0.2], not '0.3'", "%s/replay " CHAMP " --output-noise %s", "0.3");
     expect(2, "replay: --push-seed expects a whole number in [0, 2147483647], not '-1'", "%s/replay " CHAMP " --push-seed %s", "-1");
+    expect(2, "replay: --sensor-noise expects a number in [0, 0.2], not 'x'", "%s/replay " CHAMP " --sensor-noise %s", "x");
     {
         char *a = NULL, *b = NULL, *c = NULL, *d = NULL;
         ck_assert_int_eq(run(&a, "%s/replay " CHAMP " --seconds 4", g_bin), 0);
@@ -111,7 +112,10 @@ START_TEST(test_replay_usage)
         ck_assert_str_ne(a, b);
         ck_assert_str_ne(b, c);
         ck_assert_str_eq(b, d);
-        free(a); free(b); free(c); free(d);
+        free(b); free(c); free(d);
+        ck_assert_int_eq(run(&b, "%s/replay " CHAMP " --seconds 4 --sensor-noise 0.05", g_bin), 0);
+        ck_assert_str_ne(a, b);
+        free(a); free(b);
     }
     /* a config without a "trial" section says so */
     expect(0, "has no \"trial\" section", "%s/replay " CHAMP " --seconds 0.1 --config %s", "data/configs/xor.json");

@@ -545,7 +545,7 @@ START_TEST(test_trial_config_table)
             ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
             ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
         }
-    ck_assert_int_eq(numeric, 28 + 29);   /* every numeric field of nb_trial_config and nb_biped_config */
+    ck_assert_int_eq(numeric, 29 + 29);   /* every numeric field of nb_trial_config and nb_biped_config */
     cJSON_Delete(o);
     /* the validator's messages: the field (biped ones by their path) and the value */
     c.biped.pd_gain = -1;
@@ -993,6 +993,93 @@ START_TEST(test_output_noise)
 }
 END_TEST
 
+/* trial.sensor_noise (issue 13, session 16): every sensor but the contacts gets N(0, (sd s)^2), s its network
+ * input's scale, from push_seed's sensor stream. A genome whose outputs each read one input through a small
+ * weight, with the output filter off, shows the first tick's inputs exactly (logit(target) / w): their draws
+ * have the documented spread in input units for the waist's height, the CoM's forward speed and the own
+ * foot's forward offset; the same bits every time, others for another seed or none; refused out of range. */
+START_TEST(test_sensor_noise)
+{
+    static const char *genome =
+        "{\"schema\":\"neatbiped.genome\",\"version\":1,\"num_inputs\":11,\"num_outputs\":4,\"nodes\":["
+        "{\"marker\":0,\"kind\":\"bias\",\"born\":0},{\"marker\":1,\"kind\":\"bias\",\"born\":0},"
+        "{\"marker\":2,\"kind\":\"input\",\"born\":0},{\"marker\":3,\"kind\":\"input\",\"born\":0},"
+        "{\"marker\":4,\"kind\":\"input\",\"born\":0},{\"marker\":5,\"kind\":\"input\",\"born\":0},"
+        "{\"marker\":6,\"kind\":\"input\",\"born\":0},{\"marker\":7,\"kind\":\"input\",\"born\":0},"
+        "{\"marker\":8,\"kind\":\"input\",\"born\":0},{\"marker\":9,\"kind\":\"input\",\"born\":0},"
+        "{\"marker\":10,\"kind\":\"input\",\"born\":0},{\"marker\":11,\"kind\":\"input\",\"born\":0},"
+        "{\"marker\":12,\"kind\":\"input\",\"born\":0},{\"marker\":13,\"kind\":\"output\",\"born\":0},"
+        "{\"marker\":14,\"kind\":\"output\",\"born\":0},{\"marker\":15,\"kind\":\"output\",\"born\":0},"
+        "{\"marker\":16,\"kind\":\"output\",\"born\":0}],\"conns\":["
+        "{\"marker\":0,\"from\":3,\"to\":13,\"weight\":0.5,\"born\":0},"    /* input 1: waist height / standing */
+        "{\"marker\":1,\"from\":4,\"to\":14,\"weight\":0.5,\"born\":0},"    /* input 2: CoM forward speed / v_d */
+        "{\"marker\":2,\"from\":9,\"to\":15,\"weight\":0.5,\"born\":0}]}";  /* input 7: own foot x / leg length */
+    static const int out[3] = {NB_CTRL_HIP_R_CORONAL, NB_CTRL_HIP_R_SAGITTAL, NB_CTRL_KNEE_R};
+    nb_genome *g = NULL;
+    nb_morph m;
+    nb_trial_config tc, one;
+    nb_trial *t = NULL;
+    nb_trial_result r0, rn, rn2, rs2;
+    double base[NB_CTRL_COUNT], v[NB_CTRL_COUNT], sum[3] = {0, 0, 0}, sq[3] = {0, 0, 0};
+    char msg[256];
+    int seed, i, done = 0;
+    nb_trial_config_default(&tc);
+    ck_assert(tc.sensor_noise == 0.0);
+    tc.sensor_noise = -0.01;
+    nb_test_trial_config_refused(&tc, "sensor_noise", "-0.01");
+    tc.sensor_noise = 0.25;
+    nb_test_trial_config_refused(&tc, "sensor_noise", "0.25");
+    tc.sensor_noise = 0.0;
+    tc.push_reseed = 1;
+    nb_test_trial_config_refused(&tc, "push_reseed", "sensor_noise = 0");
+    tc.sensor_noise = 0.01;
+    ck_assert_msg(nb_trial_config_validate(&tc, msg, sizeof msg) == NB_OK, "%s", msg);   /* reseeds the sensor noise */
+    tc.push_reseed = 0;
+    ck_assert_msg(nb_genome_from_json(genome, &g, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+    tc.sensor_noise = 0.0;
+    tc.duration_s = 2.0;
+    ck_assert(tc.output_tau_s == 0.0);   /* no filter: the first tick's targets are the network's outputs */
+    ck_assert_int_eq(nb_trial_create(g, &m, &tc, 0.0, &t, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+    nb_trial_targets(t, base);
+    nb_trial_destroy(t);
+    t = NULL;
+    one = tc;
+    one.sensor_noise = 0.05;
+    for (seed = 1; seed <= 200; seed++) {
+        one.push_seed = seed;
+        ck_assert_int_eq(nb_trial_create(g, &m, &one, 0.0, &t, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+        nb_trial_targets(t, v);
+        for (i = 0; i < 3; i++) {   /* the input's draw, recovered: logit(y) / w */
+            double d = (log(v[out[i]] / (1 - v[out[i]])) - log(base[out[i]] / (1 - base[out[i]]))) / 0.5;
+            sum[i] += d;
+            sq[i] += d * d;
+        }
+        nb_trial_destroy(t);
+        t = NULL;
+    }
+    for (i = 0; i < 3; i++) {
+        double mean = sum[i] / 200, sd = sqrt(sq[i] / 200 - mean * mean);
+        printf("sensor_noise 0.05: input %d's first-tick draws mean %.4f, sd %.4f (200)\n", i == 0 ? 1 : i == 1 ? 2 : 7, mean, sd);
+        ck_assert_double_le(fabs(mean), 3 * 0.05 / sqrt(200.0));
+        ck_assert_double_le(fabs(sd - 0.05), 0.008);
+    }
+    /* whole trials: the same bits, another seed's differ, none differs */
+    ck_assert_int_eq(nb_trial_run(g, &m, &tc, 0.0, &r0, msg, sizeof msg), NB_OK);
+    one.push_seed = 1;
+    ck_assert_int_eq(nb_trial_run(g, &m, &one, 0.0, &rn, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_run(g, &m, &one, 0.0, &rn2, msg, sizeof msg), NB_OK);
+    one.push_seed = 2;
+    ck_assert_int_eq(nb_trial_run(g, &m, &one, 0.0, &rs2, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(memcmp(&rn, &rn2, sizeof rn), 0);
+    ck_assert(rn.distance_m != r0.distance_m || rn.duration_s != r0.duration_s);
+    ck_assert(rs2.distance_m != rn.distance_m || rs2.duration_s != rn.duration_s);
+    nb_genome_destroy(g);
+}
+END_TEST
+
 /* trial.bodies: nb_trial_run walks the genome on its own body and on shorter and taller ones (the same
  * mass and breadth, statures +- bodies_spread_sd SD of the sex's), the result the own body's with the
  * fitness the bodies' mean (bodies_min: the lowest): the same bits as the single-body trials combined;
@@ -1256,6 +1343,7 @@ static Suite *suite(void)
     tcase_add_test(t, test_trial_pushes);
     tcase_add_test(t, test_push_reseed);
     tcase_add_test(t, test_output_noise);
+    tcase_add_test(t, test_sensor_noise);
     tcase_add_test(t, test_pop_run_trials);
     tcase_add_test(t, test_trial_bad_args);
     tcase_set_timeout(t, 300);

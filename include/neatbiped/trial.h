@@ -106,8 +106,8 @@ typedef struct nb_trial_config {
     double push_dv_mps;
     double push_period_s;     ///< JSON "push_period_s", s, [0.5, 60] (default 3)
     int push_seed;            ///< JSON "push_seed", 0..2147483647 (default 1)
-    /// With pushes or output_noise, the trials a genome walks in nb_trial_run (on each of its bodies), the
-    /// i-th with the pushes (and noise) of push_seed + i: the result is the first's, with the fitness the mean of all (bodies_min
+    /// With pushes, output_noise or sensor_noise, the trials a genome walks in nb_trial_run (on each of its
+    /// bodies), the i-th with the pushes (and noise) of push_seed + i: the result is the first's, with the fitness the mean of all (bodies_min
     /// 1: the lowest), so a gait that survives one schedule's pushes by luck gains little. JSON
     /// "push_trials", 1..9 (default 1, and the value of files without it).
     int push_trials;
@@ -149,8 +149,8 @@ typedef struct nb_trial_config {
     /// stagnation records are kept as they are (the noise has no trend, unlike a fading harness).
     /// data/runs/mutation-s15: every evolved gait is a lucky
     /// trajectory (one weight moved by 0.001 halves its time upright). 0 (the default, and every file
-    /// written before this field): the same pushes every generation. Needs push_dv_mps > 0 or
-    /// output_noise > 0 (then the noise is reseeded). JSON "push_reseed" (0 or 1).
+    /// written before this field): the same pushes every generation. Needs push_dv_mps, output_noise or
+    /// sensor_noise > 0 (the noise is reseeded too). JSON "push_reseed" (0 or 1).
     int push_reseed;
     /// Motor noise (issue 13, session 16; JSON "output_noise", [0, 0.2], in the [0, 1] output units; 0,
     /// the default and the value of every file written before this field: none): each control tick
@@ -166,6 +166,16 @@ typedef struct nb_trial_config {
     /// gains searched under 0.02 stay up a median 54 s under 0.01: under noise a gait that survives
     /// only its one exact trajectory scores low, and one that walks does not.
     double output_noise;
+    /// Sensor noise (issue 13, session 16; JSON "sensor_noise", [0, 0.2]; 0, the default and the value
+    /// of every file written before this field: none): each control tick, before the controller reads
+    /// them, every sensor but the feet's contacts gets an independent N(0, (sensor_noise * s)^2) draw
+    /// added, s the sensor's scale in the network's input units (nb_controller_scales: 1 for the joint
+    /// angles, already in [-1, 1], and for the waist's angles, rad; the leg length for the feet's
+    /// offsets, the standing waist height for the waist's height, v_d for the CoM's velocity), so that
+    /// sensor_noise is the noise on every network input but the contacts. From push_seed (a stream of
+    /// its own, beside the pushes' and the motor noise's), as output_noise is, with push_trials and
+    /// push_reseed alike. The gait metrics and the replay CSV read the body, not the noisy sensors.
+    double sensor_noise;
 } nb_trial_config;
 
 /// Fills cfg with the documented defaults (15 s trials, the paper's 0.07 s control period, ...).

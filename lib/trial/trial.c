@@ -52,6 +52,7 @@ static const nb__field trial_fields[] = {
     F(push_trials, INT, 1, 9, 0, 1, 1, 1),
     F(push_reseed, INT, 0, 1, 0, 0, 1, 0),
     F(output_noise, DOUBLE, 0, 0.2, 0, 0.0, 1, 0.0),
+    F(sensor_noise, DOUBLE, 0, 0.2, 0, 0.0, 1, 0.0),
     F(speed_cap_mps, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
     F(upright_bonus_mps, DOUBLE, 0, 1, 0, 0.0, 1, 0.0),
     F(ankle_outputs, INT, 0, 1, 0, 0, 1, 0),
@@ -69,6 +70,12 @@ void nb_trial_config_default(nb_trial_config *cfg)
     memset(cfg, 0, sizeof *cfg);
     nb__fields_default(trial_fields, NUM_TRIAL_FIELDS, cfg, 0);
     nb_biped_config_default(&cfg->biped);
+}
+
+/* Does push_seed seed anything: pushes, motor noise or sensor noise? */
+static int seeded(const nb_trial_config *cfg)
+{
+    return cfg->push_dv_mps > 0 || cfg->output_noise > 0 || cfg->sensor_noise > 0;
 }
 
 static int steps_per_tick(const nb_trial_config *cfg)
@@ -94,10 +101,10 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
     if (cfg->ankle_outputs && cfg->biped.ankle_stiffness > 0)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field ankle_outputs = 1 needs servoed ankles, and "
                        "biped.ankle_stiffness = %g makes the sagittal ankles springs (set it to 0)", cfg->biped.ankle_stiffness);
-    if (cfg->push_reseed && !(cfg->push_dv_mps > 0) && !(cfg->output_noise > 0))
+    if (cfg->push_reseed && !seeded(cfg))
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field push_reseed = 1 reseeds the pushes and the "
-                       "noise, and push_dv_mps = %g, output_noise = %g give neither (set one > 0)", cfg->push_dv_mps,
-                       cfg->output_noise);
+                       "noise, and push_dv_mps = %g, output_noise = %g, sensor_noise = %g give none (set one > 0)",
+                       cfg->push_dv_mps, cfg->output_noise, cfg->sensor_noise);
     n = steps_per_tick(cfg);
     if (cfg->control_period_s / cfg->biped.dt > 1e6 || n < 1)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field control_period_s = %.17g out of range: "
@@ -297,6 +304,8 @@ struct nb_trial {
     double push_at_s;      /* the next push's time (push_dv_mps > 0), and its number (1 first) */
     int push_k;
     nb_rng noise;          /* output_noise > 0: the motor noise's stream (push_seed's) */
+    nb_rng sensor_rng;     /* sensor_noise > 0: the sensor noise's stream (push_seed's) */
+    nb_controller_scales scales;   /* the body's sensor scales (sensor_noise's units) */
     double ankle_sent[NB_BIPED_ANKLE_TARGETS];   /* the ankle targets last sent (noise included), 0.5 before */
     nb_trial_result res;
     char why[256];         /* why it ended as NB_TERM_UNSTABLE ("" otherwise): nb_trial_message */
@@ -328,6 +337,19 @@ static double noise_normal(nb_rng *r)
 {
     double u1 = nb_rng_uniform(r), u2 = nb_rng_uniform(r);
     return sqrt(-2.0 * log(1.0 - u1)) * cos(6.283185307179586 * u2);   /* 1 - u1 in (0, 1] */
+}
+
+/* sensor_noise: adds the tick's draws to every sensor but the contacts, each in its network input's units */
+static void add_sensor_noise(nb_trial *t, nb_biped_sensors *s)
+{
+    const double sd = t->cfg.sensor_noise;
+    int i, k;
+    for (i = 0; i < NB_CTRL_COUNT; i++) s->joint[i] += sd * noise_normal(&t->sensor_rng);
+    for (i = 0; i < 2; i++)
+        for (k = 0; k < 2; k++) s->foot_offset[i][k] += sd * t->scales.length * noise_normal(&t->sensor_rng);
+    s->waist_height += sd * t->scales.waist_height * noise_normal(&t->sensor_rng);
+    for (k = 0; k < 2; k++) s->com_vel[k] += sd * t->scales.speed * noise_normal(&t->sensor_rng);
+    for (k = 0; k < 3; k++) s->waist_angles[k] += sd * noise_normal(&t->sensor_rng);
 }
 
 /* output_noise: adds the tick's draws to n targets in [0, 1], clipped */
@@ -371,6 +393,7 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
     t->duration_s = harness == 0 && cfg->unassisted_duration_s > 0 ? cfg->unassisted_duration_s : cfg->duration_s;
     if ((s = nb_controller_create(g, &t->ctrl, msg, msg_size)) != NB_OK) goto fail;
     if ((s = nb_controller_scales_for(m, &sc, msg, msg_size)) != NB_OK) goto fail;
+    t->scales = sc;
     sz = nb_controller_state_size(t->ctrl);
     t->cmem = malloc(sz);
     if (!t->cmem) { s = nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_trial_create: out of memory"); goto fail; }
@@ -408,6 +431,7 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
         push_of(cfg, 1, &t->push_at_s, &angle);
     }
     if (cfg->output_noise > 0) nb_rng_seed(&t->noise, (uint64_t)cfg->push_seed, 0x6e6f697365ULL);   /* "noise" */
+    if (cfg->sensor_noise > 0) nb_rng_seed(&t->sensor_rng, (uint64_t)cfg->push_seed, 0x73656e736f72ULL);   /* "sensor" */
     t->res.fitness = cfg->k_d * cfg->epsilon;
     t->res.termination = NB_TERM_RUNNING;
     *out = t;
@@ -425,6 +449,7 @@ nb_status nb_trial_tick(nb_trial *t, int *done, char *msg, size_t msg_size)
     if (!t) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_tick: t is NULL");
     if (t->res.termination != NB_TERM_RUNNING) { if (done) *done = 1; return NB_OK; }
     nb_biped_sensors_get(t->biped, &sen, NULL, 0);
+    if (t->cfg.sensor_noise > 0) add_sensor_noise(t, &sen);
     s = nb_controller_step(t->cst, &sen, t->targets, t->why, sizeof t->why);
     if (s == NB_OK && t->cfg.output_noise > 0) add_noise(t, t->targets, NB_CTRL_COUNT);
     if (s == NB_OK) s = nb_biped_set_targets(t->biped, t->targets, t->why, sizeof t->why);
@@ -601,7 +626,7 @@ nb_status nb_trial_run(const nb_genome *g, const nb_morph *m, const nb_trial_con
     nb_status s;
     int k, p, pushes;
     if (!cfg || !m) return run_one(g, m, cfg, harness, out, msg, msg_size);   /* which refuses a NULL */
-    pushes = (cfg->push_dv_mps > 0 || cfg->output_noise > 0) && cfg->push_trials > 1 ? cfg->push_trials : 1;
+    pushes = seeded(cfg) && cfg->push_trials > 1 ? cfg->push_trials : 1;
     if (cfg->bodies <= 1 && pushes == 1) return run_one(g, m, cfg, harness, out, msg, msg_size);
     for (k = 0; k < (cfg->bodies > 1 ? cfg->bodies : 1); k++) {
         nb_morph o = *m;

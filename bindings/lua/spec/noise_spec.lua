@@ -1,4 +1,4 @@
--- Session 16's recorded setting from Lua: trial.output_noise (motor noise on every target a trial sends,
+-- Session 16's recorded settings from Lua: trial.output_noise (and sensor_noise's field) (motor noise on every target a trial sends,
 -- seeded by push_seed): default 0, refused outside [0, 0.2] naming the field, in the JSON; a trial under
 -- it repeats to the bit and differs from one without it; with push_trials and no pushes the fitness is
 -- the mean of the seeds' trials.
@@ -15,6 +15,11 @@ describe("output_noise", function()
     tc.output_noise = 0.3
     local e = H.error_of(function() tc:validate() end)
     assert.truthy(e.message:find("output_noise", 1, true), e.message)
+    tc.output_noise = 0.0
+    assert.are.equal(0.0, tc.sensor_noise)
+    tc.sensor_noise = 0.3
+    e = H.error_of(function() tc:validate() end)
+    assert.truthy(e.message:find("sensor_noise", 1, true), e.message)
   end)
 
   it("trials", function()

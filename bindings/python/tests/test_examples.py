@@ -210,6 +210,11 @@ def test_noise_robustness(tmp_path, replay_bin):
     r = json.loads(subprocess.run([replay_bin, champ, "--seconds", "3", "--output-noise", "0.05", "--push-seed", "7",
                                    "--json"], check=True, capture_output=True, text=True).stdout)
     assert round(one["levels"][0]["distance_m"], 4) == r["distance_m"]
+    sens = json.loads(run([os.path.join(EX, "noise_robustness.py"), champ, "--seeds", "1", "--seconds", "3",
+                           "--noise", "0.05", "--first-seed", "7", "--kind", "sensor", "--json"], tmp_path))
+    r = json.loads(subprocess.run([replay_bin, champ, "--seconds", "3", "--sensor-noise", "0.05", "--push-seed", "7",
+                                   "--json"], check=True, capture_output=True, text=True).stdout)
+    assert sens["kind"] == "sensor" and round(sens["levels"][0]["distance_m"], 4) == r["distance_m"]
     bad = subprocess.run([sys.executable, os.path.join(EX, "noise_robustness.py"), champ, "--noise", "0.3"],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and "--noise 0.3" in bad.stderr

@@ -1,4 +1,4 @@
-"""Session 16's recorded setting from Python: trial.output_noise (motor noise on every target a trial sends,
+"""Session 16's recorded settings from Python: trial.output_noise (motor noise on every target a trial sends,
 seeded by push_seed): default 0, refused outside [0, 0.2] naming the field, written to JSON and read back,
 0 for files written before it; a trial under it repeats to the bit, differs from one without it and from
 another seed's; with push_trials and no pushes the fitness is the mean of the seeds' trials; push_reseed
@@ -49,3 +49,20 @@ def test_trials(root):
     three = nb.run_trial(g, m, tc, 0.0)
     assert three.fitness == (fits[0] + fits[1] + fits[2]) / 3
     assert three.distance_m == a.distance_m   # the result is the first trial's
+
+
+def test_sensor_noise(root):
+    tc = nb.TrialConfig()
+    assert tc.sensor_noise == 0.0
+    tc.sensor_noise = 0.3
+    with pytest.raises(nb.InvalidArgError, match="sensor_noise"):
+        tc.validate()
+    assert nb.TrialConfig.from_json('{"trial": {"sensor_noise": 0.02}}').sensor_noise == 0.02
+    doc = nb.ChampionDocument.load(os.path.join(root, "data/champions/v6/male-p50.json"))
+    tc, g, m = doc.trial(), doc.genome(), nb.Morphology.from_name("male-p50")
+    assert tc.sensor_noise == 0.0   # recorded before the field
+    tc.duration_s = 4.0
+    quiet = nb.run_trial(g, m, tc, 0.0)
+    tc.sensor_noise = 0.05
+    a, b = nb.run_trial(g, m, tc, 0.0), nb.run_trial(g, m, tc, 0.0)
+    assert a.distance_m == b.distance_m and a.distance_m != quiet.distance_m

@@ -4,7 +4,7 @@ import static org.junit.jupiter.api.Assertions.*;
 
 import org.junit.jupiter.api.Test;
 
-/** Session 16's recorded setting from Java: trial.output_noise (motor noise on every target a trial sends,
+/** Session 16's recorded settings from Java: trial.output_noise (and sensor_noise's field) (motor noise on every target a trial sends,
  *  seeded by pushSeed): default 0, refused outside [0, 0.2] naming the field, in the JSON; a trial under it
  *  repeats to the bit and differs from one without it; with pushTrials and no pushes the fitness is the
  *  mean of the seeds' trials. */
@@ -19,6 +19,11 @@ class NoiseTest {
             tc.setOutputNoise(0.3);
             NeatBipedException e = assertThrows(NeatBipedException.class, tc::validate);
             assertTrue(e.getMessage().contains("output_noise"), e.getMessage());
+            tc.setOutputNoise(0.0);
+            assertEquals(0.0, tc.getSensorNoise());
+            tc.setSensorNoise(0.3);
+            e = assertThrows(NeatBipedException.class, tc::validate);
+            assertTrue(e.getMessage().contains("sensor_noise"), e.getMessage());
         }
     }
 
