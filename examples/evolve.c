@@ -122,16 +122,36 @@ typedef struct {
     int gens, ckpt_every;     /* the run's target and checkpoint period (a resume keeps them) */
 } run_state;
 
-/* Is this generation's unassisted result a better champion than the one so far? The paper's measure
- * is the distance; with trial.upright_weight, speed_cap_mps or upright_bonus_mps > 0, trial.bodies > 1 or trial.push_trials
- * > 1 (with pushes, output_noise or sensor_noise) it is the unassisted fitness (the time upright, the credited speed, the other bodies,
- * the other pushes or noise), so that the champion is the best by the objective evolution ran with. */
+/* The measure a champion is kept by. The paper's is the distance; with trial.upright_weight, speed_cap_mps or
+ * upright_bonus_mps > 0, trial.bodies > 1 or trial.push_trials > 1 (with pushes, output_noise or sensor_noise) it
+ * is the unassisted fitness (the time upright, the credited speed, the other bodies, the other pushes or noise),
+ * so that the champion is the best by the objective evolution ran with. */
+static int by_fitness(const nb_trial_config *tc)
+{
+    return tc->upright_weight > 0 || tc->speed_cap_mps > 0 || tc->upright_bonus_mps > 0 || tc->bodies > 1 ||
+           ((tc->push_dv_mps > 0 || tc->output_noise > 0 || tc->sensor_noise > 0) && tc->push_trials > 1);
+}
+
+/* Is this generation's unassisted result a better champion than the one so far? */
 static int better_champion(const nb_trial_config *tc, const nb_trial_result *ua, const run_state *rs)
 {
-    if (tc->upright_weight > 0 || tc->speed_cap_mps > 0 || tc->upright_bonus_mps > 0 || tc->bodies > 1 ||
-        ((tc->push_dv_mps > 0 || tc->output_noise > 0 || tc->sensor_noise > 0) && tc->push_trials > 1))
-        return ua->fitness > rs->champ_fitness;
-    return ua->distance_m > rs->champ_distance;
+    return by_fitness(tc) ? ua->fitness > rs->champ_fitness : ua->distance_m > rs->champ_distance;
+}
+
+/* The generation's best k by fitness (ties to the lower index), into cand[0..k-1], best first: the champion's
+ * judge's candidates (trial.judge_candidates). O(k n), k <= 64. */
+static void top_candidates(const nb_trial_result *res, int n, int k, int *cand)
+{
+    int j, i, m;
+    for (j = 0; j < k; j++) {
+        int b = -1;
+        for (i = 0; i < n; i++) {
+            for (m = 0; m < j && cand[m] != i; m++) {}
+            if (m < j) continue;   /* taken */
+            if (b < 0 || res[i].fitness > res[b].fitness) b = i;
+        }
+        cand[j] = b;
+    }
 }
 
 /* Champion file (the library's champion document): the genome with what produced it. */
@@ -374,7 +394,9 @@ static int evolve_main(int argc, char **argv)
     nb_checkpoint *ck = NULL;
     nb_checkpoint *from_ck = NULL;   /* --from: the source run's checkpoint, until its population is copied */
     int add_ankles = 0;              /* --from a 4-output population under trial.ankle_outputs 1: grow it to 6 */
-    nb_trial_result *res = NULL;
+    nb_trial_result *res = NULL, *judged = NULL;   /* judged: the champion's judge's results (trial.judge_candidates) */
+    int *cand = NULL, pick = 0;
+    nb_trial_config jcfg;   /* the judge's settings (nb_trial_config_for_judge) */
     double *nov_b = NULL, *nov_n = NULL, *nov_f = NULL, *nov_s = NULL;   /* novelty: behaviours, novelty, fitness, blend */
     int nov_samples = 0;
     run_state rs, from_rs;
@@ -696,7 +718,10 @@ static int evolve_main(int argc, char **argv)
     rs.gens = gens;
     rs.ckpt_every = ckpt_every;
     res = calloc((size_t)nb_pop_size(pop), sizeof *res);
-    if (!res) { fprintf(stderr, "evolve: out of memory\n"); { rc = 1; goto out; } }
+    judged = calloc((size_t)tcfg.judge_candidates, sizeof *judged);
+    cand = calloc((size_t)tcfg.judge_candidates, sizeof *cand);
+    if (!res || !judged || !cand) { fprintf(stderr, "evolve: out of memory\n"); { rc = 1; goto out; } }
+    if (nb_trial_config_for_judge(&tcfg, &jcfg, msg, sizeof msg) != NB_OK) { fprintf(stderr, "evolve: %s\n", msg); { rc = 1; goto out; } }
     if (tcfg.novelty_weight > 0) {   /* novelty search: the archive lives in the checkpoint */
         const size_t n = (size_t)nb_pop_size(pop);
         nb_novelty *arch = nb_checkpoint_novelty(ck);
@@ -797,36 +822,56 @@ static int evolve_main(int argc, char **argv)
             if (res[i].fitness > res[best].fitness) best = i;
         }
         rs.evaluations += n;
-        /* The champion is judged without the harness: re-run this generation's best unassisted. Under
-         * trial.push_reseed it is judged on the run's own pushes (push_seed's, generation 0's), the same
-         * for every generation, so that champions of different generations compare on one yardstick and
-         * the one kept is not the generation that drew the easiest pushes. */
-        if (hs > 0 || tcfg.push_reseed) {
-            if ((
+        /* The champion is judged without the harness: re-run this generation's best (its best
+         * trial.judge_candidates) unassisted. Under trial.push_reseed it is judged on the run's own pushes
+         * (push_seed's, generation 0's), the same for every generation, so that champions of different
+         * generations compare on one yardstick and the one kept is not the generation that drew the
+         * easiest pushes; trial.judge_trials gives that yardstick more trials than the fitness's. Without
+         * a harness, reseeding or judge_trials the generation's trials are the judge's. */
+        {
+            const int k = tcfg.judge_candidates < n ? tcfg.judge_candidates : n;
+            const int rerun = hs > 0 || tcfg.push_reseed || tcfg.judge_trials > 0;
+            int j;
+            top_candidates(res, n, k, cand);
+            if (!rerun) {
+                for (j = 0; j < k; j++) judged[j] = res[cand[j]];
+            } else {
 #ifdef NB_WITH_MPI
-                g_mpi ? mpi_evaluate(pop, morph_name, &tcfg, 0.0, gen, 0, &best, 1, &ua, &g_stop, msg, sizeof msg) :
+                if (g_mpi) {
+                    if (mpi_evaluate(pop, morph_name, &tcfg, 0.0, gen, -1, cand, k, judged, &g_stop, msg, sizeof msg) != NB_OK) {
+                        fprintf(stderr, "evolve: %s\n", msg);
+                        { rc = 1; goto out; }
+                    }
+                } else
 #endif
-                nb_trial_run(nb_pop_genome(pop, best), &morph, &tcfg, 0.0, &ua, msg, sizeof msg)) != NB_OK) {
-                fprintf(stderr, "evolve: %s\n", msg);
-                { rc = 1; goto out; }
+                for (j = 0; j < k; j++)
+                    if (nb_trial_run(nb_pop_genome(pop, cand[j]), &morph, &jcfg, 0.0, &judged[j], msg, sizeof msg) != NB_OK) {
+                        fprintf(stderr, "evolve: %s\n", msg);
+                        { rc = 1; goto out; }
+                    }
+                rs.evaluations += k;
             }
-            rs.evaluations++;
-        } else {
-            ua = res[best];
+            pick = 0;   /* the best judged (by the champion's measure; ties to the better fitness), never a diverged one */
+            for (j = 1; j < k; j++)
+                if (judged[j].termination != NB_TERM_UNSTABLE &&
+                    (judged[pick].termination == NB_TERM_UNSTABLE ||
+                     (by_fitness(&tcfg) ? judged[j].fitness > judged[pick].fitness : judged[j].distance_m > judged[pick].distance_m)))
+                    pick = j;
+            ua = judged[pick];
         }
         t1 = now_s();
-        if (write_champion(bestgen_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), &ua,
+        if (write_champion(bestgen_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), &judged[0],
                            res[best].fitness, msg, sizeof msg) != NB_OK)
             fprintf(stderr, "evolve: warning: %s: %s\n", bestgen_path, msg);
         if (ua.termination != NB_TERM_UNSTABLE && (rs.champ_gen < 0 || better_champion(&tcfg, &ua, &rs))) {
             rs.champ_gen = gen;
             rs.champ_distance = ua.distance_m;
             rs.champ_duration = ua.duration_s;
-            rs.champ_fitness_harness = res[best].fitness;
+            rs.champ_fitness_harness = res[cand[pick]].fitness;
             rs.champ_fitness = ua.fitness;
             rs.champ_term = ua.termination;
-            if (write_champion(champ_path, nb_pop_genome(pop, best), &rs, gen, rs.wall_s + (t1 - t_run0), &ua,
-                               res[best].fitness, msg, sizeof msg) != NB_OK) {
+            if (write_champion(champ_path, nb_pop_genome(pop, cand[pick]), &rs, gen, rs.wall_s + (t1 - t_run0), &ua,
+                               res[cand[pick]].fitness, msg, sizeof msg) != NB_OK) {
                 fprintf(stderr, "evolve: %s: %s\n", champ_path, msg);
                 { rc = 1; goto out; }
             }
@@ -923,7 +968,7 @@ out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer
     bg_checkpoint_join(&bg);
     for (i = 0; i < csv.n; i++) free(csv.rows[i]);
     free(csv.rows);
-    free(res);
+    free(res); free(judged); free(cand);
     free(nov_b); free(nov_n); free(nov_f); free(nov_s);
     if (ck) nb_checkpoint_destroy(ck);   /* and its population */
     else nb_pop_destroy(pop);

@@ -225,8 +225,9 @@ static int mpi_worker(void)
                 snprintf(msg, sizeof msg, "rank %d: its population replica (generation %d) does not hold genome %d of "
                          "generation %d with hash %016llx: the replicas diverged", rank, nb_pop_generation(rep), hd[1], hd[2], hash);
             else {   /* the settings of the job's pushes' generation (trial.push_reseed), as rank 0's serial path */
-                nb_trial_config gc;
-                s = nb_trial_config_for_generation(&tc, hd[3], &gc, msg, sizeof msg);
+                nb_trial_config gc;   /* push_gen -1: the champion's judge (nb_trial_config_for_judge) */
+                s = hd[3] < 0 ? nb_trial_config_for_judge(&tc, &gc, msg, sizeof msg)
+                              : nb_trial_config_for_generation(&tc, hd[3], &gc, msg, sizeof msg);
                 if (s == NB_OK) s = nb_trial_run(g, &morph, &gc, harness, &r, msg, sizeof msg);
             }
             d[0] = r.fitness; d[1] = r.distance_m; d[2] = r.duration_s; d[3] = mf_now() - t0;
@@ -435,7 +436,7 @@ static void mf_report_inflight(int gen, const char *why)
  * worker ranks with harness hs; the result for only[k] (or individual k) lands in res[k]. A stop
  * request (*stop) does not end the batch: it is reported once with the trials in flight. The trials
  * run with generation push_gen's settings (nb_trial_config_for_generation: under trial.push_reseed
- * its pushes; gen for the main batch, 0 for the champion's judge). */
+ * its pushes; gen for the main batch), or, push_gen -1, the champion's judge's (nb_trial_config_for_judge). */
 static nb_status mpi_evaluate(const nb_pop *pop, const char *morph_name, const nb_trial_config *tc, double hs, int gen,
                               int push_gen, const int *only, int n_only, nb_trial_result *res, volatile sig_atomic_t *stop,
                               char *msg, size_t msg_size)

@@ -4,6 +4,7 @@
  * that reproduces the champion's recorded distance, the CSV, and bad input. */
 #include <check.h>
 #include "support/fixtures.h"
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -238,6 +239,72 @@ START_TEST(test_output_noise_run)
     ck_assert_msg(rec - rep <= 5.01e-5 && rep - rec <= 5.01e-5, "champion says %.4f m, replay walked %.4f m", rec, rep);
     nb_free(champ);
     nb_free(out);
+}
+END_TEST
+
+/* The champion's judged fitness: the mean of n trials of the file's genome under its recorded settings, with
+ * push_trials n (the seeds push_seed .. push_seed + n - 1). */
+static double judged_fitness(const char *path, int n)
+{
+    nb_champion *c = NULL;
+    nb_trial_config tc;
+    nb_morph m;
+    nb_trial_result r;
+    char msg[512];
+    ck_assert_msg(nb_champion_load(path, &c, msg, sizeof msg) == NB_OK, "%s: %s", path, msg);
+    ck_assert_ptr_nonnull(nb_champion_trial(c));
+    tc = *nb_champion_trial(c);
+    ck_assert_int_eq(nb_morph_from_name(nb_champion_morph(c), &m, msg, sizeof msg), NB_OK);
+    tc.push_trials = n;
+    ck_assert_msg(nb_trial_run(nb_champion_genome(c), &m, &tc, 0.0, &r, msg, sizeof msg) == NB_OK, "%s", msg);
+    nb_champion_destroy(c);
+    return r.fitness;
+}
+
+/* trial.judge_trials and judge_candidates (session 17): the champion is judged on judge_trials trials of the
+ * run's own noise (the judged fitness, evolve.champion_fitness in the checkpoint, is their mean, not the three
+ * of the fitness), the same on any thread count
+ * and across a resume; with judge_candidates it is the best judged of the generation's best few, so a run judging
+ * every genome keeps a better-judged champion than one judging each generation's best alone (where, as here, the
+ * judge disagrees with a generation's ranking), while evolution itself (the population) is the same. */
+START_TEST(test_judge_run)
+{
+    char *champ, *a, *b;
+    double rec, mean8, mean3, fa, fb;
+    ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/ja build/test-evolve/jb"), 0);
+    put("build/test-evolve/judge.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"output_noise\": 0.02, "
+        "\"push_trials\": 3, \"push_seed\": 3, \"push_reseed\": 1, \"judge_trials\": 8, \"judge_candidates\": 4}}\n");
+    same_on_threads_and_resume("build/test-evolve/judge.json", NULL, "jd", 5);
+    champ = nb_test_slurp("build/test-evolve/jd1/champion.json");
+    ck_assert_ptr_nonnull(strstr(champ, "\"judge_trials\":8"));
+    nb_free(champ);
+    champ = nb_test_slurp("build/test-evolve/jd1/checkpoint.json");   /* the judged fitness: evolve's own state */
+    rec = json_num(strstr(champ, "\"evolve\""), "\"champion_fitness\"");
+    mean8 = judged_fitness("build/test-evolve/jd1/champion.json", 8);
+    mean3 = judged_fitness("build/test-evolve/jd1/champion.json", 3);
+    printf("judge run: champion's recorded fitness %.6f, mean of 8 trials %.6f, of 3 %.6f\n", rec, mean8, mean3);
+    ck_assert_msg(fabs(rec - mean8) <= 5.01e-7, "recorded %.6f, the 8 trials' mean %.6f", rec, mean8);
+    ck_assert_msg(fabs(mean8 - mean3) > 1e-6, "8 and 3 trials agree (%.6f): the test cannot tell them apart", mean8);
+    nb_free(champ);
+    /* every genome judged, against the best alone: strong noise and pushes, seed 3, where the two disagree */
+    put("build/test-evolve/judge-all.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"output_noise\": 0.2, "
+        "\"push_dv_mps\": 0.3, \"push_period_s\": 0.5, \"push_trials\": 3, \"push_seed\": 3, \"push_reseed\": 1, \"judge_trials\": 8, "
+        "\"judge_candidates\": 24}}\n");
+    put("build/test-evolve/judge-one.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"output_noise\": 0.2, "
+        "\"push_dv_mps\": 0.3, \"push_period_s\": 0.5, \"push_trials\": 3, \"push_seed\": 3, \"push_reseed\": 1, \"judge_trials\": 8}}\n");
+    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/judge-all.json --pop 24 --trial-seconds 2 --harness-gens 0 --seed 3 "
+                        "--quiet --gens 3 --out build/test-evolve/ja%s%s", NULL, NULL), 0);
+    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/judge-one.json --pop 24 --trial-seconds 2 --harness-gens 0 --seed 3 "
+                        "--quiet --gens 3 --out build/test-evolve/jb%s%s", NULL, NULL), 0);
+    a = nb_test_slurp("build/test-evolve/ja/checkpoint.json");
+    b = nb_test_slurp("build/test-evolve/jb/checkpoint.json");
+    fa = json_num(strstr(a, "\"evolve\""), "\"champion_fitness\"");
+    fb = json_num(strstr(b, "\"evolve\""), "\"champion_fitness\"");
+    printf("judge run: every genome judged keeps a champion judged %.6f, the best alone %.6f\n", fa, fb);
+    ck_assert_msg(fa > fb, "judging every genome kept %.6f, the best alone %.6f", fa, fb);
+    ck_assert_str_eq(strstr(a, "\"population\""), strstr(b, "\"population\""));   /* evolution itself is the same */
+    nb_free(a);
+    nb_free(b);
 }
 END_TEST
 
@@ -534,6 +601,7 @@ int main(void)
     tcase_add_test(t, test_novelty_resume_identical);
     tcase_add_test(t, test_push_reseed_run);
     tcase_add_test(t, test_output_noise_run);
+    tcase_add_test(t, test_judge_run);
     tcase_add_test(t, test_from_another_run);
     tcase_add_test(t, test_bad_input);
     tcase_add_test(t, test_folder_safety_and_signals);

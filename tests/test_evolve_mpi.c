@@ -203,6 +203,15 @@ START_TEST(test_mpi_output_noise_identical)
 }
 END_TEST
 
+/* trial.judge_trials and judge_candidates over MPI (session 17): the champion's judge's jobs (push_gen -1) run
+ * with nb_trial_config_for_judge's settings on the workers, so stats, checkpoint and champion are the serial run's. */
+START_TEST(test_mpi_judge_identical)
+{
+    serial_and_mpi_all("judge", "{\"output_noise\": 0.02, \"push_trials\": 2, \"push_reseed\": 1, \"judge_trials\": 5, "
+                       "\"judge_candidates\": 3}", "j1", "jm", "\"judge_trials\":5");
+}
+END_TEST
+
 START_TEST(test_resume_across_modes)
 {
     reference();
@@ -347,6 +356,7 @@ int main(void)
     tcase_add_test(t, test_mpi_novelty_identical);
     tcase_add_test(t, test_mpi_push_reseed_identical);
     tcase_add_test(t, test_mpi_output_noise_identical);
+    tcase_add_test(t, test_mpi_judge_identical);
     tcase_add_test(t, test_worker_killed);
     tcase_add_test(t, test_worker_hung);
     tcase_add_test(t, test_replica_divergence_caught);

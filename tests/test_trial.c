@@ -545,7 +545,7 @@ START_TEST(test_trial_config_table)
             ck_assert_msg(strstr(msg, it->string) && strstr(msg, "-1"), "%s: %s", one, msg);
             ck_assert_int_eq(memcmp(&v, &c, sizeof c), 0);
         }
-    ck_assert_int_eq(numeric, 29 + 29);   /* every numeric field of nb_trial_config and nb_biped_config */
+    ck_assert_int_eq(numeric, 31 + 29);   /* every numeric field of nb_trial_config and nb_biped_config */
     cJSON_Delete(o);
     /* the validator's messages: the field (biped ones by their path) and the value */
     c.biped.pd_gain = -1;
@@ -810,8 +810,8 @@ START_TEST(test_trial_pushes)
     tc.push_period_s = 0.25;
     nb_test_trial_config_refused(&tc, "push_period_s", "0.25");
     nb_trial_config_default(&tc);
-    tc.push_trials = 10;
-    nb_test_trial_config_refused(&tc, "push_trials", "10");
+    tc.push_trials = 65;
+    nb_test_trial_config_refused(&tc, "push_trials", "65");
     nb_champion_destroy(c);
 }
 END_TEST
@@ -879,6 +879,83 @@ START_TEST(test_push_reseed)
     printf("push_reseed: generation 0's pushes %.3f m, generation 5's %.3f m\n", r0.distance_m, r5.distance_m);
     ck_assert(r0.distance_m != r5.distance_m);
     ck_assert_int_eq(memcmp(&r5, &r5b, sizeof r5), 0);
+    nb_champion_destroy(c);
+}
+END_TEST
+
+/* trial.judge_trials and judge_candidates (session 17): nb_trial_config_for_judge gives push_trials judge_trials
+ * (0: as it is) and nothing else; judge_trials needs pushes or noise; out-of-range values are refused naming the
+ * field; push_trials may now be up to 64; recorded files from before the fields read 0 and 1; a run with the
+ * judge's settings is the mean of that many trials. */
+START_TEST(test_judge_settings)
+{
+    nb_trial_config tc, j;
+    nb_champion *c = NULL;
+    nb_morph m;
+    nb_trial_result rj, r1;
+    double sum = 0;
+    char msg[256], *json = NULL;
+    int i;
+    nb_trial_config_default(&tc);
+    ck_assert_int_eq(tc.judge_trials, 0);
+    ck_assert_int_eq(tc.judge_candidates, 1);
+    ck_assert_int_eq(nb_trial_config_for_judge(&tc, &j, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(memcmp(&j, &tc, sizeof tc), 0);
+    tc.judge_trials = 20;
+    nb_test_trial_config_refused(&tc, "judge_trials", "push_dv_mps = 0");
+    tc.output_noise = 0.01;
+    tc.push_trials = 3;
+    ck_assert_int_eq(nb_trial_config_for_judge(&tc, &j, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(j.push_trials, 20);
+    j.push_trials = 3;
+    ck_assert_int_eq(memcmp(&j, &tc, sizeof tc), 0);   /* nothing else changes */
+    j = tc;
+    ck_assert_int_eq(nb_trial_config_for_judge(&j, &j, msg, sizeof msg), NB_OK);   /* in place */
+    ck_assert_int_eq(j.push_trials, 20);
+    tc.judge_trials = 65;
+    nb_test_trial_config_refused(&tc, "judge_trials", "65");
+    tc.judge_trials = -1;
+    nb_test_trial_config_refused(&tc, "judge_trials", "-1");
+    tc.judge_trials = 20;
+    tc.judge_candidates = 0;
+    nb_test_trial_config_refused(&tc, "judge_candidates", "0");
+    tc.judge_candidates = 65;
+    nb_test_trial_config_refused(&tc, "judge_candidates", "65");
+    tc.judge_candidates = 4;
+    tc.push_trials = 64;
+    ck_assert_int_eq(nb_trial_config_validate(&tc, msg, sizeof msg), NB_OK);
+    tc.push_trials = 65;
+    nb_test_trial_config_refused(&tc, "push_trials", "65");
+    tc.push_trials = 3;
+    ck_assert_int_eq(nb_trial_config_for_judge(NULL, &j, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_int_eq(nb_trial_config_for_judge(&tc, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    /* JSON both ways; a file from before the fields */
+    ck_assert_int_eq(nb_trial_config_to_json(&tc, &json, msg, sizeof msg), NB_OK);
+    ck_assert_ptr_nonnull(strstr(json, "\"judge_trials\":20"));
+    ck_assert_ptr_nonnull(strstr(json, "\"judge_candidates\":4"));
+    nb_free(json);
+    ck_assert_int_eq(nb_trial_config_from_json("{\"trial\":{\"judge_candidates\":2.5}}", &j, msg, sizeof msg) != NB_OK, 1);
+    ck_assert_msg(strstr(msg, "judge_candidates"), "%s", msg);
+    ck_assert_msg(nb_champion_load("data/runs/nz-male-p50-s1/champion.json", &c, msg, sizeof msg) == NB_OK, "%s", msg);
+    ck_assert_int_eq(nb_champion_trial(c)->judge_trials, 0);
+    ck_assert_int_eq(nb_champion_trial(c)->judge_candidates, 1);
+    /* the judge's run: the mean of judge_trials trials, the first push_seed's */
+    ck_assert_int_eq(nb_morph_from_name(nb_champion_morph(c), &m, msg, sizeof msg), NB_OK);
+    tc = *nb_champion_trial(c);
+    tc.duration_s = tc.unassisted_duration_s = 3;
+    tc.judge_trials = 5;
+    ck_assert_int_eq(nb_trial_config_for_judge(&tc, &j, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &j, 0.0, &rj, msg, sizeof msg), NB_OK);
+    for (i = 0; i < 5; i++) {
+        nb_trial_config one = tc;
+        one.push_trials = 1;
+        one.push_seed = tc.push_seed + i;
+        ck_assert_int_eq(nb_trial_run(nb_champion_genome(c), &m, &one, 0.0, &r1, msg, sizeof msg), NB_OK);
+        if (i == 0) ck_assert(r1.distance_m == rj.distance_m);
+        sum += r1.fitness;
+    }
+    printf("judge: 5 trials' mean fitness %.6f, the judge's %.6f\n", sum / 5, rj.fitness);
+    ck_assert_msg(fabs(rj.fitness - sum / 5) < 1e-12, "judge %.17g, mean %.17g", rj.fitness, sum / 5);
     nb_champion_destroy(c);
 }
 END_TEST
@@ -1342,6 +1419,7 @@ static Suite *suite(void)
     tcase_add_test(t, test_foot_spinning_friction);
     tcase_add_test(t, test_trial_pushes);
     tcase_add_test(t, test_push_reseed);
+    tcase_add_test(t, test_judge_settings);
     tcase_add_test(t, test_output_noise);
     tcase_add_test(t, test_sensor_noise);
     tcase_add_test(t, test_pop_run_trials);

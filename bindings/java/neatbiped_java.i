@@ -236,6 +236,7 @@ NBS_JHANDLES(nb_replay, Replay, IN_REPLAYS, NUM_REPLAYS)
 %rename(toHtml) x_to_html;
 %rename(toJson) x_to_json;
 %rename(forGeneration) nb_trial_config::x_for_generation;
+%rename(forJudge) nb_trial_config::x_for_judge;
 %rename(writeHtml) x_write_html;
 %rename(Sex) nb_sex;
 %rename(Segment) nb_segment;

@@ -387,6 +387,7 @@ static int nbs_novelty_rows(const char *what, int num_values, int dims)
 %rename(TrialConfig) nb_trial_config;
 #ifndef SWIGJAVA   /* Java's name is its own (bindings/java/neatbiped_java.i) */
 %rename(for_generation) nb_trial_config::x_for_generation;
+%rename(for_judge) nb_trial_config::x_for_judge;
 #endif
 %rename(TrialResult) nb_trial_result;
 %rename(Genome) nb_swig_genome;
@@ -716,6 +717,15 @@ NBS_VALUE_COPY(nb_motif_stat)
         nb_trial_config *c = (nb_trial_config *)malloc(sizeof *c);
         if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
         if (nbs_check(nb_trial_config_for_generation($self, generation, c, NBS_MSG))) { free(c); return NULL; }
+        return c;
+    }
+    %newobject x_for_judge;
+    /// The settings evolve's champion judge runs its trials with (a copy: push_trials judge_trials
+    /// when judge_trials > 0: nb_trial_config_for_judge). Named for_judge (forJudge in Java).
+    nb_trial_config *x_for_judge() {
+        nb_trial_config *c = (nb_trial_config *)malloc(sizeof *c);
+        if (!c) { nbs_fail(NB_ERR_NOMEM, "out of memory"); return NULL; }
+        if (nbs_check(nb_trial_config_for_judge($self, c, NBS_MSG))) { free(c); return NULL; }
         return c;
     }
 }

@@ -109,7 +109,7 @@ typedef struct nb_trial_config {
     /// With pushes, output_noise or sensor_noise, the trials a genome walks in nb_trial_run (on each of its
     /// bodies), the i-th with the pushes (and noise) of push_seed + i: the result is the first's, with the fitness the mean of all (bodies_min
     /// 1: the lowest), so a gait that survives one schedule's pushes by luck gains little. JSON
-    /// "push_trials", 1..9 (default 1, and the value of files without it).
+    /// "push_trials", 1..64 (default 1, and the value of files without it).
     int push_trials;
     /// The fastest mean speed the fitness credits (JSON "speed_cap_mps", m/s, [0, 10]): the distance
     /// in the fitness is at most speed_cap_mps * t, t the time the trial has run, so that beyond that
@@ -176,6 +176,24 @@ typedef struct nb_trial_config {
     /// its own, beside the pushes' and the motor noise's), as output_noise is, with push_trials and
     /// push_reseed alike. The gait metrics and the replay CSV read the body, not the noisy sensors.
     double sensor_noise;
+    /// How evolve judges its champion under pushes or noise (issue 13, session 17; JSON "judge_trials",
+    /// 0..64; 0, the default and the value of every file written before this field: push_trials): the
+    /// number of trials, with the pushes and noise of push_seed, push_seed + 1, ... (generation 0's, the
+    /// same every generation), whose mean fitness judges a champion candidate. Judged on the three
+    /// noisy trials of its fitness, the champion kept is the one whose three seeds were kindest over
+    /// hundreds of generations (data/runs/README.md, nz: it changed with their luck); twenty judge it
+    /// on a yardstick that luck sways less, at a few per cent of a generation's trials. Evolution itself (the
+    /// fitness of every genome) is unchanged; nb_trial_config_for_judge gives the judge's settings. A
+    /// champion's file records the first judged trial's distance and time (push_seed's, which replay
+    /// runs), the checkpoint the judged fitness (evolve.champion_fitness, the mean of all). Needs
+    /// push_dv_mps, output_noise or sensor_noise > 0.
+    int judge_trials;
+    /// How many of a generation's best (by the fitness evolution selects by, ties to the lower index)
+    /// evolve judges for the champion (JSON "judge_candidates", 1..64; 1, the default and the value of
+    /// every file written before this field: the best alone): the candidate with the best judged result
+    /// (the measure evolve's champion is kept by) is the generation's champion candidate. Under a fading
+    /// harness or noisy trials the best of a generation is not the best judged.
+    int judge_candidates;
 } nb_trial_config;
 
 /// Fills cfg with the documented defaults (15 s trials, the paper's 0.07 s control period, ...).
@@ -190,7 +208,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps", "upright_bonus_mps", "ankle_outputs", "push_reseed" and "bodies_min" 0, "biped.ankle_offset_range" 1, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps", "upright_bonus_mps", "ankle_outputs", "push_reseed", "judge_trials" and "bodies_min" 0, "judge_candidates" 1, "biped.ankle_offset_range" 1, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);
@@ -202,6 +220,10 @@ NB_API nb_status nb_trial_config_to_json(const nb_trial_config *cfg, char **json
 /// message names the field); out may be cfg.
 NB_API nb_status nb_trial_config_for_generation(const nb_trial_config *cfg, int generation, nb_trial_config *out,
                                                 char *msg, size_t msg_size);
+/// The settings evolve's champion judge runs its trials with: *out = *cfg with push_trials = judge_trials
+/// where judge_trials > 0 (the seeds push_seed, push_seed + 1, ...: pass cfg itself, not a generation's
+/// settings, for the run's own pushes and noise). cfg is checked first; out may be cfg.
+NB_API nb_status nb_trial_config_for_judge(const nb_trial_config *cfg, nb_trial_config *out, char *msg, size_t msg_size);
 
 /// h_s = 1 - sin(pi/2 * g / gens) for g < gens, else 0 (gens <= 0: always 0).
 NB_API double nb_harness_strength(int generation, int gens);

@@ -49,10 +49,12 @@ static const nb__field trial_fields[] = {
     F(push_dv_mps, DOUBLE, 0, 2, 0, 0.0, 1, 0.0),
     F(push_period_s, DOUBLE, 0.5, 60, 0, 3.0, 1, 3.0),
     F(push_seed, INT, 0, 2147483647, 0, 1, 1, 1),
-    F(push_trials, INT, 1, 9, 0, 1, 1, 1),
+    F(push_trials, INT, 1, 64, 0, 1, 1, 1),
     F(push_reseed, INT, 0, 1, 0, 0, 1, 0),
     F(output_noise, DOUBLE, 0, 0.2, 0, 0.0, 1, 0.0),
     F(sensor_noise, DOUBLE, 0, 0.2, 0, 0.0, 1, 0.0),
+    F(judge_trials, INT, 0, 64, 0, 0, 1, 0),
+    F(judge_candidates, INT, 1, 64, 0, 1, 1, 1),
     F(speed_cap_mps, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
     F(upright_bonus_mps, DOUBLE, 0, 1, 0, 0.0, 1, 0.0),
     F(ankle_outputs, INT, 0, 1, 0, 0, 1, 0),
@@ -105,6 +107,11 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field push_reseed = 1 reseeds the pushes and the "
                        "noise, and push_dv_mps = %g, output_noise = %g, sensor_noise = %g give none (set one > 0)",
                        cfg->push_dv_mps, cfg->output_noise, cfg->sensor_noise);
+    if (cfg->judge_trials > 0 && !seeded(cfg))
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field judge_trials = %d judges the champion on that "
+                       "many pushes' and noise's seeds, and push_dv_mps = %g, output_noise = %g, sensor_noise = %g give "
+                       "none (set one > 0, or judge_trials to 0)", cfg->judge_trials, cfg->push_dv_mps, cfg->output_noise,
+                       cfg->sensor_noise);
     n = steps_per_tick(cfg);
     if (cfg->control_period_s / cfg->biped.dt > 1e6 || n < 1)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field control_period_s = %.17g out of range: "
@@ -255,6 +262,16 @@ nb_status nb_trial_config_for_generation(const nb_trial_config *cfg, int generat
     /* generation g's trials take seeds push_seed + g * push_trials + i, i < push_trials: new ones every generation */
     if (out->push_reseed)
         out->push_seed = (int)(((long long)out->push_seed + (long long)generation * out->push_trials) % 2147483648LL);
+    return NB_OK;
+}
+
+nb_status nb_trial_config_for_judge(const nb_trial_config *cfg, nb_trial_config *out, char *msg, size_t msg_size)
+{
+    nb_status s;
+    if (!cfg || !out) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_config_for_judge: cfg or out is NULL");
+    if ((s = nb_trial_config_validate(cfg, msg, msg_size)) != NB_OK) return s;
+    if (out != cfg) *out = *cfg;
+    if (out->judge_trials > 0) out->push_trials = out->judge_trials;
     return NB_OK;
 }
 

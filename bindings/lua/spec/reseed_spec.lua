@@ -26,6 +26,23 @@ describe("push_reseed and ankle_offset_range", function()
     assert.truthy(e.message:find("push_reseed = 1", 1, true), e.message)
   end)
 
+  it("for_judge", function()   -- session 17: trial.judge_trials, judge_candidates
+    local tc <close> = nb.TrialConfig()
+    assert.are.equal(0, tc.judge_trials)
+    assert.are.equal(1, tc.judge_candidates)
+    tc.output_noise = 0.01
+    tc.push_trials = 3
+    tc.judge_trials = 20
+    tc.judge_candidates = 4
+    local j <close> = tc:for_judge()
+    assert.are.equal(20, j.push_trials)
+    assert.are.equal(4, j.judge_candidates)
+    assert.are.equal(3, tc.push_trials)
+    tc.output_noise = 0
+    local e = H.error_of(function() return tc:for_judge() end)
+    assert.truthy(e.message:find("judge_trials = 20", 1, true), e.message)
+  end)
+
   it("ankle_offset_range", function()
     local tc <close> = nb.TrialConfig()
     assert.are.equal(1.0, tc.biped.ankle_offset_range)

@@ -48,3 +48,20 @@ def test_ankle_offset_range():
         tc.biped.ankle_offset_range = bad
         with pytest.raises(nb.InvalidArgError, match="ankle_offset_range"):
             tc.validate()
+
+
+def test_for_judge():
+    """Session 17: trial.judge_trials and judge_candidates; for_judge is a copy with push_trials judge_trials."""
+    tc = nb.TrialConfig()
+    assert tc.judge_trials == 0 and tc.judge_candidates == 1
+    assert tc.for_judge().push_trials == tc.push_trials
+    tc.output_noise = 0.01
+    tc.push_trials = 3
+    tc.judge_trials = 20
+    tc.judge_candidates = 4
+    j = tc.for_judge()
+    assert (j.push_trials, j.judge_trials, j.judge_candidates) == (20, 20, 4)
+    assert tc.push_trials == 3   # a copy
+    tc.output_noise = 0.0
+    with pytest.raises(nb.InvalidArgError, match="judge_trials = 20"):
+        tc.for_judge()

@@ -30,6 +30,27 @@ class ReseedTest {
         }
     }
 
+    /** Session 17: trial.judge_trials and judge_candidates; forJudge is a copy with pushTrials judgeTrials. */
+    @Test
+    void forJudge() {
+        try (TrialConfig tc = new TrialConfig()) {
+            assertEquals(0, tc.getJudgeTrials());
+            assertEquals(1, tc.getJudgeCandidates());
+            tc.setOutputNoise(0.01);
+            tc.setPushTrials(3);
+            tc.setJudgeTrials(20);
+            tc.setJudgeCandidates(4);
+            try (TrialConfig j = tc.forJudge()) {
+                assertEquals(20, j.getPushTrials());
+                assertEquals(4, j.getJudgeCandidates());
+            }
+            assertEquals(3, tc.getPushTrials());
+            tc.setOutputNoise(0.0);
+            NeatBipedException e = assertThrows(NeatBipedException.class, tc::forJudge);
+            assertTrue(e.getMessage().contains("judge_trials = 20"), e.getMessage());
+        }
+    }
+
     @Test
     void ankleOffsetRange() {
         try (TrialConfig tc = new TrialConfig()) {
