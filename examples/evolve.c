@@ -175,6 +175,7 @@ static nb_status write_champion(const char *path, const nb_genome *g, const run_
     res.termination = r->termination;
     res.harness = 0;
     res.fitness_in_generation = fit_h;
+    res.fitness = r->fitness;   /* the judged fitness (trial.judge_trials' mean) */
     if ((s = nb_champion_create(g, &c, msg, msg_size)) == NB_OK &&
         (s = nb_champion_set_morph(c, rs->morph, msg, msg_size)) == NB_OK &&
         (s = nb_champion_set_trial(c, rs->tcfg, msg, msg_size)) == NB_OK &&   /* a replay repeats exactly these trials */

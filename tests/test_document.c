@@ -159,6 +159,7 @@ START_TEST(test_champion_round_trip)
     r.termination = NB_TERM_TOUCHED;
     r.harness = 0;
     r.fitness_in_generation = 1e-300;
+    r.fitness = 1.0 / 7.0;   /* the judged fitness (session 17) */
     ck_assert_int_eq(nb_champion_create(g, &c, msg, sizeof msg), NB_OK);
     ck_assert_ptr_null(nb_champion_morph(c));
     ck_assert_ptr_null(nb_champion_trial(c));
@@ -179,7 +180,25 @@ START_TEST(test_champion_round_trip)
     ck_assert_ptr_null(nb_champion_provenance(c2)->build);
     ck_assert(nb_champion_result_get(c2)->distance_m == 2.0 / 3.0);
     ck_assert(nb_champion_result_get(c2)->fitness_in_generation == 1e-300);
+    ck_assert(nb_champion_result_get(c2)->fitness == 1.0 / 7.0);
     ck_assert_int_eq(nb_champion_result_get(c2)->termination, NB_TERM_TOUCHED);
+    {   /* the judged fitness: NaN is "not recorded" (not written, and what a file without it reads); inf refused */
+        nb_champion_result q = r;
+        nb_champion *c3 = NULL;
+        char *js = NULL;
+        q.fitness = INFINITY;
+        ck_assert_int_eq(nb_champion_set_result(c, &q, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        q.fitness = NAN;
+        ck_assert_int_eq(nb_champion_set_result(c, &q, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_champion_to_json(c, &js, msg, sizeof msg), NB_OK);
+        ck_assert_ptr_null(strstr(js, "\"fitness\""));
+        ck_assert_ptr_nonnull(strstr(js, "\"fitness_in_generation\""));
+        ck_assert_int_eq(nb_champion_from_json(js, &c3, msg, sizeof msg), NB_OK);
+        ck_assert(isnan(nb_champion_result_get(c3)->fitness));
+        nb_free(js);
+        nb_champion_destroy(c3);
+        ck_assert_int_eq(nb_champion_set_result(c, &r, msg, sizeof msg), NB_OK);
+    }
     a = genome_json(g);
     b = genome_json(nb_champion_genome(c2));
     ck_assert_str_eq(a, b);

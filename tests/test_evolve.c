@@ -262,8 +262,8 @@ static double judged_fitness(const char *path, int n)
 }
 
 /* trial.judge_trials and judge_candidates (session 17): the champion is judged on judge_trials trials of the
- * run's own noise (the judged fitness, evolve.champion_fitness in the checkpoint, is their mean, not the three
- * of the fitness), the same on any thread count
+ * run's own noise (the judged fitness, result.fitness in its file and evolve.champion_fitness in the checkpoint,
+ * is their mean, not the three of the fitness), the same on any thread count
  * and across a resume; with judge_candidates it is the best judged of the generation's best few, so a run judging
  * every genome keeps a better-judged champion than one judging each generation's best alone (where, as here, the
  * judge disagrees with a generation's ranking), while evolution itself (the population) is the same. */
@@ -275,11 +275,12 @@ START_TEST(test_judge_run)
     put("build/test-evolve/judge.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"output_noise\": 0.02, "
         "\"push_trials\": 3, \"push_seed\": 3, \"push_reseed\": 1, \"judge_trials\": 8, \"judge_candidates\": 4}}\n");
     same_on_threads_and_resume("build/test-evolve/judge.json", NULL, "jd", 5);
-    champ = nb_test_slurp("build/test-evolve/jd1/champion.json");
-    ck_assert_ptr_nonnull(strstr(champ, "\"judge_trials\":8"));
-    nb_free(champ);
     champ = nb_test_slurp("build/test-evolve/jd1/checkpoint.json");   /* the judged fitness: evolve's own state */
     rec = json_num(strstr(champ, "\"evolve\""), "\"champion_fitness\"");
+    nb_free(champ);
+    champ = nb_test_slurp("build/test-evolve/jd1/champion.json");   /* and the champion's file */
+    ck_assert_ptr_nonnull(strstr(champ, "\"judge_trials\":8"));
+    ck_assert(json_num(strstr(champ, "\"result\""), "\"fitness\"") == rec);
     mean8 = judged_fitness("build/test-evolve/jd1/champion.json", 8);
     mean3 = judged_fitness("build/test-evolve/jd1/champion.json", 3);
     printf("judge run: champion's recorded fitness %.6f, mean of 8 trials %.6f, of 3 %.6f\n", rec, mean8, mean3);

@@ -437,6 +437,7 @@ static int nbs_novelty_rows(const char *what, int num_values, int dims)
 %immutable nb_champion_result::termination;
 %immutable nb_champion_result::harness;
 %immutable nb_champion_result::fitness_in_generation;
+%immutable nb_champion_result::fitness;
 %immutable nb_body_spec::total_mass;
 %immutable nb_body_spec::leg_length;
 %immutable nb_body_spec::hip_offset;

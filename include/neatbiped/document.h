@@ -56,6 +56,10 @@ typedef struct nb_champion_result {
     nb_termination termination;    ///< why it ended (JSON: nb_termination_str's name)
     double harness;                ///< harness strength of that trial (evolve: 0)
     double fitness_in_generation;  ///< the fitness it scored in its generation (with that generation's harness)
+    /// The unassisted fitness it was judged by (evolve: its judge's mean over the run's own pushes and noise,
+    /// trial.judge_trials; without noise the trial's fitness); NaN when not recorded (JSON "fitness", absent
+    /// from files written before session 17, and not written when NaN). Appended after fitness_in_generation.
+    double fitness;
 } nb_champion_result;
 
 /// A champion holding a copy of g and nothing else. Caller owns *out (NULL on error).
@@ -84,7 +88,7 @@ NB_API nb_status nb_champion_set_morph(nb_champion *c, const char *morph, char *
 NB_API nb_status nb_champion_set_trial(nb_champion *c, const nb_trial_config *trial, char *msg, size_t msg_size);
 /// Records the provenance (strings copied; NULL strings are not recorded; NULL removes it).
 NB_API nb_status nb_champion_set_provenance(nb_champion *c, const nb_provenance *p, char *msg, size_t msg_size);
-/// Records the result (copied; finite numbers; NULL removes it).
+/// Records the result (copied; finite numbers, fitness finite or NaN: not recorded; NULL removes it).
 NB_API nb_status nb_champion_set_result(nb_champion *c, const nb_champion_result *r, char *msg, size_t msg_size);
 
 /// Champion from JSON text: a champion document, or any document nb_genome_from_json reads (a plain

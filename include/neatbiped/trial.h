@@ -184,9 +184,9 @@ typedef struct nb_trial_config {
     /// hundreds of generations (data/runs/README.md, nz: it changed with their luck); twenty judge it
     /// on a yardstick that luck sways less, at a few per cent of a generation's trials. Evolution itself (the
     /// fitness of every genome) is unchanged; nb_trial_config_for_judge gives the judge's settings. A
-    /// champion's file records the first judged trial's distance and time (push_seed's, which replay
-    /// runs), the checkpoint the judged fitness (evolve.champion_fitness, the mean of all). Needs
-    /// push_dv_mps, output_noise or sensor_noise > 0.
+    /// champion's file records the judged fitness (result.fitness, the mean of all) and the first
+    /// judged trial's distance and time (push_seed's, which replay runs). Needs push_dv_mps,
+    /// output_noise or sensor_noise > 0.
     int judge_trials;
     /// How many of a generation's best (by the fitness evolution selects by, ties to the lower index)
     /// evolve judges for the champion (JSON "judge_candidates", 1..64; 1, the default and the value of

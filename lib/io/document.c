@@ -221,9 +221,10 @@ nb_status nb_champion_set_result(nb_champion *c, const nb_champion_result *r, ch
     if (!c)
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_champion_set_result: champion is NULL");
     if (r && (!isfinite(r->distance_m) || !isfinite(r->duration_s) || !isfinite(r->harness) ||
-              !isfinite(r->fitness_in_generation) || !nb_termination_name(r->termination)))
+              !isfinite(r->fitness_in_generation) || isinf(r->fitness) || !nb_termination_name(r->termination)))
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
-                       "nb_champion_set_result: every number must be finite and termination a nb_termination");
+                       "nb_champion_set_result: every number must be finite (fitness NaN: not recorded) and termination a "
+                       "nb_termination");
     c->has_result = r != NULL;
     if (r)
         c->result = *r;
@@ -325,7 +326,9 @@ static nb_status champion_from_tree(const char *src, const char *text, const cJS
         nb_champion_result r;
         int t;
         memset(&r, 0, sizeof r);
-        if ((s = nb__json_get_number(src, res, "result", "distance_m", -1e300, 1e300, 0, &r.distance_m, msg, msg_size)) ||
+        r.fitness = NAN;   /* files before session 17 */
+        if ((s = opt_number(src, res, "result", "fitness", -1e300, 1e300, 0, &r.fitness, msg, msg_size)) ||
+            (s = nb__json_get_number(src, res, "result", "distance_m", -1e300, 1e300, 0, &r.distance_m, msg, msg_size)) ||
             (s = nb__json_get_number(src, res, "result", "duration_s", 0, 1e300, 0, &r.duration_s, msg, msg_size)) ||
             (s = nb__json_get_number(src, res, "result", "harness", 0, 1, 0, &r.harness, msg, msg_size)) ||
             (s = nb__json_get_number(src, res, "result", "fitness_in_generation", -1e300, 1e300, 0,
@@ -426,7 +429,8 @@ nb_status nb_champion_to_json(const nb_champion *c, char **json, char *msg, size
         const nb_champion_result *r = &c->result;
         bad = !(o = cJSON_AddObjectToObject(doc, "result")) || add_double(o, "distance_m", r->distance_m) ||
               add_double(o, "duration_s", r->duration_s) || add_str(o, "termination", nb_termination_str(r->termination)) ||
-              add_double(o, "harness", r->harness) || add_double(o, "fitness_in_generation", r->fitness_in_generation);
+              add_double(o, "harness", r->harness) || add_double(o, "fitness_in_generation", r->fitness_in_generation) ||
+              (!isnan(r->fitness) && add_double(o, "fitness", r->fitness));
     }
     bad = bad || (tj && add_raw(doc, "trial", tj)) || add_raw(doc, "genome", gj);
     if (!bad)

@@ -43,6 +43,13 @@ describe("push_reseed and ankle_offset_range", function()
     assert.truthy(e.message:find("judge_trials = 20", 1, true), e.message)
   end)
 
+  it("a champion's judged fitness", function()   -- session 17: NaN for a file without it
+    local doc <close> = nb.ChampionDocument.load(H.data("runs/nz-male-p50-s1/champion.json"))
+    local r <close> = doc:result()
+    assert.is_true(r.fitness ~= r.fitness)
+    assert.is_true(r.fitness_in_generation > 0)
+  end)
+
   it("ankle_offset_range", function()
     local tc <close> = nb.TrialConfig()
     assert.are.equal(1.0, tc.biped.ankle_offset_range)

@@ -65,3 +65,12 @@ def test_for_judge():
     tc.output_noise = 0.0
     with pytest.raises(nb.InvalidArgError, match="judge_trials = 20"):
         tc.for_judge()
+
+
+def test_champion_judged_fitness(root):
+    """Session 17: ChampionResult.fitness, the fitness a champion was judged by; NaN for a file without it."""
+    import math
+    doc = nb.ChampionDocument.load(os.path.join(root, "data/runs/nz-male-p50-s1/champion.json"))
+    r = doc.result()
+    assert math.isnan(r.fitness)
+    assert r.fitness_in_generation > 0

@@ -51,6 +51,16 @@ class ReseedTest {
         }
     }
 
+    /** Session 17: ChampionResult.getFitness, the fitness a champion was judged by; NaN for a file without it. */
+    @Test
+    void championJudgedFitness() {
+        try (ChampionDocument doc = ChampionDocument.load(Env.data("runs/nz-male-p50-s1/champion.json"));
+             ChampionResult r = doc.result()) {
+            assertTrue(Double.isNaN(r.getFitness()));
+            assertTrue(r.getFitnessInGeneration() > 0);
+        }
+    }
+
     @Test
     void ankleOffsetRange() {
         try (TrialConfig tc = new TrialConfig()) {
