@@ -22,8 +22,13 @@
  * library built with harness_axes.patch, HAX picks the axes: 1 roll, 2 pitch, 4 yaw), PER (control period, s),
  * FTAU (output filter, s; 0 none), TS (torque_scale: every joint's torque limit times TS), AOR (ANK=2:
  * biped.ankle_offset_range, the offsets' span, session 15), NOISE sd and NSEED n (session 16: every target plus
- * N(0, sd^2) in a network's [0, 1] output units each tick, before the filter; noise seed n, default 1), WHY (say
- * what ended a fall), TRACE (one line a tick).
+ * N(0, sd^2) in a network's [0, 1] output units each tick, before the filter; noise seed n, default 1), OBS=1
+ * (session 17: the stance leg and tau from what a network sees, the library's clock with phase resetting at CLK Hz,
+ * default 0.9: a right foot's strike sets the phase to 0, a left one's to 0.5, the phase runs on at CLK between
+ * strikes; the right leg is in stance in the first half; tau is the time into the half; no 0.2 s debounce, tmax
+ * unused), SPG=1 (session 17: the spine's yaw term kyaw yaw changes sign with the stance leg, + on the right: all
+ * that a mirrored pair of networks with inputs gated by the clock's half can make of it), WHY (say what ended a
+ * fall), TRACE (one line a tick).
  * usage: walk SECONDS HIP_RANGE PUSH_DV g1..g21 -> "distance_m seconds fell strikes/min ... knees ... air ..."
  * build: cc -O2 -I../../../include walk.c -L../../../build/lib -lneatbiped -lm -Wl,-rpath,../../../build/lib -o walk */
 #include <neatbiped/biped.h>
@@ -72,6 +77,10 @@ int main(int argc, char **argv)
     double com[3], v[3], x0; nb_biped_com(b, com, v, msg, sizeof msg); x0 = com[0];
     unsigned rng = 12345u; double nextpush = 3.0;
     const double noise = getenv("NOISE") ? atof(getenv("NOISE")) : 0.0;   /* session 16: output noise, [0, 1] units */
+    const int obs = getenv("OBS") ? atoi(getenv("OBS")) : 0;               /* session 17: the clock's stance (see the header) */
+    const double obs_hz = getenv("CLK") ? atof(getenv("CLK")) : 0.9;
+    double phi = 0.0;
+    const int spg = getenv("SPG") ? atoi(getenv("SPG")) : 0;   /* session 17: the spine's yaw term's sign flips with the stance */
     unsigned long long nrng = 0x9E3779B97F4A7C15ull * (unsigned long long)(getenv("NSEED") ? atoi(getenv("NSEED")) : 1) + 1ull;
     for (long i = 0; nb_biped_time(b) < T; i++) {
         if (i % per == 0) {
@@ -79,7 +88,13 @@ int main(int argc, char **argv)
             nb_biped_sensors_get(b, &s, msg, sizeof msg);
             int ct[2]; nb_biped_contacts(b, ct, msg, sizeof msg);
             const int sw = 1 - st;
-            if ((tau > 0.2 && ct[sw] && !prevc[sw]) || tau > tmax) { st = sw; tau = 0; strikes++; }
+            if (obs) {   /* session 17: the stance and its time from the library's clock with phase resetting alone */
+                if (ct[0] && !prevc[0]) phi = 0.0;        /* a right strike restarts the phase at 0, a left one at 0.5 */
+                else if (ct[1] && !prevc[1]) phi = 0.5;
+                { const int s2 = phi < 0.5 ? 0 : 1; if (s2 != st) strikes++; st = s2; }
+                tau = fmod(phi, 0.5) / obs_hz;
+                phi = fmod(phi + obs_hz * cp, 1.0);
+            } else if ((tau > 0.2 && ct[sw] && !prevc[sw]) || tau > tmax) { st = sw; tau = 0; strikes++; }
             prevc[0] = ct[0]; prevc[1] = ct[1];
             ticks++; air[0] += !ct[0]; air[1] += !ct[1];
             const int w = 1 - st;
@@ -93,7 +108,7 @@ int main(int argc, char **argv)
             const double sg = w == 0 ? -1 : 1;   /* the right leg abducts toward -y */
             out[HC[w]] = clampd(cl + sg * (cdl * dl + cvl * vl) + krw * sg * s.waist_angles[0], sp.dof_range[HC[w]]);
             out[HC[st]] = clampd(krs * (st == 0 ? -1 : 1) * s.waist_angles[0], sp.dof_range[HC[st]]);
-            out[NB_DOF_SPINE_TRANSVERSE] = clampd(kyaw * yaw, sp.dof_range[NB_DOF_SPINE_TRANSVERSE]);
+            out[NB_DOF_SPINE_TRANSVERSE] = clampd(kyaw * yaw * (spg && st == 1 ? -1.0 : 1.0), sp.dof_range[NB_DOF_SPINE_TRANSVERSE]);
             const int AS[2] = {NB_DOF_ANKLE_R_SAGITTAL, NB_DOF_ANKLE_L_SAGITTAL}, AC[2] = {NB_DOF_ANKLE_R_CORONAL, NB_DOF_ANKLE_L_CORONAL};
             static double ya[4] = {0.5, 0.5, 0.5, 0.5};   /* ANK=2: the filtered ankle targets */
             if (ANK == 2) {
@@ -128,7 +143,7 @@ int main(int argc, char **argv)
                 printf("t %.2f st %d ct %d%d yaw %.3f stancefoot_yaw %.3f ankT %.3f %.3f hipC %.2f %.2f spineT %.3f vx %.2f vy %.2f\n", nb_biped_time(b), st, ct[0], ct[1], yaw, fyaw,
                        a[NB_DOF_ANKLE_R_TRANSVERSE], a[NB_DOF_ANKLE_L_TRANSVERSE], a[HC[0]], a[HC[1]], a[NB_DOF_SPINE_TRANSVERSE], vx, vl);
             }
-            tau += cp;
+            if (!obs) tau += cp;
             for (int k = 0; k < 2; k++) if (a[KN[k]] > kpk[k]) kpk[k] = a[KN[k]];
             unsigned gm = nb_biped_ground_mask(b);
             if ((gm & ~((1u << NB_SEG_FOOT_R) | (1u << NB_SEG_FOOT_L))) || s.waist_height < 0.5 * z0) { fell = 1; if (getenv("WHY")) printf("fall: mask 0x%x waist %.3f of %.3f at %.2f s\n", gm, s.waist_height, z0, nb_biped_time(b)); break; }
