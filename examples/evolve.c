@@ -600,7 +600,7 @@ static int evolve_main(int argc, char **argv)
         if (trial_seconds > 0) tcfg.duration_s = trial_seconds;
         if (harness_gens >= 0) tcfg.harness_gens = harness_gens;
         {
-            const int need = nb_controller_inputs_for(tcfg.clock_hz > 0, tcfg.vestibular);
+            const int need = nb_controller_inputs_for_gated(tcfg.clock_hz > 0, tcfg.vestibular, tcfg.gated_inputs);
             const int need_out = nb_controller_outputs_for(tcfg.ankle_outputs);
             if (ncfg.num_inputs == 0) ncfg.num_inputs = need;
             if (ncfg.num_outputs == 0) ncfg.num_outputs = need_out;
@@ -614,13 +614,13 @@ static int evolve_main(int argc, char **argv)
             if (ncfg.num_inputs != need || ncfg.num_outputs != need_out) {
                 if (from)
                     fprintf(stderr, "evolve: --from %s: its networks have %d inputs and %d outputs, and the biped controller of "
-                                    "%s needs %d and %d (trial.clock_hz %g, trial.vestibular %d, trial.ankle_outputs %d)\n", from_path,
+                                    "%s needs %d and %d (trial.clock_hz %g, trial.vestibular %d, trial.gated_inputs %d, trial.ankle_outputs %d)\n", from_path,
                             ncfg.num_inputs, ncfg.num_outputs, config ? config : "its trial settings", need, need_out,
-                            tcfg.clock_hz, tcfg.vestibular, tcfg.ankle_outputs);
+                            tcfg.clock_hz, tcfg.vestibular, tcfg.gated_inputs, tcfg.ankle_outputs);
                 else
-                    fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d (trial.clock_hz %g, trial.vestibular %d) "
-                                    "and num_outputs %d (trial.ankle_outputs %d), the config gives %d and %d\n",
-                            config ? config : "the config", need, tcfg.clock_hz, tcfg.vestibular, need_out, tcfg.ankle_outputs,
+                    fprintf(stderr, "evolve: %s: the biped controller needs num_inputs %d (trial.clock_hz %g, trial.vestibular %d, "
+                                    "trial.gated_inputs %d) and num_outputs %d (trial.ankle_outputs %d), the config gives %d and %d\n",
+                            config ? config : "the config", need, tcfg.clock_hz, tcfg.vestibular, tcfg.gated_inputs, need_out, tcfg.ankle_outputs,
                             ncfg.num_inputs, ncfg.num_outputs);
                 { rc = 2; goto out; }
             }

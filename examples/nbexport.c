@@ -30,7 +30,7 @@ static int usage(FILE *f)
 {
     fprintf(f, "usage: nbexport GENOME -o controller.c [--header controller.h] [--prefix nbc_] [--float] [--morph NAME]\n"
                "Writes the controller of GENOME (11 inputs, 13 with the clock, 14 with the vestibular sense, 16 with\n"
-               "both; 4 outputs) as standalone C99 needing only libm (with the vestibular sense its sensors are 19\n"
+               "both, 25 or 31 with gated inputs; 4 or 6 outputs) as standalone C99 needing only libm (with the vestibular sense its sensors are 19\n"
                "values: the waist's roll, pitch and yaw after com_vel).\n"
                "  --header F  the header (default: the source name with .c replaced by .h)\n"
                "  --prefix P  prefix of every generated name (default nbc_)\n"
@@ -125,7 +125,7 @@ int main(int argc, char **argv)
         char filt[64] = "no output filter", clk[128] = "";
         int clock = 0, vest = 0;
         if (opt.filter_tau_s > 0) snprintf(filt, sizeof filt, "output filter tau %g s", opt.filter_tau_s);
-        nb_controller_inputs_layout(nb_genome_num_inputs(g), &clock, &vest, NULL, 0);   /* the export checked the count */
+        nb_controller_inputs_layout_gated(nb_genome_num_inputs(g), &clock, &vest, NULL, NULL, 0);   /* the export checked the count */
         if (clock) {
             if (opt.clock_hz > 0) snprintf(clk, sizeof clk, ", clock %g Hz", opt.clock_hz);
             else snprintf(clk, sizeof clk, ", clock held at phase 0 (clock_hz 0)");

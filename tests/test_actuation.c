@@ -345,6 +345,109 @@ START_TEST(test_clock_trial)
 }
 END_TEST
 
+/* Gated inputs (trial.gated_inputs, session 17): 25 inputs with the clock (31 with the vestibular sense too),
+ * after the others the gate g (+1 in the side's stance half of the clock: the right's first half, the left's
+ * second) and g times each continuous input (0-8, the clock's sin and cos, the waist's angles), read back
+ * through a one-weight network on both sides at a tick of each half; the counts both ways (the ungated
+ * layout function refusing a gated count, naming the gated one); a trial refuses
+ * the setting without a clock and a genome that does not match it, and runs one that does. */
+START_TEST(test_gated_inputs)
+{
+    const double w = 0.7;
+    nb_controller_scales sc = {0.9, 1.3, 0.8};
+    nb_biped_sensors sen;
+    double mem[8192], tg[NB_CTRL_COUNT];
+    char msg[256];
+    int clock = -1, vest = -1, gated = -1, n, k, j;
+    ck_assert_int_eq(nb_controller_inputs_for_gated(1, 0, 1), 25);
+    ck_assert_int_eq(nb_controller_inputs_for_gated(1, 1, 1), 31);
+    ck_assert_int_eq(nb_controller_inputs_for_gated(1, 1, 1), NB_CONTROLLER_MAX_INPUTS_GATED);
+    ck_assert_int_eq(nb_controller_inputs_for_gated(1, 1, 0), 16);
+    ck_assert_int_eq(nb_controller_inputs_for_gated(0, 1, 1), -1);   /* the gate is the clock's */
+    ck_assert_int_eq(nb_controller_inputs_for_gated(1, 0, 2), -1);
+    ck_assert_int_eq(nb_controller_inputs_layout_gated(25, &clock, &vest, &gated, msg, sizeof msg), NB_OK);
+    ck_assert(clock == 1 && vest == 0 && gated == 1);
+    ck_assert_int_eq(nb_controller_inputs_layout_gated(31, &clock, &vest, &gated, msg, sizeof msg), NB_OK);
+    ck_assert(clock == 1 && vest == 1 && gated == 1);
+    ck_assert_int_eq(nb_controller_inputs_layout_gated(16, &clock, &vest, &gated, msg, sizeof msg), NB_OK);
+    ck_assert(clock == 1 && vest == 1 && gated == 0);
+    ck_assert_int_eq(nb_controller_inputs_layout(31, &clock, &vest, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "31 inputs has gated inputs") && strstr(msg, "nb_controller_inputs_layout_gated"), "%s", msg);
+    ck_assert_int_eq(nb_controller_inputs_layout_gated(27, &clock, &vest, &gated, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_msg(strstr(msg, "not 27") && strstr(msg, "25 or 31 with gated inputs"), "%s", msg);
+    memset(&sen, 0, sizeof sen);
+    for (j = 0; j < NB_CTRL_COUNT; j++) sen.joint[j] = 0.05 * (j + 1) - 0.17;
+    sen.contact[0] = -1; sen.contact[1] = 1;
+    sen.foot_offset[0][0] = 0.11; sen.foot_offset[0][1] = -0.07; sen.foot_offset[1][0] = -0.2; sen.foot_offset[1][1] = 0.09;
+    sen.waist_height = 0.97; sen.com_vel[0] = 0.41; sen.com_vel[1] = -0.06;
+    sen.waist_angles[0] = 0.03; sen.waist_angles[1] = -0.08; sen.waist_angles[2] = 0.2;
+    for (n = 25; n <= 31; n += 6) {
+        const int vest_on = n == 31, first = n - NB_CONTROLLER_NUM_GATED_INPUTS - (vest_on ? 3 : 0);
+        for (k = first; k < n; k++) {
+            nb_genome *g = input_genome(w, n, k);
+            nb_controller *c = NULL;
+            nb_controller_state *st = NULL;
+            int tick;
+            ck_assert_msg(nb_controller_create(g, &c, msg, sizeof msg) == NB_OK, "%s", msg);
+            ck_assert_int_eq(nb_controller_state_init(c, &sc, mem, sizeof mem, &st, msg, sizeof msg), NB_OK);
+            ck_assert_int_eq(nb_controller_state_set_clock(st, 0.9, 0.07, msg, sizeof msg), NB_OK);
+            for (tick = 0; tick <= 8; tick++) {   /* tick 8: phase 0.504, the right leg's swing half */
+                double x[2];
+                int side;
+                ck_assert_int_eq(nb_controller_step(st, &sen, tg, msg, sizeof msg), NB_OK);
+                if (tick != 0 && tick != 8) continue;
+                for (side = 0; side < 2; side++) {   /* what input k should be on this side */
+                    double in[NB_CONTROLLER_NUM_INPUTS], cont[14], phi = 2.0 * M_PI * fmod(tick * 0.9 * 0.07, 1.0);
+                    const double m = side ? -1.0 : 1.0, gate = (fmod(tick * 0.9 * 0.07, 1.0) < 0.5 ? 1.0 : -1.0) * m;
+                    int q = 0, i;
+                    ck_assert_int_eq(nb_controller_inputs(&sc, &sen, side, in, msg, sizeof msg), NB_OK);
+                    for (i = 0; i < 9; i++) cont[q++] = in[i];
+                    cont[q++] = m * sin(phi);
+                    cont[q++] = m * cos(phi);
+                    if (vest_on) { cont[q++] = m * sen.waist_angles[0]; cont[q++] = sen.waist_angles[1]; cont[q++] = m * sen.waist_angles[2]; }
+                    x[side] = k == first ? gate : gate * cont[k - first - 1];
+                }
+                ck_assert_msg(fabs(tg[NB_CTRL_HIP_R_SAGITTAL] - sigma(w * x[0])) < 1e-14 &&
+                              fabs(tg[NB_CTRL_HIP_L_SAGITTAL] - sigma(w * x[1])) < 1e-14,
+                              "%d inputs, input %d, tick %d: targets %.17g %.17g, expected sigma(w * %.17g), sigma(w * %.17g)",
+                              n, k, tick, tg[NB_CTRL_HIP_R_SAGITTAL], tg[NB_CTRL_HIP_L_SAGITTAL], x[0], x[1]);
+            }
+            nb_controller_destroy(c);
+            nb_genome_destroy(g);
+        }
+    }
+    {   /* a trial: the setting needs the clock, and the genome must agree */
+        nb_genome *g16 = input_genome(w, 16, 12), *g31 = input_genome(w, 31, 16);   /* the gate */
+        nb_morph m;
+        nb_trial_config tc;
+        nb_trial *t = NULL;
+        int done = 0;
+        ck_assert_int_eq(nb_morph_from_name("female-p50", &m, msg, sizeof msg), NB_OK);
+        nb_trial_config_default(&tc);
+        tc.vestibular = 1;
+        tc.gated_inputs = 1;
+        nb_test_trial_config_refused(&tc, "gated_inputs", "clock_hz");
+        tc.clock_hz = 0.9;
+        ck_assert_int_eq(nb_trial_create(g16, &m, &tc, 1.0, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "16 inputs") && strstr(msg, "gated_inputs 1") && strstr(msg, "need 31"), "%s", msg);
+        ck_assert_msg(nb_trial_create(g31, &m, &tc, 1.0, &t, msg, sizeof msg) == NB_OK, "%s", msg);
+        for (k = 0; k < 12 && !done; k++) {   /* the gate on the right: +1 for 8 ticks (phase < 0.5), then -1 */
+            ck_assert_int_eq(nb_trial_tick(t, &done, msg, sizeof msg), NB_OK);
+            nb_trial_targets(t, tg);
+        }
+        nb_trial_destroy(t);
+        t = NULL;
+        tc.gated_inputs = 0;
+        ck_assert_int_eq(nb_trial_create(g31, &m, &tc, 1.0, &t, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_msg(strstr(msg, "31 inputs") && strstr(msg, "need 16"), "%s", msg);
+        tc.gated_inputs = 2;
+        nb_test_trial_config_refused(&tc, "gated_inputs", "2");
+        nb_genome_destroy(g16);
+        nb_genome_destroy(g31);
+    }
+}
+END_TEST
+
 /* The vestibular sense (trial vestibular): 14 inputs (16 with the clock), the last three the waist's roll,
  * pitch and yaw, roll and yaw negated for the left network; the counts both ways; a trial refuses a genome
  * that does not match its setting, and runs one that does with the body's angles as inputs. */
@@ -588,6 +691,7 @@ int main(void)
     tcase_add_test(tc, test_clock_trial);
     tcase_add_test(tc, test_clock_reset);
     tcase_add_test(tc, test_vestibular_inputs);
+    tcase_add_test(tc, test_gated_inputs);
     tcase_add_test(tc, test_gait_of_a_shuffler);
     tcase_add_loop_test(tc, test_walk_joint_separation, 0, 4);
     suite_add_tcase(s, tc);

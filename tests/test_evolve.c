@@ -242,6 +242,29 @@ START_TEST(test_output_noise_run)
 }
 END_TEST
 
+/* trial.gated_inputs (session 17): evolve sizes the networks from the trial (25 inputs with the clock), runs the
+ * same on threads and across a resume, and the champion replays to its recorded distance. */
+START_TEST(test_gated_run)
+{
+    char *champ, *out;
+    double rec, rep;
+    ck_assert_int_eq(system("mkdir -p build/test-evolve"), 0);
+    put("build/test-evolve/gated.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"clock_hz\": 0.9, "
+        "\"clock_reset\": 1, \"gated_inputs\": 1}}\n");
+    same_on_threads_and_resume("build/test-evolve/gated.json", NULL, "gi", 4);
+    champ = nb_test_slurp("build/test-evolve/gi1/champion.json");
+    ck_assert_ptr_nonnull(strstr(champ, "\"gated_inputs\":1"));
+    ck_assert_ptr_nonnull(strstr(champ, "\"num_inputs\":25"));
+    ck_assert_int_eq(sh("%s/replay build/test-evolve/gi1/champion.json --json > build/test-evolve/gi1/replay.json%s%s", NULL, NULL), 0);
+    out = nb_test_slurp("build/test-evolve/gi1/replay.json");
+    rec = json_num(strstr(champ, "\"result\""), "\"distance_m\"");
+    rep = json_num(out, "\"distance_m\"");
+    ck_assert_msg(fabs(rec - rep) <= 5.01e-5, "champion says %.4f m, replay walked %.4f m", rec, rep);
+    nb_free(champ);
+    nb_free(out);
+}
+END_TEST
+
 /* The champion's judged fitness: the mean of n trials of the file's genome under its recorded settings, with
  * push_trials n (the seeds push_seed .. push_seed + n - 1). */
 static double judged_fitness(const char *path, int n)
@@ -603,6 +626,7 @@ int main(void)
     tcase_add_test(t, test_push_reseed_run);
     tcase_add_test(t, test_output_noise_run);
     tcase_add_test(t, test_judge_run);
+    tcase_add_test(t, test_gated_run);
     tcase_add_test(t, test_from_another_run);
     tcase_add_test(t, test_bad_input);
     tcase_add_test(t, test_folder_safety_and_signals);

@@ -470,8 +470,10 @@ static double check_exports(const double *seq, int n, uint64_t seed, int ni, con
     const int reset = g_clock_reset;
     char tag[8];
     double worst = 0, *flat = NULL;
-    int k, clock = -1, vest = -1;
-    ck_assert_int_eq(nb_controller_inputs_layout(ni, &clock, &vest, NULL, 0), NB_OK);
+    int k, clock = -1, vest = -1, gated = -1, vi, gfirst;
+    ck_assert_int_eq(nb_controller_inputs_layout_gated(ni, &clock, &vest, &gated, NULL, 0), NB_OK);
+    vi = NB_CONTROLLER_NUM_INPUTS + (clock ? NB_CONTROLLER_NUM_CLOCK_INPUTS : 0);
+    gfirst = ni - NB_CONTROLLER_NUM_GATED_INPUTS - (vest ? NB_CONTROLLER_NUM_VESTIBULAR_INPUTS : 0);
     ck_assert_msg(clock || vest, "%d inputs: neither a clock nor the vestibular sense", ni);
     ck_assert_msg(clock || !reset, "%d inputs: no clock to reset", ni);
     if (vest) flat = without_angles(seq, n);
@@ -486,9 +488,10 @@ static double check_exports(const double *seq, int n, uint64_t seed, int ni, con
             ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS), 0);
             ck_assert_int_gt(conns_from(g, 2 + NB_CONTROLLER_NUM_INPUTS + 1), 0);
         }
-        for (j = 0; vest && j < NB_CONTROLLER_NUM_VESTIBULAR_INPUTS; j++)
-            ck_assert_msg(conns_from(g, 2 + ni - NB_CONTROLLER_NUM_VESTIBULAR_INPUTS + j) > 0, "genome %d: no link from "
-                          "vestibular input %d", k, ni - NB_CONTROLLER_NUM_VESTIBULAR_INPUTS + j);
+        for (j = 0; vest && j < NB_CONTROLLER_NUM_VESTIBULAR_INPUTS; j++)   /* after the clock's, before any gated ones */
+            ck_assert_msg(conns_from(g, 2 + vi + j) > 0, "genome %d: no link from vestibular input %d", k, vi + j);
+        for (j = gfirst; gated && j < ni; j++)
+            ck_assert_msg(conns_from(g, 2 + j) > 0, "genome %d: no link from gated input %d", k, j);
         if (k < 2) ck_assert_msg(is_recurrent_with_hidden(g), "genome %d: no hidden neuron or no recurrent link", k);
         g_clock_hz = hz;
         snprintf(tag, sizeof tag, "%.1sd", prefix);
@@ -695,6 +698,24 @@ START_TEST(test_clock_reset_exported)
     g_clock_reset = 1;
     check_exports(seq, n, 61, nb_controller_inputs_for(1, 0), "rst_", "reset clock");
     check_exports(seq, n, 81, nb_controller_inputs_for(1, 1), "vr_", "reset clock vestibular");
+    g_filter_tau = 0;
+    g_clock_reset = 0;
+    free(seq);
+}
+END_TEST
+
+/* Gated inputs (trial.gated_inputs, session 17): check_exports with the filter and phase resetting on the
+ * stepping pattern, 25-input genomes (the clock) and 31-input ones (and the vestibular sense), every gated
+ * input connected: the exported double controller gives the library's bits, the float one its bound. */
+START_TEST(test_gated_exported)
+{
+    int n = 3200, sr, sl, both;
+    double *seq = stepping_sequence(n, 19, &sr, &sl, &both);
+    seq[(size_t)900 * NS + 5] = NAN;
+    g_filter_tau = 0.1;
+    g_clock_reset = 1;
+    check_exports(seq, n, 67, nb_controller_inputs_for_gated(1, 0, 1), "gt_", "gated");
+    check_exports(seq, n, 87, nb_controller_inputs_for_gated(1, 1, 1), "gv_", "gated vestibular");
     g_filter_tau = 0;
     g_clock_reset = 0;
     free(seq);
@@ -1338,6 +1359,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_float_close_to_double);
     tcase_add_test(tc, test_clock_exported);
     tcase_add_test(tc, test_vestibular_exported);
+    tcase_add_test(tc, test_gated_exported);
     tcase_add_test(tc, test_clock_rules);
     tcase_add_test(tc, test_clock_reset_exported);
     tcase_add_test(tc, test_clock_reset_rules);

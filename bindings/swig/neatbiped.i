@@ -1698,6 +1698,15 @@ int controller_inputs_for(int clock, int vestibular)
     if (n < 0) nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs_for: clock = %d, vestibular = %d (each must be 0 or 1)", clock, vestibular);
     return n;
 }
+/// As controller_inputs_for, with (1) or without (0) gated inputs (trial.gated_inputs, with the clock only):
+/// 25 or 31 gated (nb_controller_inputs_for_gated). A flag other than 0 or 1, or gated without the clock, raises.
+int controller_inputs_for_gated(int clock, int vestibular, int gated)
+{
+    const int n = nb_controller_inputs_for_gated(clock, vestibular, gated);
+    if (n < 0) nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs_for_gated: clock = %d, vestibular = %d, gated = %d (each 0 or 1, "
+                        "gated only with the clock)", clock, vestibular, gated);
+    return n;
+}
 /// Network outputs of a controller genome with (1) or without (0) the ankles: 4 or 6 (nb_controller_outputs_for;
 /// NeatConfig(..., num_outputs) for a trial's ankle_outputs). A flag other than 0 or 1 raises, naming it.
 int controller_outputs_for(int ankles)

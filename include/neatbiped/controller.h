@@ -33,6 +33,14 @@
 /// the sense of the trunk's tilt and heading that the inner ear and the eyes give a walker and that
 /// the paper's inputs leave out (they tell a leaning waist from an upright one only through the
 /// waist's height and the feet's offsets).
+/// With gated inputs (issue 13, session 17; trial.gated_inputs; needs the clock), after all of those:
+/// the clock's half g = +1 while the side's own phase is in [0, 1/2) (its leg's stance half: a strike
+/// restarts its phase at 0), -1 otherwise (the left's g is the right's negated), then g times each
+/// continuous input in order (inputs 0-8, the clock's sin and cos, and with the vestibular sense the
+/// roll, pitch and yaw): 12 inputs more (a 25-input genome), 15 with the vestibular sense (31). A gain
+/// that differs between stance and swing is a product of two inputs, which a network of sigmoid
+/// neurons without hidden ones cannot form; given these, one holds a scripted walk that survives
+/// motor noise (data/runs/noise-s16, section 4).
 /// Network outputs (NB_CONTROLLER_NUM_OUTPUTS = 4): hip coronal, hip sagittal, knee, spine transverse.
 /// With the ankles (issue 13; trial.ankle_outputs), two outputs more (a 6-output genome): 4 the own
 /// ankle's sagittal, 5 its coronal target, offsets on the ankle's set-point (nb_biped_set_ankle_targets),
@@ -62,8 +70,13 @@ extern "C" {
 #define NB_CONTROLLER_NUM_CLOCK_INPUTS 2
 /// Inputs a genome with the vestibular sense has on top of the others (waist roll, pitch, yaw).
 #define NB_CONTROLLER_NUM_VESTIBULAR_INPUTS 3
-/// The most network inputs a controller genome has (with the clock and the vestibular sense).
+/// Gated inputs a genome with gated inputs has on top of the others (the gate, then the gated copies of the
+/// 9 continuous inputs and the clock's 2), without the vestibular sense; 3 more with it.
+#define NB_CONTROLLER_NUM_GATED_INPUTS 12
+/// The most network inputs a controller genome without gated inputs has (with the clock and the vestibular sense).
 #define NB_CONTROLLER_MAX_INPUTS (NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS + NB_CONTROLLER_NUM_VESTIBULAR_INPUTS)
+/// The most network inputs a controller genome has (with the clock, the vestibular sense and gated inputs: 31).
+#define NB_CONTROLLER_MAX_INPUTS_GATED (2 * NB_CONTROLLER_MAX_INPUTS - 1)
 
 /// Body constants that scale the sensors (from nb_controller_scales_for, or the host's own robot).
 typedef struct nb_controller_scales {
@@ -84,7 +97,7 @@ typedef struct nb_controller nb_controller;
 /// nb_controller_state_init instead.
 typedef struct nb_controller_state nb_controller_state;
 
-/// Compiles a genome (11 inputs, 13 with the clock, 14 with the vestibular sense, 16 with both; 4 outputs, 6 with the ankles) into a controller, allocating its memory (see
+/// Compiles a genome (11 inputs, 13 with the clock, 14 with the vestibular sense, 16 with both, 25 or 31 with gated inputs; 4 outputs, 6 with the ankles) into a controller, allocating its memory (see
 /// nb_controller_create_into for none); the control loop itself never allocates. Caller owns *out.
 NB_API nb_status nb_controller_create(const nb_genome *g, nb_controller **out, char *msg, size_t msg_size);
 /// Bytes nb_controller_create_into needs for g (any alignment of the memory). Does not allocate.
@@ -108,6 +121,13 @@ NB_API int nb_controller_inputs_for(int clock, int vestibular);
 /// (either output may be NULL). NB_ERR_INVALID_ARG (outputs untouched) for a count other than 11,
 /// 13, 14 or 16.
 NB_API nb_status nb_controller_inputs_layout(int num_inputs, int *clock, int *vestibular, char *msg, size_t msg_size);
+/// As nb_controller_inputs_for, with (1) or without (0) gated inputs: 11, 13, 14, 16; gated (with the clock
+/// only) 25 or 31; -1 for a flag other than 0 or 1, or gated without the clock.
+NB_API int nb_controller_inputs_for_gated(int clock, int vestibular, int gated);
+/// As nb_controller_inputs_layout, also saying whether the genome has gated inputs (any output may be NULL);
+/// nb_controller_inputs_layout itself refuses the gated counts (25, 31), naming this function.
+NB_API nb_status nb_controller_inputs_layout_gated(int num_inputs, int *clock, int *vestibular, int *gated, char *msg,
+                                                   size_t msg_size);
 /// Network outputs of c's genome: 4 (NB_CONTROLLER_NUM_OUTPUTS), 6 with the ankles (0 for NULL).
 NB_API int nb_controller_num_outputs(const nb_controller *c);
 /// The network outputs of a controller genome with (1) or without (0) the ankles: 4 or 6; -1 for another flag.

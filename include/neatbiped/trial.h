@@ -194,6 +194,16 @@ typedef struct nb_trial_config {
     /// (the measure evolve's champion is kept by) is the generation's champion candidate. Under a fading
     /// harness or noisy trials the best of a generation is not the best judged.
     int judge_candidates;
+    /// 1: gated inputs (issue 13, session 17; JSON "gated_inputs", 0 or 1; 0, the default and the value of
+    /// every file written before this field: none): after all the others, the clock's half g (+1 while the
+    /// side's own leg is in the stance half of the clock, -1 otherwise) and g times each continuous input
+    /// (controller.h), 12 inputs more, 15 with the vestibular sense (a 25- or 31-input genome:
+    /// nb_controller_inputs_for_gated), so that a network without hidden neurons can have a gain in stance
+    /// and another in swing. The scripted walker with its stance from the clock stays up 60 s under
+    /// motor noise of 0.01 for 13 of 20 seeds, and a network without hidden neurons fitted to it stays
+    /// up under that noise with these inputs and falls at 2 s without (data/runs/noise-s16, section 4).
+    /// Needs the clock (clock_hz > 0). It belongs to the controller.
+    int gated_inputs;
 } nb_trial_config;
 
 /// Fills cfg with the documented defaults (15 s trials, the paper's 0.07 s control period, ...).
@@ -208,7 +218,7 @@ NB_API nb_status nb_trial_config_from_json(const char *json, nb_trial_config *cf
 /// (a checkpoint, a champion): every field must be there (NB_ERR_SCHEMA naming the missing one),
 /// except the fields added later, which such a file lacks because it predates them; they take the
 /// value that applied then ("distance_of" "hindmost_foot", "fall_on_touch" false,
-/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps", "upright_bonus_mps", "ankle_outputs", "push_reseed", "judge_trials" and "bodies_min" 0, "judge_candidates" 1, "biped.ankle_offset_range" 1, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
+/// "biped.harness_weight_support" 10, i.e. uncapped; "unassisted_duration_s", "output_tau_s", "clock_hz", "clock_reset", "vestibular", "upright_weight", "novelty_weight", "push_dv_mps", "speed_cap_mps", "upright_bonus_mps", "ankle_outputs", "push_reseed", "judge_trials", "gated_inputs" and "bodies_min" 0, "judge_candidates" 1, "biped.ankle_offset_range" 1, "bodies" and "bodies_spread_sd" 1 (and the novelty's k, archive_add and archive_max, and the pushes' period, seed and trials, their defaults);
 /// "biped.joint_erp" 0.2, "biped.split_impulse" 1, "biped.warmstart" 0.85, "biped.contact_multipoint" 0: physics v1), so old runs
 /// replay and resume as they ran. cfg is first reset to the defaults.
 NB_API nb_status nb_trial_config_from_recorded_json(const char *json, nb_trial_config *cfg, char *msg, size_t msg_size);

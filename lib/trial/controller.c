@@ -16,7 +16,8 @@ struct nb_controller {
     int owned;                /* 1: from nb_controller_create (free it); 0: in caller memory */
     int num_inputs;           /* 11, 13 with the clock, 14 with the vestibular sense, 16 with both */
     int clock;                /* 1: inputs 11 and 12 are the clock's sin and cos */
-    int vestibular;           /* 1: the last three inputs are the waist's roll, pitch and yaw */
+    int vestibular;           /* 1: inputs 13-15 are the waist's roll, pitch and yaw */
+    int gated;                /* 1: then the clock's half g and g times each continuous input (trial.gated_inputs) */
     int ankles;               /* 1: a 6-output genome, outputs 4 and 5 its side's ankle sagittal and coronal */
 };
 
@@ -62,22 +63,44 @@ int nb_controller_inputs_for(int clock, int vestibular)
     return NB_CONTROLLER_NUM_INPUTS + clock * NB_CONTROLLER_NUM_CLOCK_INPUTS + vestibular * NB_CONTROLLER_NUM_VESTIBULAR_INPUTS;
 }
 
-nb_status nb_controller_inputs_layout(int n, int *clock, int *vestibular, char *msg, size_t msg_size)
+int nb_controller_inputs_for_gated(int clock, int vestibular, int gated)
 {
-    int c, v;
-    for (c = 0; c < 2; c++)
-        for (v = 0; v < 2; v++)
-            if (nb_controller_inputs_for(c, v) == n) {
-                if (clock) *clock = c;
-                if (vestibular) *vestibular = v;
-                return NB_OK;
-            }
-    return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "a controller genome has %d inputs (%d with the clock, %d with the "
-                   "vestibular sense, %d with both), not %d", NB_CONTROLLER_NUM_INPUTS, nb_controller_inputs_for(1, 0),
-                   nb_controller_inputs_for(0, 1), nb_controller_inputs_for(1, 1), n);
+    const int n = nb_controller_inputs_for(clock, vestibular);
+    if (n < 0 || (gated != 0 && gated != 1) || (gated && !clock)) return -1;
+    return gated ? n + NB_CONTROLLER_NUM_GATED_INPUTS + vestibular * NB_CONTROLLER_NUM_VESTIBULAR_INPUTS : n;
 }
 
-static int inputs_ok(int n) { return nb_controller_inputs_layout(n, NULL, NULL, NULL, 0) == NB_OK; }
+nb_status nb_controller_inputs_layout_gated(int n, int *clock, int *vestibular, int *gated, char *msg, size_t msg_size)
+{
+    int c, v, q;
+    for (q = 0; q < 2; q++)
+        for (c = 0; c < 2; c++)
+            for (v = 0; v < 2; v++)
+                if (nb_controller_inputs_for_gated(c, v, q) == n) {
+                    if (clock) *clock = c;
+                    if (vestibular) *vestibular = v;
+                    if (gated) *gated = q;
+                    return NB_OK;
+                }
+    return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "a controller genome has %d inputs (%d with the clock, %d with the "
+                   "vestibular sense, %d with both; %d or %d with gated inputs), not %d", NB_CONTROLLER_NUM_INPUTS,
+                   nb_controller_inputs_for(1, 0), nb_controller_inputs_for(0, 1), nb_controller_inputs_for(1, 1),
+                   nb_controller_inputs_for_gated(1, 0, 1), nb_controller_inputs_for_gated(1, 1, 1), n);
+}
+
+nb_status nb_controller_inputs_layout(int n, int *clock, int *vestibular, char *msg, size_t msg_size)
+{
+    int c, v, q;
+    if (nb_controller_inputs_layout_gated(n, &c, &v, &q, msg, msg_size) != NB_OK) return NB_ERR_INVALID_ARG;
+    if (q)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "a controller genome of %d inputs has gated inputs, which "
+                       "nb_controller_inputs_layout does not describe (nb_controller_inputs_layout_gated does)", n);
+    if (clock) *clock = c;
+    if (vestibular) *vestibular = v;
+    return NB_OK;
+}
+
+static int inputs_ok(int n) { return nb_controller_inputs_layout_gated(n, NULL, NULL, NULL, NULL, 0) == NB_OK; }
 
 int nb_controller_outputs_for(int ankles)
 {
@@ -102,7 +125,7 @@ static nb_status check_genome(const nb_genome *g, char *msg, size_t msg_size)
 static void set_layout(nb_controller *c, const nb_genome *g)
 {
     c->num_inputs = nb_genome_num_inputs(g);
-    nb_controller_inputs_layout(c->num_inputs, &c->clock, &c->vestibular, NULL, 0);
+    nb_controller_inputs_layout_gated(c->num_inputs, &c->clock, &c->vestibular, &c->gated, NULL, 0);
     c->ankles = nb_genome_num_outputs(g) == nb_controller_outputs_for(1);
 }
 
@@ -324,6 +347,18 @@ nb_status nb_controller_inputs(const nb_controller_scales *sc, const nb_biped_se
     return NB_OK;
 }
 
+/* Gated inputs (trial.gated_inputs): after the others, the gate g (+1 in the side's stance half of the
+ * clock, -1 in the other) and g times each continuous input: 0-8, the clock's sin and cos, and the
+ * vestibular ones. A product with +-1 is exact, so the C export gives the same bits. */
+static void gate_inputs(double *in, int n, int vestibular, double g)
+{
+    int k = n - NB_CONTROLLER_NUM_GATED_INPUTS - (vestibular ? NB_CONTROLLER_NUM_VESTIBULAR_INPUTS : 0), i;
+    const int last = NB_CONTROLLER_NUM_INPUTS + NB_CONTROLLER_NUM_CLOCK_INPUTS + (vestibular ? NB_CONTROLLER_NUM_VESTIBULAR_INPUTS : 0);
+    in[k++] = g;
+    for (i = 0; i < last; i++)
+        if (i != 9 && i != 10) in[k++] = g * in[i];   /* not the contacts */
+}
+
 static int sensors_finite(const nb_biped_sensors *s)
 {
     const double *v = (const double *)s;
@@ -335,10 +370,10 @@ static int sensors_finite(const nb_biped_sensors *s)
 
 nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *sensors, double t[NB_CTRL_COUNT], char *msg, size_t msg_size)
 {
-    double in[NB_CONTROLLER_MAX_INPUTS], sn = 0.0, cs = 1.0;
+    double in[NB_CONTROLLER_MAX_INPUTS_GATED], sn = 0.0, cs = 1.0, gate = 1.0;
     const double *oR, *oL;
     const int clock = st && st->ctrl->clock;
-    const int vi = st ? st->ctrl->num_inputs - NB_CONTROLLER_NUM_VESTIBULAR_INPUTS : 0;   /* first vestibular input */
+    const int vi = NB_CONTROLLER_NUM_INPUTS + (clock ? NB_CONTROLLER_NUM_CLOCK_INPUTS : 0);   /* first vestibular input */
     if (!st || !sensors || !t) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_step: st, sensors or targets is NULL");
     if (!sensors_finite(sensors)) return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_controller_step: a sensor value is not finite");
     if (clock) {   /* the phase from the tick count: no drift, the same bits in the C export */
@@ -349,7 +384,9 @@ nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *se
             st->prev_contact[0] = sensors->contact[0];
             st->prev_contact[1] = sensors->contact[1];
         }
-        phi = 2.0 * M_PI * fmod(st->clock_offset + st->clock_tick * st->clock_cycles, 1.0);   /* 0 + x = x */
+        phi = fmod(st->clock_offset + st->clock_tick * st->clock_cycles, 1.0);   /* 0 + x = x */
+        gate = phi < 0.5 ? 1.0 : -1.0;   /* gated inputs: the right leg's stance half */
+        phi = 2.0 * M_PI * phi;
         sn = sin(phi);
         cs = cos(phi);
         st->clock_tick += 1.0;
@@ -362,6 +399,7 @@ nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *se
         in[vi + 1] = sensors->waist_angles[1];
         in[vi + 2] = sensors->waist_angles[2];
     }
+    if (st->ctrl->gated) gate_inputs(in, st->ctrl->num_inputs, st->ctrl->vestibular, gate);
     nb_net_step(st->side[0], in);
     inputs_of(&st->scales, sensors, 1, in);
     in[NB_CONTROLLER_NUM_INPUTS] = -sn;   /* the left leg half a period later */
@@ -371,6 +409,7 @@ nb_status nb_controller_step(nb_controller_state *st, const nb_biped_sensors *se
         in[vi + 1] = sensors->waist_angles[1];
         in[vi + 2] = -sensors->waist_angles[2];
     }
+    if (st->ctrl->gated) gate_inputs(in, st->ctrl->num_inputs, st->ctrl->vestibular, -gate);
     nb_net_step(st->side[1], in);
     oR = nb_net_outputs(st->side[0]);
     oL = nb_net_outputs(st->side[1]);

@@ -55,6 +55,7 @@ static const nb__field trial_fields[] = {
     F(sensor_noise, DOUBLE, 0, 0.2, 0, 0.0, 1, 0.0),
     F(judge_trials, INT, 0, 64, 0, 0, 1, 0),
     F(judge_candidates, INT, 1, 64, 0, 1, 1, 1),
+    F(gated_inputs, INT, 0, 1, 0, 0, 1, 0),
     F(speed_cap_mps, DOUBLE, 0, 10, 0, 0.0, 1, 0.0),
     F(upright_bonus_mps, DOUBLE, 0, 1, 0, 0.0, 1, 0.0),
     F(ankle_outputs, INT, 0, 1, 0, 0, 1, 0),
@@ -107,6 +108,9 @@ nb_status nb_trial_config_validate(const nb_trial_config *cfg, char *msg, size_t
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field push_reseed = 1 reseeds the pushes and the "
                        "noise, and push_dv_mps = %g, output_noise = %g, sensor_noise = %g give none (set one > 0)",
                        cfg->push_dv_mps, cfg->output_noise, cfg->sensor_noise);
+    if (cfg->gated_inputs && !(cfg->clock_hz > 0))
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field gated_inputs = 1 gates the inputs by the clock's "
+                       "half and needs a clock (clock_hz > 0, it is %g)", cfg->clock_hz);
     if (cfg->judge_trials > 0 && !seeded(cfg))
         return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "trial config: field judge_trials = %d judges the champion on that "
                        "many pushes' and noise's seeds, and push_dv_mps = %g, output_noise = %g, sensor_noise = %g give "
@@ -417,10 +421,11 @@ nb_status nb_trial_create(const nb_genome *g, const nb_morph *m, const nb_trial_
     if ((s = nb_controller_state_init(t->ctrl, &sc, t->cmem, sz, &t->cst, msg, msg_size)) != NB_OK) goto fail;
     if ((s = nb_controller_state_set_filter(t->cst, cfg->output_tau_s, cfg->control_period_s, msg, msg_size)) != NB_OK)
         goto fail;
-    if (nb_controller_num_inputs(t->ctrl) != nb_controller_inputs_for(cfg->clock_hz > 0, cfg->vestibular)) {
+    if (nb_controller_num_inputs(t->ctrl) != nb_controller_inputs_for_gated(cfg->clock_hz > 0, cfg->vestibular, cfg->gated_inputs)) {
         s = nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_trial_create: the genome has %d inputs and the trial's clock_hz is %g, "
-                    "vestibular %d (which need %d inputs)", nb_controller_num_inputs(t->ctrl), cfg->clock_hz, cfg->vestibular,
-                    nb_controller_inputs_for(cfg->clock_hz > 0, cfg->vestibular));
+                    "vestibular %d%s (which need %d inputs)", nb_controller_num_inputs(t->ctrl), cfg->clock_hz, cfg->vestibular,
+                    cfg->gated_inputs ? ", gated_inputs 1" : "",
+                    nb_controller_inputs_for_gated(cfg->clock_hz > 0, cfg->vestibular, cfg->gated_inputs));
         goto fail;
     }
     if (nb_controller_num_outputs(t->ctrl) != nb_controller_outputs_for(cfg->ankle_outputs)) {

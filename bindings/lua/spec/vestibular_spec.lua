@@ -87,6 +87,16 @@ describe("the vestibular sense", function()
     assert.are.equal(h, b:state_hash())   -- the refused pushes changed nothing
   end)
 
+  it("controller_inputs_for_gated (session 17)", function()
+    assert.are.equal(25, nb.controller_inputs_for_gated(1, 0, 1))
+    assert.are.equal(31, nb.controller_inputs_for_gated(1, 1, 1))
+    assert.are.equal(16, nb.controller_inputs_for_gated(1, 1, 0))
+    local e = H.error_of(function() return nb.controller_inputs_for_gated(0, 1, 1) end)
+    assert.truthy(e.message:find("gated = 1", 1, true), e.message)
+    e = H.error_of(function() return nb.controller_inputs_layout(31) end)
+    assert.truthy(e.message:find("31 inputs has gated inputs", 1, true), e.message)
+  end)
+
   it("controller_inputs_for and controller_inputs_layout", function()
     assert.are.equal(3, nb.NB_CONTROLLER_NUM_VESTIBULAR_INPUTS)
     assert.are.equal(16, nb.NB_CONTROLLER_MAX_INPUTS)

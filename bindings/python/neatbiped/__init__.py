@@ -45,7 +45,7 @@ from .core import (NeatConfig, NodeInfo, ConnInfo, PopStats, Morphology, BipedCo
                    BodySpec, Digraph, MotifConfig, MotifClass, MotifResult, Replay, ChampionDocument, ChampionResult,
                    Checkpoint, RunState, NoveltyArchive,
                    status_str, version, build_id, harness_strength, termination_str, distance_of_str, dof_name, segment_name, sensor_name, live_objects,
-                   raise_status, run_trial, controller_inputs, controller_inputs_for, controller_outputs_for, read_file, write_file_atomic,
+                   raise_status, run_trial, controller_inputs, controller_inputs_for, controller_inputs_for_gated, controller_outputs_for, read_file, write_file_atomic,
                    motif_num_classes, motif_num_motifs, motif_class_of_code, motif_class_of_igraph, motif_containment,
                    motif_class, motif_class_dot, motif_class_svg)
 
@@ -991,6 +991,6 @@ __all__ = [
     "Checkpoint", "RunState", "NoveltyArchive", "novelty_blend",
     "status_str", "version", "build_id", "harness_strength", "termination_str", "distance_of_str", "dof_name", "segment_name",
     "sensor_name", "live_objects", "raise_status", "read_file", "Champion", "load_champion", "write_file_atomic", "run_trial", "controller_inputs",
-    "controller_inputs_for", "controller_inputs_layout", "controller_outputs_for", "NUM_ANKLE_TARGETS", "ANKLE_TARGET_NAMES", "FEMALE", "MALE", "NUM_SENSORS", "NUM_SENSORS_NO_ANGLES", "NUM_TARGETS", "NUM_DOFS",
+    "controller_inputs_for", "controller_inputs_for_gated", "controller_inputs_layout", "controller_outputs_for", "NUM_ANKLE_TARGETS", "ANKLE_TARGET_NAMES", "FEMALE", "MALE", "NUM_SENSORS", "NUM_SENSORS_NO_ANGLES", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",
 ]

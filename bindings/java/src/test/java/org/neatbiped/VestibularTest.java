@@ -100,6 +100,18 @@ class VestibularTest {
         }
     }
 
+    /** Session 17: trial.gated_inputs' counts; the ungated layout refuses a gated count, naming the gated one. */
+    @Test
+    void inputsForGated() {
+        assertEquals(25, NeatBiped.controllerInputsForGated(1, 0, 1));
+        assertEquals(31, NeatBiped.controllerInputsForGated(1, 1, 1));
+        assertEquals(16, NeatBiped.controllerInputsForGated(1, 1, 0));
+        NeatBipedException e = assertThrows(NeatBipedException.class, () -> NeatBiped.controllerInputsForGated(0, 1, 1));
+        assertTrue(e.getMessage().contains("gated = 1"), e.getMessage());
+        e = assertThrows(NeatBipedException.class, () -> NeatBiped.controllerInputsLayout(31));
+        assertTrue(e.getMessage().contains("31 inputs has gated inputs"), e.getMessage());
+    }
+
     @Test
     void inputsForAndLayout() {
         assertEquals(3, NeatBiped.NB_CONTROLLER_NUM_VESTIBULAR_INPUTS);
