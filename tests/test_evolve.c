@@ -217,13 +217,32 @@ START_TEST(test_push_reseed_run)
 }
 END_TEST
 
+/* The champion of run folder dir, replayed (replay reads its body and trial from the file), walks the distance
+ * the file records (to its 4 decimals). */
+static void replays_as_recorded(const char *dir, const char *label)
+{
+    char cmd[512], path[256], *champ, *out;
+    double rec, rep;
+    snprintf(cmd, sizeof cmd, "%%s/replay %s/champion.json --json > %s/replay.json%%s%%s", dir, dir);
+    ck_assert_int_eq(sh(cmd, NULL, NULL), 0);
+    snprintf(path, sizeof path, "%s/champion.json", dir);
+    champ = nb_test_slurp(path);
+    snprintf(path, sizeof path, "%s/replay.json", dir);
+    out = nb_test_slurp(path);
+    rec = json_num(strstr(champ, "\"result\""), "\"distance_m\"");
+    rep = json_num(out, "\"distance_m\"");
+    printf("%s: champion %.4f m recorded, %.4f m replayed\n", label, rec, rep);
+    ck_assert_msg(fabs(rec - rep) <= 5.01e-5, "%s: champion says %.4f m, replay walked %.4f m", label, rec, rep);
+    nb_free(champ);
+    nb_free(out);
+}
+
 /* trial.output_noise with push_reseed and no pushes (session 16): each generation's three trials meet noise of
  * their own, the same bits on any thread count and across a resume; the run differs from one without noise;
  * the champion's file records the noise and replays to its recorded distance under it. */
 START_TEST(test_output_noise_run)
 {
-    char *champ, *out;
-    double rec, rep;
+    char *champ;
     ck_assert_int_eq(system("mkdir -p build/test-evolve"), 0);
     put("build/test-evolve/noise.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"output_noise\": 0.02, "
         "\"push_trials\": 3, \"push_seed\": 3, \"push_reseed\": 1}}\n");
@@ -231,14 +250,8 @@ START_TEST(test_output_noise_run)
     champ = nb_test_slurp("build/test-evolve/on1/champion.json");
     ck_assert_ptr_nonnull(strstr(champ, "\"output_noise\":0.02"));
     ck_assert_int_eq((int)json_num(strstr(champ, "\"trial\""), "\"push_seed\""), 3);
-    ck_assert_int_eq(sh("%s/replay build/test-evolve/on1/champion.json --json > build/test-evolve/on1/replay.json%s%s", NULL, NULL), 0);
-    out = nb_test_slurp("build/test-evolve/on1/replay.json");
-    rec = json_num(strstr(champ, "\"result\""), "\"distance_m\"");
-    rep = json_num(out, "\"distance_m\"");
-    printf("output_noise run: champion %.4f m recorded, %.4f m replayed\n", rec, rep);
-    ck_assert_msg(rec - rep <= 5.01e-5 && rep - rec <= 5.01e-5, "champion says %.4f m, replay walked %.4f m", rec, rep);
+    replays_as_recorded("build/test-evolve/on1", "output_noise run");
     nb_free(champ);
-    nb_free(out);
 }
 END_TEST
 
@@ -246,8 +259,7 @@ END_TEST
  * same on threads and across a resume, and the champion replays to its recorded distance. */
 START_TEST(test_gated_run)
 {
-    char *champ, *out;
-    double rec, rep;
+    char *champ;
     ck_assert_int_eq(system("mkdir -p build/test-evolve"), 0);
     put("build/test-evolve/gated.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"clock_hz\": 0.9, "
         "\"clock_reset\": 1, \"gated_inputs\": 1}}\n");
@@ -255,13 +267,8 @@ START_TEST(test_gated_run)
     champ = nb_test_slurp("build/test-evolve/gi1/champion.json");
     ck_assert_ptr_nonnull(strstr(champ, "\"gated_inputs\":1"));
     ck_assert_ptr_nonnull(strstr(champ, "\"num_inputs\":25"));
-    ck_assert_int_eq(sh("%s/replay build/test-evolve/gi1/champion.json --json > build/test-evolve/gi1/replay.json%s%s", NULL, NULL), 0);
-    out = nb_test_slurp("build/test-evolve/gi1/replay.json");
-    rec = json_num(strstr(champ, "\"result\""), "\"distance_m\"");
-    rep = json_num(out, "\"distance_m\"");
-    ck_assert_msg(fabs(rec - rep) <= 5.01e-5, "champion says %.4f m, replay walked %.4f m", rec, rep);
+    replays_as_recorded("build/test-evolve/gi1", "gated run");
     nb_free(champ);
-    nb_free(out);
 }
 END_TEST
 
