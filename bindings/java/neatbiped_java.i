@@ -252,18 +252,26 @@ NBS_JHANDLES(nb_replay, Replay, IN_REPLAYS, NUM_REPLAYS)
 
 /* controller_inputs_layout: Java has controllerInputsLayout (below), a ControllerInputsLayout record. */
 %ignore controller_inputs_layout;
+%ignore controller_inputs_layout_gated;
 %typemap(in, numinputs=0) int *NBS_FLAG_OUT (int flag = 0) { $1 = &flag; }
 
 %include "neatbiped.i"
 
 /* The layout as two bits for controllerInputsLayout: bit 0 the clock, bit 1 the vestibular sense. */
 %javamethodmodifiers controller_inputs_layout_bits "private";
+%javamethodmodifiers controller_inputs_layout_gated_bits "private";
 %inline %{
 int controller_inputs_layout_bits(int num_inputs)
 {
     int c = 0, v = 0;
     controller_inputs_layout(num_inputs, &c, &v);
     return c | v << 1;
+}
+int controller_inputs_layout_gated_bits(int num_inputs)
+{
+    int c = 0, v = 0, q = 0;
+    controller_inputs_layout_gated(num_inputs, &c, &v, &q);
+    return c | v << 1 | q << 2;
 }
 %}
 %pragma(java) modulecode=%{
@@ -273,6 +281,13 @@ int controller_inputs_layout_bits(int num_inputs)
   public static ControllerInputsLayout controllerInputsLayout(int numInputs) {
     int bits = controllerInputsLayoutBits(numInputs);
     return new ControllerInputsLayout((bits & 1) != 0, (bits & 2) != 0);
+  }
+  /** As controllerInputsLayout, for any layout, gated inputs included (nb_controller_inputs_layout_gated):
+   *  {clock, vestibular sense, gated inputs}. Throws NeatBipedException (NB_ERR_INVALID_ARG) for a count that is
+   *  no layout. */
+  public static boolean[] controllerInputsLayoutGated(int numInputs) {
+    int bits = controllerInputsLayoutGatedBits(numInputs);
+    return new boolean[] {(bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0};
   }
 %}
 

@@ -1719,7 +1719,7 @@ int controller_outputs_for(int ankles)
 /* controller_inputs_layout(num_inputs): which of the clock and the vestibular sense a genome of
  * num_inputs inputs has, two flags (each language returns them its own way: the NBS_FLAG_OUT
  * typemaps); a count other than 11, 13, 14 or 16 raises, naming it (nb_controller_inputs_layout). */
-%apply int *NBS_FLAG_OUT { int *clock_out, int *vestibular_out };
+%apply int *NBS_FLAG_OUT { int *clock_out, int *vestibular_out, int *gated_out };
 %inline %{
 void controller_inputs_layout(int num_inputs, int *clock_out, int *vestibular_out)
 {
@@ -1727,6 +1727,15 @@ void controller_inputs_layout(int num_inputs, int *clock_out, int *vestibular_ou
     *clock_out = *vestibular_out = 0;
     if (nb_controller_inputs_layout(num_inputs, clock_out, vestibular_out, m, sizeof m) != NB_OK)
         nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs_layout: %s", m);
+}
+/* controller_inputs_layout_gated(num_inputs): the clock, the vestibular sense and gated inputs (session 17),
+ * three flags; any count that is no layout raises, naming it (nb_controller_inputs_layout_gated). */
+void controller_inputs_layout_gated(int num_inputs, int *clock_out, int *vestibular_out, int *gated_out)
+{
+    char m[256];
+    *clock_out = *vestibular_out = *gated_out = 0;
+    if (nb_controller_inputs_layout_gated(num_inputs, clock_out, vestibular_out, gated_out, m, sizeof m) != NB_OK)
+        nbs_fail(NB_ERR_INVALID_ARG, "controller_inputs_layout_gated: %s", m);
 }
 %}
 

@@ -81,6 +81,14 @@ def controller_inputs_layout(num_inputs):
     return clock, vestibular
 
 
+def controller_inputs_layout_gated(num_inputs):
+    """(clock, vestibular, gated) for any controller genome's input count, gated inputs (trial.gated_inputs,
+    session 17: 25 with the clock, 31 with the vestibular sense too) included. InvalidArgError naming a count that
+    is no layout. The inverse of controller_inputs_for_gated(clock, vestibular, gated)."""
+    clock, vestibular, gated = _core.controller_inputs_layout_gated(num_inputs)
+    return clock, vestibular, gated
+
+
 def _prop(cls, name, conv=None, doc=None):
     """Turns the argument-free method cls.name into a read-only property (conv applied to its value)."""
     f = getattr(cls, name)
@@ -991,6 +999,6 @@ __all__ = [
     "Checkpoint", "RunState", "NoveltyArchive", "novelty_blend",
     "status_str", "version", "build_id", "harness_strength", "termination_str", "distance_of_str", "dof_name", "segment_name",
     "sensor_name", "live_objects", "raise_status", "read_file", "Champion", "load_champion", "write_file_atomic", "run_trial", "controller_inputs",
-    "controller_inputs_for", "controller_inputs_for_gated", "controller_inputs_layout", "controller_outputs_for", "NUM_ANKLE_TARGETS", "ANKLE_TARGET_NAMES", "FEMALE", "MALE", "NUM_SENSORS", "NUM_SENSORS_NO_ANGLES", "NUM_TARGETS", "NUM_DOFS",
+    "controller_inputs_for", "controller_inputs_for_gated", "controller_inputs_layout", "controller_inputs_layout_gated", "controller_outputs_for", "NUM_ANKLE_TARGETS", "ANKLE_TARGET_NAMES", "FEMALE", "MALE", "NUM_SENSORS", "NUM_SENSORS_NO_ANGLES", "NUM_TARGETS", "NUM_DOFS",
     "NUM_SEGMENTS", "DOF_NAMES", "SEGMENT_NAMES", "SENSOR_NAMES", "TARGET_NAMES",
 ]

@@ -19,6 +19,11 @@ def test_counts():
         nb.controller_inputs_for_gated(0, 1, 1)
     with pytest.raises(nb.InvalidArgError, match="not 27$"):
         nb.controller_inputs_layout(27)
+    assert nb.controller_inputs_layout_gated(25) == (True, False, True)
+    assert nb.controller_inputs_layout_gated(31) == (True, True, True)
+    assert nb.controller_inputs_layout_gated(16) == (True, True, False)
+    with pytest.raises(nb.InvalidArgError, match="not 27$"):
+        nb.controller_inputs_layout_gated(27)
 
 
 def test_gated_state_equals_trial():

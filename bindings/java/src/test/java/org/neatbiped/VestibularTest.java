@@ -110,6 +110,9 @@ class VestibularTest {
         assertTrue(e.getMessage().contains("gated = 1"), e.getMessage());
         e = assertThrows(NeatBipedException.class, () -> NeatBiped.controllerInputsLayout(31));
         assertTrue(e.getMessage().contains("31 inputs has gated inputs"), e.getMessage());
+        assertArrayEquals(new boolean[] {true, false, true}, NeatBiped.controllerInputsLayoutGated(25));
+        assertArrayEquals(new boolean[] {true, true, false}, NeatBiped.controllerInputsLayoutGated(16));
+        assertThrows(NeatBipedException.class, () -> NeatBiped.controllerInputsLayoutGated(27));
     }
 
     @Test
