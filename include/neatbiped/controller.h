@@ -112,7 +112,7 @@ NB_API nb_status nb_controller_create_into(const nb_genome *g, void *mem, size_t
 /// NULL-safe. Frees a controller from nb_controller_create; no-op for one from nb_controller_create_into.
 NB_API void nb_controller_destroy(nb_controller *c);
 /// Network inputs of c's genome: 11 (NB_CONTROLLER_NUM_INPUTS), 13 with the clock, 14 with the
-/// vestibular sense, 16 with both (0 for NULL).
+/// vestibular sense, 16 with both, 25 or 31 with gated inputs (0 for NULL).
 NB_API int nb_controller_num_inputs(const nb_controller *c);
 /// The network inputs of a controller genome with (1) or without (0) the clock and the vestibular
 /// sense: 11, 13, 14 or 16; -1 if either flag is other than 0 or 1.
