@@ -4,6 +4,7 @@ As dagger.py: DAgger (Ross, Gordon & Bagnell 2011) from walk.c's ANK=2 scripted 
 ../scripted-s13/gains.txt, ported) into the side networks' function class, iteration 0 fitting the expert's own
 rollout, later ones the states the network reaches. Each network is rolled out here (30 s or a fall, the trial's
 fall rules) and its weights saved (OUTPREFIX_iN.npy). Environment:
+  SPG=1     the expert's spine yaw term changes sign with the stance leg (walk.c SPG=1, session 18)
   OBS=1     the expert's stance leg and time into it from the library's clock with phase resetting (walk.c OBS=1)
   GATED=i,j the learner's inputs get copies of inputs i, j, ... (columns of its 18: 0 bias, 1 side, 2-12 the 11
             inputs, 13-14 the clock's sin and cos, 15-17 roll, pitch, yaw) times a gate: the own foot's contact, or
@@ -16,7 +17,7 @@ import sys, json, math
 import numpy as np
 import os as _os
 GATED = [int(i) for i in _os.environ.get('GATED', '').split(',') if i.strip()]
-PGATE = int(_os.environ.get('PGATE', '0')); ADAM = int(_os.environ.get('ADAM', '0')); OBS = int(_os.environ.get('OBS', '0'))
+PGATE = int(_os.environ.get('PGATE', '0')); SPG = int(_os.environ.get('SPG', '0')); ADAM = int(_os.environ.get('ADAM', '0')); OBS = int(_os.environ.get('OBS', '0'))
 import neatbiped as nb
 champ, gname, iters, outp = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
 P = None
@@ -55,7 +56,7 @@ class Expert:
         sg = -1 if w == 0 else 1
         out[HC[w]] = s.cl(cl + sg * (cdl * dl + cvl * vl) + krw * sg * roll, HC[w])
         out[HC[st]] = s.cl(krs * (-1 if st == 0 else 1) * roll, HC[st])
-        out[SP] = s.cl(kyaw * yaw, SP)
+        out[SP] = s.cl(kyaw * yaw * (-1 if SPG and st == 1 else 1), SP)   # SPG=1: walk.c SPG=1
         off = [0.0] * 4
         off[2 * st] = ka1 * d + ka2 * (vx - vstar)
         off[2 * st + 1] = (-1 if st == 0 else 1) * (kc1 * dl + kc2 * vl)
