@@ -3,11 +3,12 @@
  * with the harness fading over the first generations, atomic checkpoints and resume.
  *
  * usage: evolve [--config FILE] [--morph NAME] [--pop N] [--gens G] [--seed S] [--threads T]
- *               [--out DIR] [--resume | --from RUN] [--trial-seconds X] [--harness-gens H]
- *               [--checkpoint-every K] [--quiet]
+ *               [--out DIR] [--resume | --from RUN | --seed-genome FILE] [--trial-seconds X]
+ *               [--harness-gens H] [--checkpoint-every K] [--overwrite] [--quiet]
  * Leaves in DIR: checkpoint.json (the population, evolve's own state and the trial settings, one
  * atomic file; --resume continues from it with its own settings; --from starts a new run in DIR from
- * another run's population under new trial settings), stats.csv (one row per generation),
+ * another run's population under new trial settings; --seed-genome makes generation 0 from one genome
+ * and its weight-mutated copies), stats.csv (one row per generation),
  * champion.json (the best walker judged with the harness OFF, with its provenance) and best_gen.json
  * (the last generation's best, with its unassisted result). */
 #include "neatbiped/neatbiped.h"
@@ -347,8 +348,8 @@ static int neat_differs(const nb_neat_config *a, const nb_neat_config *b, char f
 static void usage(FILE *f)
 {
     fprintf(f, "usage: evolve [--config FILE] [--morph NAME] [--pop N] [--gens G] [--seed S] [--threads T]\n"
-               "              [--out DIR] [--resume | --from RUN] [--trial-seconds X] [--harness-gens H]\n"
-               "              [--checkpoint-every K] [--overwrite] [--quiet]\n"
+               "              [--out DIR] [--resume | --from RUN | --seed-genome FILE] [--trial-seconds X]\n"
+               "              [--harness-gens H] [--checkpoint-every K] [--overwrite] [--quiet]\n"
                "       mpirun -n N evolve --mpi [--mpi-timeout S] [--mpi-schedule auto|longest|index]\n"
                "              [--mpi-prefetch K] [...the same options]\n"
                "defaults: --config DATA/configs/paper.json --morph female-p50 --gens 500 --seed 1\n"
@@ -364,6 +365,10 @@ static void usage(FILE *f)
                "to stop at, as always. A curriculum: change the body or the trial and go on evolving.\n"
                "A population without the ankles' outputs under trial.ankle_outputs 1 gets them, connected to\n"
                "nothing (each reads 0.5: no offset), so its networks walk as they did until mutation links them.\n"
+               "--seed-genome FILE (a genome or champion file) makes generation 0 of a new run that genome and\n"
+               "pop_size - 1 copies of it with their weights mutated once under --config's NEAT settings\n"
+               "(nb_pop_create_from_genome), instead of random minimal genomes: a network fitted or designed\n"
+               "elsewhere, or a champion to evolve on under other settings. It must fit the trial's controller.\n"
                "--mpi: rank 0 keeps the population and the folder, ranks 1..N-1 run the trials (the same\n"
                "files, bit for bit, as --threads 1); a rank silent for --mpi-timeout S (default 300) while\n"
                "it holds a trial is dropped and its trials go to the others. SIGTERM to rank 0, or SIGUSR1\n"
@@ -379,7 +384,7 @@ static void usage(FILE *f)
 
 static int evolve_main(int argc, char **argv)
 {
-    const char *config = NULL, *morph_name = "female-p50", *out = NULL, *from = NULL;
+    const char *config = NULL, *morph_name = "female-p50", *out = NULL, *from = NULL, *seed_genome = NULL;
     int pop_size = 0, gens = 500, threads = (int)sysconf(_SC_NPROCESSORS_ONLN), resume = 0, quiet = 0;
     int ckpt_every = 1, harness_gens = -1, i, gen, gens_run = 0;
     int set_config = 0, set_morph = 0, set_seed = 0, set_gens = 0, set_ckpt = 0;   /* given on the command line */
@@ -395,6 +400,8 @@ static int evolve_main(int argc, char **argv)
     nb_checkpoint *ck = NULL;
     nb_checkpoint *from_ck = NULL;   /* --from: the source run's checkpoint, until its population is copied */
     int add_ankles = 0;              /* --from a 4-output population under trial.ankle_outputs 1: grow it to 6 */
+    nb_genome *seed_g = NULL;        /* --seed-genome: generation 0's genome, until the population is made */
+    char seed_made[2048] = "";       /* --seed-genome: the command that made it, when the file is a champion's */
     nb_trial_result *res = NULL, *judged = NULL;   /* judged: the champion's judge's results (trial.judge_candidates) */
     int *cand = NULL, pick = 0;
     nb_trial_config jcfg;   /* the judge's settings (nb_trial_config_for_judge) */
@@ -453,6 +460,7 @@ static int evolve_main(int argc, char **argv)
         }
         else if (!strcmp(a, "--resume")) resume = 1;
         else if (!strcmp(a, "--from")) { NEEDV; if (!*v) { fprintf(stderr, "evolve: --from needs a run's folder or checkpoint\n"); return 2; } from = v; }
+        else if (!strcmp(a, "--seed-genome")) { NEEDV; if (!*v) { fprintf(stderr, "evolve: --seed-genome needs a genome or champion file\n"); return 2; } seed_genome = v; }
         else if (!strcmp(a, "--quiet")) quiet = 1;
         else if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); return 0; }
         else { fprintf(stderr, "evolve: unknown option '%s'\n", a); usage(stderr); return 2; }
@@ -484,6 +492,11 @@ static int evolve_main(int argc, char **argv)
     if (from && (resume || pop_size > 0 || set_seed)) {
         fprintf(stderr, "evolve: --from starts from another run's population, which brings its own size and random state: "
                         "drop %s\n", resume ? "--resume (--from starts a new run; --resume continues one)" : pop_size > 0 ? "--pop" : "--seed");
+        return 2;
+    }
+    if (seed_genome && (resume || from)) {
+        fprintf(stderr, "evolve: --seed-genome makes generation 0 of a new run: drop %s\n",
+                resume ? "--resume (the run's population is in its checkpoint)" : "--from (which brings a population of its own)");
         return 2;
     }
     if (!config && !from) {
@@ -629,6 +642,25 @@ static int evolve_main(int argc, char **argv)
             fprintf(stderr, "evolve: %s\n", msg);
             { rc = 2; goto out; }
         }
+        if (seed_genome) {   /* generation 0 from a genome: it must fit the controller that the trial makes */
+            nb_champion *sc = NULL;
+            if (nb_genome_load(seed_genome, &seed_g, msg, sizeof msg) != NB_OK) {
+                fprintf(stderr, "evolve: --seed-genome %s: %s\n", seed_genome, msg);
+                { rc = 2; goto out; }
+            }
+            if (nb_genome_num_inputs(seed_g) != ncfg.num_inputs || nb_genome_num_outputs(seed_g) != ncfg.num_outputs) {
+                fprintf(stderr, "evolve: --seed-genome %s: the genome has %d inputs and %d outputs, and the biped controller of "
+                                "%s needs %d and %d (trial.clock_hz %g, trial.vestibular %d, trial.gated_inputs %d, trial.ankle_outputs %d)\n",
+                        seed_genome, nb_genome_num_inputs(seed_g), nb_genome_num_outputs(seed_g), config ? config : "the config",
+                        ncfg.num_inputs, ncfg.num_outputs, tcfg.clock_hz, tcfg.vestibular, tcfg.gated_inputs, tcfg.ankle_outputs);
+                { rc = 2; goto out; }
+            }
+            if (nb_champion_load(seed_genome, &sc, NULL, 0) == NB_OK) {   /* a champion: its provenance goes on */
+                const nb_provenance *pv = nb_champion_provenance(sc);
+                if (pv && pv->command) snprintf(seed_made, sizeof seed_made, "%s", pv->command);
+                nb_champion_destroy(sc);
+            }
+        }
         /* the biped's controller compiles the paper's network: say so rather than ignore the options */
         if (ncfg.net_steepness != 1.0 || ncfg.net_cycles != 1) {
             fprintf(stderr, "evolve: %s: net_steepness %g / net_cycles %d: the biped controller runs the paper's network "
@@ -697,6 +729,18 @@ static int evolve_main(int argc, char **argv)
                          add_ankles ? " (the ankles' two outputs added, unconnected)" : "", from_rs.command);
                 cli_utf8(raw, rs.command + n, sizeof rs.command - n);
             }
+        } else if (seed_g) {   /* generation 0: the genome and its weight-mutated copies */
+            char raw[4096];
+            size_t n = strlen(rs.command);
+            if (nb_pop_create_from_genome(&ncfg, seed, seed_g, &pop, msg, sizeof msg) != NB_OK) {
+                fprintf(stderr, "evolve: --seed-genome %s: %s\n", seed_genome, msg);
+                { rc = 1; goto out; }
+            }
+            nb_genome_destroy(seed_g);
+            seed_g = NULL;
+            snprintf(raw, sizeof raw, " ; generation 0 from the genome of %s%s%s", seed_genome,
+                     *seed_made ? ", made by: " : "", seed_made);
+            cli_utf8(raw, rs.command + n, sizeof rs.command - n);
         } else if (nb_pop_create(&ncfg, seed, &pop, msg, sizeof msg) != NB_OK) {
             fprintf(stderr, "evolve: %s\n", msg);
             { rc = 1; goto out; }
@@ -974,6 +1018,7 @@ out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer
     if (ck) nb_checkpoint_destroy(ck);   /* and its population */
     else nb_pop_destroy(pop);
     nb_checkpoint_destroy(from_ck);
+    nb_genome_destroy(seed_g);
     free(ckpt_path); free(csv_path); free(champ_path); free(bestgen_path);
     nb_free(text);
     return rc;

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "neatbiped/neatbiped.h"
 
@@ -400,6 +401,62 @@ static int checkpoint_gen(const char *dir)
 }
 
 /* --from: a new run from another run's population under new trial settings (a curriculum) */
+/* --seed-genome (nb_pop_create_from_genome): generation 0 is the file's genome and its weight-mutated copies, so
+ * its best walks at least as the genome did in its own run under the same trial; the same bits on one thread and
+ * two and across a resume, and unlike a run from random genomes; the provenance names the file and how it was
+ * made; a genome that does not fit the trial's controller, or the flag beside --resume or --from, is refused
+ * before any folder is made. */
+START_TEST(test_seed_genome_run)
+{
+    char *champ, *src, line[512], *err;
+    double seed_fit, gen0_best = -1;
+    int gen;
+    FILE *f;
+    ck_assert_int_eq(system("mkdir -p build/test-evolve && rm -rf build/test-evolve/sg*"), 0);
+    put("build/test-evolve/sg.json", "{\"schema\": \"neatbiped.config\", \"version\": 1, \"trial\": {\"clock_hz\": 0.9}}\n");
+    ck_assert_int_eq(sh("%s/evolve --config build/test-evolve/sg.json --pop 24 --trial-seconds 2 --harness-gens 0 --seed 4 "
+                        "--quiet --gens 3 --threads 1 --out build/test-evolve/sgsrc%s%s", NULL, NULL), 0);
+    src = nb_test_slurp("build/test-evolve/sgsrc/champion.json");
+    seed_fit = json_num(strstr(src, "\"result\""), "\"fitness_in_generation\"");
+    same_on_threads_and_resume("build/test-evolve/sg.json --seed-genome build/test-evolve/sgsrc/champion.json",
+                               "build/test-evolve/sg.json", "sgr", 4);
+    f = fopen("build/test-evolve/sgr1/stats.csv", "r");
+    ck_assert_ptr_nonnull(f);
+    ck_assert_ptr_nonnull(fgets(line, sizeof line, f));   /* the header */
+    while (fgets(line, sizeof line, f)) {
+        double fit;
+        ck_assert_int_eq(sscanf(line, "%d,%*f,%lf", &gen, &fit), 2);
+        if (gen == 0) gen0_best = fit;
+    }
+    fclose(f);
+    printf("seed genome: fitness %.5f in its own run, generation 0's best from it %.5f\n", seed_fit, gen0_best);
+    ck_assert_msg(gen0_best >= seed_fit - 5e-5, "generation 0's best %.5f, the seed genome's %.5f", gen0_best, seed_fit);
+    champ = nb_test_slurp("build/test-evolve/sgr1/champion.json");
+    ck_assert_msg(strstr(champ, " ; generation 0 from the genome of build/test-evolve/sgsrc/champion.json, made by: ")
+                  && strstr(champ, "--seed 4"), "%s", champ);
+    nb_free(champ);
+    nb_free(src);
+    /* a genome of 13 inputs (the clock's) under a trial without a clock (11): refused, nothing made */
+    ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/sgsrc/champion.json --pop 24 --quiet --gens 2 "
+                        "--out build/test-evolve/sgbad 2> build/test-evolve/sgbad.err%s%s", NULL, NULL) >> 8, 2);
+    ck_assert_int_ne(access("build/test-evolve/sgbad", F_OK), 0);
+    err = nb_test_slurp("build/test-evolve/sgbad.err");
+    ck_assert_msg(strstr(err, "--seed-genome build/test-evolve/sgsrc/champion.json: the genome has 13 inputs"), "%s", err);
+    nb_free(err);
+    ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/nothing.json --config build/test-evolve/sg.json --quiet "
+                        "--out build/test-evolve/sgbad 2> build/test-evolve/sgbad.err%s%s", NULL, NULL) >> 8, 2);
+    ck_assert_int_ne(access("build/test-evolve/sgbad", F_OK), 0);
+    err = nb_test_slurp("build/test-evolve/sgbad.err");
+    ck_assert_msg(strstr(err, "--seed-genome build/test-evolve/nothing.json: "), "%s", err);
+    nb_free(err);
+    ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/sgsrc/champion.json --from build/test-evolve/sgsrc --quiet "
+                        "--out build/test-evolve/sgbad 2> /dev/null%s%s", NULL, NULL) >> 8, 2);
+    ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/sgsrc/champion.json --resume --quiet "
+                        "--out build/test-evolve/sgr1 2> /dev/null%s%s", NULL, NULL) >> 8, 2);
+    ck_assert_int_ne(access("build/test-evolve/sgbad", F_OK), 0);
+}
+END_TEST
+
 START_TEST(test_from_another_run)
 {
     char *a, *b, *ga, *gb, *err, msg[512];
@@ -634,6 +691,7 @@ int main(void)
     tcase_add_test(t, test_output_noise_run);
     tcase_add_test(t, test_judge_run);
     tcase_add_test(t, test_gated_run);
+    tcase_add_test(t, test_seed_genome_run);
     tcase_add_test(t, test_from_another_run);
     tcase_add_test(t, test_bad_input);
     tcase_add_test(t, test_folder_safety_and_signals);

@@ -470,6 +470,118 @@ START_TEST(test_pop_deterministic_any_order)
 }
 END_TEST
 
+static int has_node_marker(const nb_genome *g, uint32_t m)
+{
+    int i;
+    for (i = 0; i < nb_genome_num_nodes(g); i++) {
+        nb_node_info n;
+        nb_genome_node(g, i, &n, NULL, 0);
+        if (n.marker == m) return 1;
+    }
+    return 0;
+}
+
+static int has_conn_marker(const nb_genome *g, uint32_t m)
+{
+    int i;
+    for (i = 0; i < nb_genome_num_conns(g); i++) {
+        nb_conn_info c;
+        nb_genome_conn(g, i, &c, NULL, 0);
+        if (c.marker == m) return 1;
+    }
+    return 0;
+}
+
+/* A population from a genome of one's own: individual 0 is the genome, the others its weight-mutated
+ * copies (same structure, other weights); markers of later innovations stay above the genome's; the
+ * same seed gives the same run; a genome of the wrong shape is refused with a message, no population. */
+START_TEST(test_pop_from_genome)
+{
+    nb_neat_config c = cfg_io(3, 2, 40), other = cfg_io(4, 2, 40);
+    nb_pop *p = NULL, *q = NULL, *r = NULL;
+    nb_genome *g = NULL;
+    char msg[256], *jp, *jq;
+    uint32_t top_node = 0, top_conn = 0;
+    int i, k, changed = 0;
+    c.add_node_prob = 0.3;
+    c.add_conn_prob = 0.3;
+    /* a genome with structure of its own: grown in a population, so it has hidden neurons */
+    ck_assert_int_eq(nb_pop_create(&c, 3, &r, NULL, 0), NB_OK);
+    run_gens(r, 8, 0);
+    ck_assert_int_eq(nb_genome_clone(nb_pop_best(r, NULL), &g, NULL, 0), NB_OK);
+    nb_pop_destroy(r);
+    r = NULL;
+    ck_assert_int_gt(nb_genome_num_nodes(g), nb__num_fixed(3, 2));
+    for (i = 0; i < nb_genome_num_nodes(g); i++) {
+        nb_node_info n;
+        nb_genome_node(g, i, &n, NULL, 0);
+        if (n.marker > top_node) top_node = n.marker;
+    }
+    for (i = 0; i < nb_genome_num_conns(g); i++) {
+        nb_conn_info ci;
+        nb_genome_conn(g, i, &ci, NULL, 0);
+        if (ci.marker > top_conn) top_conn = ci.marker;
+    }
+    c.weight_perturb_prob = 0.5;
+    ck_assert_int_eq(nb_pop_create_from_genome(&c, 11, g, &p, msg, sizeof msg), NB_OK);
+    ck_assert_int_eq(nb_pop_size(p), 40);
+    ck_assert_int_eq(nb_pop_generation(p), 0);
+    ck_assert_uint_eq(nb_genome_hash(nb_pop_genome(p, 0)), nb_genome_hash(g));
+    for (i = 1; i < 40; i++) {
+        const nb_genome *h = nb_pop_genome(p, i);
+        ck_assert_int_eq(nb_genome_num_nodes(h), nb_genome_num_nodes(g));
+        ck_assert_int_eq(nb_genome_num_conns(h), nb_genome_num_conns(g));
+        for (k = 0; k < nb_genome_num_conns(h); k++) {
+            nb_conn_info a, b;
+            nb_genome_conn(h, k, &a, NULL, 0);
+            nb_genome_conn(g, k, &b, NULL, 0);
+            ck_assert_uint_eq(a.marker, b.marker);
+            changed += a.weight != b.weight;
+        }
+        ck_assert_uint_ne(nb_genome_hash(h), nb_genome_hash(g));
+        ck_assert_int_ge(nb_pop_species_of(p, i), 0);
+    }
+    ck_assert_int_gt(changed, 39 * nb_genome_num_conns(g) / 4);   /* about half the weights of each copy */
+    ck_assert_int_eq(nb_pop_create_from_genome(&c, 11, g, &q, NULL, 0), NB_OK);
+    run_gens(p, 6, 0);
+    run_gens(q, 6, 1);
+    jp = pop_json(p);
+    jq = pop_json(q);
+    ck_assert_str_eq(jp, jq);
+    nb_free(jp);
+    nb_free(jq);
+    /* every innovation made since (a gene the genome does not have) has a marker above the genome's */
+    for (i = 0; i < nb_pop_size(p); i++) {
+        const nb_genome *h = nb_pop_genome(p, i);
+        for (k = 0; k < nb_genome_num_nodes(h); k++) {
+            nb_node_info n;
+            nb_genome_node(h, k, &n, NULL, 0);
+            if (!has_node_marker(g, n.marker)) ck_assert_uint_gt(n.marker, top_node);
+        }
+        for (k = 0; k < nb_genome_num_conns(h); k++) {
+            nb_conn_info ci;
+            nb_genome_conn(h, k, &ci, NULL, 0);
+            if (!has_conn_marker(g, ci.marker)) ck_assert_uint_gt(ci.marker, top_conn);
+        }
+    }
+    nb_pop_destroy(p);
+    nb_pop_destroy(q);
+    /* the wrong shape, no genome, a bad config: refused, *out NULL */
+    p = (nb_pop *)&c;
+    ck_assert_int_eq(nb_pop_create_from_genome(&other, 1, g, &p, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_null(p);
+    ck_assert_ptr_nonnull(strstr(msg, "3 inputs"));
+    ck_assert_ptr_nonnull(strstr(msg, "neat.num_inputs"));
+    ck_assert_int_eq(nb_pop_create_from_genome(&c, 1, NULL, &p, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_null(p);
+    c.pop_size = 1;
+    ck_assert_int_eq(nb_pop_create_from_genome(&c, 1, g, &p, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    ck_assert_ptr_nonnull(strstr(msg, "pop_size"));
+    ck_assert_int_eq(nb_pop_create_from_genome(&c, 1, g, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
+    nb_genome_destroy(g);
+}
+END_TEST
+
 START_TEST(test_species_converge_to_target)
 {
     /* population 512, target 10, starting from a threshold far too small: the count must be
@@ -718,6 +830,7 @@ int main(void)
     tcase_add_test(tc, test_new_species_bonus_and_stagnation_fields);
     tcase_add_test(tc, test_new_species_bonus_share);
     tcase_add_test(tc, test_reset_stagnation_for_changing_fitness);
+    tcase_add_test(tc, test_pop_from_genome);
     tcase_add_test(tc, test_oom_genome_clone_and_pop_create);
     tcase_add_test(tc, test_oom_advance_loses_nothing);
     suite_add_tcase(s, tc);

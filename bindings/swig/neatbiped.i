@@ -1064,6 +1064,20 @@ struct nb_swig_pop {};
         if (nbs_check(nb_pop_from_json(json, &p, NBS_MSG))) return NULL;
         return nbs_pop_wrap(p, NULL);
     }
+    %newobject from_genome;
+    /// Generation 0 from a genome of one's own (a champion, a network fitted elsewhere): the genome
+    /// unchanged, then pop_size - 1 copies with their weights mutated once under cfg
+    /// (nb_pop_create_from_genome). The genome must have cfg's num_inputs and num_outputs; it is copied.
+    static nb_swig_pop *from_genome(const nb_neat_config *cfg, uint64_t seed, const nb_swig_genome *genome) {
+        nb_pop *p = NULL;
+        nb_status s;
+        const nb_genome *g = nbs_genome_acquire(genome, "Population.from_genome");
+        if (!g) return NULL;
+        s = nb_pop_create_from_genome(cfg, seed, g, &p, NBS_MSG);
+        nbs_genome_release(genome);
+        if (nbs_check(s)) return NULL;
+        return nbs_pop_wrap(p, NULL);
+    }
     ~nb_swig_pop() {
         NBS_LIVE_DEC();
         if (!$self->ck) nb_pop_destroy($self->p);   /* a Checkpoint's population goes with it */

@@ -146,6 +146,15 @@ typedef struct nb_pop nb_pop;
 /// Generation 0: pop_size mutated copies of the minimal genome. Same cfg + seed -> same run,
 /// bit for bit, whatever order the fitnesses arrive in. Caller owns *out.
 NB_API nb_status nb_pop_create(const nb_neat_config *cfg, uint64_t seed, nb_pop **out, char *msg, size_t msg_size);
+/// Generation 0 from a genome of your own (a champion to go on evolving, a network fitted or designed
+/// elsewhere): individual 0 is g unchanged, the other pop_size - 1 are copies of it with their weights
+/// mutated once as an offspring's are (cfg's weight_perturb_prob, weight_perturb_sigma, weight_replace_prob,
+/// ...), all speciated as nb_pop_create's. g must have cfg's num_inputs and num_outputs and be a valid
+/// genome (hidden neurons and loops are kept as they are); new innovations get markers above all of g's.
+/// g is only read. Same cfg + seed + g -> the same run, bit for bit. Caller owns *out.
+/// NB_ERR_INVALID_ARG (a message naming the mismatch), NB_ERR_NOMEM.
+NB_API nb_status nb_pop_create_from_genome(const nb_neat_config *cfg, uint64_t seed, const nb_genome *g, nb_pop **out,
+                                           char *msg, size_t msg_size);
 /// NULL-safe.
 NB_API void nb_pop_destroy(nb_pop *p);
 NB_API int nb_pop_size(const nb_pop *p);        ///< individuals per generation; 0 if p is NULL

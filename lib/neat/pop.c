@@ -291,6 +291,59 @@ nomem:
     return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_pop_create: out of memory");
 }
 
+nb_status nb_pop_create_from_genome(const nb_neat_config *cfg, uint64_t seed, const nb_genome *g, nb_pop **out,
+                                    char *msg, size_t msg_size)
+{
+    nb_status st;
+    nb_pop *p;
+    char why[256];
+    int i;
+    if (!out)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_create_from_genome: out is NULL");
+    *out = NULL;
+    if (!g)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_create_from_genome: g is NULL");
+    if ((st = nb_neat_config_validate(cfg, msg, msg_size)) != NB_OK)
+        return st;
+    if (g->num_inputs != cfg->num_inputs || g->num_outputs != cfg->num_outputs)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG,
+                       "nb_pop_create_from_genome: the genome has %d inputs and %d outputs, and the config "
+                       "(neat.num_inputs, neat.num_outputs) %d and %d", g->num_inputs, g->num_outputs,
+                       cfg->num_inputs, cfg->num_outputs);
+    if (nb__genome_check(g, why, sizeof why) != NB_OK)
+        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_create_from_genome: %s", why);
+    if (!(p = nb__pop_alloc(cfg->pop_size)))
+        return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_pop_create_from_genome: out of memory");
+    p->cfg = *cfg;
+    p->seed = seed;
+    nb_rng_seed(&p->rng, seed, 0);
+    p->generation = 0;
+    p->threshold = cfg->compat_threshold;
+    p->best_fitness = -1.0;
+    /* new innovations get markers above every one of the genome's */
+    p->next_node_marker = (uint32_t)nb__num_fixed(cfg->num_inputs, cfg->num_outputs);
+    p->next_conn_marker = (uint32_t)((2 + cfg->num_inputs) * cfg->num_outputs);
+    for (i = 0; i < g->num_nodes; i++)
+        if (g->nodes[i].marker >= p->next_node_marker) p->next_node_marker = g->nodes[i].marker + 1;
+    for (i = 0; i < g->num_conns; i++)
+        if (g->conns[i].marker >= p->next_conn_marker) p->next_conn_marker = g->conns[i].marker + 1;
+    /* generation 0: the genome itself, then copies with its weights mutated as offspring's are */
+    for (i = 0; i < p->size; i++) {
+        if (nb_genome_clone(g, &p->genomes[i], NULL, 0) != NB_OK)
+            goto nomem;
+        if (i > 0)
+            nb__mutate_weights(p->genomes[i], cfg, &p->rng);
+    }
+    if (speciate_controlled(cfg, p->genomes, p->size, NULL, 0, 0, &p->threshold, &p->next_species_id, p->species_of,
+                            &p->species, &p->num_species) != 0)
+        goto nomem;
+    *out = p;
+    return NB_OK;
+nomem:
+    nb__pop_free(p);
+    return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_pop_create_from_genome: out of memory");
+}
+
 int nb_pop_size(const nb_pop *p) { return p ? p->size : 0; }
 int nb_pop_generation(const nb_pop *p) { return p ? p->generation : 0; }
 const nb_neat_config *nb_pop_config(const nb_pop *p) { return p ? &p->cfg : NULL; }

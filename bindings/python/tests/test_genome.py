@@ -181,3 +181,27 @@ def test_reset_stagnation(biped_config):
 
     assert run(True) == run(True)
     assert run(True) != run(False)
+
+
+def test_population_from_genome(biped_config, evolved_genomes):
+    """Population.from_genome (nb_pop_create_from_genome): individual 0 is the genome, the others its copies with
+    the weights mutated (same genes, other weights); the same seed gives the same run; the wrong shape is refused."""
+    g = max(evolved_genomes, key=lambda x: x.num_nodes)
+    cfg = biped_config.copy()
+    cfg.pop_size = 12
+    pop = nb.Population.from_genome(cfg, 3, g)
+    assert len(pop) == 12 and pop.generation == 0
+    assert pop[0].content_hash() == g.content_hash() and pop[0].to_json() == g.to_json()
+    for h in list(pop)[1:]:
+        assert [c.marker for c in h.conns] == [c.marker for c in g.conns]
+        assert h.content_hash() != g.content_hash()
+    again = nb.Population.from_genome(cfg, 3, g)
+    for p in (pop, again):
+        p.evaluate(lambda x: 1.0 + 0.001 * x.num_conns)
+        p.advance()
+    assert pop.to_json() == again.to_json()
+    other = nb.NeatConfig(nb.NB_CONTROLLER_NUM_INPUTS + 2, nb.NB_CONTROLLER_NUM_OUTPUTS)
+    with pytest.raises(nb.InvalidArgError, match="the genome has 11 inputs and 4 outputs"):
+        nb.Population.from_genome(other, 1, g)
+    with pytest.raises(nb.InvalidArgError):
+        nb.Population.from_genome(cfg, 1, None)
