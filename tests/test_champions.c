@@ -4,7 +4,8 @@
  * 2 m upright (issue 4's bar; the paper: 28 of 30 runs), stepping: each foot is off the ground at
  * some of the control ticks (a body that skates one foot along the ground the whole way, which evolve
  * also finds, is not walking). A walker under data/champions/ must also walk like one (issue 13):
- * replayed for 60 s, it meets every line of kWalk below, judged by nb_gait's metrics. */
+ * replayed for 60 s, it meets every line of kWalk below, judged by nb_gait's metrics, and walks on the bodies
+ * around its own (Fig. 6). */
 #include <check.h>
 #include <cJSON.h>
 #include <dirent.h>
@@ -25,7 +26,29 @@ static const struct {
     double min_air;        /* share of ticks each foot is off the ground */
     double max_reversal;   /* period-2 reversals per tick, every controlled target */
     double min_cadence, max_cadence;   /* foot strikes per minute */
-} kWalk = {60.0, 10.0, 0.35, 0.03, 0.25, 0.10, 60.0, 150.0};
+    /* robust, not tuned to one body (the paper's Fig. 6, examples/python/generalize.py): on its recorded trial,
+     * every body of its sex at stature percentiles fig6_lo..fig6_hi in steps of fig6_step (weight and breadth
+     * at the median; 20-80: within +-1 SD) walks at least fig6_share of the own body's distance */
+    double fig6_lo, fig6_hi, fig6_step, fig6_share;
+} kWalk = {60.0, 10.0, 0.35, 0.03, 0.25, 0.10, 60.0, 150.0, 20.0, 80.0, 5.0, 0.5};
+
+static void check_bodies(const char *path, const nb_genome *g, const nb_morph *own, const nb_trial_config *tc)
+{
+    nb_trial_result r;
+    char msg[256];
+    double p, d_own;
+    ck_assert_int_eq(nb_trial_run(g, own, tc, 0.0, &r, msg, sizeof msg), NB_OK);
+    d_own = r.distance_m;
+    for (p = kWalk.fig6_lo; p <= kWalk.fig6_hi + 1e-9; p += kWalk.fig6_step) {
+        nb_morph m;
+        ck_assert_int_eq(nb_morph_from_percentiles(own->sex, p, 50, 50, &m, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_trial_run(g, &m, tc, 0.0, &r, msg, sizeof msg), NB_OK);
+        printf("%s on %s (%.3f m): %.2f m in %.2f s, own body %.2f m\n", path, m.name, m.height_m, r.distance_m,
+               r.duration_s, d_own);
+        ck_assert_msg(r.distance_m >= kWalk.fig6_share * d_own, "%s: on %s (%.3f m) it walks %.2f m, under %.0f %% of "
+                      "its own body's %.2f m", path, m.name, m.height_m, r.distance_m, 100 * kWalk.fig6_share, d_own);
+    }
+}
 
 static void check_walk(const char *path, const nb_genome *g, const nb_morph *m, nb_trial_config tc)
 {
@@ -162,6 +185,7 @@ static void check_one(const char *path, int walker)
     if (walker) {
         ck_assert_msg(nb_trial_config_from_recorded_json(text, &tc, msg, sizeof msg) == NB_OK, "%s", msg);
         check_walk(path, g, &m, tc);
+        check_bodies(path, g, &m, &tc);
     }
     nb_genome_destroy(g);
     cJSON_Delete(doc);
