@@ -27,26 +27,55 @@ static const struct {
     double max_reversal;   /* period-2 reversals per tick, every controlled target */
     double min_cadence, max_cadence;   /* foot strikes per minute */
     /* robust, not tuned to one body (the paper's Fig. 6, examples/python/generalize.py): on its recorded trial,
-     * every body of its sex at stature percentiles fig6_lo..fig6_hi in steps of fig6_step (weight and breadth
-     * at the median; 20-80: within +-1 SD) walks at least fig6_share of the own body's distance */
-    double fig6_lo, fig6_hi, fig6_step, fig6_share;
-} kWalk = {60.0, 10.0, 0.35, 0.03, 0.25, 0.10, 60.0, 150.0, 20.0, 80.0, 5.0, 0.5};
+     * bodies of its sex, mass and breadth at fig6_bodies - 1 statures spread evenly over its own +- fig6_sd SD
+     * (nb_trial_body_height's, as trial.bodies makes them) each walk at least fig6_share of its own distance,
+     * both the mean distance over fig6_trials draws of its noise and pushes (if it has any): one noisy trial
+     * per body is a lottery (a stature a millimetre away can fall where this one walks) */
+    int fig6_bodies;
+    double fig6_sd, fig6_share;
+    int fig6_trials;
+} kWalk = {60.0, 10.0, 0.35, 0.03, 0.25, 0.10, 60.0, 150.0, 9, 1.0, 0.5, 8};
+
+/* The mean distance over n trials of tc's noise and pushes: the i-th with those of push_seed + i (what push_trials does) */
+static double mean_distance(const nb_genome *g, const nb_morph *m, const nb_trial_config *tc, int n, double *first_s)
+{
+    nb_trial_config one = *tc;
+    nb_trial_result r;
+    char msg[256];
+    double sum = 0;
+    int i;
+    one.push_trials = 1;
+    one.bodies = 1;
+    for (i = 0; i < n; i++) {
+        one.push_seed = tc->push_seed + i;
+        ck_assert_msg(nb_trial_run(g, m, &one, 0.0, &r, msg, sizeof msg) == NB_OK, "%s", msg);
+        if (i == 0 && first_s) *first_s = r.duration_s;
+        sum += r.distance_m;
+    }
+    return sum / n;
+}
 
 static void check_bodies(const char *path, const nb_genome *g, const nb_morph *own, const nb_trial_config *tc)
 {
-    nb_trial_result r;
+    nb_trial_config spread = *tc;   /* the statures, as trial.bodies spreads them */
     char msg[256];
-    double p, d_own;
-    ck_assert_int_eq(nb_trial_run(g, own, tc, 0.0, &r, msg, sizeof msg), NB_OK);
-    d_own = r.distance_m;
-    for (p = kWalk.fig6_lo; p <= kWalk.fig6_hi + 1e-9; p += kWalk.fig6_step) {
+    double d_own, t;
+    const int n = tc->push_dv_mps > 0 || tc->output_noise > 0 || tc->sensor_noise > 0 ? kWalk.fig6_trials : 1;
+    int k;
+    spread.bodies = kWalk.fig6_bodies;
+    spread.bodies_spread_sd = kWalk.fig6_sd;
+    d_own = mean_distance(g, own, tc, n, &t);
+    for (k = 1; k < kWalk.fig6_bodies; k++) {
         nb_morph m;
-        ck_assert_int_eq(nb_morph_from_percentiles(own->sex, p, 50, 50, &m, msg, sizeof msg), NB_OK);
-        ck_assert_int_eq(nb_trial_run(g, &m, tc, 0.0, &r, msg, sizeof msg), NB_OK);
-        printf("%s on %s (%.3f m): %.2f m in %.2f s, own body %.2f m\n", path, m.name, m.height_m, r.distance_m,
-               r.duration_s, d_own);
-        ck_assert_msg(r.distance_m >= kWalk.fig6_share * d_own, "%s: on %s (%.3f m) it walks %.2f m, under %.0f %% of "
-                      "its own body's %.2f m", path, m.name, m.height_m, r.distance_m, 100 * kWalk.fig6_share, d_own);
+        double h, d;
+        ck_assert_int_eq(nb_trial_body_height(own, &spread, k, &h, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_morph_from_measures(own->sex, h, own->mass_kg, own->breadth_m, &m, msg, sizeof msg), NB_OK);
+        d = mean_distance(g, &m, tc, n, &t);
+        printf("%s at %.3f m (own %.3f m): %.2f m (mean of %d trials; the first up %.2f s), own body %.2f m\n", path, h,
+               own->height_m, d, n, t, d_own);
+        ck_assert_msg(d >= kWalk.fig6_share * d_own, "%s: at a stature of %.3f m (own %.3f m) it walks %.2f m (mean of %d "
+                      "trials), under %.0f %% of its own body's %.2f m", path, h, own->height_m, d, n,
+                      100 * kWalk.fig6_share, d_own);
     }
 }
 

@@ -92,6 +92,22 @@ def test_generalize_example(tmp_path, replay_bin):
     assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
 
 
+def test_generalize_trials(tmp_path, replay_bin):
+    """generalize.py --trials N: on a champion evolved under noise each body walks N draws of it, the i-th that of
+    push_seed + i, and the own body's figure is their mean (what replay --push-seed gives, draw by draw)."""
+    champ = os.path.join(ROOT, "data", "champions", "male-p50.json")
+    out = run([os.path.join(EX, "generalize.py"), champ, "--step", "90", "--trials", "3"], tmp_path)
+    assert out.count("height p") == 2 and out.count("(mean of 3;") == 2  # p5, p95
+    own = float(out.split("own body male-p50")[1].split("walked ")[1].split(" m")[0])
+    seed = json.load(open(champ))["trial"]["push_seed"]
+    ds = [json.loads(subprocess.run([replay_bin, champ, "--json", "--push-seed", str(seed + i)], check=True,
+                                    capture_output=True, text=True).stdout)["distance_m"] for i in range(3)]
+    assert abs(own - sum(ds) / 3) < 0.006
+    assert len(set(round(d, 3) for d in ds)) > 1  # the draws differ: the mean is not one trial's
+    one = run([os.path.join(EX, "generalize.py"), champ, "--step", "90"], tmp_path)
+    assert "mean of" not in one and abs(float(one.split("own body male-p50")[1].split("walked ")[1].split(" m")[0]) - ds[0]) < 0.006
+
+
 @pytest.mark.parametrize("physics,least", [("v1", 2.0), ("v2", 1.0)])
 def test_open_loop_gait_walks(tmp_path, physics, least):
     """The body moves on its feet: the open-loop sine gait stored for each physics covers its distance
