@@ -760,6 +760,23 @@ START_TEST(test_oom_genome_clone_and_pop_create)
     }
     ck_assert(ok);
     nb_pop_destroy(p);
+    p = NULL;
+    for (ok = 0, n = 1; n < 2000 && !ok; n++) {   /* and from a genome: NOMEM, nothing made, until it fits */
+        nb_status s;
+        char msg[128];
+        nb_test_alloc_fail_after(n);
+        s = nb_pop_create_from_genome(&c, 1, g, &p, msg, sizeof msg);
+        nb_test_alloc_fail_after(0);
+        if (s == NB_OK)
+            ok = 1;
+        else {
+            ck_assert_int_eq(s, NB_ERR_NOMEM);
+            ck_assert_ptr_null(p);
+        }
+    }
+    ck_assert(ok);
+    ck_assert_uint_eq(nb_genome_hash(nb_pop_genome(p, 0)), nb_genome_hash(g));
+    nb_pop_destroy(p);
     nb_genome_destroy(g);
 }
 END_TEST

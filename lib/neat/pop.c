@@ -310,8 +310,8 @@ nb_status nb_pop_create_from_genome(const nb_neat_config *cfg, uint64_t seed, co
                        "nb_pop_create_from_genome: the genome has %d inputs and %d outputs, and the config "
                        "(neat.num_inputs, neat.num_outputs) %d and %d", g->num_inputs, g->num_outputs,
                        cfg->num_inputs, cfg->num_outputs);
-    if (nb__genome_check(g, why, sizeof why) != NB_OK)
-        return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_create_from_genome: %s", why);
+    if ((st = nb__genome_check(g, why, sizeof why)) != NB_OK)   /* out of memory stays NB_ERR_NOMEM */
+        return nb_fail(msg, msg_size, st == NB_ERR_NOMEM ? NB_ERR_NOMEM : NB_ERR_INVALID_ARG, "nb_pop_create_from_genome: %s", why);
     if (!(p = nb__pop_alloc(cfg->pop_size)))
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_pop_create_from_genome: out of memory");
     p->cfg = *cfg;
