@@ -366,7 +366,7 @@ static void usage(FILE *f)
                "A population without the ankles' outputs under trial.ankle_outputs 1 gets them, connected to\n"
                "nothing (each reads 0.5: no offset), so its networks walk as they did until mutation links them.\n"
                "--seed-genome FILE (a genome or champion file) makes generation 0 of a new run that genome and\n"
-               "pop_size - 1 copies of it with their weights mutated once under --config's NEAT settings\n"
+               "pop_size - 1 copies of it, each given NEAT's weight mutation once under --config's settings\n"
                "(nb_pop_create_from_genome), instead of random minimal genomes: a network fitted or designed\n"
                "elsewhere, or a champion to evolve on under other settings. It must fit the trial's controller.\n"
                "--mpi: rank 0 keeps the population and the folder, ranks 1..N-1 run the trials (the same\n"
@@ -401,6 +401,7 @@ static int evolve_main(int argc, char **argv)
     nb_checkpoint *from_ck = NULL;   /* --from: the source run's checkpoint, until its population is copied */
     int add_ankles = 0;              /* --from a 4-output population under trial.ankle_outputs 1: grow it to 6 */
     nb_genome *seed_g = NULL;        /* --seed-genome: generation 0's genome, until the population is made */
+    nb_pop *seed_pop = NULL;         /* --seed-genome: generation 0, made before the folder, until the run takes it */
     char seed_made[2048] = "";       /* --seed-genome: the command that made it, when the file is a champion's */
     nb_trial_result *res = NULL, *judged = NULL;   /* judged: the champion's judge's results (trial.judge_candidates) */
     int *cand = NULL, pick = 0;
@@ -644,6 +645,7 @@ static int evolve_main(int argc, char **argv)
         }
         if (seed_genome) {   /* generation 0 from a genome: it must fit the controller that the trial makes */
             nb_champion *sc = NULL;
+            nb_status ps;
             if (nb_genome_load(seed_genome, &seed_g, msg, sizeof msg) != NB_OK) {
                 fprintf(stderr, "evolve: --seed-genome %s: %s\n", seed_genome, msg);
                 { rc = 2; goto out; }
@@ -659,6 +661,11 @@ static int evolve_main(int argc, char **argv)
                 const nb_provenance *pv = nb_champion_provenance(sc);
                 if (pv && pv->command) snprintf(seed_made, sizeof seed_made, "%s", pv->command);
                 nb_champion_destroy(sc);
+            }
+            /* the population now, so that a genome it cannot start from is refused before the folder is made */
+            if ((ps = nb_pop_create_from_genome(&ncfg, seed, seed_g, &seed_pop, msg, sizeof msg)) != NB_OK) {
+                fprintf(stderr, "evolve: --seed-genome %s: %s\n", seed_genome, msg);
+                { rc = ps == NB_ERR_NOMEM ? 1 : 2; goto out; }
             }
         }
         /* the biped's controller compiles the paper's network: say so rather than ignore the options */
@@ -729,13 +736,11 @@ static int evolve_main(int argc, char **argv)
                          add_ankles ? " (the ankles' two outputs added, unconnected)" : "", from_rs.command);
                 cli_utf8(raw, rs.command + n, sizeof rs.command - n);
             }
-        } else if (seed_g) {   /* generation 0: the genome and its weight-mutated copies */
+        } else if (seed_pop) {   /* generation 0: the genome and its weight-mutated copies, made above */
             char raw[4096];
             size_t n = strlen(rs.command);
-            if (nb_pop_create_from_genome(&ncfg, seed, seed_g, &pop, msg, sizeof msg) != NB_OK) {
-                fprintf(stderr, "evolve: --seed-genome %s: %s\n", seed_genome, msg);
-                { rc = 1; goto out; }
-            }
+            pop = seed_pop;
+            seed_pop = NULL;
             nb_genome_destroy(seed_g);
             seed_g = NULL;
             snprintf(raw, sizeof raw, " ; generation 0 from the genome of %s%s%s", seed_genome,
@@ -1019,6 +1024,7 @@ out:   /* every exit once the paths exist: nothing left allocated (LeakSanitizer
     else nb_pop_destroy(pop);
     nb_checkpoint_destroy(from_ck);
     nb_genome_destroy(seed_g);
+    nb_pop_destroy(seed_pop);
     free(ckpt_path); free(csv_path); free(champ_path); free(bestgen_path);
     nb_free(text);
     return rc;

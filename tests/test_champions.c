@@ -47,7 +47,7 @@ static double mean_distance(const nb_genome *g, const nb_morph *m, const nb_tria
     one.push_trials = 1;
     one.bodies = 1;
     for (i = 0; i < n; i++) {
-        one.push_seed = tc->push_seed + i;
+        one.push_seed = (int)(((long long)tc->push_seed + i) % 2147483648LL);   /* as push_trials numbers them */
         ck_assert_msg(nb_trial_run(g, m, &one, 0.0, &r, msg, sizeof msg) == NB_OK, "%s", msg);
         if (i == 0 && first_s) *first_s = r.duration_s;
         sum += r.distance_m;

@@ -400,7 +400,6 @@ static int checkpoint_gen(const char *dir)
     return g;
 }
 
-/* --from: a new run from another run's population under new trial settings (a curriculum) */
 /* --seed-genome (nb_pop_create_from_genome): generation 0 is the file's genome and its weight-mutated copies, so
  * its best walks at least as the genome did in its own run under the same trial; the same bits on one thread and
  * two and across a resume, and unlike a run from random genomes; the provenance names the file and how it was
@@ -449,6 +448,31 @@ START_TEST(test_seed_genome_run)
     err = nb_test_slurp("build/test-evolve/sgbad.err");
     ck_assert_msg(strstr(err, "--seed-genome build/test-evolve/nothing.json: "), "%s", err);
     nb_free(err);
+    {   /* a genome whose markers leave the run too little room: refused before the folder too */
+        nb_neat_config nc;
+        nb_genome *h = NULL;
+        char *js = NULL, *at, msg[256];
+        FILE *w;
+        nb_neat_config_default(&nc);
+        nc.num_inputs = 13;   /* the clock's */
+        nc.num_outputs = 4;
+        ck_assert_int_eq(nb_genome_create_minimal(&nc, 1, &h, msg, sizeof msg), NB_OK);
+        ck_assert_int_eq(nb_genome_to_json(h, &js, msg, sizeof msg), NB_OK);
+        at = strstr(js, "\"marker\":59,");   /* the last connection's: 3 * (2 + 13) + 14 */
+        ck_assert_ptr_nonnull(at);
+        w = fopen("build/test-evolve/sgbig.json", "w");
+        ck_assert_ptr_nonnull(w);
+        fprintf(w, "%.*s\"marker\":3000000000,%s", (int)(at - js), js, at + strlen("\"marker\":59,"));
+        fclose(w);
+        nb_free(js);
+        nb_genome_destroy(h);
+        ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/sgbig.json --config build/test-evolve/sg.json --quiet "
+                            "--out build/test-evolve/sgbad 2> build/test-evolve/sgbad.err%s%s", NULL, NULL) >> 8, 2);
+        ck_assert_int_ne(access("build/test-evolve/sgbad", F_OK), 0);
+        err = nb_test_slurp("build/test-evolve/sgbad.err");
+        ck_assert_msg(strstr(err, "connection marker 3000000000 leaves too little room"), "%s", err);
+        nb_free(err);
+    }
     ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/sgsrc/champion.json --from build/test-evolve/sgsrc --quiet "
                         "--out build/test-evolve/sgbad 2> /dev/null%s%s", NULL, NULL) >> 8, 2);
     ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/sgsrc/champion.json --resume --quiet "
@@ -457,6 +481,7 @@ START_TEST(test_seed_genome_run)
 }
 END_TEST
 
+/* --from: a new run from another run's population under new trial settings (a curriculum) */
 START_TEST(test_from_another_run)
 {
     char *a, *b, *ga, *gb, *err, msg[512];

@@ -579,6 +579,31 @@ START_TEST(test_pop_from_genome)
     ck_assert_ptr_nonnull(strstr(msg, "pop_size"));
     ck_assert_int_eq(nb_pop_create_from_genome(&c, 1, g, NULL, msg, sizeof msg), NB_ERR_INVALID_ARG);
     nb_genome_destroy(g);
+    {   /* markers that leave too little room above them (the loader takes any 32-bit marker): refused, not wrapped */
+        nb_neat_config m = cfg_io(3, 2, 10);
+        nb_genome *h = NULL, *big = NULL;
+        char *js = NULL, *at, text[8192];
+        ck_assert_int_eq(nb_genome_create_minimal(&m, 1, &h, NULL, 0), NB_OK);
+        ck_assert_int_eq(nb_genome_to_json(h, &js, NULL, 0), NB_OK);
+        at = strstr(js, "\"marker\":9,");   /* the last connection's: o * (2 + ni) + s = 1 * 5 + 4 */
+        ck_assert_ptr_nonnull(at);
+        snprintf(text, sizeof text, "%.*s\"marker\":2147483648,%s", (int)(at - js), js, at + strlen("\"marker\":9,"));
+        ck_assert_msg(nb_genome_from_json(text, &big, msg, sizeof msg) == NB_OK, "%s", msg);
+        p = (nb_pop *)&m;
+        ck_assert_int_eq(nb_pop_create_from_genome(&m, 1, big, &p, msg, sizeof msg), NB_ERR_INVALID_ARG);
+        ck_assert_ptr_null(p);
+        ck_assert_ptr_nonnull(strstr(msg, "connection marker 2147483648 leaves too little room"));
+        nb_genome_destroy(big);
+        big = NULL;
+        snprintf(text, sizeof text, "%.*s\"marker\":2147483647,%s", (int)(at - js), js, at + strlen("\"marker\":9,"));
+        ck_assert_msg(nb_genome_from_json(text, &big, msg, sizeof msg) == NB_OK, "%s", msg);
+        ck_assert_int_eq(nb_pop_create_from_genome(&m, 1, big, &p, msg, sizeof msg), NB_OK);   /* the highest taken */
+        run_gens(p, 3, 0);   /* its innovations numbered from 2^31 on */
+        nb_pop_destroy(p);
+        nb_genome_destroy(big);
+        nb_genome_destroy(h);
+        nb_free(js);
+    }
 }
 END_TEST
 

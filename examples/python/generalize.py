@@ -41,9 +41,10 @@ def main():
             return r0.distance_m, r0
         one = tcfg.copy()
         one.push_trials = 1
+        one.bodies = 1   # this body alone
         ds, first = [], None
         for i in range(a.trials):
-            one.push_seed = tcfg.push_seed + i
+            one.push_seed = (tcfg.push_seed + i) % 2147483648   # as the library numbers a trial's draws
             ri = nb.run_trial(genome, m, one, harness=0.0)
             first = first or ri
             ds.append(ri.distance_m)

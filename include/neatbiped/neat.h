@@ -147,10 +147,12 @@ typedef struct nb_pop nb_pop;
 /// bit for bit, whatever order the fitnesses arrive in. Caller owns *out.
 NB_API nb_status nb_pop_create(const nb_neat_config *cfg, uint64_t seed, nb_pop **out, char *msg, size_t msg_size);
 /// Generation 0 from a genome of your own (a champion to go on evolving, a network fitted or designed
-/// elsewhere): individual 0 is g unchanged, the other pop_size - 1 are copies of it with their weights
-/// mutated once as an offspring's are (cfg's weight_perturb_prob, weight_perturb_sigma, weight_replace_prob,
-/// ...), all speciated as nb_pop_create's. g must have cfg's num_inputs and num_outputs and be a valid
-/// genome (hidden neurons and loops are kept as they are); new innovations get markers above all of g's.
+/// elsewhere): individual 0 is g unchanged, the other pop_size - 1 are copies of it, each given NEAT's weight
+/// mutation once (every weight perturbed or replaced with cfg's weight_perturb_prob, weight_perturb_sigma,
+/// weight_replace_prob, ...; unlike an offspring's, not subject to weight_mutate_prob), all speciated as
+/// nb_pop_create's. g must have cfg's num_inputs and num_outputs and be a valid genome (hidden neurons and
+/// loops are kept as they are) whose markers are at most 2^31 - 1 (the rest is the run's); new innovations get
+/// markers above all of g's.
 /// g is only read. Same cfg + seed + g -> the same run, bit for bit. Caller owns *out.
 /// NB_ERR_INVALID_ARG (a message naming the mismatch), NB_ERR_NOMEM.
 NB_API nb_status nb_pop_create_from_genome(const nb_neat_config *cfg, uint64_t seed, const nb_genome *g, nb_pop **out,

@@ -291,6 +291,10 @@ nomem:
     return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_pop_create: out of memory");
 }
 
+/* A seed genome's markers may reach half the 32-bit range: the other half is the run's (a run makes a few per
+ * generation; the loader takes any 32-bit marker, and counters past the top would wrap to 0) */
+#define NB_SEED_MARKER_MAX 2147483647u
+
 nb_status nb_pop_create_from_genome(const nb_neat_config *cfg, uint64_t seed, const nb_genome *g, nb_pop **out,
                                     char *msg, size_t msg_size)
 {
@@ -312,6 +316,16 @@ nb_status nb_pop_create_from_genome(const nb_neat_config *cfg, uint64_t seed, co
                        cfg->num_inputs, cfg->num_outputs);
     if ((st = nb__genome_check(g, why, sizeof why)) != NB_OK)   /* out of memory stays NB_ERR_NOMEM */
         return nb_fail(msg, msg_size, st == NB_ERR_NOMEM ? NB_ERR_NOMEM : NB_ERR_INVALID_ARG, "nb_pop_create_from_genome: %s", why);
+    for (i = 0; i < g->num_nodes; i++)   /* room above the genome's markers for a run's innovations */
+        if (g->nodes[i].marker > NB_SEED_MARKER_MAX)
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_create_from_genome: node marker %lu leaves too little "
+                           "room for new innovations' markers above it (at most %lu)", (unsigned long)g->nodes[i].marker,
+                           (unsigned long)NB_SEED_MARKER_MAX);
+    for (i = 0; i < g->num_conns; i++)
+        if (g->conns[i].marker > NB_SEED_MARKER_MAX)
+            return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_create_from_genome: connection marker %lu leaves too "
+                           "little room for new innovations' markers above it (at most %lu)", (unsigned long)g->conns[i].marker,
+                           (unsigned long)NB_SEED_MARKER_MAX);
     if (!(p = nb__pop_alloc(cfg->pop_size)))
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_pop_create_from_genome: out of memory");
     p->cfg = *cfg;
@@ -327,7 +341,7 @@ nb_status nb_pop_create_from_genome(const nb_neat_config *cfg, uint64_t seed, co
         if (g->nodes[i].marker >= p->next_node_marker) p->next_node_marker = g->nodes[i].marker + 1;
     for (i = 0; i < g->num_conns; i++)
         if (g->conns[i].marker >= p->next_conn_marker) p->next_conn_marker = g->conns[i].marker + 1;
-    /* generation 0: the genome itself, then copies with its weights mutated as offspring's are */
+    /* generation 0: the genome itself, then copies with NEAT's weight mutation applied to each once */
     for (i = 0; i < p->size; i++) {
         if (nb_genome_clone(g, &p->genomes[i], NULL, 0) != NB_OK)
             goto nomem;
