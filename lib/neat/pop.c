@@ -238,6 +238,25 @@ static int speciate_controlled(const nb_neat_config *cfg, nb_genome *const *geno
     return 0;
 }
 
+/* Generation 0's bookkeeping, before its genomes: the config, the seeded stream, the threshold and the
+ * marker counters past the minimal genome's (its connection markers are o * (2 + ni) + s, some unused
+ * without the side bias). NULL when out of memory. */
+static nb_pop *pop_start(const nb_neat_config *cfg, uint64_t seed)
+{
+    nb_pop *p = nb__pop_alloc(cfg->pop_size);
+    if (!p)
+        return NULL;
+    p->cfg = *cfg;
+    p->seed = seed;
+    nb_rng_seed(&p->rng, seed, 0);
+    p->generation = 0;
+    p->threshold = cfg->compat_threshold;
+    p->best_fitness = -1.0;
+    p->next_node_marker = (uint32_t)nb__num_fixed(cfg->num_inputs, cfg->num_outputs);
+    p->next_conn_marker = (uint32_t)((2 + cfg->num_inputs) * cfg->num_outputs);
+    return p;
+}
+
 nb_status nb_pop_create(const nb_neat_config *cfg, uint64_t seed, nb_pop **out, char *msg, size_t msg_size)
 {
     nb_status st;
@@ -250,21 +269,12 @@ nb_status nb_pop_create(const nb_neat_config *cfg, uint64_t seed, nb_pop **out, 
     *out = NULL;
     if ((st = nb_neat_config_validate(cfg, msg, msg_size)) != NB_OK)
         return st;
-    if (!(p = nb__pop_alloc(cfg->pop_size)))
+    if (!(p = pop_start(cfg, seed)))
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_pop_create: out of memory");
-    p->cfg = *cfg;
-    p->seed = seed;
-    nb_rng_seed(&p->rng, seed, 0);
-    p->generation = 0;
-    p->threshold = cfg->compat_threshold;
-    p->best_fitness = -1.0;
     if ((st = nb_genome_create_minimal(cfg, seed, &proto, msg, msg_size)) != NB_OK) {
         nb__pop_free(p);
         return st;
     }
-    p->next_node_marker = (uint32_t)nb__num_fixed(cfg->num_inputs, cfg->num_outputs);
-    /* the minimal genome's markers are o * (2 + ni) + s, some unused without the side bias */
-    p->next_conn_marker = (uint32_t)((2 + cfg->num_inputs) * cfg->num_outputs);
     memset(&t, 0, sizeof t);
     t.next_node = p->next_node_marker;
     t.next_conn = p->next_conn_marker;
@@ -326,17 +336,9 @@ nb_status nb_pop_create_from_genome(const nb_neat_config *cfg, uint64_t seed, co
             return nb_fail(msg, msg_size, NB_ERR_INVALID_ARG, "nb_pop_create_from_genome: connection marker %lu leaves too "
                            "little room for new innovations' markers above it (at most %lu)", (unsigned long)g->conns[i].marker,
                            (unsigned long)NB_SEED_MARKER_MAX);
-    if (!(p = nb__pop_alloc(cfg->pop_size)))
+    if (!(p = pop_start(cfg, seed)))
         return nb_fail(msg, msg_size, NB_ERR_NOMEM, "nb_pop_create_from_genome: out of memory");
-    p->cfg = *cfg;
-    p->seed = seed;
-    nb_rng_seed(&p->rng, seed, 0);
-    p->generation = 0;
-    p->threshold = cfg->compat_threshold;
-    p->best_fitness = -1.0;
     /* new innovations get markers above every one of the genome's */
-    p->next_node_marker = (uint32_t)nb__num_fixed(cfg->num_inputs, cfg->num_outputs);
-    p->next_conn_marker = (uint32_t)((2 + cfg->num_inputs) * cfg->num_outputs);
     for (i = 0; i < g->num_nodes; i++)
         if (g->nodes[i].marker >= p->next_node_marker) p->next_node_marker = g->nodes[i].marker + 1;
     for (i = 0; i < g->num_conns; i++)
