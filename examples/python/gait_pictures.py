@@ -97,6 +97,16 @@ def pick_stride(frames):
     return strides[len(strides) // 2]
 
 
+def small_png(path, colors=48):
+    """Re-save a matplotlib PNG with a palette of `colors` (a quarter of the bytes; the pictures under data/ count
+    towards its 8 MB). Left as it is when Pillow is missing."""
+    try:
+        from PIL import Image
+    except ImportError:
+        return
+    Image.open(path).convert("RGB").quantize(colors=colors, method=Image.Quantize.MEDIANCUT).save(path, optimize=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("champion")
@@ -172,6 +182,7 @@ def main():
         ax.tick_params(labelsize=7)
         ax.legend(fontsize=7, loc="upper left")
     fig.savefig(prefix + "-gait.png")
+    small_png(prefix + "-gait.png")
     print("wrote %s-gait.png (stride %.2f-%.2f s)" % (prefix, frames[k0][0], frames[k1][0]))
     for k, v in gm.items():
         print("  %s: %s" % (k, v))

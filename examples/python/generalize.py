@@ -78,6 +78,11 @@ def main():
         ax.legend()
         fig.tight_layout()
         fig.savefig(a.out, dpi=90)
+        try:   # a palette: a quarter of the bytes (the pictures under data/ count towards its 8 MB)
+            from PIL import Image
+            Image.open(a.out).convert("RGB").quantize(colors=48, method=Image.Quantize.MEDIANCUT).save(a.out, optimize=True)
+        except ImportError:
+            pass
         print("wrote", a.out)
 
 
