@@ -400,6 +400,18 @@ static int checkpoint_gen(const char *dir)
     return g;
 }
 
+/* evolve `args` is refused (exit 2) before it makes build/test-evolve/sgbad, with `want` in what it says */
+static void seed_refused(const char *args, const char *want)
+{
+    char cmd[1024], *err;
+    snprintf(cmd, sizeof cmd, "%%s/evolve %s --quiet --out build/test-evolve/sgbad 2> build/test-evolve/sgbad.err%%s%%s", args);
+    ck_assert_int_eq(sh(cmd, NULL, NULL) >> 8, 2);
+    ck_assert_int_ne(access("build/test-evolve/sgbad", F_OK), 0);
+    err = nb_test_slurp("build/test-evolve/sgbad.err");
+    ck_assert_msg(strstr(err, want), "%s", err);
+    nb_free(err);
+}
+
 /* --seed-genome (nb_pop_create_from_genome): generation 0 is the file's genome and its weight-mutated copies, so
  * its best walks at least as the genome did in its own run under the same trial; the same bits on one thread and
  * two and across a resume, and unlike a run from random genomes; the provenance names the file and how it was
@@ -407,7 +419,7 @@ static int checkpoint_gen(const char *dir)
  * before any folder is made. */
 START_TEST(test_seed_genome_run)
 {
-    char *champ, *src, line[512], *err;
+    char *champ, *src, line[512];
     double seed_fit, gen0_best = -1;
     int gen;
     FILE *f;
@@ -436,18 +448,10 @@ START_TEST(test_seed_genome_run)
     nb_free(champ);
     nb_free(src);
     /* a genome of 13 inputs (the clock's) under a trial without a clock (11): refused, nothing made */
-    ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/sgsrc/champion.json --pop 24 --quiet --gens 2 "
-                        "--out build/test-evolve/sgbad 2> build/test-evolve/sgbad.err%s%s", NULL, NULL) >> 8, 2);
-    ck_assert_int_ne(access("build/test-evolve/sgbad", F_OK), 0);
-    err = nb_test_slurp("build/test-evolve/sgbad.err");
-    ck_assert_msg(strstr(err, "--seed-genome build/test-evolve/sgsrc/champion.json: the genome has 13 inputs"), "%s", err);
-    nb_free(err);
-    ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/nothing.json --config build/test-evolve/sg.json --quiet "
-                        "--out build/test-evolve/sgbad 2> build/test-evolve/sgbad.err%s%s", NULL, NULL) >> 8, 2);
-    ck_assert_int_ne(access("build/test-evolve/sgbad", F_OK), 0);
-    err = nb_test_slurp("build/test-evolve/sgbad.err");
-    ck_assert_msg(strstr(err, "--seed-genome build/test-evolve/nothing.json: "), "%s", err);
-    nb_free(err);
+    seed_refused("--seed-genome build/test-evolve/sgsrc/champion.json --pop 24 --gens 2",
+                 "--seed-genome build/test-evolve/sgsrc/champion.json: the genome has 13 inputs");
+    seed_refused("--seed-genome build/test-evolve/nothing.json --config build/test-evolve/sg.json",
+                 "--seed-genome build/test-evolve/nothing.json: ");
     {   /* a genome whose markers leave the run too little room: refused before the folder too */
         nb_neat_config nc;
         nb_genome *h = NULL;
@@ -466,15 +470,10 @@ START_TEST(test_seed_genome_run)
         fclose(w);
         nb_free(js);
         nb_genome_destroy(h);
-        ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/sgbig.json --config build/test-evolve/sg.json --quiet "
-                            "--out build/test-evolve/sgbad 2> build/test-evolve/sgbad.err%s%s", NULL, NULL) >> 8, 2);
-        ck_assert_int_ne(access("build/test-evolve/sgbad", F_OK), 0);
-        err = nb_test_slurp("build/test-evolve/sgbad.err");
-        ck_assert_msg(strstr(err, "connection marker 3000000000 leaves too little room"), "%s", err);
-        nb_free(err);
+        seed_refused("--seed-genome build/test-evolve/sgbig.json --config build/test-evolve/sg.json",
+                     "connection marker 3000000000 leaves too little room");
     }
-    ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/sgsrc/champion.json --from build/test-evolve/sgsrc --quiet "
-                        "--out build/test-evolve/sgbad 2> /dev/null%s%s", NULL, NULL) >> 8, 2);
+    seed_refused("--seed-genome build/test-evolve/sgsrc/champion.json --from build/test-evolve/sgsrc", "drop --from");
     ck_assert_int_eq(sh("%s/evolve --seed-genome build/test-evolve/sgsrc/champion.json --resume --quiet "
                         "--out build/test-evolve/sgr1 2> /dev/null%s%s", NULL, NULL) >> 8, 2);
     ck_assert_int_ne(access("build/test-evolve/sgbad", F_OK), 0);

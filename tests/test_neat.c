@@ -470,28 +470,6 @@ START_TEST(test_pop_deterministic_any_order)
 }
 END_TEST
 
-static int has_node_marker(const nb_genome *g, uint32_t m)
-{
-    int i;
-    for (i = 0; i < nb_genome_num_nodes(g); i++) {
-        nb_node_info n;
-        nb_genome_node(g, i, &n, NULL, 0);
-        if (n.marker == m) return 1;
-    }
-    return 0;
-}
-
-static int has_conn_marker(const nb_genome *g, uint32_t m)
-{
-    int i;
-    for (i = 0; i < nb_genome_num_conns(g); i++) {
-        nb_conn_info c;
-        nb_genome_conn(g, i, &c, NULL, 0);
-        if (c.marker == m) return 1;
-    }
-    return 0;
-}
-
 /* A population from a genome of one's own: individual 0 is the genome, the others its weight-mutated
  * copies (same structure, other weights); markers of later innovations stay above the genome's; the
  * same seed gives the same run; a genome of the wrong shape is refused with a message, no population. */
@@ -556,12 +534,12 @@ START_TEST(test_pop_from_genome)
         for (k = 0; k < nb_genome_num_nodes(h); k++) {
             nb_node_info n;
             nb_genome_node(h, k, &n, NULL, 0);
-            if (!has_node_marker(g, n.marker)) ck_assert_uint_gt(n.marker, top_node);
+            if (nb__genome_find_node(g, n.marker) < 0) ck_assert_uint_gt(n.marker, top_node);
         }
         for (k = 0; k < nb_genome_num_conns(h); k++) {
             nb_conn_info ci;
             nb_genome_conn(h, k, &ci, NULL, 0);
-            if (!has_conn_marker(g, ci.marker)) ck_assert_uint_gt(ci.marker, top_conn);
+            if (nb__genome_find_conn(g, ci.marker) < 0) ck_assert_uint_gt(ci.marker, top_conn);
         }
     }
     nb_pop_destroy(p);
